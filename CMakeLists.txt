@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.22)
+project(myofem VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the solvers are the product and debug builds are ~20x slower.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MYOFEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixsparse sunlinsolklu)
+find_package(Cholmod REQUIRED)
+find_package(Spectra REQUIRED)
+
+# warning and optimisation flags live in interface targets linked PRIVATE
+add_library(myofem_warnings INTERFACE)
+target_compile_options(myofem_warnings INTERFACE -Wall -Wextra)
+add_library(myofem::warnings ALIAS myofem_warnings)
+
+add_subdirectory(src/util)
+add_subdirectory(src/fem)
+add_subdirectory(src/muscle)
+add_subdirectory(src/solve)
+add_subdirectory(src/scene)
+add_subdirectory(src/app)
+
+if(MYOFEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

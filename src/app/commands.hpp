@@ -1,0 +1,21 @@
+#pragma once
+/// @file commands.hpp
+/// The `myofem` subcommands. Each reads its scene, does the least work its
+/// output needs, and writes its files atomically. They throw InputError or
+/// SolverError; main turns those into messages and exit codes.
+
+#include <ostream>
+#include <string>
+
+namespace myofem::app {
+
+/// JSON summary of a scene: nodes, elements, dofs, free_dofs, fibers, tendons, surfaces.
+void run_info(const std::string& scene_path, std::ostream& out);
+
+/// Linear elastic equilibrium; CSV node,x,y,z,ux,uy,uz (input node ids, cm).
+void run_static(const std::string& scene_path, const std::string& csv_path, std::ostream& log);
+
+/// Lowest `count` natural frequencies; printed, and as CSV mode,frequency_hz.
+void run_modes(const std::string& scene_path, int count, const std::string& csv_path, std::ostream& out);
+
+}  // namespace myofem::app

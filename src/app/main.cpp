@@ -1,0 +1,61 @@
+// myofem: offline renderer of muscle deformation movies from a finite element
+// model of skeletal muscle (after Chen & Zeltzer 1992). This file is only the
+// command-line wiring; see DESIGN.md for the contract.
+//
+// Exit codes: 0 success, 2 bad input (`error: <file>[:<line>]: <what>`),
+// 1 a computation that failed (singular system, divergence).
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "util/errors.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"myofem: finite element muscle simulation and rendering"};
+  app.require_subcommand(1);
+
+  std::string scene_path;
+  std::string csv_path;
+  int mode_count = 10;
+
+  auto* info = app.add_subcommand("info", "JSON summary of a scene");
+  info->add_option("scene", scene_path, "scene file (.toml)")->required();
+
+  auto* statics = app.add_subcommand("static", "equilibrium displacements as CSV");
+  statics->add_option("scene", scene_path, "scene file (.toml)")->required();
+  statics->add_option("--csv", csv_path, "output CSV: node,x,y,z,ux,uy,uz");
+
+  auto* modes = app.add_subcommand("modes", "lowest natural frequencies, Hz");
+  modes->add_option("scene", scene_path, "scene file (.toml)")->required();
+  modes->add_option("--count", mode_count, "number of modes")->check(CLI::Range(1, 100000));
+  modes->add_option("--csv", csv_path, "output CSV: mode,frequency_hz");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+
+  try {
+    if (*info) myofem::app::run_info(scene_path, std::cout);
+    if (*statics) myofem::app::run_static(scene_path, csv_path, std::cerr);
+    if (*modes) myofem::app::run_modes(scene_path, mode_count, csv_path, std::cout);
+  } catch (const myofem::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const myofem::SolverError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

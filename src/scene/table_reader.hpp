@@ -1,0 +1,65 @@
+#pragma once
+/// @file table_reader.hpp
+/// Typed, located access to one TOML table of a scene. Every key read is
+/// marked used; finish() rejects whatever is left, so a misspelt key never
+/// passes silently. Errors name the scene file and the line.
+
+#include <Eigen/Core>
+#include <toml++/toml.h>
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "util/errors.hpp"
+
+namespace myofem::scene {
+
+class TableReader {
+ public:
+  /// @param[in] table the table (not owned; must outlive the reader)
+  /// @param[in] file the scene file, for messages
+  /// @param[in] name the table's name as written in the scene, e.g. "[material]"
+  TableReader(const toml::table& table, std::string file, std::string name);
+
+  bool has(const std::string& key) const;
+
+  double required_number(const std::string& key);
+  double number(const std::string& key, double fallback);
+  /// A number that must be > 0.
+  double positive_number(const std::string& key);
+  double positive_number(const std::string& key, double fallback);
+  long integer(const std::string& key, long fallback);
+  bool boolean(const std::string& key, bool fallback);
+  std::string required_string(const std::string& key);
+  std::string string(const std::string& key, const std::string& fallback);
+  Eigen::Vector3d required_vector3(const std::string& key);
+  Eigen::Vector3d vector3(const std::string& key, const Eigen::Vector3d& fallback);
+  /// An array of numbers of any length (>= 1).
+  std::vector<double> number_array(const std::string& key);
+  /// A sub-table, marked used.
+  const toml::table* subtable(const std::string& key);
+  /// An array of tables ([[name]]), marked used; empty when absent.
+  std::vector<const toml::table*> table_array(const std::string& key);
+
+  /// Throws for the first key that was never read.
+  void finish() const;
+
+  /// An error at the line of `key` (or of the table when the key is absent).
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  /// The line of `key`, or of the table.
+  int line_of(const std::string& key) const;
+  const std::string& file() const { return m_file; }
+
+ private:
+  const toml::node* get(const std::string& key);
+  Eigen::Vector3d parse_vector3(const std::string& key, const toml::node& node) const;
+
+  const toml::table& m_table;
+  std::string m_file;
+  std::string m_name;
+  std::set<std::string> m_used;
+};
+
+}  // namespace myofem::scene

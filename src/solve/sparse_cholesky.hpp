@@ -1,0 +1,40 @@
+#pragma once
+/// @file sparse_cholesky.hpp
+/// Sparse Cholesky factorisation of symmetric positive definite matrices with
+/// CHOLMOD's supernodal LL^T (fastest here from a few thousand DOF up). The
+/// symbolic analysis is kept while the sparsity pattern does not change.
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <memory>
+
+namespace myofem::solve {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+class SparseCholesky {
+ public:
+  SparseCholesky();
+  ~SparseCholesky();
+  SparseCholesky(SparseCholesky&&) noexcept;
+  SparseCholesky& operator=(SparseCholesky&&) noexcept;
+  SparseCholesky(const SparseCholesky&) = delete;
+  SparseCholesky& operator=(const SparseCholesky&) = delete;
+
+  /// Factorises a (both triangles stored, only the lower one read); analyses
+  /// the pattern on the first call and whenever the size or nonzero count
+  /// changes. Throws SolverError when a is not positive definite.
+  void factorize(const SparseMatrix& a);
+  /// x = a^-1 b for the last factorised a.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  /// Number of numeric factorisations so far.
+  long num_factorizations() const { return m_num_factorizations; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+  long m_num_factorizations = 0;
+};
+
+}  // namespace myofem::solve

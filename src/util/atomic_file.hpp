@@ -1,0 +1,19 @@
+#pragma once
+/// @file atomic_file.hpp
+/// Output files are written whole or not at all: the content goes to a
+/// temporary name in the same directory, which is then renamed over the
+/// target (rename is atomic within one file system).
+
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace myofem {
+
+/// Calls `write` with a stream on a temporary file beside `path`, then renames
+/// it to `path`. If `write` throws or the stream fails, the temporary is
+/// removed and nothing appears at `path`. Throws InputError naming `path`
+/// when the file cannot be written.
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+}  // namespace myofem

@@ -1,0 +1,49 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# one test binary per pipeline stage, mirroring src/
+set(MYOFEM_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+function(myofem_add_test_binary name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main myofem::warnings)
+  target_compile_definitions(${name} PRIVATE
+    MYOFEM_TEST_DATA_DIR="${MYOFEM_TEST_DATA_DIR}"
+    MYOFEM_EXECUTABLE="$<TARGET_FILE:myofem>"
+    MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+myofem_add_test_binary(test_fem
+  SOURCES
+    fem/test_hex20.cpp
+    fem/test_element_matrices.cpp
+    fem/test_box_mesh.cpp
+    fem/test_inp_reader.cpp
+  LIBS myofem::fem)
+
+myofem_add_test_binary(test_muscle
+  SOURCES muscle/test_zajac_curves.cpp
+  LIBS myofem::muscle)
+
+myofem_add_test_binary(test_solve
+  SOURCES
+    solve/test_patch.cpp
+    solve/test_modes.cpp
+    solve/test_cantilever.cpp
+  LIBS myofem::solve myofem::fem)
+
+myofem_add_test_binary(test_scene
+  SOURCES scene/test_scene.cpp
+  LIBS myofem::scene)
+
+myofem_add_test_binary(test_app
+  SOURCES
+    app/test_cli_errors.cpp
+    app/test_frog_mesh.cpp
+  LIBS myofem::util)
+add_dependencies(test_app myofem)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)
+  target_sources(test_app PRIVATE app/test_ccx_agreement.cpp)
+endif()

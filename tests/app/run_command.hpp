@@ -1,0 +1,41 @@
+#pragma once
+// Runs the real myofem executable as a user would, capturing its exit code,
+// standard output and standard error.
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace myofem::testing {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Runs `MYOFEM_EXECUTABLE args` through the shell (args are quoted by the caller).
+inline CommandResult run_myofem(const std::string& args, const std::string& scratch_dir) {
+  const std::string out_file = scratch_dir + "/stdout.txt";
+  const std::string err_file = scratch_dir + "/stderr.txt";
+  const std::string command = std::string("'") + MYOFEM_EXECUTABLE + "' " + args + " >'" + out_file +
+                              "' 2>'" + err_file + "' </dev/null";
+  const int status = std::system(command.c_str());
+  CommandResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.out = read_text(out_file);
+  result.err = read_text(err_file);
+  return result;
+}
+
+}  // namespace myofem::testing

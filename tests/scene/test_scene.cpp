@@ -1,0 +1,114 @@
+// Scene loading: the DESIGN.md keys are read with their units and checked;
+// an unknown key, a wrong type or an out-of-range value is an InputError that
+// names the scene file and the line.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "scene/scene.hpp"
+#include "util/errors.hpp"
+
+using namespace myofem;
+
+namespace {
+
+std::string write_scene(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* box_scene = R"([mesh]
+generator = "box"
+size = [1.0, 2.0, 6.0]
+divisions = [1, 2, 4]
+[material]
+model = "linear"
+youngs_modulus = 1000.0
+poisson_ratio = 0.49
+density = 1.04
+[gravity]
+acceleration = [0.0, 0.0, -980.0]
+[[fixed]]
+nset = "zmin"
+[[nodal_load]]
+nset = "ZMAX"
+force = [0.0, 0.0, -10]
+[damping]
+mass = 0.5
+stiffness = 0.01
+[simulation]
+duration = 2.0
+output_interval = 0.01
+rtol = 1e-6
+atol = 1e-8
+)";
+
+/// Loads `text` expecting an InputError; returns its line.
+int error_line(const std::string& text, const std::string& expected_words) {
+  const std::string path = write_scene("bad.toml", text);
+  try {
+    scene::load_scene(path);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, path);
+    EXPECT_NE(std::string(e.what()).find(expected_words), std::string::npos) << e.what();
+    return e.where().line;
+  }
+  ADD_FAILURE() << "no error for scene containing: " << expected_words;
+  return -1;
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+}  // namespace
+
+TEST(Scene, ReadsEveryDesignKey) {
+  const scene::Scene s = scene::load_scene(write_scene("ok.toml", box_scene));
+  EXPECT_EQ(s.mesh.num_elements(), 8);
+  EXPECT_DOUBLE_EQ(s.material.youngs_modulus, 1000.0);
+  EXPECT_DOUBLE_EQ(s.material.poisson_ratio, 0.49);
+  EXPECT_DOUBLE_EQ(s.gravity.z(), -980.0);
+  ASSERT_EQ(s.fixed.size(), 1u);
+  EXPECT_EQ(s.fixed_dofs().size(), 3 * s.mesh.node_sets.at("ZMIN").size());
+  EXPECT_DOUBLE_EQ(s.nodal_force().sum(), -10.0 * s.mesh.node_sets.at("ZMAX").size());
+  EXPECT_DOUBLE_EQ(s.damping.mass, 0.5);
+  EXPECT_DOUBLE_EQ(s.simulation.duration, 2.0);
+  EXPECT_DOUBLE_EQ(s.simulation.atol, 1e-8);
+}
+
+TEST(Scene, UnknownKeyNamesKeyAndLine) {
+  EXPECT_EQ(error_line(replace(box_scene, "density = 1.04", "density = 1.04\ndensty = 2"), "densty"), 10);
+  EXPECT_EQ(error_line(std::string(box_scene) + "[camera]\nfov = 3\n", "camera"), 25);
+}
+
+TEST(Scene, ValuesAreChecked) {
+  EXPECT_EQ(error_line(replace(box_scene, "0.49", "0.5"), "poisson_ratio"), 8);
+  EXPECT_EQ(error_line(replace(box_scene, "1000.0", "-3.0"), "youngs_modulus"), 7);
+  EXPECT_EQ(error_line(replace(box_scene, "1.04", "0"), "density"), 9);
+  EXPECT_EQ(error_line(replace(box_scene, "1.04", "\"heavy\""), "must be a number"), 9);
+  EXPECT_EQ(error_line(replace(box_scene, "\"zmin\"", "\"NOPE\""), "unknown node set 'NOPE'"), 13);
+  EXPECT_EQ(error_line(replace(box_scene, "[0.0, 0.0, -980.0]", "[0.0, -980.0]"), "3 numbers"), 11);
+  EXPECT_EQ(error_line(replace(box_scene, "\"linear\"", "\"rubber\""), "rubber"), 6);
+  EXPECT_EQ(error_line(replace(box_scene, "divisions = [1, 2, 4]", "divisions = [1, 2.5, 4]"), "divisions"), 4);
+}
+
+TEST(Scene, SyntaxErrorsCarryTheirLine) {
+  EXPECT_EQ(error_line(replace(box_scene, "youngs_modulus = 1000.0", "youngs_modulus = 1000.0x"), ""), 7);
+}
+
+TEST(Scene, MeshFileIsRelativeToTheScene) {
+  const std::string path = write_scene("rel.toml", replace(box_scene, "generator = \"box\"\nsize = [1.0, 2.0, 6.0]\ndivisions = [1, 2, 4]",
+                                                            "file = \"no_such_mesh.inp\""));
+  try {
+    scene::load_scene(path);
+    FAIL() << "missing mesh accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_mesh.inp"), std::string::npos);
+    EXPECT_EQ(e.where().line, 2);
+  }
+}

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian packages myofem needs (skipping those already present),
+# then configures and builds it in build/ (Release).
+#   tools/setup.sh            install + build
+#   tools/setup.sh --no-build install only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  cmake g++ make pkg-config
+  libeigen3-dev libsundials-dev libsuitesparse-dev libopenblas-dev libspectra-dev
+  libassimp-dev libosmesa6-dev libpng-dev
+  libtomlplusplus-dev libcli11-dev libgtest-dev libbenchmark-dev
+  calculix-ccx python3 python3-numpy python3-matplotlib
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all Debian packages present"
+fi
+
+[ "${1:-}" = "--no-build" ] && exit 0
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
