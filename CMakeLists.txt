@@ -18,7 +18,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixsparse sunlinsolklu)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixsparse sunlinsolklu
+  sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
 find_package(Cholmod REQUIRED)
 find_package(Spectra REQUIRED)
 

@@ -24,15 +24,16 @@ myofem_add_test_binary(test_fem
   LIBS myofem::fem)
 
 myofem_add_test_binary(test_muscle
-  SOURCES muscle/test_zajac_curves.cpp
-  LIBS myofem::muscle)
+  SOURCES muscle/test_zajac_curves.cpp muscle/test_fiber_bundle.cpp
+  LIBS myofem::muscle myofem::fem)
 
 myofem_add_test_binary(test_solve
   SOURCES
     solve/test_patch.cpp
     solve/test_modes.cpp
     solve/test_cantilever.cpp
-  LIBS myofem::solve myofem::fem)
+    solve/test_muscle_system.cpp
+  LIBS myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp
@@ -42,7 +43,8 @@ myofem_add_test_binary(test_app
   SOURCES
     app/test_cli_errors.cpp
     app/test_frog_mesh.cpp
-  LIBS myofem::util)
+    app/test_tension_length.cpp
+  LIBS myofem::muscle myofem::util)
 add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)
   target_sources(test_app PRIVATE app/test_ccx_agreement.cpp)

@@ -18,4 +18,9 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
 /// Lowest `count` natural frequencies; printed, and as CSV mode,frequency_hz.
 void run_modes(const std::string& scene_path, int count, const std::string& csv_path, std::ostream& out);
 
+/// Tension-length experiment: CSV length_norm, fiber_length_passive_norm,
+/// fiber_length_active_norm, passive_force_dyn, total_force_dyn, active_force_dyn.
+void run_tension_length(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
+                        int num_lengths, std::ostream& log);
+
 }  // namespace myofem::app

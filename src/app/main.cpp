@@ -32,6 +32,16 @@ int main(int argc, char** argv) {
   modes->add_option("--count", mode_count, "number of modes")->check(CLI::Range(1, 100000));
   modes->add_option("--csv", csv_path, "output CSV: mode,frequency_hz");
 
+  std::string plot_path;
+  int num_lengths = 23;
+  auto* experiment = app.add_subcommand("experiment", "the paper's validation experiments");
+  experiment->require_subcommand(1);
+  auto* tension_length = experiment->add_subcommand("tension-length", "isometric force against length (Fig. 13)");
+  tension_length->add_option("scene", scene_path, "scene file (.toml)")->required();
+  tension_length->add_option("--csv", csv_path, "output CSV")->required();
+  tension_length->add_option("--plot", plot_path, "output plot (PNG)");
+  tension_length->add_option("--lengths", num_lengths, "number of lengths from 0.5 to 1.6")->check(CLI::Range(2, 1000));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -47,6 +57,7 @@ int main(int argc, char** argv) {
     if (*info) myofem::app::run_info(scene_path, std::cout);
     if (*statics) myofem::app::run_static(scene_path, csv_path, std::cerr);
     if (*modes) myofem::app::run_modes(scene_path, mode_count, csv_path, std::cout);
+    if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr);
   } catch (const myofem::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace myofem::fem {
 
@@ -51,10 +52,14 @@ Mesh generate_box(const Eigen::Vector3d& size, const Eigen::Vector3i& divisions,
         const int n = node_of_grid[grid_index(i, j, k)];
         if (n < 0) continue;
         const int idx[3] = {i, j, k};
-        for (int d = 0; d < 3; ++d) {
-          if (idx[d] == 0) mesh.node_sets[face_names[d][0]].push_back(n);
-          if (idx[d] == half[d]) mesh.node_sets[face_names[d][1]].push_back(n);
-        }
+        const bool mid_edge = (i % 2) + (j % 2) + (k % 2) == 1;
+        for (int d = 0; d < 3; ++d)
+          for (int side = 0; side < 2; ++side) {
+            if (idx[d] != (side == 0 ? 0 : half[d])) continue;
+            mesh.node_sets[face_names[d][side]].push_back(n);
+            const std::string face = face_names[d][side];
+            mesh.node_sets[face + (mid_edge ? "_MIDEDGE" : "_CORNERS")].push_back(n);
+          }
       }
   for (auto& [name, set] : mesh.node_sets) std::sort(set.begin(), set.end());
   auto& all = mesh.node_sets["ALL"];

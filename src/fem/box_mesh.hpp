@@ -12,8 +12,9 @@ namespace myofem::fem {
 /// Generates the box [origin, origin + size] in divisions[0] x divisions[1] x
 /// divisions[2] bricks; natural axes xi, eta, zeta follow x, y, z.
 /// Node and element ids start at 1, nodes ordered x fastest, then y, then z.
-/// Node sets: XMIN, XMAX, YMIN, YMAX, ZMIN, ZMAX (the six faces) and ALL;
-/// element set EALL.
+/// Node sets: XMIN, XMAX, YMIN, YMAX, ZMIN, ZMAX (the six faces), the
+/// corner and mid-edge nodes of each face (XMIN_CORNERS, XMIN_MIDEDGE, ...)
+/// and ALL; element set EALL.
 /// @param[in] size edge lengths, cm, each > 0
 /// @param[in] divisions bricks per direction, each >= 1
 /// @param[in] origin the corner with the smallest coordinates, cm

@@ -1,8 +1,9 @@
 add_library(myofem_scene STATIC
+  model.cpp
   scene.cpp
   table_reader.cpp
 )
 add_library(myofem::scene ALIAS myofem_scene)
 target_link_libraries(myofem_scene
-  PUBLIC myofem::fem myofem::util tomlplusplus::tomlplusplus Eigen3::Eigen
+  PUBLIC myofem::solve myofem::muscle myofem::fem myofem::util tomlplusplus::tomlplusplus Eigen3::Eigen
   PRIVATE myofem::warnings)

@@ -1,6 +1,7 @@
 #include "scene/scene.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "fem/box_mesh.hpp"
@@ -57,6 +58,99 @@ void read_material(TableReader& table, Scene& scene) {
   if (!(scene.material.poisson_ratio < 0.5) || !(scene.material.poisson_ratio > -1.0))
     table.fail("poisson_ratio", "must lie in (-1, 0.5)");
   scene.material.density = table.positive_number("density");
+}
+
+std::vector<int> element_set(const fem::Mesh& mesh, TableReader& table, const std::string& key) {
+  if (!table.has(key)) {
+    std::vector<int> all(mesh.num_elements());
+    for (int e = 0; e < mesh.num_elements(); ++e) all[e] = e;
+    return all;
+  }
+  std::string name = table.required_string(key);
+  std::string upper = name;
+  std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return std::toupper(c); });
+  const auto it = mesh.element_sets.find(upper);
+  if (it == mesh.element_sets.end()) table.fail(key, "unknown element set '" + name + "'");
+  return it->second;
+}
+
+/// [[t, v1, v2, ...]] knots with increasing t and `width` values each.
+std::vector<std::vector<double>> knot_table(TableReader& table, const toml::table& raw, const std::string& key,
+                                            std::size_t width) {
+  const auto* array = raw.get(key)->as_array();
+  if (!array || array->empty()) table.fail(key, "must be an array of [time, ...] knots");
+  std::vector<std::vector<double>> rows;
+  for (const auto& item : *array) {
+    const auto* row = item.as_array();
+    if (!row || row->size() != width + 1) table.fail(key, "each knot must be [time_s, " + std::to_string(width) + " value(s)]");
+    std::vector<double> values;
+    for (const auto& v : *row) {
+      const auto number = v.value<double>();
+      if (!number || !std::isfinite(*number)) table.fail(key, "knots must hold numbers");
+      values.push_back(*number);
+    }
+    if (!rows.empty() && !(values[0] > rows.back()[0])) table.fail(key, "knot times must increase");
+    rows.push_back(values);
+  }
+  table.number_array_used(key);
+  return rows;
+}
+
+MuscleSpec read_muscle(TableReader& table, const toml::table& raw, const fem::Mesh& mesh) {
+  MuscleSpec m;
+  m.max_isometric_force = table.positive_number("max_isometric_force");
+  m.elements = element_set(mesh, table, "elements");
+  const std::string direction = table.string("fiber_direction", "zeta");
+  if (direction == "xi") m.fiber_direction = 0;
+  else if (direction == "eta") m.fiber_direction = 1;
+  else if (direction == "zeta") m.fiber_direction = 2;
+  else table.fail("fiber_direction", "must be \"xi\", \"eta\" or \"zeta\" (the elements' natural direction)");
+  if (table.has("fiber_length")) m.fiber_length = table.positive_number("fiber_length");
+  const std::string split = table.string("fiber_force_split", "cross_section");
+  if (split != "cross_section" && split != "paper")
+    table.fail("fiber_force_split", "must be \"cross_section\" or \"paper\"");
+  m.paper_split = split == "paper";
+  m.max_shortening_velocity = table.positive_number("max_shortening_velocity", m.max_shortening_velocity);
+  const double pennation_deg = table.number("pennation_deg", 0.0);
+  if (pennation_deg < 0.0 || pennation_deg >= 90.0) table.fail("pennation_deg", "must lie in [0, 90)");
+  m.pennation = pennation_deg * M_PI / 180.0;
+  m.force_velocity = table.boolean("force_velocity", true);
+  if (table.has("activation")) {
+    m.activation_times.clear();
+    m.activation_values.clear();
+    for (const auto& knot : knot_table(table, raw, "activation", 1)) {
+      if (knot[1] < 0.0 || knot[1] > 1.0) table.fail("activation", "activation values must lie in [0, 1]");
+      m.activation_times.push_back(knot[0]);
+      m.activation_values.push_back(knot[1]);
+    }
+  }
+  m.activation_dynamics = table.boolean("activation_dynamics", false);
+  m.activation_time = table.positive_number("activation_time", m.activation_time);
+  m.deactivation_time = table.positive_number("deactivation_time", m.deactivation_time);
+  return m;
+}
+
+TendonSpec read_tendon(TableReader& table, const toml::table& raw, const fem::Mesh& mesh, double default_force) {
+  TendonSpec t;
+  t.name = table.string("name", "");
+  t.nodes = node_set(mesh, table);
+  if (t.name.empty()) t.name = table.required_string("nset");
+  t.direction = table.required_vector3("direction");
+  if (t.direction.norm() < 1e-12) table.fail("direction", "must not be zero");
+  t.direction.normalize();
+  t.rest_length = table.positive_number("rest_length");
+  t.max_force = table.positive_number("max_force", default_force);
+  if (!(t.max_force > 0.0)) table.fail("max_force", "missing: give max_force or a [muscle] max_isometric_force");
+  if (table.has("motion")) {
+    t.motion_times.clear();
+    t.motion_offsets.clear();
+    for (const auto& knot : knot_table(table, raw, "motion", 3)) {
+      t.motion_times.push_back(knot[0]);
+      t.motion_offsets.emplace_back(knot[1], knot[2], knot[3]);
+    }
+  }
+  t.measure = table.boolean("measure", false);
+  return t;
 }
 
 }  // namespace
@@ -153,6 +247,24 @@ Scene load_scene(const std::string& path) {
     if (sim.max_step < 0.0) table.fail("max_step", "must be >= 0");
     table.finish();
   }
+
+  if (const auto* muscle_table = top.subtable("muscle")) {
+    TableReader table(*muscle_table, path, "[muscle]");
+    scene.muscle = read_muscle(table, *muscle_table, scene.mesh);
+    table.finish();
+  }
+
+  for (const auto* item : top.table_array("tendon")) {
+    TableReader table(*item, path, "[[tendon]]");
+    scene.tendons.push_back(read_tendon(table, *item, scene.mesh, scene.muscle ? scene.muscle->max_isometric_force : 0.0));
+    if (scene.tendons.back().measure) {
+      if (scene.measured_tendon >= 0) table.fail("measure", "only one [[tendon]] group may be measured");
+      scene.measured_tendon = static_cast<int>(scene.tendons.size()) - 1;
+    }
+    table.finish();
+  }
+  // without an explicit choice, the last group (the clamp, by convention) is measured
+  if (scene.measured_tendon < 0 && !scene.tendons.empty()) scene.measured_tendon = static_cast<int>(scene.tendons.size()) - 1;
 
   top.finish();
   return scene;

@@ -43,6 +43,35 @@ struct SimulationSettings {
   double max_step = 0.0;         ///< s, 0 = no limit
 };
 
+/// [muscle]: the contractile fibers and their activation.
+struct MuscleSpec {
+  double max_isometric_force = 0.0;     ///< F0, dyne
+  std::vector<int> elements;            ///< element indices carrying fibers
+  int fiber_direction = 2;              ///< natural direction: 0 xi, 1 eta, 2 zeta
+  double fiber_length = 0.0;            ///< cm; 0 = the mesh's extent along the fibers
+  bool paper_split = false;             ///< fiber_force_split = "paper"
+  double max_shortening_velocity = 10.0;  ///< l0/s
+  double pennation = 0.0;               ///< rad
+  bool force_velocity = true;
+  std::vector<double> activation_times{0.0};   ///< s
+  std::vector<double> activation_values{0.0};  ///< a in [0, 1] (excitation with dynamics)
+  bool activation_dynamics = false;
+  double activation_time = 0.01;        ///< s
+  double deactivation_time = 0.04;      ///< s
+};
+
+/// A [[tendon]] group: one tendon from each node of a set to a world point.
+struct TendonSpec {
+  std::string name;
+  std::vector<int> nodes;
+  Eigen::Vector3d direction;            ///< unit vector from a node toward its anchor
+  double rest_length = 0.0;             ///< cm
+  double max_force = 0.0;               ///< F0 of the whole group, dyne (split evenly)
+  std::vector<double> motion_times{0.0};
+  std::vector<Eigen::Vector3d> motion_offsets{Eigen::Vector3d::Zero()};  ///< cm
+  bool measure = false;                 ///< its reaction is the whole-muscle force
+};
+
 struct Scene {
   std::string file;  ///< the scene file as given
   fem::Mesh mesh;
@@ -53,6 +82,10 @@ struct Scene {
   std::vector<NodalLoad> nodal_loads;
   RayleighDamping damping;
   SimulationSettings simulation;
+  std::optional<MuscleSpec> muscle;
+  std::vector<TendonSpec> tendons;
+  /// Index into tendons of the group whose reaction is the muscle force (-1: none).
+  int measured_tendon = -1;
 
   /// Full DOF indices of every fixed node's three components, sorted, unique.
   std::vector<int> fixed_dofs() const;

@@ -43,6 +43,9 @@ class TableReader {
   /// An array of tables ([[name]]), marked used; empty when absent.
   std::vector<const toml::table*> table_array(const std::string& key);
 
+  /// Marks a key as read by the caller (who parsed it from the raw table).
+  void number_array_used(const std::string& key) { m_used.insert(key); }
+
   /// Throws for the first key that was never read.
   void finish() const;
 

@@ -1,9 +1,16 @@
 add_library(myofem_solve STATIC
+  cvode_integrator.cpp
   linear_static.cpp
   modal_analysis.cpp
+  muscle_system.cpp
+  newton_equilibrium.cpp
   sparse_cholesky.cpp
+  tension_length.cpp
+  sundials_handles.cpp
 )
 add_library(myofem::solve ALIAS myofem_solve)
 target_link_libraries(myofem_solve
-  PUBLIC myofem::fem myofem::util Eigen3::Eigen
-  PRIVATE Cholmod::Cholmod Spectra::Spectra myofem::warnings)
+  PUBLIC myofem::fem myofem::muscle myofem::util Eigen3::Eigen
+  PRIVATE Cholmod::Cholmod Spectra::Spectra myofem::warnings
+    SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+    SUNDIALS::sunnonlinsolfixedpoint)

@@ -1,0 +1,91 @@
+#pragma once
+/// @file fiber_bundle.hpp
+/// The muscle's contractile fibers: Zajac/Hill force generators between node
+/// pairs. Each fiber pulls its two nodes toward each other with
+/// \f[ F = F_0^{fiber} \left(a f_L(\tilde l) f_V(\tilde v) + f_{PE}(\tilde l)\right) \cos\alpha \f]
+/// along its current direction, where \f$\tilde l = l / l_0\f$ and
+/// \f$\tilde v = d \cdot (v_b - v_a) / (l_0 V_{max})\f$ come from the state.
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "fem/mesh.hpp"
+#include "fem/nodal_block_writer.hpp"
+
+namespace myofem::muscle {
+
+/// One force generator.
+struct Fiber {
+  int node_a;          ///< node index
+  int node_b;          ///< node index
+  double rest_length;  ///< l0, its optimal length (its length in the rest mesh), cm
+  double max_force;    ///< F0 of this fiber, dyne
+};
+
+/// How F0 is divided among the fibers.
+enum class ForceSplit {
+  /// By the cross-section each fiber serves, so a fully active muscle at rest
+  /// length pulls its tendons with F0 whatever the number of fibers in series.
+  cross_section,
+  /// As in the paper: F0 / #fibers each, and half of it applied at each node.
+  paper,
+};
+
+/// Constants shared by the fibers of one muscle.
+struct FiberProperties {
+  double max_shortening_velocity = 10.0;  ///< Vmax, fiber rest lengths per second
+  double pennation = 0.0;                 ///< alpha, rad
+  bool force_velocity = true;             ///< false: f_V = 1 (the paper's oscillating variant)
+  double applied_fraction = 1.0;          ///< 0.5 with the paper's split
+};
+
+/// Fibers along the element edges of natural direction `direction` (0 = xi,
+/// 1 = eta, 2 = zeta) of the given elements, each edge split at its mid-node
+/// (8 per brick). An edge shared by several elements is one fiber serving
+/// all their cross-sections.
+/// @param[in] max_isometric_force the muscle's F0, dyne
+/// @param[in] fiber_length the muscle's optimal fiber length, cm, for the
+///            cross-section split (PCSA = volume / fiber_length); <= 0 takes
+///            the mesh's extent along the mean fiber direction
+std::vector<Fiber> make_edge_fibers(const fem::Mesh& mesh, const std::vector<int>& elements, int direction,
+                                    double max_isometric_force, ForceSplit split, double fiber_length);
+
+/// The state of one fiber.
+struct FiberState {
+  double length_norm;    ///< l / l0
+  double velocity_norm;  ///< dl/dt / (l0 Vmax), negative when shortening
+  double tension;        ///< F, dyne (before applied_fraction)
+};
+
+class FiberBundle {
+ public:
+  FiberBundle(std::vector<Fiber> fibers, const FiberProperties& properties);
+
+  const std::vector<Fiber>& fibers() const { return m_fibers; }
+  const FiberProperties& properties() const { return m_properties; }
+  int num_fibers() const { return static_cast<int>(m_fibers.size()); }
+
+  /// State of fiber i at positions x and velocities v (full 3n vectors, cm, cm/s).
+  FiberState state(int i, const Eigen::VectorXd& x, const Eigen::VectorXd& v, double activation) const;
+
+  /// force += the fibers' nodal forces (full 3n, dyne).
+  void add_forces(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double activation,
+                  Eigen::VectorXd& force) const;
+
+  /// stiffness += -d(force)/dx and damping += -d(force)/dv. The stiffness is
+  /// not symmetric while fibers move (f_V makes the tension depend on the
+  /// direction through the velocity); damping is symmetric.
+  void add_tangents(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double activation,
+                    fem::NodalBlockWriter& stiffness, fem::NodalBlockWriter& damping) const;
+
+  /// Mean of l / l0 over the fibers.
+  double mean_length_norm(const Eigen::VectorXd& x) const;
+
+ private:
+  std::vector<Fiber> m_fibers;
+  FiberProperties m_properties;
+};
+
+}  // namespace myofem::muscle

@@ -1,0 +1,73 @@
+#include "scene/model.hpp"
+
+namespace myofem::scene {
+
+namespace {
+
+muscle::TendonGroup make_tendon_group(const Scene& scene, const TendonSpec& spec) {
+  muscle::TendonGroup group;
+  group.name = spec.name;
+  group.nodes = spec.nodes;
+  const double per_tendon = spec.max_force / static_cast<double>(spec.nodes.size());
+  for (int node : spec.nodes) {
+    const Eigen::Vector3d rest = scene.mesh.nodes.row(node).transpose();
+    group.anchors.push_back(rest + spec.rest_length * spec.direction);
+    group.rest_lengths.push_back(spec.rest_length);
+    group.max_forces.push_back(per_tendon);
+  }
+  std::vector<double> dx, dy, dz;
+  for (const auto& offset : spec.motion_offsets) {
+    dx.push_back(offset.x());
+    dy.push_back(offset.y());
+    dz.push_back(offset.z());
+  }
+  group.motion = {muscle::PiecewiseLinear(spec.motion_times, dx), muscle::PiecewiseLinear(spec.motion_times, dy),
+                  muscle::PiecewiseLinear(spec.motion_times, dz)};
+  return group;
+}
+
+}  // namespace
+
+Model build_model(const Scene& scene, double end_time) {
+  Model model;
+  model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
+  model.operators = std::make_unique<solve::ElasticOperators>(solve::make_elastic_operators(
+      *model.body, scene.gravity, scene.nodal_force(), scene.damping.mass, scene.damping.stiffness));
+
+  if (scene.muscle) {
+    const MuscleSpec& m = *scene.muscle;
+    model.max_isometric_force = m.max_isometric_force;
+    auto fibers = muscle::make_edge_fibers(scene.mesh, m.elements, m.fiber_direction, m.max_isometric_force,
+                                           m.paper_split ? muscle::ForceSplit::paper : muscle::ForceSplit::cross_section,
+                                           m.fiber_length);
+    muscle::FiberProperties properties;
+    properties.max_shortening_velocity = m.max_shortening_velocity;
+    properties.pennation = m.pennation;
+    properties.force_velocity = m.force_velocity;
+    properties.applied_fraction = m.paper_split ? 0.5 : 1.0;
+    model.fibers.emplace(std::move(fibers), properties);
+    muscle::PiecewiseLinear schedule(m.activation_times, m.activation_values);
+    if (m.activation_dynamics)
+      model.activation.emplace(schedule, muscle::ActivationDynamics{m.activation_time, m.deactivation_time}, end_time);
+    else
+      model.activation.emplace(schedule);
+  }
+
+  std::vector<muscle::TendonGroup> groups;
+  for (const auto& spec : scene.tendons) groups.push_back(make_tendon_group(scene, spec));
+  model.tendons = muscle::TendonSet(std::move(groups));
+  model.measured_tendon = scene.measured_tendon;
+  return model;
+}
+
+solve::MuscleSystem Model::system() const {
+  return solve::MuscleSystem(*body, *operators, fibers, tendons,
+                             activation ? *activation : muscle::Activation(muscle::PiecewiseLinear::constant(0.0)));
+}
+
+solve::MuscleSystem Model::system_with_activation(double value) const {
+  return solve::MuscleSystem(*body, *operators, fibers, tendons,
+                             muscle::Activation(muscle::PiecewiseLinear::constant(value)));
+}
+
+}  // namespace myofem::scene

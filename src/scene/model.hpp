@@ -1,0 +1,37 @@
+#pragma once
+/// @file model.hpp
+/// Builds the simulation model from a scene: the elastic body, its constant
+/// operators, the fibers, tendons and activation. Built once; immutable.
+
+#include <memory>
+#include <optional>
+
+#include "fem/elastic_body.hpp"
+#include "muscle/activation.hpp"
+#include "muscle/fiber_bundle.hpp"
+#include "muscle/tendon.hpp"
+#include "scene/scene.hpp"
+#include "solve/muscle_system.hpp"
+
+namespace myofem::scene {
+
+struct Model {
+  std::unique_ptr<fem::ElasticBody> body;            ///< owned; stable address for the system
+  std::unique_ptr<solve::ElasticOperators> operators;
+  std::optional<muscle::FiberBundle> fibers;
+  muscle::TendonSet tendons;
+  std::optional<muscle::Activation> activation;
+  int measured_tendon = -1;   ///< tendon group whose reaction is the muscle force
+  double max_isometric_force = 0.0;  ///< F0, dyne (0 without a muscle)
+
+  /// The equations of motion (refers to body and operators).
+  solve::MuscleSystem system() const;
+  /// The same with the activation replaced by a constant (statics).
+  solve::MuscleSystem system_with_activation(double activation) const;
+};
+
+/// Throws InputError for a model that cannot be built (inverted element...).
+/// @param[in] end_time the last time activation dynamics are needed for, s
+Model build_model(const Scene& scene, double end_time);
+
+}  // namespace myofem::scene

@@ -1,0 +1,603 @@
+#include "solve/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+
+#include <Eigen/SparseLU>
+
+#include <cassert>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "solve/sparse_cholesky.hpp"
+#include "solve/sundials_handles.hpp"
+#include "util/errors.hpp"
+
+namespace myofem::solve {
+
+namespace {
+
+// CVODE's own heuristics for refreshing the Newton matrix (MSBP, CVLS_MSBJ and
+// DGMAX_LSETUP in cvode.c / cvode_ls.c). CVODE 6.4 never calls the setup of a
+// matrix-embedded linear solver (cvLsInitialize sets lsetup to NULL), so the
+// reduced solver applies them itself.
+constexpr long max_steps_between_setups = 20;
+constexpr long max_steps_between_tangents = 51;
+constexpr double max_gamma_change = 0.3;
+
+std::string format_time(double time) {
+  std::ostringstream out;
+  out.precision(6);
+  out << time;
+  return out.str();
+}
+
+// what a failing CVode return flag means, in words
+const char* describe_cvode_flag(int flag) {
+  switch (flag) {
+    case CV_TOO_MUCH_WORK: return "took max_num_steps internal steps before reaching the output time";
+    case CV_TOO_MUCH_ACC: return "the requested accuracy cannot be reached (tolerances too tight)";
+    case CV_ERR_FAILURE: return "the local error test failed repeatedly or with |h| = hmin";
+    case CV_CONV_FAILURE: return "the nonlinear solver failed to converge repeatedly or with |h| = hmin";
+    case CV_LINIT_FAIL: return "the linear solver failed to initialise";
+    case CV_LSETUP_FAIL: return "the linear solver setup failed unrecoverably";
+    case CV_LSOLVE_FAIL: return "the linear solve failed unrecoverably";
+    case CV_RHSFUNC_FAIL: return "the force evaluation failed unrecoverably";
+    case CV_FIRST_RHSFUNC_ERR: return "the force evaluation failed at the initial state";
+    case CV_REPTD_RHSFUNC_ERR: return "the force evaluation failed recoverably too many times";
+    case CV_UNREC_RHSFUNC_ERR: return "the force evaluation failed and the step could not be recovered";
+    case CV_NLS_FAIL: return "the nonlinear solver failed unrecoverably";
+    case CV_TOO_CLOSE: return "the output time is too close to the start time";
+    case CV_BAD_T: return "the output time lies outside the last step";
+    case CV_ILL_INPUT: return "an input to CVODE was illegal";
+    default: return "CVODE failed";
+  }
+}
+
+// the reduced Newton solver: (I - gamma J) x = b on [u; v] through one n x n system
+class ReducedNewtonSolver {
+ public:
+  ReducedNewtonSolver(const SecondOrderSystem& system, const SparseMatrix& mass)
+      : m_system(system), m_mass(mass), m_size(system.size()), m_stiffness(mass), m_damping(mass),
+        m_newton_matrix(mass), m_use_lu(!system.symmetric_tangents()), m_u(m_size), m_v(m_size),
+        m_rhs(m_size), m_scaled(m_size), m_x_v(m_size) {
+    if (!mass.isCompressed()) throw std::invalid_argument("CvodeIntegrator: the mass matrix must be compressed");
+  }
+
+  /// Forgets the factorisation and the counters' reference points: CVODE
+  /// restarted (its step and failure counters start again from zero).
+  void restart() {
+    m_have_factorization = false;
+    m_have_tangents = false;
+    m_steps_at_setup = m_steps_at_tangents = m_conv_fails_at_setup = m_error_fails_at_setup = 0;
+  }
+  /// The next solve evaluates tangents and factorises (SUNLinSolSetup).
+  void request_setup() { m_have_tangents = false; }
+
+  /// Refreshes the factorisation when CVODE's heuristics would (see above).
+  void update(void* cvode_memory, double gamma) {
+    long steps = 0, conv_fails = 0, error_fails = 0;
+    check_sundials(CVodeGetNumSteps(cvode_memory, &steps), "CVodeGetNumSteps");
+    check_sundials(CVodeGetNumNonlinSolvConvFails(cvode_memory, &conv_fails), "CVodeGetNumNonlinSolvConvFails");
+    check_sundials(CVodeGetNumErrTestFails(cvode_memory, &error_fails), "CVodeGetNumErrTestFails");
+    // a convergence failure may come from stale tangents: CVODE re-evaluates J then
+    const bool new_tangents = !m_have_tangents || conv_fails > m_conv_fails_at_setup ||
+                              steps >= m_steps_at_tangents + max_steps_between_tangents;
+    const bool new_matrix = new_tangents || !m_have_factorization || error_fails > m_error_fails_at_setup ||
+                            steps >= m_steps_at_setup + max_steps_between_setups ||
+                            std::abs(gamma / m_gamma - 1.0) > max_gamma_change;
+    if (!new_matrix) return;
+    if (new_tangents) {
+      double time = 0.0;
+      N_Vector state = nullptr;
+      check_sundials(CVodeGetCurrentTime(cvode_memory, &time), "CVodeGetCurrentTime");
+      check_sundials(CVodeGetCurrentState(cvode_memory, &state), "CVodeGetCurrentState");
+      evaluate_tangents(time, serial_view(state));
+      m_steps_at_tangents = steps;
+    }
+    factorize(gamma);
+    m_steps_at_setup = steps;
+    m_conv_fails_at_setup = conv_fails;
+    m_error_fails_at_setup = error_fails;
+  }
+
+  /// x = (I - gamma J)^-1 b with the factorised gamma, scaled for CVODE's
+  /// current gamma as CVODE scales its own stale matrix-based solves for BDF
+  /// (it does not for matrix-embedded solvers).
+  /// @param[in] b 2n, may alias x
+  /// @param[in] gamma CVODE's current gamma, s
+  /// @param[out] x 2n
+  void solve(const Eigen::Map<Eigen::VectorXd>& b, double gamma, Eigen::Map<Eigen::VectorXd>& x) {
+    const auto b_u = b.head(m_size);
+    const auto b_v = b.tail(m_size);
+    // (M + g D + g^2 K) x_v = M b_v - g K b_u
+    m_scaled = m_gamma * b_u;
+    m_rhs.noalias() = m_mass * b_v;
+    m_rhs.noalias() -= m_stiffness * m_scaled;
+    if (m_use_lu)
+      m_x_v = m_lu.solve(m_rhs);
+    else
+      m_x_v = m_cholesky.solve(m_rhs);
+    // x_u = b_u + g x_v (reads b_u before writing x_u, entry by entry)
+    x.head(m_size) = b_u + m_gamma * m_x_v;
+    x.tail(m_size) = m_x_v;
+    if (gamma != m_gamma) x *= 2.0 / (1.0 + gamma / m_gamma);
+  }
+
+  void reset_counters() { m_num_setups = m_num_factorizations = m_num_tangent_evaluations = 0; }
+  long num_setups() const { return m_num_setups; }
+  long num_factorizations() const { return m_num_factorizations; }
+  long num_tangent_evaluations() const { return m_num_tangent_evaluations; }
+
+ private:
+  void evaluate_tangents(double time, const Eigen::Map<Eigen::VectorXd>& state) {
+    m_have_tangents = false;
+    m_u = state.head(m_size);
+    m_v = state.tail(m_size);
+    m_system.tangents(time, m_u, m_v, m_stiffness, m_damping);
+    ++m_num_tangent_evaluations;
+    // the contract: tangents keep mass()'s pattern (values refilled in place)
+    if (m_stiffness.nonZeros() != m_mass.nonZeros() || m_damping.nonZeros() != m_mass.nonZeros() ||
+        !m_stiffness.isCompressed() || !m_damping.isCompressed())
+      throw std::logic_error("SecondOrderSystem::tangents changed the sparsity pattern of mass()");
+    assert(std::memcmp(m_stiffness.innerIndexPtr(), m_mass.innerIndexPtr(), sizeof(int) * m_mass.nonZeros()) == 0);
+    assert(std::memcmp(m_damping.innerIndexPtr(), m_mass.innerIndexPtr(), sizeof(int) * m_mass.nonZeros()) == 0);
+    m_have_tangents = true;
+  }
+
+  void factorize(double gamma) {
+    m_have_factorization = false;
+    // A = M + g D + g^2 K, entry by entry in the shared pattern
+    const Eigen::Index num_values = m_mass.nonZeros();
+    const double* mass = m_mass.valuePtr();
+    const double* damping = m_damping.valuePtr();
+    const double* stiffness = m_stiffness.valuePtr();
+    double* newton = m_newton_matrix.valuePtr();
+    const double gamma2 = gamma * gamma;
+    for (Eigen::Index i = 0; i < num_values; ++i) newton[i] = mass[i] + gamma * damping[i] + gamma2 * stiffness[i];
+    ++m_num_setups;
+
+    if (!m_use_lu) {
+      try {
+        ++m_num_factorizations;
+        m_cholesky.factorize(m_newton_matrix);
+        m_gamma = gamma;
+        m_have_factorization = true;
+        return;
+      } catch (const SolverError&) {
+        // not positive definite (e.g. buckling, tangents flagged symmetric but
+        // indefinite): sparse LU from now on
+        m_use_lu = true;
+      }
+    }
+    if (!m_lu_analysed) {
+      m_lu.analyzePattern(m_newton_matrix);
+      m_lu_analysed = true;
+    }
+    ++m_num_factorizations;
+    m_lu.factorize(m_newton_matrix);
+    if (m_lu.info() != Eigen::Success)
+      throw SolverError("the Newton matrix M + gamma D + gamma^2 K is singular (sparse LU: " +
+                        m_lu.lastErrorMessage() + ")");
+    m_gamma = gamma;
+    m_have_factorization = true;
+  }
+
+  const SecondOrderSystem& m_system;
+  const SparseMatrix& m_mass;
+  int m_size;
+  SparseMatrix m_stiffness;      // K = -df/du at the last tangent evaluation, mass()'s pattern
+  SparseMatrix m_damping;        // D = -df/dv, likewise
+  SparseMatrix m_newton_matrix;  // M + gamma D + gamma^2 K, likewise
+  SparseCholesky m_cholesky;
+  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> m_lu;
+  bool m_use_lu;
+  bool m_lu_analysed = false;
+  bool m_have_tangents = false;
+  bool m_have_factorization = false;
+  double m_gamma = 1.0;  // gamma of the factorised matrix
+  long m_steps_at_setup = 0;
+  long m_steps_at_tangents = 0;
+  long m_conv_fails_at_setup = 0;
+  long m_error_fails_at_setup = 0;
+  long m_num_setups = 0;
+  long m_num_factorizations = 0;
+  long m_num_tangent_evaluations = 0;
+  // scratch, n each
+  Eigen::VectorXd m_u, m_v, m_rhs, m_scaled, m_x_v;
+};
+
+}  // namespace
+
+struct CvodeIntegrator::Impl {
+  Impl(const SecondOrderSystem& system, const IntegratorOptions& options)
+      : system(system), options(options), size(system.size()), force(size), displacement(size),
+        velocity(size), acceleration(size) {
+    if (system.mass().rows() != size || system.mass().cols() != size)
+      throw std::invalid_argument("CvodeIntegrator: mass() is not size() x size()");
+    mass_solver.factorize(system.mass());
+    if (options.method == IntegratorOptions::Method::bdf &&
+        options.linear_solver == IntegratorOptions::LinearSolver::reduced)
+      newton.emplace(system, system.mass());
+  }
+
+  bool uses_reduced_solver() const { return newton.has_value(); }
+  bool uses_dense_solver() const {
+    return options.method == IntegratorOptions::Method::bdf &&
+           options.linear_solver == IntegratorOptions::LinearSolver::dense;
+  }
+
+  void require_initialized() const {
+    if (!cvode) throw std::logic_error("CvodeIntegrator: call initialize() first");
+  }
+
+  void load_state(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+    if (u.size() != size || v.size() != size)
+      throw std::invalid_argument("CvodeIntegrator: the state must have size() displacements and velocities");
+    auto y = serial_view(state.get());
+    y.head(size) = u;
+    y.tail(size) = v;
+    start_time = t;
+    last_output_time = t;
+  }
+
+  void create(double t0, const Eigen::VectorXd& u0, const Eigen::VectorXd& v0) {
+    context = make_context();
+    const long length = 2L * size;
+    state = make_serial_vector(length, context.get());
+    output = make_serial_vector(length, context.get());
+    load_state(t0, u0, v0);
+
+    const bool bdf = options.method == IntegratorOptions::Method::bdf;
+    cvode = make_cvode_memory(bdf ? CV_BDF : CV_ADAMS, context.get());
+    void* memory = cvode.get();
+    check_sundials(CVodeInit(memory, &Impl::rhs_callback, t0, state.get()), "CVodeInit");
+    check_sundials(CVodeSetUserData(memory, this), "CVodeSetUserData");
+    check_sundials(CVodeSetErrHandlerFn(memory, &Impl::error_callback, this), "CVodeSetErrHandlerFn");
+    check_sundials(CVodeSStolerances(memory, options.rtol, options.atol), "CVodeSStolerances");
+    check_sundials(CVodeSetMaxNumSteps(memory, options.max_num_steps), "CVodeSetMaxNumSteps");
+    if (options.max_step > 0.0) check_sundials(CVodeSetMaxStep(memory, options.max_step), "CVodeSetMaxStep");
+    if (options.initial_step > 0.0)
+      check_sundials(CVodeSetInitStep(memory, options.initial_step), "CVodeSetInitStep");
+
+    if (uses_reduced_solver()) {
+      linear_solver = make_empty_linear_solver(context.get());
+      SUNLinearSolver solver = linear_solver.get();
+      solver->content = this;  // not owned: free_op leaves it alone
+      solver->ops->gettype = &Impl::gettype_op;
+      solver->ops->getid = &Impl::getid_op;
+      solver->ops->initialize = &Impl::initialize_op;
+      solver->ops->setup = &Impl::setup_op;
+      solver->ops->solve = &Impl::solve_op;
+      solver->ops->lastflag = &Impl::lastflag_op;
+      solver->ops->free = &Impl::free_op;
+      check_sundials(CVodeSetLinearSolver(memory, solver, nullptr), "CVodeSetLinearSolver",
+                     SundialsFlagTable::cvode_linear_solver);
+    } else if (uses_dense_solver()) {
+      dense_matrix = make_dense_matrix(length, length, context.get());
+      linear_solver = make_dense_linear_solver(state.get(), dense_matrix.get(), context.get());
+      check_sundials(CVodeSetLinearSolver(memory, linear_solver.get(), dense_matrix.get()), "CVodeSetLinearSolver",
+                     SundialsFlagTable::cvode_linear_solver);
+    } else {
+      // Adams: functional iteration, no Anderson acceleration
+      nonlinear_solver = make_fixed_point_solver(state.get(), 0, context.get());
+      check_sundials(CVodeSetNonlinearSolver(memory, nonlinear_solver.get()), "CVodeSetNonlinearSolver");
+    }
+  }
+
+  void restart(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+    accumulated = cvode_counters();
+    load_state(t, u, v);
+    check_sundials(CVodeReInit(cvode.get(), t, state.get()), "CVodeReInit");
+    if (newton) newton->restart();
+  }
+
+  // CVODE's counters since the last (re)start, added to those before it
+  IntegratorStats cvode_counters() const {
+    IntegratorStats counters = accumulated;
+    if (!cvode) return counters;
+    void* memory = cvode.get();
+    long value = 0;
+    check_sundials(CVodeGetNumSteps(memory, &value), "CVodeGetNumSteps");
+    counters.steps += value;
+    check_sundials(CVodeGetNumRhsEvals(memory, &value), "CVodeGetNumRhsEvals");
+    counters.rhs_evals += value;
+    check_sundials(CVodeGetNumNonlinSolvIters(memory, &value), "CVodeGetNumNonlinSolvIters");
+    counters.newton_iters += value;
+    check_sundials(CVodeGetNumNonlinSolvConvFails(memory, &value), "CVodeGetNumNonlinSolvConvFails");
+    counters.newton_conv_fails += value;
+    check_sundials(CVodeGetNumErrTestFails(memory, &value), "CVodeGetNumErrTestFails");
+    counters.error_test_fails += value;
+    if (uses_dense_solver()) {
+      check_sundials(CVodeGetNumLinSolvSetups(memory, &value), "CVodeGetNumLinSolvSetups");
+      counters.linear_setups += value;
+      counters.factorizations += value;  // each dense setup is one LU
+      check_sundials(CVodeGetNumJacEvals(memory, &value), "CVodeGetNumJacEvals",
+                     SundialsFlagTable::cvode_linear_solver);
+      counters.jacobian_evals += value;
+      check_sundials(CVodeGetNumLinRhsEvals(memory, &value), "CVodeGetNumLinRhsEvals",
+                     SundialsFlagTable::cvode_linear_solver);
+      counters.jacobian_rhs_evals += value;
+    }
+    double last_step = 0.0;
+    check_sundials(CVodeGetLastStep(memory, &last_step), "CVodeGetLastStep");
+    counters.last_step = last_step;
+    return counters;
+  }
+
+  IntegratorStats stats() const {
+    IntegratorStats result = cvode_counters();
+    if (newton) {
+      // our solver's counters already span restarts
+      result.linear_setups = newton->num_setups();
+      result.factorizations = newton->num_factorizations();
+      result.jacobian_evals = newton->num_tangent_evaluations();
+    }
+    return result;
+  }
+
+  double internal_time() const {
+    double time = 0.0;
+    check_sundials(CVodeGetCurrentTime(cvode.get(), &time), "CVodeGetCurrentTime");
+    return time;
+  }
+
+  long internal_steps() const {
+    long steps = 0;
+    check_sundials(CVodeGetNumSteps(cvode.get(), &steps), "CVodeGetNumSteps");
+    return steps;
+  }
+
+  // whether the internal steps have reached t, up to CVODE's own roundoff
+  // fuzz (a stop time is landed on to within a few ulp)
+  bool reached(double t) const {
+    double last_step = 0.0;
+    check_sundials(CVodeGetLastStep(cvode.get(), &last_step), "CVodeGetLastStep");
+    const double time = internal_time();
+    const double fuzz = 100.0 * std::numeric_limits<double>::epsilon() * (std::abs(time) + std::abs(last_step));
+    return t <= time + fuzz;
+  }
+
+  void advance_to(double t) {
+    // CV_NORMAL overshoots t and interpolates; a stop time ends the call early
+    for (;;) {
+      recoverable_error = nullptr;
+      fatal_error = nullptr;
+      cvode_message.clear();
+      double returned = 0.0;
+      const int flag = CVode(cvode.get(), t, output.get(), &returned, CV_NORMAL);
+      if (flag < 0) throw_failure(flag);
+      if (flag == CV_TSTOP_RETURN) {
+        // CVODE 6.4 clears its stop time once reached
+        stop_time.reset();
+        if (returned < t) continue;
+      }
+      break;
+    }
+    recoverable_error = nullptr;
+  }
+
+  [[noreturn]] void throw_failure(int flag) {
+    double reached = std::numeric_limits<double>::quiet_NaN();
+    CVodeGetCurrentTime(cvode.get(), &reached);
+    std::string message = "integration failed at t = " + format_time(reached) + " s: " + cvode_flag_name(flag) +
+                          " (" + describe_cvode_flag(flag) + ")";
+    if (fatal_error) {
+      // an exception other than SolverError: keep it, nested, for the caller
+      try {
+        std::rethrow_exception(fatal_error);
+      } catch (const std::exception& error) {
+        std::throw_with_nested(SolverError(message + "; the system threw: " + error.what()));
+      } catch (...) {
+        std::throw_with_nested(SolverError(message + "; the system threw a non-standard exception"));
+      }
+    }
+    if (recoverable_error) {
+      try {
+        std::rethrow_exception(recoverable_error);
+      } catch (const std::exception& error) {
+        message += std::string("; last recoverable failure: ") + error.what();
+      }
+    }
+    if (!cvode_message.empty()) message += "; CVODE: " + cvode_message;
+    throw SolverError(message);
+  }
+
+  // --- callbacks: no exception leaves them ------------------------------------
+
+  /// Runs body; a SolverError becomes `recoverable`, anything else `fatal`.
+  template <typename Body>
+  int guarded(Body&& body, int recoverable, int fatal) noexcept {
+    try {
+      return body();
+    } catch (const SolverError&) {
+      recoverable_error = std::current_exception();
+      return recoverable;
+    } catch (...) {
+      fatal_error = std::current_exception();
+      return fatal;
+    }
+  }
+
+  // y' = [v; M^-1 f(t, u, v)]
+  int evaluate_rhs(double t, N_Vector y, N_Vector y_dot) {
+    const auto state_view = serial_view(y);
+    auto derivative = serial_view(y_dot);
+    displacement = state_view.head(size);
+    velocity = state_view.tail(size);
+    system.force(t, displacement, velocity, force);
+    acceleration = mass_solver.solve(force);
+    if (!acceleration.allFinite())
+      throw SolverError("the force is not finite (NaN or Inf) at t = " + format_time(t) + " s");
+    derivative.head(size) = velocity;
+    derivative.tail(size) = acceleration;
+    return 0;
+  }
+
+  int newton_solve(N_Vector x, N_Vector b) {
+    void* memory = cvode.get();
+    double gamma = 0.0;
+    check_sundials(CVodeGetCurrentGamma(memory, &gamma), "CVodeGetCurrentGamma");
+    newton->update(memory, gamma);
+    const auto rhs = serial_view(b);
+    auto solution = serial_view(x);
+    newton->solve(rhs, gamma, solution);
+    return SUNLS_SUCCESS;
+  }
+
+  static Impl& from(void* data) { return *static_cast<Impl*>(data); }
+
+  static int rhs_callback(realtype t, N_Vector y, N_Vector y_dot, void* user_data) {
+    Impl& impl = from(user_data);
+    return impl.guarded([&] { return impl.evaluate_rhs(t, y, y_dot); }, 1, -1);
+  }
+
+  static void error_callback(int error_code, const char* module, const char* function, char* message,
+                             void* user_data) {
+    try {
+      Impl& impl = from(user_data);
+      const std::string text = std::string(module) + " " + function + ": " + message;
+      if (error_code == CV_WARNING)
+        impl.cvode_warning = text;
+      else
+        impl.cvode_message = text;
+    } catch (...) {
+      // the message is lost; the return flag still reports the failure
+    }
+  }
+
+  static SUNLinearSolver_Type gettype_op(SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; }
+  static SUNLinearSolver_ID getid_op(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+  static int initialize_op(SUNLinearSolver solver) {
+    from(solver->content).newton->restart();
+    return SUNLS_SUCCESS;
+  }
+  static int setup_op(SUNLinearSolver solver, SUNMatrix) {
+    // CVODE 6.4 never calls this for a matrix-embedded solver; honour it anyway
+    from(solver->content).newton->request_setup();
+    return SUNLS_SUCCESS;
+  }
+  static int solve_op(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+    Impl& impl = from(solver->content);
+    impl.last_linear_flag = impl.guarded([&] { return impl.newton_solve(x, b); }, SUNLS_PACKAGE_FAIL_REC,
+                                         SUNLS_PACKAGE_FAIL_UNREC);
+    return impl.last_linear_flag;
+  }
+  static sunindextype lastflag_op(SUNLinearSolver solver) { return from(solver->content).last_linear_flag; }
+  static int free_op(SUNLinearSolver solver) {
+    if (solver == nullptr) return SUNLS_SUCCESS;
+    solver->content = nullptr;  // the Impl is not owned by the solver
+    SUNLinSolFreeEmpty(solver);
+    return SUNLS_SUCCESS;
+  }
+
+  // --- data -------------------------------------------------------------------
+
+  const SecondOrderSystem& system;
+  IntegratorOptions options;
+  int size;
+  SparseCholesky mass_solver;
+  std::optional<ReducedNewtonSolver> newton;  // bdf + reduced only
+
+  // scratch for the RHS, n each
+  Eigen::VectorXd force, displacement, velocity, acceleration;
+
+  double start_time = 0.0;
+  double last_output_time = 0.0;
+  std::optional<double> stop_time;
+  IntegratorStats accumulated;  // CVODE's counters before the last restart
+
+  std::exception_ptr recoverable_error;  // last SolverError from a callback
+  std::exception_ptr fatal_error;        // any other exception from a callback
+  std::string cvode_message;             // CVODE's last error message
+  std::string cvode_warning;             // CVODE's last warning
+  int last_linear_flag = SUNLS_SUCCESS;
+
+  // SUNDIALS objects: the context first and CVODE memory last, so that CVODE
+  // is freed first and the context last
+  SunContext context;
+  SunVector state;   // initial state handed to CVodeInit / CVodeReInit
+  SunVector output;  // dense output
+  SunMatrix dense_matrix;
+  SunLinearSolver linear_solver;
+  SunNonlinearSolver nonlinear_solver;
+  CvodeMemory cvode;
+};
+
+CvodeIntegrator::CvodeIntegrator(const SecondOrderSystem& system, const IntegratorOptions& options)
+    : m_impl(std::make_unique<Impl>(system, options)) {}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+CvodeIntegrator::CvodeIntegrator(CvodeIntegrator&&) noexcept = default;
+CvodeIntegrator& CvodeIntegrator::operator=(CvodeIntegrator&&) noexcept = default;
+
+void CvodeIntegrator::initialize(double t0, const Eigen::VectorXd& u0, const Eigen::VectorXd& v0) {
+  if (m_impl->cvode) {
+    reinitialize(t0, u0, v0);
+    m_impl->accumulated = IntegratorStats{};
+    if (m_impl->newton) m_impl->newton->reset_counters();
+    return;
+  }
+  m_impl->create(t0, u0, v0);
+}
+
+void CvodeIntegrator::reinitialize(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+  if (!m_impl->cvode) {
+    m_impl->create(t, u, v);
+    return;
+  }
+  m_impl->restart(t, u, v);
+}
+
+void CvodeIntegrator::set_stop_time(double t_stop) {
+  m_impl->require_initialized();
+  if (!(t_stop > m_impl->internal_time()))
+    throw std::invalid_argument("CvodeIntegrator: the stop time " + format_time(t_stop) +
+                                " s is not ahead of the time reached, " + format_time(m_impl->internal_time()) + " s");
+  check_sundials(CVodeSetStopTime(m_impl->cvode.get(), t_stop), "CVodeSetStopTime");
+  m_impl->stop_time = t_stop;
+}
+
+void CvodeIntegrator::solution_at(double t, Eigen::VectorXd& u, Eigen::VectorXd& v) {
+  Impl& impl = *m_impl;
+  impl.require_initialized();
+  if (t < impl.last_output_time)
+    throw std::invalid_argument("CvodeIntegrator: output time " + format_time(t) + " s is before the previous one, " +
+                                format_time(impl.last_output_time) + " s");
+  if (impl.stop_time && t > *impl.stop_time)
+    throw std::invalid_argument("CvodeIntegrator: output time " + format_time(t) + " s is beyond the stop time " +
+                                format_time(*impl.stop_time) + " s");
+  const int n = impl.size;
+  u.resize(n);
+  v.resize(n);
+  if (t == impl.start_time && impl.internal_steps() == 0) {
+    // no step yet: CVODE's interpolant is not formed (h = 0)
+    const auto y = serial_view(impl.state.get());
+    u = y.head(n);
+    v = y.tail(n);
+    return;
+  }
+  if (!impl.reached(t)) impl.advance_to(t);
+  check_sundials(CVodeGetDky(impl.cvode.get(), t, 0, impl.output.get()), "CVodeGetDky");
+  const auto y = serial_view(impl.output.get());
+  u = y.head(n);
+  v = y.tail(n);
+  impl.last_output_time = t;
+}
+
+double CvodeIntegrator::current_time() const {
+  m_impl->require_initialized();
+  return m_impl->internal_time();
+}
+
+IntegratorStats CvodeIntegrator::stats() const { return m_impl->stats(); }
+
+const IntegratorOptions& CvodeIntegrator::options() const { return m_impl->options; }
+
+}  // namespace myofem::solve

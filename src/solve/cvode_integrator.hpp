@@ -1,0 +1,129 @@
+#pragma once
+/// @file cvode_integrator.hpp
+/// Time integration of the semi-discrete equations of motion
+/// \f[ M \ddot u = f(t, u, \dot u) \f]
+/// (SecondOrderSystem) with SUNDIALS CVODE, on the first-order state
+/// \f$ y = [u; v] \f$ (2n entries: cm, then cm/s):
+/// \f[ \dot u = v, \qquad \dot v = M^{-1} f(t, u, v), \f]
+/// with M constant and consistent (not diagonal), factorised once.
+///
+/// Stiff scenes: BDF with Newton. The Newton systems \f$ (I - \gamma J) x = b \f$,
+/// \f$ J = [[0, I], [-M^{-1} K, -M^{-1} D]] \f$ with K = -df/du, D = -df/dv,
+/// reduce to one n x n sparse system
+/// \f[ (M + \gamma D + \gamma^2 K) x_v = M b_v - \gamma K b_u, \qquad x_u = b_u + \gamma x_v, \f]
+/// factorised by CHOLMOD (symmetric tangents) or sparse LU, and reused over
+/// steps. A dense path (CVODE's own dense LU on the 2n system with its
+/// difference-quotient Jacobian) exists to cross-check small systems.
+/// Non-stiff scenes: Adams with fixed-point iteration, no linear solver.
+///
+/// Output comes from CVODE's dense output (interpolation) at the requested
+/// times; steps are never forced to land on them. Known discontinuities (an
+/// activation step) are handled by the caller with set_stop_time and
+/// reinitialize.
+
+#include <Eigen/Core>
+
+#include <memory>
+
+#include "solve/second_order_system.hpp"
+
+namespace myofem::solve {
+
+struct IntegratorOptions {
+  enum class Method {
+    bdf,    ///< variable-order BDF (1..5) with Newton: stiff problems
+    adams,  ///< Adams-Moulton (1..12) with fixed-point iteration: non-stiff problems
+  };
+  Method method = Method::bdf;
+
+  enum class LinearSolver {
+    reduced,  ///< our n x n reduced Newton solver (sparse; the production path)
+    dense,    ///< CVODE's SUNDenseMatrix + SUNLinSol_Dense on the 2n system with
+              ///< CVODE's difference-quotient Jacobian (small systems, cross-checks)
+  };
+  /// Used by bdf only (adams needs no linear solver).
+  LinearSolver linear_solver = LinearSolver::reduced;
+
+  double rtol = 1e-6;  ///< relative tolerance
+  double atol = 1e-8;  ///< absolute tolerance, cm (u) and cm/s (v) alike
+  double max_step = 0.0;      ///< s, 0 = no limit
+  double initial_step = 0.0;  ///< s, 0 = CVODE's estimate
+  /// Most internal steps CVODE may take within one solution_at call.
+  long max_num_steps = 100000;
+};
+
+/// Cumulative counters since initialize(), summed over reinitialize() restarts.
+struct IntegratorStats {
+  long steps = 0;             ///< internal steps
+  long rhs_evals = 0;         ///< RHS evaluations by the integrator (each: one force() and one M solve)
+  long linear_setups = 0;     ///< Newton matrix setups (reduced: refills of M + gamma D + gamma^2 K)
+  long newton_iters = 0;      ///< nonlinear iterations (Newton; fixed-point for adams)
+  long newton_conv_fails = 0; ///< nonlinear solver convergence failures
+  long error_test_fails = 0;  ///< local error test failures
+  long factorizations = 0;    ///< numeric factorisations of the Newton matrix
+  long jacobian_evals = 0;    ///< reduced: tangents() calls; dense: difference-quotient Jacobians
+  long jacobian_rhs_evals = 0;///< dense only: RHS evaluations spent on difference quotients
+  double last_step = 0.0;     ///< size of the last successful step, s
+};
+
+class CvodeIntegrator {
+ public:
+  /// @param[in] system the equations; only a reference is kept: `system`
+  ///            must outlive the integrator and not change its size or mass
+  /// @param[in] options copied
+  /// Factorises the mass matrix (throws SolverError when it is not positive
+  /// definite) and, for the reduced solver, analyses the Newton matrix pattern.
+  explicit CvodeIntegrator(const SecondOrderSystem& system, const IntegratorOptions& options = {});
+  ~CvodeIntegrator();
+  /// Movable (CVODE's callbacks refer to the heap state, not to this object).
+  CvodeIntegrator(CvodeIntegrator&&) noexcept;
+  CvodeIntegrator& operator=(CvodeIntegrator&&) noexcept;
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  /// Starts the integration at t0 (CVodeInit); on an initialised integrator
+  /// this is reinitialize(). Resets the stats.
+  /// @param[in] t0 s
+  /// @param[in] u0 n, cm
+  /// @param[in] v0 n, cm/s
+  void initialize(double t0, const Eigen::VectorXd& u0, const Eigen::VectorXd& v0);
+
+  /// Restarts from a new state at time t (CVodeReInit: order 1, new step
+  /// size; the stats keep accumulating). Use it after a discontinuity in
+  /// the loading, e.g. at an activation step reached with set_stop_time.
+  /// @param[in] t s, any value (usually the time reached)
+  /// @param[in] u n, cm
+  /// @param[in] v n, cm/s
+  void reinitialize(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v);
+
+  /// CVODE never steps past t_stop (CVodeSetStopTime): put it at a known
+  /// discontinuity of the loading. Must lie ahead of current_time(). Once the
+  /// integration reaches it, it is cleared (as CVODE 6.4 clears it); it
+  /// survives reinitialize().
+  /// @param[in] t_stop s
+  void set_stop_time(double t_stop);
+
+  /// The solution at time t by CVODE's dense output (CVodeGetDky): advances
+  /// internally (CV_NORMAL, overshooting t unless a stop time is in the way)
+  /// only when t lies beyond the time reached. Output times must not
+  /// decrease, nor lie beyond the stop time.
+  /// Throws SolverError when CVODE fails, with the simulated time reached and
+  /// the cause ("integration failed at t = 0.0123 s: CV_CONV_FAILURE (...)");
+  /// an exception other than SolverError from the system is nested in it.
+  /// @param[in] t s
+  /// @param[out] u n, cm (resized)
+  /// @param[out] v n, cm/s (resized)
+  void solution_at(double t, Eigen::VectorXd& u, Eigen::VectorXd& v);
+
+  /// The time CVODE's internal steps have reached, s (>= the last output time).
+  double current_time() const;
+
+  IntegratorStats stats() const;
+  const IntegratorOptions& options() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace myofem::solve

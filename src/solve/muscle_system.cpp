@@ -1,0 +1,84 @@
+#include "solve/muscle_system.hpp"
+
+#include "fem/nodal_block_writer.hpp"
+
+namespace myofem::solve {
+
+ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eigen::Vector3d& gravity,
+                                        const Eigen::VectorXd& nodal_force, double mass_damping,
+                                        double stiffness_damping) {
+  ElasticOperators ops;
+  ops.stiffness = body.stiffness();
+  ops.mass = body.consistent_mass();
+  ops.damping = mass_damping * ops.mass + stiffness_damping * ops.stiffness;
+  ops.external_force = body.body_force(gravity) + body.dofs().restrict(nodal_force);
+  return ops;
+}
+
+MuscleSystem::MuscleSystem(const fem::ElasticBody& body, const ElasticOperators& operators,
+                           std::optional<muscle::FiberBundle> fibers, muscle::TendonSet tendons,
+                           muscle::Activation activation)
+    : m_body(body),
+      m_operators(operators),
+      m_fibers(std::move(fibers)),
+      m_tendons(std::move(tendons)),
+      m_activation(std::move(activation)) {
+  const auto& nodes = body.mesh().nodes;
+  m_reference = Eigen::Map<const Eigen::VectorXd>(nodes.data(), nodes.size());
+  m_x.resize(m_reference.size());
+  m_v.resize(m_reference.size());
+  m_nodal.resize(m_reference.size());
+}
+
+Eigen::VectorXd MuscleSystem::positions(const Eigen::VectorXd& displacement) const {
+  return m_reference + m_body.dofs().expand(displacement);
+}
+
+void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                         Eigen::VectorXd& force) const {
+  // elastic, damping and external parts on the free DOFs
+  force = m_operators.external_force;
+  force.noalias() -= m_operators.stiffness * displacement;
+  force.noalias() -= m_operators.damping * velocity;
+
+  // fibers and tendons act on nodes: evaluate on full vectors, then restrict
+  if (!m_fibers && m_tendons.num_tendons() == 0) return;
+  const auto& dofs = m_body.dofs();
+  m_x = m_reference;
+  m_v.setZero();
+  for (int i = 0; i < dofs.num_free(); ++i) {
+    m_x[dofs.free_to_full()[i]] += displacement[i];
+    m_v[dofs.free_to_full()[i]] = velocity[i];
+  }
+  m_nodal.setZero();
+  if (m_fibers) m_fibers->add_forces(m_x, m_v, m_activation(time), m_nodal);
+  m_tendons.add_forces(m_x, time, m_nodal);
+  for (int i = 0; i < dofs.num_free(); ++i) force[i] += m_nodal[dofs.free_to_full()[i]];
+}
+
+void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                            SparseMatrix& stiffness, SparseMatrix& damping) const {
+  stiffness = m_operators.stiffness;
+  damping = m_operators.damping;
+  if (!m_fibers && m_tendons.num_tendons() == 0) return;
+  const auto& dofs = m_body.dofs();
+  m_x = m_reference;
+  m_v.setZero();
+  for (int i = 0; i < dofs.num_free(); ++i) {
+    m_x[dofs.free_to_full()[i]] += displacement[i];
+    m_v[dofs.free_to_full()[i]] = velocity[i];
+  }
+  fem::NodalBlockWriter k(dofs, stiffness), c(dofs, damping);
+  if (m_fibers) m_fibers->add_tangents(m_x, m_v, m_activation(time), k, c);
+  m_tendons.add_tangents(m_x, time, k);
+}
+
+bool MuscleSystem::symmetric_tangents() const {
+  return !m_fibers || !m_fibers->properties().force_velocity;
+}
+
+double MuscleSystem::muscle_force(int group, double time, const Eigen::VectorXd& displacement) const {
+  return m_tendons.reaction(group, positions(displacement), time).norm();
+}
+
+}  // namespace myofem::solve

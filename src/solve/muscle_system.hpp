@@ -1,0 +1,74 @@
+#pragma once
+/// @file muscle_system.hpp
+/// The muscle's equations of motion on the free DOFs: linear elasticity,
+/// Rayleigh damping, gravity and nodal loads, plus the fibers and tendons,
+/// each adding its force and tangents into shared buffers.
+
+#include <Eigen/Core>
+
+#include <optional>
+
+#include "fem/elastic_body.hpp"
+#include "muscle/activation.hpp"
+#include "muscle/fiber_bundle.hpp"
+#include "muscle/tendon.hpp"
+#include "solve/second_order_system.hpp"
+
+namespace myofem::solve {
+
+/// The constant parts of the model, assembled once.
+struct ElasticOperators {
+  SparseMatrix stiffness;           ///< K, dyne/cm
+  SparseMatrix mass;                ///< M, g
+  SparseMatrix damping;             ///< C = alpha M + beta K, dyne s/cm
+  Eigen::VectorXd external_force;   ///< gravity + nodal loads, dyne
+};
+
+/// @param[in] nodal_force full-length nodal loads, dyne
+/// @param[in] mass_damping alpha, 1/s; @param[in] stiffness_damping beta, s
+ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eigen::Vector3d& gravity,
+                                        const Eigen::VectorXd& nodal_force, double mass_damping,
+                                        double stiffness_damping);
+
+class MuscleSystem : public SecondOrderSystem {
+ public:
+  /// Keeps references to body and operators (they must outlive the system);
+  /// owns its copies of fibers, tendons and activation.
+  MuscleSystem(const fem::ElasticBody& body, const ElasticOperators& operators,
+               std::optional<muscle::FiberBundle> fibers, muscle::TendonSet tendons,
+               muscle::Activation activation);
+
+  int size() const override { return m_body.dofs().num_free(); }
+  const SparseMatrix& mass() const override { return m_operators.mass; }
+  void force(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+             Eigen::VectorXd& force) const override;
+  void tangents(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                SparseMatrix& stiffness, SparseMatrix& damping) const override;
+  bool symmetric_tangents() const override;
+
+  const fem::ElasticBody& body() const { return m_body; }
+  const ElasticOperators& operators() const { return m_operators; }
+  const std::optional<muscle::FiberBundle>& fibers() const { return m_fibers; }
+  const muscle::TendonSet& tendons() const { return m_tendons; }
+  muscle::TendonSet& tendons() { return m_tendons; }
+  const muscle::Activation& activation() const { return m_activation; }
+
+  /// Current nodal positions X + u (full 3n, cm) for free displacements u.
+  Eigen::VectorXd positions(const Eigen::VectorXd& displacement) const;
+  /// Full-length vector of free values (zeros at fixed DOFs).
+  Eigen::VectorXd full(const Eigen::VectorXd& free_values) const { return m_body.dofs().expand(free_values); }
+
+  /// Magnitude of the force the muscle exerts on tendon group `group`, dyne.
+  double muscle_force(int group, double time, const Eigen::VectorXd& displacement) const;
+
+ private:
+  const fem::ElasticBody& m_body;
+  const ElasticOperators& m_operators;
+  std::optional<muscle::FiberBundle> m_fibers;
+  muscle::TendonSet m_tendons;
+  muscle::Activation m_activation;
+  Eigen::VectorXd m_reference;  // full 3n reference positions
+  mutable Eigen::VectorXd m_x, m_v, m_nodal;  // scratch, full length
+};
+
+}  // namespace myofem::solve

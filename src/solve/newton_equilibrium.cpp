@@ -1,0 +1,78 @@
+#include "solve/newton_equilibrium.hpp"
+
+#include <Eigen/SparseLU>
+
+#include <cmath>
+#include <cstdio>
+
+#include "util/errors.hpp"
+
+namespace myofem::solve {
+
+NewtonResult solve_equilibrium(const SecondOrderSystem& system, double time, const Eigen::VectorXd& initial,
+                               const NewtonOptions& options) {
+  const int n = system.size();
+  const Eigen::VectorXd zero_velocity = Eigen::VectorXd::Zero(n);
+  NewtonResult result;
+  result.displacement = initial;
+  Eigen::VectorXd residual(n), trial_residual(n);
+  system.force(time, result.displacement, zero_velocity, residual);
+
+  SparseMatrix stiffness = system.mass(), damping = system.mass();
+  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu;
+  bool analysed = false;
+  const double force_floor = options.force_tolerance * options.force_scale;
+
+  for (int it = 0; it < options.max_iterations; ++it) {
+    result.iterations = it;
+    result.residual_norm = residual.norm();
+    if (!std::isfinite(result.residual_norm)) throw SolverError("Newton: the residual is not finite");
+    if (result.residual_norm <= force_floor) return result;
+
+    system.tangents(time, result.displacement, zero_velocity, stiffness, damping);
+    stiffness.makeCompressed();
+    if (!analysed) {
+      lu.analyzePattern(stiffness);
+      analysed = true;
+    }
+    lu.factorize(stiffness);
+    if (lu.info() != Eigen::Success) throw SolverError("Newton: the tangent stiffness is singular");
+    const Eigen::VectorXd step = lu.solve(residual);
+
+    // backtracking: halve the step until the residual norm drops
+    double alpha = 1.0;
+    Eigen::VectorXd trial;
+    bool descended = false;
+    for (int k = 0; k < 30 && !descended; ++k) {
+      if (k > 0) alpha *= 0.5;
+      trial = result.displacement + alpha * step;
+      try {
+        system.force(time, trial, zero_velocity, trial_residual);
+      } catch (const SolverError&) {
+        continue;  // an unphysical trial state: shorten the step
+      }
+      descended = std::isfinite(trial_residual.norm()) && trial_residual.norm() < result.residual_norm;
+    }
+    if (!descended) {
+      if (result.residual_norm <= options.stall_tolerance * options.force_scale) {
+        result.stalled = true;
+        return result;
+      }
+      break;
+    }
+    result.displacement = trial;
+    residual = trial_residual;
+    const double step_norm = alpha * step.cwiseAbs().maxCoeff();
+    if (step_norm <= options.step_tolerance * (1.0 + result.displacement.cwiseAbs().maxCoeff())) {
+      result.iterations = it + 1;
+      result.residual_norm = residual.norm();
+      return result;
+    }
+  }
+  char message[160];
+  std::snprintf(message, sizeof message, "Newton did not converge in %d iterations (residual %.3g dyne)",
+                options.max_iterations, residual.norm());
+  throw SolverError(message);
+}
+
+}  // namespace myofem::solve

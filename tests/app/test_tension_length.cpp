@@ -1,0 +1,70 @@
+// The paper's tension-length experiment (section 5.1) on the frog scene,
+// through the real command: fully active at rest length the muscle pulls F0
+// within 1%; at every length the total and passive isometric forces follow
+// the lumped Zajac model F0 (a fL + fPE) at the measured mean fiber length
+// within 2% of F0; the developed force peaks near rest length.
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "muscle/zajac_curves.hpp"
+#include "run_command.hpp"
+
+using myofem::testing::read_text;
+using myofem::testing::run_myofem;
+namespace muscle = myofem::muscle;
+
+namespace {
+
+constexpr double f0 = 2.77e5;  // dyne, the scene's F0
+
+std::vector<std::vector<double>> read_csv(const std::string& path, std::string& header) {
+  std::istringstream in(read_text(path));
+  std::getline(in, header);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double> row;
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(TensionLength, FrogFollowsTheLumpedZajacModel) {
+  const std::string csv = ::testing::TempDir() + "/tension_length.csv";
+  const auto r = run_myofem(std::string("experiment tension-length '") + MYOFEM_SOURCE_DIR +
+                                "/scenes/frog_tension_length.toml' --csv '" + csv + "'",
+                            ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string header;
+  const auto rows = read_csv(csv, header);
+  EXPECT_EQ(header,
+            "length_norm,fiber_length_passive_norm,fiber_length_active_norm,passive_force_dyn,total_force_dyn,active_force_dyn");
+  ASSERT_GE(rows.size(), 12u);
+  EXPECT_LE(rows.front()[0], 0.5 + 1e-12);
+  EXPECT_GE(rows.back()[0], 1.6 - 1e-12);
+
+  double peak_length = 0.0, peak_force = 0.0;
+  for (const auto& row : rows) {
+    const double l_passive = row[1], l_active = row[2];
+    const double passive_model = f0 * muscle::passive_force_length(l_passive).value;
+    const double total_model = f0 * (muscle::active_force_length(l_active).value + muscle::passive_force_length(l_active).value);
+    std::printf("length %.3f: total %.4g (model %.4g), passive %.4g (model %.4g)\n", row[0], row[4], total_model, row[3],
+                passive_model);
+    EXPECT_NEAR(row[3], passive_model, 0.02 * f0) << "length " << row[0];
+    EXPECT_NEAR(row[4], total_model, 0.02 * f0) << "length " << row[0];
+    EXPECT_NEAR(row[5], row[4] - row[3], 1e-6 * f0);
+    if (row[5] > peak_force) {
+      peak_force = row[5];
+      peak_length = row[0];
+    }
+    if (std::abs(row[0] - 1.0) < 1e-12) {
+      EXPECT_NEAR(row[4], f0, 0.01 * f0);
+    }
+  }
+  EXPECT_NEAR(peak_length, 1.0, 0.051);
+}
