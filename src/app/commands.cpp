@@ -1,13 +1,18 @@
 #include "app/commands.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "scene/model.hpp"
 #include "scene/scene.hpp"
+#include "solve/quick_release.hpp"
 #include "solve/tension_length.hpp"
+#include "solve/trajectory.hpp"
 #include "solve/linear_static.hpp"
+#include "solve/newton_equilibrium.hpp"
 #include "solve/modal_analysis.hpp"
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
@@ -20,6 +25,20 @@ fem::ElasticBody make_body(const scene::Scene& scene) {
   return fem::ElasticBody(scene.mesh, scene.material, scene.fixed_dofs());
 }
 
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) continue;
+    out += c;
+  }
+  return out + "\"";
+}
+
+Eigen::VectorXd body_displacement(const solve::MuscleSystem& system, const Eigen::VectorXd& free) {
+  return system.full(free);
+}
+
 std::string format_number(double value) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.12g", value);
@@ -27,40 +46,89 @@ std::string format_number(double value) {
 }
 
 /// Draws a plot with tools/plot_experiment.py (matplotlib); the CSV stays the source of truth.
-void plot(const std::string& kind, const std::string& csv_path, const std::string& plot_path, std::ostream& log) {
+std::string shell_quote(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+void plot(const std::string& kind, const std::vector<std::string>& csv_paths, const std::string& plot_path,
+          std::ostream& log) {
   if (plot_path.empty()) return;
+  // Debian's interpreter has python3-matplotlib; another python3 on PATH may not
   const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   const std::string script = std::string(MYOFEM_SOURCE_DIR) + "/tools/plot_experiment.py";
-  const std::string command = python + " '" + script + "' " + kind + " '" + csv_path + "' '" + plot_path + "'";
+  std::string command = python + " " + shell_quote(script) + " " + kind + " " + shell_quote(csv_paths.front()) + " " +
+                        shell_quote(plot_path);
+  for (std::size_t i = 1; i < csv_paths.size(); ++i) command += " " + shell_quote(csv_paths[i]);
   if (std::system(command.c_str()) != 0) throw InputError(plot_path, 0, "plotting failed (needs python3-matplotlib)");
   log << "wrote " << plot_path << "\n";
+}
+
+solve::IntegratorOptions integrator_options(const scene::SimulationSettings& sim) {
+  solve::IntegratorOptions options;
+  options.method = sim.method == "adams" ? solve::IntegratorOptions::Method::adams : solve::IntegratorOptions::Method::bdf;
+  options.linear_solver = sim.linear_solver == "dense" ? solve::IntegratorOptions::LinearSolver::dense
+                                                       : solve::IntegratorOptions::LinearSolver::reduced;
+  options.rtol = sim.rtol;
+  options.atol = sim.atol;
+  options.max_step = sim.max_step;
+  return options;
+}
+
+void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) {
+  log << "cvode: steps " << s.steps << ", rhs evaluations " << s.rhs_evals << ", linear setups " << s.linear_setups
+      << ", factorizations " << s.factorizations << ", jacobian evaluations " << s.jacobian_evals
+      << ", newton iterations " << s.newton_iters << ", convergence failures " << s.newton_conv_fails
+      << ", error test failures " << s.error_test_fails << "\n";
 }
 
 }  // namespace
 
 void run_info(const std::string& scene_path, std::ostream& out) {
   const scene::Scene scene = scene::load_scene(scene_path);
-  const fem::ElasticBody body = make_body(scene);
+  const scene::Model model = scene::build_model(scene, 0.0);
+  const fem::ElasticBody& body = *model.body;
+  const int num_fibers = model.fibers ? model.fibers->num_fibers() : 0;
   out << "{\n"
-      << "  \"scene\": \"" << scene_path << "\",\n"
+      << "  \"scene\": " << json_string(scene_path) << ",\n"
       << "  \"nodes\": " << scene.mesh.num_nodes() << ",\n"
       << "  \"elements\": " << scene.mesh.num_elements() << ",\n"
       << "  \"dofs\": " << scene.mesh.num_dofs() << ",\n"
       << "  \"free_dofs\": " << body.dofs().num_free() << ",\n"
-      << "  \"fibers\": 0,\n"
-      << "  \"tendons\": 0,\n"
+      << "  \"fibers\": " << num_fibers << ",\n"
+      << "  \"tendons\": " << model.tendons.num_tendons() << ",\n"
       << "  \"surfaces\": 0,\n"
-      << "  \"material\": \"" << scene.material_model << "\",\n"
+      << "  \"material\": " << json_string(scene.material_model) << ",\n"
       << "  \"mass_g\": " << format_number(body.total_mass()) << "\n"
       << "}\n";
 }
 
 void run_static(const std::string& scene_path, const std::string& csv_path, std::ostream& log) {
   const scene::Scene scene = scene::load_scene(scene_path);
-  const fem::ElasticBody body = make_body(scene);
-  const Eigen::VectorXd load = body.body_force(scene.gravity) + body.dofs().restrict(scene.nodal_force());
-  const Eigen::VectorXd u =
-      solve::solve_linear_static(body, load, Eigen::VectorXd::Zero(body.dofs().num_full()));
+  const scene::Model model = scene::build_model(scene, 0.0);
+  const fem::ElasticBody& body = *model.body;
+  Eigen::VectorXd u;
+  if (!model.fibers && model.tendons.num_tendons() == 0) {
+    // linear: one sparse Cholesky solve
+    u = solve::solve_linear_static(body, model.operators->external_force, Eigen::VectorXd::Zero(body.dofs().num_full()));
+  } else {
+    // muscle forces: Newton, ramping loads and the t = 0 activation in steps
+    const int steps = 10;
+    const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
+    Eigen::VectorXd free = Eigen::VectorXd::Zero(body.dofs().num_free());
+    solve::NewtonOptions newton;
+    newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
+    for (int k = 1; k <= steps; ++k) {
+      const double load = static_cast<double>(k) / steps;
+      solve::ElasticOperators scaled = *model.operators;
+      scaled.external_force *= load;
+      const solve::MuscleSystem system(body, scaled, model.fibers, model.tendons,
+                                       muscle::Activation(muscle::PiecewiseLinear::constant(load * activation)));
+      free = solve::solve_equilibrium(system, 0.0, free, newton).displacement;
+    }
+    u = body.dofs().expand(free);
+  }
 
   const auto& mesh = scene.mesh;
   int largest = 0;
@@ -119,7 +187,90 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
           << format_number(p.fiber_length_active_norm) << ',' << format_number(p.passive_force) << ','
           << format_number(p.total_force) << ',' << format_number(p.active_force) << '\n';
   });
-  plot("tension-length", csv_path, plot_path, log);
+  plot("tension-length", {csv_path}, plot_path, log);
+}
+
+void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
+                  bool print_stats, std::ostream& log) {
+  const scene::Scene scene = scene::load_scene(scene_path);
+  std::vector<int> set_nodes;
+  if (!nset.empty()) {
+    std::string upper = nset;
+    std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return std::toupper(c); });
+    const auto it = scene.mesh.node_sets.find(upper);
+    if (it == scene.mesh.node_sets.end()) throw InputError(scene_path, 0, "--nset: unknown node set '" + nset + "'");
+    set_nodes = it->second;
+  }
+  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+  const solve::MuscleSystem system = model.system();
+
+  std::ostringstream rows;
+  rows << "time_s,force_dyn,activation" << (set_nodes.empty() ? "" : ",ux,uy,uz") << "\n";
+  auto write = [&] { write_file_atomically(csv_path, [&](std::ostream& csv) { csv << rows.str(); }); };
+  try {
+    const auto stats = solve::integrate_trajectory(
+        system, integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
+        [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd&) {
+          const double force = model.measured_tendon >= 0 ? system.muscle_force(model.measured_tendon, t, u) : 0.0;
+          rows << format_number(t) << ',' << format_number(force) << ',' << format_number(system.activation()(t));
+          if (!set_nodes.empty()) {
+            const Eigen::VectorXd full = body_displacement(system, u);
+            Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+            for (int n : set_nodes) mean += full.segment<3>(3 * n);
+            mean /= static_cast<double>(set_nodes.size());
+            rows << ',' << format_number(mean.x()) << ',' << format_number(mean.y()) << ',' << format_number(mean.z());
+          }
+          rows << '\n';
+        });
+    if (print_stats) print_integrator_stats(stats, log);
+  } catch (const SolverError&) {
+    if (!csv_path.empty()) write();
+    throw;
+  }
+  if (!csv_path.empty()) write();
+}
+
+void run_quick_release(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
+                       bool print_stats, std::ostream& log) {
+  const scene::Scene scene = scene::load_scene(scene_path);
+  if (!scene.muscle) throw InputError(scene_path, 0, "quick-release needs a [muscle] table");
+  if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "quick-release needs two [[tendon]] groups (bone and clamp)");
+  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+  solve::QuickReleaseProtocol protocol;
+  const scene::QuickReleaseSpec spec = scene.quick_release.value_or(scene::QuickReleaseSpec{});
+  protocol.release_time = spec.release_time;
+  protocol.shortening = spec.shortening;
+  protocol.release_duration = spec.release_duration;
+  protocol.duration = scene.simulation.duration;
+  protocol.output_interval = scene.simulation.output_interval;
+
+  auto run = [&](const solve::MuscleSystem& system, const std::string& path, const char* label) {
+    solve::IntegratorStats stats;
+    const auto samples = solve::run_quick_release(system, model.measured_tendon, protocol,
+                                                  integrator_options(scene.simulation), &stats);
+    if (print_stats) {
+      log << label << ": ";
+      print_integrator_stats(stats, log);
+    }
+    write_file_atomically(path, [&](std::ostream& csv) {
+      csv << "time_s,force_dyn,length_norm\n";
+      for (const auto& s : samples)
+        csv << format_number(s.time) << ',' << format_number(s.force) << ',' << format_number(s.length_norm) << '\n';
+    });
+    log << "wrote " << path << "\n";
+  };
+  run(model.system(), csv_path, "with force-velocity");
+
+  // the same without force-velocity, for comparison (the paper's plucked string)
+  std::string stem = csv_path;
+  if (stem.size() > 4 && stem.substr(stem.size() - 4) == ".csv") stem.resize(stem.size() - 4);
+  const std::string no_fv_path = stem + "_no_force_velocity.csv";
+  muscle::FiberProperties properties = model.fibers->properties();
+  properties.force_velocity = false;
+  const solve::MuscleSystem no_fv(*model.body, *model.operators, muscle::FiberBundle(model.fibers->fibers(), properties),
+                                  model.tendons, *model.activation);
+  run(no_fv, no_fv_path, "without force-velocity");
+  plot("quick-release", {csv_path, no_fv_path}, plot_path, log);
 }
 
 }  // namespace myofem::app

@@ -23,4 +23,15 @@ void run_modes(const std::string& scene_path, int count, const std::string& csv_
 void run_tension_length(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
                         int num_lengths, std::ostream& log);
 
+/// Dynamics without rendering: CSV time_s, force_dyn, activation [, ux, uy, uz
+/// (mean over node set `nset`, cm)], one row per [simulation] output_interval.
+/// On a failure the rows so far are written, then the SolverError is rethrown.
+void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
+                  bool print_stats, std::ostream& log);
+
+/// Quick-release experiment: CSV time_s, force_dyn, length_norm; a second CSV
+/// <csv>_no_force_velocity.csv with f_V switched off; both in one plot.
+void run_quick_release(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
+                       bool print_stats, std::ostream& log);
+
 }  // namespace myofem::app

@@ -42,6 +42,20 @@ int main(int argc, char** argv) {
   tension_length->add_option("--plot", plot_path, "output plot (PNG)");
   tension_length->add_option("--lengths", num_lengths, "number of lengths from 0.5 to 1.6")->check(CLI::Range(2, 1000));
 
+  auto* quick_release = experiment->add_subcommand("quick-release", "force after a quick release (Fig. 14)");
+  quick_release->add_option("scene", scene_path, "scene file (.toml)")->required();
+  quick_release->add_option("--csv", csv_path, "output CSV")->required();
+  quick_release->add_option("--plot", plot_path, "output plot (PNG)");
+  bool print_stats = false;
+  quick_release->add_flag("--stats", print_stats, "print CVODE's counters");
+
+  std::string nset;
+  auto* simulate = app.add_subcommand("simulate", "dynamics without rendering, as CSV");
+  simulate->add_option("scene", scene_path, "scene file (.toml)")->required();
+  simulate->add_option("--csv", csv_path, "output CSV: time_s,force_dyn,activation[,ux,uy,uz]")->required();
+  simulate->add_option("--nset", nset, "node set whose mean displacement is written");
+  simulate->add_flag("--stats", print_stats, "print CVODE's counters");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -58,6 +72,8 @@ int main(int argc, char** argv) {
     if (*statics) myofem::app::run_static(scene_path, csv_path, std::cerr);
     if (*modes) myofem::app::run_modes(scene_path, mode_count, csv_path, std::cout);
     if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr);
+    if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr);
+    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, print_stats, std::cerr);
   } catch (const myofem::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -245,6 +245,11 @@ Scene load_scene(const std::string& path) {
     sim.atol = table.positive_number("atol", sim.atol);
     sim.max_step = table.number("max_step", sim.max_step);
     if (sim.max_step < 0.0) table.fail("max_step", "must be >= 0");
+    sim.method = table.string("method", sim.method);
+    if (sim.method != "bdf" && sim.method != "adams") table.fail("method", "must be \"bdf\" or \"adams\"");
+    sim.linear_solver = table.string("linear_solver", sim.linear_solver);
+    if (sim.linear_solver != "reduced" && sim.linear_solver != "dense")
+      table.fail("linear_solver", "must be \"reduced\" or \"dense\"");
     table.finish();
   }
 
@@ -265,6 +270,18 @@ Scene load_scene(const std::string& path) {
   }
   // without an explicit choice, the last group (the clamp, by convention) is measured
   if (scene.measured_tendon < 0 && !scene.tendons.empty()) scene.measured_tendon = static_cast<int>(scene.tendons.size()) - 1;
+
+  if (const auto* release_table = top.subtable("quick_release")) {
+    TableReader table(*release_table, path, "[quick_release]");
+    QuickReleaseSpec q;
+    q.release_time = table.positive_number("release_time", q.release_time);
+    q.shortening = table.positive_number("shortening", q.shortening);
+    q.release_duration = table.positive_number("release_duration", q.release_duration);
+    if (q.release_time + q.release_duration >= scene.simulation.duration)
+      table.fail("release_time", "the release must end before [simulation] duration");
+    table.finish();
+    scene.quick_release = q;
+  }
 
   top.finish();
   return scene;

@@ -41,6 +41,8 @@ struct SimulationSettings {
   double rtol = 1e-6;
   double atol = 1e-8;            ///< cm and cm/s
   double max_step = 0.0;         ///< s, 0 = no limit
+  std::string method = "bdf";    ///< "bdf" (stiff, Newton) or "adams" (non-stiff, fixed point)
+  std::string linear_solver = "reduced";  ///< "reduced" (ours, sparse) or "dense" (CVODE's, small meshes)
 };
 
 /// [muscle]: the contractile fibers and their activation.
@@ -72,6 +74,13 @@ struct TendonSpec {
   bool measure = false;                 ///< its reaction is the whole-muscle force
 };
 
+/// [quick_release]: the protocol of the quick-release experiment.
+struct QuickReleaseSpec {
+  double release_time = 0.3;       ///< s
+  double shortening = 1.3;         ///< cm
+  double release_duration = 1e-3;  ///< s
+};
+
 struct Scene {
   std::string file;  ///< the scene file as given
   fem::Mesh mesh;
@@ -84,6 +93,7 @@ struct Scene {
   SimulationSettings simulation;
   std::optional<MuscleSpec> muscle;
   std::vector<TendonSpec> tendons;
+  std::optional<QuickReleaseSpec> quick_release;
   /// Index into tendons of the group whose reaction is the muscle force (-1: none).
   int measured_tendon = -1;
 

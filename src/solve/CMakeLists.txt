@@ -4,8 +4,10 @@ add_library(myofem_solve STATIC
   modal_analysis.cpp
   muscle_system.cpp
   newton_equilibrium.cpp
+  quick_release.cpp
   sparse_cholesky.cpp
   tension_length.cpp
+  trajectory.cpp
   sundials_handles.cpp
 )
 add_library(myofem::solve ALIAS myofem_solve)

@@ -1,0 +1,49 @@
+#include "solve/quick_release.hpp"
+
+#include "solve/tension_length.hpp"
+#include "solve/trajectory.hpp"
+
+namespace myofem::solve {
+
+namespace {
+
+Eigen::Vector3d centroid(const Eigen::VectorXd& x, const std::vector<int>& nodes) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int n : nodes) sum += x.segment<3>(3 * n);
+  return sum / static_cast<double>(nodes.size());
+}
+
+}  // namespace
+
+std::vector<QuickReleaseSample> run_quick_release(const MuscleSystem& system, int clamp_group,
+                                                  const QuickReleaseProtocol& protocol,
+                                                  const IntegratorOptions& options, IntegratorStats* stats) {
+  const MuscleAxis axis = muscle_axis(system, clamp_group);
+
+  // the stop: clamp anchors jump by `shortening` toward the bone at release
+  muscle::TendonSet tendons = system.tendons();
+  const Eigen::Vector3d jump = -protocol.shortening * axis.direction;
+  const double t0 = protocol.release_time, t1 = protocol.release_time + protocol.release_duration;
+  tendons.groups()[clamp_group].motion = {muscle::PiecewiseLinear({t0, t1}, {0.0, jump.x()}),
+                                          muscle::PiecewiseLinear({t0, t1}, {0.0, jump.y()}),
+                                          muscle::PiecewiseLinear({t0, t1}, {0.0, jump.z()})};
+  const MuscleSystem released(system.body(), system.operators(), system.fibers(), tendons, system.activation());
+
+  // the muscle's length: between the attachment nodes of the clamp and of the others
+  std::vector<int> clamp_nodes, other_nodes;
+  for (std::size_t g = 0; g < tendons.groups().size(); ++g)
+    for (int n : tendons.groups()[g].nodes) (static_cast<int>(g) == clamp_group ? clamp_nodes : other_nodes).push_back(n);
+
+  std::vector<QuickReleaseSample> samples;
+  const IntegratorStats counters = integrate_trajectory(
+      released, options, protocol.duration, protocol.output_interval,
+      [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd&) {
+        const Eigen::VectorXd x = released.positions(u);
+        const double length = (centroid(x, clamp_nodes) - centroid(x, other_nodes)).dot(axis.direction);
+        samples.push_back({t, released.muscle_force(clamp_group, t, u), length / axis.rest_length});
+      });
+  if (stats) *stats = counters;
+  return samples;
+}
+
+}  // namespace myofem::solve

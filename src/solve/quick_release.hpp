@@ -1,0 +1,37 @@
+#pragma once
+/// @file quick_release.hpp
+/// Gasser and Hill's quick-release experiment as the paper simulates it
+/// (section 5.2, Fig. 14): the muscle, activated and held isometric at rest
+/// length, is released against no load and shortens onto a stop; the force
+/// drops and then recovers slowly toward the isometric force of the new
+/// length. The stop is the clamp's anchors jumping toward the bone faster
+/// than the muscle can follow, so its tendons go slack until it arrives.
+
+#include <vector>
+
+#include "solve/cvode_integrator.hpp"
+#include "solve/muscle_system.hpp"
+
+namespace myofem::solve {
+
+struct QuickReleaseProtocol {
+  double release_time = 0.3;        ///< s
+  double shortening = 1.3;          ///< cm, the stop's distance from the rest length
+  double release_duration = 1e-3;   ///< s the stop takes to get there
+  double duration = 1.0;            ///< s of simulated time
+  double output_interval = 1e-3;    ///< s
+};
+
+struct QuickReleaseSample {
+  double time;         ///< s
+  double force;        ///< on the clamp, dyne
+  double length_norm;  ///< muscle length / rest length
+};
+
+/// Runs the protocol; the clamp group's own motion is replaced by it.
+/// @param[out] stats CVODE's counters (may be null)
+std::vector<QuickReleaseSample> run_quick_release(const MuscleSystem& system, int clamp_group,
+                                                  const QuickReleaseProtocol& protocol,
+                                                  const IntegratorOptions& options, IntegratorStats* stats);
+
+}  // namespace myofem::solve

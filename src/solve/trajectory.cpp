@@ -1,0 +1,52 @@
+#include "solve/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace myofem::solve {
+
+std::vector<double> loading_kinks(const MuscleSystem& system, double duration) {
+  std::vector<double> kinks = system.activation().kinks();
+  for (const auto& group : system.tendons().groups())
+    for (const auto* curve : {&group.motion.dx, &group.motion.dy, &group.motion.dz})
+      kinks.insert(kinks.end(), curve->times().begin(), curve->times().end());
+  std::sort(kinks.begin(), kinks.end());
+  kinks.erase(std::unique(kinks.begin(), kinks.end()), kinks.end());
+  kinks.erase(std::remove_if(kinks.begin(), kinks.end(), [&](double t) { return t <= 0.0 || t >= duration; }),
+              kinks.end());
+  return kinks;
+}
+
+IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
+                                     double duration, double interval, const OutputCallback& output) {
+  const int n = system.size();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
+  CvodeIntegrator integrator(system, options);
+  integrator.initialize(0.0, u, v);
+  output(0.0, u, v);
+
+  // output times on a fixed grid, so the same scene gives the same rows
+  const long num_outputs = static_cast<long>(std::floor(duration / interval * (1.0 + 1e-12)));
+  std::vector<double> times;
+  for (long k = 1; k <= num_outputs; ++k) times.push_back(k * interval);
+  if (times.empty() || times.back() < duration * (1.0 - 1e-12)) times.push_back(duration);
+
+  const std::vector<double> kinks = loading_kinks(system, duration);
+  auto next_kink = kinks.begin();
+  integrator.set_stop_time(next_kink != kinks.end() ? *next_kink : duration);
+  IntegratorStats total;
+  for (double t : times) {
+    // restart at every kink before t
+    while (next_kink != kinks.end() && *next_kink < t) {
+      integrator.solution_at(*next_kink, u, v);
+      integrator.reinitialize(*next_kink, u, v);
+      ++next_kink;
+      integrator.set_stop_time(next_kink != kinks.end() ? *next_kink : duration);
+    }
+    integrator.solution_at(t, u, v);
+    output(t, u, v);
+  }
+  return integrator.stats();
+}
+
+}  // namespace myofem::solve

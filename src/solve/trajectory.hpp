@@ -1,0 +1,33 @@
+#pragma once
+/// @file trajectory.hpp
+/// Runs a muscle system through time with CVODE and hands the state to a
+/// callback at evenly spaced output times (from CVODE's dense output, never by
+/// forcing steps onto them). Integration restarts at every kink of the
+/// loading (activation and anchor-motion knots), where the right-hand side is
+/// not smooth: stepping across one would cost error-test failures.
+
+#include <Eigen/Core>
+
+#include <functional>
+
+#include "solve/cvode_integrator.hpp"
+#include "solve/muscle_system.hpp"
+
+namespace myofem::solve {
+
+/// Called at each output time with the free-DOF state.
+using OutputCallback = std::function<void(double time, const Eigen::VectorXd& displacement,
+                                          const Eigen::VectorXd& velocity)>;
+
+/// Integrates from rest (u = v = 0) at t = 0 to `duration`, calling `output`
+/// at t = 0, interval, 2 interval, ... <= duration (and at `duration`).
+/// Throws SolverError with the simulated time when the integration fails;
+/// outputs already delivered stay delivered.
+/// @return CVODE's counters
+IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
+                                     double duration, double interval, const OutputCallback& output);
+
+/// Times in (0, duration) where the system's loading has a kink, sorted, unique.
+std::vector<double> loading_kinks(const MuscleSystem& system, double duration);
+
+}  // namespace myofem::solve
