@@ -44,6 +44,7 @@ myofem_add_test_binary(test_app
     app/test_cli_errors.cpp
     app/test_frog_mesh.cpp
     app/test_tension_length.cpp
+    app/test_quick_release.cpp
   LIBS myofem::muscle myofem::util)
 add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)

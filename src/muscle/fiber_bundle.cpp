@@ -135,6 +135,39 @@ void FiberBundle::add_tangents(const Eigen::VectorXd& x, const Eigen::VectorXd& 
   }
 }
 
+namespace {
+
+/// d(T d)/dr of a fiber at rest velocity; false when it has no direction.
+bool rest_block(const Fiber& f, const FiberProperties& p, const Eigen::VectorXd& x, double activation,
+                Eigen::Matrix3d& block) {
+  const Eigen::Vector3d r = x.segment<3>(3 * f.node_b) - x.segment<3>(3 * f.node_a);
+  const double length = r.norm();
+  if (length < min_length) return false;
+  const Eigen::Vector3d d = r / length;
+  const auto t = fiber_tension(f, p, length, 0.0, activation);
+  block = t.d_length * d * d.transpose() + t.tension / length * (Eigen::Matrix3d::Identity() - d * d.transpose());
+  return true;
+}
+
+}  // namespace
+
+void FiberBundle::add_stiffness_damping(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double activation,
+                                        double beta, Eigen::VectorXd& force) const {
+  Eigen::Matrix3d g;
+  for (const Fiber& f : m_fibers) {
+    if (!rest_block(f, m_properties, x, activation, g)) continue;
+    const Eigen::Vector3d pull = beta * g * (v.segment<3>(3 * f.node_a) - v.segment<3>(3 * f.node_b));
+    force.segment<3>(3 * f.node_a) -= pull;
+    force.segment<3>(3 * f.node_b) += pull;
+  }
+}
+
+void FiberBundle::add_rest_stiffness(const Eigen::VectorXd& x, double activation, fem::NodalBlockWriter& writer) const {
+  Eigen::Matrix3d g;
+  for (const Fiber& f : m_fibers)
+    if (rest_block(f, m_properties, x, activation, g)) writer.add_pair(f.node_a, f.node_b, g);
+}
+
 double FiberBundle::mean_length_norm(const Eigen::VectorXd& x) const {
   if (m_fibers.empty()) return 0.0;
   double sum = 0.0;

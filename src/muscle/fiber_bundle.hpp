@@ -80,6 +80,14 @@ class FiberBundle {
   void add_tangents(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double activation,
                     fem::NodalBlockWriter& stiffness, fem::NodalBlockWriter& damping) const;
 
+  /// Stiffness-proportional damping of the fibers: force -= beta K_f v, with
+  /// K_f their tangent stiffness at rest velocity (axial and geometric, so it
+  /// also damps the lateral, string-like modes that the tension gives them).
+  void add_stiffness_damping(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double activation, double beta,
+                             Eigen::VectorXd& force) const;
+  /// writer += K_f at rest velocity (the damping tangent, scaled by the writer).
+  void add_rest_stiffness(const Eigen::VectorXd& x, double activation, fem::NodalBlockWriter& writer) const;
+
   /// Mean of l / l0 over the fibers.
   double mean_length_norm(const Eigen::VectorXd& x) const;
 

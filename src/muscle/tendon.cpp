@@ -46,15 +46,33 @@ void TendonSet::add_forces(const Eigen::VectorXd& x, double time, Eigen::VectorX
     }
 }
 
+namespace {
+
+/// -d(T d)/dx of one tendon: the pull depends on x through r = anchor - x.
+Eigen::Matrix3d tendon_stiffness(const TendonPull& pull) {
+  const Eigen::Matrix3d dd = pull.direction * pull.direction.transpose();
+  return pull.stiffness * dd + pull.tension / pull.length * (Eigen::Matrix3d::Identity() - dd);
+}
+
+}  // namespace
+
 void TendonSet::add_tangents(const Eigen::VectorXd& x, double time, fem::NodalBlockWriter& stiffness) const {
   for (const auto& group : m_groups)
     for (int i = 0; i < group.size(); ++i) {
       const TendonPull pull = tendon_pull(group, i, x, time);
       if (pull.tension <= 0.0 && pull.stiffness <= 0.0) continue;
-      const Eigen::Matrix3d dd = pull.direction * pull.direction.transpose();
-      // the pull T d depends on x through r = anchor - x: -d(T d)/dx = d(T d)/dr
-      const Eigen::Matrix3d k = pull.stiffness * dd + pull.tension / pull.length * (Eigen::Matrix3d::Identity() - dd);
-      stiffness.add(group.nodes[i], group.nodes[i], k);
+      stiffness.add(group.nodes[i], group.nodes[i], tendon_stiffness(pull));
+    }
+}
+
+void TendonSet::add_stiffness_damping(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double time, double beta,
+                                      Eigen::VectorXd& force) const {
+  for (const auto& group : m_groups)
+    for (int i = 0; i < group.size(); ++i) {
+      const TendonPull pull = tendon_pull(group, i, x, time);
+      if (pull.tension <= 0.0 && pull.stiffness <= 0.0) continue;
+      const int node = group.nodes[i];
+      force.segment<3>(3 * node) -= beta * tendon_stiffness(pull) * v.segment<3>(3 * node);
     }
 }
 

@@ -50,6 +50,9 @@ class TendonSet {
   void add_forces(const Eigen::VectorXd& x, double time, Eigen::VectorXd& force) const;
   /// stiffness += -d(force)/dx (symmetric).
   void add_tangents(const Eigen::VectorXd& x, double time, fem::NodalBlockWriter& stiffness) const;
+  /// Stiffness-proportional damping: force -= beta K_t v (K_t as add_tangents).
+  void add_stiffness_damping(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double time, double beta,
+                             Eigen::VectorXd& force) const;
   /// The force the muscle exerts on a group's anchors (sum of reactions), dyne.
   Eigen::Vector3d reaction(int group, const Eigen::VectorXd& x, double time) const;
   /// Tension of one tendon, dyne.

@@ -32,7 +32,8 @@ Model build_model(const Scene& scene, double end_time) {
   Model model;
   model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
   model.operators = std::make_unique<solve::ElasticOperators>(solve::make_elastic_operators(
-      *model.body, scene.gravity, scene.nodal_force(), scene.damping.mass, scene.damping.stiffness));
+      *model.body, scene.gravity, scene.nodal_force(), scene.damping.mass, scene.damping.stiffness,
+      scene.simulation.lumped_mass));
 
   if (scene.muscle) {
     const MuscleSpec& m = *scene.muscle;

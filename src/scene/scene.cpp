@@ -250,6 +250,10 @@ Scene load_scene(const std::string& path) {
     sim.linear_solver = table.string("linear_solver", sim.linear_solver);
     if (sim.linear_solver != "reduced" && sim.linear_solver != "dense")
       table.fail("linear_solver", "must be \"reduced\" or \"dense\"");
+    const std::string mass_matrix = table.string("mass_matrix", "consistent");
+    if (mass_matrix != "consistent" && mass_matrix != "lumped")
+      table.fail("mass_matrix", "must be \"consistent\" or \"lumped\"");
+    sim.lumped_mass = mass_matrix == "lumped";
     table.finish();
   }
 

@@ -43,6 +43,7 @@ struct SimulationSettings {
   double max_step = 0.0;         ///< s, 0 = no limit
   std::string method = "bdf";    ///< "bdf" (stiff, Newton) or "adams" (non-stiff, fixed point)
   std::string linear_solver = "reduced";  ///< "reduced" (ours, sparse) or "dense" (CVODE's, small meshes)
+  bool lumped_mass = false;      ///< mass_matrix = "lumped" (HRZ) instead of "consistent"
 };
 
 /// [muscle]: the contractile fibers and their activation.

@@ -263,6 +263,9 @@ struct CvodeIntegrator::Impl {
     check_sundials(CVodeSStolerances(memory, options.rtol, options.atol), "CVodeSStolerances");
     check_sundials(CVodeSetMaxNumSteps(memory, options.max_num_steps), "CVodeSetMaxNumSteps");
     if (options.max_step > 0.0) check_sundials(CVodeSetMaxStep(memory, options.max_step), "CVodeSetMaxStep");
+    if (options.max_order > 0) check_sundials(CVodeSetMaxOrd(memory, options.max_order), "CVodeSetMaxOrd");
+    if (bdf && options.stability_limit_detection)
+      check_sundials(CVodeSetStabLimDet(memory, SUNTRUE), "CVodeSetStabLimDet");
     if (options.initial_step > 0.0)
       check_sundials(CVodeSetInitStep(memory, options.initial_step), "CVodeSetInitStep");
 

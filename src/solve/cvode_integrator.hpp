@@ -50,6 +50,12 @@ struct IntegratorOptions {
   double initial_step = 0.0;  ///< s, 0 = CVODE's estimate
   /// Most internal steps CVODE may take within one solution_at call.
   long max_num_steps = 100000;
+  /// Highest order, 0 = CVODE's default (5 for bdf, 12 for adams). BDF of
+  /// order 3..5 is unstable for weakly damped modes near the imaginary axis;
+  /// max_order = 2 (A-stable BDF2) or stability_limit_detection help there.
+  int max_order = 0;
+  /// CVODE's BDF stability limit detection (CVodeSetStabLimDet), bdf only.
+  bool stability_limit_detection = false;
 };
 
 /// Cumulative counters since initialize(), summed over reinitialize() restarts.

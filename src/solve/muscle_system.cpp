@@ -6,12 +6,18 @@ namespace myofem::solve {
 
 ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eigen::Vector3d& gravity,
                                         const Eigen::VectorXd& nodal_force, double mass_damping,
-                                        double stiffness_damping) {
+                                        double stiffness_damping, bool lumped_mass) {
   ElasticOperators ops;
   ops.stiffness = body.stiffness();
   ops.mass = body.consistent_mass();
+  if (lumped_mass) {
+    const Eigen::VectorXd diagonal = body.lumped_mass();
+    for (int col = 0; col < ops.mass.outerSize(); ++col)
+      for (SparseMatrix::InnerIterator it(ops.mass, col); it; ++it) it.valueRef() = it.row() == col ? diagonal[col] : 0.0;
+  }
   ops.damping = mass_damping * ops.mass + stiffness_damping * ops.stiffness;
   ops.external_force = body.body_force(gravity) + body.dofs().restrict(nodal_force);
+  ops.stiffness_damping = stiffness_damping;
   return ops;
 }
 
@@ -51,8 +57,14 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
     m_v[dofs.free_to_full()[i]] = velocity[i];
   }
   m_nodal.setZero();
-  if (m_fibers) m_fibers->add_forces(m_x, m_v, m_activation(time), m_nodal);
+  const double activation = m_activation(time);
+  const double beta = m_operators.stiffness_damping;
+  if (m_fibers) {
+    m_fibers->add_forces(m_x, m_v, activation, m_nodal);
+    if (beta > 0.0) m_fibers->add_stiffness_damping(m_x, m_v, activation, beta, m_nodal);
+  }
   m_tendons.add_forces(m_x, time, m_nodal);
+  if (beta > 0.0) m_tendons.add_stiffness_damping(m_x, m_v, time, beta, m_nodal);
   for (int i = 0; i < dofs.num_free(); ++i) force[i] += m_nodal[dofs.free_to_full()[i]];
 }
 
@@ -69,8 +81,15 @@ void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, co
     m_v[dofs.free_to_full()[i]] = velocity[i];
   }
   fem::NodalBlockWriter k(dofs, stiffness), c(dofs, damping);
-  if (m_fibers) m_fibers->add_tangents(m_x, m_v, m_activation(time), k, c);
+  const double activation = m_activation(time);
+  if (m_fibers) m_fibers->add_tangents(m_x, m_v, activation, k, c);
   m_tendons.add_tangents(m_x, time, k);
+  const double beta = m_operators.stiffness_damping;
+  if (beta > 0.0) {
+    fem::NodalBlockWriter c_beta(dofs, damping, beta);
+    if (m_fibers) m_fibers->add_rest_stiffness(m_x, activation, c_beta);
+    m_tendons.add_tangents(m_x, time, c_beta);
+  }
 }
 
 bool MuscleSystem::symmetric_tangents() const {

@@ -22,14 +22,24 @@ struct ElasticOperators {
   SparseMatrix mass;                ///< M, g
   SparseMatrix damping;             ///< C = alpha M + beta K, dyne s/cm
   Eigen::VectorXd external_force;   ///< gravity + nodal loads, dyne
+  /// beta, s: Rayleigh stiffness damping, applied to the elastic K in
+  /// `damping` and to the current tangent stiffness of fibers and tendons
+  /// (which alone hold the muscle laterally when E is as soft as the paper's).
+  double stiffness_damping = 0.0;
 };
 
 /// @param[in] nodal_force full-length nodal loads, dyne
 /// @param[in] mass_damping alpha, 1/s; @param[in] stiffness_damping beta, s
+/// @param[in] lumped_mass HRZ-lumped (diagonal) mass instead of consistent;
+///            the matrix keeps the consistent pattern (zeros off the diagonal)
+///            so tangents of fibers and elements fit into it
 ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eigen::Vector3d& gravity,
                                         const Eigen::VectorXd& nodal_force, double mass_damping,
-                                        double stiffness_damping);
+                                        double stiffness_damping, bool lumped_mass = false);
 
+/// Tangents are exact except for the change of the fibers' and tendons'
+/// stiffness-proportional damping with position (a term of order beta |v|,
+/// left out as is usual for Rayleigh damping of nonlinear forces).
 class MuscleSystem : public SecondOrderSystem {
  public:
   /// Keeps references to body and operators (they must outlive the system);

@@ -195,8 +195,10 @@ double quoted_time(const std::string& message) {
 }  // namespace
 
 // (a) released from a static tip deflection, undamped: energy stays constant
+// (BDF of order 3..5 is not stable on the imaginary axis: the weakly excited
+// higher modes keep CVODE's steps small, so the column is short and coarse)
 TEST(CvodeIntegrator, UndampedFreeVibrationConservesEnergy) {
-  const fem::ElasticBody body = make_column(4);
+  const fem::ElasticBody body = make_column(2, 0.3);
   LinearElasticSystem system(body, 0.0, 0.0);
   const double period = 2.0 * pi / lowest_angular_frequency(body);
   const Eigen::VectorXd u0 = static_solution(system.stiffness(), tip_load(body, 1.0));
@@ -204,25 +206,29 @@ TEST(CvodeIntegrator, UndampedFreeVibrationConservesEnergy) {
   const double energy0 = system.energy(u0, v0);
   ASSERT_GT(energy0, 0.0);
 
-  IntegratorOptions options;
-  options.rtol = 1e-8;
-  options.atol = 1e-8 * u0.lpNorm<Eigen::Infinity>() * 1e-2;
-  CvodeIntegrator integrator(system, options);
-  integrator.initialize(0.0, u0, v0);
-  const auto start = std::chrono::steady_clock::now();
-  double drift = 0.0;
-  Eigen::VectorXd u, v;
-  const int outputs_per_period = 20;
-  for (int i = 1; i <= 10 * outputs_per_period; ++i) {
-    integrator.solution_at(period * i / outputs_per_period, u, v);
-    drift = std::max(drift, std::abs(system.energy(u, v) - energy0) / energy0);
+  for (const auto method : {IntegratorOptions::Method::bdf, IntegratorOptions::Method::adams}) {
+    IntegratorOptions options;
+    options.method = method;
+    options.rtol = 1e-8;
+    options.atol = 1e-10 * u0.lpNorm<Eigen::Infinity>();
+    CvodeIntegrator integrator(system, options);
+    integrator.initialize(0.0, u0, v0);
+    const auto start = std::chrono::steady_clock::now();
+    double drift = 0.0;
+    Eigen::VectorXd u, v;
+    const int outputs_per_period = 20;
+    for (int i = 1; i <= 10 * outputs_per_period; ++i) {
+      integrator.solution_at(period * i / outputs_per_period, u, v);
+      drift = std::max(drift, std::abs(system.energy(u, v) - energy0) / energy0);
+    }
+    const char* label = method == IntegratorOptions::Method::bdf ? "bdf reduced" : "adams";
+    print_stats(label, integrator.stats(), seconds_since(start));
+    std::printf("[ energy   ] %-11s %d DOF, period %.4f s, 10 periods, rtol 1e-8: max relative energy drift %.3e\n",
+                label, system.size(), period, drift);
+    EXPECT_LT(drift, 1e-5);
+    // back near the start after whole periods (higher modes are not in phase)
+    EXPECT_LT((u - u0).lpNorm<Eigen::Infinity>(), 0.05 * u0.lpNorm<Eigen::Infinity>());
   }
-  print_stats("bdf reduced", integrator.stats(), seconds_since(start));
-  std::printf("[ energy   ] %d DOF, period %.4f s, 10 periods, rtol 1e-8: max relative energy drift %.3e\n",
-              system.size(), period, drift);
-  EXPECT_LT(drift, 1e-5);
-  // back at the start after whole periods, roughly (higher modes are not in phase)
-  EXPECT_LT((u - u0).lpNorm<Eigen::Infinity>(), 0.05 * u0.lpNorm<Eigen::Infinity>());
 }
 
 // (b) the error against a tight reference falls as the tolerance tightens
