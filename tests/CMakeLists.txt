@@ -24,7 +24,7 @@ myofem_add_test_binary(test_fem
   LIBS myofem::fem)
 
 myofem_add_test_binary(test_muscle
-  SOURCES muscle/test_zajac_curves.cpp muscle/test_fiber_bundle.cpp
+  SOURCES muscle/test_zajac_curves.cpp muscle/test_fiber_bundle.cpp muscle/test_activation.cpp
   LIBS myofem::muscle myofem::fem)
 
 myofem_add_test_binary(test_solve
@@ -45,6 +45,7 @@ myofem_add_test_binary(test_app
     app/test_frog_mesh.cpp
     app/test_tension_length.cpp
     app/test_quick_release.cpp
+    app/test_simulate.cpp
   LIBS myofem::muscle myofem::util)
 add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)

@@ -73,6 +73,7 @@ solve::IntegratorOptions integrator_options(const scene::SimulationSettings& sim
   options.rtol = sim.rtol;
   options.atol = sim.atol;
   options.max_step = sim.max_step;
+  options.max_num_steps = sim.max_num_steps;
   return options;
 }
 

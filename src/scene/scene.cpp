@@ -245,6 +245,8 @@ Scene load_scene(const std::string& path) {
     sim.atol = table.positive_number("atol", sim.atol);
     sim.max_step = table.number("max_step", sim.max_step);
     if (sim.max_step < 0.0) table.fail("max_step", "must be >= 0");
+    sim.max_num_steps = table.integer("max_num_steps", sim.max_num_steps);
+    if (sim.max_num_steps < 1) table.fail("max_num_steps", "must be >= 1");
     sim.method = table.string("method", sim.method);
     if (sim.method != "bdf" && sim.method != "adams") table.fail("method", "must be \"bdf\" or \"adams\"");
     sim.linear_solver = table.string("linear_solver", sim.linear_solver);

@@ -41,6 +41,7 @@ struct SimulationSettings {
   double rtol = 1e-6;
   double atol = 1e-8;            ///< cm and cm/s
   double max_step = 0.0;         ///< s, 0 = no limit
+  long max_num_steps = 100000;   ///< internal steps allowed between two outputs
   std::string method = "bdf";    ///< "bdf" (stiff, Newton) or "adams" (non-stiff, fixed point)
   std::string linear_solver = "reduced";  ///< "reduced" (ours, sparse) or "dense" (CVODE's, small meshes)
   bool lumped_mass = false;      ///< mass_matrix = "lumped" (HRZ) instead of "consistent"

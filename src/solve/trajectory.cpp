@@ -28,7 +28,7 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
   // output times on a fixed grid, so the same scene gives the same rows
   const long num_outputs = static_cast<long>(std::floor(duration / interval * (1.0 + 1e-12)));
   std::vector<double> times;
-  for (long k = 1; k <= num_outputs; ++k) times.push_back(k * interval);
+  for (long k = 1; k <= num_outputs; ++k) times.push_back(std::min(k * interval, duration));
   if (times.empty() || times.back() < duration * (1.0 - 1e-12)) times.push_back(duration);
 
   const std::vector<double> kinks = loading_kinks(system, duration);

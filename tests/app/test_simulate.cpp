@@ -1,0 +1,117 @@
+// `myofem simulate` through the real command: one row per output interval with
+// the muscle force, activation and a node set's mean displacement (the scene
+// as written: its [quick_release] protocol belongs to the experiment); a failing
+// integration exits 1 with the simulated time and the cause and keeps the
+// rows computed so far; our reduced sparse Newton solver and CVODE's own dense
+// solver give the same trajectory (their counters and times are printed).
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "run_command.hpp"
+
+using myofem::testing::read_text;
+using myofem::testing::run_myofem;
+
+namespace {
+
+constexpr double f0 = 2.77e5;  // dyne
+
+std::string frog_scene(const std::string& extra_simulation_keys, const std::string& duration = "1.0") {
+  std::string text = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_quick_release.toml");
+  const std::string marker = "duration = 1.0";
+  text.replace(text.find(marker), marker.size(), "duration = " + duration + "\n" + extra_simulation_keys);
+  return text;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::vector<std::vector<double>> rows_of(const std::string& csv, std::string& header) {
+  std::istringstream in(read_text(csv));
+  std::getline(in, header);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double> row;
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(Simulate, WritesForceActivationAndNodeSetDisplacement) {
+  const std::string scene = write("simulate.toml", frog_scene("", "0.35"));
+  const std::string csv = ::testing::TempDir() + "/simulate.csv";
+  const auto r = run_myofem("simulate '" + scene + "' --csv '" + csv + "' --nset ZMAX --stats", ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("steps"), std::string::npos);  // --stats
+  std::string header;
+  const auto rows = rows_of(csv, header);
+  EXPECT_EQ(header, "time_s,force_dyn,activation,ux,uy,uz");
+  ASSERT_EQ(rows.size(), 351u);  // 0 .. 0.35 s every 1 ms
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_NEAR(rows[i][0], 0.001 * i, 1e-12);
+    EXPECT_NEAR(rows[i][2], std::min(1.0, rows[i][0] / 0.02), 1e-12);  // the scene's ramp
+  }
+  // simulate runs the scene as written: isometric (the release is the experiment's)
+  EXPECT_NEAR(rows[290][1], f0, 0.01 * f0);
+  EXPECT_LT(rows.back()[5], -0.005);  // the clamp end moved toward the bone (-z) as the tendons stretched
+  EXPECT_LT(std::abs(rows.back()[3]) + std::abs(rows.back()[4]), 1e-9);  // and stayed on the axis
+}
+
+TEST(Simulate, FailureExitsOneWithTimeAndCauseAndKeepsRows) {
+  const std::string scene = write("diverge.toml", frog_scene("max_num_steps = 40"));
+  const std::string csv = ::testing::TempDir() + "/diverge.csv";
+  std::filesystem::remove(csv);
+  const auto r = run_myofem("simulate '" + scene + "' --csv '" + csv + "'", ::testing::TempDir());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  std::string header;
+  const auto rows = rows_of(csv, header);  // whole rows up to the failure
+  EXPECT_EQ(header, "time_s,force_dyn,activation");
+  ASSERT_GE(rows.size(), 1u);
+  EXPECT_EQ(rows.front()[0], 0.0);
+}
+
+TEST(Simulate, ReducedSolverMatchesCvodesDenseSolver) {
+  std::vector<std::vector<double>> results[2];
+  const char* solvers[2] = {"reduced", "dense"};
+  double seconds[2];
+  for (int i = 0; i < 2; ++i) {
+    const std::string scene =
+        write(std::string("solver_") + solvers[i] + ".toml", frog_scene(std::string("linear_solver = \"") + solvers[i] + "\"", "0.4"));
+    const std::string csv = ::testing::TempDir() + "/solver_" + solvers[i] + ".csv";
+    const auto start = std::chrono::steady_clock::now();
+    const auto r = run_myofem("simulate '" + scene + "' --csv '" + csv + "' --nset ZMAX --stats", ::testing::TempDir());
+    seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::printf("%s: %.3f s wall; %s", solvers[i], seconds[i], r.err.c_str());
+    std::string header;
+    results[i] = rows_of(csv, header);
+  }
+  std::printf("dense / reduced wall time: %.2f\n", seconds[1] / seconds[0]);
+  ASSERT_EQ(results[0].size(), results[1].size());
+  double force_error = 0.0, displacement_error = 0.0;
+  for (std::size_t k = 0; k < results[0].size(); ++k) {
+    force_error = std::max(force_error, std::abs(results[0][k][1] - results[1][k][1]));
+    displacement_error = std::max(displacement_error, std::abs(results[0][k][5] - results[1][k][5]));
+  }
+  std::printf("largest difference: force %.3g dyne (%.2g F0), clamp-end displacement %.3g cm\n", force_error,
+              force_error / f0, displacement_error);
+  // both at rtol 1e-6: agreement to well within the integration error of the release
+  EXPECT_LT(force_error, 2e-3 * f0);
+  EXPECT_LT(displacement_error, 1e-3);
+}
