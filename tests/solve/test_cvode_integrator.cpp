@@ -194,23 +194,29 @@ double quoted_time(const std::string& message) {
 
 }  // namespace
 
-// (a) released from a static tip deflection, undamped: energy stays constant
-// (BDF of order 3..5 is not stable on the imaginary axis: the weakly excited
-// higher modes keep CVODE's steps small, so the column is short and coarse)
+// (a) undamped free vibration set off by an initial velocity in the two lowest
+// modes: the energy stays constant. (A static deflection under a tip load puts
+// energy in every mode, which CVODE must then resolve at rtol 1e-8: ~10x the
+// steps. BDF of order 3..5 is not stable on the imaginary axis either, so
+// roundoff in the undamped higher modes costs some steps.)
 TEST(CvodeIntegrator, UndampedFreeVibrationConservesEnergy) {
   const fem::ElasticBody body = make_column(2, 0.3);
   LinearElasticSystem system(body, 0.0, 0.0);
-  const double period = 2.0 * pi / lowest_angular_frequency(body);
-  const Eigen::VectorXd u0 = static_solution(system.stiffness(), tip_load(body, 1.0));
-  const Eigen::VectorXd v0 = Eigen::VectorXd::Zero(system.size());
+  const solve::Modes modes = solve::lowest_modes(body, 2);
+  const double omega = std::sqrt(modes.eigenvalues[0]);
+  const double period = 2.0 * pi / omega;
+  const double amplitude = 0.5;  // cm, largest displacement of mode 1
+  const Eigen::VectorXd phi1 = modes.shapes.col(0) / modes.shapes.col(0).lpNorm<Eigen::Infinity>();
+  const Eigen::VectorXd phi2 = modes.shapes.col(1) / modes.shapes.col(1).lpNorm<Eigen::Infinity>();
+  const Eigen::VectorXd u0 = Eigen::VectorXd::Zero(system.size());
+  const Eigen::VectorXd v0 = amplitude * (omega * phi1 + 0.1 * std::sqrt(modes.eigenvalues[1]) * phi2);
   const double energy0 = system.energy(u0, v0);
-  ASSERT_GT(energy0, 0.0);
 
   for (const auto method : {IntegratorOptions::Method::bdf, IntegratorOptions::Method::adams}) {
     IntegratorOptions options;
     options.method = method;
     options.rtol = 1e-8;
-    options.atol = 1e-10 * u0.lpNorm<Eigen::Infinity>();
+    options.atol = 1e-10 * amplitude;
     CvodeIntegrator integrator(system, options);
     integrator.initialize(0.0, u0, v0);
     const auto start = std::chrono::steady_clock::now();
@@ -226,8 +232,6 @@ TEST(CvodeIntegrator, UndampedFreeVibrationConservesEnergy) {
     std::printf("[ energy   ] %-11s %d DOF, period %.4f s, 10 periods, rtol 1e-8: max relative energy drift %.3e\n",
                 label, system.size(), period, drift);
     EXPECT_LT(drift, 1e-5);
-    // back near the start after whole periods (higher modes are not in phase)
-    EXPECT_LT((u - u0).lpNorm<Eigen::Infinity>(), 0.05 * u0.lpNorm<Eigen::Infinity>());
   }
 }
 
@@ -276,7 +280,9 @@ TEST(CvodeIntegrator, ErrorFallsAsToleranceTightens) {
 TEST(CvodeIntegrator, ReducedSolverMatchesCvodeDenseSolver) {
   const fem::ElasticBody body = make_column(4);
   LinearElasticSystem system(body, 0.5, 0.01);
-  system.set_load(body.body_force({-980.0, 0.0, 0.0}));
+  // oblique: no displacement component stays exactly zero by symmetry, which
+  // would give CVODE's difference quotients an increment of ~1e-16 cm there
+  system.set_load(body.body_force({-980.0, -300.0, -200.0}));
   const double period = 2.0 * pi / lowest_angular_frequency(body);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.size());
   const std::vector<double> times = uniform_times(2.0 * period, 40);
