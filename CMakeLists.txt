@@ -33,6 +33,8 @@ add_subdirectory(src/fem)
 add_subdirectory(src/muscle)
 add_subdirectory(src/solve)
 add_subdirectory(src/scene)
+add_subdirectory(src/embed)
+add_subdirectory(src/render)
 add_subdirectory(src/app)
 
 if(MYOFEM_BUILD_TESTS)

@@ -1,5 +1,11 @@
-add_executable(myofem main.cpp commands.cpp)
-target_link_libraries(myofem PRIVATE myofem::scene myofem::solve myofem::fem myofem::util
-  CLI11::CLI11 myofem::warnings)
-# the plotting script lives in the source tree
-target_compile_definitions(myofem PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# the commands live in a library so tests can drive them; main is only the CLI
+add_library(myofem_app STATIC commands.cpp frame_assembly.cpp render_command.cpp)
+target_include_directories(myofem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(myofem_app
+  PUBLIC myofem::scene myofem::solve myofem::fem myofem::embed myofem::render myofem::util
+  PRIVATE myofem::warnings)
+# the plotting script and the shaders live in the source tree
+target_compile_definitions(myofem_app PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(myofem main.cpp)
+target_link_libraries(myofem PRIVATE myofem_app CLI11::CLI11 myofem::warnings)

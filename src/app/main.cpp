@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/render_command.hpp"
 #include "util/errors.hpp"
 
 int main(int argc, char** argv) {
@@ -56,6 +57,15 @@ int main(int argc, char** argv) {
   simulate->add_option("--nset", nset, "node set whose mean displacement is written");
   simulate->add_flag("--stats", print_stats, "print CVODE's counters");
 
+  myofem::app::RenderRequest render_request;
+  auto* render = app.add_subcommand("render", "render the clip to PNG frames (and a movie)");
+  render->add_option("scene", render_request.scene_path, "scene file (.toml)")->required();
+  render->add_option("-o,--output", render_request.output_dir, "output directory for frame_NNNN.png")->required();
+  render->add_option("--frames", render_request.frames, "frames A:B (B exclusive), default all");
+  render->add_option("--size", render_request.size, "image size WxH, default the scene's");
+  render->add_option("--movie", render_request.movie, "also encode an H.264 movie (needs ffmpeg)");
+  render->add_flag("--stats", render_request.print_stats, "print CVODE's counters");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -74,6 +84,7 @@ int main(int argc, char** argv) {
     if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr);
     if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr);
     if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, print_stats, std::cerr);
+    if (*render) myofem::app::run_render(render_request, std::cerr);
   } catch (const myofem::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

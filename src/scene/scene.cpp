@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <Eigen/Geometry>
+
 #include "fem/box_mesh.hpp"
 #include "fem/inp_reader.hpp"
 #include "scene/table_reader.hpp"
@@ -287,6 +289,75 @@ Scene load_scene(const std::string& path) {
       table.fail("release_time", "the release must end before [simulation] duration");
     table.finish();
     scene.quick_release = q;
+  }
+
+  for (const auto* item : top.table_array("surface")) {
+    TableReader table(*item, path, "[[surface]]");
+    SurfaceSpec surface;
+    surface.line = table.line_of("file");
+    const std::string name = table.required_string("file");
+    const fs::path file = fs::path(name).is_absolute() ? fs::path(name) : scene_dir / name;
+    if (!fs::exists(file)) table.fail("file", "surface file '" + file.string() + "' does not exist");
+    surface.file = file.string();
+    surface.color = table.vector3("color", surface.color);
+    surface.specular = table.number("specular", surface.specular);
+    surface.embedded = table.boolean("embedded", surface.embedded);
+    surface.tolerance = table.positive_number("tolerance", surface.tolerance);
+    surface.scale = table.positive_number("scale", surface.scale);
+    table.finish();
+    scene.surfaces.push_back(surface);
+  }
+
+  if (const auto* camera_table = top.subtable("camera")) {
+    TableReader table(*camera_table, path, "[camera]");
+    auto& c = scene.camera;
+    c.eye = table.vector3("eye", c.eye);
+    c.target = table.vector3("target", c.target);
+    c.up = table.vector3("up", c.up);
+    c.fov_deg = table.positive_number("fov_deg", c.fov_deg);
+    if (c.fov_deg >= 170.0) table.fail("fov_deg", "must be below 170");
+    if ((c.eye - c.target).norm() < 1e-9) table.fail("eye", "must differ from target");
+    if (c.up.cross(c.eye - c.target).norm() < 1e-9) table.fail("up", "must not be parallel to the view direction");
+    table.finish();
+  }
+
+  for (const auto* item : top.table_array("light")) {
+    TableReader table(*item, path, "[[light]]");
+    LightSpec light;
+    light.direction = table.vector3("direction", light.direction);
+    if (light.direction.norm() < 1e-12) table.fail("direction", "must not be zero");
+    light.color = table.vector3("color", light.color);
+    light.intensity = table.number("intensity", light.intensity);
+    light.shadow = table.boolean("shadow", light.shadow);
+    table.finish();
+    scene.lights.push_back(light);
+  }
+
+  if (const auto* render_table = top.subtable("render")) {
+    TableReader table(*render_table, path, "[render]");
+    auto& r = scene.render;
+    r.fps = table.positive_number("fps", r.fps);
+    const long width = table.integer("width", r.width), height = table.integer("height", r.height);
+    if (width < 2 || width > 8192) table.fail("width", "must lie in 2..8192");
+    if (height < 2 || height > 8192) table.fail("height", "must lie in 2..8192");
+    r.width = static_cast<int>(width);
+    r.height = static_cast<int>(height);
+    const long msaa = table.integer("msaa", r.msaa);
+    if (msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8) table.fail("msaa", "must be 1, 2, 4 or 8");
+    r.msaa = static_cast<int>(msaa);
+    r.arrows = table.boolean("arrows", r.arrows);
+    r.arrow_length = table.positive_number("arrow_length", r.arrow_length);
+    r.arrow_scale = table.number("arrow_scale", r.arrow_scale);
+    if (r.arrow_scale < 0.0) table.fail("arrow_scale", "must be >= 0");
+    r.arrow_radius = table.positive_number("arrow_radius", r.arrow_radius);
+    r.arrow_color = table.vector3("arrow_color", r.arrow_color);
+    r.wireframe = table.boolean("wireframe", r.wireframe);
+    r.wireframe_color = table.vector3("wireframe_color", r.wireframe_color);
+    r.background = table.vector3("background", r.background);
+    r.ground = table.boolean("ground", r.ground);
+    r.ground_height = table.number("ground_height", r.ground_height);
+    r.ground_color = table.vector3("ground_color", r.ground_color);
+    table.finish();
   }
 
   top.finish();

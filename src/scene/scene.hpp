@@ -83,6 +83,53 @@ struct QuickReleaseSpec {
   double release_duration = 1e-3;  ///< s
 };
 
+/// A [[surface]]: a polygon mesh drawn in the frames. Embedded surfaces ride
+/// on the FEM mesh (free-form deformation); the others are fixed props.
+struct SurfaceSpec {
+  std::string file;                    ///< resolved path
+  int line = 0;                        ///< where it was declared, for messages
+  Eigen::Vector3d color{0.8, 0.3, 0.25};
+  double specular = 0.25;
+  bool embedded = true;
+  double tolerance = 0.05;             ///< cm a vertex may lie outside the mesh
+  double scale = 1.0;                  ///< file units to cm
+};
+
+/// [camera]
+struct CameraSpec {
+  Eigen::Vector3d eye{0.0, 2.0, 12.0};
+  Eigen::Vector3d target{0.0, 0.0, 3.0};
+  Eigen::Vector3d up{0.0, 1.0, 0.0};
+  double fov_deg = 35.0;
+};
+
+/// [[light]]: a directional light.
+struct LightSpec {
+  Eigen::Vector3d direction{-0.4, -1.0, -0.3};  ///< the way the light travels
+  Eigen::Vector3d color{1.0, 1.0, 1.0};
+  double intensity = 1.0;
+  bool shadow = true;
+};
+
+/// [render]: frames.
+struct RenderSpec {
+  double fps = 30.0;
+  int width = 1280;
+  int height = 720;
+  int msaa = 4;
+  bool arrows = true;
+  double arrow_length = 0.6;     ///< cm, when arrow_scale is 0
+  double arrow_scale = 0.0;      ///< cm per dyne; > 0 scales arrows by force
+  double arrow_radius = 0.03;    ///< cm
+  Eigen::Vector3d arrow_color{0.95, 0.85, 0.2};
+  bool wireframe = false;
+  Eigen::Vector3d wireframe_color{0.1, 0.1, 0.1};
+  Eigen::Vector3d background{0.62, 0.70, 0.80};
+  bool ground = true;
+  double ground_height = -2.0;   ///< cm, along the up axis
+  Eigen::Vector3d ground_color{0.55, 0.55, 0.52};
+};
+
 struct Scene {
   std::string file;  ///< the scene file as given
   fem::Mesh mesh;
@@ -96,6 +143,10 @@ struct Scene {
   std::optional<MuscleSpec> muscle;
   std::vector<TendonSpec> tendons;
   std::optional<QuickReleaseSpec> quick_release;
+  std::vector<SurfaceSpec> surfaces;
+  CameraSpec camera;
+  std::vector<LightSpec> lights;  ///< defaults to a key and a fill light when empty
+  RenderSpec render;
   /// Index into tendons of the group whose reaction is the muscle force (-1: none).
   int measured_tendon = -1;
 

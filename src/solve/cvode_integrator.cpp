@@ -41,7 +41,7 @@ std::string format_time(double time) {
 // what a failing CVode return flag means, in words
 const char* describe_cvode_flag(int flag) {
   switch (flag) {
-    case CV_TOO_MUCH_WORK: return "took max_num_steps internal steps before reaching the output time";
+    case CV_TOO_MUCH_WORK: return "took too many internal steps before reaching the output time";
     case CV_TOO_MUCH_ACC: return "the requested accuracy cannot be reached (tolerances too tight)";
     case CV_ERR_FAILURE: return "the local error test failed repeatedly or with |h| = hmin";
     case CV_CONV_FAILURE: return "the nonlinear solver failed to converge repeatedly or with |h| = hmin";
@@ -134,8 +134,10 @@ class ReducedNewtonSolver {
   long num_setups() const { return m_num_setups; }
   long num_factorizations() const { return m_num_factorizations; }
   long num_tangent_evaluations() const { return m_num_tangent_evaluations; }
+  /// gamma of the factorised matrix, s
+  double factorized_gamma() const { return m_gamma; }
 
- private:
+  /// K and D at the state y = [u; v] (2n) and time (s).
   void evaluate_tangents(double time, const Eigen::Map<Eigen::VectorXd>& state) {
     m_have_tangents = false;
     m_u = state.head(m_size);
@@ -151,6 +153,8 @@ class ReducedNewtonSolver {
     m_have_tangents = true;
   }
 
+  /// Assembles and factorises M + gamma D + gamma^2 K with the last tangents.
+  /// Throws SolverError when the matrix is singular.
   void factorize(double gamma) {
     m_have_factorization = false;
     // A = M + g D + g^2 K, entry by entry in the shared pattern
@@ -189,6 +193,7 @@ class ReducedNewtonSolver {
     m_have_factorization = true;
   }
 
+ private:
   const SecondOrderSystem& m_system;
   const SparseMatrix& m_mass;
   int m_size;
@@ -223,11 +228,14 @@ struct CvodeIntegrator::Impl {
       throw std::invalid_argument("CvodeIntegrator: mass() is not size() x size()");
     mass_solver.factorize(system.mass());
     if (options.method == IntegratorOptions::Method::bdf &&
-        options.linear_solver == IntegratorOptions::LinearSolver::reduced)
+        options.linear_solver != IntegratorOptions::LinearSolver::dense)
       newton.emplace(system, system.mass());
   }
 
   bool uses_reduced_solver() const { return newton.has_value(); }
+  bool uses_direct_reduced_solver() const {
+    return newton && options.linear_solver == IntegratorOptions::LinearSolver::reduced_direct;
+  }
   bool uses_dense_solver() const {
     return options.method == IntegratorOptions::Method::bdf &&
            options.linear_solver == IntegratorOptions::LinearSolver::dense;
@@ -248,6 +256,27 @@ struct CvodeIntegrator::Impl {
   }
 
   void create(double t0, const Eigen::VectorXd& u0, const Eigen::VectorXd& v0) {
+    try {
+      configure(t0, u0, v0);
+    } catch (...) {
+      release();  // never leave a half-configured CVODE behind
+      throw;
+    }
+  }
+
+  // frees the SUNDIALS objects, CVODE memory first and the context last
+  void release() noexcept {
+    cvode.reset();
+    nonlinear_solver.reset();
+    linear_solver.reset();
+    placeholder_matrix.reset();
+    dense_matrix.reset();
+    output.reset();
+    state.reset();
+    context.reset();
+  }
+
+  void configure(double t0, const Eigen::VectorXd& u0, const Eigen::VectorXd& v0) {
     context = make_context();
     const long length = 2L * size;
     state = make_serial_vector(length, context.get());
@@ -261,7 +290,6 @@ struct CvodeIntegrator::Impl {
     check_sundials(CVodeSetUserData(memory, this), "CVodeSetUserData");
     check_sundials(CVodeSetErrHandlerFn(memory, &Impl::error_callback, this), "CVodeSetErrHandlerFn");
     check_sundials(CVodeSStolerances(memory, options.rtol, options.atol), "CVodeSStolerances");
-    check_sundials(CVodeSetMaxNumSteps(memory, options.max_num_steps), "CVodeSetMaxNumSteps");
     if (options.max_step > 0.0) check_sundials(CVodeSetMaxStep(memory, options.max_step), "CVodeSetMaxStep");
     if (options.max_order > 0) check_sundials(CVodeSetMaxOrd(memory, options.max_order), "CVodeSetMaxOrd");
     if (bdf && options.stability_limit_detection)
@@ -269,7 +297,27 @@ struct CvodeIntegrator::Impl {
     if (options.initial_step > 0.0)
       check_sundials(CVodeSetInitStep(memory, options.initial_step), "CVodeSetInitStep");
 
-    if (uses_reduced_solver()) {
+    if (uses_direct_reduced_solver()) {
+      // a "direct" solver over a placeholder matrix: CVODE decides when to set
+      // up (linsys_callback assembles and factorises) and keeps its Newton
+      // heuristics; the matrix carries no data
+      placeholder_matrix = make_empty_matrix(context.get());
+      placeholder_matrix.get()->ops->getid = &Impl::matrix_getid_op;
+      placeholder_matrix.get()->ops->destroy = &Impl::matrix_destroy_op;
+      linear_solver = make_empty_linear_solver(context.get());
+      SUNLinearSolver solver = linear_solver.get();
+      solver->content = this;  // not owned: free_op leaves it alone
+      solver->ops->gettype = &Impl::gettype_direct_op;
+      solver->ops->getid = &Impl::getid_op;
+      solver->ops->setup = &Impl::setup_direct_op;
+      solver->ops->solve = &Impl::solve_direct_op;
+      solver->ops->lastflag = &Impl::lastflag_op;
+      solver->ops->free = &Impl::free_op;
+      check_sundials(CVodeSetLinearSolver(memory, solver, placeholder_matrix.get()), "CVodeSetLinearSolver",
+                     SundialsFlagTable::cvode_linear_solver);
+      check_sundials(CVodeSetLinSysFn(memory, &Impl::linsys_callback), "CVodeSetLinSysFn",
+                     SundialsFlagTable::cvode_linear_solver);
+    } else if (uses_reduced_solver()) {
       linear_solver = make_empty_linear_solver(context.get());
       SUNLinearSolver solver = linear_solver.get();
       solver->content = this;  // not owned: free_op leaves it alone
@@ -299,6 +347,14 @@ struct CvodeIntegrator::Impl {
     load_state(t, u, v);
     check_sundials(CVodeReInit(cvode.get(), t, state.get()), "CVodeReInit");
     if (newton) newton->restart();
+    // a stop time landed on without CV_TSTOP_RETURN stays set in CVODE 6.4,
+    // which then refuses to start at it (CV_ILL_INPUT): push it out of the way
+    // (6.4 has no CVodeClearStopTime)
+    if (cvode_stop_pending && cvode_stop_time <= t) {
+      check_sundials(CVodeSetStopTime(cvode.get(), std::numeric_limits<double>::max()), "CVodeSetStopTime");
+      cvode_stop_pending = false;
+    }
+    if (stop_time && *stop_time <= t) stop_time.reset();
   }
 
   // CVODE's counters since the last (re)start, added to those before it
@@ -368,31 +424,53 @@ struct CvodeIntegrator::Impl {
   }
 
   void advance_to(double t) {
-    // CV_NORMAL overshoots t and interpolates; a stop time ends the call early
-    for (;;) {
-      recoverable_error = nullptr;
-      fatal_error = nullptr;
-      cvode_message.clear();
+    // one internal step per CVode call (CV_ONE_STEP; steps never forced onto
+    // t), so that a stalled integration is stopped at once instead of after
+    // max_num_steps ever smaller steps towards a state the system rejects
+    recoverable_error = nullptr;
+    fatal_error = nullptr;
+    cvode_message.clear();
+    cvode_warning.clear();
+    long steps = 0;
+    while (!reached(t)) {
+      if (++steps > options.max_num_steps)
+        throw_failure(cvode_flag_name(CV_TOO_MUCH_WORK) + " (took max_num_steps = " +
+                      std::to_string(options.max_num_steps) + " internal steps towards t = " + format_time(t) + " s)");
       double returned = 0.0;
-      const int flag = CVode(cvode.get(), t, output.get(), &returned, CV_NORMAL);
-      if (flag < 0) throw_failure(flag);
-      if (flag == CV_TSTOP_RETURN) {
-        // CVODE 6.4 clears its stop time once reached
-        stop_time.reset();
-        if (returned < t) continue;
-      }
-      break;
+      const int flag = CVode(cvode.get(), t, output.get(), &returned, CV_ONE_STEP);
+      if (flag < 0) throw_failure(flag_cause(flag));
+      if (flag == CV_TSTOP_RETURN)
+        cvode_stop_pending = false;  // CVODE 6.4 clears its stop time; the landing step may be short
+      else
+        check_stall();
     }
+    if (stop_time && reached(*stop_time)) stop_time.reset();
     recoverable_error = nullptr;
   }
 
-  [[noreturn]] void throw_failure(int flag) {
-    double reached = std::numeric_limits<double>::quiet_NaN();
-    CVodeGetCurrentTime(cvode.get(), &reached);
-    std::string message = "integration failed at t = " + format_time(reached) + " s: " + cvode_flag_name(flag) +
-                          " (" + describe_cvode_flag(flag) + ")";
+  // steps below ~1e-13 |t| no longer advance the time: the system keeps
+  // rejecting every state ahead (CVODE itself would only warn "t + h = t")
+  void check_stall() {
+    constexpr double stall_factor = 1000.0;
+    double last_step = 0.0;
+    check_sundials(CVodeGetLastStep(cvode.get(), &last_step), "CVodeGetLastStep");
+    const double time = internal_time();
+    if (std::abs(last_step) <= stall_factor * std::numeric_limits<double>::epsilon() * std::abs(time))
+      throw_failure("the step size fell to " + format_time(std::abs(last_step)) + " s: the integration stalled");
+  }
+
+  static std::string flag_cause(int flag) {
+    return cvode_flag_name(flag) + " (" + describe_cvode_flag(flag) + ")";
+  }
+
+  /// Throws SolverError "integration failed at t = <time reached> s: <cause>"
+  /// with the last recoverable failure and CVODE's message; an exception other
+  /// than SolverError from a callback is nested in it.
+  [[noreturn]] void throw_failure(const std::string& cause) {
+    double reached_time = std::numeric_limits<double>::quiet_NaN();
+    CVodeGetCurrentTime(cvode.get(), &reached_time);
+    std::string message = "integration failed at t = " + format_time(reached_time) + " s: " + cause;
     if (fatal_error) {
-      // an exception other than SolverError: keep it, nested, for the caller
       try {
         std::rethrow_exception(fatal_error);
       } catch (const std::exception& error) {
@@ -408,7 +486,8 @@ struct CvodeIntegrator::Impl {
         message += std::string("; last recoverable failure: ") + error.what();
       }
     }
-    if (!cvode_message.empty()) message += "; CVODE: " + cvode_message;
+    if (!cvode_message.empty()) message += "; " + cvode_message;
+    if (!cvode_warning.empty()) message += "; warning: " + cvode_warning;
     throw SolverError(message);
   }
 
@@ -465,7 +544,7 @@ struct CvodeIntegrator::Impl {
                              void* user_data) {
     try {
       Impl& impl = from(user_data);
-      const std::string text = std::string(module) + " " + function + ": " + message;
+      const std::string text = std::string(module) + " (" + function + "): " + message;
       if (error_code == CV_WARNING)
         impl.cvode_warning = text;
       else
@@ -492,6 +571,43 @@ struct CvodeIntegrator::Impl {
                                          SUNLS_PACKAGE_FAIL_UNREC);
     return impl.last_linear_flag;
   }
+  // direct variant: A = I - gamma J is "formed" (factorised) when CVODE asks
+  int setup_linear_system(double t, N_Vector y, booleantype jacobian_ok, booleantype* jacobian_current,
+                          double gamma) {
+    *jacobian_current = SUNFALSE;
+    if (!jacobian_ok) {
+      newton->evaluate_tangents(t, serial_view(y));
+      *jacobian_current = SUNTRUE;
+    }
+    newton->factorize(gamma);
+    return 0;
+  }
+
+  static int linsys_callback(realtype t, N_Vector y, N_Vector, SUNMatrix, booleantype jacobian_ok,
+                             booleantype* jacobian_current, realtype gamma, void* user_data, N_Vector, N_Vector,
+                             N_Vector) {
+    Impl& impl = from(user_data);
+    return impl.guarded([&] { return impl.setup_linear_system(t, y, jacobian_ok, jacobian_current, gamma); }, 1,
+                        -1);
+  }
+  static SUNLinearSolver_Type gettype_direct_op(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+  static int setup_direct_op(SUNLinearSolver, SUNMatrix) { return SUNLS_SUCCESS; }  // done in linsys_callback
+  static int solve_direct_op(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+    Impl& impl = from(solver->content);
+    impl.last_linear_flag = impl.guarded(
+        [&] {
+          const auto rhs = serial_view(b);
+          auto solution = serial_view(x);
+          // CVODE itself scales for a changed gamma here
+          impl.newton->solve(rhs, impl.newton->factorized_gamma(), solution);
+          return SUNLS_SUCCESS;
+        },
+        SUNLS_PACKAGE_FAIL_REC, SUNLS_PACKAGE_FAIL_UNREC);
+    return impl.last_linear_flag;
+  }
+  static SUNMatrix_ID matrix_getid_op(SUNMatrix) { return SUNMATRIX_CUSTOM; }
+  static void matrix_destroy_op(SUNMatrix matrix) { SUNMatFreeEmpty(matrix); }
+
   static sunindextype lastflag_op(SUNLinearSolver solver) { return from(solver->content).last_linear_flag; }
   static int free_op(SUNLinearSolver solver) {
     if (solver == nullptr) return SUNLS_SUCCESS;
@@ -513,7 +629,9 @@ struct CvodeIntegrator::Impl {
 
   double start_time = 0.0;
   double last_output_time = 0.0;
-  std::optional<double> stop_time;
+  std::optional<double> stop_time;  // the caller's stop time until the steps reach it
+  double cvode_stop_time = 0.0;     // CVODE's, active while cvode_stop_pending
+  bool cvode_stop_pending = false;
   IntegratorStats accumulated;  // CVODE's counters before the last restart
 
   std::exception_ptr recoverable_error;  // last SolverError from a callback
@@ -528,6 +646,7 @@ struct CvodeIntegrator::Impl {
   SunVector state;   // initial state handed to CVodeInit / CVodeReInit
   SunVector output;  // dense output
   SunMatrix dense_matrix;
+  SunMatrix placeholder_matrix;  // reduced_direct: no data, only its identity
   SunLinearSolver linear_solver;
   SunNonlinearSolver nonlinear_solver;
   CvodeMemory cvode;
@@ -541,13 +660,20 @@ CvodeIntegrator::CvodeIntegrator(CvodeIntegrator&&) noexcept = default;
 CvodeIntegrator& CvodeIntegrator::operator=(CvodeIntegrator&&) noexcept = default;
 
 void CvodeIntegrator::initialize(double t0, const Eigen::VectorXd& u0, const Eigen::VectorXd& v0) {
-  if (m_impl->cvode) {
-    reinitialize(t0, u0, v0);
-    m_impl->accumulated = IntegratorStats{};
-    if (m_impl->newton) m_impl->newton->reset_counters();
+  Impl& impl = *m_impl;
+  if (impl.cvode) {
+    // a fresh start: no stop time, no stats
+    impl.restart(t0, u0, v0);
+    if (impl.cvode_stop_pending) {
+      check_sundials(CVodeSetStopTime(impl.cvode.get(), std::numeric_limits<double>::max()), "CVodeSetStopTime");
+      impl.cvode_stop_pending = false;
+    }
+    impl.stop_time.reset();
+    impl.accumulated = IntegratorStats{};
+    if (impl.newton) impl.newton->reset_counters();
     return;
   }
-  m_impl->create(t0, u0, v0);
+  impl.create(t0, u0, v0);
 }
 
 void CvodeIntegrator::reinitialize(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
@@ -565,6 +691,8 @@ void CvodeIntegrator::set_stop_time(double t_stop) {
                                 " s is not ahead of the time reached, " + format_time(m_impl->internal_time()) + " s");
   check_sundials(CVodeSetStopTime(m_impl->cvode.get(), t_stop), "CVodeSetStopTime");
   m_impl->stop_time = t_stop;
+  m_impl->cvode_stop_time = t_stop;
+  m_impl->cvode_stop_pending = true;
 }
 
 void CvodeIntegrator::solution_at(double t, Eigen::VectorXd& u, Eigen::VectorXd& v) {

@@ -37,9 +37,21 @@ struct IntegratorOptions {
   Method method = Method::bdf;
 
   enum class LinearSolver {
-    reduced,  ///< our n x n reduced Newton solver (sparse; the production path)
-    dense,    ///< CVODE's SUNDenseMatrix + SUNLinSol_Dense on the 2n system with
-              ///< CVODE's difference-quotient Jacobian (small systems, cross-checks)
+    /// our n x n reduced Newton solver (sparse) as a matrix-embedded
+    /// SUNLinearSolver. CVODE 6.4 never sets such a solver up: it refreshes
+    /// tangents and factorisation itself by CVODE's rules (every 20 steps,
+    /// gamma change > 30%, after a failure). CVODE also resets its Newton
+    /// rate estimate every step then: ~1.5-1.7 Newton iterations a step where
+    /// reduced_direct needs ~1.2 (linear elastic columns, rtol 1e-6).
+    reduced,
+    /// the same reduced solver as a "direct" SUNLinearSolver over a data-less
+    /// SUNMatrix, set up through CVodeSetLinSysFn: CVODE decides the setups,
+    /// keeps its Newton rate estimate (~1.1-1.2 iterations a step), retries a
+    /// stale-Jacobian failure without cutting the step, scales for gamma.
+    reduced_direct,
+    /// CVODE's SUNDenseMatrix + SUNLinSol_Dense on the 2n system with CVODE's
+    /// difference-quotient Jacobian (small systems, cross-checks)
+    dense,
   };
   /// Used by bdf only (adams needs no linear solver).
   LinearSolver linear_solver = LinearSolver::reduced;
@@ -48,7 +60,7 @@ struct IntegratorOptions {
   double atol = 1e-8;  ///< absolute tolerance, cm (u) and cm/s (v) alike
   double max_step = 0.0;      ///< s, 0 = no limit
   double initial_step = 0.0;  ///< s, 0 = CVODE's estimate
-  /// Most internal steps CVODE may take within one solution_at call.
+  /// Most internal steps within one solution_at call.
   long max_num_steps = 100000;
   /// Highest order, 0 = CVODE's default (5 for bdf, 12 for adams). BDF of
   /// order 3..5 is unstable for weakly damped modes near the imaginary axis;
@@ -78,10 +90,11 @@ class CvodeIntegrator {
   ///            must outlive the integrator and not change its size or mass
   /// @param[in] options copied
   /// Factorises the mass matrix (throws SolverError when it is not positive
-  /// definite) and, for the reduced solver, analyses the Newton matrix pattern.
+  /// definite). CVODE itself is created by initialize().
   explicit CvodeIntegrator(const SecondOrderSystem& system, const IntegratorOptions& options = {});
   ~CvodeIntegrator();
-  /// Movable (CVODE's callbacks refer to the heap state, not to this object).
+  /// Movable (CVODE's callbacks refer to the heap state, not to this object);
+  /// a moved-from integrator may only be destroyed or assigned to.
   CvodeIntegrator(CvodeIntegrator&&) noexcept;
   CvodeIntegrator& operator=(CvodeIntegrator&&) noexcept;
   CvodeIntegrator(const CvodeIntegrator&) = delete;
@@ -109,13 +122,17 @@ class CvodeIntegrator {
   /// @param[in] t_stop s
   void set_stop_time(double t_stop);
 
-  /// The solution at time t by CVODE's dense output (CVodeGetDky): advances
-  /// internally (CV_NORMAL, overshooting t unless a stop time is in the way)
-  /// only when t lies beyond the time reached. Output times must not
-  /// decrease, nor lie beyond the stop time.
+  /// The solution at time t by CVODE's dense output (CVodeGetDky). Advances
+  /// only when t lies beyond the time reached, by CVODE's own step sequence
+  /// (CV_ONE_STEP calls: steps are never forced onto t and overshoot it,
+  /// unless a stop time is in the way). Output times must not decrease, nor
+  /// lie beyond the stop time.
   /// Throws SolverError when CVODE fails, with the simulated time reached and
-  /// the cause ("integration failed at t = 0.0123 s: CV_CONV_FAILURE (...)");
-  /// an exception other than SolverError from the system is nested in it.
+  /// the cause ("integration failed at t = 0.0123 s: CV_CONV_FAILURE (...)"),
+  /// including the last SolverError the system threw; also when the steps
+  /// stall (|h| < 1e-13 |t|, the system rejecting every state ahead) or
+  /// exceed max_num_steps. An exception other than SolverError from the
+  /// system is nested in it (std::rethrow_if_nested).
   /// @param[in] t s
   /// @param[out] u n, cm (resized)
   /// @param[out] v n, cm/s (resized)

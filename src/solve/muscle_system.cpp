@@ -96,6 +96,15 @@ bool MuscleSystem::symmetric_tangents() const {
   return !m_fibers || !m_fibers->properties().force_velocity;
 }
 
+Eigen::VectorXd MuscleSystem::applied_forces(double time, const Eigen::VectorXd& displacement,
+                                            const Eigen::VectorXd& velocity) const {
+  Eigen::VectorXd forces = m_body.dofs().expand(m_operators.external_force);
+  const Eigen::VectorXd x = positions(displacement), v = full(velocity);
+  if (m_fibers) m_fibers->add_forces(x, v, m_activation(time), forces);
+  m_tendons.add_forces(x, time, forces);
+  return forces;
+}
+
 double MuscleSystem::muscle_force(int group, double time, const Eigen::VectorXd& displacement) const {
   return m_tendons.reaction(group, positions(displacement), time).norm();
 }

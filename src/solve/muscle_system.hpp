@@ -68,6 +68,12 @@ class MuscleSystem : public SecondOrderSystem {
   /// Full-length vector of free values (zeros at fixed DOFs).
   Eigen::VectorXd full(const Eigen::VectorXd& free_values) const { return m_body.dofs().expand(free_values); }
 
+  /// The world-space forces applied at the nodes (gravity, nodal loads,
+  /// fibers and tendons; not the elastic or damping forces), full 3n, dyne.
+  /// What the paper's arrows show.
+  Eigen::VectorXd applied_forces(double time, const Eigen::VectorXd& displacement,
+                                 const Eigen::VectorXd& velocity) const;
+
   /// Magnitude of the force the muscle exerts on tendon group `group`, dyne.
   double muscle_force(int group, double time, const Eigen::VectorXd& displacement) const;
 

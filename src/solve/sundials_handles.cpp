@@ -77,6 +77,10 @@ SunNonlinearSolver make_fixed_point_solver(N_Vector like, int acceleration_vecto
       require_created(SUNNonlinSol_FixedPoint(like, acceleration_vectors, context), "SUNNonlinSol_FixedPoint"));
 }
 
+SunMatrix make_empty_matrix(SUNContext context) {
+  return SunMatrix(require_created(SUNMatNewEmpty(context), "SUNMatNewEmpty"));
+}
+
 SunLinearSolver make_empty_linear_solver(SUNContext context) {
   return SunLinearSolver(require_created(SUNLinSolNewEmpty(context), "SUNLinSolNewEmpty"));
 }

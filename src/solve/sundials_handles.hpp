@@ -123,6 +123,9 @@ SunLinearSolver make_dense_linear_solver(N_Vector like, SUNMatrix matrix, SUNCon
 /// SUNDIALS' fixed-point (functional) iteration with `acceleration_vectors`
 /// Anderson vectors (0 = plain fixed point).
 SunNonlinearSolver make_fixed_point_solver(N_Vector like, int acceleration_vectors, SUNContext context);
+/// An empty matrix (SUNMatNewEmpty) whose ops the caller fills; its
+/// `destroy` op must call SUNMatFreeEmpty.
+SunMatrix make_empty_matrix(SUNContext context);
 /// An empty linear solver (SUNLinSolNewEmpty) whose ops the caller fills;
 /// its `free` op must release only what the caller put in `content`.
 SunLinearSolver make_empty_linear_solver(SUNContext context);

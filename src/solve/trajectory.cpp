@@ -18,7 +18,8 @@ std::vector<double> loading_kinks(const MuscleSystem& system, double duration) {
 }
 
 IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
-                                     double duration, double interval, const OutputCallback& output) {
+                                     double duration, double interval, const OutputCallback& output,
+                                     double until) {
   const int n = system.size();
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
   CvodeIntegrator integrator(system, options);
@@ -36,6 +37,7 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
   integrator.set_stop_time(next_kink != kinks.end() ? *next_kink : duration);
   IntegratorStats total;
   for (double t : times) {
+    if (t > until * (1.0 + 1e-12)) break;
     // restart at every kink before t
     while (next_kink != kinks.end() && *next_kink < t) {
       integrator.solution_at(*next_kink, u, v);

@@ -21,11 +21,15 @@ using OutputCallback = std::function<void(double time, const Eigen::VectorXd& di
 
 /// Integrates from rest (u = v = 0) at t = 0 to `duration`, calling `output`
 /// at t = 0, interval, 2 interval, ... <= duration (and at `duration`).
+/// With `until` < duration it stops after the last output at or before
+/// `until`, on exactly the steps a full run takes (the stop times stay
+/// those of the full run), so partial runs reproduce full ones bit for bit.
 /// Throws SolverError with the simulated time when the integration fails;
 /// outputs already delivered stay delivered.
 /// @return CVODE's counters
 IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
-                                     double duration, double interval, const OutputCallback& output);
+                                     double duration, double interval, const OutputCallback& output,
+                                     double until = 1e300);
 
 /// Times in (0, duration) where the system's loading has a kink, sorted, unique.
 std::vector<double> loading_kinks(const MuscleSystem& system, double duration);

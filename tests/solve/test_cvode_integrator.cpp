@@ -11,9 +11,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -301,13 +303,17 @@ TEST(CvodeIntegrator, ReducedSolverMatchesCvodeDenseSolver) {
     print_stats(label, integrator.stats(), wall);
     return result;
   };
-  double reduced_wall = 0.0, dense_wall = 0.0;
+  double reduced_wall = 0.0, direct_wall = 0.0, dense_wall = 0.0;
   const auto reduced = run(IntegratorOptions::LinearSolver::reduced, "bdf reduced", reduced_wall);
+  const auto direct = run(IntegratorOptions::LinearSolver::reduced_direct, "bdf red.direct", direct_wall);
   const auto dense = run(IntegratorOptions::LinearSolver::dense, "bdf dense", dense_wall);
   const double difference = relative_error(reduced, dense);
-  std::printf("[ compare  ] %d DOF: reduced vs dense relative difference %.3e; dense / reduced wall time %.1fx\n",
-              system.size(), difference, dense_wall / reduced_wall);
+  const double direct_difference = relative_error(direct, dense);
+  std::printf("[ compare  ] %d DOF: relative difference to dense: reduced %.3e, reduced_direct %.3e; "
+              "dense / reduced wall time %.1fx, dense / reduced_direct %.1fx\n",
+              system.size(), difference, direct_difference, dense_wall / reduced_wall, dense_wall / direct_wall);
   EXPECT_LT(difference, 100.0 * rtol);
+  EXPECT_LT(direct_difference, 100.0 * rtol);
 }
 
 // the sparse LU path (non-symmetric tangents) agrees with the Cholesky path
@@ -427,9 +433,11 @@ TEST(CvodeIntegrator, DampedGravityDropSettlesOnStaticSolution) {
   integrator.initialize(0.0, zero, zero);
   Eigen::VectorXd u, v;
   const double end = 30.0 / omega;
+  const auto start = std::chrono::steady_clock::now();
   integrator.solution_at(end, u, v);
+  const double wall = seconds_since(start);
   const double error = (u - expected).lpNorm<Eigen::Infinity>() / expected.lpNorm<Eigen::Infinity>();
-  print_stats("gravity drop", integrator.stats(), 0.0);
+  print_stats("gravity drop", integrator.stats(), wall);
   std::printf("[ static   ] after %.2f s (%.0f / omega_1): |u - u_static| / |u_static| = %.3e, |v| = %.3e cm/s\n",
               end, end * omega, error, v.lpNorm<Eigen::Infinity>());
   EXPECT_LT(error, 1e-6);

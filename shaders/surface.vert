@@ -1,0 +1,24 @@
+// Surfaces (muscle, props, arrows, ground): world-space position and normal
+// for Blinn-Phong shading, and the position in the key light's shadow map.
+#version 330 core
+
+layout(location = 0) in vec3 a_position;  // world, cm
+layout(location = 1) in vec3 a_normal;    // world, any length
+
+uniform mat4 u_view_projection;        // world -> camera clip space
+uniform mat4 u_shadow_matrix;          // world -> shadow map texture coordinates in [0, 1]^3
+uniform float u_shadow_normal_offset;  // cm: the shadow lookup point moves this far along the normal
+
+out vec3 v_position;
+out vec3 v_normal;
+out vec3 v_shadow_coord;
+
+void main() {
+  float normal_length = length(a_normal);
+  vec3 unit_normal = normal_length > 0.0 ? a_normal / normal_length : vec3(0.0);
+  v_position = a_position;
+  v_normal = unit_normal;
+  // an orthographic light: w stays 1, no division needed
+  v_shadow_coord = (u_shadow_matrix * vec4(a_position + u_shadow_normal_offset * unit_normal, 1.0)).xyz;
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+}

@@ -1,0 +1,108 @@
+#include "app/frame_assembly.hpp"
+
+#include <Eigen/Geometry>
+
+#include "embed/vertex_normals.hpp"
+#include "fem/hex20.hpp"
+
+namespace myofem::app {
+
+namespace {
+
+Eigen::Vector3f to_float(const Eigen::Vector3d& v) { return v.cast<float>(); }
+
+/// A rotation taking `up` to +z (the renderer's up; its ground is z = const).
+Eigen::Matrix3d rotation_to_z_up(const Eigen::Vector3d& up) {
+  return Eigen::Quaterniond::FromTwoVectors(up.normalized(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+}  // namespace
+
+FrameAssembly::FrameAssembly(const scene::Scene& scene, const scene::Model& model)
+    : m_scene(scene), m_model(model), m_system(model.system()), m_to_render(rotation_to_z_up(scene.camera.up)) {
+  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+    const auto& spec = scene.surfaces[i];
+    Surface surface;
+    surface.spec_index = i;
+    surface.mesh = embed::load_surface(spec.file, spec.scale);
+    surface.embedded = spec.embedded;
+    if (spec.embedded)
+      surface.embedding = embed::SurfaceEmbedding::embed(scene.mesh, surface.mesh, spec.tolerance, spec.file);
+    surface.triangles.assign(surface.mesh.triangles.data(), surface.mesh.triangles.data() + surface.mesh.triangles.size());
+    if (!spec.embedded) surface.rest = draw(surface, surface.mesh.vertices);
+    m_surfaces.push_back(std::move(surface));
+  }
+}
+
+render::SurfaceMesh FrameAssembly::draw(const Surface& surface, const embed::SurfaceVertices& vertices) const {
+  const auto& spec = m_scene.surfaces[surface.spec_index];
+  const auto normals = embed::vertex_normals(vertices, surface.mesh.triangles);
+  render::SurfaceMesh out;
+  out.positions.resize(vertices.rows());
+  out.normals.resize(vertices.rows());
+  for (Eigen::Index i = 0; i < vertices.rows(); ++i) {
+    out.positions[i] = to_float(m_to_render * vertices.row(i).transpose());
+    out.normals[i] = to_float(m_to_render * normals.row(i).transpose());
+  }
+  out.triangles = surface.triangles;
+  out.color = spec.color.cast<float>();
+  out.specular = static_cast<float>(spec.specular);
+  return out;
+}
+
+render::Frame FrameAssembly::frame(double time, const Eigen::VectorXd& displacement,
+                                   const Eigen::VectorXd& velocity) const {
+  const auto& r = m_scene.render;
+  render::Frame frame;
+  const auto& camera = m_scene.camera;
+  frame.camera.eye = m_to_render * camera.eye;
+  frame.camera.target = m_to_render * camera.target;
+  frame.camera.up = Eigen::Vector3d::UnitZ();
+  frame.camera.fov_y_deg = camera.fov_deg;
+  if (!m_scene.lights.empty()) {
+    frame.lights.clear();
+    for (const auto& light : m_scene.lights)
+      frame.lights.push_back({m_to_render * light.direction, light.color, light.intensity, light.shadow});
+  }
+  frame.background = r.background.cast<float>();
+  frame.ground = r.ground;
+  frame.ground_height = static_cast<float>(r.ground_height);
+  frame.ground_color = r.ground_color.cast<float>();
+
+  // current node positions
+  const Eigen::VectorXd x = m_system.positions(displacement);
+  const int num_nodes = m_scene.mesh.num_nodes();
+  const Eigen::Map<const embed::SurfaceVertices> nodes(x.data(), num_nodes, 3);
+
+  for (const auto& surface : m_surfaces)
+    frame.meshes.push_back(surface.embedded ? draw(surface, surface.embedding.deform(nodes)) : surface.rest);
+
+  // the paper's arrows: direction of the applied nodal force, fixed length or scaled
+  if (r.arrows) {
+    const Eigen::VectorXd forces = m_system.applied_forces(time, displacement, velocity);
+    double largest = 0.0;
+    for (int n = 0; n < num_nodes; ++n) largest = std::max(largest, forces.segment<3>(3 * n).norm());
+    for (int n = 0; n < num_nodes; ++n) {
+      const Eigen::Vector3d f = forces.segment<3>(3 * n);
+      if (f.norm() <= 1e-9 * largest || f.norm() == 0.0) continue;
+      const Eigen::Vector3d arrow = r.arrow_scale > 0.0 ? Eigen::Vector3d(r.arrow_scale * f) : Eigen::Vector3d(r.arrow_length * f.normalized());
+      frame.arrows.push_back({to_float(m_to_render * nodes.row(n).transpose()), to_float(m_to_render * arrow)});
+    }
+    frame.arrow_color = r.arrow_color.cast<float>();
+    frame.arrow_radius = static_cast<float>(r.arrow_radius);
+  }
+
+  // FEM wireframe: every element edge as its two halves through the mid node
+  if (r.wireframe) {
+    const auto& elements = m_scene.mesh.elements;
+    for (int e = 0; e < m_scene.mesh.num_elements(); ++e)
+      for (const auto& edge : fem::hex20::edges)
+        for (auto [a, b] : {std::pair{edge.first, edge.mid}, std::pair{edge.mid, edge.second}})
+          frame.wireframe_lines.emplace_back(to_float(m_to_render * nodes.row(elements(e, a)).transpose()),
+                                             to_float(m_to_render * nodes.row(elements(e, b)).transpose()));
+    frame.wireframe_color = r.wireframe_color.cast<float>();
+  }
+  return frame;
+}
+
+}  // namespace myofem::app

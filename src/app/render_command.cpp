@@ -1,0 +1,166 @@
+#include "app/render_command.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+
+#include "app/frame_assembly.hpp"
+#include "render/frame_writer.hpp"
+#include "render/renderer.hpp"
+#include "scene/model.hpp"
+#include "scene/scene.hpp"
+#include "solve/trajectory.hpp"
+#include "util/errors.hpp"
+
+namespace myofem::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FrameRange {
+  long first;
+  long end;  // exclusive
+};
+
+FrameRange parse_range(const std::string& text, long num_frames, const std::string& scene_path) {
+  if (text.empty()) return {0, num_frames};
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex("([0-9]+):([0-9]+)")))
+    throw InputError("--frames", 0, "expected A:B (first frame, one past the last), got '" + text + "'");
+  const long first = std::stol(m[1]), end = std::stol(m[2]);
+  if (first >= end) throw InputError("--frames", 0, "the range " + text + " is empty");
+  if (end > num_frames)
+    throw InputError(scene_path, 0, "--frames " + text + ": the clip has " + std::to_string(num_frames) + " frames");
+  return {first, end};
+}
+
+void parse_size(const std::string& text, scene::RenderSpec& spec) {
+  if (text.empty()) return;
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex("([0-9]{1,5})x([0-9]{1,5})")))
+    throw InputError("--size", 0, "expected WxH, got '" + text + "'");
+  const int width = std::stoi(m[1]), height = std::stoi(m[2]);
+  if (width < 2 || height < 2 || width > 8192 || height > 8192)
+    throw InputError("--size", 0, "width and height must lie in 2..8192");
+  spec.width = width;
+  spec.height = height;
+}
+
+std::string frame_name(long index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04ld.png", index);
+  return name;
+}
+
+bool have_program(const char* name) {
+  return std::system((std::string("command -v ") + name + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+void encode_movie(const RenderRequest& request, const scene::RenderSpec& spec, const FrameRange& range,
+                  std::ostream& log) {
+  if (!have_program("ffmpeg")) {
+    log << "warning: ffmpeg is not installed, so no movie was made (the frames are in " << request.output_dir
+        << "); install it with: apt-get install ffmpeg\n";
+    return;
+  }
+  // H.264 needs even sizes: pad by one pixel where odd; write, then rename
+  const fs::path movie(request.movie);
+  const fs::path temporary = movie.parent_path() / ("." + movie.filename().string() + ".tmp.mp4");
+  char fps[32];
+  std::snprintf(fps, sizeof fps, "%.9g", spec.fps);
+  const std::string command = "ffmpeg -y -loglevel error -framerate " + std::string(fps) + " -start_number " +
+                              std::to_string(range.first) + " -i '" + (fs::path(request.output_dir) / "frame_%04d.png").string() +
+                              "' -frames:v " + std::to_string(range.end - range.first) +
+                              " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt yuv420p '" +
+                              temporary.string() + "'";
+  if (std::system(command.c_str()) != 0) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw InputError(request.movie, 0, "ffmpeg failed to encode the movie");
+  }
+  fs::rename(temporary, movie);
+  log << "wrote " << request.movie << "\n";
+}
+
+class Progress {
+ public:
+  Progress(long total, std::ostream& log) : m_total(total), m_log(log), m_terminal(::isatty(STDERR_FILENO) != 0) {}
+  void frame_done(long done, long index, double time) {
+    if (m_terminal) {
+      const int width = 40, filled = static_cast<int>(width * done / m_total);
+      m_log << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/" << m_total
+            << (done == m_total ? "\n" : "") << std::flush;
+    } else {
+      char line[96];
+      std::snprintf(line, sizeof line, "frame %ld (%ld/%ld) t = %.4f s\n", index, done, m_total, time);
+      m_log << line;
+    }
+  }
+
+ private:
+  long m_total;
+  std::ostream& m_log;
+  bool m_terminal;
+};
+
+}  // namespace
+
+void run_render(const RenderRequest& request, std::ostream& log) {
+  scene::Scene scene = scene::load_scene(request.scene_path);
+  parse_size(request.size, scene.render);
+  const auto& spec = scene.render;
+  const double frame_interval = 1.0 / spec.fps;
+  const long num_frames = static_cast<long>(std::floor(scene.simulation.duration * spec.fps * (1.0 + 1e-12))) + 1;
+  const FrameRange range = parse_range(request.frames, num_frames, request.scene_path);
+
+  std::error_code ec;
+  fs::create_directories(request.output_dir, ec);
+  if (!fs::is_directory(request.output_dir)) throw InputError(request.output_dir, 0, "cannot create the output directory");
+
+  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+  const FrameAssembly assembly(scene, model);
+  render::Renderer renderer(spec.width, spec.height, std::string(MYOFEM_SOURCE_DIR) + "/shaders", spec.msaa);
+  render::FrameWriter writer;
+  Progress progress(range.end - range.first, log);
+
+  const solve::MuscleSystem system = model.system();
+  solve::IntegratorOptions options;
+  options.method = scene.simulation.method == "adams" ? solve::IntegratorOptions::Method::adams
+                                                      : solve::IntegratorOptions::Method::bdf;
+  options.linear_solver = scene.simulation.linear_solver == "dense" ? solve::IntegratorOptions::LinearSolver::dense
+                                                                    : solve::IntegratorOptions::LinearSolver::reduced;
+  options.rtol = scene.simulation.rtol;
+  options.atol = scene.simulation.atol;
+  options.max_step = scene.simulation.max_step;
+  options.max_num_steps = scene.simulation.max_num_steps;
+
+  long index = 0;
+  const double last_time = (range.end - 1) * frame_interval;
+  try {
+    const auto stats = solve::integrate_trajectory(
+        system, options, scene.simulation.duration, frame_interval,
+        [&](double time, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+          const long frame = index++;
+          if (frame < range.first || frame >= range.end) return;
+          writer.submit(renderer.render(assembly.frame(time, u, v)), (fs::path(request.output_dir) / frame_name(frame)).string());
+          progress.frame_done(frame - range.first + 1, frame, time);
+        },
+        last_time);
+    if (request.print_stats)
+      log << "cvode: steps " << stats.steps << ", rhs evaluations " << stats.rhs_evals << ", factorizations "
+          << stats.factorizations << "\n";
+  } catch (const SolverError&) {
+    writer.finish();  // the frames before the failure stay, whole
+    throw;
+  }
+  writer.finish();
+  log << "wrote " << (range.end - range.first) << " frames to " << request.output_dir << "\n";
+  if (!request.movie.empty()) encode_movie(request, spec, range, log);
+}
+
+}  // namespace myofem::app

@@ -1,0 +1,96 @@
+#include "embed/surface_mesh.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+#include "util/errors.hpp"
+
+namespace myofem::embed {
+
+namespace {
+
+// what assimp removes before welding: everything but positions and faces
+constexpr int removed_components = aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                   aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                   aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                   aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS;
+
+constexpr unsigned int import_flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                      aiProcess_PreTransformVertices | aiProcess_RemoveComponent;
+
+}  // namespace
+
+TriangleMesh load_surface(const std::string& path, double scale) {
+  if (!(scale > 0.0)) throw std::invalid_argument("load_surface: scale must be > 0");
+
+  // assimp's message for a missing file is vague; say it plainly
+  {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error))
+      throw InputError(path, 0, "cannot read the surface: it is a directory");
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw InputError(path, 0, "cannot read the surface file");
+  }
+
+  Assimp::Importer importer;
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, removed_components);
+  const aiScene* scene = importer.ReadFile(path, import_flags);
+  if (scene == nullptr) {
+    std::string message = importer.GetErrorString();
+    while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+      message.pop_back();
+    throw InputError(path, 0, "assimp cannot import the surface: " + message);
+  }
+  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0)
+    throw InputError(path, 0, "assimp imported the surface incompletely");
+
+  // count what will be kept: every vertex, and faces with three corners
+  std::size_t num_vertices = 0;
+  std::size_t num_triangles = 0;
+  for (unsigned int m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    num_vertices += mesh->mNumVertices;
+    for (unsigned int f = 0; f < mesh->mNumFaces; ++f)
+      if (mesh->mFaces[f].mNumIndices == 3) ++num_triangles;
+  }
+  if (num_triangles == 0) throw InputError(path, 0, "the surface has no triangles");
+
+  // append the meshes in assimp's order, offsetting their indices
+  TriangleMesh out;
+  out.name = std::filesystem::path(path).filename().string();
+  out.vertices.resize(static_cast<Eigen::Index>(num_vertices), 3);
+  out.triangles.resize(static_cast<Eigen::Index>(num_triangles), 3);
+  Eigen::Index vertex_row = 0;
+  Eigen::Index triangle_row = 0;
+  for (unsigned int m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    const int offset = static_cast<int>(vertex_row);
+    for (unsigned int v = 0; v < mesh->mNumVertices; ++v, ++vertex_row) {
+      const aiVector3D& p = mesh->mVertices[v];
+      out.vertices.row(vertex_row) << scale * p.x, scale * p.y, scale * p.z;
+    }
+    for (unsigned int f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      for (int k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          throw InputError(path, 0, "a triangle of the surface refers to a missing vertex");
+        out.triangles(triangle_row, k) = offset + static_cast<int>(face.mIndices[k]);
+      }
+      ++triangle_row;
+    }
+  }
+  if (!out.vertices.allFinite())
+    throw InputError(path, 0, "the surface has a vertex that is not a finite number");
+  return out;
+}
+
+}  // namespace myofem::embed

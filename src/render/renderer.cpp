@@ -1,0 +1,756 @@
+#include "render/renderer.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "render/arrow_mesh.hpp"
+#include "render/gl_handles.hpp"
+#include "render/osmesa_context.hpp"
+#include "render/render_error.hpp"
+#include "render/shader_program.hpp"
+#include "render/transforms.hpp"
+
+namespace myofem::render {
+
+namespace {
+
+// interleaved vertex: position (3 floats, cm), normal (3 floats)
+constexpr int floats_per_vertex = 6;
+constexpr float surface_shininess = 48.0f;
+// shadow acne guards: slope-scaled depth offset in the shadow pass, and the
+// receiver's lookup point moved this many shadow texels along its normal
+constexpr float shadow_offset_factor = 2.0f;
+constexpr float shadow_offset_units = 4.0f;
+constexpr float shadow_normal_offset_texels = 1.5f;
+constexpr int num_shadow_taps = 4;
+// the ground fades to the background between these multiples of the scene radius
+constexpr float ground_fade_start = 4.0f;
+constexpr float ground_fade_end = 12.0f;
+// the part of the ground that may be in shadow is widened by this fraction (the PCF kernel's reach)
+constexpr double shadow_reach_margin = 0.05;
+
+// what one glDrawElements call of the colour pass draws
+enum class DrawKind {
+  surface,         // a mesh or the arrows: surface.frag
+  shadowed_ground,  // ground the key light's shadow may reach: ground.frag with shadow taps
+  open_ground,     // ground no shadow reaches: ground.frag without taps
+};
+
+struct DrawItem {
+  std::size_t first_index = 0;
+  std::size_t num_indices = 0;
+  Eigen::Vector3f color = Eigen::Vector3f::Zero();
+  float specular = 0.0f;
+  DrawKind kind = DrawKind::surface;
+};
+
+// the shadow casters' bounding sphere, or a stand-in around the camera target
+struct SceneBounds {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 1.0;
+  double lowest = 0.0;  // smallest z of any caster vertex (+infinity without casters)
+  bool has_casters = false;
+};
+
+// an axis-aligned rectangle of the ground plane, cm
+struct GroundRect {
+  double x0, y0, x1, y1;
+  bool is_empty() const { return !(x1 > x0 && y1 > y0); }
+};
+
+GroundRect intersection(const GroundRect& a, const GroundRect& b) {
+  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+// the lights as the shaders take them
+struct FrameLights {
+  int num_lights = 0;
+  int key_light = -1;  // the light with the shadow map, -1 for none
+  std::array<float, 3 * Renderer::max_lights> toward{};    // unit vectors toward each light
+  std::array<float, 3 * Renderer::max_lights> radiance{};  // linear RGB
+};
+
+FrameLights gather_lights(const std::vector<Light>& frame_lights) {
+  FrameLights lights;
+  lights.num_lights = static_cast<int>(frame_lights.size());
+  for (int light = 0; light < lights.num_lights; ++light) {
+    const Light& source = frame_lights[light];
+    const Eigen::Vector3f toward = (-source.direction.normalized()).cast<float>();
+    const Eigen::Vector3f radiance = (source.intensity * source.color).cast<float>();
+    std::copy(toward.data(), toward.data() + 3, lights.toward.begin() + 3 * light);
+    std::copy(radiance.data(), radiance.data() + 3, lights.radiance.begin() + 3 * light);
+    if (lights.key_light < 0 && source.casts_shadow) lights.key_light = light;
+  }
+  return lights;
+}
+
+// what the colour pass needs of the shadow pass
+struct ShadowSetup {
+  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();  // world -> shadow map texture coordinates
+  float normal_offset = 0.0f;                            // cm
+  int num_taps = 0;                                      // 0: no shadow this frame
+};
+
+struct SurfaceUniforms {
+  GLint view_projection = -1;
+  GLint shadow_matrix = -1;
+  GLint shadow_normal_offset = -1;
+  GLint camera_position = -1;
+  GLint num_lights = -1;
+  GLint light_to = -1;
+  GLint light_radiance = -1;
+  GLint shadow_light = -1;
+  GLint num_shadow_taps = -1;
+  GLint shadow_map = -1;
+  GLint shadow_texel = -1;
+  GLint ambient = -1;
+  GLint albedo = -1;
+  GLint specular = -1;
+  GLint shininess = -1;
+};
+
+struct GroundUniforms {
+  GLint view_projection = -1;
+  GLint shadow_matrix = -1;
+  GLint shadow_normal_offset = -1;
+  GLint num_shadow_taps = -1;
+  GLint shadow_map = -1;
+  GLint shadow_texel = -1;
+  GLint lit_color = -1;
+  GLint shadowed_color = -1;
+  GLint fade = -1;
+  GLint background = -1;
+};
+
+void set_matrix(GLint location, const Eigen::Matrix4d& matrix) {
+  const Eigen::Matrix4f single = matrix.cast<float>();  // column-major, as GL wants
+  glUniformMatrix4fv(location, 1, GL_FALSE, single.data());
+}
+
+void set_vector(GLint location, const Eigen::Vector3f& vector) {
+  glUniform3f(location, vector.x(), vector.y(), vector.z());
+}
+
+// the inverse of shaders/surface.frag's to_display (gamma 2.2)
+Eigen::Vector3f display_to_linear(const Eigen::Vector3f& display) {
+  return display.cwiseMax(0.0f).cwiseMin(1.0f).array().pow(2.2f).matrix();
+}
+
+// shaders/surface.frag's to_display
+Eigen::Vector3f linear_to_display(const Eigen::Vector3f& linear) {
+  return linear.cwiseMax(0.0f).cwiseMin(1.0f).array().pow(1.0f / 2.2f).matrix();
+}
+
+// where on the ground plane z = height the shadow of the sphere (centre,
+// radius) along `direction` can fall: the bounding rectangle of its elliptic
+// shadow, widened by the filter's reach; empty when the light does not shine down
+GroundRect shadow_reach(const Eigen::Vector3d& direction, const SceneBounds& bounds, double height) {
+  const Eigen::Vector3d forward = direction.normalized();
+  if (!bounds.has_casters || forward.z() >= 0.0) return {0.0, 0.0, 0.0, 0.0};
+  const double steps = (height - bounds.centre.z()) / forward.z();
+  const Eigen::Vector3d shadow_centre = bounds.centre + steps * forward;
+  // the ellipse's long half axis is radius / |cos(incidence)|
+  const double half = (1.0 + shadow_reach_margin) * bounds.radius / std::max(-forward.z(), 1e-6);
+  return {shadow_centre.x() - half, shadow_centre.y() - half, shadow_centre.x() + half, shadow_centre.y() + half};
+}
+
+// appends the rectangle as two triangles of normal +z
+void append_ground_rect(const GroundRect& rect, float height, std::vector<float>& vertices,
+                        std::vector<std::uint32_t>& indices) {
+  if (rect.is_empty()) return;
+  const auto base = static_cast<std::uint32_t>(vertices.size() / floats_per_vertex);
+  const double corners[4][2] = {{rect.x0, rect.y0}, {rect.x1, rect.y0}, {rect.x1, rect.y1}, {rect.x0, rect.y1}};
+  for (const auto& corner : corners) {
+    vertices.insert(vertices.end(),
+                    {static_cast<float>(corner[0]), static_cast<float>(corner[1]), height, 0.0f, 0.0f, 1.0f});
+  }
+  indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+}
+
+void check_framebuffer(const char* which) {
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw RenderError(std::string("OpenGL: the ") + which + " framebuffer is incomplete (status " +
+                      std::to_string(status) + ")");
+  }
+}
+
+GlRenderbuffer make_renderbuffer(GLenum format, int samples, int width, int height) {
+  GlRenderbuffer renderbuffer = make_gl_renderbuffer();
+  glBindRenderbuffer(GL_RENDERBUFFER, renderbuffer.get());
+  if (samples > 1) {
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+  } else {
+    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+  }
+  return renderbuffer;
+}
+
+// uploads `data` into `buffer`, growing it (by doubling) only when too small
+template <typename Value>
+void upload(GLenum target, const GlBuffer& buffer, std::size_t& capacity_bytes, const std::vector<Value>& data) {
+  glBindBuffer(target, buffer.get());
+  const std::size_t bytes = data.size() * sizeof(Value);
+  if (bytes > capacity_bytes) {
+    capacity_bytes = std::max(bytes, 2 * capacity_bytes);
+    glBufferData(target, static_cast<GLsizeiptr>(capacity_bytes), nullptr, GL_STREAM_DRAW);
+  }
+  if (bytes > 0) glBufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), data.data());
+}
+
+void validate_mesh(const SurfaceMesh& mesh, std::size_t index) {
+  const std::string which = "mesh " + std::to_string(index) + ": ";
+  if (mesh.normals.size() != mesh.positions.size()) {
+    throw std::invalid_argument(which + std::to_string(mesh.normals.size()) + " normals for " +
+                                std::to_string(mesh.positions.size()) + " positions");
+  }
+  if (mesh.triangles.size() % 3 != 0) {
+    throw std::invalid_argument(which + "triangle index count " + std::to_string(mesh.triangles.size()) +
+                                " is not a multiple of 3");
+  }
+  for (const std::uint32_t vertex : mesh.triangles) {
+    if (vertex >= mesh.positions.size()) {
+      throw std::invalid_argument(which + "triangle index " + std::to_string(vertex) + " out of range (" +
+                                  std::to_string(mesh.positions.size()) + " vertices)");
+    }
+  }
+}
+
+void validate_frame(const Frame& frame) {
+  if (frame.lights.size() > static_cast<std::size_t>(Renderer::max_lights)) {
+    throw std::invalid_argument("frame: " + std::to_string(frame.lights.size()) + " lights, at most " +
+                                std::to_string(Renderer::max_lights));
+  }
+  for (const Light& light : frame.lights) {
+    if (!(light.direction.norm() > 0.0)) throw std::invalid_argument("frame: a light has a zero direction");
+  }
+  for (std::size_t index = 0; index < frame.meshes.size(); ++index) validate_mesh(frame.meshes[index], index);
+  if (!frame.arrows.empty() && !(frame.arrow_radius > 0.0f)) {
+    throw std::invalid_argument("frame: arrow_radius must be positive");
+  }
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  // the context is declared first, so it is destroyed after every GL object
+  OsMesaContext context;
+  int width = 0;
+  int height = 0;
+  int samples = 1;
+
+  ShaderProgram surface_program;
+  ShaderProgram shadow_program;
+  ShaderProgram line_program;
+  ShaderProgram ground_program;
+  SurfaceUniforms surface_uniforms;
+  GroundUniforms ground_uniforms;
+  GLint shadow_light_view_projection = -1;
+  GLint line_view_projection = -1;
+  GLint line_color = -1;
+
+  // the colour pass draws into the multisampled framebuffer, which is
+  // resolved into the single-sample one (with samples == 1 it draws there directly)
+  GlRenderbuffer multisample_color;
+  GlRenderbuffer multisample_depth;
+  GlFramebuffer multisample_framebuffer;
+  GlRenderbuffer resolved_color;
+  GlRenderbuffer resolved_depth;
+  GlFramebuffer resolved_framebuffer;
+
+  GlTexture shadow_depth;
+  GlFramebuffer shadow_framebuffer;
+
+  // geometry, re-filled every frame into buffers that only grow
+  GlVertexArray surface_vertex_array;
+  GlBuffer surface_vertices;
+  GlBuffer surface_indices;
+  std::size_t surface_vertices_capacity = 0;
+  std::size_t surface_indices_capacity = 0;
+  GlVertexArray line_vertex_array;
+  GlBuffer line_vertices;
+  std::size_t line_vertices_capacity = 0;
+
+  // CPU staging, kept to avoid reallocating every frame
+  std::vector<float> vertex_data;
+  std::vector<std::uint32_t> index_data;
+  std::vector<float> line_data;
+  std::vector<DrawItem> draws;
+  std::size_t num_caster_indices = 0;  ///< the casters' indices come first in index_data
+  std::vector<std::uint8_t> readback;
+
+  Impl(int width_, int height_, const std::string& shader_dir, int msaa_samples);
+  ~Impl() {
+    // the GL objects below must be deleted in this context, not in whichever is current
+    if (!context.is_current()) {
+      try {
+        context.make_current();
+      } catch (...) {
+        // nothing more can be done in a destructor; the context goes with its objects
+      }
+    }
+  }
+
+  void create_framebuffers();
+  void create_shadow_map();
+  void create_vertex_arrays();
+  void append_mesh(const SurfaceMesh& mesh);
+  SceneBounds append_casters(const Frame& frame);
+  void append_ground(const Frame& frame, const SceneBounds& bounds, int key_light);
+  ShadowSetup draw_shadow_map(const Frame& frame, const SceneBounds& bounds, int key_light);
+  void draw_surfaces(const Frame& frame, const Eigen::Matrix4d& camera_matrix, const FrameLights& lights,
+                     const ShadowSetup& shadow);
+  void draw_ground(const Frame& frame, const Eigen::Matrix4d& camera_matrix, const SceneBounds& bounds,
+                   const FrameLights& lights, const ShadowSetup& shadow);
+  void read_image(RgbImage& image);
+  void draw(const Frame& frame, RgbImage& image);
+};
+
+Renderer::Impl::Impl(int width_, int height_, const std::string& shader_dir, int msaa_samples)
+    : context(),
+      width(width_),
+      height(height_),
+      samples(std::max(1, msaa_samples)),
+      surface_program(shader_dir + "/surface.vert", shader_dir + "/surface.frag"),
+      shadow_program(shader_dir + "/shadow.vert", shader_dir + "/shadow.frag"),
+      line_program(shader_dir + "/line.vert", shader_dir + "/line.frag"),
+      ground_program(shader_dir + "/surface.vert", shader_dir + "/ground.frag") {
+  GLint max_size = 0;
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  if (width > max_size || height > max_size) {
+    throw std::invalid_argument("renderer: image size " + std::to_string(width) + "x" + std::to_string(height) +
+                                " exceeds GL's limit of " + std::to_string(max_size));
+  }
+  if (samples > max_samples) {
+    throw std::invalid_argument("renderer: " + std::to_string(samples) + " MSAA samples requested, GL allows " +
+                                std::to_string(max_samples));
+  }
+
+  // uniform locations, looked up once
+  SurfaceUniforms& uniforms = surface_uniforms;
+  const ShaderProgram& surface = surface_program;
+  uniforms.view_projection = surface.uniform_location("u_view_projection");
+  uniforms.shadow_matrix = surface.uniform_location("u_shadow_matrix");
+  uniforms.shadow_normal_offset = surface.uniform_location("u_shadow_normal_offset");
+  uniforms.camera_position = surface.uniform_location("u_camera_position");
+  uniforms.num_lights = surface.uniform_location("u_num_lights");
+  uniforms.light_to = surface.uniform_location("u_light_to");
+  uniforms.light_radiance = surface.uniform_location("u_light_radiance");
+  uniforms.shadow_light = surface.uniform_location("u_shadow_light");
+  uniforms.num_shadow_taps = surface.uniform_location("u_num_shadow_taps");
+  uniforms.shadow_map = surface.uniform_location("u_shadow_map");
+  uniforms.shadow_texel = surface.uniform_location("u_shadow_texel");
+  uniforms.ambient = surface.uniform_location("u_ambient");
+  uniforms.albedo = surface.uniform_location("u_albedo");
+  uniforms.specular = surface.uniform_location("u_specular");
+  uniforms.shininess = surface.uniform_location("u_shininess");
+  GroundUniforms& ground = ground_uniforms;
+  ground.view_projection = ground_program.uniform_location("u_view_projection");
+  ground.shadow_matrix = ground_program.uniform_location("u_shadow_matrix");
+  ground.shadow_normal_offset = ground_program.uniform_location("u_shadow_normal_offset");
+  ground.num_shadow_taps = ground_program.uniform_location("u_num_shadow_taps");
+  ground.shadow_map = ground_program.uniform_location("u_shadow_map");
+  ground.shadow_texel = ground_program.uniform_location("u_shadow_texel");
+  ground.lit_color = ground_program.uniform_location("u_lit_color");
+  ground.shadowed_color = ground_program.uniform_location("u_shadowed_color");
+  ground.fade = ground_program.uniform_location("u_fade");
+  ground.background = ground_program.uniform_location("u_background");
+  shadow_light_view_projection = shadow_program.uniform_location("u_light_view_projection");
+  line_view_projection = line_program.uniform_location("u_view_projection");
+  line_color = line_program.uniform_location("u_color");
+
+  create_framebuffers();
+  create_shadow_map();
+  create_vertex_arrays();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  check_gl("setting up the renderer");
+}
+
+void Renderer::Impl::create_framebuffers() {
+  resolved_color = make_renderbuffer(GL_RGBA8, 1, width, height);
+  resolved_framebuffer = make_gl_framebuffer();
+  glBindFramebuffer(GL_FRAMEBUFFER, resolved_framebuffer.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_color.get());
+  if (samples == 1) {
+    resolved_depth = make_renderbuffer(GL_DEPTH_COMPONENT24, 1, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, resolved_depth.get());
+  }
+  check_framebuffer("resolve");
+  if (samples == 1) return;
+
+  multisample_color = make_renderbuffer(GL_RGBA8, samples, width, height);
+  multisample_depth = make_renderbuffer(GL_DEPTH_COMPONENT24, samples, width, height);
+  multisample_framebuffer = make_gl_framebuffer();
+  glBindFramebuffer(GL_FRAMEBUFFER, multisample_framebuffer.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, multisample_color.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, multisample_depth.get());
+  check_framebuffer("multisample");
+}
+
+void Renderer::Impl::create_shadow_map() {
+  shadow_depth = make_gl_texture();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow_depth.get());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, shadow_map_size, shadow_map_size, 0, GL_DEPTH_COMPONENT,
+               GL_UNSIGNED_INT, nullptr);
+  // hardware depth compare with bilinear filtering: each lookup is a 2 x 2 PCF
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  // outside the map nothing casts a shadow: the border is at the far plane
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+  const GLfloat far_border[] = {1.0f, 1.0f, 1.0f, 1.0f};
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, far_border);
+
+  shadow_framebuffer = make_gl_framebuffer();
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffer.get());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_depth.get(), 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  check_framebuffer("shadow map");
+}
+
+void Renderer::Impl::create_vertex_arrays() {
+  surface_vertex_array = make_gl_vertex_array();
+  surface_vertices = make_gl_buffer();
+  surface_indices = make_gl_buffer();
+  glBindVertexArray(surface_vertex_array.get());
+  glBindBuffer(GL_ARRAY_BUFFER, surface_vertices.get());
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, surface_indices.get());
+  const GLsizei stride = floats_per_vertex * sizeof(float);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(3 * sizeof(float)));
+
+  line_vertex_array = make_gl_vertex_array();
+  line_vertices = make_gl_buffer();
+  glBindVertexArray(line_vertex_array.get());
+  glBindBuffer(GL_ARRAY_BUFFER, line_vertices.get());
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  glBindVertexArray(0);
+}
+
+void Renderer::Impl::append_mesh(const SurfaceMesh& mesh) {
+  const auto base = static_cast<std::uint32_t>(vertex_data.size() / floats_per_vertex);
+  for (std::size_t vertex = 0; vertex < mesh.positions.size(); ++vertex) {
+    const Eigen::Vector3f& position = mesh.positions[vertex];
+    const Eigen::Vector3f& normal = mesh.normals[vertex];
+    vertex_data.insert(vertex_data.end(),
+                       {position.x(), position.y(), position.z(), normal.x(), normal.y(), normal.z()});
+  }
+  DrawItem item;
+  item.first_index = index_data.size();
+  item.num_indices = mesh.triangles.size();
+  item.color = mesh.color;
+  item.specular = mesh.specular;
+  // wind every triangle counter-clockwise seen from the side its vertex normals
+  // point to, so back faces can be culled (llvmpipe shades occluded fragments
+  // too when multisampling, so culling halves the shading of closed surfaces)
+  for (std::size_t corner = 0; corner < mesh.triangles.size(); corner += 3) {
+    const std::uint32_t a = mesh.triangles[corner];
+    std::uint32_t b = mesh.triangles[corner + 1];
+    std::uint32_t c = mesh.triangles[corner + 2];
+    const Eigen::Vector3f face_normal =
+        (mesh.positions[b] - mesh.positions[a]).cross(mesh.positions[c] - mesh.positions[a]);
+    if (face_normal.dot(mesh.normals[a] + mesh.normals[b] + mesh.normals[c]) < 0.0f) std::swap(b, c);
+    index_data.insert(index_data.end(), {base + a, base + b, base + c});
+  }
+  if (item.num_indices > 0) draws.push_back(item);
+}
+
+SceneBounds Renderer::Impl::append_casters(const Frame& frame) {
+  vertex_data.clear();
+  index_data.clear();
+  draws.clear();
+  for (const SurfaceMesh& mesh : frame.meshes) append_mesh(mesh);
+  if (!frame.arrows.empty()) append_mesh(build_arrow_mesh(frame.arrows, frame.arrow_radius, frame.arrow_color));
+  num_caster_indices = index_data.size();
+
+  // bounding sphere: the box's centre and half diagonal
+  Eigen::AlignedBox3d box;
+  for (std::size_t offset = 0; offset < vertex_data.size(); offset += floats_per_vertex) {
+    box.extend(Eigen::Vector3d(vertex_data[offset], vertex_data[offset + 1], vertex_data[offset + 2]));
+  }
+  SceneBounds bounds;
+  bounds.has_casters = num_caster_indices > 0 && !box.isEmpty();
+  if (bounds.has_casters) {
+    bounds.centre = box.center();
+    bounds.radius = std::max(0.5 * box.diagonal().norm(), 1e-3);
+    bounds.lowest = box.min().z();
+  } else {
+    bounds.centre = frame.camera.target;
+    bounds.radius = std::max(0.25 * (frame.camera.eye - frame.camera.target).norm(), 1e-3);
+    bounds.lowest = std::numeric_limits<double>::infinity();
+  }
+  return bounds;
+}
+
+void Renderer::Impl::append_ground(const Frame& frame, const SceneBounds& bounds, int key_light) {
+  // the plane within the far plane of the eye and within the fade radius of
+  // the scene (beyond it the ground is the background colour): the part the
+  // key light's shadow may reach, and the rest in up to four strips around it
+  const double far_reach = frame.camera.far_plane;
+  const double fade_reach = ground_fade_end * bounds.radius;
+  const Eigen::Vector3d& eye = frame.camera.eye;
+  const Eigen::Vector3d& centre = bounds.centre;
+  const GroundRect whole = intersection({eye.x() - far_reach, eye.y() - far_reach, eye.x() + far_reach, eye.y() + far_reach},
+                                        {centre.x() - fade_reach, centre.y() - fade_reach, centre.x() + fade_reach,
+                                         centre.y() + fade_reach});
+  if (whole.is_empty()) return;
+  GroundRect reach{0.0, 0.0, 0.0, 0.0};
+  if (key_light >= 0) reach = intersection(shadow_reach(frame.lights[key_light].direction, bounds, frame.ground_height), whole);
+  const float height = frame.ground_height;
+
+  DrawItem shadowed;
+  shadowed.kind = DrawKind::shadowed_ground;
+  shadowed.first_index = index_data.size();
+  append_ground_rect(reach, height, vertex_data, index_data);
+  shadowed.num_indices = index_data.size() - shadowed.first_index;
+  if (shadowed.num_indices > 0) draws.push_back(shadowed);
+
+  DrawItem open;
+  open.kind = DrawKind::open_ground;
+  open.first_index = index_data.size();
+  if (reach.is_empty()) {
+    append_ground_rect(whole, height, vertex_data, index_data);
+  } else {
+    append_ground_rect({whole.x0, whole.y0, whole.x1, reach.y0}, height, vertex_data, index_data);
+    append_ground_rect({whole.x0, reach.y1, whole.x1, whole.y1}, height, vertex_data, index_data);
+    append_ground_rect({whole.x0, reach.y0, reach.x0, reach.y1}, height, vertex_data, index_data);
+    append_ground_rect({reach.x1, reach.y0, whole.x1, reach.y1}, height, vertex_data, index_data);
+  }
+  open.num_indices = index_data.size() - open.first_index;
+  if (open.num_indices > 0) draws.push_back(open);
+}
+
+ShadowSetup Renderer::Impl::draw_shadow_map(const Frame& frame, const SceneBounds& bounds, int key_light) {
+  ShadowSetup shadow;
+  if (key_light < 0) return shadow;
+  const Eigen::Matrix4d light_matrix =
+      shadow_view_projection(frame.lights[key_light].direction, bounds.centre, bounds.radius);
+  // clip space [-1, 1] -> texture space [0, 1]
+  Eigen::Matrix4d to_texture = Eigen::Matrix4d::Identity();
+  to_texture.topLeftCorner<3, 3>() *= 0.5;
+  to_texture.topRightCorner<3, 1>().setConstant(0.5);
+  shadow.matrix = to_texture * light_matrix;
+  shadow.normal_offset = static_cast<float>(shadow_normal_offset_texels * 2.0 * bounds.radius / shadow_map_size);
+  shadow.num_taps = num_shadow_taps;
+
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffer.get());
+  glViewport(0, 0, shadow_map_size, shadow_map_size);
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_CULL_FACE);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(shadow_offset_factor, shadow_offset_units);
+  shadow_program.use();
+  set_matrix(shadow_light_view_projection, light_matrix);
+  glBindVertexArray(surface_vertex_array.get());
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(num_caster_indices), GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  return shadow;
+}
+
+void Renderer::Impl::draw_surfaces(const Frame& frame, const Eigen::Matrix4d& camera_matrix,
+                                   const FrameLights& lights, const ShadowSetup& shadow) {
+  const SurfaceUniforms& uniforms = surface_uniforms;
+  surface_program.use();
+  set_matrix(uniforms.view_projection, camera_matrix);
+  set_matrix(uniforms.shadow_matrix, shadow.matrix);
+  glUniform1f(uniforms.shadow_normal_offset, shadow.normal_offset);
+  set_vector(uniforms.camera_position, frame.camera.eye.cast<float>());
+  glUniform1i(uniforms.num_lights, lights.num_lights);
+  glUniform3fv(uniforms.light_to, max_lights, lights.toward.data());
+  glUniform3fv(uniforms.light_radiance, max_lights, lights.radiance.data());
+  glUniform1i(uniforms.shadow_light, lights.key_light);
+  glUniform1i(uniforms.num_shadow_taps, shadow.num_taps);
+  glUniform1i(uniforms.shadow_map, 0);
+  glUniform2f(uniforms.shadow_texel, 1.0f / shadow_map_size, 1.0f / shadow_map_size);
+  set_vector(uniforms.ambient, frame.ambient);
+  glUniform1f(uniforms.shininess, surface_shininess);
+  for (const DrawItem& item : draws) {
+    if (item.kind != DrawKind::surface) continue;
+    set_vector(uniforms.albedo, display_to_linear(item.color));
+    glUniform1f(uniforms.specular, item.specular);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(item.num_indices), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(item.first_index * sizeof(std::uint32_t)));
+  }
+}
+
+void Renderer::Impl::draw_ground(const Frame& frame, const Eigen::Matrix4d& camera_matrix, const SceneBounds& bounds,
+                                 const FrameLights& lights, const ShadowSetup& shadow) {
+  // the ground's normal is +z: its lit and shadowed colours are the same everywhere
+  const Eigen::Vector3f albedo = display_to_linear(frame.ground_color);
+  Eigen::Vector3f shadowed = frame.ambient.cwiseProduct(albedo);
+  Eigen::Vector3f lit = shadowed;
+  for (int light = 0; light < lights.num_lights; ++light) {
+    const float cosine = std::max(lights.toward[3 * light + 2], 0.0f);
+    const Eigen::Map<const Eigen::Vector3f> radiance(&lights.radiance[3 * light]);
+    const Eigen::Vector3f term = cosine * radiance.cwiseProduct(albedo);
+    lit += term;
+    if (light != lights.key_light) shadowed += term;
+  }
+  const GroundUniforms& uniforms = ground_uniforms;
+  ground_program.use();
+  set_matrix(uniforms.view_projection, camera_matrix);
+  set_matrix(uniforms.shadow_matrix, shadow.matrix);
+  glUniform1f(uniforms.shadow_normal_offset, shadow.normal_offset);
+  glUniform1i(uniforms.shadow_map, 0);
+  glUniform2f(uniforms.shadow_texel, 1.0f / shadow_map_size, 1.0f / shadow_map_size);
+  set_vector(uniforms.lit_color, linear_to_display(lit));
+  set_vector(uniforms.shadowed_color, linear_to_display(shadowed));
+  const auto radius = static_cast<float>(bounds.radius);
+  glUniform4f(uniforms.fade, static_cast<float>(bounds.centre.x()), static_cast<float>(bounds.centre.y()),
+              ground_fade_start * radius, ground_fade_end * radius);
+  set_vector(uniforms.background, frame.background);
+  for (const DrawItem& item : draws) {
+    if (item.kind == DrawKind::surface) continue;
+    glUniform1i(uniforms.num_shadow_taps, item.kind == DrawKind::shadowed_ground ? shadow.num_taps : 0);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(item.num_indices), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(item.first_index * sizeof(std::uint32_t)));
+  }
+}
+
+void Renderer::Impl::read_image(RgbImage& image) {
+  if (samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, multisample_framebuffer.get());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_framebuffer.get());
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_framebuffer.get());
+  readback.resize(4 * static_cast<std::size_t>(width) * height);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  check_gl("drawing a frame");
+
+  // GL's rows run bottom to top; RgbImage's top to bottom
+  image.width = width;
+  image.height = height;
+  image.pixels.resize(3 * static_cast<std::size_t>(width) * height);
+  for (int row = 0; row < height; ++row) {
+    const std::uint8_t* source = readback.data() + 4 * static_cast<std::size_t>(height - 1 - row) * width;
+    std::uint8_t* target = image.pixels.data() + 3 * static_cast<std::size_t>(row) * width;
+    for (int column = 0; column < width; ++column) {
+      target[3 * column + 0] = source[4 * column + 0];
+      target[3 * column + 1] = source[4 * column + 1];
+      target[3 * column + 2] = source[4 * column + 2];
+    }
+  }
+}
+
+void Renderer::Impl::draw(const Frame& frame, RgbImage& image) {
+  validate_frame(frame);
+  const Eigen::Matrix4d camera_matrix = view_projection(frame.camera, width, height);
+  context.make_current();
+
+  // 1. geometry: meshes and arrows (the shadow casters, first), then the ground and the wireframe
+  FrameLights lights = gather_lights(frame.lights);
+  const SceneBounds bounds = append_casters(frame);
+  if (!bounds.has_casters) lights.key_light = -1;
+  if (frame.ground) append_ground(frame, bounds, lights.key_light);
+  line_data.clear();
+  double lowest = bounds.lowest;
+  for (const auto& [start, end] : frame.wireframe_lines) {
+    line_data.insert(line_data.end(), {start.x(), start.y(), start.z(), end.x(), end.y(), end.z()});
+    lowest = std::min({lowest, static_cast<double>(start.z()), static_cast<double>(end.z())});
+  }
+  // with everything above the ground and the eye too, the ground hides
+  // nothing: it is drawn first without depth test, which llvmpipe's
+  // multisampled path makes much cheaper (no per-sample depth for most pixels)
+  const bool ground_below_all = lowest >= frame.ground_height && frame.camera.eye.z() > frame.ground_height;
+
+  // 2. upload
+  glBindVertexArray(surface_vertex_array.get());
+  upload(GL_ARRAY_BUFFER, surface_vertices, surface_vertices_capacity, vertex_data);
+  upload(GL_ELEMENT_ARRAY_BUFFER, surface_indices, surface_indices_capacity, index_data);
+  if (!line_data.empty()) upload(GL_ARRAY_BUFFER, line_vertices, line_vertices_capacity, line_data);
+
+  // 3. shadow pass
+  glDisable(GL_BLEND);
+  const ShadowSetup shadow = draw_shadow_map(frame, bounds, lights.key_light);
+
+  // 4. colour pass
+  glBindFramebuffer(GL_FRAMEBUFFER, samples > 1 ? multisample_framebuffer.get() : resolved_framebuffer.get());
+  glViewport(0, 0, width, height);
+  glClearColor(frame.background.x(), frame.background.y(), frame.background.z(), 1.0f);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow_depth.get());
+  glBindVertexArray(surface_vertex_array.get());
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  if (frame.ground && ground_below_all) {
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    draw_ground(frame, camera_matrix, bounds, lights, shadow);
+    glDepthMask(GL_TRUE);
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  // surfaces sit a little behind their exact depth, so wireframe lines on them show
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.0f, 1.0f);
+  draw_surfaces(frame, camera_matrix, lights, shadow);
+  if (frame.ground && !ground_below_all) draw_ground(frame, camera_matrix, bounds, lights, shadow);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_CULL_FACE);
+  if (!line_data.empty()) {
+    line_program.use();
+    set_matrix(line_view_projection, camera_matrix);
+    set_vector(line_color, frame.wireframe_color);
+    glBindVertexArray(line_vertex_array.get());
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(line_data.size() / 3));
+  }
+  glBindVertexArray(0);
+
+  // 5. resolve and read back
+  read_image(image);
+}
+
+Renderer::Renderer(int width, int height, const std::string& shader_dir, int msaa_samples) {
+  if (width <= 0 || height <= 0) {
+    throw std::invalid_argument("renderer: image size " + std::to_string(width) + "x" + std::to_string(height) +
+                                " must be positive");
+  }
+  if (msaa_samples < 0) throw std::invalid_argument("renderer: msaa_samples must not be negative");
+  m_impl = std::make_unique<Impl>(width, height, shader_dir, msaa_samples);
+}
+
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+RgbImage Renderer::render(const Frame& frame) {
+  RgbImage image;
+  render(frame, image);
+  return image;
+}
+
+void Renderer::render(const Frame& frame, RgbImage& image) {
+  if (!m_impl) throw std::logic_error("renderer: used after being moved from");
+  m_impl->draw(frame, image);
+}
+
+int Renderer::width() const { return m_impl->width; }
+int Renderer::height() const { return m_impl->height; }
+int Renderer::msaa_samples() const { return m_impl->samples; }
+
+}  // namespace myofem::render
