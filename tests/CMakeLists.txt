@@ -35,6 +35,17 @@ myofem_add_test_binary(test_solve
     solve/test_muscle_system.cpp
   LIBS myofem::scene myofem::solve myofem::fem)
 
+myofem_add_test_binary(test_embed
+  SOURCES embed/test_embedding.cpp embed/test_point_location.cpp embed/test_surface_loading.cpp
+  LIBS myofem::embed myofem::fem)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/test_renderer.cpp)
+  myofem_add_test_binary(test_render
+    SOURCES render/test_renderer.cpp
+    LIBS myofem::render PNG::PNG)
+  target_compile_definitions(test_render PRIVATE MYOFEM_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+endif()
+
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp
   LIBS myofem::scene)

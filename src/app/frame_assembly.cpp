@@ -4,6 +4,7 @@
 
 #include "embed/vertex_normals.hpp"
 #include "fem/hex20.hpp"
+#include "util/errors.hpp"
 
 namespace myofem::app {
 
@@ -26,8 +27,13 @@ FrameAssembly::FrameAssembly(const scene::Scene& scene, const scene::Model& mode
     surface.spec_index = i;
     surface.mesh = embed::load_surface(spec.file, spec.scale);
     surface.embedded = spec.embedded;
-    if (spec.embedded)
-      surface.embedding = embed::SurfaceEmbedding::embed(scene.mesh, surface.mesh, spec.tolerance, spec.file);
+    if (spec.embedded) {
+      try {
+        surface.embedding = embed::SurfaceEmbedding::embed(scene.mesh, surface.mesh, spec.tolerance, spec.file);
+      } catch (const InputError& e) {
+        throw InputError(scene.file, spec.line, e.reason());  // the scene line that asked for it
+      }
+    }
     surface.triangles.assign(surface.mesh.triangles.data(), surface.mesh.triangles.data() + surface.mesh.triangles.size());
     if (!spec.embedded) surface.rest = draw(surface, surface.mesh.vertices);
     m_surfaces.push_back(std::move(surface));

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdlib>
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -673,7 +674,7 @@ void Renderer::Impl::draw(const Frame& frame, RgbImage& image) {
   // with everything above the ground and the eye too, the ground hides
   // nothing: it is drawn first without depth test, which llvmpipe's
   // multisampled path makes much cheaper (no per-sample depth for most pixels)
-  const bool ground_below_all = lowest >= frame.ground_height && frame.camera.eye.z() > frame.ground_height;
+  const bool ground_below_all = !std::getenv("EXP_DEPTH") && lowest >= frame.ground_height && frame.camera.eye.z() > frame.ground_height;
 
   // 2. upload
   glBindVertexArray(surface_vertex_array.get());

@@ -83,7 +83,7 @@ TEST(Scene, ReadsEveryDesignKey) {
 
 TEST(Scene, UnknownKeyNamesKeyAndLine) {
   EXPECT_EQ(error_line(replace(box_scene, "density = 1.04", "density = 1.04\ndensty = 2"), "densty"), 10);
-  EXPECT_EQ(error_line(std::string(box_scene) + "[camera]\nfov = 3\n", "camera"), 25);
+  EXPECT_EQ(error_line(std::string(box_scene) + "[kamera]\nfov = 3\n", "kamera"), 25);
 }
 
 TEST(Scene, ValuesAreChecked) {
