@@ -57,7 +57,9 @@ myofem_add_test_binary(test_app
     app/test_tension_length.cpp
     app/test_quick_release.cpp
     app/test_simulate.cpp
-  LIBS myofem::muscle myofem::util)
+    app/test_render_command.cpp
+  LIBS myofem::muscle myofem::render myofem::util PNG::PNG)
+target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")
 add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)
   target_sources(test_app PRIVATE app/test_ccx_agreement.cpp)

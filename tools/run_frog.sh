@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Sets up (packages + build) and runs the main job. Until the renderer lands
-# this is the frog scene's static solve, written to out/frog_static.csv.
+# Sets up (packages + build) and renders the default frog clip
+# (scenes/frog_sag.toml: the paper's Fig. 15) to out/frog_sag/frame_NNNN.png,
+# and to out/frog_sag.mp4 when ffmpeg is installed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
 mkdir -p out
-echo "myofem: rendering is not built yet; running the frog scene's static solve instead"
-build/src/app/myofem info scenes/frog_static.toml
-build/src/app/myofem static scenes/frog_static.toml --csv out/frog_static.csv
-build/src/app/myofem modes scenes/frog_static.toml --count 8 --csv out/frog_modes.csv
-echo "wrote out/frog_static.csv and out/frog_modes.csv"
+movie=()
+if command -v ffmpeg >/dev/null 2>&1; then
+  movie=(--movie out/frog_sag.mp4)
+else
+  echo "run_frog: ffmpeg is not installed: writing PNG frames only (apt-get install ffmpeg for the movie)"
+fi
+build/src/app/myofem render scenes/frog_sag.toml -o out/frog_sag "${movie[@]}"

@@ -2,13 +2,12 @@
 
 #include <Eigen/Geometry>
 
-#include <cstdlib>
 #include <algorithm>
 #include <array>
-#include <limits>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -18,6 +17,19 @@
 #include "render/render_error.hpp"
 #include "render/shader_program.hpp"
 #include "render/transforms.hpp"
+
+// How the frame is put together, and why (llvmpipe, 2 cores, 4x MSAA):
+// llvmpipe's multisampled path pays per sample for every rasterised fragment
+// (depth, colour, and no early exit for occluded fragments), so only the
+// surfaces, arrows and wireframe go through the multisampled framebuffer, and
+// only within the scissor rectangle that bounds their projection. The
+// background and the ground, which need no antialiasing (the ground's edge
+// fades into the background), are drawn single-sampled into the output
+// framebuffer; the resolve pass (shaders/resolve.*) then averages the samples
+// and composites them over it, in one pass instead of a blit plus a blend.
+// Measured on the bench frame of the report (1280 x 720, ~1000-triangle
+// muscle, 2 props, 56 arrows, wireframe): this halves the frame time against
+// multisampling the whole image and resolving with glBlitFramebuffer.
 
 namespace myofem::render {
 
@@ -35,14 +47,19 @@ constexpr int num_shadow_taps = 4;
 // the ground fades to the background between these multiples of the scene radius
 constexpr float ground_fade_start = 4.0f;
 constexpr float ground_fade_end = 12.0f;
-// the part of the ground that may be in shadow is widened by this fraction (the PCF kernel's reach)
+// the part of the ground that may be in shadow is widened by this fraction (the filter's reach)
 constexpr double shadow_reach_margin = 0.05;
+// pixels added around the geometry's projected bounds (edge antialiasing, line width)
+constexpr int scissor_margin = 2;
+// texture units
+constexpr GLint shadow_map_unit = 0;
+constexpr GLint samples_unit = 1;
 
 // what one glDrawElements call of the colour pass draws
 enum class DrawKind {
-  surface,         // a mesh or the arrows: surface.frag
+  surface,          // a mesh or the arrows: surface.frag
   shadowed_ground,  // ground the key light's shadow may reach: ground.frag with shadow taps
-  open_ground,     // ground no shadow reaches: ground.frag without taps
+  open_ground,      // ground no shadow reaches: ground.frag without taps
 };
 
 struct DrawItem {
@@ -71,27 +88,22 @@ GroundRect intersection(const GroundRect& a, const GroundRect& b) {
   return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
+// a rectangle of pixels in GL's convention (origin bottom left), for glScissor
+struct PixelRect {
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+  bool is_empty() const { return width <= 0 || height <= 0; }
+};
+
 // the lights as the shaders take them
 struct FrameLights {
   int num_lights = 0;
-  int key_light = -1;  // the light with the shadow map, -1 for none
+  int key_light = -1;                                      // the light with the shadow map, -1 for none
   std::array<float, 3 * Renderer::max_lights> toward{};    // unit vectors toward each light
   std::array<float, 3 * Renderer::max_lights> radiance{};  // linear RGB
 };
-
-FrameLights gather_lights(const std::vector<Light>& frame_lights) {
-  FrameLights lights;
-  lights.num_lights = static_cast<int>(frame_lights.size());
-  for (int light = 0; light < lights.num_lights; ++light) {
-    const Light& source = frame_lights[light];
-    const Eigen::Vector3f toward = (-source.direction.normalized()).cast<float>();
-    const Eigen::Vector3f radiance = (source.intensity * source.color).cast<float>();
-    std::copy(toward.data(), toward.data() + 3, lights.toward.begin() + 3 * light);
-    std::copy(radiance.data(), radiance.data() + 3, lights.radiance.begin() + 3 * light);
-    if (lights.key_light < 0 && source.casts_shadow) lights.key_light = light;
-  }
-  return lights;
-}
 
 // what the colour pass needs of the shadow pass
 struct ShadowSetup {
@@ -131,13 +143,18 @@ struct GroundUniforms {
   GLint background = -1;
 };
 
-void set_matrix(GLint location, const Eigen::Matrix4d& matrix) {
-  const Eigen::Matrix4f single = matrix.cast<float>();  // column-major, as GL wants
-  glUniformMatrix4fv(location, 1, GL_FALSE, single.data());
-}
-
-void set_vector(GLint location, const Eigen::Vector3f& vector) {
-  glUniform3f(location, vector.x(), vector.y(), vector.z());
+FrameLights gather_lights(const std::vector<Light>& frame_lights) {
+  FrameLights lights;
+  lights.num_lights = static_cast<int>(frame_lights.size());
+  for (int light = 0; light < lights.num_lights; ++light) {
+    const Light& source = frame_lights[light];
+    const Eigen::Vector3f toward = (-source.direction.normalized()).cast<float>();
+    const Eigen::Vector3f radiance = (source.intensity * source.color).cast<float>();
+    std::copy(toward.data(), toward.data() + 3, lights.toward.begin() + 3 * light);
+    std::copy(radiance.data(), radiance.data() + 3, lights.radiance.begin() + 3 * light);
+    if (lights.key_light < 0 && source.casts_shadow) lights.key_light = light;
+  }
+  return lights;
 }
 
 // the inverse of shaders/surface.frag's to_display (gamma 2.2)
@@ -174,6 +191,62 @@ void append_ground_rect(const GroundRect& rect, float height, std::vector<float>
                     {static_cast<float>(corner[0]), static_cast<float>(corner[1]), height, 0.0f, 0.0f, 1.0f});
   }
   indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+}
+
+// the pixels that the points (3 floats each, `stride` floats apart) can cover,
+// with a margin; the whole image when a point is at or behind the eye
+class PixelBounds {
+ public:
+  PixelBounds(const Eigen::Matrix4d& camera_matrix, int width, int height)
+      : m_matrix(camera_matrix), m_width(width), m_height(height) {}
+
+  void add(const std::vector<float>& points, std::size_t num_points, std::size_t stride) {
+    for (std::size_t point = 0; point < num_points && !m_whole; ++point) {
+      const float* position = points.data() + stride * point;
+      const Eigen::Vector4d clip = m_matrix * Eigen::Vector4d(position[0], position[1], position[2], 1.0);
+      if (!(clip.w() > 1e-9)) {
+        m_whole = true;
+        return;
+      }
+      const double x = 0.5 * (clip.x() / clip.w() + 1.0) * m_width;
+      const double y = 0.5 * (clip.y() / clip.w() + 1.0) * m_height;
+      m_low = m_low.cwiseMin(Eigen::Vector2d(x, y));
+      m_high = m_high.cwiseMax(Eigen::Vector2d(x, y));
+    }
+  }
+  void cover_everything() { m_whole = true; }
+
+  PixelRect rect() const {
+    if (m_whole) return {0, 0, m_width, m_height};
+    if (!(m_high.x() >= m_low.x() && m_high.y() >= m_low.y())) return {};
+    const double x0 = std::clamp(std::floor(m_low.x()) - scissor_margin, 0.0, static_cast<double>(m_width));
+    const double y0 = std::clamp(std::floor(m_low.y()) - scissor_margin, 0.0, static_cast<double>(m_height));
+    const double x1 = std::clamp(std::ceil(m_high.x()) + scissor_margin, 0.0, static_cast<double>(m_width));
+    const double y1 = std::clamp(std::ceil(m_high.y()) + scissor_margin, 0.0, static_cast<double>(m_height));
+    return {static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1 - x0), static_cast<int>(y1 - y0)};
+  }
+
+ private:
+  Eigen::Matrix4d m_matrix;
+  int m_width;
+  int m_height;
+  bool m_whole = false;
+  Eigen::Vector2d m_low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d m_high = Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity());
+};
+
+void set_matrix(GLint location, const Eigen::Matrix4d& matrix) {
+  const Eigen::Matrix4f single = matrix.cast<float>();  // column-major, as GL wants
+  glUniformMatrix4fv(location, 1, GL_FALSE, single.data());
+}
+
+void set_vector(GLint location, const Eigen::Vector3f& vector) {
+  glUniform3f(location, vector.x(), vector.y(), vector.z());
+}
+
+void draw_indexed(const DrawItem& item) {
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(item.num_indices), GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(item.first_index * sizeof(std::uint32_t)));
 }
 
 void check_framebuffer(const char* which) {
@@ -249,23 +322,28 @@ struct Renderer::Impl {
   int samples = 1;
 
   ShaderProgram surface_program;
+  ShaderProgram ground_program;
   ShaderProgram shadow_program;
   ShaderProgram line_program;
-  ShaderProgram ground_program;
+  ShaderProgram resolve_program;
   SurfaceUniforms surface_uniforms;
   GroundUniforms ground_uniforms;
   GLint shadow_light_view_projection = -1;
   GLint line_view_projection = -1;
   GLint line_color = -1;
+  GLint resolve_samples = -1;
+  GLint resolve_num_samples = -1;
 
-  // the colour pass draws into the multisampled framebuffer, which is
-  // resolved into the single-sample one (with samples == 1 it draws there directly)
-  GlRenderbuffer multisample_color;
+  // the output: background and ground are drawn here single-sampled, then the
+  // multisampled surfaces are resolved over them (with samples == 1 everything
+  // is drawn here directly, using its depth buffer)
+  GlRenderbuffer output_color;
+  GlRenderbuffer output_depth;
+  GlFramebuffer output_framebuffer;
+  GlTexture multisample_color;
   GlRenderbuffer multisample_depth;
   GlFramebuffer multisample_framebuffer;
-  GlRenderbuffer resolved_color;
-  GlRenderbuffer resolved_depth;
-  GlFramebuffer resolved_framebuffer;
+  GlVertexArray empty_vertex_array;  // the resolve pass has no vertex attributes
 
   GlTexture shadow_depth;
   GlFramebuffer shadow_framebuffer;
@@ -285,24 +363,27 @@ struct Renderer::Impl {
   std::vector<std::uint32_t> index_data;
   std::vector<float> line_data;
   std::vector<DrawItem> draws;
-  std::size_t num_caster_indices = 0;  ///< the casters' indices come first in index_data
+  std::size_t num_caster_vertices = 0;  // the casters come first in vertex_data ...
+  std::size_t num_caster_indices = 0;   // ... and in index_data
   std::vector<std::uint8_t> readback;
 
   Impl(int width_, int height_, const std::string& shader_dir, int msaa_samples);
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
   ~Impl() {
     // the GL objects below must be deleted in this context, not in whichever is current
-    if (!context.is_current()) {
-      try {
-        context.make_current();
-      } catch (...) {
-        // nothing more can be done in a destructor; the context goes with its objects
-      }
+    try {
+      context.make_current();
+    } catch (...) {
+      // nothing more can be done in a destructor; the context goes with its objects
     }
   }
 
+  void find_uniforms();
   void create_framebuffers();
   void create_shadow_map();
   void create_vertex_arrays();
+
   void append_mesh(const SurfaceMesh& mesh);
   SceneBounds append_casters(const Frame& frame);
   void append_ground(const Frame& frame, const SceneBounds& bounds, int key_light);
@@ -311,6 +392,8 @@ struct Renderer::Impl {
                      const ShadowSetup& shadow);
   void draw_ground(const Frame& frame, const Eigen::Matrix4d& camera_matrix, const SceneBounds& bounds,
                    const FrameLights& lights, const ShadowSetup& shadow);
+  void draw_lines(const Frame& frame, const Eigen::Matrix4d& camera_matrix);
+  void resolve(const PixelRect& rect);
   void read_image(RgbImage& image);
   void draw(const Frame& frame, RgbImage& image);
 };
@@ -321,9 +404,10 @@ Renderer::Impl::Impl(int width_, int height_, const std::string& shader_dir, int
       height(height_),
       samples(std::max(1, msaa_samples)),
       surface_program(shader_dir + "/surface.vert", shader_dir + "/surface.frag"),
+      ground_program(shader_dir + "/surface.vert", shader_dir + "/ground.frag"),
       shadow_program(shader_dir + "/shadow.vert", shader_dir + "/shadow.frag"),
       line_program(shader_dir + "/line.vert", shader_dir + "/line.frag"),
-      ground_program(shader_dir + "/surface.vert", shader_dir + "/ground.frag") {
+      resolve_program(shader_dir + "/resolve.vert", shader_dir + "/resolve.frag") {
   GLint max_size = 0;
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
@@ -336,40 +420,7 @@ Renderer::Impl::Impl(int width_, int height_, const std::string& shader_dir, int
     throw std::invalid_argument("renderer: " + std::to_string(samples) + " MSAA samples requested, GL allows " +
                                 std::to_string(max_samples));
   }
-
-  // uniform locations, looked up once
-  SurfaceUniforms& uniforms = surface_uniforms;
-  const ShaderProgram& surface = surface_program;
-  uniforms.view_projection = surface.uniform_location("u_view_projection");
-  uniforms.shadow_matrix = surface.uniform_location("u_shadow_matrix");
-  uniforms.shadow_normal_offset = surface.uniform_location("u_shadow_normal_offset");
-  uniforms.camera_position = surface.uniform_location("u_camera_position");
-  uniforms.num_lights = surface.uniform_location("u_num_lights");
-  uniforms.light_to = surface.uniform_location("u_light_to");
-  uniforms.light_radiance = surface.uniform_location("u_light_radiance");
-  uniforms.shadow_light = surface.uniform_location("u_shadow_light");
-  uniforms.num_shadow_taps = surface.uniform_location("u_num_shadow_taps");
-  uniforms.shadow_map = surface.uniform_location("u_shadow_map");
-  uniforms.shadow_texel = surface.uniform_location("u_shadow_texel");
-  uniforms.ambient = surface.uniform_location("u_ambient");
-  uniforms.albedo = surface.uniform_location("u_albedo");
-  uniforms.specular = surface.uniform_location("u_specular");
-  uniforms.shininess = surface.uniform_location("u_shininess");
-  GroundUniforms& ground = ground_uniforms;
-  ground.view_projection = ground_program.uniform_location("u_view_projection");
-  ground.shadow_matrix = ground_program.uniform_location("u_shadow_matrix");
-  ground.shadow_normal_offset = ground_program.uniform_location("u_shadow_normal_offset");
-  ground.num_shadow_taps = ground_program.uniform_location("u_num_shadow_taps");
-  ground.shadow_map = ground_program.uniform_location("u_shadow_map");
-  ground.shadow_texel = ground_program.uniform_location("u_shadow_texel");
-  ground.lit_color = ground_program.uniform_location("u_lit_color");
-  ground.shadowed_color = ground_program.uniform_location("u_shadowed_color");
-  ground.fade = ground_program.uniform_location("u_fade");
-  ground.background = ground_program.uniform_location("u_background");
-  shadow_light_view_projection = shadow_program.uniform_location("u_light_view_projection");
-  line_view_projection = line_program.uniform_location("u_view_projection");
-  line_color = line_program.uniform_location("u_color");
-
+  find_uniforms();
   create_framebuffers();
   create_shadow_map();
   create_vertex_arrays();
@@ -377,30 +428,72 @@ Renderer::Impl::Impl(int width_, int height_, const std::string& shader_dir, int
   check_gl("setting up the renderer");
 }
 
+void Renderer::Impl::find_uniforms() {
+  const ShaderProgram& surface = surface_program;
+  SurfaceUniforms& su = surface_uniforms;
+  su.view_projection = surface.uniform_location("u_view_projection");
+  su.shadow_matrix = surface.uniform_location("u_shadow_matrix");
+  su.shadow_normal_offset = surface.uniform_location("u_shadow_normal_offset");
+  su.camera_position = surface.uniform_location("u_camera_position");
+  su.num_lights = surface.uniform_location("u_num_lights");
+  su.light_to = surface.uniform_location("u_light_to");
+  su.light_radiance = surface.uniform_location("u_light_radiance");
+  su.shadow_light = surface.uniform_location("u_shadow_light");
+  su.num_shadow_taps = surface.uniform_location("u_num_shadow_taps");
+  su.shadow_map = surface.uniform_location("u_shadow_map");
+  su.shadow_texel = surface.uniform_location("u_shadow_texel");
+  su.ambient = surface.uniform_location("u_ambient");
+  su.albedo = surface.uniform_location("u_albedo");
+  su.specular = surface.uniform_location("u_specular");
+  su.shininess = surface.uniform_location("u_shininess");
+
+  const ShaderProgram& ground = ground_program;
+  GroundUniforms& gu = ground_uniforms;
+  gu.view_projection = ground.uniform_location("u_view_projection");
+  gu.shadow_matrix = ground.uniform_location("u_shadow_matrix");
+  gu.shadow_normal_offset = ground.uniform_location("u_shadow_normal_offset");
+  gu.num_shadow_taps = ground.uniform_location("u_num_shadow_taps");
+  gu.shadow_map = ground.uniform_location("u_shadow_map");
+  gu.shadow_texel = ground.uniform_location("u_shadow_texel");
+  gu.lit_color = ground.uniform_location("u_lit_color");
+  gu.shadowed_color = ground.uniform_location("u_shadowed_color");
+  gu.fade = ground.uniform_location("u_fade");
+  gu.background = ground.uniform_location("u_background");
+
+  shadow_light_view_projection = shadow_program.uniform_location("u_light_view_projection");
+  line_view_projection = line_program.uniform_location("u_view_projection");
+  line_color = line_program.uniform_location("u_color");
+  resolve_samples = resolve_program.uniform_location("u_samples");
+  resolve_num_samples = resolve_program.uniform_location("u_num_samples");
+}
+
 void Renderer::Impl::create_framebuffers() {
-  resolved_color = make_renderbuffer(GL_RGBA8, 1, width, height);
-  resolved_framebuffer = make_gl_framebuffer();
-  glBindFramebuffer(GL_FRAMEBUFFER, resolved_framebuffer.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_color.get());
-  if (samples == 1) {
-    resolved_depth = make_renderbuffer(GL_DEPTH_COMPONENT24, 1, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, resolved_depth.get());
-  }
-  check_framebuffer("resolve");
+  output_color = make_renderbuffer(GL_RGBA8, 1, width, height);
+  output_depth = make_renderbuffer(GL_DEPTH_COMPONENT24, 1, width, height);
+  output_framebuffer = make_gl_framebuffer();
+  glBindFramebuffer(GL_FRAMEBUFFER, output_framebuffer.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, output_color.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, output_depth.get());
+  check_framebuffer("output");
   if (samples == 1) return;
 
-  multisample_color = make_renderbuffer(GL_RGBA8, samples, width, height);
+  // the colour samples are a texture, so that resolve.frag can fetch them
+  multisample_color = make_gl_texture();
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, multisample_color.get());
+  glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, width, height, GL_TRUE);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
   multisample_depth = make_renderbuffer(GL_DEPTH_COMPONENT24, samples, width, height);
   multisample_framebuffer = make_gl_framebuffer();
   glBindFramebuffer(GL_FRAMEBUFFER, multisample_framebuffer.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, multisample_color.get());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, multisample_color.get(),
+                         0);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, multisample_depth.get());
   check_framebuffer("multisample");
 }
 
 void Renderer::Impl::create_shadow_map() {
   shadow_depth = make_gl_texture();
-  glActiveTexture(GL_TEXTURE0);
+  glActiveTexture(GL_TEXTURE0 + shadow_map_unit);
   glBindTexture(GL_TEXTURE_2D, shadow_depth.get());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, shadow_map_size, shadow_map_size, 0, GL_DEPTH_COMPONENT,
                GL_UNSIGNED_INT, nullptr);
@@ -442,6 +535,8 @@ void Renderer::Impl::create_vertex_arrays() {
   glBindBuffer(GL_ARRAY_BUFFER, line_vertices.get());
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+
+  empty_vertex_array = make_gl_vertex_array();
   glBindVertexArray(0);
 }
 
@@ -458,9 +553,9 @@ void Renderer::Impl::append_mesh(const SurfaceMesh& mesh) {
   item.num_indices = mesh.triangles.size();
   item.color = mesh.color;
   item.specular = mesh.specular;
-  // wind every triangle counter-clockwise seen from the side its vertex normals
-  // point to, so back faces can be culled (llvmpipe shades occluded fragments
-  // too when multisampling, so culling halves the shading of closed surfaces)
+  // wind every triangle counter-clockwise seen from the side its vertex
+  // normals point to, so back faces can be culled (llvmpipe's multisampled
+  // path shades hidden fragments too: culling halves a closed surface's cost)
   for (std::size_t corner = 0; corner < mesh.triangles.size(); corner += 3) {
     const std::uint32_t a = mesh.triangles[corner];
     std::uint32_t b = mesh.triangles[corner + 1];
@@ -479,6 +574,7 @@ SceneBounds Renderer::Impl::append_casters(const Frame& frame) {
   draws.clear();
   for (const SurfaceMesh& mesh : frame.meshes) append_mesh(mesh);
   if (!frame.arrows.empty()) append_mesh(build_arrow_mesh(frame.arrows, frame.arrow_radius, frame.arrow_color));
+  num_caster_vertices = vertex_data.size() / floats_per_vertex;
   num_caster_indices = index_data.size();
 
   // bounding sphere: the box's centre and half diagonal
@@ -502,18 +598,20 @@ SceneBounds Renderer::Impl::append_casters(const Frame& frame) {
 
 void Renderer::Impl::append_ground(const Frame& frame, const SceneBounds& bounds, int key_light) {
   // the plane within the far plane of the eye and within the fade radius of
-  // the scene (beyond it the ground is the background colour): the part the
+  // the scene (beyond it the ground has the background's colour): the part the
   // key light's shadow may reach, and the rest in up to four strips around it
   const double far_reach = frame.camera.far_plane;
   const double fade_reach = ground_fade_end * bounds.radius;
   const Eigen::Vector3d& eye = frame.camera.eye;
   const Eigen::Vector3d& centre = bounds.centre;
-  const GroundRect whole = intersection({eye.x() - far_reach, eye.y() - far_reach, eye.x() + far_reach, eye.y() + far_reach},
-                                        {centre.x() - fade_reach, centre.y() - fade_reach, centre.x() + fade_reach,
-                                         centre.y() + fade_reach});
+  const GroundRect whole =
+      intersection({eye.x() - far_reach, eye.y() - far_reach, eye.x() + far_reach, eye.y() + far_reach},
+                   {centre.x() - fade_reach, centre.y() - fade_reach, centre.x() + fade_reach, centre.y() + fade_reach});
   if (whole.is_empty()) return;
   GroundRect reach{0.0, 0.0, 0.0, 0.0};
-  if (key_light >= 0) reach = intersection(shadow_reach(frame.lights[key_light].direction, bounds, frame.ground_height), whole);
+  if (key_light >= 0) {
+    reach = intersection(shadow_reach(frame.lights[key_light].direction, bounds, frame.ground_height), whole);
+  }
   const float height = frame.ground_height;
 
   DrawItem shadowed;
@@ -554,6 +652,7 @@ ShadowSetup Renderer::Impl::draw_shadow_map(const Frame& frame, const SceneBound
   glBindFramebuffer(GL_FRAMEBUFFER, shadow_framebuffer.get());
   glViewport(0, 0, shadow_map_size, shadow_map_size);
   glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);
   glClear(GL_DEPTH_BUFFER_BIT);
@@ -580,16 +679,16 @@ void Renderer::Impl::draw_surfaces(const Frame& frame, const Eigen::Matrix4d& ca
   glUniform3fv(uniforms.light_radiance, max_lights, lights.radiance.data());
   glUniform1i(uniforms.shadow_light, lights.key_light);
   glUniform1i(uniforms.num_shadow_taps, shadow.num_taps);
-  glUniform1i(uniforms.shadow_map, 0);
+  glUniform1i(uniforms.shadow_map, shadow_map_unit);
   glUniform2f(uniforms.shadow_texel, 1.0f / shadow_map_size, 1.0f / shadow_map_size);
   set_vector(uniforms.ambient, frame.ambient);
   glUniform1f(uniforms.shininess, surface_shininess);
+  glBindVertexArray(surface_vertex_array.get());
   for (const DrawItem& item : draws) {
     if (item.kind != DrawKind::surface) continue;
     set_vector(uniforms.albedo, display_to_linear(item.color));
     glUniform1f(uniforms.specular, item.specular);
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(item.num_indices), GL_UNSIGNED_INT,
-                   reinterpret_cast<const void*>(item.first_index * sizeof(std::uint32_t)));
+    draw_indexed(item);
   }
 }
 
@@ -611,7 +710,7 @@ void Renderer::Impl::draw_ground(const Frame& frame, const Eigen::Matrix4d& came
   set_matrix(uniforms.view_projection, camera_matrix);
   set_matrix(uniforms.shadow_matrix, shadow.matrix);
   glUniform1f(uniforms.shadow_normal_offset, shadow.normal_offset);
-  glUniform1i(uniforms.shadow_map, 0);
+  glUniform1i(uniforms.shadow_map, shadow_map_unit);
   glUniform2f(uniforms.shadow_texel, 1.0f / shadow_map_size, 1.0f / shadow_map_size);
   set_vector(uniforms.lit_color, linear_to_display(lit));
   set_vector(uniforms.shadowed_color, linear_to_display(shadowed));
@@ -619,21 +718,48 @@ void Renderer::Impl::draw_ground(const Frame& frame, const Eigen::Matrix4d& came
   glUniform4f(uniforms.fade, static_cast<float>(bounds.centre.x()), static_cast<float>(bounds.centre.y()),
               ground_fade_start * radius, ground_fade_end * radius);
   set_vector(uniforms.background, frame.background);
+  glBindVertexArray(surface_vertex_array.get());
   for (const DrawItem& item : draws) {
     if (item.kind == DrawKind::surface) continue;
     glUniform1i(uniforms.num_shadow_taps, item.kind == DrawKind::shadowed_ground ? shadow.num_taps : 0);
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(item.num_indices), GL_UNSIGNED_INT,
-                   reinterpret_cast<const void*>(item.first_index * sizeof(std::uint32_t)));
+    draw_indexed(item);
   }
 }
 
+void Renderer::Impl::draw_lines(const Frame& frame, const Eigen::Matrix4d& camera_matrix) {
+  if (line_data.empty()) return;
+  line_program.use();
+  set_matrix(line_view_projection, camera_matrix);
+  set_vector(line_color, frame.wireframe_color);
+  glBindVertexArray(line_vertex_array.get());
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(line_data.size() / 3));
+}
+
+void Renderer::Impl::resolve(const PixelRect& rect) {
+  // the mean of the samples, premultiplied, over the output: dst = src + (1 - src_alpha) dst
+  glBindFramebuffer(GL_FRAMEBUFFER, output_framebuffer.get());
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(rect.x, rect.y, rect.width, rect.height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  resolve_program.use();
+  glActiveTexture(GL_TEXTURE0 + samples_unit);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, multisample_color.get());
+  glUniform1i(resolve_samples, samples_unit);
+  glUniform1i(resolve_num_samples, samples);
+  glBindVertexArray(empty_vertex_array.get());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+  glActiveTexture(GL_TEXTURE0 + shadow_map_unit);
+}
+
 void Renderer::Impl::read_image(RgbImage& image) {
-  if (samples > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, multisample_framebuffer.get());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_framebuffer.get());
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  }
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_framebuffer.get());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, output_framebuffer.get());
   readback.resize(4 * static_cast<std::size_t>(width) * height);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
@@ -671,10 +797,11 @@ void Renderer::Impl::draw(const Frame& frame, RgbImage& image) {
     line_data.insert(line_data.end(), {start.x(), start.y(), start.z(), end.x(), end.y(), end.z()});
     lowest = std::min({lowest, static_cast<double>(start.z()), static_cast<double>(end.z())});
   }
-  // with everything above the ground and the eye too, the ground hides
-  // nothing: it is drawn first without depth test, which llvmpipe's
-  // multisampled path makes much cheaper (no per-sample depth for most pixels)
-  const bool ground_below_all = !std::getenv("EXP_DEPTH") && lowest >= frame.ground_height && frame.camera.eye.z() > frame.ground_height;
+  // with everything and the eye above the ground, the ground hides nothing
+  // and can be drawn first, single-sampled, without depth test
+  const bool ground_underneath =
+      frame.ground && lowest >= frame.ground_height && frame.camera.eye.z() > frame.ground_height;
+  const bool ground_in_depth_pass = frame.ground && !ground_underneath;
 
   // 2. upload
   glBindVertexArray(surface_vertex_array.get());
@@ -684,25 +811,43 @@ void Renderer::Impl::draw(const Frame& frame, RgbImage& image) {
 
   // 3. shadow pass
   glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glActiveTexture(GL_TEXTURE0 + shadow_map_unit);
   const ShadowSetup shadow = draw_shadow_map(frame, bounds, lights.key_light);
+  glBindTexture(GL_TEXTURE_2D, shadow_depth.get());
 
-  // 4. colour pass
-  glBindFramebuffer(GL_FRAMEBUFFER, samples > 1 ? multisample_framebuffer.get() : resolved_framebuffer.get());
+  // 4. background and the ground underneath everything, single-sampled
+  glBindFramebuffer(GL_FRAMEBUFFER, output_framebuffer.get());
   glViewport(0, 0, width, height);
   glClearColor(frame.background.x(), frame.background.y(), frame.background.z(), 1.0f);
   glDepthMask(GL_TRUE);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, shadow_depth.get());
-  glBindVertexArray(surface_vertex_array.get());
+  glClear(GL_COLOR_BUFFER_BIT | (samples == 1 ? GL_DEPTH_BUFFER_BIT : 0));
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
-  if (frame.ground && ground_below_all) {
+  if (ground_underneath) {
     glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
     draw_ground(frame, camera_matrix, bounds, lights, shadow);
-    glDepthMask(GL_TRUE);
+  }
+
+  // 5. surfaces, arrows and wireframe with depth test: multisampled within
+  // the pixels they can cover, then resolved over the output
+  PixelRect rect{0, 0, width, height};
+  if (samples > 1) {
+    PixelBounds pixels(camera_matrix, width, height);
+    pixels.add(vertex_data, num_caster_vertices, floats_per_vertex);
+    pixels.add(line_data, line_data.size() / 3, 3);
+    if (ground_in_depth_pass) pixels.cover_everything();
+    rect = pixels.rect();
+    if (rect.is_empty()) {
+      read_image(image);
+      return;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, multisample_framebuffer.get());
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect.x, rect.y, rect.width, rect.height);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -710,19 +855,14 @@ void Renderer::Impl::draw(const Frame& frame, RgbImage& image) {
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);
   draw_surfaces(frame, camera_matrix, lights, shadow);
-  if (frame.ground && !ground_below_all) draw_ground(frame, camera_matrix, bounds, lights, shadow);
+  if (ground_in_depth_pass) draw_ground(frame, camera_matrix, bounds, lights, shadow);
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDisable(GL_CULL_FACE);
-  if (!line_data.empty()) {
-    line_program.use();
-    set_matrix(line_view_projection, camera_matrix);
-    set_vector(line_color, frame.wireframe_color);
-    glBindVertexArray(line_vertex_array.get());
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(line_data.size() / 3));
-  }
+  draw_lines(frame, camera_matrix);
   glBindVertexArray(0);
+  if (samples > 1) resolve(rect);
 
-  // 5. resolve and read back
+  // 6. read back
   read_image(image);
 }
 

@@ -1,0 +1,107 @@
+// `myofem render` through the real command: six whole PNG frames, byte-
+// identical across two runs; a sub-range reproduces the same frames of the
+// full range byte for byte; a render killed with SIGKILL midway leaves only
+// whole PNGs; bad arguments exit 2.
+
+#include <gtest/gtest.h>
+#include <png.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "run_command.hpp"
+
+namespace fs = std::filesystem;
+using myofem::testing::read_text;
+using myofem::testing::run_myofem;
+
+namespace {
+
+const std::string scene = std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_sag.toml";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string frame_path(const fs::path& dir, int frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04d.png", frame);
+  return (dir / name).string();
+}
+
+/// True when libpng decodes the whole file (a truncated PNG fails).
+bool is_whole_png(const std::string& path) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) return false;
+  image.format = PNG_FORMAT_RGB;
+  std::vector<unsigned char> pixels(PNG_IMAGE_SIZE(image));
+  const bool ok = png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr) != 0;
+  png_image_free(&image);
+  return ok;
+}
+
+}  // namespace
+
+TEST(RenderCommand, SixWholeFramesByteIdenticalAcrossRuns) {
+  const fs::path a = fresh_dir("render_a"), b = fresh_dir("render_b");
+  for (const auto& dir : {a, b}) {
+    const auto r = run_myofem("render '" + scene + "' --frames 0:6 --size 320x180 -o '" + dir.string() + "'", ::testing::TempDir());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  for (int f = 0; f < 6; ++f) {
+    ASSERT_TRUE(is_whole_png(frame_path(a, f))) << f;
+    EXPECT_EQ(read_text(frame_path(a, f)), read_text(frame_path(b, f))) << "frame " << f << " differs between runs";
+  }
+  EXPECT_FALSE(fs::exists(frame_path(a, 6)));
+}
+
+TEST(RenderCommand, SubRangeReproducesTheFullRender) {
+  const fs::path full = fresh_dir("render_full"), part = fresh_dir("render_part");
+  ASSERT_EQ(run_myofem("render '" + scene + "' --frames 0:12 --size 160x90 -o '" + full.string() + "'", ::testing::TempDir()).exit_code, 0);
+  ASSERT_EQ(run_myofem("render '" + scene + "' --frames 7:10 --size 160x90 -o '" + part.string() + "'", ::testing::TempDir()).exit_code, 0);
+  for (int f = 0; f < 12; ++f) EXPECT_EQ(fs::exists(frame_path(part, f)), f >= 7 && f < 10) << f;
+  for (int f = 7; f < 10; ++f) EXPECT_EQ(read_text(frame_path(full, f)), read_text(frame_path(part, f))) << "frame " << f;
+}
+
+TEST(RenderCommand, KilledMidwayLeavesOnlyWholeFrames) {
+  const fs::path dir = fresh_dir("render_killed");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string out = dir.string();
+    execl(MYOFEM_EXECUTABLE, MYOFEM_EXECUTABLE, "render", scene.c_str(), "--size", "640x360", "-o", out.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // wait for a few frames, then kill without warning
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline && !fs::exists(frame_path(dir, 5)))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the render finished before it could be killed";
+  int whole = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".png") continue;
+    EXPECT_TRUE(is_whole_png(entry.path().string())) << entry.path() << " is not a whole PNG";
+    ++whole;
+  }
+  EXPECT_GE(whole, 5);
+}
+
+TEST(RenderCommand, BadArgumentsExitTwo) {
+  const fs::path dir = fresh_dir("render_bad");
+  for (const std::string args : {" --frames 5:2", " --frames 0:100000", " --size 12", " --frames x"}) {
+    const auto r = run_myofem("render '" + scene + "' -o '" + dir.string() + "'" + args, ::testing::TempDir());
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+  }
+}
