@@ -33,6 +33,7 @@ myofem_add_test_binary(test_solve
     solve/test_modes.cpp
     solve/test_cantilever.cpp
     solve/test_muscle_system.cpp
+    solve/test_cvode_integrator.cpp
   LIBS myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_embed

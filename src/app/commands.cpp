@@ -65,18 +65,6 @@ void plot(const std::string& kind, const std::vector<std::string>& csv_paths, co
   log << "wrote " << plot_path << "\n";
 }
 
-solve::IntegratorOptions integrator_options(const scene::SimulationSettings& sim) {
-  solve::IntegratorOptions options;
-  options.method = sim.method == "adams" ? solve::IntegratorOptions::Method::adams : solve::IntegratorOptions::Method::bdf;
-  options.linear_solver = sim.linear_solver == "dense" ? solve::IntegratorOptions::LinearSolver::dense
-                                                       : solve::IntegratorOptions::LinearSolver::reduced;
-  options.rtol = sim.rtol;
-  options.atol = sim.atol;
-  options.max_step = sim.max_step;
-  options.max_num_steps = sim.max_num_steps;
-  return options;
-}
-
 void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) {
   log << "cvode: steps " << s.steps << ", rhs evaluations " << s.rhs_evals << ", linear setups " << s.linear_setups
       << ", factorizations " << s.factorizations << ", jacobian evaluations " << s.jacobian_evals
@@ -210,7 +198,7 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
   auto write = [&] { write_file_atomically(csv_path, [&](std::ostream& csv) { csv << rows.str(); }); };
   try {
     const auto stats = solve::integrate_trajectory(
-        system, integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
+        system, scene::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
         [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd&) {
           const double force = model.measured_tendon >= 0 ? system.muscle_force(model.measured_tendon, t, u) : 0.0;
           rows << format_number(t) << ',' << format_number(force) << ',' << format_number(system.activation()(t));
@@ -248,7 +236,7 @@ void run_quick_release(const std::string& scene_path, const std::string& csv_pat
   auto run = [&](const solve::MuscleSystem& system, const std::string& path, const char* label) {
     solve::IntegratorStats stats;
     const auto samples = solve::run_quick_release(system, model.measured_tendon, protocol,
-                                                  integrator_options(scene.simulation), &stats);
+                                                  scene::integrator_options(scene.simulation), &stats);
     if (print_stats) {
       log << label << ": ";
       print_integrator_stats(stats, log);

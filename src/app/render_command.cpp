@@ -129,15 +129,7 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   Progress progress(range.end - range.first, log);
 
   const solve::MuscleSystem system = model.system();
-  solve::IntegratorOptions options;
-  options.method = scene.simulation.method == "adams" ? solve::IntegratorOptions::Method::adams
-                                                      : solve::IntegratorOptions::Method::bdf;
-  options.linear_solver = scene.simulation.linear_solver == "dense" ? solve::IntegratorOptions::LinearSolver::dense
-                                                                    : solve::IntegratorOptions::LinearSolver::reduced;
-  options.rtol = scene.simulation.rtol;
-  options.atol = scene.simulation.atol;
-  options.max_step = scene.simulation.max_step;
-  options.max_num_steps = scene.simulation.max_num_steps;
+  const solve::IntegratorOptions options = scene::integrator_options(scene.simulation);
 
   long index = 0;
   const double last_time = (range.end - 1) * frame_interval;

@@ -47,8 +47,9 @@ constexpr int num_shadow_taps = 4;
 // the ground fades to the background between these multiples of the scene radius
 constexpr float ground_fade_start = 4.0f;
 constexpr float ground_fade_end = 12.0f;
-// the part of the ground that may be in shadow is widened by this fraction (the filter's reach)
-constexpr double shadow_reach_margin = 0.05;
+// the part of the ground that may be in shadow is widened by this many shadow
+// texels (the filter's reach, the normal offset and rounding)
+constexpr double shadow_reach_texels = 6.0;
 // pixels added around the geometry's projected bounds (edge antialiasing, line width)
 constexpr int scissor_margin = 2;
 // texture units
@@ -167,17 +168,24 @@ Eigen::Vector3f linear_to_display(const Eigen::Vector3f& linear) {
   return linear.cwiseMax(0.0f).cwiseMin(1.0f).array().pow(1.0f / 2.2f).matrix();
 }
 
-// where on the ground plane z = height the shadow of the sphere (centre,
-// radius) along `direction` can fall: the bounding rectangle of its elliptic
-// shadow, widened by the filter's reach; empty when the light does not shine down
-GroundRect shadow_reach(const Eigen::Vector3d& direction, const SceneBounds& bounds, double height) {
+// where on the ground plane z = height the shadow of the points (3 floats
+// each, `stride` floats apart) along `direction` can fall: the bounding
+// rectangle of their projections, widened by `margin`; empty when the light
+// does not shine down
+GroundRect shadow_reach(const Eigen::Vector3d& direction, const std::vector<float>& points, std::size_t num_points,
+                        std::size_t stride, double height, double margin) {
   const Eigen::Vector3d forward = direction.normalized();
-  if (!bounds.has_casters || forward.z() >= 0.0) return {0.0, 0.0, 0.0, 0.0};
-  const double steps = (height - bounds.centre.z()) / forward.z();
-  const Eigen::Vector3d shadow_centre = bounds.centre + steps * forward;
-  // the ellipse's long half axis is radius / |cos(incidence)|
-  const double half = (1.0 + shadow_reach_margin) * bounds.radius / std::max(-forward.z(), 1e-6);
-  return {shadow_centre.x() - half, shadow_centre.y() - half, shadow_centre.x() + half, shadow_centre.y() + half};
+  if (num_points == 0 || !(forward.z() < -1e-6)) return {0.0, 0.0, 0.0, 0.0};
+  const Eigen::Vector2d slope = forward.head<2>() / forward.z();
+  Eigen::Vector2d low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d high = -low;
+  for (std::size_t point = 0; point < num_points; ++point) {
+    const float* position = points.data() + stride * point;
+    const Eigen::Vector2d shadow = Eigen::Vector2d(position[0], position[1]) + (height - position[2]) * slope;
+    low = low.cwiseMin(shadow);
+    high = high.cwiseMax(shadow);
+  }
+  return {low.x() - margin, low.y() - margin, high.x() + margin, high.y() + margin};
 }
 
 // appends the rectangle as two triangles of normal +z
@@ -610,7 +618,13 @@ void Renderer::Impl::append_ground(const Frame& frame, const SceneBounds& bounds
   if (whole.is_empty()) return;
   GroundRect reach{0.0, 0.0, 0.0, 0.0};
   if (key_light >= 0) {
-    reach = intersection(shadow_reach(frame.lights[key_light].direction, bounds, frame.ground_height), whole);
+    // the filter reaches about two texels; the light's texels stretch by 1 / cos(incidence) on the ground
+    const Eigen::Vector3d& direction = frame.lights[key_light].direction;
+    const double texel = 2.0 * bounds.radius / shadow_map_size;
+    const double margin = shadow_reach_texels * texel / std::max(std::abs(direction.normalized().z()), 1e-6);
+    reach = intersection(shadow_reach(direction, vertex_data, num_caster_vertices, floats_per_vertex,
+                                      frame.ground_height, margin),
+                         whole);
   }
   const float height = frame.ground_height;
 

@@ -61,6 +61,20 @@ Model build_model(const Scene& scene, double end_time) {
   return model;
 }
 
+solve::IntegratorOptions integrator_options(const SimulationSettings& sim) {
+  using Options = solve::IntegratorOptions;
+  Options options;
+  options.method = sim.method == "adams" ? Options::Method::adams : Options::Method::bdf;
+  options.linear_solver = sim.linear_solver == "dense"              ? Options::LinearSolver::dense
+                          : sim.linear_solver == "reduced_embedded" ? Options::LinearSolver::reduced
+                                                                    : Options::LinearSolver::reduced_direct;
+  options.rtol = sim.rtol;
+  options.atol = sim.atol;
+  options.max_step = sim.max_step;
+  options.max_num_steps = sim.max_num_steps;
+  return options;
+}
+
 solve::MuscleSystem Model::system() const {
   return solve::MuscleSystem(*body, *operators, fibers, tendons,
                              activation ? *activation : muscle::Activation(muscle::PiecewiseLinear::constant(0.0)));

@@ -11,6 +11,7 @@
 #include "muscle/fiber_bundle.hpp"
 #include "muscle/tendon.hpp"
 #include "scene/scene.hpp"
+#include "solve/cvode_integrator.hpp"
 #include "solve/muscle_system.hpp"
 
 namespace myofem::scene {
@@ -29,6 +30,9 @@ struct Model {
   /// The same with the activation replaced by a constant (statics).
   solve::MuscleSystem system_with_activation(double activation) const;
 };
+
+/// CVODE's options from a scene's [simulation] table.
+solve::IntegratorOptions integrator_options(const SimulationSettings& simulation);
 
 /// Throws InputError for a model that cannot be built (inverted element...).
 /// @param[in] end_time the last time activation dynamics are needed for, s

@@ -43,7 +43,10 @@ struct SimulationSettings {
   double max_step = 0.0;         ///< s, 0 = no limit
   long max_num_steps = 100000;   ///< internal steps allowed between two outputs
   std::string method = "bdf";    ///< "bdf" (stiff, Newton) or "adams" (non-stiff, fixed point)
-  std::string linear_solver = "reduced";  ///< "reduced" (ours, sparse) or "dense" (CVODE's, small meshes)
+  /// "reduced": our sparse n x n Newton solver through CVODE's linear-system
+  /// interface; "reduced_embedded": the same as a matrix-embedded solver that
+  /// decides its own refactorisations; "dense": CVODE's own (small meshes)
+  std::string linear_solver = "reduced";
   bool lumped_mass = false;      ///< mass_matrix = "lumped" (HRZ) instead of "consistent"
 };
 

@@ -1,0 +1,101 @@
+// Golden frames: small renders (320 x 180) of scenes/frog_sag.toml at rest
+// (frame 0), sagging (frame 30, t = 1 s) and pulled taut (frame 75, t = 2.5 s)
+// compared with tests/golden/frog_sag_NNNN.png.
+//
+// Metric: per pixel, the largest difference over the R, G, B channels (0-255).
+// A frame passes when fewer than 0.2% of its pixels differ by more than 24 and
+// the mean difference is below 1.0. On one machine llvmpipe is deterministic
+// (the frames match exactly); the margin absorbs rasteriser changes between
+// Mesa versions (edge anti-aliasing, shadow-map rounding), while a changed
+// colour, light or pose moves thousands of pixels by far more.
+// On failure the actual frame and a diff image are written next to the test
+// output (build/tests/golden_failures/). Regenerate the goldens on purpose,
+// never automatically, with tools/update_goldens.sh.
+
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "render/png_writer.hpp"
+#include "render/rgb_image.hpp"
+#include "run_command.hpp"
+
+namespace fs = std::filesystem;
+using myofem::render::RgbImage;
+using myofem::testing::run_myofem;
+
+namespace {
+
+constexpr int channel_threshold = 24;
+constexpr double max_fraction_over = 0.002;
+constexpr double max_mean_difference = 1.0;
+
+/// Reads an 8-bit RGB PNG with libpng (independent of our writer).
+RgbImage read_png(const std::string& path) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  RgbImage out;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) return out;
+  image.format = PNG_FORMAT_RGB;
+  out.width = static_cast<int>(image.width);
+  out.height = static_cast<int>(image.height);
+  out.pixels.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) return {};
+  return out;
+}
+
+class GoldenFrames : public ::testing::TestWithParam<int> {};
+
+}  // namespace
+
+TEST_P(GoldenFrames, FrogSagMatchesGolden) {
+  const int frame = GetParam();
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04d.png", frame);
+  const fs::path out_dir = fs::path(::testing::TempDir()) / ("golden_" + std::to_string(frame));
+  fs::remove_all(out_dir);
+  const auto r = run_myofem(std::string("render '") + MYOFEM_SOURCE_DIR + "/scenes/frog_sag.toml' --size 320x180 --frames " +
+                                std::to_string(frame) + ":" + std::to_string(frame + 1) + " -o '" + out_dir.string() + "'",
+                            ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  const std::string golden_path = std::string(MYOFEM_SOURCE_DIR) + "/tests/golden/frog_sag_" + std::string(name).substr(6);
+  const RgbImage actual = read_png((out_dir / name).string());
+  const RgbImage golden = read_png(golden_path);
+  ASSERT_TRUE(actual.is_valid()) << "no frame rendered";
+  ASSERT_TRUE(golden.is_valid()) << "missing golden " << golden_path << " (tools/update_goldens.sh makes them)";
+  ASSERT_EQ(actual.width, golden.width);
+  ASSERT_EQ(actual.height, golden.height);
+
+  RgbImage diff = actual;
+  long over = 0;
+  double total = 0.0;
+  const std::size_t num_pixels = static_cast<std::size_t>(actual.width) * actual.height;
+  for (std::size_t p = 0; p < num_pixels; ++p) {
+    int largest = 0;
+    for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(actual.pixels[3 * p + c] - golden.pixels[3 * p + c]));
+    total += largest;
+    if (largest > channel_threshold) ++over;
+    const auto shade = static_cast<std::uint8_t>(std::min(255, 4 * largest));
+    diff.pixels[3 * p] = shade;
+    diff.pixels[3 * p + 1] = diff.pixels[3 * p + 2] = static_cast<std::uint8_t>(largest > channel_threshold ? 0 : shade);
+  }
+  const double fraction = static_cast<double>(over) / static_cast<double>(num_pixels);
+  const double mean = total / static_cast<double>(num_pixels);
+  std::printf("frame %d: %.4f%% of pixels differ by more than %d, mean difference %.4f\n", frame, 100 * fraction,
+              channel_threshold, mean);
+  const bool pass = fraction < max_fraction_over && mean < max_mean_difference;
+  if (!pass) {
+    const fs::path failures = fs::path(MYOFEM_BINARY_DIR) / "golden_failures";
+    fs::create_directories(failures);
+    myofem::render::write_png(actual, (failures / ("frog_sag_actual_" + std::string(name).substr(6))).string());
+    myofem::render::write_png(diff, (failures / ("frog_sag_diff_" + std::string(name).substr(6))).string());
+    std::printf("wrote the actual frame and the diff to %s\n", failures.c_str());
+  }
+  EXPECT_LT(fraction, max_fraction_over);
+  EXPECT_LT(mean, max_mean_difference);
+}
+
+INSTANTIATE_TEST_SUITE_P(AtRestSaggingTaut, GoldenFrames, ::testing::Values(0, 30, 75));
