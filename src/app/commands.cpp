@@ -87,7 +87,7 @@ void run_info(const std::string& scene_path, std::ostream& out) {
       << "  \"free_dofs\": " << body.dofs().num_free() << ",\n"
       << "  \"fibers\": " << num_fibers << ",\n"
       << "  \"tendons\": " << model.tendons.num_tendons() << ",\n"
-      << "  \"surfaces\": 0,\n"
+      << "  \"surfaces\": " << scene.surfaces.size() << ",\n"
       << "  \"material\": " << json_string(scene.material_model) << ",\n"
       << "  \"mass_g\": " << format_number(body.total_mass()) << "\n"
       << "}\n";
@@ -184,11 +184,9 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
   const scene::Scene scene = scene::load_scene(scene_path);
   std::vector<int> set_nodes;
   if (!nset.empty()) {
-    std::string upper = nset;
-    std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return std::toupper(c); });
-    const auto it = scene.mesh.node_sets.find(upper);
-    if (it == scene.mesh.node_sets.end()) throw InputError(scene_path, 0, "--nset: unknown node set '" + nset + "'");
-    set_nodes = it->second;
+    const std::vector<int>* set = scene.mesh.find_node_set(nset);
+    if (!set) throw InputError(scene_path, 0, "--nset: unknown node set '" + nset + "'");
+    set_nodes = *set;
   }
   const scene::Model model = scene::build_model(scene, scene.simulation.duration);
   const solve::MuscleSystem system = model.system();

@@ -38,6 +38,10 @@ struct Mesh {
   int num_elements() const { return static_cast<int>(elements.rows()); }
   int num_dofs() const { return 3 * num_nodes(); }
 
+  /// The node (element) set called `name`, any case; null when there is none.
+  const std::vector<int>* find_node_set(const std::string& name) const;
+  const std::vector<int>* find_element_set(const std::string& name) const;
+
   /// Reference coordinates of element e's nodes, 20 x 3, cm.
   hex20::NodeCoords element_coords(int element) const;
 };

@@ -41,12 +41,10 @@ fem::Mesh read_mesh(TableReader& table, const fs::path& scene_dir) {
 }
 
 std::vector<int> node_set(const fem::Mesh& mesh, TableReader& table) {
-  std::string name = table.required_string("nset");
-  std::string upper = name;
-  std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return std::toupper(c); });
-  const auto it = mesh.node_sets.find(upper);
-  if (it == mesh.node_sets.end()) table.fail("nset", "unknown node set '" + name + "'");
-  return it->second;
+  const std::string name = table.required_string("nset");
+  const std::vector<int>* set = mesh.find_node_set(name);
+  if (!set) table.fail("nset", "unknown node set '" + name + "'");
+  return *set;
 }
 
 void read_material(TableReader& table, Scene& scene) {
@@ -68,12 +66,10 @@ std::vector<int> element_set(const fem::Mesh& mesh, TableReader& table, const st
     for (int e = 0; e < mesh.num_elements(); ++e) all[e] = e;
     return all;
   }
-  std::string name = table.required_string(key);
-  std::string upper = name;
-  std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return std::toupper(c); });
-  const auto it = mesh.element_sets.find(upper);
-  if (it == mesh.element_sets.end()) table.fail(key, "unknown element set '" + name + "'");
-  return it->second;
+  const std::string name = table.required_string(key);
+  const std::vector<int>* set = mesh.find_element_set(name);
+  if (!set) table.fail(key, "unknown element set '" + name + "'");
+  return *set;
 }
 
 /// [[t, v1, v2, ...]] knots with increasing t and `width` values each.

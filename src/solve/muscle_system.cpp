@@ -36,6 +36,16 @@ MuscleSystem::MuscleSystem(const fem::ElasticBody& body, const ElasticOperators&
   m_nodal.resize(m_reference.size());
 }
 
+void MuscleSystem::load_nodal_state(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) const {
+  const auto& free_to_full = m_body.dofs().free_to_full();
+  m_x = m_reference;
+  m_v.setZero();
+  for (std::size_t i = 0; i < free_to_full.size(); ++i) {
+    m_x[free_to_full[i]] += displacement[i];
+    m_v[free_to_full[i]] = velocity[i];
+  }
+}
+
 Eigen::VectorXd MuscleSystem::positions(const Eigen::VectorXd& displacement) const {
   return m_reference + m_body.dofs().expand(displacement);
 }
@@ -50,12 +60,7 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
   // fibers and tendons act on nodes: evaluate on full vectors, then restrict
   if (!m_fibers && m_tendons.num_tendons() == 0) return;
   const auto& dofs = m_body.dofs();
-  m_x = m_reference;
-  m_v.setZero();
-  for (int i = 0; i < dofs.num_free(); ++i) {
-    m_x[dofs.free_to_full()[i]] += displacement[i];
-    m_v[dofs.free_to_full()[i]] = velocity[i];
-  }
+  load_nodal_state(displacement, velocity);
   m_nodal.setZero();
   const double activation = m_activation(time);
   const double beta = m_operators.stiffness_damping;
@@ -74,12 +79,7 @@ void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, co
   damping = m_operators.damping;
   if (!m_fibers && m_tendons.num_tendons() == 0) return;
   const auto& dofs = m_body.dofs();
-  m_x = m_reference;
-  m_v.setZero();
-  for (int i = 0; i < dofs.num_free(); ++i) {
-    m_x[dofs.free_to_full()[i]] += displacement[i];
-    m_v[dofs.free_to_full()[i]] = velocity[i];
-  }
+  load_nodal_state(displacement, velocity);
   fem::NodalBlockWriter k(dofs, stiffness), c(dofs, damping);
   const double activation = m_activation(time);
   if (m_fibers) m_fibers->add_tangents(m_x, m_v, activation, k, c);

@@ -78,6 +78,9 @@ class MuscleSystem : public SecondOrderSystem {
   double muscle_force(int group, double time, const Eigen::VectorXd& displacement) const;
 
  private:
+  /// m_x = X + u and m_v = v on all nodes (fixed DOFs at rest).
+  void load_nodal_state(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) const;
+
   const fem::ElasticBody& m_body;
   const ElasticOperators& m_operators;
   std::optional<muscle::FiberBundle> m_fibers;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace myofem::testing {
 
@@ -22,6 +23,20 @@ inline std::string read_text(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+/// A numeric CSV: the header line and the rows.
+inline std::vector<std::vector<double>> read_numeric_csv(const std::string& path, std::string& header) {
+  std::istringstream in(read_text(path));
+  std::getline(in, header);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double> row;
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 /// Runs `MYOFEM_EXECUTABLE args` through the shell (args are quoted by the caller).

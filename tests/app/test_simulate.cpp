@@ -34,18 +34,6 @@ std::string write(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::vector<std::vector<double>> rows_of(const std::string& csv, std::string& header) {
-  std::istringstream in(read_text(csv));
-  std::getline(in, header);
-  std::vector<std::vector<double>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<double> row;
-    std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 }  // namespace
 
@@ -56,7 +44,7 @@ TEST(Simulate, WritesForceActivationAndNodeSetDisplacement) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("steps"), std::string::npos);  // --stats
   std::string header;
-  const auto rows = rows_of(csv, header);
+  const auto rows = myofem::testing::read_numeric_csv(csv, header);
   EXPECT_EQ(header, "time_s,force_dyn,activation,ux,uy,uz");
   ASSERT_EQ(rows.size(), 351u);  // 0 .. 0.35 s every 1 ms
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -80,7 +68,7 @@ TEST(Simulate, FailureExitsOneWithTimeAndCauseAndKeepsRows) {
   EXPECT_NE(r.err.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   std::string header;
-  const auto rows = rows_of(csv, header);  // whole rows up to the failure
+  const auto rows = myofem::testing::read_numeric_csv(csv, header);  // whole rows up to the failure
   EXPECT_EQ(header, "time_s,force_dyn,activation");
   ASSERT_GE(rows.size(), 1u);
   EXPECT_EQ(rows.front()[0], 0.0);
@@ -100,7 +88,7 @@ TEST(Simulate, ReducedSolverMatchesCvodesDenseSolver) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::printf("%s: %.3f s wall; %s", solvers[i], seconds[i], r.err.c_str());
     std::string header;
-    results[i] = rows_of(csv, header);
+    results[i] = myofem::testing::read_numeric_csv(csv, header);
   }
   std::printf("dense / reduced wall time: %.2f\n", seconds[1] / seconds[0]);
   ASSERT_EQ(results[0].size(), results[1].size());

@@ -19,18 +19,6 @@ namespace {
 
 constexpr double f0 = 2.77e5;  // dyne, the scene's F0
 
-std::vector<std::vector<double>> read_csv(const std::string& path, std::string& header) {
-  std::istringstream in(read_text(path));
-  std::getline(in, header);
-  std::vector<std::vector<double>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<double> row;
-    std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 }  // namespace
 
@@ -41,7 +29,7 @@ TEST(TensionLength, FrogFollowsTheLumpedZajacModel) {
                             ::testing::TempDir());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::string header;
-  const auto rows = read_csv(csv, header);
+  const auto rows = myofem::testing::read_numeric_csv(csv, header);
   EXPECT_EQ(header,
             "length_norm,fiber_length_passive_norm,fiber_length_active_norm,passive_force_dyn,total_force_dyn,active_force_dyn");
   ASSERT_GE(rows.size(), 12u);
