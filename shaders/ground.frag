@@ -4,15 +4,18 @@
 // (the same filter as surface.frag) and the fade into the background far
 // away, which hides the plane's edge and horizon.
 //
-// The renderer draws the part of the plane that can be in shadow with
-// u_num_shadow_taps = 4 and the rest with 0, which llvmpipe then skips.
+// The renderer #defines NUM_SHADOW_TAPS after the #version line: 4 for the
+// part of the plane that the key light's shadow can reach, 0 for the rest.
 #version 330 core
+
+#ifndef NUM_SHADOW_TAPS
+#define NUM_SHADOW_TAPS 4
+#endif
 
 in vec3 v_position;
 in vec3 v_normal;
 in vec3 v_shadow_coord;
 
-uniform int u_num_shadow_taps;         // 0 (never in shadow) .. 4
 uniform sampler2DShadow u_shadow_map;  // depth compare, bilinear
 uniform vec2 u_shadow_texel;           // 1 / shadow map size
 uniform vec3 u_lit_color;              // display RGB in full key light
@@ -22,17 +25,17 @@ uniform vec3 u_background;             // display RGB the ground fades to
 
 out vec4 o_color;
 
-float shadow_visibility() {
-  const vec2 offsets[4] = vec2[4](vec2(-0.75, -0.75), vec2(0.75, -0.75), vec2(-0.75, 0.75), vec2(0.75, 0.75));
-  float lit = 0.0;
-  for (int tap = 0; tap < u_num_shadow_taps; ++tap) {
-    lit += texture(u_shadow_map, vec3(v_shadow_coord.xy + offsets[tap] * u_shadow_texel, v_shadow_coord.z));
-  }
-  return u_num_shadow_taps > 0 ? lit / float(u_num_shadow_taps) : 1.0;
-}
-
 void main() {
-  vec3 color = mix(u_shadowed_color, u_lit_color, shadow_visibility());
+#if NUM_SHADOW_TAPS > 0
+  vec2 step = 0.75 * u_shadow_texel;
+  float lit = texture(u_shadow_map, vec3(v_shadow_coord.xy + vec2(-step.x, -step.y), v_shadow_coord.z));
+  lit += texture(u_shadow_map, vec3(v_shadow_coord.xy + vec2(step.x, -step.y), v_shadow_coord.z));
+  lit += texture(u_shadow_map, vec3(v_shadow_coord.xy + vec2(-step.x, step.y), v_shadow_coord.z));
+  lit += texture(u_shadow_map, vec3(v_shadow_coord.xy + vec2(step.x, step.y), v_shadow_coord.z));
+  vec3 color = mix(u_shadowed_color, u_lit_color, 0.25 * lit);
+#else
+  vec3 color = u_lit_color;
+#endif
   float fade = smoothstep(u_fade.z, u_fade.w, distance(v_position.xy, u_fade.xy));
   o_color = vec4(mix(color, u_background, fade), 1.0);
 }

@@ -21,6 +21,7 @@ myofem_add_test_binary(test_fem
     fem/test_element_matrices.cpp
     fem/test_box_mesh.cpp
     fem/test_inp_reader.cpp
+    fem/test_nonlinear_elasticity.cpp
   LIBS myofem::fem)
 
 myofem_add_test_binary(test_muscle
@@ -59,6 +60,7 @@ myofem_add_test_binary(test_app
     app/test_quick_release.cpp
     app/test_simulate.cpp
     app/test_render_command.cpp
+    app/test_static_neo_hookean.cpp
   LIBS myofem::muscle myofem::render myofem::util PNG::PNG)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")
 add_dependencies(test_app myofem)

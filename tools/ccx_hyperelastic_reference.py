@@ -6,8 +6,8 @@ D1 = 2/kappa from E and nu; static, *STEP, NLGEOM, dead loads):
 
   bar    1 x 1 x 4 cm (x, y, z) in 1 x 1 x 4 bricks, E = 1000 dyne/cm^2,
          nu = 0.45, clamped at z = 0 (FIX: all dofs), *CLOAD on each of the 8
-         TIP nodes (z = 4) of (-1.0, 0.3, 0) dyne: the tip swings by about
-         1.9 cm, the end face turns by tens of degrees;
+         TIP nodes (z = 4) of (-1.0, 0.3, 0) dyne: max |u| is about 1.74 cm
+         and the end face turns by about 34 degrees;
   block  1 x 1 x 1 cm in 2 x 2 x 2 bricks, E = 1000, nu = 0.3, bottom (BOTTOM,
          z = 0) clamped, top (TOP, z = 1) displaced by uz = -0.35 cm and
          ux = +0.15 cm with uy free: 35 % compression plus shear, barrelling.

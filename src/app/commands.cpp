@@ -98,23 +98,35 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   const scene::Model model = scene::build_model(scene, 0.0);
   const fem::ElasticBody& body = *model.body;
   Eigen::VectorXd u;
-  if (!model.fibers && model.tendons.num_tendons() == 0) {
+  if (!model.fibers && model.tendons.num_tendons() == 0 && !model.operators->nonlinear) {
     // linear: one sparse Cholesky solve
     u = solve::solve_linear_static(body, model.operators->external_force, Eigen::VectorXd::Zero(body.dofs().num_full()));
   } else {
-    // muscle forces: Newton, ramping loads and the t = 0 activation in steps
-    const int steps = 10;
+    // muscle forces or large deformation: Newton, ramping the loads and the
+    // t = 0 activation; an increment that fails is halved (down to 1/1024)
     const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
     Eigen::VectorXd free = Eigen::VectorXd::Zero(body.dofs().num_free());
     solve::NewtonOptions newton;
     newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
-    for (int k = 1; k <= steps; ++k) {
-      const double load = static_cast<double>(k) / steps;
+    auto solve_at = [&](double load, const Eigen::VectorXd& guess) {
       solve::ElasticOperators scaled = *model.operators;
       scaled.external_force *= load;
       const solve::MuscleSystem system(body, scaled, model.fibers, model.tendons,
                                        muscle::Activation(muscle::PiecewiseLinear::constant(load * activation)));
-      free = solve::solve_equilibrium(system, 0.0, free, newton).displacement;
+      return solve::solve_equilibrium(system, 0.0, guess, newton).displacement;
+    };
+    double load = 0.0, increment = 0.1;
+    while (load < 1.0) {
+      const double next = std::min(1.0, load + increment);
+      try {
+        free = solve_at(next, free);
+        load = next;
+        increment = std::min(0.25, 1.5 * increment);
+      } catch (const SolverError& e) {
+        increment *= 0.5;
+        if (increment < 1.0 / 1024)
+          throw SolverError(std::string("static: no equilibrium beyond load factor ") + format_number(load) + ": " + e.what());
+      }
     }
     u = body.dofs().expand(free);
   }

@@ -5,9 +5,12 @@ add_library(myofem_fem STATIC
   element_geometry.cpp
   element_matrices.cpp
   hex20.cpp
+  hyperelastic.cpp
   inp_reader.cpp
   linear_elastic.cpp
   mesh.cpp
+  nonlinear_elasticity.cpp
+  nonlinear_element.cpp
   quadrature.cpp
   sparse_assembler.cpp
 )

@@ -155,13 +155,13 @@ double corotational_element(const CorotationalElement& element,
   NodeStack p = -force_cross;
   p.noalias() += k * positions_cross;
 
-  // spin: (tr V I - V) omega = -sum_a [R dN_a/dX]_x dx_a
+  // spin: (tr V I - V) omega = axial(dF R^T - R dF^T) = sum_a [R dN_a/dX]_x dx_a
   const Eigen::Matrix3d spin_inverse =
       (left_stretch.trace() * Eigen::Matrix3d::Identity() - left_stretch).inverse();
   Eigen::Matrix<double, 3, hex20::num_dofs> spin;
   for (int a = 0; a < hex20::num_nodes; ++a) {
     const Eigen::Vector3d h = rotation * element.centre_gradients.row(a).transpose();
-    spin.block<3, 3>(0, 3 * a).noalias() = -spin_inverse * cross_matrix(h);
+    spin.block<3, 3>(0, 3 * a).noalias() = spin_inverse * cross_matrix(h);
   }
   k.noalias() += p * spin;
   return smallest;

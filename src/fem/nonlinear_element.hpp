@@ -65,7 +65,7 @@ CorotationalElement make_corotational_element(const hex20::NodeCoords& coords,
 ///   \f$ K_t = \hat R K_0 \hat R^T + (\hat R K_0 \hat R^T [x]_\times - [\hat R g]_\times)\,\Omega \f$,
 /// g = K0 (R^T x - X), [x]_x and [R g]_x the 60 x 3 stacks of nodal cross-product
 /// matrices, and \f$ \delta\omega = \Omega\,\delta x \f$ the spin of R,
-/// \f$ \Omega_a = -(\operatorname{tr}V\, I - V)^{-1} [R\, \partial N_a/\partial X]_\times \f$.
+/// \f$ \Omega_a = (\operatorname{tr}V\, I - V)^{-1} [R\, \partial N_a/\partial X]_\times \f$.
 /// This is the exact derivative of f (Newton converges quadratically); it is
 /// NOT symmetric in general (f derives from no potential with this R), so
 /// factor with LU. The common approximation \f$ \hat R K_0 \hat R^T \f$ is

@@ -34,6 +34,6 @@ ArrowShape arrow_shape(float radius, float length);
 /// @param[in] color display RGB of the mesh
 /// @param[in] num_sides facets around the axis
 SurfaceMesh build_arrow_mesh(const std::vector<Arrow>& arrows, float radius, const Eigen::Vector3f& color,
-                             int num_sides = 16);
+                             int num_sides = 8);
 
 }  // namespace myofem::render

@@ -101,7 +101,8 @@ struct PixelRect {
 // the lights as the shaders take them
 struct FrameLights {
   int num_lights = 0;
-  int key_light = -1;                                      // the light with the shadow map, -1 for none
+  int key_light = -1;  // 0 when the first light has the shadow map, -1 for none
+  Eigen::Vector3d key_direction = Eigen::Vector3d::UnitZ();  // the key light's direction of travel
   std::array<float, 3 * Renderer::max_lights> toward{};    // unit vectors toward each light
   std::array<float, 3 * Renderer::max_lights> radiance{};  // linear RGB
 };
@@ -118,11 +119,8 @@ struct SurfaceUniforms {
   GLint shadow_matrix = -1;
   GLint shadow_normal_offset = -1;
   GLint camera_position = -1;
-  GLint num_lights = -1;
   GLint light_to = -1;
   GLint light_radiance = -1;
-  GLint shadow_light = -1;
-  GLint num_shadow_taps = -1;
   GLint shadow_map = -1;
   GLint shadow_texel = -1;
   GLint ambient = -1;
@@ -135,7 +133,6 @@ struct GroundUniforms {
   GLint view_projection = -1;
   GLint shadow_matrix = -1;
   GLint shadow_normal_offset = -1;
-  GLint num_shadow_taps = -1;
   GLint shadow_map = -1;
   GLint shadow_texel = -1;
   GLint lit_color = -1;
@@ -144,17 +141,68 @@ struct GroundUniforms {
   GLint background = -1;
 };
 
+// the lights in the shaders' order: the key light (the first that casts
+// shadows), if any, first, then the others in the frame's order
+// a surface program compiled for one light count and shadow setting
+struct SurfaceVariant {
+  ShaderProgram program;
+  SurfaceUniforms uniforms;
+};
+
+SurfaceUniforms find_surface_uniforms(const ShaderProgram& program) {
+  SurfaceUniforms uniforms;
+  uniforms.view_projection = program.uniform_location("u_view_projection");
+  uniforms.shadow_matrix = program.uniform_location("u_shadow_matrix");
+  uniforms.shadow_normal_offset = program.uniform_location("u_shadow_normal_offset");
+  uniforms.camera_position = program.uniform_location("u_camera_position");
+  uniforms.light_to = program.uniform_location("u_light_to");
+  uniforms.light_radiance = program.uniform_location("u_light_radiance");
+  uniforms.shadow_map = program.uniform_location("u_shadow_map");
+  uniforms.shadow_texel = program.uniform_location("u_shadow_texel");
+  uniforms.ambient = program.uniform_location("u_ambient");
+  uniforms.albedo = program.uniform_location("u_albedo");
+  uniforms.specular = program.uniform_location("u_specular");
+  uniforms.shininess = program.uniform_location("u_shininess");
+  return uniforms;
+}
+
+// a ground program, with or without shadow taps
+struct GroundVariant {
+  GroundVariant(const ShaderSource& vertex, const ShaderSource& fragment, int num_taps)
+      : program(vertex, fragment, "#define NUM_SHADOW_TAPS " + std::to_string(num_taps) + "\n") {
+    uniforms.view_projection = program.uniform_location("u_view_projection");
+    uniforms.shadow_matrix = program.uniform_location("u_shadow_matrix");
+    uniforms.shadow_normal_offset = program.uniform_location("u_shadow_normal_offset");
+    uniforms.shadow_map = program.uniform_location("u_shadow_map");
+    uniforms.shadow_texel = program.uniform_location("u_shadow_texel");
+    uniforms.lit_color = program.uniform_location("u_lit_color");
+    uniforms.shadowed_color = program.uniform_location("u_shadowed_color");
+    uniforms.fade = program.uniform_location("u_fade");
+    uniforms.background = program.uniform_location("u_background");
+  }
+  ShaderProgram program;
+  GroundUniforms uniforms;
+};
+
 FrameLights gather_lights(const std::vector<Light>& frame_lights) {
   FrameLights lights;
   lights.num_lights = static_cast<int>(frame_lights.size());
+  const auto key = std::find_if(frame_lights.begin(), frame_lights.end(),
+                                [](const Light& light) { return light.casts_shadow; });
+  std::vector<const Light*> order;
+  if (key != frame_lights.end()) order.push_back(&*key);
+  for (const Light& light : frame_lights) {
+    if (key == frame_lights.end() || &light != &*key) order.push_back(&light);
+  }
   for (int light = 0; light < lights.num_lights; ++light) {
-    const Light& source = frame_lights[light];
+    const Light& source = *order[light];
     const Eigen::Vector3f toward = (-source.direction.normalized()).cast<float>();
     const Eigen::Vector3f radiance = (source.intensity * source.color).cast<float>();
     std::copy(toward.data(), toward.data() + 3, lights.toward.begin() + 3 * light);
     std::copy(radiance.data(), radiance.data() + 3, lights.radiance.begin() + 3 * light);
-    if (lights.key_light < 0 && source.casts_shadow) lights.key_light = light;
   }
+  lights.key_light = key != frame_lights.end() ? 0 : -1;
+  lights.key_direction = key != frame_lights.end() ? key->direction : Eigen::Vector3d::UnitZ();
   return lights;
 }
 
@@ -329,18 +377,21 @@ struct Renderer::Impl {
   int height = 0;
   int samples = 1;
 
-  ShaderProgram surface_program;
-  ShaderProgram ground_program;
+  // shader sources, read once; the surface programs are compiled on first use
+  // for each light count and shadow setting
+  ShaderSource surface_vertex;
+  ShaderSource surface_fragment;
+  ShaderSource ground_fragment;
+  std::array<std::unique_ptr<SurfaceVariant>, 2 * (max_lights + 1)> surface_variants;
+  GroundVariant open_ground;
+  GroundVariant shadowed_ground;
   ShaderProgram shadow_program;
   ShaderProgram line_program;
-  ShaderProgram resolve_program;
-  SurfaceUniforms surface_uniforms;
-  GroundUniforms ground_uniforms;
+  std::unique_ptr<ShaderProgram> resolve_program;  // with multisampling only
   GLint shadow_light_view_projection = -1;
   GLint line_view_projection = -1;
   GLint line_color = -1;
   GLint resolve_samples = -1;
-  GLint resolve_num_samples = -1;
 
   // the output: background and ground are drawn here single-sampled, then the
   // multisampled surfaces are resolved over them (with samples == 1 everything
@@ -388,14 +439,15 @@ struct Renderer::Impl {
   }
 
   void find_uniforms();
+  SurfaceVariant& surface_variant(int num_lights, bool shadowed);
   void create_framebuffers();
   void create_shadow_map();
   void create_vertex_arrays();
 
   void append_mesh(const SurfaceMesh& mesh);
   SceneBounds append_casters(const Frame& frame);
-  void append_ground(const Frame& frame, const SceneBounds& bounds, int key_light);
-  ShadowSetup draw_shadow_map(const Frame& frame, const SceneBounds& bounds, int key_light);
+  void append_ground(const Frame& frame, const SceneBounds& bounds, const FrameLights& lights);
+  ShadowSetup draw_shadow_map(const SceneBounds& bounds, const FrameLights& lights);
   void draw_surfaces(const Frame& frame, const Eigen::Matrix4d& camera_matrix, const FrameLights& lights,
                      const ShadowSetup& shadow);
   void draw_ground(const Frame& frame, const Eigen::Matrix4d& camera_matrix, const SceneBounds& bounds,
@@ -411,11 +463,13 @@ Renderer::Impl::Impl(int width_, int height_, const std::string& shader_dir, int
       width(width_),
       height(height_),
       samples(std::max(1, msaa_samples)),
-      surface_program(shader_dir + "/surface.vert", shader_dir + "/surface.frag"),
-      ground_program(shader_dir + "/surface.vert", shader_dir + "/ground.frag"),
+      surface_vertex(load_shader_source(shader_dir + "/surface.vert")),
+      surface_fragment(load_shader_source(shader_dir + "/surface.frag")),
+      ground_fragment(load_shader_source(shader_dir + "/ground.frag")),
+      open_ground(surface_vertex, ground_fragment, 0),
+      shadowed_ground(surface_vertex, ground_fragment, num_shadow_taps),
       shadow_program(shader_dir + "/shadow.vert", shader_dir + "/shadow.frag"),
-      line_program(shader_dir + "/line.vert", shader_dir + "/line.frag"),
-      resolve_program(shader_dir + "/resolve.vert", shader_dir + "/resolve.frag") {
+      line_program(shader_dir + "/line.vert", shader_dir + "/line.frag") {
   GLint max_size = 0;
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
@@ -428,6 +482,14 @@ Renderer::Impl::Impl(int width_, int height_, const std::string& shader_dir, int
     throw std::invalid_argument("renderer: " + std::to_string(samples) + " MSAA samples requested, GL allows " +
                                 std::to_string(max_samples));
   }
+  if (samples > 1) {
+    resolve_program = std::make_unique<ShaderProgram>(load_shader_source(shader_dir + "/resolve.vert"),
+                                                      load_shader_source(shader_dir + "/resolve.frag"),
+                                                      "#define NUM_SAMPLES " + std::to_string(samples) + "\n");
+  }
+  // the surface program for the default lights now, so that a shader that
+  // does not compile fails here rather than at the first frame
+  surface_variant(2, true);
   find_uniforms();
   create_framebuffers();
   create_shadow_map();
@@ -437,42 +499,22 @@ Renderer::Impl::Impl(int width_, int height_, const std::string& shader_dir, int
 }
 
 void Renderer::Impl::find_uniforms() {
-  const ShaderProgram& surface = surface_program;
-  SurfaceUniforms& su = surface_uniforms;
-  su.view_projection = surface.uniform_location("u_view_projection");
-  su.shadow_matrix = surface.uniform_location("u_shadow_matrix");
-  su.shadow_normal_offset = surface.uniform_location("u_shadow_normal_offset");
-  su.camera_position = surface.uniform_location("u_camera_position");
-  su.num_lights = surface.uniform_location("u_num_lights");
-  su.light_to = surface.uniform_location("u_light_to");
-  su.light_radiance = surface.uniform_location("u_light_radiance");
-  su.shadow_light = surface.uniform_location("u_shadow_light");
-  su.num_shadow_taps = surface.uniform_location("u_num_shadow_taps");
-  su.shadow_map = surface.uniform_location("u_shadow_map");
-  su.shadow_texel = surface.uniform_location("u_shadow_texel");
-  su.ambient = surface.uniform_location("u_ambient");
-  su.albedo = surface.uniform_location("u_albedo");
-  su.specular = surface.uniform_location("u_specular");
-  su.shininess = surface.uniform_location("u_shininess");
-
-  const ShaderProgram& ground = ground_program;
-  GroundUniforms& gu = ground_uniforms;
-  gu.view_projection = ground.uniform_location("u_view_projection");
-  gu.shadow_matrix = ground.uniform_location("u_shadow_matrix");
-  gu.shadow_normal_offset = ground.uniform_location("u_shadow_normal_offset");
-  gu.num_shadow_taps = ground.uniform_location("u_num_shadow_taps");
-  gu.shadow_map = ground.uniform_location("u_shadow_map");
-  gu.shadow_texel = ground.uniform_location("u_shadow_texel");
-  gu.lit_color = ground.uniform_location("u_lit_color");
-  gu.shadowed_color = ground.uniform_location("u_shadowed_color");
-  gu.fade = ground.uniform_location("u_fade");
-  gu.background = ground.uniform_location("u_background");
-
   shadow_light_view_projection = shadow_program.uniform_location("u_light_view_projection");
   line_view_projection = line_program.uniform_location("u_view_projection");
   line_color = line_program.uniform_location("u_color");
-  resolve_samples = resolve_program.uniform_location("u_samples");
-  resolve_num_samples = resolve_program.uniform_location("u_num_samples");
+  if (resolve_program) resolve_samples = resolve_program->uniform_location("u_samples");
+}
+
+SurfaceVariant& Renderer::Impl::surface_variant(int num_lights, bool shadowed) {
+  std::unique_ptr<SurfaceVariant>& variant = surface_variants[2 * num_lights + (shadowed ? 1 : 0)];
+  if (!variant) {
+    const std::string defines = "#define NUM_LIGHTS " + std::to_string(num_lights) + "\n#define NUM_SHADOW_TAPS " +
+                                std::to_string(shadowed ? num_shadow_taps : 0) + "\n";
+    ShaderProgram program(surface_vertex, surface_fragment, defines);
+    const SurfaceUniforms uniforms = find_surface_uniforms(program);
+    variant = std::make_unique<SurfaceVariant>(SurfaceVariant{std::move(program), uniforms});
+  }
+  return *variant;
 }
 
 void Renderer::Impl::create_framebuffers() {
@@ -604,7 +646,7 @@ SceneBounds Renderer::Impl::append_casters(const Frame& frame) {
   return bounds;
 }
 
-void Renderer::Impl::append_ground(const Frame& frame, const SceneBounds& bounds, int key_light) {
+void Renderer::Impl::append_ground(const Frame& frame, const SceneBounds& bounds, const FrameLights& lights) {
   // the plane within the far plane of the eye and within the fade radius of
   // the scene (beyond it the ground has the background's colour): the part the
   // key light's shadow may reach, and the rest in up to four strips around it
@@ -617,9 +659,9 @@ void Renderer::Impl::append_ground(const Frame& frame, const SceneBounds& bounds
                    {centre.x() - fade_reach, centre.y() - fade_reach, centre.x() + fade_reach, centre.y() + fade_reach});
   if (whole.is_empty()) return;
   GroundRect reach{0.0, 0.0, 0.0, 0.0};
-  if (key_light >= 0) {
+  if (lights.key_light >= 0) {
     // the filter reaches about two texels; the light's texels stretch by 1 / cos(incidence) on the ground
-    const Eigen::Vector3d& direction = frame.lights[key_light].direction;
+    const Eigen::Vector3d& direction = lights.key_direction;
     const double texel = 2.0 * bounds.radius / shadow_map_size;
     const double margin = shadow_reach_texels * texel / std::max(std::abs(direction.normalized().z()), 1e-6);
     reach = intersection(shadow_reach(direction, vertex_data, num_caster_vertices, floats_per_vertex,
@@ -650,11 +692,11 @@ void Renderer::Impl::append_ground(const Frame& frame, const SceneBounds& bounds
   if (open.num_indices > 0) draws.push_back(open);
 }
 
-ShadowSetup Renderer::Impl::draw_shadow_map(const Frame& frame, const SceneBounds& bounds, int key_light) {
+ShadowSetup Renderer::Impl::draw_shadow_map(const SceneBounds& bounds, const FrameLights& lights) {
   ShadowSetup shadow;
-  if (key_light < 0) return shadow;
+  if (lights.key_light < 0) return shadow;
   const Eigen::Matrix4d light_matrix =
-      shadow_view_projection(frame.lights[key_light].direction, bounds.centre, bounds.radius);
+      shadow_view_projection(lights.key_direction, bounds.centre, bounds.radius);
   // clip space [-1, 1] -> texture space [0, 1]
   Eigen::Matrix4d to_texture = Eigen::Matrix4d::Identity();
   to_texture.topLeftCorner<3, 3>() *= 0.5;
@@ -682,17 +724,17 @@ ShadowSetup Renderer::Impl::draw_shadow_map(const Frame& frame, const SceneBound
 
 void Renderer::Impl::draw_surfaces(const Frame& frame, const Eigen::Matrix4d& camera_matrix,
                                    const FrameLights& lights, const ShadowSetup& shadow) {
-  const SurfaceUniforms& uniforms = surface_uniforms;
-  surface_program.use();
+  const SurfaceVariant& variant = surface_variant(lights.num_lights, shadow.num_taps > 0);
+  const SurfaceUniforms& uniforms = variant.uniforms;
+  variant.program.use();
   set_matrix(uniforms.view_projection, camera_matrix);
   set_matrix(uniforms.shadow_matrix, shadow.matrix);
   glUniform1f(uniforms.shadow_normal_offset, shadow.normal_offset);
   set_vector(uniforms.camera_position, frame.camera.eye.cast<float>());
-  glUniform1i(uniforms.num_lights, lights.num_lights);
-  glUniform3fv(uniforms.light_to, max_lights, lights.toward.data());
-  glUniform3fv(uniforms.light_radiance, max_lights, lights.radiance.data());
-  glUniform1i(uniforms.shadow_light, lights.key_light);
-  glUniform1i(uniforms.num_shadow_taps, shadow.num_taps);
+  if (lights.num_lights > 0) {
+    glUniform3fv(uniforms.light_to, lights.num_lights, lights.toward.data());
+    glUniform3fv(uniforms.light_radiance, lights.num_lights, lights.radiance.data());
+  }
   glUniform1i(uniforms.shadow_map, shadow_map_unit);
   glUniform2f(uniforms.shadow_texel, 1.0f / shadow_map_size, 1.0f / shadow_map_size);
   set_vector(uniforms.ambient, frame.ambient);
@@ -719,23 +761,24 @@ void Renderer::Impl::draw_ground(const Frame& frame, const Eigen::Matrix4d& came
     lit += term;
     if (light != lights.key_light) shadowed += term;
   }
-  const GroundUniforms& uniforms = ground_uniforms;
-  ground_program.use();
-  set_matrix(uniforms.view_projection, camera_matrix);
-  set_matrix(uniforms.shadow_matrix, shadow.matrix);
-  glUniform1f(uniforms.shadow_normal_offset, shadow.normal_offset);
-  glUniform1i(uniforms.shadow_map, shadow_map_unit);
-  glUniform2f(uniforms.shadow_texel, 1.0f / shadow_map_size, 1.0f / shadow_map_size);
-  set_vector(uniforms.lit_color, linear_to_display(lit));
-  set_vector(uniforms.shadowed_color, linear_to_display(shadowed));
   const auto radius = static_cast<float>(bounds.radius);
-  glUniform4f(uniforms.fade, static_cast<float>(bounds.centre.x()), static_cast<float>(bounds.centre.y()),
-              ground_fade_start * radius, ground_fade_end * radius);
-  set_vector(uniforms.background, frame.background);
   glBindVertexArray(surface_vertex_array.get());
   for (const DrawItem& item : draws) {
     if (item.kind == DrawKind::surface) continue;
-    glUniform1i(uniforms.num_shadow_taps, item.kind == DrawKind::shadowed_ground ? shadow.num_taps : 0);
+    const bool with_taps = item.kind == DrawKind::shadowed_ground && shadow.num_taps > 0;
+    const GroundVariant& variant = with_taps ? shadowed_ground : open_ground;
+    const GroundUniforms& uniforms = variant.uniforms;
+    variant.program.use();
+    set_matrix(uniforms.view_projection, camera_matrix);
+    set_matrix(uniforms.shadow_matrix, shadow.matrix);
+    glUniform1f(uniforms.shadow_normal_offset, shadow.normal_offset);
+    glUniform1i(uniforms.shadow_map, shadow_map_unit);
+    glUniform2f(uniforms.shadow_texel, 1.0f / shadow_map_size, 1.0f / shadow_map_size);
+    set_vector(uniforms.lit_color, linear_to_display(lit));
+    set_vector(uniforms.shadowed_color, linear_to_display(shadowed));
+    glUniform4f(uniforms.fade, static_cast<float>(bounds.centre.x()), static_cast<float>(bounds.centre.y()),
+                ground_fade_start * radius, ground_fade_end * radius);
+    set_vector(uniforms.background, frame.background);
     draw_indexed(item);
   }
 }
@@ -759,11 +802,10 @@ void Renderer::Impl::resolve(const PixelRect& rect) {
   glEnable(GL_BLEND);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  resolve_program.use();
+  resolve_program->use();
   glActiveTexture(GL_TEXTURE0 + samples_unit);
   glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, multisample_color.get());
   glUniform1i(resolve_samples, samples_unit);
-  glUniform1i(resolve_num_samples, samples);
   glBindVertexArray(empty_vertex_array.get());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDisable(GL_BLEND);
@@ -804,7 +846,7 @@ void Renderer::Impl::draw(const Frame& frame, RgbImage& image) {
   FrameLights lights = gather_lights(frame.lights);
   const SceneBounds bounds = append_casters(frame);
   if (!bounds.has_casters) lights.key_light = -1;
-  if (frame.ground) append_ground(frame, bounds, lights.key_light);
+  if (frame.ground) append_ground(frame, bounds, lights);
   line_data.clear();
   double lowest = bounds.lowest;
   for (const auto& [start, end] : frame.wireframe_lines) {
@@ -827,7 +869,7 @@ void Renderer::Impl::draw(const Frame& frame, RgbImage& image) {
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
   glActiveTexture(GL_TEXTURE0 + shadow_map_unit);
-  const ShadowSetup shadow = draw_shadow_map(frame, bounds, lights.key_light);
+  const ShadowSetup shadow = draw_shadow_map(bounds, lights);
   glBindTexture(GL_TEXTURE_2D, shadow_depth.get());
 
   // 4. background and the ground underneath everything, single-sampled

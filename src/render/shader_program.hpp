@@ -1,6 +1,9 @@
 #pragma once
 /// @file shader_program.hpp
-/// A linked GLSL program built from a vertex and a fragment shader file.
+/// A linked GLSL program built from a vertex and a fragment shader file,
+/// optionally specialised by #defines (the renderer compiles a variant per
+/// light count and shadow setting: llvmpipe runs loops with constant bounds,
+/// unrolled, far faster than loops over uniform counts and arrays).
 ///
 /// Internal to myofem::render (includes the GL headers); needs a current GL
 /// context for its whole life.
@@ -11,18 +14,28 @@
 
 namespace myofem::render {
 
-/// The whole text of a shader file. Throws ShaderError naming `path` when it
-/// cannot be read.
-std::string read_shader_source(const std::string& path);
+/// The text of one shader file and where it came from (for error messages).
+struct ShaderSource {
+  std::string path;
+  std::string text;
+};
+
+/// Reads a whole shader file. Throws ShaderError naming `path` when it cannot
+/// be read.
+ShaderSource load_shader_source(const std::string& path);
 
 /// A compiled and linked vertex + fragment program. Move-only.
 class ShaderProgram {
  public:
-  /// Reads, compiles and links the two files. Throws ShaderError naming the
-  /// file (with the compiler's log) when one cannot be read or compiled, and
-  /// naming both when they do not link.
-  /// @param[in] vertex_path, fragment_path GLSL source files
+  /// Reads, compiles and links the two files (see the other constructor).
   ShaderProgram(const std::string& vertex_path, const std::string& fragment_path);
+
+  /// Compiles and links the two sources, with `defines` (lines such as
+  /// "#define NUM_LIGHTS 2\n") inserted after each #version line; a #line
+  /// directive keeps the compiler's line numbers those of the file. Throws
+  /// ShaderError naming the file (with the compiler's log) when one does not
+  /// compile, and naming both when they do not link.
+  ShaderProgram(const ShaderSource& vertex, const ShaderSource& fragment, const std::string& defines = {});
 
   /// The GL program name, owned by this object.
   GLuint id() const { return m_program.get(); }

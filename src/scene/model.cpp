@@ -26,6 +26,12 @@ muscle::TendonGroup make_tendon_group(const Scene& scene, const TendonSpec& spec
   return group;
 }
 
+std::optional<fem::NonlinearModel> nonlinear_model(const std::string& name) {
+  if (name == "corotational") return fem::NonlinearModel::corotational;
+  if (name == "neo_hookean") return fem::NonlinearModel::neo_hookean;
+  return std::nullopt;
+}
+
 }  // namespace
 
 Model build_model(const Scene& scene, double end_time) {
@@ -33,7 +39,7 @@ Model build_model(const Scene& scene, double end_time) {
   model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
   model.operators = std::make_unique<solve::ElasticOperators>(solve::make_elastic_operators(
       *model.body, scene.gravity, scene.nodal_force(), scene.damping.mass, scene.damping.stiffness,
-      scene.simulation.lumped_mass));
+      scene.simulation.lumped_mass, nonlinear_model(scene.material_model)));
 
   if (scene.muscle) {
     const MuscleSpec& m = *scene.muscle;

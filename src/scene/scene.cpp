@@ -49,10 +49,8 @@ std::vector<int> node_set(const fem::Mesh& mesh, TableReader& table) {
 
 void read_material(TableReader& table, Scene& scene) {
   scene.material_model = table.string("model", "linear");
-  if (scene.material_model == "corotational" || scene.material_model == "neo_hookean")
-    table.fail("model", "'" + scene.material_model + "' is not implemented yet (available: linear)");
-  if (scene.material_model != "linear")
-    table.fail("model", "unknown material model '" + scene.material_model + "' (known: linear)");
+  if (scene.material_model != "linear" && scene.material_model != "corotational" && scene.material_model != "neo_hookean")
+    table.fail("model", "unknown material model '" + scene.material_model + "' (known: linear, corotational, neo_hookean)");
   scene.material.youngs_modulus = table.positive_number("youngs_modulus");
   scene.material.poisson_ratio = table.required_number("poisson_ratio");
   if (!(scene.material.poisson_ratio < 0.5) || !(scene.material.poisson_ratio > -1.0))

@@ -136,7 +136,7 @@ struct RenderSpec {
 struct Scene {
   std::string file;  ///< the scene file as given
   fem::Mesh mesh;
-  std::string material_model;  ///< "linear"
+  std::string material_model;  ///< "linear", "corotational" or "neo_hookean"
   fem::MaterialConstants material;
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< cm/s^2
   std::vector<FixedSet> fixed;

@@ -6,7 +6,8 @@ namespace myofem::solve {
 
 ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eigen::Vector3d& gravity,
                                         const Eigen::VectorXd& nodal_force, double mass_damping,
-                                        double stiffness_damping, bool lumped_mass) {
+                                        double stiffness_damping, bool lumped_mass,
+                                        std::optional<fem::NonlinearModel> nonlinear) {
   ElasticOperators ops;
   ops.stiffness = body.stiffness();
   ops.mass = body.consistent_mass();
@@ -18,6 +19,7 @@ ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eige
   ops.damping = mass_damping * ops.mass + stiffness_damping * ops.stiffness;
   ops.external_force = body.body_force(gravity) + body.dofs().restrict(nodal_force);
   ops.stiffness_damping = stiffness_damping;
+  if (nonlinear) ops.nonlinear = std::make_shared<fem::NonlinearElasticity>(body, *nonlinear);
   return ops;
 }
 
@@ -54,7 +56,13 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
                          Eigen::VectorXd& force) const {
   // elastic, damping and external parts on the free DOFs
   force = m_operators.external_force;
-  force.noalias() -= m_operators.stiffness * displacement;
+  if (m_operators.nonlinear) {
+    m_elastic.resize(force.size());
+    m_operators.nonlinear->internal_force(m_body.dofs().expand(displacement), m_elastic);
+    force -= m_elastic;
+  } else {
+    force.noalias() -= m_operators.stiffness * displacement;
+  }
   force.noalias() -= m_operators.damping * velocity;
 
   // fibers and tendons act on nodes: evaluate on full vectors, then restrict
@@ -75,7 +83,13 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
 
 void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
                             SparseMatrix& stiffness, SparseMatrix& damping) const {
-  stiffness = m_operators.stiffness;
+  if (m_operators.nonlinear) {
+    stiffness = m_operators.stiffness;
+    for (int k = 0; k < stiffness.nonZeros(); ++k) stiffness.valuePtr()[k] = 0.0;
+    m_operators.nonlinear->add_tangent(m_body.dofs().expand(displacement), stiffness);
+  } else {
+    stiffness = m_operators.stiffness;
+  }
   damping = m_operators.damping;
   if (!m_fibers && m_tendons.num_tendons() == 0) return;
   const auto& dofs = m_body.dofs();
@@ -93,7 +107,8 @@ void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, co
 }
 
 bool MuscleSystem::symmetric_tangents() const {
-  return !m_fibers || !m_fibers->properties().force_velocity;
+  const bool elastic_symmetric = !m_operators.nonlinear || m_operators.nonlinear->symmetric_tangent();
+  return elastic_symmetric && (!m_fibers || !m_fibers->properties().force_velocity);
 }
 
 Eigen::VectorXd MuscleSystem::applied_forces(double time, const Eigen::VectorXd& displacement,

@@ -6,9 +6,11 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <optional>
 
 #include "fem/elastic_body.hpp"
+#include "fem/nonlinear_elasticity.hpp"
 #include "muscle/activation.hpp"
 #include "muscle/fiber_bundle.hpp"
 #include "muscle/tendon.hpp"
@@ -26,6 +28,10 @@ struct ElasticOperators {
   /// `damping` and to the current tangent stiffness of fibers and tendons
   /// (which alone hold the muscle laterally when E is as soft as the paper's).
   double stiffness_damping = 0.0;
+  /// Large-deformation elasticity (corotational, neo-Hookean) replacing K u
+  /// in the force and K in the tangent; null for the paper's linear model.
+  /// Rayleigh damping keeps the reference K.
+  std::shared_ptr<const fem::NonlinearElasticity> nonlinear;
 };
 
 /// @param[in] nodal_force full-length nodal loads, dyne
@@ -35,7 +41,8 @@ struct ElasticOperators {
 ///            so tangents of fibers and elements fit into it
 ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eigen::Vector3d& gravity,
                                         const Eigen::VectorXd& nodal_force, double mass_damping,
-                                        double stiffness_damping, bool lumped_mass = false);
+                                        double stiffness_damping, bool lumped_mass = false,
+                                        std::optional<fem::NonlinearModel> nonlinear = std::nullopt);
 
 /// Tangents are exact except for the change of the fibers' and tendons'
 /// stiffness-proportional damping with position (a term of order beta |v|,
@@ -88,6 +95,7 @@ class MuscleSystem : public SecondOrderSystem {
   muscle::Activation m_activation;
   Eigen::VectorXd m_reference;  // full 3n reference positions
   mutable Eigen::VectorXd m_x, m_v, m_nodal;  // scratch, full length
+  mutable Eigen::VectorXd m_elastic;          // scratch, free DOFs
 };
 
 }  // namespace myofem::solve
