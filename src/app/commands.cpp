@@ -154,6 +154,9 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
 void run_modes(const std::string& scene_path, int count, const std::string& csv_path, std::ostream& out) {
   const scene::Scene scene = scene::load_scene(scene_path);
   const fem::ElasticBody body = make_body(scene);
+  if (count >= body.dofs().num_free())
+    throw InputError(scene_path, 0, "--count " + std::to_string(count) + ": the model has only " +
+                                        std::to_string(body.dofs().num_free()) + " free DOFs");
   const Eigen::VectorXd hz = solve::lowest_modes(body, count).frequencies_hz();
   out << "mode frequency_hz\n";
   for (int i = 0; i < hz.size(); ++i) out << i + 1 << ' ' << format_number(hz[i]) << '\n';
