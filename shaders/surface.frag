@@ -2,9 +2,11 @@
 // when NUM_SHADOW_TAPS > 0, is the key light, shadowed through a depth map
 // with percentage-closer filtering.
 //
-// Colours come in as display (sRGB-like, gamma 2.2) values; lighting is done
-// in linear space (the renderer decodes u_albedo) and the result encoded
-// back, so a surface lit head-on by a light of radiance 1 shows its colour.
+// Colours come in as display values, gamma 2 encoded (close to sRGB, and
+// decoded and encoded by a square and a square root, which cost llvmpipe far
+// less per pixel than pow); lighting is done in linear space (the renderer
+// decodes u_albedo) and the result encoded back, so a surface lit head-on by
+// a light of radiance 1 shows its own colour.
 //
 // The renderer #defines NUM_LIGHTS (0 .. 4) and NUM_SHADOW_TAPS (0 or 4) after
 // the #version line and compiles a program per combination: llvmpipe runs
@@ -33,11 +35,19 @@ uniform vec2 u_shadow_texel;           // 1 / shadow map size
 uniform vec3 u_ambient;                // linear RGB irradiance
 uniform vec3 u_albedo;                 // linear RGB
 uniform float u_specular;              // specular weight
-uniform float u_shininess;             // Blinn-Phong exponent
 
 out vec4 o_color;
 
-vec3 to_display(vec3 linear) { return pow(clamp(linear, 0.0, 1.0), vec3(1.0 / 2.2)); }
+vec3 to_display(vec3 linear) { return sqrt(clamp(linear, 0.0, 1.0)); }
+
+// x^32, the Blinn-Phong highlight, by five squarings (pow is exp2(log2) per lane)
+float highlight_power(float x) {
+  float power = x * x;
+  power *= power;
+  power *= power;
+  power *= power;
+  return power * power;
+}
 
 // fraction of the key light that reaches this point: the mean of four
 // bilinear depth-compare taps, i.e. a smooth 3 x 3 texel filter
@@ -64,7 +74,7 @@ void main() {
   for (int light = 0; light < NUM_LIGHTS; ++light) {
     float cosine = max(dot(normal, u_light_to[light]), 0.0);
     vec3 halfway = normalize(u_light_to[light] + view);
-    float highlight = cosine > 0.0 ? u_specular * pow(max(dot(normal, halfway), 0.0), u_shininess) : 0.0;
+    float highlight = cosine > 0.0 ? u_specular * highlight_power(max(dot(normal, halfway), 0.0)) : 0.0;
     vec3 term = u_light_radiance[light] * (u_albedo * cosine + vec3(highlight));
     // light 0 is the key light when there is a shadow map
     if (NUM_SHADOW_TAPS > 0 && light == 0) term *= shadow_visibility();

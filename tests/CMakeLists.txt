@@ -41,12 +41,10 @@ myofem_add_test_binary(test_embed
   SOURCES embed/test_embedding.cpp embed/test_point_location.cpp embed/test_surface_loading.cpp
   LIBS myofem::embed myofem::fem)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/test_renderer.cpp)
-  myofem_add_test_binary(test_render
-    SOURCES render/test_renderer.cpp
-    LIBS myofem::render PNG::PNG)
-  target_compile_definitions(test_render PRIVATE MYOFEM_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
-endif()
+myofem_add_test_binary(test_render
+  SOURCES render/test_renderer.cpp render/test_png_writer.cpp render/test_frame_writer.cpp render/test_transforms.cpp
+  LIBS myofem::render PNG::PNG)
+target_compile_definitions(test_render PRIVATE MYOFEM_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp
@@ -60,6 +58,7 @@ myofem_add_test_binary(test_app
     app/test_quick_release.cpp
     app/test_simulate.cpp
     app/test_render_command.cpp
+    app/test_golden_frames.cpp
     app/test_static_neo_hookean.cpp
   LIBS myofem::muscle myofem::render myofem::util PNG::PNG)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")

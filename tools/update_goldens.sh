@@ -9,7 +9,7 @@ build="${1:-build}"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for frame in 0 30 75; do
-  "$build/src/app/myofem" render scenes/frog_sag.toml --size 320x180 --frames "$frame:$((frame + 1))" -o "$tmp" >/dev/null
+  "$build/src/app/myofem" render scenes/frog_sag.toml --size 320x180 --frames "$frame:$((frame + 1))" -o "$tmp" >/dev/null 2>&1
   printf -v name "frame_%04d.png" "$frame"
   cp "$tmp/$name" "tests/golden/frog_sag_${name#frame_}"
   echo "updated tests/golden/frog_sag_${name#frame_}"

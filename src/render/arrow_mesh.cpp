@@ -92,6 +92,26 @@ ArrowShape arrow_shape(float radius, float length) {
   return {std::min(radius, 0.5f * head_radius), head_radius, head_length};
 }
 
+int arrow_num_sides(const std::vector<Arrow>& arrows, float radius, const Camera& camera, int image_height) {
+  constexpr int fewest = 8;
+  constexpr int most = 24;
+  constexpr double edge_pixels = 5.0;
+  const Eigen::Vector3d view = camera.target - camera.eye;
+  if (!(view.norm() > 0.0) || !(camera.fov_y_deg > 0.0) || image_height <= 0) return fewest;
+  const Eigen::Vector3d forward = view.normalized();
+  const double focal_pixels = 0.5 * image_height / std::tan(0.5 * camera.fov_y_deg * 3.14159265358979323846 / 180.0);
+  double largest_pixels = 0.0;  // the largest head radius in the image
+  for (const Arrow& arrow : arrows) {
+    const float length = arrow.vector.norm();
+    if (!(length >= min_length)) continue;
+    const Eigen::Vector3d head = (arrow.origin + arrow.vector).cast<double>();
+    const double depth = std::max((head - camera.eye).dot(forward), camera.near_plane);
+    largest_pixels = std::max(largest_pixels, arrow_shape(radius, length).head_radius * focal_pixels / depth);
+  }
+  const double sides = std::ceil(two_pi * largest_pixels / edge_pixels);
+  return static_cast<int>(std::clamp(sides, static_cast<double>(fewest), static_cast<double>(most)));
+}
+
 SurfaceMesh build_arrow_mesh(const std::vector<Arrow>& arrows, float radius, const Eigen::Vector3f& color,
                              int num_sides) {
   if (!(radius > 0.0f)) throw std::invalid_argument("arrows: radius must be positive");

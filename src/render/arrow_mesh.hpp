@@ -26,6 +26,16 @@ struct ArrowShape {
 /// @param[in] length arrow length, cm
 ArrowShape arrow_shape(float radius, float length);
 
+/// Facets around the axis for the arrows of one frame: enough that the
+/// nearest arrow's head, as it shows in the image, has edges of about 5
+/// pixels, between 8 and 24 (llvmpipe pays per triangle, and most arrows are
+/// a few pixels wide).
+/// @param[in] arrows tails and vectors, cm
+/// @param[in] radius nominal shaft radius, cm
+/// @param[in] camera the frame's camera
+/// @param[in] image_height pixels
+int arrow_num_sides(const std::vector<Arrow>& arrows, float radius, const Camera& camera, int image_height);
+
 /// All arrows as one mesh of `color`, with outward per-vertex normals. Each
 /// arrow has 6 num_sides + 2 vertices and 5 num_sides triangles.
 /// Throws std::invalid_argument unless radius > 0 and num_sides >= 3.
@@ -34,6 +44,6 @@ ArrowShape arrow_shape(float radius, float length);
 /// @param[in] color display RGB of the mesh
 /// @param[in] num_sides facets around the axis
 SurfaceMesh build_arrow_mesh(const std::vector<Arrow>& arrows, float radius, const Eigen::Vector3f& color,
-                             int num_sides = 8);
+                             int num_sides = 12);
 
 }  // namespace myofem::render

@@ -6,8 +6,9 @@
 ///
 /// Conventions: world units are cm; +z is up (the scenes' gravity points to
 /// -z), so the ground is the plane z = ground_height. Colours are display
-/// (sRGB-encoded) values in [0, 1]: a surface of colour c lit head-on by a
-/// light of intensity 1 shows as c; the background shows exactly as given.
+/// values in [0, 1] (gamma 2, close to sRGB): a surface of colour c lit
+/// head-on by a light of intensity 1 shows as c; the background shows exactly
+/// as given. Light colours and the ambient term are linear.
 
 #include <Eigen/Core>
 
@@ -41,7 +42,10 @@ struct Light {
   bool casts_shadow = true;
 };
 
-/// A triangle surface with per-vertex normals, drawn in one colour.
+/// A triangle surface with per-vertex normals, drawn in one colour. The
+/// renderer winds each triangle by its vertex normals and culls back faces:
+/// a surface shows from the side its normals point to (a closed surface with
+/// outward normals, from outside).
 struct SurfaceMesh {
   std::vector<Eigen::Vector3f> positions;  ///< #vertices, cm
   std::vector<Eigen::Vector3f> normals;    ///< #vertices, need not be unit (same size as positions)

@@ -9,15 +9,31 @@
 #include "render/render_error.hpp"
 #include "util/atomic_file.hpp"
 
-// Choice of compression level and filter, measured on a 1280 x 720 frame of the
-// renderer (a shaded muscle, arrows and a wireframe over a shadowed, fading
-// ground; 4x MSAA), encode time as the median of 15 runs on the 2-core build
+// Choice of compression level and filter, by measurement on two 1280 x 720
+// frames of the renderer (4x MSAA; a ~1000-triangle muscle, two props, 56
+// arrows and a wireframe over the shadowed ground): "wide", the whole muscle
+// in view, and "close", the muscle filling the middle of the image. Encode
+// time is the better of two medians of 9 runs on the shared 2-core build
 // machine (Debian 12, libpng 1.6.39, zlib 1.2.13):
 //
-//   level  filter   size (KiB)  encode (ms)
-//   (numbers filled in below by the measurement)
+//   level  filter  zlib strategy          wide: KiB     ms   close: KiB     ms
+//   1      none    default                    110.2    9.0        196.1   11.6
+//   2      none    default                    107.4    5.5        187.7    9.5   <- chosen
+//   3      none    default                    104.9    6.0        182.2    9.6
+//   6      none    default                     81.7   11.6        137.2   18.4
+//   1      sub     default (= filtered)       121.7    7.7        217.8   12.2
+//   2      sub     default (= filtered)       116.9    7.5        203.5   10.9
+//   3      sub     default (= filtered)       109.1    8.0        182.4   16.0
+//   2      sub     rle                        108.1    6.8        194.4   10.8
+//   2      paeth   rle                         94.2    9.9        147.9   14.8
+//   2      all     default (= filtered)       114.9   18.2        182.8   27.9
+//   6      all     default (= filtered)        85.0   38.0        136.6   48.7
 //
-// Level 2 with the Sub filter is the default: ...
+// The frames are mostly flat background and smooth shading, whose repeats
+// zlib's matcher finds without a filter, so filtering costs time and, at these
+// levels, even size. Level 2 without a filter is the fastest in both frames;
+// FrameWriter runs it beside the renderer. Paeth with Z_RLE would save 12-21 %
+// of the bytes at 1.5-1.8 times the encode time.
 
 namespace myofem::render {
 
@@ -63,7 +79,7 @@ int filter_flags(PngFilter filter) {
     case PngFilter::paeth: return PNG_FILTER_PAETH;
     case PngFilter::all: return PNG_ALL_FILTERS;
   }
-  return PNG_FILTER_SUB;
+  return PNG_FILTER_NONE;
 }
 
 // returns false when libpng failed (the message is in the error state)

@@ -18,8 +18,8 @@ enum class PngFilter { none, sub, up, paeth, all };
 /// How hard libpng/zlib work. The defaults were chosen by measurement on a
 /// rendered 1280 x 720 frame (see png_writer.cpp for the numbers).
 struct PngOptions {
-  int compression_level = 2;          ///< zlib level 0 (store) .. 9 (smallest)
-  PngFilter filter = PngFilter::sub;  ///< row filter
+  int compression_level = 2;           ///< zlib level 0 (store) .. 9 (smallest)
+  PngFilter filter = PngFilter::none;  ///< row filter
 };
 
 /// The PNG file content of `image`. Throws std::invalid_argument when the

@@ -27,9 +27,16 @@
 // fades into the background), are drawn single-sampled into the output
 // framebuffer; the resolve pass (shaders/resolve.*) then averages the samples
 // and composites them over it, in one pass instead of a blit plus a blend.
-// Measured on the bench frame of the report (1280 x 720, ~1000-triangle
-// muscle, 2 props, 56 arrows, wireframe): this halves the frame time against
-// multisampling the whole image and resolving with glBlitFramebuffer.
+// Measured on a 1280 x 720 frame of a ~1000-triangle muscle, 2 props, 56
+// arrows and a wireframe over the ground (2-core build machine): 15 ms per
+// frame, against 27 ms when the ground too is drawn multisampled.
+//
+// Other llvmpipe costs that shaped this file and the shaders: a loop over a
+// uniform count, or an array indexed by a loop counter, runs several times
+// slower than a loop with a constant bound (so the surface program is compiled
+// per light count and shadow setting); both sides of an if are executed; small
+// triangles cost setup each (so arrows get only as many facets as their size
+// on screen needs); back faces would be shaded too (so they are culled).
 
 namespace myofem::render {
 
@@ -37,7 +44,6 @@ namespace {
 
 // interleaved vertex: position (3 floats, cm), normal (3 floats)
 constexpr int floats_per_vertex = 6;
-constexpr float surface_shininess = 48.0f;
 // shadow acne guards: slope-scaled depth offset in the shadow pass, and the
 // receiver's lookup point moved this many shadow texels along its normal
 constexpr float shadow_offset_factor = 2.0f;
@@ -126,7 +132,6 @@ struct SurfaceUniforms {
   GLint ambient = -1;
   GLint albedo = -1;
   GLint specular = -1;
-  GLint shininess = -1;
 };
 
 struct GroundUniforms {
@@ -162,7 +167,6 @@ SurfaceUniforms find_surface_uniforms(const ShaderProgram& program) {
   uniforms.ambient = program.uniform_location("u_ambient");
   uniforms.albedo = program.uniform_location("u_albedo");
   uniforms.specular = program.uniform_location("u_specular");
-  uniforms.shininess = program.uniform_location("u_shininess");
   return uniforms;
 }
 
@@ -206,14 +210,14 @@ FrameLights gather_lights(const std::vector<Light>& frame_lights) {
   return lights;
 }
 
-// the inverse of shaders/surface.frag's to_display (gamma 2.2)
+// the inverse of shaders/surface.frag's to_display (gamma 2)
 Eigen::Vector3f display_to_linear(const Eigen::Vector3f& display) {
-  return display.cwiseMax(0.0f).cwiseMin(1.0f).array().pow(2.2f).matrix();
+  return display.cwiseMax(0.0f).cwiseMin(1.0f).cwiseAbs2();
 }
 
 // shaders/surface.frag's to_display
 Eigen::Vector3f linear_to_display(const Eigen::Vector3f& linear) {
-  return linear.cwiseMax(0.0f).cwiseMin(1.0f).array().pow(1.0f / 2.2f).matrix();
+  return linear.cwiseMax(0.0f).cwiseMin(1.0f).cwiseSqrt();
 }
 
 // where on the ground plane z = height the shadow of the points (3 floats
@@ -623,7 +627,10 @@ SceneBounds Renderer::Impl::append_casters(const Frame& frame) {
   index_data.clear();
   draws.clear();
   for (const SurfaceMesh& mesh : frame.meshes) append_mesh(mesh);
-  if (!frame.arrows.empty()) append_mesh(build_arrow_mesh(frame.arrows, frame.arrow_radius, frame.arrow_color));
+  if (!frame.arrows.empty()) {
+    const int num_sides = arrow_num_sides(frame.arrows, frame.arrow_radius, frame.camera, height);
+    append_mesh(build_arrow_mesh(frame.arrows, frame.arrow_radius, frame.arrow_color, num_sides));
+  }
   num_caster_vertices = vertex_data.size() / floats_per_vertex;
   num_caster_indices = index_data.size();
 
@@ -738,7 +745,6 @@ void Renderer::Impl::draw_surfaces(const Frame& frame, const Eigen::Matrix4d& ca
   glUniform1i(uniforms.shadow_map, shadow_map_unit);
   glUniform2f(uniforms.shadow_texel, 1.0f / shadow_map_size, 1.0f / shadow_map_size);
   set_vector(uniforms.ambient, frame.ambient);
-  glUniform1f(uniforms.shininess, surface_shininess);
   glBindVertexArray(surface_vertex_array.get());
   for (const DrawItem& item : draws) {
     if (item.kind != DrawKind::surface) continue;

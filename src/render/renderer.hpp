@@ -4,17 +4,23 @@
 /// (a GL 4.5 core context from OSMesa/llvmpipe, 3.3 core when 4.5 is refused).
 ///
 /// Pipeline per frame:
-///   1. validate the frame; build the arrows' geometry (arrow_mesh.hpp);
+///   1. validate the frame; build the arrows' geometry (arrow_mesh.hpp), with
+///      as many facets as their size on screen needs;
 ///   2. upload all vertices and indices into buffers kept between frames;
 ///   3. shadow pass: the surfaces and arrows into the key light's depth map
 ///      (an orthographic box fitted to their bounding sphere);
-///   4. colour pass into a multisampled framebuffer: the ground, surfaces and
-///      arrows with Blinn-Phong shading (shaders/surface.*), then the wireframe
-///      (shaders/line.*);
-///   5. resolve the samples with glBlitFramebuffer, read the pixels back and
-///      flip them to top row first.
-/// Same frame in, same bytes out, on one machine (the llvmpipe thread count
-/// does not change the result).
+///   4. the background and the ground, single-sampled (shaders/ground.frag:
+///      shadow taps only where the key light's shadow can fall, and a fade
+///      into the background far away, so the plane shows no edge); when
+///      anything, or the eye, is below the ground, it is drawn in step 5
+///      instead, with depth test, so that it hides what is under it;
+///   5. the surfaces and arrows (shaders/surface.*: Blinn-Phong, shadowed key
+///      light, back faces culled) and the wireframe (shaders/line.*) into a
+///      multisampled framebuffer, within the pixels they can cover;
+///   6. resolve: the mean of the samples composited over the ground
+///      (shaders/resolve.*); read back and flip to top row first.
+/// Same frame in, same bytes out, on one machine (also for any llvmpipe
+/// thread count: LP_NUM_THREADS is left as the user set it).
 
 #include <memory>
 #include <string>
@@ -28,18 +34,21 @@ namespace myofem::render {
 /// Renderer on one thread. Move-only.
 class Renderer {
  public:
-  /// Most lights a Frame may have (shaders/surface.frag has the same constant).
+  /// Most lights a Frame may have (surface.frag is compiled for 0 .. max_lights).
   static constexpr int max_lights = 4;
-  /// Edge of the square shadow map, texels.
+  /// Edge of the square shadow map, texels (it spans the casters' bounding sphere).
   static constexpr int shadow_map_size = 1024;
 
-  /// Creates the context, compiles the shaders and allocates the framebuffers.
+  /// Creates the context, reads the shaders, compiles them for the default
+  /// lights (variants for other light counts compile at their first frame)
+  /// and allocates the framebuffers.
   /// Throws std::invalid_argument for a size that is not positive or larger
   /// than GL allows or more MSAA samples than GL allows, ShaderError naming the
   /// file when a shader is missing or does not compile, RenderError for
   /// OSMesa and GL failures.
   /// @param[in] width, height image size, pixels
-  /// @param[in] shader_dir folder holding surface.vert/.frag, shadow.vert/.frag and line.vert/.frag
+  /// @param[in] shader_dir folder holding surface.vert/.frag, ground.frag, shadow.vert/.frag,
+  ///            line.vert/.frag and resolve.vert/.frag (the project's shaders/)
   /// @param[in] msaa_samples samples per pixel; 0 or 1 turn multisampling off
   Renderer(int width, int height, const std::string& shader_dir, int msaa_samples = 4);
   ~Renderer();
@@ -61,6 +70,7 @@ class Renderer {
   /// @param[out] image width x height RGB8 pixels, top row first
   void render(const Frame& frame, RgbImage& image);
 
+  /// Image size, pixels (not on a moved-from renderer).
   int width() const;
   int height() const;
   /// Samples per pixel in use (1: no multisampling).

@@ -3,11 +3,12 @@
 // compared with tests/golden/frog_sag_NNNN.png.
 //
 // Metric: per pixel, the largest difference over the R, G, B channels (0-255).
-// A frame passes when fewer than 0.2% of its pixels differ by more than 24 and
-// the mean difference is below 1.0. On one machine llvmpipe is deterministic
+// A frame passes when fewer than 0.5% of its pixels differ by more than 8 and
+// the mean difference is below 0.25. On one machine llvmpipe is deterministic
 // (the frames match exactly); the margin absorbs rasteriser changes between
-// Mesa versions (edge anti-aliasing, shadow-map rounding), while a changed
-// colour, light or pose moves thousands of pixels by far more.
+// Mesa versions, which move edge pixels (anti-aliasing, shadow-map rounding),
+// while a changed colour or light moves every pixel of the muscle or of the
+// ground: a 10% change of the muscle's red fails it.
 // On failure the actual frame and a diff image are written next to the test
 // output (build/tests/golden_failures/). Regenerate the goldens on purpose,
 // never automatically, with tools/update_goldens.sh.
@@ -28,9 +29,9 @@ using myofem::testing::run_myofem;
 
 namespace {
 
-constexpr int channel_threshold = 24;
-constexpr double max_fraction_over = 0.002;
-constexpr double max_mean_difference = 1.0;
+constexpr int channel_threshold = 8;
+constexpr double max_fraction_over = 0.005;
+constexpr double max_mean_difference = 0.25;
 
 /// Reads an 8-bit RGB PNG with libpng (independent of our writer).
 RgbImage read_png(const std::string& path) {
