@@ -36,6 +36,7 @@ add_subdirectory(src/scene)
 add_subdirectory(src/embed)
 add_subdirectory(src/render)
 add_subdirectory(src/app)
+add_subdirectory(tools)
 
 if(MYOFEM_BUILD_TESTS)
   enable_testing()
