@@ -42,9 +42,9 @@ myofem_add_test_binary(test_embed
   LIBS myofem::embed myofem::fem)
 
 myofem_add_test_binary(test_render
-  SOURCES render/test_renderer.cpp render/test_png_writer.cpp render/test_frame_writer.cpp render/test_transforms.cpp
+  SOURCES render/test_renderer.cpp render/test_png_writer.cpp render/test_frame_writer.cpp
+          render/test_transforms.cpp render/test_arrow_mesh.cpp render/test_ground_plane.cpp
   LIBS myofem::render PNG::PNG)
-target_compile_definitions(test_render PRIVATE MYOFEM_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp

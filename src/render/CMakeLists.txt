@@ -4,15 +4,19 @@
 # libGL beside it would take them over and make every call a no-op.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
-# the render tests read PNG files back with libpng: let targets elsewhere see PNG::PNG
-set_target_properties(PNG::PNG PROPERTIES IMPORTED_GLOBAL TRUE)
+# the tests read PNG files back with libpng: make PNG::PNG visible everywhere
+# (unless a parent directory found it already, where it is visible anyway)
+if(NOT TARGET PNG::PNG)
+  find_package(PNG REQUIRED)
+  set_target_properties(PNG::PNG PROPERTIES IMPORTED_GLOBAL TRUE)
+endif()
 
 add_library(myofem_render STATIC
   arrow_mesh.cpp
   frame.cpp
   frame_writer.cpp
+  ground_plane.cpp
   gl_handles.cpp
   osmesa_context.cpp
   png_writer.cpp

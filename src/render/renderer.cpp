@@ -13,6 +13,7 @@
 
 #include "render/arrow_mesh.hpp"
 #include "render/gl_handles.hpp"
+#include "render/ground_plane.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/render_error.hpp"
 #include "render/shader_program.hpp"
@@ -84,16 +85,6 @@ struct SceneBounds {
   double lowest = 0.0;  // smallest z of any caster vertex (+infinity without casters)
   bool has_casters = false;
 };
-
-// an axis-aligned rectangle of the ground plane, cm
-struct GroundRect {
-  double x0, y0, x1, y1;
-  bool is_empty() const { return !(x1 > x0 && y1 > y0); }
-};
-
-GroundRect intersection(const GroundRect& a, const GroundRect& b) {
-  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
-}
 
 // a rectangle of pixels in GL's convention (origin bottom left), for glScissor
 struct PixelRect {
@@ -218,26 +209,6 @@ Eigen::Vector3f display_to_linear(const Eigen::Vector3f& display) {
 // shaders/surface.frag's to_display
 Eigen::Vector3f linear_to_display(const Eigen::Vector3f& linear) {
   return linear.cwiseMax(0.0f).cwiseMin(1.0f).cwiseSqrt();
-}
-
-// where on the ground plane z = height the shadow of the points (3 floats
-// each, `stride` floats apart) along `direction` can fall: the bounding
-// rectangle of their projections, widened by `margin`; empty when the light
-// does not shine down
-GroundRect shadow_reach(const Eigen::Vector3d& direction, const std::vector<float>& points, std::size_t num_points,
-                        std::size_t stride, double height, double margin) {
-  const Eigen::Vector3d forward = direction.normalized();
-  if (num_points == 0 || !(forward.z() < -1e-6)) return {0.0, 0.0, 0.0, 0.0};
-  const Eigen::Vector2d slope = forward.head<2>() / forward.z();
-  Eigen::Vector2d low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector2d high = -low;
-  for (std::size_t point = 0; point < num_points; ++point) {
-    const float* position = points.data() + stride * point;
-    const Eigen::Vector2d shadow = Eigen::Vector2d(position[0], position[1]) + (height - position[2]) * slope;
-    low = low.cwiseMin(shadow);
-    high = high.cwiseMax(shadow);
-  }
-  return {low.x() - margin, low.y() - margin, high.x() + margin, high.y() + margin};
 }
 
 // appends the rectangle as two triangles of normal +z
@@ -665,15 +636,15 @@ void Renderer::Impl::append_ground(const Frame& frame, const SceneBounds& bounds
       intersection({eye.x() - far_reach, eye.y() - far_reach, eye.x() + far_reach, eye.y() + far_reach},
                    {centre.x() - fade_reach, centre.y() - fade_reach, centre.x() + fade_reach, centre.y() + fade_reach});
   if (whole.is_empty()) return;
-  GroundRect reach{0.0, 0.0, 0.0, 0.0};
+  GroundRect reach;
   if (lights.key_light >= 0) {
     // the filter reaches about two texels; the light's texels stretch by 1 / cos(incidence) on the ground
     const Eigen::Vector3d& direction = lights.key_direction;
     const double texel = 2.0 * bounds.radius / shadow_map_size;
     const double margin = shadow_reach_texels * texel / std::max(std::abs(direction.normalized().z()), 1e-6);
-    reach = intersection(shadow_reach(direction, vertex_data, num_caster_vertices, floats_per_vertex,
-                                      frame.ground_height, margin),
-                         whole);
+    const Eigen::Map<const Eigen::Matrix3Xf, 0, Eigen::OuterStride<>> casters(
+        vertex_data.data(), 3, static_cast<Eigen::Index>(num_caster_vertices), Eigen::OuterStride<>(floats_per_vertex));
+    reach = intersection(shadow_reach(direction, casters, frame.ground_height, margin), whole);
   }
   const float height = frame.ground_height;
 
@@ -687,14 +658,7 @@ void Renderer::Impl::append_ground(const Frame& frame, const SceneBounds& bounds
   DrawItem open;
   open.kind = DrawKind::open_ground;
   open.first_index = index_data.size();
-  if (reach.is_empty()) {
-    append_ground_rect(whole, height, vertex_data, index_data);
-  } else {
-    append_ground_rect({whole.x0, whole.y0, whole.x1, reach.y0}, height, vertex_data, index_data);
-    append_ground_rect({whole.x0, reach.y1, whole.x1, whole.y1}, height, vertex_data, index_data);
-    append_ground_rect({whole.x0, reach.y0, reach.x0, reach.y1}, height, vertex_data, index_data);
-    append_ground_rect({reach.x1, reach.y0, whole.x1, reach.y1}, height, vertex_data, index_data);
-  }
+  for (const GroundRect& strip : ground_around(whole, reach)) append_ground_rect(strip, height, vertex_data, index_data);
   open.num_indices = index_data.size() - open.first_index;
   if (open.num_indices > 0) draws.push_back(open);
 }

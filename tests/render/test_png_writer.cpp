@@ -19,12 +19,16 @@
 using namespace myofem::render;
 using namespace myofem::render::test;
 
+namespace {
+
 class PngFilterTest : public ::testing::TestWithParam<PngFilter> {};
 
 std::string filter_name(const ::testing::TestParamInfo<PngFilter>& info) {
   const char* names[] = {"none", "sub", "up", "paeth", "all"};
   return names[static_cast<int>(info.param)];
 }
+
+}  // namespace
 
 TEST_P(PngFilterTest, ReadsBackToTheSamePixels) {
   const ScratchDirectory directory("png_filter_" + std::to_string(static_cast<int>(GetParam())));
