@@ -35,7 +35,6 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
   const std::vector<double> kinks = loading_kinks(system, duration);
   auto next_kink = kinks.begin();
   integrator.set_stop_time(next_kink != kinks.end() ? *next_kink : duration);
-  IntegratorStats total;
   for (double t : times) {
     if (t > until * (1.0 + 1e-12)) break;
     // restart at every kink before t
