@@ -105,3 +105,30 @@ TEST(RenderCommand, BadArgumentsExitTwo) {
     EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
   }
 }
+
+TEST(RenderCommand, MovieThroughFfmpegOrAClearMessage) {
+  const fs::path dir = fresh_dir("render_movie");
+  const std::string movie = (dir / "clip.mp4").string();
+  // an odd size: H.264 needs even ones, so the movie is padded
+  const auto r = run_myofem("render '" + scene + "' --frames 0:4 --size 161x91 -o '" + dir.string() + "' --movie '" + movie + "'",
+                            ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+    EXPECT_NE(r.err.find("ffmpeg is not installed"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(movie));
+    GTEST_SKIP() << "ffmpeg is not installed: checked the message only";
+  }
+  ASSERT_TRUE(fs::exists(movie));
+  EXPECT_GT(fs::file_size(movie), 0u);
+  if (std::system("command -v ffprobe >/dev/null 2>&1") == 0) {
+    const std::string probe = (dir / "probe.txt").string();
+    std::system(("ffprobe -v error -select_streams v:0 -show_entries stream=codec_name,pix_fmt,width,height,nb_frames "
+                 "-of default=nw=1 '" + movie + "' > '" + probe + "'").c_str());
+    const std::string info = read_text(probe);
+    EXPECT_NE(info.find("codec_name=h264"), std::string::npos) << info;
+    EXPECT_NE(info.find("pix_fmt=yuv420p"), std::string::npos) << info;
+    EXPECT_NE(info.find("width=162"), std::string::npos) << info;
+    EXPECT_NE(info.find("height=92"), std::string::npos) << info;
+    EXPECT_NE(info.find("nb_frames=4"), std::string::npos) << info;
+  }
+}
