@@ -3,6 +3,7 @@
 // standard output and standard error.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -41,8 +42,11 @@ inline std::vector<std::vector<double>> read_numeric_csv(const std::string& path
 
 /// Runs `MYOFEM_EXECUTABLE args` through the shell (args are quoted by the caller).
 inline CommandResult run_myofem(const std::string& args, const std::string& scratch_dir) {
-  const std::string out_file = scratch_dir + "/stdout.txt";
-  const std::string err_file = scratch_dir + "/stderr.txt";
+  // names unique to this process and call: ctest runs tests in parallel in one temp dir
+  static int call = 0;
+  const std::string stem = scratch_dir + "/myofem_" + std::to_string(::getpid()) + "_" + std::to_string(++call);
+  const std::string out_file = stem + ".stdout";
+  const std::string err_file = stem + ".stderr";
   const std::string command = std::string("'") + MYOFEM_EXECUTABLE + "' " + args + " >'" + out_file +
                               "' 2>'" + err_file + "' </dev/null";
   const int status = std::system(command.c_str());
@@ -50,6 +54,8 @@ inline CommandResult run_myofem(const std::string& args, const std::string& scra
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   result.out = read_text(out_file);
   result.err = read_text(err_file);
+  std::remove(out_file.c_str());
+  std::remove(err_file.c_str());
   return result;
 }
 

@@ -15,7 +15,9 @@ using namespace myofem;
 namespace {
 
 std::string write_scene(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  // one file per test: ctest runs the tests of this binary in parallel
+  const std::string path = ::testing::TempDir() + "/" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
   std::ofstream(path) << text;
   return path;
 }
