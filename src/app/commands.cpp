@@ -72,6 +72,14 @@ void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) 
       << ", error test failures " << s.error_test_fails << "\n";
 }
 
+/// Rows time_s,node,ux,uy,uz of every node (ids of the mesh file), cm.
+void write_node_rows(double time, const fem::Mesh& mesh, const Eigen::VectorXd& full, std::ostream& out) {
+  const std::string t = format_number(time);
+  for (int n = 0; n < mesh.num_nodes(); ++n)
+    out << t << ',' << mesh.node_ids[n] << ',' << format_number(full[3 * n]) << ',' << format_number(full[3 * n + 1])
+        << ',' << format_number(full[3 * n + 2]) << '\n';
+}
+
 }  // namespace
 
 void run_info(const std::string& scene_path, std::ostream& out) {
@@ -195,7 +203,7 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
 }
 
 void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
-                  bool print_stats, std::ostream& log) {
+                  bool print_stats, std::ostream& log, const std::string& nodes_csv_path) {
   const scene::Scene scene = scene::load_scene(scene_path);
   std::vector<int> set_nodes;
   if (!nset.empty()) {
@@ -208,7 +216,14 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
 
   std::ostringstream rows;
   rows << "time_s,force_dyn,activation" << (set_nodes.empty() ? "" : ",ux,uy,uz") << "\n";
-  auto write = [&] { write_file_atomically(csv_path, [&](std::ostream& csv) { csv << rows.str(); }); };
+  // --nodes-csv: every node at every output time (long format, for measures a mean cannot give)
+  std::ostringstream node_rows;
+  node_rows << "time_s,node,ux,uy,uz\n";
+  auto write = [&] {
+    write_file_atomically(csv_path, [&](std::ostream& csv) { csv << rows.str(); });
+    if (!nodes_csv_path.empty())
+      write_file_atomically(nodes_csv_path, [&](std::ostream& csv) { csv << node_rows.str(); });
+  };
   try {
     const auto stats = solve::integrate_trajectory(
         system, scene::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
@@ -222,6 +237,7 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
             mean /= static_cast<double>(set_nodes.size());
             rows << ',' << format_number(mean.x()) << ',' << format_number(mean.y()) << ',' << format_number(mean.z());
           }
+          if (!nodes_csv_path.empty()) write_node_rows(t, scene.mesh, body_displacement(system, u), node_rows);
           rows << '\n';
         });
     if (print_stats) print_integrator_stats(stats, log);

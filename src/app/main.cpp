@@ -50,11 +50,12 @@ int main(int argc, char** argv) {
   bool print_stats = false;
   quick_release->add_flag("--stats", print_stats, "print CVODE's counters");
 
-  std::string nset;
+  std::string nset, nodes_csv_path;
   auto* simulate = app.add_subcommand("simulate", "dynamics without rendering, as CSV");
   simulate->add_option("scene", scene_path, "scene file (.toml)")->required();
   simulate->add_option("--csv", csv_path, "output CSV: time_s,force_dyn,activation[,ux,uy,uz]")->required();
   simulate->add_option("--nset", nset, "node set whose mean displacement is written");
+  simulate->add_option("--nodes-csv", nodes_csv_path, "also every node's displacement: time_s,node,ux,uy,uz");
   simulate->add_flag("--stats", print_stats, "print CVODE's counters");
 
   myofem::app::RenderRequest render_request;
@@ -83,7 +84,7 @@ int main(int argc, char** argv) {
     if (*modes) myofem::app::run_modes(scene_path, mode_count, csv_path, std::cout);
     if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr);
     if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr);
-    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, print_stats, std::cerr);
+    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, print_stats, std::cerr, nodes_csv_path);
     if (*render) myofem::app::run_render(render_request, std::cerr);
   } catch (const myofem::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -11,7 +11,7 @@ muscle::TendonGroup make_tendon_group(const Scene& scene, const TendonSpec& spec
   const double per_tendon = spec.max_force / static_cast<double>(spec.nodes.size());
   for (int node : spec.nodes) {
     const Eigen::Vector3d rest = scene.mesh.nodes.row(node).transpose();
-    group.anchors.push_back(rest + spec.rest_length * spec.direction);
+    group.anchors.push_back(rest + (spec.rest_length - spec.slack) * spec.direction);
     group.rest_lengths.push_back(spec.rest_length);
     group.max_forces.push_back(per_tendon);
   }

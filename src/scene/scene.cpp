@@ -135,6 +135,8 @@ TendonSpec read_tendon(TableReader& table, const toml::table& raw, const fem::Me
   if (t.direction.norm() < 1e-12) table.fail("direction", "must not be zero");
   t.direction.normalize();
   t.rest_length = table.positive_number("rest_length");
+  t.slack = table.number("slack", 0.0);
+  if (!(std::abs(t.slack) < t.rest_length)) table.fail("slack", "must lie in (-rest_length, rest_length)");
   t.max_force = table.positive_number("max_force", default_force);
   if (!(t.max_force > 0.0)) table.fail("max_force", "missing: give max_force or a [muscle] max_isometric_force");
   if (table.has("motion")) {

@@ -73,6 +73,10 @@ struct TendonSpec {
   std::vector<int> nodes;
   Eigen::Vector3d direction;            ///< unit vector from a node toward its anchor
   double rest_length = 0.0;             ///< cm
+  /// cm the node may move away from its anchor before the tendon pulls: the
+  /// anchor lies rest_length - slack from the node at rest (fascia ties); a
+  /// negative slack pre-stretches the tendon (a muscle under passive tension)
+  double slack = 0.0;
   double max_force = 0.0;               ///< F0 of the whole group, dyne (split evenly)
   std::vector<double> motion_times{0.0};
   std::vector<Eigen::Vector3d> motion_offsets{Eigen::Vector3d::Zero()};  ///< cm
