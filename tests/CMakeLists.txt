@@ -41,6 +41,10 @@ myofem_add_test_binary(test_embed
   SOURCES embed/test_embedding.cpp embed/test_point_location.cpp embed/test_surface_loading.cpp
   LIBS myofem::embed myofem::fem)
 
+myofem_add_test_binary(test_contact
+  SOURCES contact/test_analytic_distances.cpp contact/test_mesh_distance.cpp contact/test_contact_set.cpp
+  LIBS myofem::contact myofem::embed myofem::fem)
+
 myofem_add_test_binary(test_render
   SOURCES render/test_renderer.cpp render/test_png_writer.cpp render/test_frame_writer.cpp
           render/test_transforms.cpp render/test_arrow_mesh.cpp render/test_ground_plane.cpp
@@ -61,7 +65,8 @@ myofem_add_test_binary(test_app
     app/test_golden_frames.cpp
     app/test_static_neo_hookean.cpp
     app/test_frog_sag.cpp
-  LIBS myofem::muscle myofem::render myofem::util PNG::PNG)
+    app/test_contact.cpp
+  LIBS myofem::muscle myofem::render myofem::embed myofem::fem myofem::util PNG::PNG)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")
 add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)

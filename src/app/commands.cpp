@@ -72,6 +72,43 @@ void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) 
       << ", error test failures " << s.error_test_fails << "\n";
 }
 
+/// One JSON object per [[collider]]: what it is and what collides with it.
+std::string colliders_json(const scene::Scene& scene) {
+  if (scene.colliders.empty()) return "[]";
+  std::string out = "[";
+  for (std::size_t i = 0; i < scene.colliders.size(); ++i) {
+    const auto& c = scene.colliders[i];
+    out += i ? ",\n    {" : "\n    {";
+    out += "\"name\": " + json_string(c.name) + ", \"shape\": " + json_string(c.distance->shape());
+    if (c.num_triangles > 0) out += ", \"triangles\": " + std::to_string(c.num_triangles);
+    out += ", \"stiffness\": " + format_number(c.law.stiffness) + ", \"margin_cm\": " + format_number(c.law.margin) +
+           ", \"damping\": " + format_number(c.damping) + ", \"nodes\": " + std::to_string(c.nodes.size()) +
+           ", \"surfaces\": [";
+    for (std::size_t k = 0; k < c.surfaces.size(); ++k)
+      out += (k ? ", " : "") + json_string(scene.surfaces[c.surfaces[k]].name);
+    out += "]}";
+  }
+  return out + "\n  ]";
+}
+
+/// The deepest penetration into any collider, of nodes or embedded vertices, cm.
+double deepest_penetration(const contact::ContactSet& contact, const Eigen::VectorXd& positions) {
+  double deepest = 0.0;
+  for (const auto& p : contact.penetrations(positions)) deepest = std::max({deepest, p.nodes, p.vertices});
+  return deepest;
+}
+
+void report_contact(const contact::ContactSet& contact, const Eigen::VectorXd& positions, std::ostream& log) {
+  const auto penetrations = contact.penetrations(positions);
+  for (std::size_t i = 0; i < penetrations.size(); ++i) {
+    const auto& p = penetrations[i];
+    log << "contact '" << contact.colliders()[i].name << "': deepest penetration " << format_number(p.nodes)
+        << " cm (nodes)";
+    if (!contact.colliders()[i].surfaces.empty()) log << ", " << format_number(p.vertices) << " cm (surface vertices)";
+    log << ", closest distance " << format_number(p.closest_distance) << " cm\n";
+  }
+}
+
 }  // namespace
 
 void run_info(const std::string& scene_path, std::ostream& out) {
@@ -88,6 +125,7 @@ void run_info(const std::string& scene_path, std::ostream& out) {
       << "  \"fibers\": " << num_fibers << ",\n"
       << "  \"tendons\": " << model.tendons.num_tendons() << ",\n"
       << "  \"surfaces\": " << scene.surfaces.size() << ",\n"
+      << "  \"colliders\": " << colliders_json(scene) << ",\n"
       << "  \"material\": " << json_string(scene.material_model) << ",\n"
       << "  \"mass_g\": " << format_number(body.total_mass()) << "\n"
       << "}\n";
@@ -98,7 +136,7 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   const scene::Model model = scene::build_model(scene, 0.0);
   const fem::ElasticBody& body = *model.body;
   Eigen::VectorXd u;
-  if (!model.fibers && model.tendons.num_tendons() == 0 && !model.operators->nonlinear) {
+  if (!model.fibers && model.tendons.num_tendons() == 0 && !model.operators->nonlinear && !model.contact) {
     // linear: one sparse Cholesky solve
     u = solve::solve_linear_static(body, model.operators->external_force, Eigen::VectorXd::Zero(body.dofs().num_full()));
   } else {
@@ -111,8 +149,9 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
     auto solve_at = [&](double load, const Eigen::VectorXd& guess) {
       solve::ElasticOperators scaled = *model.operators;
       scaled.external_force *= load;
-      const solve::MuscleSystem system(body, scaled, model.fibers, model.tendons,
-                                       muscle::Activation(muscle::PiecewiseLinear::constant(load * activation)));
+      solve::MuscleSystem system(body, scaled, model.fibers, model.tendons,
+                                 muscle::Activation(muscle::PiecewiseLinear::constant(load * activation)));
+      system.set_contact(model.contact);
       return solve::solve_equilibrium(system, 0.0, guess, newton).displacement;
     };
     double load = 0.0, increment = 0.1;
@@ -138,6 +177,10 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   log << "static: " << mesh.num_nodes() << " nodes, " << body.dofs().num_free()
       << " free dofs; largest displacement " << format_number(u.segment<3>(3 * largest).norm())
       << " cm at node " << mesh.node_ids[largest] << "\n";
+  if (model.contact) {
+    const auto& nodes = mesh.nodes;
+    report_contact(*model.contact, Eigen::Map<const Eigen::VectorXd>(nodes.data(), nodes.size()) + u, log);
+  }
 
   if (csv_path.empty()) return;
   write_file_atomically(csv_path, [&](std::ostream& csv) {
@@ -207,7 +250,8 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
   const solve::MuscleSystem system = model.system();
 
   std::ostringstream rows;
-  rows << "time_s,force_dyn,activation" << (set_nodes.empty() ? "" : ",ux,uy,uz") << "\n";
+  rows << "time_s,force_dyn,activation" << (set_nodes.empty() ? "" : ",ux,uy,uz")
+       << (model.contact ? ",penetration_cm" : "") << "\n";
   auto write = [&] { write_file_atomically(csv_path, [&](std::ostream& csv) { csv << rows.str(); }); };
   try {
     const auto stats = solve::integrate_trajectory(
@@ -222,6 +266,7 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
             mean /= static_cast<double>(set_nodes.size());
             rows << ',' << format_number(mean.x()) << ',' << format_number(mean.y()) << ',' << format_number(mean.z());
           }
+          if (model.contact) rows << ',' << format_number(deepest_penetration(*model.contact, system.positions(u)));
           rows << '\n';
         });
     if (print_stats) print_integrator_stats(stats, log);

@@ -5,5 +5,5 @@ add_library(myofem_scene STATIC
 )
 add_library(myofem::scene ALIAS myofem_scene)
 target_link_libraries(myofem_scene
-  PUBLIC myofem::solve myofem::muscle myofem::fem myofem::util tomlplusplus::tomlplusplus Eigen3::Eigen
+  PUBLIC myofem::solve myofem::contact myofem::embed myofem::muscle myofem::fem myofem::util tomlplusplus::tomlplusplus Eigen3::Eigen
   PRIVATE myofem::warnings)

@@ -1,5 +1,11 @@
 #include "scene/model.hpp"
 
+#include <map>
+
+#include "embed/surface_embedding.hpp"
+#include "embed/surface_mesh.hpp"
+#include "util/errors.hpp"
+
 namespace myofem::scene {
 
 namespace {
@@ -30,6 +36,41 @@ std::optional<fem::NonlinearModel> nonlinear_model(const std::string& name) {
   if (name == "corotational") return fem::NonlinearModel::corotational;
   if (name == "neo_hookean") return fem::NonlinearModel::neo_hookean;
   return std::nullopt;
+}
+
+/// The contact set of the scene's colliders; each surface a collider names is
+/// loaded and embedded once, shared by every collider that names it.
+std::shared_ptr<const contact::ContactSet> make_contact(const Scene& scene) {
+  if (scene.colliders.empty()) return nullptr;
+  std::map<int, std::shared_ptr<const contact::EmbeddedPoints>> embedded;
+  std::vector<contact::Collider> colliders;
+  for (const auto& spec : scene.colliders) {
+    contact::Collider collider;
+    collider.name = spec.name;
+    collider.distance = spec.distance;
+    collider.law = spec.law;
+    collider.damping = spec.damping;
+    collider.nodes = spec.nodes;
+    for (int index : spec.surfaces) {
+      auto& points = embedded[index];
+      if (!points) {
+        const SurfaceSpec& surface = scene.surfaces[index];
+        auto made = std::make_shared<contact::EmbeddedPoints>();
+        made->name = surface.name;
+        try {
+          const auto mesh = embed::load_surface(surface.file, surface.scale);
+          made->interpolation =
+              embed::SurfaceEmbedding::embed(scene.mesh, mesh, surface.tolerance, surface.file).interpolation();
+        } catch (const InputError& e) {
+          throw InputError(scene.file, surface.line, e.reason());
+        }
+        points = made;
+      }
+      collider.surfaces.push_back(points);
+    }
+    colliders.push_back(std::move(collider));
+  }
+  return std::make_shared<const contact::ContactSet>(std::move(colliders));
 }
 
 }  // namespace
@@ -64,6 +105,7 @@ Model build_model(const Scene& scene, double end_time) {
   for (const auto& spec : scene.tendons) groups.push_back(make_tendon_group(scene, spec));
   model.tendons = muscle::TendonSet(std::move(groups));
   model.measured_tendon = scene.measured_tendon;
+  model.contact = make_contact(scene);
   return model;
 }
 
@@ -82,13 +124,17 @@ solve::IntegratorOptions integrator_options(const SimulationSettings& sim) {
 }
 
 solve::MuscleSystem Model::system() const {
-  return solve::MuscleSystem(*body, *operators, fibers, tendons,
+  solve::MuscleSystem system(*body, *operators, fibers, tendons,
                              activation ? *activation : muscle::Activation(muscle::PiecewiseLinear::constant(0.0)));
+  system.set_contact(contact);
+  return system;
 }
 
 solve::MuscleSystem Model::system_with_activation(double value) const {
-  return solve::MuscleSystem(*body, *operators, fibers, tendons,
+  solve::MuscleSystem system(*body, *operators, fibers, tendons,
                              muscle::Activation(muscle::PiecewiseLinear::constant(value)));
+  system.set_contact(contact);
+  return system;
 }
 
 }  // namespace myofem::scene

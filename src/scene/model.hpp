@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "contact/contact_set.hpp"
 #include "fem/elastic_body.hpp"
 #include "muscle/activation.hpp"
 #include "muscle/fiber_bundle.hpp"
@@ -24,8 +25,11 @@ struct Model {
   std::optional<muscle::Activation> activation;
   int measured_tendon = -1;   ///< tendon group whose reaction is the muscle force
   double max_isometric_force = 0.0;  ///< F0, dyne (0 without a muscle)
+  /// The [[collider]]s with their colliding nodes and embedded surface
+  /// vertices (only the surfaces they name are embedded); null without colliders.
+  std::shared_ptr<const contact::ContactSet> contact;
 
-  /// The equations of motion (refers to body and operators).
+  /// The equations of motion (refers to body and operators), with contact.
   solve::MuscleSystem system() const;
   /// The same with the activation replaced by a constant (statics).
   solve::MuscleSystem system_with_activation(double activation) const;

@@ -6,6 +6,13 @@
 
 #include <Eigen/Geometry>
 
+#include "contact/capsule_distance.hpp"
+#include "contact/ellipsoid_distance.hpp"
+#include "contact/mesh_distance.hpp"
+#include "contact/placement.hpp"
+#include "contact/plane_distance.hpp"
+#include "contact/sphere_distance.hpp"
+#include "embed/surface_mesh.hpp"
 #include "fem/box_mesh.hpp"
 #include "fem/inp_reader.hpp"
 #include "scene/table_reader.hpp"
@@ -149,6 +156,117 @@ TendonSpec read_tendon(TableReader& table, const toml::table& raw, const fem::Me
   return t;
 }
 
+/// rotation = [ax, ay, az, degrees] and translation = [x, y, z].
+contact::Placement read_placement(TableReader& table) {
+  contact::Placement placement;
+  if (table.has("rotation")) {
+    const std::vector<double> r = table.number_array("rotation");
+    if (r.size() != 4) table.fail("rotation", "must be [axis_x, axis_y, axis_z, degrees]");
+    const Eigen::Vector3d axis(r[0], r[1], r[2]);
+    if (!(axis.norm() > 1e-12)) table.fail("rotation", "the axis must not be zero");
+    placement.rotation = contact::axis_angle_rotation(axis, r[3]);
+  }
+  placement.translation = table.vector3("translation", placement.translation);
+  return placement;
+}
+
+double radius_of(TableReader& table) {
+  const double radius = table.required_number("radius");
+  if (!(radius > 0.0)) table.fail("radius", "must be > 0");
+  return radius;
+}
+
+/// The shape's signed distance in its placed pose.
+std::shared_ptr<const contact::SignedDistance> read_shape(TableReader& table, const fs::path& scene_dir,
+                                                          int& num_triangles) {
+  const std::string shape = table.required_string("shape");
+  if (shape == "plane") {
+    const Eigen::Vector3d point = table.required_vector3("point");
+    const Eigen::Vector3d normal = table.required_vector3("normal");
+    if (!(normal.norm() > 1e-12)) table.fail("normal", "must not be zero");
+    const contact::Placement at = read_placement(table);
+    return std::make_shared<contact::PlaneDistance>(at.apply(point, point), at.rotation * normal);
+  }
+  if (shape == "sphere") {
+    const Eigen::Vector3d centre = table.required_vector3("center");
+    const double radius = radius_of(table);
+    const contact::Placement at = read_placement(table);
+    return std::make_shared<contact::SphereDistance>(at.apply(centre, centre), radius);
+  }
+  if (shape == "capsule") {
+    const Eigen::Vector3d a = table.required_vector3("a"), b = table.required_vector3("b");
+    const double radius = radius_of(table);
+    if (!((b - a).norm() > 1e-9 * std::max(1.0, radius))) table.fail("b", "must differ from a (a degenerate capsule)");
+    const contact::Placement at = read_placement(table);
+    const Eigen::Vector3d middle = 0.5 * (a + b);
+    return std::make_shared<contact::CapsuleDistance>(at.apply(a, middle), at.apply(b, middle), radius);
+  }
+  if (shape == "ellipsoid") {
+    const Eigen::Vector3d centre = table.required_vector3("center");
+    const Eigen::Vector3d radii = table.required_vector3("radii");
+    if (!(radii.minCoeff() > 0.0)) table.fail("radii", "every radius must be > 0");
+    const contact::Placement at = read_placement(table);
+    return std::make_shared<contact::EllipsoidDistance>(at.apply(centre, centre), radii, at.rotation);
+  }
+  if (shape == "mesh") {
+    const std::string name = table.required_string("file");
+    const fs::path file = fs::path(name).is_absolute() ? fs::path(name) : scene_dir / name;
+    if (!fs::exists(file)) table.fail("file", "collider mesh '" + file.string() + "' does not exist");
+    const double scale = table.positive_number("scale", 1.0);
+    const contact::Placement at = read_placement(table);
+    embed::TriangleMesh mesh;
+    try {
+      mesh = embed::load_surface(file.string(), scale);
+    } catch (const InputError& e) {
+      table.fail("file", e.reason());
+    }
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      mesh.vertices.row(v) = at.apply(mesh.vertices.row(v).transpose(), Eigen::Vector3d::Zero()).transpose();
+    try {
+      auto distance = std::make_shared<contact::MeshDistance>(mesh.vertices, mesh.triangles);
+      num_triangles = distance->num_triangles();
+      return distance;
+    } catch (const std::invalid_argument& e) {
+      table.fail("file", "'" + file.filename().string() + "': " + e.what());
+    }
+  }
+  table.fail("shape", "unknown shape '" + shape + "' (known: plane, sphere, capsule, ellipsoid, mesh)");
+}
+
+ColliderSpec read_collider(TableReader& table, const toml::table& raw, const Scene& scene, const fs::path& scene_dir) {
+  ColliderSpec c;
+  c.line = table.line_of("shape");
+  c.name = table.string("name", "collider " + std::to_string(scene.colliders.size() + 1));
+  c.distance = read_shape(table, scene_dir, c.num_triangles);
+  c.law.stiffness = table.positive_number("stiffness");
+  c.law.margin = table.number("margin", 0.05);
+  if (c.law.margin < 0.0) table.fail("margin", "must be >= 0");
+  c.damping = table.number("damping", 0.0);
+  if (c.damping < 0.0) table.fail("damping", "must be >= 0");
+  if (table.has("nset")) {
+    c.nodes = node_set(scene.mesh, table);
+  } else {
+    c.nodes.resize(scene.mesh.num_nodes());
+    for (int n = 0; n < scene.mesh.num_nodes(); ++n) c.nodes[n] = n;
+  }
+  if (table.has("surfaces")) {
+    const auto* array = raw.get("surfaces")->as_array();
+    if (!array) table.fail("surfaces", "must be an array of [[surface]] names");
+    for (const auto& item : *array) {
+      const auto* name = item.as_string();
+      if (!name) table.fail("surfaces", "must be an array of [[surface]] names");
+      const auto found = std::find_if(scene.surfaces.begin(), scene.surfaces.end(),
+                                      [&](const SurfaceSpec& s) { return !s.name.empty() && s.name == name->get(); });
+      if (found == scene.surfaces.end()) table.fail("surfaces", "unknown surface '" + name->get() + "' (name it in its [[surface]])");
+      if (!found->embedded) table.fail("surfaces", "surface '" + name->get() + "' is not embedded (a fixed prop cannot collide)");
+      const int index = static_cast<int>(found - scene.surfaces.begin());
+      if (std::find(c.surfaces.begin(), c.surfaces.end(), index) == c.surfaces.end()) c.surfaces.push_back(index);
+    }
+    table.number_array_used("surfaces");
+  }
+  return c;
+}
+
 }  // namespace
 
 std::vector<int> Scene::fixed_dofs() const {
@@ -289,6 +407,10 @@ Scene load_scene(const std::string& path) {
     TableReader table(*item, path, "[[surface]]");
     SurfaceSpec surface;
     surface.line = table.line_of("file");
+    surface.name = table.string("name", "");
+    for (const auto& other : scene.surfaces)
+      if (!surface.name.empty() && other.name == surface.name)
+        table.fail("name", "another [[surface]] is already named '" + surface.name + "'");
     const std::string name = table.required_string("file");
     const fs::path file = fs::path(name).is_absolute() ? fs::path(name) : scene_dir / name;
     if (!fs::exists(file)) table.fail("file", "surface file '" + file.string() + "' does not exist");
@@ -300,6 +422,12 @@ Scene load_scene(const std::string& path) {
     surface.scale = table.positive_number("scale", surface.scale);
     table.finish();
     scene.surfaces.push_back(surface);
+  }
+
+  for (const auto* item : top.table_array("collider")) {
+    TableReader table(*item, path, "[[collider]]");
+    scene.colliders.push_back(read_collider(table, *item, scene, scene_dir));
+    table.finish();
   }
 
   if (const auto* camera_table = top.subtable("camera")) {

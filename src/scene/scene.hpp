@@ -6,10 +6,13 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "contact/penalty_law.hpp"
+#include "contact/signed_distance.hpp"
 #include "fem/elastic_body.hpp"
 #include "fem/mesh.hpp"
 
@@ -89,6 +92,7 @@ struct QuickReleaseSpec {
 /// A [[surface]]: a polygon mesh drawn in the frames. Embedded surfaces ride
 /// on the FEM mesh (free-form deformation); the others are fixed props.
 struct SurfaceSpec {
+  std::string name;                    ///< optional label; [[collider]] surfaces refer to it
   std::string file;                    ///< resolved path
   int line = 0;                        ///< where it was declared, for messages
   Eigen::Vector3d color{0.8, 0.3, 0.25};
@@ -96,6 +100,20 @@ struct SurfaceSpec {
   bool embedded = true;
   double tolerance = 0.05;             ///< cm a vertex may lie outside the mesh
   double scale = 1.0;                  ///< file units to cm
+};
+
+/// A [[collider]]: a rigid shape that nodes and embedded surface vertices
+/// must not enter (penalty contact, see contact/penalty_law.hpp).
+struct ColliderSpec {
+  std::string name;                    ///< label for messages ("collider 1" when unnamed)
+  int line = 0;                        ///< where it was declared
+  /// The placed shape's signed distance, built (and checked) when the scene loads.
+  std::shared_ptr<const contact::SignedDistance> distance;
+  contact::PenaltyLaw law;             ///< stiffness (dyne/cm per cm), margin (cm)
+  double damping = 0.0;                ///< dyne s/cm, along the normal
+  std::vector<int> nodes;              ///< node indices that collide
+  std::vector<int> surfaces;           ///< indices into Scene::surfaces whose vertices collide
+  int num_triangles = 0;               ///< of a mesh collider (0 for analytic shapes)
 };
 
 /// [camera]
@@ -147,6 +165,7 @@ struct Scene {
   std::vector<TendonSpec> tendons;
   std::optional<QuickReleaseSpec> quick_release;
   std::vector<SurfaceSpec> surfaces;
+  std::vector<ColliderSpec> colliders;
   CameraSpec camera;
   std::vector<LightSpec> lights;  ///< defaults to a key and a fill light when empty
   RenderSpec render;

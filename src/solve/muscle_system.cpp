@@ -66,7 +66,7 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
   force.noalias() -= m_operators.damping * velocity;
 
   // fibers and tendons act on nodes: evaluate on full vectors, then restrict
-  if (!m_fibers && m_tendons.num_tendons() == 0) return;
+  if (!has_nodal_forces()) return;
   const auto& dofs = m_body.dofs();
   load_nodal_state(displacement, velocity);
   m_nodal.setZero();
@@ -78,6 +78,7 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
   }
   m_tendons.add_forces(m_x, time, m_nodal);
   if (beta > 0.0) m_tendons.add_stiffness_damping(m_x, m_v, time, beta, m_nodal);
+  if (m_contact) m_contact->add_forces(m_x, m_v, m_nodal);
   for (int i = 0; i < dofs.num_free(); ++i) force[i] += m_nodal[dofs.free_to_full()[i]];
 }
 
@@ -91,10 +92,11 @@ void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, co
     stiffness = m_operators.stiffness;
   }
   damping = m_operators.damping;
-  if (!m_fibers && m_tendons.num_tendons() == 0) return;
+  if (!has_nodal_forces()) return;
   const auto& dofs = m_body.dofs();
   load_nodal_state(displacement, velocity);
   fem::NodalBlockWriter k(dofs, stiffness), c(dofs, damping);
+  if (m_contact) m_contact->add_tangents(m_x, k, c);
   const double activation = m_activation(time);
   if (m_fibers) m_fibers->add_tangents(m_x, m_v, activation, k, c);
   m_tendons.add_tangents(m_x, time, k);
@@ -117,6 +119,7 @@ Eigen::VectorXd MuscleSystem::applied_forces(double time, const Eigen::VectorXd&
   const Eigen::VectorXd x = positions(displacement), v = full(velocity);
   if (m_fibers) m_fibers->add_forces(x, v, m_activation(time), forces);
   m_tendons.add_forces(x, time, forces);
+  if (m_contact) m_contact->add_forces(x, v, forces);
   return forces;
 }
 

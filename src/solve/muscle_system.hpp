@@ -1,14 +1,16 @@
 #pragma once
 /// @file muscle_system.hpp
 /// The muscle's equations of motion on the free DOFs: linear elasticity,
-/// Rayleigh damping, gravity and nodal loads, plus the fibers and tendons,
-/// each adding its force and tangents into shared buffers.
+/// Rayleigh damping, gravity and nodal loads, plus the fibers, tendons and
+/// rigid-collider contact, each adding its force and tangents into shared
+/// buffers.
 
 #include <Eigen/Core>
 
 #include <memory>
 #include <optional>
 
+#include "contact/contact_set.hpp"
 #include "fem/elastic_body.hpp"
 #include "fem/nonlinear_elasticity.hpp"
 #include "muscle/activation.hpp"
@@ -70,6 +72,10 @@ class MuscleSystem : public SecondOrderSystem {
   muscle::TendonSet& tendons() { return m_tendons; }
   const muscle::Activation& activation() const { return m_activation; }
 
+  /// Contact with rigid colliders (shared, immutable; null for none).
+  void set_contact(std::shared_ptr<const contact::ContactSet> contact) { m_contact = std::move(contact); }
+  const std::shared_ptr<const contact::ContactSet>& contact() const { return m_contact; }
+
   /// Current nodal positions X + u (full 3n, cm) for free displacements u.
   Eigen::VectorXd positions(const Eigen::VectorXd& displacement) const;
   /// Full-length vector of free values (zeros at fixed DOFs).
@@ -85,6 +91,10 @@ class MuscleSystem : public SecondOrderSystem {
   double muscle_force(int group, double time, const Eigen::VectorXd& displacement) const;
 
  private:
+  /// Whether any force besides elasticity, damping and the constant loads acts.
+  bool has_nodal_forces() const {
+    return m_fibers || m_tendons.num_tendons() > 0 || (m_contact && !m_contact->empty());
+  }
   /// m_x = X + u and m_v = v on all nodes (fixed DOFs at rest).
   void load_nodal_state(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) const;
 
@@ -93,6 +103,7 @@ class MuscleSystem : public SecondOrderSystem {
   std::optional<muscle::FiberBundle> m_fibers;
   muscle::TendonSet m_tendons;
   muscle::Activation m_activation;
+  std::shared_ptr<const contact::ContactSet> m_contact;
   Eigen::VectorXd m_reference;  // full 3n reference positions
   mutable Eigen::VectorXd m_x, m_v, m_nodal;  // scratch, full length
   mutable Eigen::VectorXd m_elastic;          // scratch, free DOFs

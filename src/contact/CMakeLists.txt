@@ -1,0 +1,16 @@
+# rigid colliders: signed distances (analytic and meshes) and the penalty contact
+add_library(myofem_contact STATIC
+  capsule_distance.cpp
+  closest_point_on_triangle.cpp
+  contact_set.cpp
+  ellipsoid_distance.cpp
+  mesh_distance.cpp
+  penalty_law.cpp
+  placement.cpp
+  plane_distance.cpp
+  point_distance.cpp
+  sphere_distance.cpp
+  triangle_bvh.cpp
+)
+add_library(myofem::contact ALIAS myofem_contact)
+target_link_libraries(myofem_contact PUBLIC myofem::fem Eigen3::Eigen PRIVATE myofem::warnings)
