@@ -66,7 +66,8 @@ myofem_add_test_binary(test_app
     app/test_static_neo_hookean.cpp
     app/test_frog_sag.cpp
     app/test_contact.cpp
-  LIBS myofem::muscle myofem::render myofem::embed myofem::fem myofem::util PNG::PNG)
+    app/test_human_gastrocnemius.cpp
+  LIBS myofem::muscle myofem::render myofem::embed myofem::fem myofem::util PNG::PNG tomlplusplus::tomlplusplus)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")
 add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)

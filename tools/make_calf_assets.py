@@ -414,6 +414,7 @@ def main():
     mesh = CalfMesh()
     top, back = mesh.half[2], mesh.half[1]
     node_sets = {
+        "ALL": list(range(len(mesh.nodes))),
         "PROXIMAL": mesh.node_set(lambda i, j, k, p: k == top),
         "DISTAL": mesh.node_set(lambda i, j, k, p: k == 0),
         "POSTERIOR": mesh.node_set(lambda i, j, k, p: j == back and 0 < k < top),
