@@ -11,6 +11,7 @@
 #include "render/renderer.hpp"
 #include "scene/model.hpp"
 #include "solve/trajectory.hpp"
+#include "solve/trajectory_sample.hpp"
 
 namespace {
 
@@ -19,12 +20,12 @@ using namespace myofem;
 struct Fixture {
   scene::Scene scene = scene::load_scene(std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_sag.toml");
   scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  Eigen::VectorXd u, v;
+  solve::TrajectorySample sample;
   Fixture() {
-    solve::integrate_trajectory(model.system(), scene::integrator_options(scene.simulation), 2.5, 2.5,
-                                [&](double, const Eigen::VectorXd& uu, const Eigen::VectorXd& vv) {
-                                  u = uu;
-                                  v = vv;
+    const solve::MuscleSystem system = model.system();
+    solve::integrate_trajectory(system, scene::integrator_options(scene.simulation), 2.5, 2.5,
+                                [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+                                  sample = solve::sample_state(system, t, u, v);
                                 });
   }
 };
@@ -36,23 +37,23 @@ Fixture& fixture() {
 
 void assemble(benchmark::State& state) {
   auto& f = fixture();
-  const app::FrameAssembly assembly(f.scene, f.model);
-  for (auto _ : state) benchmark::DoNotOptimize(assembly.frame(2.5, f.u, f.v));
+  const app::FrameAssembly assembly(f.scene);
+  for (auto _ : state) benchmark::DoNotOptimize(assembly.frame(f.sample));
 }
 
 void draw(benchmark::State& state) {
   auto& f = fixture();
-  const app::FrameAssembly assembly(f.scene, f.model);
-  const render::Frame frame = assembly.frame(2.5, f.u, f.v);
+  const app::FrameAssembly assembly(f.scene);
+  const render::Frame frame = assembly.frame(f.sample);
   render::Renderer renderer(1280, 720, std::string(MYOFEM_SOURCE_DIR) + "/shaders", 4);
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(frame));
 }
 
 void encode(benchmark::State& state) {
   auto& f = fixture();
-  const app::FrameAssembly assembly(f.scene, f.model);
+  const app::FrameAssembly assembly(f.scene);
   render::Renderer renderer(1280, 720, std::string(MYOFEM_SOURCE_DIR) + "/shaders", 4);
-  const render::RgbImage image = renderer.render(assembly.frame(2.5, f.u, f.v));
+  const render::RgbImage image = renderer.render(assembly.frame(f.sample));
   render::PngOptions options;
   options.compression_level = static_cast<int>(state.range(0));
   options.filter = static_cast<render::PngFilter>(state.range(1));

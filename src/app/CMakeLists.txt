@@ -1,8 +1,8 @@
 # the commands live in a library so tests can drive them; main is only the CLI
-add_library(myofem_app STATIC commands.cpp frame_assembly.cpp render_command.cpp)
+add_library(myofem_app STATIC cache_match.cpp commands.cpp frame_assembly.cpp render_command.cpp)
 target_include_directories(myofem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(myofem_app
-  PUBLIC myofem::scene myofem::solve myofem::fem myofem::embed myofem::render myofem::util
+  PUBLIC myofem::io myofem::scene myofem::solve myofem::fem myofem::embed myofem::render myofem::util
   PRIVATE myofem::warnings)
 # the plotting script and the shaders live in the source tree
 target_compile_definitions(myofem_app PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

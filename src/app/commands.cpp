@@ -6,11 +6,14 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/cache_match.hpp"
+#include "io/trajectory_cache.hpp"
 #include "scene/model.hpp"
 #include "scene/scene.hpp"
 #include "solve/quick_release.hpp"
 #include "solve/tension_length.hpp"
 #include "solve/trajectory.hpp"
+#include "solve/trajectory_sample.hpp"
 #include "solve/linear_static.hpp"
 #include "solve/newton_equilibrium.hpp"
 #include "solve/modal_analysis.hpp"
@@ -70,6 +73,25 @@ void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) 
       << ", factorizations " << s.factorizations << ", jacobian evaluations " << s.jacobian_evals
       << ", newton iterations " << s.newton_iters << ", convergence failures " << s.newton_conv_fails
       << ", error test failures " << s.error_test_fails << "\n";
+}
+
+/// Simulates the render clip's frames and writes them as a trajectory cache
+/// (nothing on a failure: a cache holds the whole clip or does not exist).
+void write_cache(const scene::Scene& scene, const scene::Model& model, const std::string& path, bool print_stats,
+                 std::ostream& log) {
+  const solve::MuscleSystem system = model.system();
+  io::TrajectoryCache cache;
+  cache.header = clip_cache_header(scene, model.fibers ? model.fibers->num_fibers() : 0);
+  const auto& times = cache.header.frame_times;
+  const auto stats = solve::integrate_trajectory(
+      system, scene::integrator_options(scene.simulation), scene.simulation.duration, 1.0 / scene.render.fps,
+      [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+        if (cache.frames.size() < times.size()) cache.frames.push_back(solve::sample_state(system, t, u, v));
+      },
+      times.back());
+  if (print_stats) print_integrator_stats(stats, log);
+  io::write_trajectory_cache(path, cache);
+  log << "wrote " << cache.frames.size() << " frames to " << path << "\n";
 }
 
 }  // namespace
@@ -195,7 +217,7 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
 }
 
 void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
-                  bool print_stats, std::ostream& log) {
+                  const std::string& cache_path, bool print_stats, std::ostream& log) {
   const scene::Scene scene = scene::load_scene(scene_path);
   std::vector<int> set_nodes;
   if (!nset.empty()) {
@@ -205,6 +227,8 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
   }
   const scene::Model model = scene::build_model(scene, scene.simulation.duration);
   const solve::MuscleSystem system = model.system();
+  if (!cache_path.empty()) write_cache(scene, model, cache_path, print_stats, log);
+  if (csv_path.empty()) return;
 
   std::ostringstream rows;
   rows << "time_s,force_dyn,activation" << (set_nodes.empty() ? "" : ",ux,uy,uz") << "\n";
@@ -226,10 +250,10 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
         });
     if (print_stats) print_integrator_stats(stats, log);
   } catch (const SolverError&) {
-    if (!csv_path.empty()) write();
+    write();
     throw;
   }
-  if (!csv_path.empty()) write();
+  write();
 }
 
 void run_quick_release(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,

@@ -19,8 +19,10 @@ Eigen::Matrix3d rotation_to_z_up(const Eigen::Vector3d& up) {
 
 }  // namespace
 
-FrameAssembly::FrameAssembly(const scene::Scene& scene, const scene::Model& model)
-    : m_scene(scene), m_model(model), m_system(model.system()), m_to_render(rotation_to_z_up(scene.camera.up)) {
+FrameAssembly::FrameAssembly(const scene::Scene& scene)
+    : m_scene(scene),
+      m_reference(Eigen::Map<const Eigen::VectorXd>(scene.mesh.nodes.data(), scene.mesh.nodes.size())),
+      m_to_render(rotation_to_z_up(scene.camera.up)) {
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
     const auto& spec = scene.surfaces[i];
     Surface surface;
@@ -56,8 +58,17 @@ render::SurfaceMesh FrameAssembly::draw(const Surface& surface, const embed::Sur
   return out;
 }
 
-render::Frame FrameAssembly::frame(double time, const Eigen::VectorXd& displacement,
-                                   const Eigen::VectorXd& velocity) const {
+embed::SurfaceVertices FrameAssembly::node_positions(const solve::TrajectorySample& sample) const {
+  const Eigen::VectorXd x = m_reference + sample.displacement;
+  return Eigen::Map<const embed::SurfaceVertices>(x.data(), m_scene.mesh.num_nodes(), 3);
+}
+
+embed::SurfaceVertices FrameAssembly::surface_vertices(std::size_t index, const embed::SurfaceVertices& nodes) const {
+  const Surface& surface = m_surfaces.at(index);
+  return surface.embedded ? embed::SurfaceVertices(surface.embedding.deform(nodes)) : surface.mesh.vertices;
+}
+
+render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const {
   const auto& r = m_scene.render;
   render::Frame frame;
   const auto& camera = m_scene.camera;
@@ -75,17 +86,15 @@ render::Frame FrameAssembly::frame(double time, const Eigen::VectorXd& displacem
   frame.ground_height = static_cast<float>(r.ground_height);
   frame.ground_color = r.ground_color.cast<float>();
 
-  // current node positions
-  const Eigen::VectorXd x = m_system.positions(displacement);
+  const embed::SurfaceVertices nodes = node_positions(sample);
   const int num_nodes = m_scene.mesh.num_nodes();
-  const Eigen::Map<const embed::SurfaceVertices> nodes(x.data(), num_nodes, 3);
 
   for (const auto& surface : m_surfaces)
     frame.meshes.push_back(surface.embedded ? draw(surface, surface.embedding.deform(nodes)) : surface.rest);
 
   // the paper's arrows: direction of the applied nodal force, fixed length or scaled
   if (r.arrows) {
-    const Eigen::VectorXd forces = m_system.applied_forces(time, displacement, velocity);
+    const Eigen::VectorXd& forces = sample.force;
     double largest = 0.0;
     for (int n = 0; n < num_nodes; ++n) largest = std::max(largest, forces.segment<3>(3 * n).norm());
     for (int n = 0; n < num_nodes; ++n) {

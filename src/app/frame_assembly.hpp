@@ -12,19 +12,29 @@
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
 #include "render/frame.hpp"
-#include "scene/model.hpp"
 #include "scene/scene.hpp"
+#include "solve/trajectory_sample.hpp"
 
 namespace myofem::app {
 
 class FrameAssembly {
  public:
   /// Loads every [[surface]] and embeds the embedded ones in the rest mesh
-  /// (once). Keeps references to scene and model (they must outlive it).
-  FrameAssembly(const scene::Scene& scene, const scene::Model& model);
+  /// (once). Keeps a reference to the scene (it must outlive it). Needs no
+  /// model: a frame is drawn from a sample alone (simulated or cached).
+  explicit FrameAssembly(const scene::Scene& scene);
 
-  /// The frame at one state (free-DOF displacement and velocity).
-  render::Frame frame(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) const;
+  /// The frame at one sample: nodes at X + displacement, arrows from its forces.
+  render::Frame frame(const solve::TrajectorySample& sample) const;
+
+  /// Surface `index`'s vertices (scene order, scene coordinates, cm) with the
+  /// mesh's nodes at `nodes` (#nodes x 3): deformed when embedded, else at rest.
+  embed::SurfaceVertices surface_vertices(std::size_t index, const embed::SurfaceVertices& nodes) const;
+  /// Surface `index` as loaded (rest vertices, triangles).
+  const embed::TriangleMesh& surface_mesh(std::size_t index) const { return m_surfaces[index].mesh; }
+  std::size_t num_surfaces() const { return m_surfaces.size(); }
+  /// The nodes' current positions (#nodes x 3, cm) at a sample.
+  embed::SurfaceVertices node_positions(const solve::TrajectorySample& sample) const;
 
   /// The scene's world (up = camera up) to the renderer's (up = +z).
   const Eigen::Matrix3d& to_render() const { return m_to_render; }
@@ -41,8 +51,7 @@ class FrameAssembly {
   render::SurfaceMesh draw(const Surface& surface, const embed::SurfaceVertices& vertices) const;
 
   const scene::Scene& m_scene;
-  const scene::Model& m_model;
-  solve::MuscleSystem m_system;
+  Eigen::VectorXd m_reference;  // full 3n rest positions, cm
   Eigen::Matrix3d m_to_render;
   std::vector<Surface> m_surfaces;
 };

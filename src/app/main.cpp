@@ -50,10 +50,15 @@ int main(int argc, char** argv) {
   bool print_stats = false;
   quick_release->add_flag("--stats", print_stats, "print CVODE's counters");
 
-  std::string nset;
-  auto* simulate = app.add_subcommand("simulate", "dynamics without rendering, as CSV");
+  std::string nset, cache_path;
+  auto* simulate = app.add_subcommand("simulate", "dynamics without rendering, as CSV and/or a trajectory cache");
   simulate->add_option("scene", scene_path, "scene file (.toml)")->required();
-  simulate->add_option("--csv", csv_path, "output CSV: time_s,force_dyn,activation[,ux,uy,uz]")->required();
+  auto* simulate_csv = simulate->add_option("--csv", csv_path, "output CSV: time_s,force_dyn,activation[,ux,uy,uz]");
+  auto* simulate_cache = simulate->add_option("--cache", cache_path, "output trajectory cache of the render clip's frames");
+  simulate->callback([simulate_csv, simulate_cache] {
+    if (simulate_csv->count() == 0 && simulate_cache->count() == 0)
+      throw CLI::ValidationError("simulate: needs --csv F or --cache F (or both)");
+  });
   simulate->add_option("--nset", nset, "node set whose mean displacement is written");
   simulate->add_flag("--stats", print_stats, "print CVODE's counters");
 
@@ -65,6 +70,7 @@ int main(int argc, char** argv) {
   render->add_option("--size", render_request.size, "image size WxH, default the scene's");
   render->add_option("--movie", render_request.movie, "also encode an H.264 movie (needs ffmpeg)");
   render->add_flag("--stats", render_request.print_stats, "print CVODE's counters");
+  render->add_option("--from-cache", render_request.from_cache, "draw the states of this trajectory cache (no simulation)");
 
   try {
     app.parse(argc, argv);
@@ -83,7 +89,7 @@ int main(int argc, char** argv) {
     if (*modes) myofem::app::run_modes(scene_path, mode_count, csv_path, std::cout);
     if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr);
     if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr);
-    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, print_stats, std::cerr);
+    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, cache_path, print_stats, std::cerr);
     if (*render) myofem::app::run_render(render_request, std::cerr);
   } catch (const myofem::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -6,14 +6,19 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <regex>
 
+#include "app/cache_match.hpp"
 #include "app/frame_assembly.hpp"
+#include "io/trajectory_cache.hpp"
 #include "render/frame_writer.hpp"
 #include "render/renderer.hpp"
+#include "scene/frame_clip.hpp"
 #include "scene/model.hpp"
 #include "scene/scene.hpp"
 #include "solve/trajectory.hpp"
+#include "solve/trajectory_sample.hpp"
 #include "util/errors.hpp"
 
 namespace myofem::app {
@@ -114,41 +119,46 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   scene::Scene scene = scene::load_scene(request.scene_path);
   parse_size(request.size, scene.render);
   const auto& spec = scene.render;
-  const double frame_interval = 1.0 / spec.fps;
-  const long num_frames = static_cast<long>(std::floor(scene.simulation.duration * spec.fps * (1.0 + 1e-12))) + 1;
-  const FrameRange range = parse_range(request.frames, num_frames, request.scene_path);
+  const scene::FrameClip clip = scene::frame_clip(scene);
+  const FrameRange range = parse_range(request.frames, clip.size(), request.scene_path);
+  // a cache is checked against the scene before anything is written
+  std::optional<io::TrajectoryCache> cache;
+  if (!request.from_cache.empty()) cache = load_matching_cache(request.from_cache, scene);
 
   std::error_code ec;
   fs::create_directories(request.output_dir, ec);
   if (!fs::is_directory(request.output_dir)) throw InputError(request.output_dir, 0, "cannot create the output directory");
 
-  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  const FrameAssembly assembly(scene, model);
+  const FrameAssembly assembly(scene);
   render::Renderer renderer(spec.width, spec.height, std::string(MYOFEM_SOURCE_DIR) + "/shaders", spec.msaa);
   render::FrameWriter writer;
   Progress progress(range.end - range.first, log);
+  auto draw = [&](long frame, const solve::TrajectorySample& sample) {
+    writer.submit(renderer.render(assembly.frame(sample)), (fs::path(request.output_dir) / frame_name(frame)).string());
+    progress.frame_done(frame - range.first + 1, frame, sample.time);
+  };
 
-  const solve::MuscleSystem system = model.system();
-  const solve::IntegratorOptions options = scene::integrator_options(scene.simulation);
-
-  long index = 0;
-  const double last_time = (range.end - 1) * frame_interval;
-  try {
-    const auto stats = solve::integrate_trajectory(
-        system, options, scene.simulation.duration, frame_interval,
-        [&](double time, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
-          const long frame = index++;
-          if (frame < range.first || frame >= range.end) return;
-          writer.submit(renderer.render(assembly.frame(time, u, v)), (fs::path(request.output_dir) / frame_name(frame)).string());
-          progress.frame_done(frame - range.first + 1, frame, time);
-        },
-        last_time);
-    if (request.print_stats)
-      log << "cvode: steps " << stats.steps << ", rhs evaluations " << stats.rhs_evals << ", factorizations "
-          << stats.factorizations << "\n";
-  } catch (const SolverError&) {
-    writer.finish();  // the frames before the failure stay, whole
-    throw;
+  if (cache) {
+    for (long frame = range.first; frame < range.end; ++frame) draw(frame, cache->frames[frame]);
+  } else {
+    const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+    const solve::MuscleSystem system = model.system();
+    long index = 0;
+    try {
+      const auto stats = solve::integrate_trajectory(
+          system, scene::integrator_options(scene.simulation), scene.simulation.duration, clip.interval,
+          [&](double time, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+            const long frame = index++;
+            if (frame >= range.first && frame < range.end) draw(frame, solve::sample_state(system, time, u, v));
+          },
+          clip.times[range.end - 1]);
+      if (request.print_stats)
+        log << "cvode: steps " << stats.steps << ", rhs evaluations " << stats.rhs_evals << ", factorizations "
+            << stats.factorizations << "\n";
+    } catch (const SolverError&) {
+      writer.finish();  // the frames before the failure stay, whole
+      throw;
+    }
   }
   writer.finish();
   log << "wrote " << (range.end - range.first) << " frames to " << request.output_dir << "\n";

@@ -1,5 +1,7 @@
 add_library(myofem_scene STATIC
+  frame_clip.cpp
   model.cpp
+  scene_fingerprint.cpp
   scene.cpp
   table_reader.cpp
 )

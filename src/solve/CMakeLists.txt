@@ -8,6 +8,7 @@ add_library(myofem_solve STATIC
   sparse_cholesky.cpp
   tension_length.cpp
   trajectory.cpp
+  trajectory_sample.cpp
   sundials_handles.cpp
 )
 add_library(myofem::solve ALIAS myofem_solve)

@@ -17,6 +17,15 @@ std::vector<double> loading_kinks(const MuscleSystem& system, double duration) {
   return kinks;
 }
 
+std::vector<double> output_times(double duration, double interval) {
+  // a fixed grid, so the same scene gives the same rows
+  const long num_outputs = static_cast<long>(std::floor(duration / interval * (1.0 + 1e-12)));
+  std::vector<double> times;
+  for (long k = 1; k <= num_outputs; ++k) times.push_back(std::min(k * interval, duration));
+  if (times.empty() || times.back() < duration * (1.0 - 1e-12)) times.push_back(duration);
+  return times;
+}
+
 IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
                                      double duration, double interval, const OutputCallback& output,
                                      double until) {
@@ -26,11 +35,7 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
   integrator.initialize(0.0, u, v);
   output(0.0, u, v);
 
-  // output times on a fixed grid, so the same scene gives the same rows
-  const long num_outputs = static_cast<long>(std::floor(duration / interval * (1.0 + 1e-12)));
-  std::vector<double> times;
-  for (long k = 1; k <= num_outputs; ++k) times.push_back(std::min(k * interval, duration));
-  if (times.empty() || times.back() < duration * (1.0 - 1e-12)) times.push_back(duration);
+  const std::vector<double> times = output_times(duration, interval);
 
   const std::vector<double> kinks = loading_kinks(system, duration);
   auto next_kink = kinks.begin();

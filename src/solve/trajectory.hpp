@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <vector>
 
 #include "solve/cvode_integrator.hpp"
 #include "solve/muscle_system.hpp"
@@ -30,6 +31,10 @@ using OutputCallback = std::function<void(double time, const Eigen::VectorXd& di
 IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
                                      double duration, double interval, const OutputCallback& output,
                                      double until = 1e300);
+
+/// The output times after t = 0 that integrate_trajectory uses: interval,
+/// 2 interval, ... <= duration, and duration itself when it is off the grid.
+std::vector<double> output_times(double duration, double interval);
 
 /// Times in (0, duration) where the system's loading has a kink, sorted, unique.
 std::vector<double> loading_kinks(const MuscleSystem& system, double duration);

@@ -1,0 +1,26 @@
+#pragma once
+/// @file trajectory_sample.hpp
+/// What one simulated instant shows, on all nodes: the state and the forces
+/// derived from it. `render` draws frames from these, `simulate --cache`
+/// stores them and `export` writes them out, so every path sees the same values.
+
+#include <Eigen/Core>
+
+#include "solve/muscle_system.hpp"
+
+namespace myofem::solve {
+
+struct TrajectorySample {
+  double time = 0.0;            ///< s
+  double activation = 0.0;      ///< a(t)
+  Eigen::VectorXd displacement; ///< full 3n (zero at fixed DOFs), cm
+  Eigen::VectorXd velocity;     ///< full 3n, cm/s
+  Eigen::VectorXd force;        ///< full 3n applied nodal forces (the arrows'), dyne
+  Eigen::VectorXd fiber_force;  ///< one tension per fiber, dyne (empty without a muscle)
+};
+
+/// The sample at free-DOF state (u, v) at `time`.
+TrajectorySample sample_state(const MuscleSystem& system, double time, const Eigen::VectorXd& displacement,
+                              const Eigen::VectorXd& velocity);
+
+}  // namespace myofem::solve
