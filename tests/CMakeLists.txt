@@ -62,7 +62,8 @@ myofem_add_test_binary(test_app
     app/test_static_neo_hookean.cpp
     app/test_frog_sag.cpp
     app/test_trajectory_cache.cpp
-  LIBS myofem::muscle myofem::render myofem::util PNG::PNG)
+    app/test_exports.cpp
+  LIBS myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::util PNG::PNG)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")
 add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/export_command.hpp"
 #include "app/render_command.hpp"
 #include "util/errors.hpp"
 
@@ -72,6 +73,19 @@ int main(int argc, char** argv) {
   render->add_flag("--stats", render_request.print_stats, "print CVODE's counters");
   render->add_option("--from-cache", render_request.from_cache, "draw the states of this trajectory cache (no simulation)");
 
+  myofem::app::ExportRequest export_request;
+  auto* exporter = app.add_subcommand("export", "a cached clip as OBJ + PC2/MDD point caches and a ParaView series");
+  exporter->add_option("scene", export_request.scene_path, "scene file (.toml)")->required();
+  exporter->add_option("--from-cache", export_request.from_cache, "trajectory cache (myofem simulate --cache)")->required();
+  auto* export_obj = exporter->add_option("--obj", export_request.obj, "rest surfaces as OBJ (one object, a group per surface)");
+  auto* export_pc2 = exporter->add_option("--pc2", export_request.pc2, "surface vertices per frame, PC2 point cache");
+  auto* export_mdd = exporter->add_option("--mdd", export_request.mdd, "surface vertices per frame, MDD point cache");
+  auto* export_vtu = exporter->add_option("--vtu", export_request.vtu_dir, "directory for a ParaView .pvd of .vtu frames");
+  exporter->callback([=] {
+    if (export_obj->count() + export_pc2->count() + export_mdd->count() + export_vtu->count() == 0)
+      throw CLI::ValidationError("export: needs at least one of --obj, --pc2, --mdd, --vtu");
+  });
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -91,6 +105,7 @@ int main(int argc, char** argv) {
     if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr);
     if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, cache_path, print_stats, std::cerr);
     if (*render) myofem::app::run_render(render_request, std::cerr);
+    if (*exporter) myofem::app::run_export(export_request, std::cerr);
   } catch (const myofem::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

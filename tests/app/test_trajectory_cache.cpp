@@ -5,11 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <regex>
 
 #include "run_command.hpp"
+#include "short_clip.hpp"
 
 namespace fs = std::filesystem;
 using myofem::testing::read_text;
@@ -17,37 +21,10 @@ using myofem::testing::run_myofem;
 
 namespace {
 
-const std::string source_scene = std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_sag.toml";
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
-
-/// frog_sag shortened to 0.9 s at 100 fps (91 frames), activated at 0.3 s so
-/// the fibers pull within the clip; `edit` changes it further.
-fs::path short_scene(const fs::path& dir, const std::string& name,
-                     const std::vector<std::pair<std::string, std::string>>& edits = {}) {
-  std::string text = read_text(source_scene);
-  auto replace = [&](const std::string& pattern, const std::string& with) {
-    const std::string before = text;
-    text = std::regex_replace(text, std::regex(pattern), with);
-    EXPECT_NE(text, before) << "frog_sag.toml has no " << pattern;
-  };
-  replace("\"\\.\\./assets/", "\"" + std::string(MYOFEM_SOURCE_DIR) + "/assets/");
-  replace("\nduration = 3\\.0", "\nduration = 0.9");
-  replace("\nfps = 30\\.0", "\nfps = 100.0");
-  replace("activation = \\[\\[0\\.0, 0\\.0\\], \\[1\\.5, 0\\.0\\], \\[1\\.55, 1\\.0\\]\\]",
-          "activation = [[0.0, 0.0], [0.3, 0.0], [0.35, 1.0]]");
-  for (const auto& [pattern, with] : edits) replace(pattern, with);
-  const fs::path path = dir / name;
-  std::ofstream(path) << text;
-  return path;
-}
+using myofem::testing::fresh_dir;
+using myofem::testing::quoted;
+using myofem::testing::short_scene;
+const std::string source_scene = myofem::testing::frog_sag_scene;
 
 std::string frame_path(const fs::path& dir, int frame) {
   char name[32];
@@ -154,4 +131,64 @@ TEST(TrajectoryCache, SimulateNeedsCsvOrCache) {
                                   ::testing::TempDir());
   EXPECT_EQ(missing.exit_code, 2) << missing.err;
   EXPECT_NE(missing.err.find("absent.cache"), std::string::npos) << missing.err;
+}
+
+namespace {
+
+template <class T>
+T little_endian(const std::string& bytes, std::size_t at) {
+  std::uint64_t bits = 0;
+  for (std::size_t i = 0; i < sizeof(T); ++i) bits |= std::uint64_t(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
+  T value;
+  std::memcpy(&value, &bits, sizeof(T));
+  return value;
+}
+
+long json_count(const std::string& json, const std::string& key) {
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(json, m, std::regex("\"" + key + "\": ([0-9]+)"))) << json;
+  return std::stol(m[1]);
+}
+
+}  // namespace
+
+// The layout documented in io/trajectory_cache.hpp and README.md, read here
+// field by field with a checksum computed here; counts from `myofem info`.
+TEST(TrajectoryCache, TheFileIsLaidOutAsDocumented) {
+  const fs::path dir = fresh_dir("cache_layout");
+  const fs::path scene = short_scene(dir, "short.toml"), cache = dir / "clip.cache";
+  ASSERT_EQ(run_myofem("simulate " + quoted(scene) + " --cache " + quoted(cache), ::testing::TempDir()).exit_code, 0);
+  const auto info = run_myofem("info " + quoted(scene), ::testing::TempDir());
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const long nodes = json_count(info.out, "nodes"), fibers = json_count(info.out, "fibers");
+  const long free_dofs = json_count(info.out, "free_dofs"), frames = myofem::testing::short_clip_frames;
+
+  const std::string bytes = read_text(cache.string());
+  ASSERT_GE(bytes.size(), 80u);
+  EXPECT_EQ(bytes.substr(0, 8), "MYOFEMTC");
+  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 8), 1u);
+  std::uint64_t fnv = 0xcbf29ce484222325ULL;
+  for (std::size_t i = 24; i < bytes.size(); ++i) fnv = (fnv ^ static_cast<unsigned char>(bytes[i])) * 0x100000001b3ULL;
+  EXPECT_EQ(little_endian<std::uint64_t>(bytes, 16), fnv);
+  EXPECT_EQ(little_endian<std::uint64_t>(bytes, 24), bytes.size());
+  EXPECT_EQ(little_endian<double>(bytes, 40), 100.0);
+  EXPECT_EQ(little_endian<double>(bytes, 48), 0.9);
+  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 56), static_cast<std::uint32_t>(nodes));
+  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 60), static_cast<std::uint32_t>(3 * nodes));
+  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 64), static_cast<std::uint32_t>(free_dofs));
+  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 68), static_cast<std::uint32_t>(fibers));
+  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 72), static_cast<std::uint32_t>(frames));
+  EXPECT_EQ(bytes.size(), static_cast<std::size_t>(80 + 8 * frames + frames * 8 * (1 + 9 * nodes + fibers)));
+  for (long k = 0; k < frames; ++k) EXPECT_NEAR(little_endian<double>(bytes, 80 + 8 * k), k / 100.0, 1e-12) << k;
+  // frame 0 starts from rest, relaxed; the last one is fully activated and has moved
+  const std::size_t records = 80 + 8 * frames, record = 8 * (1 + 9 * nodes + fibers);
+  EXPECT_EQ(little_endian<double>(bytes, records), 0.0);
+  for (long i = 0; i < 3 * nodes; ++i) ASSERT_EQ(little_endian<double>(bytes, records + 8 + 8 * i), 0.0) << i;
+  const std::size_t last = records + (frames - 1) * record;
+  EXPECT_EQ(little_endian<double>(bytes, last), 1.0);
+  double largest = 0.0, tension = 0.0;
+  for (long i = 0; i < 3 * nodes; ++i) largest = std::max(largest, std::abs(little_endian<double>(bytes, last + 8 + 8 * i)));
+  for (long f = 0; f < fibers; ++f) tension = std::max(tension, little_endian<double>(bytes, last + 8 + 8 * 9 * nodes + 8 * f));
+  EXPECT_GT(largest, 0.01);
+  EXPECT_GT(tension, 1e3);
 }

@@ -1,0 +1,127 @@
+#include "app/export_command.hpp"
+
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/cache_match.hpp"
+#include "app/frame_assembly.hpp"
+#include "io/obj_writer.hpp"
+#include "io/point_cache.hpp"
+#include "io/trajectory_cache.hpp"
+#include "io/vtk_series.hpp"
+#include "scene/model.hpp"
+#include "scene/scene.hpp"
+#include "util/errors.hpp"
+
+namespace myofem::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The scene file's stem with anything but [A-Za-z0-9_.-] replaced, for file and object names.
+std::string safe_stem(const std::string& path) {
+  std::string stem = fs::path(path).stem().string();
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+  return stem.empty() ? std::string("myofem") : stem;
+}
+
+void export_surfaces(const ExportRequest& request, const scene::Scene& scene, const io::TrajectoryCache& cache,
+                     std::ostream& log) {
+  if (scene.surfaces.empty())
+    throw InputError(request.scene_path, 0, "export --obj/--pc2/--mdd: the scene has no [[surface]]");
+  const FrameAssembly assembly(scene);
+  if (!request.obj.empty()) {
+    std::vector<io::ObjPart> parts;
+    for (std::size_t i = 0; i < assembly.num_surfaces(); ++i) {
+      const auto& mesh = assembly.surface_mesh(i);
+      parts.push_back({fs::path(scene.surfaces[i].file).stem().string(), mesh.vertices.cast<float>(), mesh.triangles});
+    }
+    io::write_obj(request.obj, safe_stem(request.scene_path), parts);
+    log << "wrote " << request.obj << "\n";
+  }
+  if (request.pc2.empty() && request.mdd.empty()) return;
+  std::vector<io::FloatVertices> frames;
+  for (const auto& sample : cache.frames) {
+    const embed::SurfaceVertices nodes = assembly.node_positions(sample);
+    std::vector<embed::SurfaceVertices> surfaces;
+    Eigen::Index total = 0;
+    for (std::size_t i = 0; i < assembly.num_surfaces(); ++i) {
+      surfaces.push_back(assembly.surface_vertices(i, nodes));
+      total += surfaces.back().rows();
+    }
+    io::FloatVertices all(total, 3);
+    Eigen::Index row = 0;
+    for (const auto& s : surfaces) {
+      all.middleRows(row, s.rows()) = s.cast<float>();
+      row += s.rows();
+    }
+    frames.push_back(std::move(all));
+  }
+  if (!request.pc2.empty()) {
+    io::write_pc2(request.pc2, frames, 0.0f, 1.0f);
+    log << "wrote " << request.pc2 << " (" << frames.size() << " frames of " << frames.front().rows() << " vertices)\n";
+  }
+  if (!request.mdd.empty()) {
+    io::write_mdd(request.mdd, frames, cache.header.frame_times);
+    log << "wrote " << request.mdd << " (" << frames.size() << " frames of " << frames.front().rows() << " vertices)\n";
+  }
+}
+
+std::string vtu_name(const std::string& stem, std::size_t frame) {
+  char index[32];
+  std::snprintf(index, sizeof index, "_%04zu.vtu", frame);
+  return stem + index;
+}
+
+void export_vtu(const ExportRequest& request, const scene::Scene& scene, const io::TrajectoryCache& cache,
+                std::ostream& log) {
+  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+  const int num_fibers = model.fibers ? model.fibers->num_fibers() : 0;
+  if (static_cast<std::uint32_t>(num_fibers) != cache.header.num_fibers)
+    throw InputError(request.from_cache, 0, "the cache has " + std::to_string(cache.header.num_fibers) + " fibers, the scene " +
+                                                std::to_string(num_fibers));
+  std::error_code ec;
+  fs::create_directories(request.vtu_dir, ec);
+  if (!fs::is_directory(request.vtu_dir)) throw InputError(request.vtu_dir, 0, "cannot create the output directory");
+
+  io::VtuFrame frame;
+  frame.hexes = &scene.mesh.elements;
+  if (model.fibers)
+    for (const auto& fiber : model.fibers->fibers()) frame.lines.emplace_back(fiber.node_a, fiber.node_b);
+  const std::size_t num_hexes = static_cast<std::size_t>(scene.mesh.num_elements());
+  const Eigen::VectorXd reference = Eigen::Map<const Eigen::VectorXd>(scene.mesh.nodes.data(), scene.mesh.nodes.size());
+
+  const std::string stem = safe_stem(request.scene_path);
+  std::vector<std::pair<double, std::string>> datasets;
+  for (std::size_t k = 0; k < cache.frames.size(); ++k) {
+    const auto& sample = cache.frames[k];
+    const Eigen::VectorXd points = reference + sample.displacement;
+    frame.time = sample.time;
+    frame.points = &points;
+    frame.point_data = {{"displacement", &sample.displacement}, {"velocity", &sample.velocity}, {"nodal_force", &sample.force}};
+    frame.cell_data = {
+        {"fiber_force", std::vector<double>(num_hexes, 0.0),
+         std::vector<double>(sample.fiber_force.data(), sample.fiber_force.data() + sample.fiber_force.size())},
+        {"activation", std::vector<double>(num_hexes, 0.0), std::vector<double>(frame.lines.size(), sample.activation)}};
+    const std::string name = vtu_name(stem, k);
+    io::write_vtu((fs::path(request.vtu_dir) / name).string(), frame);
+    datasets.emplace_back(sample.time, name);
+  }
+  const std::string pvd = (fs::path(request.vtu_dir) / (stem + ".pvd")).string();
+  io::write_pvd(pvd, datasets);
+  log << "wrote " << pvd << " (" << datasets.size() << " frames)\n";
+}
+
+}  // namespace
+
+void run_export(const ExportRequest& request, std::ostream& log) {
+  const scene::Scene scene = scene::load_scene(request.scene_path);
+  const io::TrajectoryCache cache = load_matching_cache(request.from_cache, scene);
+  if (!request.obj.empty() || !request.pc2.empty() || !request.mdd.empty()) export_surfaces(request, scene, cache, log);
+  if (!request.vtu_dir.empty()) export_vtu(request, scene, cache, log);
+}
+
+}  // namespace myofem::app

@@ -1,0 +1,273 @@
+// `myofem export` through the real command, checked by the real programs:
+// Blender imports the OBJ and plays the PC2 and the MDD through its own Mesh
+// Cache modifier; VTK's own XML reader reads every .vtu of the ParaView
+// series. Their numbers are compared with values computed here from the
+// trajectory cache (read by io::read_trajectory_cache) and the scene's
+// surfaces embedded afresh, and with `simulate --csv --nset ALL`, a separate
+// run that never touches the cache or the writers.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "embed/surface_embedding.hpp"
+#include "embed/surface_mesh.hpp"
+#include "fem/hex20.hpp"
+#include "io/trajectory_cache.hpp"
+#include "run_command.hpp"
+#include "scene/model.hpp"
+#include "scene/scene.hpp"
+#include "short_clip.hpp"
+
+namespace fs = std::filesystem;
+using namespace myofem;
+using myofem::testing::quoted;
+using myofem::testing::read_text;
+using myofem::testing::run_myofem;
+
+namespace {
+
+struct Exported {
+  fs::path dir, scene, cache, obj, pc2, mdd, vtu;
+  std::string error;  // non-empty when setting up failed
+};
+
+/// Simulates the short clip into a cache and exports everything, in a
+/// directory of the test's own (ctest runs the tests in parallel).
+Exported exported() {
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  return [&] {
+    Exported x;
+    x.dir = myofem::testing::fresh_dir("exports_" + test);
+    x.scene = myofem::testing::short_scene(x.dir, "short clip.toml");  // a space: names are quoted everywhere
+    x.cache = x.dir / "clip.cache";
+    x.obj = x.dir / "clip.obj";
+    x.pc2 = x.dir / "clip.pc2";
+    x.mdd = x.dir / "clip.mdd";
+    x.vtu = x.dir / "series";
+    const auto sim = run_myofem("simulate " + quoted(x.scene) + " --cache " + quoted(x.cache), ::testing::TempDir());
+    if (sim.exit_code != 0) return x.error = "simulate: " + sim.err, x;
+    const auto r = run_myofem("export " + quoted(x.scene) + " --from-cache " + quoted(x.cache) + " --obj " + quoted(x.obj) +
+                                  " --pc2 " + quoted(x.pc2) + " --mdd " + quoted(x.mdd) + " --vtu " + quoted(x.vtu),
+                              ::testing::TempDir());
+    if (r.exit_code != 0) x.error = "export: " + r.err;
+    return x;
+  }();
+}
+
+/// Our surface vertices at clip frame k: every [[surface]] in order, the
+/// embedded ones deformed by the cached node positions.
+std::vector<Eigen::Vector3d> reference_vertices(const scene::Scene& scene, const io::TrajectoryCache& cache, int k) {
+  const auto& mesh = scene.mesh;
+  embed::SurfaceVertices nodes(mesh.num_nodes(), 3);
+  for (int n = 0; n < mesh.num_nodes(); ++n)
+    for (int d = 0; d < 3; ++d) nodes(n, d) = mesh.nodes(n, d) + cache.frames[k].displacement[3 * n + d];
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& spec : scene.surfaces) {
+    const embed::TriangleMesh surface = embed::load_surface(spec.file, spec.scale);
+    const embed::SurfaceVertices v =
+        spec.embedded ? embed::SurfaceVertices(embed::SurfaceEmbedding::embed(mesh, surface, spec.tolerance, spec.file).deform(nodes))
+                      : surface.vertices;
+    for (Eigen::Index i = 0; i < v.rows(); ++i) out.emplace_back(v.row(i).transpose());
+  }
+  return out;
+}
+
+bool have_blender() { return std::system("command -v blender >/dev/null 2>&1") == 0; }
+bool have_python_vtk() { return std::system("/usr/bin/python3 -c 'import vtk' >/dev/null 2>&1") == 0; }
+
+}  // namespace
+
+TEST(Exports, BlenderPlaysThePc2AndTheMddOnTheObj) {
+  const Exported x = exported();
+  ASSERT_TRUE(x.error.empty()) << x.error;
+  if (!have_blender()) GTEST_SKIP() << "blender is not installed (apt-get install blender): the PC2/MDD check needs it";
+  const fs::path out = x.dir / "blender.txt";
+  const std::string script = std::string(MYOFEM_SOURCE_DIR) + "/tests/app/blender_point_caches.py";
+  const std::vector<int> frames = {30, 90};
+  std::string command = "blender -b --factory-startup --python " + quoted(fs::path(script)) + " -- " + quoted(x.obj) + " " +
+                        quoted(fs::absolute(x.pc2)) + " " + quoted(fs::absolute(x.mdd)) + " " + quoted(out);
+  for (int f : frames) command += " " + std::to_string(f);
+  ASSERT_EQ(std::system((command + " >" + quoted(x.dir / "blender.log") + " 2>&1").c_str()), 0)
+      << read_text((x.dir / "blender.log").string());
+
+  const scene::Scene scene = scene::load_scene(x.scene.string());
+  const io::TrajectoryCache cache = io::read_trajectory_cache(x.cache.string());
+  std::map<int, std::vector<Eigen::Vector3d>> ours;
+  for (int f : frames) ours[f] = reference_vertices(scene, cache, f);
+  const std::size_t num_vertices = ours[frames[0]].size();
+  double moved = 0.0;
+  for (std::size_t i = 0; i < num_vertices; ++i) moved = std::max(moved, (ours[frames[0]][i] - ours[frames[1]][i]).norm());
+  EXPECT_GT(moved, 1e-3) << "the two frames must differ, or the check proves little";
+
+  // variant format frame -> vertex -> position, as Blender evaluated it
+  std::map<std::string, std::vector<Eigen::Vector3d>> blender;
+  std::istringstream in(read_text(out.string()));
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string variant, format;
+    fields >> variant >> format;
+    if (variant == "objects") {
+      std::size_t count = 0, vertices = 0;
+      fields >> count >> vertices;
+      EXPECT_EQ(count, 1u) << format << ": the OBJ imports as one object";
+      EXPECT_EQ(vertices, num_vertices) << format << ": Blender's mesh has all the vertices";
+      continue;
+    }
+    int frame = 0;
+    std::size_t index = 0;
+    Eigen::Vector3d p;
+    fields >> frame >> index >> p.x() >> p.y() >> p.z();
+    auto& positions = blender[variant + " " + format + " " + std::to_string(frame)];
+    ASSERT_EQ(positions.size(), index) << line;
+    positions.push_back(p);
+  }
+  for (const std::string variant : {"identity", "y_up"})
+    for (const std::string format : {"PC2", "MDD"})
+      for (int f : frames) {
+        const std::string key = variant + " " + format + " " + std::to_string(f);
+        const auto& got = blender[key];
+        ASSERT_EQ(got.size(), num_vertices) << key;
+        double worst = 0.0, largest = 0.0;
+        for (std::size_t i = 0; i < num_vertices; ++i) {
+          const Eigen::Vector3d& o = ours[f][i];
+          // Blender's default OBJ import turns Y-up into Z-up: (x, y, z) -> (x, -z, y)
+          const Eigen::Vector3d want = variant == "identity" ? o : Eigen::Vector3d(o.x(), -o.z(), o.y());
+          worst = std::max(worst, (got[i] - want).cwiseAbs().maxCoeff());
+          largest = std::max(largest, want.cwiseAbs().maxCoeff());
+        }
+        std::cout << "blender " << key << ": max |blender - ours| = " << worst << " cm over " << num_vertices
+                  << " vertices (largest coordinate " << largest << " cm)\n";
+        // float precision: the caches hold float32, Blender evaluates in float32
+        EXPECT_LE(worst, 2.0 * largest * 1.2e-7) << key;
+      }
+}
+
+TEST(Exports, VtkReadsEveryFrameOfTheParaViewSeries) {
+  const Exported x = exported();
+  ASSERT_TRUE(x.error.empty()) << x.error;
+  if (!have_python_vtk()) GTEST_SKIP() << "python3-vtk9 is not installed (apt-get install python3-vtk9)";
+  const fs::path out = x.dir / "vtk.txt", pvd = x.vtu / "short_clip.pvd";
+  ASSERT_TRUE(fs::exists(pvd));
+  const std::string script = std::string(MYOFEM_SOURCE_DIR) + "/tests/app/vtk_read_series.py";
+  ASSERT_EQ(std::system(("/usr/bin/python3 " + quoted(fs::path(script)) + " " + quoted(pvd) + " " + quoted(out) + " >" +
+                         quoted(x.dir / "vtk.log") + " 2>&1").c_str()),
+            0)
+      << read_text((x.dir / "vtk.log").string());
+
+  const scene::Scene scene = scene::load_scene(x.scene.string());
+  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+  const io::TrajectoryCache cache = io::read_trajectory_cache(x.cache.string());
+  const auto& fibers = model.fibers->fibers();
+  const int num_nodes = scene.mesh.num_nodes(), num_elements = scene.mesh.num_elements();
+  const int num_frames = static_cast<int>(cache.frames.size());
+  ASSERT_EQ(num_frames, myofem::testing::short_clip_frames);
+
+  // the independent run: mean displacement over all nodes, CSV rows 0.01 s apart = the frames (100 fps)
+  const fs::path csv = x.dir / "mean.csv";
+  ASSERT_EQ(run_myofem("simulate " + quoted(x.scene) + " --csv " + quoted(csv) + " --nset ALL", ::testing::TempDir()).exit_code, 0);
+  std::string header;
+  const auto rows = myofem::testing::read_numeric_csv(csv.string(), header);
+  ASSERT_EQ(static_cast<int>(rows.size()), num_frames);
+
+  std::vector<Eigen::Vector3d> vtk_mean(num_frames, Eigen::Vector3d::Zero());
+  int frames_seen = 0, lines_seen = 0, locations = 0;
+  double worst_u = 0.0, worst_v = 0.0, worst_f = 0.0, worst_fiber = 0.0, worst_location = 0.0, largest_u = 0.0;
+  std::istringstream in(read_text(out.string()));
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::string tag;
+    int k = 0;
+    fields >> tag >> k;
+    ASSERT_GE(k, 0);
+    ASSERT_LT(k, num_frames) << line;
+    const auto& sample = cache.frames[k];
+    if (tag == "frame") {
+      double time;
+      int points, cells, hexes, lines, other;
+      fields >> time >> points >> cells >> hexes >> lines >> other;
+      EXPECT_EQ(k, frames_seen++);
+      EXPECT_EQ(time, cache.header.frame_times[k]) << line;
+      EXPECT_EQ(points, num_nodes) << line;
+      EXPECT_EQ(hexes, num_elements) << line;
+      EXPECT_EQ(lines, static_cast<int>(fibers.size())) << line;
+      EXPECT_EQ(cells, hexes + lines) << line;
+      EXPECT_EQ(other, 0) << line;
+    } else if (tag == "u" || tag == "v" || tag == "f") {
+      int p;
+      Eigen::Vector3d value;
+      fields >> p >> value.x() >> value.y() >> value.z();
+      const Eigen::VectorXd& ours = tag == "u" ? sample.displacement : tag == "v" ? sample.velocity : sample.force;
+      double& worst = tag == "u" ? worst_u : tag == "v" ? worst_v : worst_f;
+      worst = std::max(worst, (value - ours.segment<3>(3 * p)).cwiseAbs().maxCoeff());
+      if (tag == "u") {
+        vtk_mean[k] += value / num_nodes;
+        largest_u = std::max(largest_u, value.norm());
+      }
+    } else if (tag == "line") {
+      int cell, a, b;
+      double force, activation;
+      fields >> cell >> a >> b >> force >> activation;
+      const int fiber = cell - num_elements;
+      ASSERT_GE(fiber, 0) << line;
+      ASSERT_LT(fiber, static_cast<int>(fibers.size())) << line;
+      EXPECT_EQ(a, fibers[fiber].node_a) << line;
+      EXPECT_EQ(b, fibers[fiber].node_b) << line;
+      worst_fiber = std::max(worst_fiber, std::abs(force - sample.fiber_force[fiber]));
+      EXPECT_EQ(activation, sample.activation) << line;
+      ++lines_seen;
+    } else if (tag == "loc") {
+      int cell;
+      Eigen::Vector3d r, p;
+      fields >> cell >> r.x() >> r.y() >> r.z() >> p.x() >> p.y() >> p.z();
+      ASSERT_LT(cell, num_elements) << line;
+      // our hex20 shape functions on the element's current nodes, at xi = 2 r - 1
+      fem::hex20::ShapeValues n;
+      fem::hex20::shape_functions(2.0 * r - Eigen::Vector3d::Ones(), n);
+      Eigen::Vector3d want = Eigen::Vector3d::Zero();
+      for (int i = 0; i < fem::hex20::num_nodes; ++i) {
+        const int node = scene.mesh.elements(cell, i);
+        want += n[i] * (scene.mesh.nodes.row(node).transpose() + sample.displacement.segment<3>(3 * node));
+      }
+      worst_location = std::max(worst_location, (p - want).norm());
+      ++locations;
+    }
+  }
+  EXPECT_EQ(frames_seen, num_frames);
+  EXPECT_EQ(lines_seen, num_frames * static_cast<int>(fibers.size()));
+  EXPECT_EQ(locations, 2 * num_elements * 4);
+  double worst_mean = 0.0;
+  for (int k = 0; k < num_frames; ++k) {
+    EXPECT_NEAR(rows[k][0], cache.header.frame_times[k], 1e-12);
+    for (int d = 0; d < 3; ++d) worst_mean = std::max(worst_mean, std::abs(vtk_mean[k][d] - rows[k][3 + d]));
+  }
+  std::cout << "vtk: " << frames_seen << " frames; max |vtk - cache|: displacement " << worst_u << " cm, velocity "
+            << worst_v << " cm/s, nodal force " << worst_f << " dyne, fiber force " << worst_fiber
+            << " dyne; max |mean displacement - simulate --nset ALL| " << worst_mean << " cm (largest displacement "
+            << largest_u << " cm); max |EvaluateLocation - our hex20| " << worst_location << " cm\n";
+  EXPECT_GT(largest_u, 0.01) << "the muscle must move, or the comparison proves little";
+  EXPECT_EQ(worst_u, 0.0);  // %.17g round-trips doubles exactly
+  EXPECT_EQ(worst_v, 0.0);
+  EXPECT_EQ(worst_f, 0.0);
+  EXPECT_EQ(worst_fiber, 0.0);
+  EXPECT_LE(worst_mean, 1e-9);  // the CSV prints 12 digits
+  EXPECT_LE(worst_location, 1e-12);
+}
+
+TEST(Exports, NeedsAnOutputAndAMatchingCache) {
+  const Exported x = exported();
+  ASSERT_TRUE(x.error.empty()) << x.error;
+  const auto none = run_myofem("export " + quoted(x.scene) + " --from-cache " + quoted(x.cache), ::testing::TempDir());
+  EXPECT_EQ(none.exit_code, 2) << none.err;
+  EXPECT_EQ(none.err.rfind("error: ", 0), 0u) << none.err;
+  const fs::path other = myofem::testing::short_scene(x.dir, "other.toml", {{"poisson_ratio = 0\\.49", "poisson_ratio = 0.45"}});
+  const auto mismatch = run_myofem("export " + quoted(other) + " --from-cache " + quoted(x.cache) + " --obj " +
+                                       quoted(x.dir / "other.obj"),
+                                   ::testing::TempDir());
+  EXPECT_EQ(mismatch.exit_code, 2) << mismatch.err;
+  EXPECT_EQ(mismatch.err.rfind("error: " + x.cache.string() + ": ", 0), 0u) << mismatch.err;
+  EXPECT_FALSE(fs::exists(x.dir / "other.obj"));
+}
