@@ -216,20 +216,10 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
   plot("tension-length", {csv_path}, plot_path, log);
 }
 
-void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
-                  const std::string& cache_path, bool print_stats, std::ostream& log) {
-  const scene::Scene scene = scene::load_scene(scene_path);
-  std::vector<int> set_nodes;
-  if (!nset.empty()) {
-    const std::vector<int>* set = scene.mesh.find_node_set(nset);
-    if (!set) throw InputError(scene_path, 0, "--nset: unknown node set '" + nset + "'");
-    set_nodes = *set;
-  }
-  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  const solve::MuscleSystem system = model.system();
-  if (!cache_path.empty()) write_cache(scene, model, cache_path, print_stats, log);
-  if (csv_path.empty()) return;
+namespace {
 
+void write_csv(const scene::Scene& scene, const scene::Model& model, const solve::MuscleSystem& system,
+               const std::vector<int>& set_nodes, const std::string& csv_path, bool print_stats, std::ostream& log) {
   std::ostringstream rows;
   rows << "time_s,force_dyn,activation" << (set_nodes.empty() ? "" : ",ux,uy,uz") << "\n";
   auto write = [&] { write_file_atomically(csv_path, [&](std::ostream& csv) { csv << rows.str(); }); };
@@ -254,6 +244,23 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
     throw;
   }
   write();
+}
+
+}  // namespace
+
+void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
+                  const std::string& cache_path, bool print_stats, std::ostream& log) {
+  const scene::Scene scene = scene::load_scene(scene_path);
+  std::vector<int> set_nodes;
+  if (!nset.empty()) {
+    const std::vector<int>* set = scene.mesh.find_node_set(nset);
+    if (!set) throw InputError(scene_path, 0, "--nset: unknown node set '" + nset + "'");
+    set_nodes = *set;
+  }
+  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+  const solve::MuscleSystem system = model.system();
+  if (!csv_path.empty()) write_csv(scene, model, system, set_nodes, csv_path, print_stats, log);
+  if (!cache_path.empty()) write_cache(scene, model, cache_path, print_stats, log);
 }
 
 void run_quick_release(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,

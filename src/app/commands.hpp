@@ -26,7 +26,7 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
 /// Dynamics without rendering: CSV time_s, force_dyn, activation [, ux, uy, uz
 /// (mean over node set `nset`, cm)], one row per [simulation] output_interval.
 /// On a failure the rows so far are written, then the SolverError is rethrown.
-/// With `cache_path`, first simulates the render clip's frames (1/fps apart)
+/// With `cache_path`, also simulates the render clip's frames (1/fps apart)
 /// and writes them as a trajectory cache (io/trajectory_cache.hpp), whole or
 /// not at all. Either path may be empty (not both: the CLI requires one).
 void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,

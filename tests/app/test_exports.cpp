@@ -35,9 +35,9 @@ struct Exported {
   std::string error;  // non-empty when setting up failed
 };
 
-/// Simulates the short clip into a cache and exports everything, in a
-/// directory of the test's own (ctest runs the tests in parallel).
-Exported exported() {
+/// Simulates the short clip into a cache and exports what `outputs` asks
+/// for, in a directory of the test's own (ctest runs the tests in parallel).
+Exported exported(const std::string& outputs) {
   const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   return [&] {
     Exported x;
@@ -50,9 +50,11 @@ Exported exported() {
     x.vtu = x.dir / "series";
     const auto sim = run_myofem("simulate " + quoted(x.scene) + " --cache " + quoted(x.cache), ::testing::TempDir());
     if (sim.exit_code != 0) return x.error = "simulate: " + sim.err, x;
-    const auto r = run_myofem("export " + quoted(x.scene) + " --from-cache " + quoted(x.cache) + " --obj " + quoted(x.obj) +
-                                  " --pc2 " + quoted(x.pc2) + " --mdd " + quoted(x.mdd) + " --vtu " + quoted(x.vtu),
-                              ::testing::TempDir());
+    std::string args;
+    if (outputs.find("obj") != std::string::npos) args += " --obj " + quoted(x.obj) + " --pc2 " + quoted(x.pc2) + " --mdd " + quoted(x.mdd);
+    if (outputs.find("vtu") != std::string::npos) args += " --vtu " + quoted(x.vtu);
+    if (args.empty()) return x;
+    const auto r = run_myofem("export " + quoted(x.scene) + " --from-cache " + quoted(x.cache) + args, ::testing::TempDir());
     if (r.exit_code != 0) x.error = "export: " + r.err;
     return x;
   }();
@@ -82,7 +84,7 @@ bool have_python_vtk() { return std::system("/usr/bin/python3 -c 'import vtk' >/
 }  // namespace
 
 TEST(Exports, BlenderPlaysThePc2AndTheMddOnTheObj) {
-  const Exported x = exported();
+  const Exported x = exported("obj");
   ASSERT_TRUE(x.error.empty()) << x.error;
   if (!have_blender()) GTEST_SKIP() << "blender is not installed (apt-get install blender): the PC2/MDD check needs it";
   const fs::path out = x.dir / "blender.txt";
@@ -147,7 +149,7 @@ TEST(Exports, BlenderPlaysThePc2AndTheMddOnTheObj) {
 }
 
 TEST(Exports, VtkReadsEveryFrameOfTheParaViewSeries) {
-  const Exported x = exported();
+  const Exported x = exported("vtu");
   ASSERT_TRUE(x.error.empty()) << x.error;
   if (!have_python_vtk()) GTEST_SKIP() << "python3-vtk9 is not installed (apt-get install python3-vtk9)";
   const fs::path out = x.dir / "vtk.txt", pvd = x.vtu / "short_clip.pvd";
@@ -258,7 +260,7 @@ TEST(Exports, VtkReadsEveryFrameOfTheParaViewSeries) {
 }
 
 TEST(Exports, NeedsAnOutputAndAMatchingCache) {
-  const Exported x = exported();
+  const Exported x = exported("");
   ASSERT_TRUE(x.error.empty()) << x.error;
   const auto none = run_myofem("export " + quoted(x.scene) + " --from-cache " + quoted(x.cache), ::testing::TempDir());
   EXPECT_EQ(none.exit_code, 2) << none.err;
