@@ -3,6 +3,7 @@
 // frames), activated at 0.3 s so the fibers pull within the clip.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -18,12 +19,28 @@ namespace myofem::testing {
 inline const std::string frog_sag_scene = std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_sag.toml";
 inline constexpr int short_clip_frames = 91;
 
-inline std::filesystem::path fresh_dir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+/// A new empty directory TempDir/<name>_<pid> (the pid: other checkouts may
+/// run the same tests in the same /tmp at the same time), removed again when
+/// the test passed (kept to look at when it failed).
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name)
+      : m_path(std::filesystem::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(m_path);
+    std::filesystem::create_directories(m_path);
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(m_path, ignored);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path& path() const { return m_path; }
+  operator const std::filesystem::path&() const { return m_path; }
+
+ private:
+  std::filesystem::path m_path;
+};
 
 inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 

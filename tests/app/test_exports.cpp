@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "embed/surface_embedding.hpp"
@@ -31,6 +32,7 @@ using myofem::testing::run_myofem;
 namespace {
 
 struct Exported {
+  std::shared_ptr<myofem::testing::ScratchDir> scratch;
   fs::path dir, scene, cache, obj, pc2, mdd, vtu;
   std::string error;  // non-empty when setting up failed
 };
@@ -41,7 +43,8 @@ Exported exported(const std::string& outputs) {
   const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   return [&] {
     Exported x;
-    x.dir = myofem::testing::fresh_dir("exports_" + test);
+    x.scratch = std::make_shared<myofem::testing::ScratchDir>("exports_" + test);
+    x.dir = x.scratch->path();
     x.scene = myofem::testing::short_scene(x.dir, "short clip.toml");  // a space: names are quoted everywhere
     x.cache = x.dir / "clip.cache";
     x.obj = x.dir / "clip.obj";

@@ -21,7 +21,7 @@ using myofem::testing::run_myofem;
 
 namespace {
 
-using myofem::testing::fresh_dir;
+using myofem::testing::ScratchDir;
 using myofem::testing::quoted;
 using myofem::testing::short_scene;
 const std::string source_scene = myofem::testing::frog_sag_scene;
@@ -44,7 +44,8 @@ void expect_refused(const fs::path& scene, const fs::path& cache, const std::str
 }  // namespace
 
 TEST(TrajectoryCache, RangesFromTheCacheAreByteIdenticalToOneFullRender) {
-  const fs::path dir = fresh_dir("cache_ranges");
+  const ScratchDir scratch("cache_ranges");
+  const fs::path& dir = scratch.path();
   const fs::path scene = short_scene(dir, "short.toml"), cache = dir / "clip.cache";
   const auto sim = run_myofem("simulate " + quoted(scene) + " --cache " + quoted(cache), ::testing::TempDir());
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
@@ -75,7 +76,8 @@ TEST(TrajectoryCache, RangesFromTheCacheAreByteIdenticalToOneFullRender) {
 }
 
 TEST(TrajectoryCache, ACacheOfAnotherSceneOrDamagedIsRefused) {
-  const fs::path dir = fresh_dir("cache_refused");
+  const ScratchDir scratch("cache_refused");
+  const fs::path& dir = scratch.path();
   const fs::path scene = short_scene(dir, "short.toml"), cache = dir / "clip.cache";
   ASSERT_EQ(run_myofem("simulate " + quoted(scene) + " --cache " + quoted(cache), ::testing::TempDir()).exit_code, 0);
   const fs::path out = dir / "out";
@@ -121,7 +123,8 @@ TEST(TrajectoryCache, ACacheOfAnotherSceneOrDamagedIsRefused) {
 }
 
 TEST(TrajectoryCache, SimulateNeedsCsvOrCache) {
-  const fs::path dir = fresh_dir("cache_cli");
+  const ScratchDir scratch("cache_cli");
+  const fs::path& dir = scratch.path();
   const fs::path scene = short_scene(dir, "short.toml");
   const auto r = run_myofem("simulate " + quoted(scene), ::testing::TempDir());
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -155,7 +158,8 @@ long json_count(const std::string& json, const std::string& key) {
 // The layout documented in io/trajectory_cache.hpp and README.md, read here
 // field by field with a checksum computed here; counts from `myofem info`.
 TEST(TrajectoryCache, TheFileIsLaidOutAsDocumented) {
-  const fs::path dir = fresh_dir("cache_layout");
+  const ScratchDir scratch("cache_layout");
+  const fs::path& dir = scratch.path();
   const fs::path scene = short_scene(dir, "short.toml"), cache = dir / "clip.cache";
   ASSERT_EQ(run_myofem("simulate " + quoted(scene) + " --cache " + quoted(cache), ::testing::TempDir()).exit_code, 0);
   const auto info = run_myofem("info " + quoted(scene), ::testing::TempDir());
