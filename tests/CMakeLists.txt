@@ -68,3 +68,10 @@ add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)
   target_sources(test_app PRIVATE app/test_ccx_agreement.cpp)
 endif()
+
+# the Slurm farm scripts on a throwaway one-node cluster (skips, exit 77, where
+# slurm-wlm or munge cannot start); its own limits stay below TIMEOUT so that
+# it always gets to stop the daemons
+add_test(NAME farm.slurm_clip
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_slurm_farm.sh $<TARGET_FILE:myofem> ${PROJECT_SOURCE_DIR})
+set_tests_properties(farm.slurm_clip PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS "farm;slurm")

@@ -12,6 +12,7 @@ packages=(
   libassimp-dev libosmesa6-dev libpng-dev
   libtomlplusplus-dev libcli11-dev libgtest-dev libbenchmark-dev
   calculix-ccx python3 python3-numpy python3-matplotlib
+  slurm-wlm munge
 )
 
 missing=()

@@ -8,6 +8,7 @@
 
 #include "app/cache_match.hpp"
 #include "io/trajectory_cache.hpp"
+#include "scene/frame_clip.hpp"
 #include "scene/model.hpp"
 #include "scene/scene.hpp"
 #include "solve/quick_release.hpp"
@@ -111,7 +112,10 @@ void run_info(const std::string& scene_path, std::ostream& out) {
       << "  \"tendons\": " << model.tendons.num_tendons() << ",\n"
       << "  \"surfaces\": " << scene.surfaces.size() << ",\n"
       << "  \"material\": " << json_string(scene.material_model) << ",\n"
-      << "  \"mass_g\": " << format_number(body.total_mass()) << "\n"
+      << "  \"mass_g\": " << format_number(body.total_mass()) << ",\n"
+      // the clip `render` draws, so that a farm can split it without simulating
+      << "  \"frames\": " << scene::frame_clip(scene).size() << ",\n"
+      << "  \"fps\": " << format_number(scene.render.fps) << "\n"
       << "}\n";
 }
 

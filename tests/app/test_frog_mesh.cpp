@@ -28,6 +28,14 @@ TEST(FrogMesh, InfoReportsThePapersCounts) {
   EXPECT_EQ(json_integer(r.out, "dofs"), 168);
 }
 
+// 3 s at 30 fps, both ends included (the README's 91 frames): what a farm splits
+TEST(FrogMesh, InfoReportsTheClipsFrames) {
+  const auto r = run_myofem(std::string("info '") + MYOFEM_SOURCE_DIR + "/scenes/frog_sag.toml'", ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_integer(r.out, "frames"), 91);
+  EXPECT_EQ(json_integer(r.out, "fps"), 30);
+}
+
 TEST(FrogMesh, StaticWritesEveryNode) {
   const std::string csv = ::testing::TempDir() + "/frog_static.csv";
   const auto r = run_myofem(std::string("static '") + MYOFEM_SOURCE_DIR + "/scenes/frog_static.toml' --csv '" + csv + "'",

@@ -4,19 +4,26 @@
 # and for tests/farm/test_slurm_farm.sh. It uses none of /etc/slurm,
 # /etc/munge, /run/munge or systemd, and its ports are free ones picked at
 # start, so it runs beside a real cluster and beside other copies of itself.
-#   tools/slurm/local_cluster.sh start DIR   # DIR must not exist or be empty
+#   tools/slurm/local_cluster.sh start DIR [--stop-with PID]
+#                                            # DIR must not exist or be empty
 #   export SLURM_CONF=DIR/slurm.conf         # then sbatch, squeue, ... use it
 #   tools/slurm/local_cluster.sh stop DIR    # stops all three daemons
 # start exits 0 once the node is idle, 3 when the daemons cannot be started
 # (their logs are printed), 2 on bad arguments. stop always exits 0.
+# --stop-with PID: a watchdog stops the cluster once process PID is gone, so
+# that a test killed outright (a ctest timeout) leaves no daemon behind.
 set -euo pipefail
 
 usage() {
-  sed -n '7,9s/^# \{0,1\}//p' "${BASH_SOURCE[0]}" >&2
+  sed -n '7,10s/^# \{0,1\}//p' "${BASH_SOURCE[0]}" >&2
   exit 2
 }
-(($# == 2)) || usage
-action=$1 dir=$2
+(($# == 2 || $# == 4)) || usage
+action=$1 dir=$2 owner=""
+if (($# == 4)); then
+  [[ $action == start && $3 == --stop-with && $4 =~ ^[0-9]+$ ]] || usage
+  owner=$4
+fi
 
 # waits up to $1 seconds for the command after it to succeed
 wait_for() {
@@ -88,8 +95,8 @@ CONF
 
 print_logs() {
   local log
-  for log in "$dir"/log/*.log; do
-    [ -f "$log" ] || continue
+  for log in "$dir"/log/*; do
+    [ -s "$log" ] || continue
     echo "---- $log (last lines)" >&2
     tail -n 15 "$log" >&2
   done
@@ -107,15 +114,16 @@ start_munge() {
   chmod 600 "$dir/munge-key/munge.key"
   munged --key-file="$dir/munge-key/munge.key" --socket="$dir/munge/munge.socket" \
     --pid-file="$dir/munge/munged.pid" --log-file="$dir/log/munged.log" \
-    --seed-file="$dir/munge-key/munged.seed" || return 1
+    --seed-file="$dir/munge-key/munged.seed" </dev/null >"$dir/log/munged.stderr" 2>&1 || return 1
   wait_for 10 munge -S "$dir/munge/munge.socket" -n
 }
 
 # slurmctld and slurmd, on fresh ports; false when they do not come up
 start_slurm() {
   write_slurm_conf
-  slurmctld || return 1
-  slurmd -N localhost || return 1
+  # the daemons' own stdio goes to files: none may hold the caller's pipes open
+  slurmctld </dev/null >"$dir/log/slurmctld.stderr" 2>&1 || return 1
+  slurmd -N localhost </dev/null >"$dir/log/slurmd.stderr" 2>&1 || return 1
   wait_for 30 bash -c '[ "$(sinfo -h -n localhost -o %t)" = idle ]'
 }
 
@@ -170,6 +178,12 @@ case $action in
     # a port taken between choosing it and binding it: try again on others
     for attempt in 1 2 3; do
       if start_slurm; then
+        if [ -n "$owner" ]; then
+          # detached (own session, no terminal), so killing the owner's process tree spares it
+          setsid bash -c 'while kill -0 "$1" 2>/dev/null; do sleep 1; done; "$2" stop "$3"' \
+            watchdog "$owner" "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/$(basename "${BASH_SOURCE[0]}")" "$dir" \
+            </dev/null >/dev/null 2>&1 &
+        fi
         echo "local_cluster: node localhost idle; export SLURM_CONF=$SLURM_CONF"
         exit 0
       fi
