@@ -7,6 +7,9 @@
 # every frame equals, byte for byte, the frame of a one-machine
 # `myofem render` of the same scene and size (which simulates directly, no
 # cache); with ffmpeg, the movie must be the one `render --movie` encodes.
+# Beside it, a clip whose simulation fails (max_num_steps) must end with its
+# render array and encode job cancelled, no frame and no cache written, and
+# a bad scene must be refused before anything is submitted (exit 2).
 # Everything is stopped on exit, also on failure.
 #   test_slurm_farm.sh MYOFEM SOURCE_DIR
 # Exit 0 pass, 1 fail, 77 skip (Slurm or munge missing or unable to start;
@@ -37,6 +40,7 @@ work=$(mktemp -d /tmp/myofem-farm.XXXXXX)
 chmod 755 "$work"
 cleanup() {
   local status=$?
+  if [ -n "${reference_pid:-}" ] && kill "$reference_pid" 2>/dev/null; then wait "$reference_pid" || true; fi
   "$cluster_tool" stop "$work/cluster" || true
   if ((status == 1)) && [ -d "$work/out/farm/logs" ]; then
     for log in "$work"/out/farm/logs/*; do echo "---- $log"; tail -n 20 "$log"; done
@@ -48,14 +52,6 @@ trap cleanup EXIT
 trap 'exit 1' INT TERM
 
 start=$SECONDS
-"$cluster_tool" start "$work/cluster" --stop-with $$ || {
-  status=$?
-  ((status == 3)) && skip "a local Slurm cluster cannot start here (see the logs above)"
-  fail "local_cluster.sh start exited $status"
-}
-export SLURM_CONF="$work/cluster/slurm.conf"
-echo "cluster up in $((SECONDS - start)) s"
-
 # a short clip of the sag scene: its first $frames frames, assets by absolute path
 scene="$work/clip.toml"
 fps=$(sed -n 's/^fps *= *\([0-9.]*\).*/\1/p' "$source_dir/scenes/frog_sag.toml")
@@ -65,19 +61,44 @@ sed -e "s|^duration *=.*|duration = $duration|" -e "s|\"\.\./assets/|\"$source_d
 clip_frames=$("$myofem" info "$scene" | sed -n 's/^ *"frames": *\([0-9]*\).*/\1/p')
 [ "$clip_frames" = "$frames" ] || fail "myofem info says $clip_frames frames, expected $frames"
 
+# the same clip, but CVODE may take only 5 steps: the simulation job fails
+failing_scene="$work/failing.toml"
+sed -e "s|^duration *=.*|&\nmax_num_steps = 5|" "$scene" >"$failing_scene"
+
+# the one-machine reference (simulating, no cache), rendered while the cluster starts and works
+"$myofem" render "$scene" --size "$size" -o "$work/reference" --movie "$work/reference.mp4" \
+  >"$work/reference.log" 2>&1 &
+reference_pid=$!
+
+"$cluster_tool" start "$work/cluster" --stop-with $$ || {
+  status=$?
+  ((status == 3)) && skip "a local Slurm cluster cannot start here (see the logs above)"
+  fail "local_cluster.sh start exited $status"
+}
+export SLURM_CONF="$work/cluster/slurm.conf"
+echo "cluster up in $((SECONDS - start)) s"
+
 have_ffmpeg=0
 command -v ffmpeg >/dev/null 2>&1 && have_ffmpeg=1
 
+status=0
+"$source_dir/tools/slurm/submit_clip.sh" "$work/no_such_scene.toml" "$work/out_bad" --myofem "$myofem" \
+  >"$work/bad.log" 2>&1 || status=$?
+((status == 2)) || fail "a missing scene: submit_clip.sh exited $status, expected 2"
+[ -z "$(squeue -h -o %i)" ] || fail "a missing scene: jobs were submitted"
+printf '%s\n' "$(head -n 1 "$work/bad.log")"
+
+failing=$("$source_dir/tools/slurm/submit_clip.sh" "$failing_scene" "$work/out_failing" --chunk "$chunk" \
+  --size "$size" --myofem "$myofem") || fail "submit_clip.sh failed on the failing scene"
 submitted=$("$source_dir/tools/slurm/submit_clip.sh" "$scene" "$work/out" --chunk "$chunk" --size "$size" \
   --movie "$work/out/clip.mp4" --myofem "$myofem") || fail "submit_clip.sh failed"
 echo "$submitted"
-job() { sed -n "s/^$1=\([0-9]*\)$/\1/p" <<<"$submitted"; }
-simulate=$(job simulate) render=$(job render) encode=$(job encode)
-[[ -n $simulate && -n $render && -n $encode ]] || fail "submit_clip.sh printed no job ids"
+job() { sed -n "s/^$1=\([0-9]*\)$/\1/p" <<<"$2"; }
+simulate=$(job simulate "$submitted") render=$(job render "$submitted") encode=$(job encode "$submitted")
+failing_jobs="$(job simulate "$failing") $(job render "$failing") $(job encode "$failing")"
+[[ -n $simulate && -n $render && -n $encode && $failing_jobs =~ ^[0-9]+\ [0-9]+\ [0-9]+$ ]] ||
+  fail "submit_clip.sh printed no job ids"
 
-# the one-machine reference, rendered while the farm works
-"$myofem" render "$scene" --size "$size" -o "$work/reference" --movie "$work/reference.mp4" \
-  >"$work/reference.log" 2>&1 || { cat "$work/reference.log"; fail "the one-machine render failed"; }
 
 # job states from scontrol (no accounting here), one line per job or array task
 states() { scontrol show job -o "$1" | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p'; }
@@ -96,11 +117,32 @@ while :; do
       esac
     done
   done
+  for id in $failing_jobs; do
+    for state in $(states "$id"); do
+      case $state in
+        PENDING | CONFIGURING | RUNNING | COMPLETING) all_done=0 ;;
+      esac
+    done
+  done
   ((all_done)) && break
   ((SECONDS < deadline)) || { squeue; fail "the jobs did not finish within $job_limit_s s"; }
   sleep 1
 done
 echo "all jobs completed $((SECONDS - start)) s after the start"
+wait "$reference_pid" || { cat "$work/reference.log"; fail "the one-machine render failed"; }
+reference_pid=""
+
+# the failing clip: its simulation failed, the steps after it were cancelled
+read -r failed_simulate failed_render failed_encode <<<"$failing_jobs"
+[ "$(states "$failed_simulate")" = FAILED ] || fail "the failing simulation ended $(states "$failed_simulate")"
+for id in "$failed_render" "$failed_encode"; do
+  [ "$(states "$id" | sort -u)" = CANCELLED ] || fail "job $id after the failed simulation ended $(states "$id" | sort -u)"
+done
+grep -q "CV_TOO_MUCH_WORK" "$work/out_failing/farm/logs/simulate-$failed_simulate.out" ||
+  fail "the failing simulation's log does not say why"
+[ ! -e "$work/out_failing/farm/clip.cache" ] || fail "the failed simulation left a cache"
+[ -z "$(cd "$work/out_failing" && ls frame_*.png 2>/dev/null)" ] || fail "frames of the failing clip were rendered"
+echo "failing clip: simulation FAILED, render array and encode CANCELLED, no cache, no frames"
 
 # Slurm ran the steps as one array of $tasks tasks, each after the simulation, all before encoding
 [ "$(states "$render" | grep -c COMPLETED)" = "$tasks" ] || fail "expected $tasks completed array tasks"

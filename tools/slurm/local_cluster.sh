@@ -143,11 +143,12 @@ terminate() { # terminate PIDFILE PROGRAM: TERM, then KILL after 5 s
 
 # cancels every job (their processes die with them), then stops the daemons
 stop_slurm() {
-  if live_pid "$dir/slurmctld.pid" slurmctld >/dev/null; then
+  local pid
+  if pid=$(live_pid "$dir/slurmctld.pid" slurmctld); then
     scancel --user="$(id -un)" >/dev/null 2>&1 || true
     wait_for 15 bash -c '[ -z "$(squeue -h -t running,completing,configuring -o %i)" ]' || true
     scontrol shutdown >/dev/null 2>&1 || true
-    wait_for 10 bash -c "! kill -0 $(cat "$dir/slurmctld.pid") 2>/dev/null" || true
+    wait_for 10 bash -c "! kill -0 $pid 2>/dev/null" || true
   fi
   terminate "$dir/slurmd.pid" slurmd
   terminate "$dir/slurmctld.pid" slurmctld
