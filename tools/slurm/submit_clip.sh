@@ -17,8 +17,10 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 
-usage() {
-  sed -n '2,3s/^# \{0,1\}//p' "${BASH_SOURCE[0]}"
+usage() { # the comment above, on stdout for --help, on stderr otherwise
+  local out=1
+  (($1 == 0)) || out=2
+  sed -n '2,/^set /{/^#/s/^# \{0,1\}//p}' "${BASH_SOURCE[0]}" >&"$out"
   exit "$1"
 }
 fail() {
