@@ -13,7 +13,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev libgtest-dev libbenchmark-dev
   calculix-ccx python3 python3-numpy python3-matplotlib
   python3-vtk9 blender   # the export tests read our .vtu with VTK and play our PC2/MDD in Blender
-  slurm-wlm munge
+  slurm-wlm munge        # the farm test starts a throwaway one-node Slurm (tests/farm)
 )
 
 missing=()
