@@ -34,7 +34,6 @@ wait_for() {
     sleep 0.2
   done
 }
-pid_alive() { [ -s "$1" ] && kill -0 "$(cat "$1")" 2>/dev/null; }
 
 free_ports() { # two free TCP ports on 127.0.0.1, chosen by the kernel
   python3 -c '
@@ -102,9 +101,8 @@ print_logs() {
   done
 }
 
-# munged wants its socket's directory and every one above it open to all
-# (o+x: a mktemp -d directory needs chmod 755) and
-# its key readable by its user only
+# munged wants the directories above its socket open to all (o+x: a
+# mktemp -d directory needs chmod 755) and its key readable by its user only
 start_munge() {
   chmod 755 "$dir"
   mkdir -p "$dir/munge" "$dir/munge-key"
