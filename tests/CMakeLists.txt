@@ -67,9 +67,18 @@ myofem_add_test_binary(test_app
     app/test_frog_sag.cpp
     app/test_contact.cpp
     app/test_human_gastrocnemius.cpp
-  LIBS myofem::muscle myofem::render myofem::embed myofem::fem myofem::util PNG::PNG tomlplusplus::tomlplusplus)
+    app/test_trajectory_cache.cpp
+    app/test_exports.cpp
+  LIBS myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::util PNG::PNG tomlplusplus::tomlplusplus)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")
 add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)
   target_sources(test_app PRIVATE app/test_ccx_agreement.cpp)
 endif()
+
+# the Slurm farm scripts on a throwaway one-node cluster (skips, exit 77, where
+# slurm-wlm or munge cannot start); its own limits stay below TIMEOUT so that
+# it always gets to stop the daemons
+add_test(NAME farm.slurm_clip
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_slurm_farm.sh $<TARGET_FILE:myofem> ${PROJECT_SOURCE_DIR})
+set_tests_properties(farm.slurm_clip PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS "farm;slurm")

@@ -6,11 +6,15 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/cache_match.hpp"
+#include "io/trajectory_cache.hpp"
+#include "scene/frame_clip.hpp"
 #include "scene/model.hpp"
 #include "scene/scene.hpp"
 #include "solve/quick_release.hpp"
 #include "solve/tension_length.hpp"
 #include "solve/trajectory.hpp"
+#include "solve/trajectory_sample.hpp"
 #include "solve/linear_static.hpp"
 #include "solve/newton_equilibrium.hpp"
 #include "solve/modal_analysis.hpp"
@@ -72,12 +76,23 @@ void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) 
       << ", error test failures " << s.error_test_fails << "\n";
 }
 
-/// Rows time_s,node,ux,uy,uz of every node (ids of the mesh file), cm.
-void write_node_rows(double time, const fem::Mesh& mesh, const Eigen::VectorXd& full, std::ostream& out) {
-  const std::string t = format_number(time);
-  for (int n = 0; n < mesh.num_nodes(); ++n)
-    out << t << ',' << mesh.node_ids[n] << ',' << format_number(full[3 * n]) << ',' << format_number(full[3 * n + 1])
-        << ',' << format_number(full[3 * n + 2]) << '\n';
+/// Simulates the render clip's frames and writes them as a trajectory cache
+/// (nothing on a failure: a cache holds the whole clip or does not exist).
+void write_cache(const scene::Scene& scene, const scene::Model& model, const std::string& path, bool print_stats,
+                 std::ostream& log) {
+  const solve::MuscleSystem system = model.system();
+  io::TrajectoryCache cache;
+  cache.header = clip_cache_header(scene, model.fibers ? model.fibers->num_fibers() : 0);
+  const auto& times = cache.header.frame_times;
+  const auto stats = solve::integrate_trajectory(
+      system, scene::integrator_options(scene.simulation), scene.simulation.duration, 1.0 / scene.render.fps,
+      [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+        if (cache.frames.size() < times.size()) cache.frames.push_back(solve::sample_state(system, t, u, v));
+      },
+      times.back());
+  if (print_stats) print_integrator_stats(stats, log);
+  io::write_trajectory_cache(path, cache);
+  log << "wrote " << cache.frames.size() << " frames to " << path << "\n";
 }
 
 /// One JSON object per [[collider]]: what it is and what collides with it.
@@ -135,7 +150,10 @@ void run_info(const std::string& scene_path, std::ostream& out) {
       << "  \"surfaces\": " << scene.surfaces.size() << ",\n"
       << "  \"colliders\": " << colliders_json(scene) << ",\n"
       << "  \"material\": " << json_string(scene.material_model) << ",\n"
-      << "  \"mass_g\": " << format_number(body.total_mass()) << "\n"
+      << "  \"mass_g\": " << format_number(body.total_mass()) << ",\n"
+      // the clip `render` draws, so that a farm can split it without simulating
+      << "  \"frames\": " << scene::frame_clip(scene).size() << ",\n"
+      << "  \"fps\": " << format_number(scene.render.fps) << "\n"
       << "}\n";
 }
 
@@ -245,18 +263,19 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
   plot("tension-length", {csv_path}, plot_path, log);
 }
 
-void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
-                  bool print_stats, std::ostream& log, const std::string& nodes_csv_path) {
-  const scene::Scene scene = scene::load_scene(scene_path);
-  std::vector<int> set_nodes;
-  if (!nset.empty()) {
-    const std::vector<int>* set = scene.mesh.find_node_set(nset);
-    if (!set) throw InputError(scene_path, 0, "--nset: unknown node set '" + nset + "'");
-    set_nodes = *set;
-  }
-  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  const solve::MuscleSystem system = model.system();
+namespace {
 
+/// Rows time_s,node,ux,uy,uz of every node (ids of the mesh file), cm.
+void write_node_rows(double time, const fem::Mesh& mesh, const Eigen::VectorXd& full, std::ostream& out) {
+  const std::string t = format_number(time);
+  for (int n = 0; n < mesh.num_nodes(); ++n)
+    out << t << ',' << mesh.node_ids[n] << ',' << format_number(full[3 * n]) << ',' << format_number(full[3 * n + 1])
+        << ',' << format_number(full[3 * n + 2]) << '\n';
+}
+
+void write_csv(const scene::Scene& scene, const scene::Model& model, const solve::MuscleSystem& system,
+               const std::vector<int>& set_nodes, const std::string& csv_path, const std::string& nodes_csv_path,
+               bool print_stats, std::ostream& log) {
   std::ostringstream rows;
   rows << "time_s,force_dyn,activation" << (set_nodes.empty() ? "" : ",ux,uy,uz")
        << (model.contact ? ",penetration_cm" : "") << "\n";
@@ -281,16 +300,35 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
             mean /= static_cast<double>(set_nodes.size());
             rows << ',' << format_number(mean.x()) << ',' << format_number(mean.y()) << ',' << format_number(mean.z());
           }
-          if (!nodes_csv_path.empty()) write_node_rows(t, scene.mesh, body_displacement(system, u), node_rows);
           if (model.contact) rows << ',' << format_number(deepest_penetration(*model.contact, system.positions(u)));
           rows << '\n';
+          if (!nodes_csv_path.empty()) write_node_rows(t, scene.mesh, body_displacement(system, u), node_rows);
         });
     if (print_stats) print_integrator_stats(stats, log);
   } catch (const SolverError&) {
-    if (!csv_path.empty()) write();
+    write();
     throw;
   }
-  if (!csv_path.empty()) write();
+  write();
+}
+
+}  // namespace
+
+void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
+                  const std::string& cache_path, bool print_stats, std::ostream& log,
+                  const std::string& nodes_csv_path) {
+  const scene::Scene scene = scene::load_scene(scene_path);
+  std::vector<int> set_nodes;
+  if (!nset.empty()) {
+    const std::vector<int>* set = scene.mesh.find_node_set(nset);
+    if (!set) throw InputError(scene_path, 0, "--nset: unknown node set '" + nset + "'");
+    set_nodes = *set;
+  }
+  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+  const solve::MuscleSystem system = model.system();
+  if (!nodes_csv_path.empty() && csv_path.empty()) throw InputError(scene_path, 0, "--nodes-csv needs --csv");
+  if (!csv_path.empty()) write_csv(scene, model, system, set_nodes, csv_path, nodes_csv_path, print_stats, log);
+  if (!cache_path.empty()) write_cache(scene, model, cache_path, print_stats, log);
 }
 
 void run_quick_release(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
