@@ -4,7 +4,8 @@
 //  - activated it pulls taut: the sag across the leg axis (the line of action)
 //    mostly goes, and the Achilles tendon carries what the lumped Zajac model
 //    predicts at the measured muscle length, F0 cos(alpha) fL(l) fV(0);
-//  - the fascia ties keep the back nodes close to where they were;
+//  - the fascia ties keep the back nodes close to where they were (without
+//    them, a second, relaxed-only run, the back sags much farther);
 //  - no node ever enters the soleus ellipsoid deeper than the contact margin.
 // The collider's shape and the muscle constants are read from the scene with
 // toml++; the distances to the ellipsoid are computed here, not by myofem.
@@ -16,6 +17,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <regex>
 
@@ -75,8 +77,8 @@ struct GastroRun {
   double wall_s = 0.0;
 };
 
-const GastroRun& simulated() {
-  static const GastroRun run = [] {
+GastroRun simulated() {
+  return [] {
     GastroRun r;
     const std::string csv = ::testing::TempDir() + "/human_gastrocnemius.csv";
     const std::string nodes_csv = ::testing::TempDir() + "/human_gastrocnemius_nodes.csv";
@@ -95,7 +97,6 @@ const GastroRun& simulated() {
     std::printf("simulate: %zu rows, %.2f s wall\n", r.rows.size(), r.wall_s);
     return r;
   }();
-  return run;
 }
 
 const std::vector<double>& row_at(const GastroRun& run, double time) {
@@ -139,9 +140,9 @@ TEST(HumanGastrocnemius, InfoDescribesTheScene) {
   EXPECT_NE(r.out.find("\"material\": \"neo_hookean\""), std::string::npos);
 }
 
-TEST(HumanGastrocnemius, SagsRelaxedAndPullsTautActivated) {
-  const GastroRun& run = simulated();
-  ASSERT_FALSE(run.rows.empty());
+namespace {
+
+void check_sags_then_pulls_taut(const GastroRun& run) {
   const Vec3 g = unit_gravity();
   // the line of action runs along the leg (z): the sag across it is the part of u along gravity's y
   auto along_gravity = [&](const std::vector<double>& row) { return dot(g, {row[3], row[4], row[5]}); };
@@ -158,9 +159,7 @@ TEST(HumanGastrocnemius, SagsRelaxedAndPullsTautActivated) {
   EXPECT_LT(relaxed[1], 0.01 * 1.113e8);  // relaxed the Achilles carries little
 }
 
-TEST(HumanGastrocnemius, ActiveForceFollowsTheLumpedZajacModel) {
-  const GastroRun& run = simulated();
-  ASSERT_FALSE(run.rows.empty());
+void check_force_follows_the_lumped_zajac_model(const GastroRun& run) {
   const toml::table scene = scene_table();
   const double f0 = scene["muscle"]["max_isometric_force"].value<double>().value();
   const double pennation = scene["muscle"]["pennation_deg"].value<double>().value() * M_PI / 180.0;
@@ -192,23 +191,48 @@ TEST(HumanGastrocnemius, ActiveForceFollowsTheLumpedZajacModel) {
   EXPECT_NEAR(row_at(run, end_time - 0.3)[1], force, 0.005 * f0);  // and it has settled
 }
 
-TEST(HumanGastrocnemius, FasciaKeepsTheBackNodesClose) {
-  const GastroRun& run = simulated();
-  ASSERT_FALSE(run.displacements.empty());
+/// The farthest any back (POSTERIOR) node gets from rest across the leg axis (x, y), cm.
+double farthest_back_node(const GastroRun& run) {
   const InpMesh mesh = read_inp(mesh_path);
-  // across the leg axis (x, y); along it the muscle shortens freely
   double farthest = 0.0;
   for (const auto& [t, u] : run.displacements)
-    for (long id : mesh.sets.at("POSTERIOR"))
-      farthest = std::max(farthest, std::hypot(u.at(id)[0], u.at(id)[1]));
+    for (long id : mesh.sets.at("POSTERIOR")) farthest = std::max(farthest, std::hypot(u.at(id)[0], u.at(id)[1]));
+  return farthest;
+}
+
+/// The relaxed part of the clip (1.5 s) without the [[tendon]] group "fascia".
+GastroRun simulated_without_fascia() {
+  std::string text = myofem::testing::read_text(scene_path);
+  const std::size_t name = text.find("name = \"fascia\"");
+  const std::size_t begin = text.rfind("[[tendon]]", name);
+  const std::size_t end = text.find("\n[", name);
+  text.erase(begin, end - begin);
+  for (std::size_t at; (at = text.find("\"../assets/")) != std::string::npos;)
+    text.replace(at, 11, "\"" + std::string(MYOFEM_SOURCE_DIR) + "/assets/");
+  text = std::regex_replace(text, std::regex("\nduration = [0-9.]+"), "\nduration = 1.5");
+  const std::string scene = ::testing::TempDir() + "/human_gastrocnemius_no_fascia.toml";
+  std::ofstream(scene) << text;
+  GastroRun r;
+  const std::string nodes_csv = ::testing::TempDir() + "/human_gastrocnemius_no_fascia_nodes.csv";
+  const auto result = run_myofem("simulate '" + scene + "' --csv '" + ::testing::TempDir() +
+                                     "/human_gastrocnemius_no_fascia.csv' --nodes-csv '" + nodes_csv + "'",
+                                 ::testing::TempDir());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  std::string header;
+  for (const auto& row : read_numeric_csv(nodes_csv, header))
+    r.displacements[row[0]][static_cast<long>(row[1])] = {row[2], row[3], row[4]};
+  return r;
+}
+
+void check_fascia_keeps_the_back_close(const GastroRun& run) {
+  // across the leg axis; along it the muscle shortens freely
+  const double farthest = farthest_back_node(run);
   std::printf("back nodes: at most %.3f cm from rest across the leg axis\n", farthest);
   EXPECT_GT(farthest, 0.3);   // it moves a little ...
   EXPECT_LT(farthest, 0.7);   // ... but not far: the ties' 0.5 cm slack and a little stretch
 }
 
-TEST(HumanGastrocnemius, NeverEntersTheSoleus) {
-  const GastroRun& run = simulated();
-  ASSERT_FALSE(run.displacements.empty());
+void check_never_enters_the_soleus(const GastroRun& run) {
   const toml::table scene = scene_table();
   const auto* collider = scene["collider"].as_array()->get(0)->as_table();
   const Vec3 centre = vec3(collider->get("center"));
@@ -237,4 +261,37 @@ TEST(HumanGastrocnemius, NeverEntersTheSoleus) {
   EXPECT_LT(reported, contact_tolerance);
   // and it does rest on the soleus: some node comes within the margin (or enters)
   EXPECT_TRUE(deepest > 0.0 || closest < contact_tolerance);
+}
+
+}  // namespace
+
+// one simulation of the clip for all its measures (each TEST runs in its own process)
+TEST(HumanGastrocnemius, SagsPullsTautHeldByFasciaOutOfTheSoleus) {
+  const GastroRun run = simulated();
+  ASSERT_FALSE(run.rows.empty());
+  ASSERT_FALSE(run.displacements.empty());
+  {
+    SCOPED_TRACE("sag and pull taut");
+    check_sags_then_pulls_taut(run);
+  }
+  {
+    SCOPED_TRACE("force against the lumped Zajac model");
+    check_force_follows_the_lumped_zajac_model(run);
+  }
+  {
+    SCOPED_TRACE("fascia");
+    check_fascia_keeps_the_back_close(run);
+  }
+  {
+    SCOPED_TRACE("soleus contact");
+    check_never_enters_the_soleus(run);
+  }
+}
+
+TEST(HumanGastrocnemius, WithoutTheFasciaTiesTheBackSagsFarther) {
+  const GastroRun loose = simulated_without_fascia();
+  ASSERT_FALSE(loose.displacements.empty());
+  const double farthest = farthest_back_node(loose);
+  std::printf("back nodes without the fascia ties (relaxed, 1.5 s): %.3f cm across the leg axis\n", farthest);
+  EXPECT_GT(farthest, 2.0 * 0.7);  // twice the bound the ties keep
 }
