@@ -18,7 +18,9 @@ set -euo pipefail
 (($# == 2)) || { echo "usage: test_slurm_farm.sh MYOFEM SOURCE_DIR" >&2; exit 2; }
 myofem=$(realpath "$1") source_dir=$(realpath "$2")
 cluster_tool="$source_dir/tools/slurm/local_cluster.sh"
-frames=10 chunk=3 size=96x54 job_limit_s=120
+frames=10 chunk=3 size=96x54
+# the test gives up this long after its start, well below ctest's TIMEOUT (180 s), so that its clean-up runs
+limit_s=140
 tasks=$(((frames + chunk - 1) / chunk))
 
 skip() {
@@ -103,7 +105,7 @@ failing_jobs="$(job simulate "$failing") $(job render "$failing") $(job encode "
 # job states from scontrol (no accounting here), one line per job or array task
 states() { scontrol show job -o "$1" | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p'; }
 field() { scontrol show job -o "$1" | sed -n "s/.* $2=\([^ ]*\).*/\1/p"; }
-deadline=$((SECONDS + job_limit_s))
+deadline=$((start + limit_s))
 while :; do
   all_done=1
   for id in "$simulate" "$render" "$encode"; do
@@ -125,7 +127,7 @@ while :; do
     done
   done
   ((all_done)) && break
-  ((SECONDS < deadline)) || { squeue; fail "the jobs did not finish within $job_limit_s s"; }
+  ((SECONDS < deadline)) || { squeue; fail "the jobs did not finish within $limit_s s of the start"; }
   sleep 1
 done
 echo "all jobs completed $((SECONDS - start)) s after the start"
