@@ -8,7 +8,12 @@
 ///
 /// The field is smooth except on the medial axis and where the closest point
 /// is an edge or corner at distance -> 0 (its Hessian grows as 1/|d| there,
-/// exactly as the distance to a sharp edge does).
+/// exactly as the distance to a sharp edge does). Inside, under a sharp convex
+/// edge, the medial axis starts at the edge itself: the normal flips between
+/// the two faces across the bisector, so a point pressed *into* a knife edge
+/// sees a discontinuous force (Newton statics may then stall; dynamics copes).
+/// Finely tessellated smooth meshes are unaffected in practice, and a point
+/// that rests in the margin layer (F < k margin / 2) never reaches the inside.
 
 #include <memory>
 #include <string>

@@ -281,10 +281,12 @@ TEST_F(Contact, EmbeddedSurfaceVerticesStayOutOfTheCollider) {
   const auto mesh = myofem::fem::generate_box(Eigen::Vector3d(1, 1, 2), Eigen::Vector3i(2, 2, 2), Eigen::Vector3d(-0.5, -0.5, 0));
   const auto surface = myofem::embed::load_surface((m_dir / "skin.obj").string());
   const auto embedding = myofem::embed::SurfaceEmbedding::embed(mesh, surface, 0.05, "skin");
+  std::string log;
   auto deepest = [&](const std::string& scene, double& node_depth) {
     const std::string csv = scene + ".csv";
     const auto r = run_myofem("static '" + scene + "' --csv '" + csv + "'", m_dir.string());
     EXPECT_EQ(r.exit_code, 0) << r.err;
+    log = r.err;
     const auto nodes = deformed_nodes(csv);
     myofem::embed::SurfaceEmbedding::Positions x(nodes.size(), 3);
     node_depth = -1e300;
@@ -302,6 +304,19 @@ TEST_F(Contact, EmbeddedSurfaceVerticesStayOutOfTheCollider) {
   EXPECT_LT(vertex_depth, tolerance);
   EXPECT_GT(vertex_depth, -margin);  // touching
   EXPECT_LT(node_depth, -0.02);      // the nodes are held off by the skin
+  // the command's own measure of the vertices agrees with this test's
+  const std::string key = "cm (nodes), ";
+  ASSERT_NE(log.find(key), std::string::npos) << log;
+  EXPECT_NEAR(std::stod(log.substr(log.find(key) + key.size())), vertex_depth, 1e-9) << log;
+  // in dynamics too, at every output
+  const std::string csv = (m_dir / "skin_sim.csv").string();
+  const auto r = run_myofem("simulate '" + with_skin + "' --csv '" + csv + "'", m_dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string header;
+  double deepest_dynamic = 0;
+  for (const auto& row : read_numeric_csv(csv, header)) deepest_dynamic = std::max(deepest_dynamic, row.back());
+  std::printf("skin on a plane, dynamics: deepest penetration %.3e cm\n", deepest_dynamic);
+  EXPECT_LT(deepest_dynamic, tolerance);
   // with nodes only, the skin sinks in by about its 0.03 cm overhang
   const double unprotected = deepest(nodes_only, node_depth);
   EXPECT_GT(unprotected, 0.02);
@@ -358,5 +373,27 @@ TEST_F(Contact, BadCollidersExitTwoWithTheirLine) {
     EXPECT_EQ(r.err.find("error: " + scene + ":" + std::to_string(b.line) + ": "), 0u) << b.keys << "\n" << r.err;
     EXPECT_NE(r.err.find(b.words), std::string::npos) << b.keys << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+TEST_F(Contact, SurfaceNamesAreUniqueAndOnlyEmbeddedSurfacesCollide) {
+  write_box_obj((m_dir / "skin.obj").string(), Eigen::Vector3d(-0.4, -0.4, 0.1), Eigen::Vector3d(0.4, 0.4, 1.9), 1);
+  const std::string prop = "[[surface]]\nname = \"prop\"\nfile = \"skin.obj\"\nembedded = false\n";  // lines 25-28
+  const std::string sphere = "[[collider]]\nshape = \"sphere\"\ncenter = [0.0, 0.0, -2.0]\nradius = 1.0\nstiffness = 1e5\n";
+  struct Bad {
+    std::string text, words;
+    int line;
+  };
+  const std::vector<Bad> bad = {
+      {prop + "[[surface]]\nname = \"prop\"\nfile = \"skin.obj\"\n", "already named 'prop'", 30},
+      {prop + sphere + "surfaces = [\"prop\"]\n", "is not embedded", 34},
+      {prop + sphere + "surfaces = \"prop\"\n", "array of [[surface]] names", 34},
+  };
+  for (const auto& b : bad) {
+    const std::string scene = write("bad.toml", std::string(block) + b.text);
+    const auto r = run_myofem("info '" + scene + "'", m_dir.string());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err.find("error: " + scene + ":" + std::to_string(b.line) + ": "), 0u) << r.err;
+    EXPECT_NE(r.err.find(b.words), std::string::npos) << r.err;
   }
 }
