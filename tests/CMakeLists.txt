@@ -61,6 +61,7 @@ myofem_add_test_binary(test_app
     app/test_golden_frames.cpp
     app/test_static_neo_hookean.cpp
     app/test_frog_sag.cpp
+    app/test_profile.cpp
   LIBS myofem::muscle myofem::render myofem::util PNG::PNG)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")
 add_dependencies(test_app myofem)

@@ -5,6 +5,7 @@
 #include "embed/vertex_normals.hpp"
 #include "fem/hex20.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::app {
 
@@ -21,6 +22,7 @@ Eigen::Matrix3d rotation_to_z_up(const Eigen::Vector3d& up) {
 
 FrameAssembly::FrameAssembly(const scene::Scene& scene, const scene::Model& model)
     : m_scene(scene), m_model(model), m_system(model.system()), m_to_render(rotation_to_z_up(scene.camera.up)) {
+  MYOFEM_PROFILE_SCOPE("render.embedding");
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
     const auto& spec = scene.surfaces[i];
     Surface surface;
@@ -58,6 +60,7 @@ render::SurfaceMesh FrameAssembly::draw(const Surface& surface, const embed::Sur
 
 render::Frame FrameAssembly::frame(double time, const Eigen::VectorXd& displacement,
                                    const Eigen::VectorXd& velocity) const {
+  MYOFEM_PROFILE_SCOPE("render.frame_assembly");
   const auto& r = m_scene.render;
   render::Frame frame;
   const auto& camera = m_scene.camera;
@@ -80,11 +83,15 @@ render::Frame FrameAssembly::frame(double time, const Eigen::VectorXd& displacem
   const int num_nodes = m_scene.mesh.num_nodes();
   const Eigen::Map<const embed::SurfaceVertices> nodes(x.data(), num_nodes, 3);
 
-  for (const auto& surface : m_surfaces)
-    frame.meshes.push_back(surface.embedded ? draw(surface, surface.embedding.deform(nodes)) : surface.rest);
+  {
+    MYOFEM_PROFILE_SCOPE("render.deform");
+    for (const auto& surface : m_surfaces)
+      frame.meshes.push_back(surface.embedded ? draw(surface, surface.embedding.deform(nodes)) : surface.rest);
+  }
 
   // the paper's arrows: direction of the applied nodal force, fixed length or scaled
   if (r.arrows) {
+    MYOFEM_PROFILE_SCOPE("render.arrows");
     const Eigen::VectorXd forces = m_system.applied_forces(time, displacement, velocity);
     double largest = 0.0;
     for (int n = 0; n < num_nodes; ++n) largest = std::max(largest, forces.segment<3>(3 * n).norm());

@@ -12,6 +12,7 @@
 #include "app/commands.hpp"
 #include "app/render_command.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"myofem: finite element muscle simulation and rendering"};
@@ -66,6 +67,11 @@ int main(int argc, char** argv) {
   render->add_option("--movie", render_request.movie, "also encode an H.264 movie (needs ffmpeg)");
   render->add_flag("--stats", render_request.print_stats, "print CVODE's counters");
 
+  // --profile on every command: where the time went, on stderr after the run
+  bool profile = false;
+  for (auto* command : {info, statics, modes, tension_length, quick_release, simulate, render})
+    command->add_flag("--profile", profile, "print where the time went (sections, counts, seconds) on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -77,7 +83,16 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  myofem::profile::set_enabled(profile);
+  // prints the profile however the command ends
+  struct ProfileReport {
+    bool on;
+    ~ProfileReport() {
+      if (on) myofem::profile::report(std::cerr);
+    }
+  } report{profile};
   try {
+    MYOFEM_PROFILE_SCOPE("command");
     if (*info) myofem::app::run_info(scene_path, std::cout);
     if (*statics) myofem::app::run_static(scene_path, csv_path, std::cerr);
     if (*modes) myofem::app::run_modes(scene_path, mode_count, csv_path, std::cout);

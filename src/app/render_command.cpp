@@ -15,6 +15,7 @@
 #include "scene/scene.hpp"
 #include "solve/trajectory.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::app {
 
@@ -124,7 +125,10 @@ void run_render(const RenderRequest& request, std::ostream& log) {
 
   const scene::Model model = scene::build_model(scene, scene.simulation.duration);
   const FrameAssembly assembly(scene, model);
-  render::Renderer renderer(spec.width, spec.height, std::string(MYOFEM_SOURCE_DIR) + "/shaders", spec.msaa);
+  render::Renderer renderer = [&] {
+    MYOFEM_PROFILE_SCOPE("render.gl_context");
+    return render::Renderer(spec.width, spec.height, std::string(MYOFEM_SOURCE_DIR) + "/shaders", spec.msaa);
+  }();
   render::FrameWriter writer;
   Progress progress(range.end - range.first, log);
 
@@ -139,7 +143,13 @@ void run_render(const RenderRequest& request, std::ostream& log) {
         [&](double time, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
           const long frame = index++;
           if (frame < range.first || frame >= range.end) return;
-          writer.submit(renderer.render(assembly.frame(time, u, v)), (fs::path(request.output_dir) / frame_name(frame)).string());
+          render::Frame drawn = assembly.frame(time, u, v);
+          render::RgbImage image = [&] {
+            MYOFEM_PROFILE_SCOPE("render.draw");
+            return renderer.render(drawn);
+          }();
+          MYOFEM_PROFILE_SCOPE("render.png_wait");  // blocked on a full queue
+          writer.submit(std::move(image), (fs::path(request.output_dir) / frame_name(frame)).string());
           progress.frame_done(frame - range.first + 1, frame, time);
         },
         last_time);
@@ -150,7 +160,10 @@ void run_render(const RenderRequest& request, std::ostream& log) {
     writer.finish();  // the frames before the failure stay, whole
     throw;
   }
-  writer.finish();
+  {
+    MYOFEM_PROFILE_SCOPE("render.png_wait");
+    writer.finish();
+  }
   log << "wrote " << (range.end - range.first) << " frames to " << request.output_dir << "\n";
   if (!request.movie.empty()) encode_movie(request, spec, range, log);
 }

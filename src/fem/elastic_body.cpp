@@ -4,6 +4,7 @@
 
 #include "fem/element_matrices.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::fem {
 
@@ -39,6 +40,7 @@ ElasticBody::ElasticBody(Mesh mesh, const MaterialConstants& material,
       m_shapes(checked_shapes(m_mesh, points_per_direction)) {}
 
 SparseMatrix ElasticBody::stiffness() const {
+  MYOFEM_PROFILE_SCOPE("assembly.stiffness");
   SparseMatrix k = m_assembler.zero_matrix();
   hex20::ElementMatrix ke;
   for (int e = 0; e < m_mesh.num_elements(); ++e) {
@@ -49,6 +51,7 @@ SparseMatrix ElasticBody::stiffness() const {
 }
 
 SparseMatrix ElasticBody::consistent_mass() const {
+  MYOFEM_PROFILE_SCOPE("assembly.mass");
   SparseMatrix m = m_assembler.zero_matrix();
   hex20::ElementMatrix me;
   for (int e = 0; e < m_mesh.num_elements(); ++e) {

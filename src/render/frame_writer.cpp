@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "util/profiler.hpp"
+
 namespace myofem::render {
 
 FrameWriter::FrameWriter(std::size_t max_queued, PngOptions options)
@@ -58,6 +60,7 @@ void FrameWriter::work() {
     m_slot_free.notify_all();
     std::exception_ptr failure;
     try {
+      MYOFEM_PROFILE_SCOPE("render.png_encode");  // on the writer thread
       write_png(job.image, job.path, m_options);
     } catch (...) {
       failure = std::current_exception();

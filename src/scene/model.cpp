@@ -1,5 +1,7 @@
 #include "scene/model.hpp"
 
+#include "util/profiler.hpp"
+
 namespace myofem::scene {
 
 namespace {
@@ -35,6 +37,7 @@ std::optional<fem::NonlinearModel> nonlinear_model(const std::string& name) {
 }  // namespace
 
 Model build_model(const Scene& scene, double end_time) {
+  MYOFEM_PROFILE_SCOPE("scene.build_model");
   Model model;
   model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
   model.operators = std::make_unique<solve::ElasticOperators>(solve::make_elastic_operators(
@@ -78,6 +81,11 @@ solve::IntegratorOptions integrator_options(const SimulationSettings& sim) {
   options.atol = sim.atol;
   options.max_step = sim.max_step;
   options.max_num_steps = sim.max_num_steps;
+  options.atol_velocity = sim.atol_velocity;
+  options.symmetric_newton_matrix = sim.newton_matrix == "symmetric";
+  options.max_steps_between_setups = sim.max_steps_between_setups;
+  options.max_steps_between_jacobians = sim.max_steps_between_jacobians;
+  options.max_gamma_change = sim.max_gamma_change;
   return options;
 }
 

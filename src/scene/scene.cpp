@@ -9,6 +9,7 @@
 #include "fem/box_mesh.hpp"
 #include "fem/inp_reader.hpp"
 #include "scene/table_reader.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::scene {
 
@@ -169,6 +170,7 @@ Eigen::VectorXd Scene::nodal_force() const {
 }
 
 Scene load_scene(const std::string& path) {
+  MYOFEM_PROFILE_SCOPE("scene.load");
   if (!fs::exists(path)) throw InputError(path, 0, "cannot open scene file");
   toml::table root;
   try {
@@ -252,6 +254,19 @@ Scene load_scene(const std::string& path) {
     if (mass_matrix != "consistent" && mass_matrix != "lumped")
       table.fail("mass_matrix", "must be \"consistent\" or \"lumped\"");
     sim.lumped_mass = mass_matrix == "lumped";
+    if (table.has("atol_velocity")) sim.atol_velocity = table.positive_number("atol_velocity");
+    sim.newton_matrix = table.string("newton_matrix", sim.newton_matrix);
+    if (sim.newton_matrix != "exact" && sim.newton_matrix != "symmetric")
+      table.fail("newton_matrix", "must be \"exact\" or \"symmetric\"");
+    if (table.has("max_steps_between_setups")) {
+      sim.max_steps_between_setups = table.integer("max_steps_between_setups", 0);
+      if (sim.max_steps_between_setups < 1) table.fail("max_steps_between_setups", "must be >= 1");
+    }
+    if (table.has("max_steps_between_jacobians")) {
+      sim.max_steps_between_jacobians = table.integer("max_steps_between_jacobians", 0);
+      if (sim.max_steps_between_jacobians < 1) table.fail("max_steps_between_jacobians", "must be >= 1");
+    }
+    if (table.has("max_gamma_change")) sim.max_gamma_change = table.positive_number("max_gamma_change");
     table.finish();
   }
 

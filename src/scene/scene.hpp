@@ -48,6 +48,13 @@ struct SimulationSettings {
   /// decides its own refactorisations; "dense": CVODE's own (small meshes)
   std::string linear_solver = "reduced";
   bool lumped_mass = false;      ///< mass_matrix = "lumped" (HRZ) instead of "consistent"
+  double atol_velocity = 0.0;    ///< cm/s, 0 = atol (see IntegratorOptions)
+  /// "exact", or "symmetric": Cholesky of the symmetric part when the
+  /// tangents are not symmetric (force-velocity), see IntegratorOptions
+  std::string newton_matrix = "exact";
+  long max_steps_between_setups = 0;     ///< 0 = CVODE's 20
+  long max_steps_between_jacobians = 0;  ///< 0 = CVODE's 51
+  double max_gamma_change = 0.0;         ///< 0 = CVODE's 0.3
 };
 
 /// [muscle]: the contractile fibers and their activation.

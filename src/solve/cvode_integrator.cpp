@@ -5,6 +5,7 @@
 
 #include <Eigen/SparseLU>
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -14,10 +15,12 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sundials_handles.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::solve {
 
@@ -27,9 +30,9 @@ namespace {
 // DGMAX_LSETUP in cvode.c / cvode_ls.c). CVODE 6.4 never calls the setup of a
 // matrix-embedded linear solver (cvLsInitialize sets lsetup to NULL), so the
 // reduced solver applies them itself.
-constexpr long max_steps_between_setups = 20;
-constexpr long max_steps_between_tangents = 51;
-constexpr double max_gamma_change = 0.3;
+constexpr long default_steps_between_setups = 20;
+constexpr long default_steps_between_tangents = 51;
+constexpr double default_gamma_change = 0.3;
 
 std::string format_time(double time) {
   std::ostringstream out;
@@ -63,11 +66,18 @@ const char* describe_cvode_flag(int flag) {
 // the reduced Newton solver: (I - gamma J) x = b on [u; v] through one n x n system
 class ReducedNewtonSolver {
  public:
-  ReducedNewtonSolver(const SecondOrderSystem& system, const SparseMatrix& mass)
+  ReducedNewtonSolver(const SecondOrderSystem& system, const SparseMatrix& mass, const IntegratorOptions& options)
       : m_system(system), m_mass(mass), m_size(system.size()), m_stiffness(mass), m_damping(mass),
-        m_newton_matrix(mass), m_use_lu(!system.symmetric_tangents()), m_u(m_size), m_v(m_size),
+        m_newton_matrix(mass), m_symmetrize(!system.symmetric_tangents() && options.symmetric_newton_matrix),
+        m_use_lu(!system.symmetric_tangents() && !m_symmetrize), m_u(m_size), m_v(m_size),
         m_rhs(m_size), m_scaled(m_size), m_x_v(m_size) {
     if (!mass.isCompressed()) throw std::invalid_argument("CvodeIntegrator: the mass matrix must be compressed");
+    m_steps_between_setups = options.max_steps_between_setups > 0 ? options.max_steps_between_setups
+                                                                   : default_steps_between_setups;
+    m_steps_between_tangents = options.max_steps_between_jacobians > 0 ? options.max_steps_between_jacobians
+                                                                       : default_steps_between_tangents;
+    m_gamma_change = options.max_gamma_change > 0.0 ? options.max_gamma_change : default_gamma_change;
+    if (m_symmetrize) m_transposed = transpose_positions(mass);
   }
 
   /// Forgets the factorisation and the counters' reference points: CVODE
@@ -88,10 +98,10 @@ class ReducedNewtonSolver {
     check_sundials(CVodeGetNumErrTestFails(cvode_memory, &error_fails), "CVodeGetNumErrTestFails");
     // a convergence failure may come from stale tangents: CVODE re-evaluates J then
     const bool new_tangents = !m_have_tangents || conv_fails > m_conv_fails_at_setup ||
-                              steps >= m_steps_at_tangents + max_steps_between_tangents;
+                              steps >= m_steps_at_tangents + m_steps_between_tangents;
     const bool new_matrix = new_tangents || !m_have_factorization || error_fails > m_error_fails_at_setup ||
-                            steps >= m_steps_at_setup + max_steps_between_setups ||
-                            std::abs(gamma / m_gamma - 1.0) > max_gamma_change;
+                            steps >= m_steps_at_setup + m_steps_between_setups ||
+                            std::abs(gamma / m_gamma - 1.0) > m_gamma_change;
     if (!new_matrix) return;
     if (new_tangents) {
       double time = 0.0;
@@ -114,6 +124,7 @@ class ReducedNewtonSolver {
   /// @param[in] gamma CVODE's current gamma, s
   /// @param[out] x 2n
   void solve(const Eigen::Map<Eigen::VectorXd>& b, double gamma, Eigen::Map<Eigen::VectorXd>& x) {
+    MYOFEM_PROFILE_SCOPE("solve.linear_solve");
     const auto b_u = b.head(m_size);
     const auto b_v = b.tail(m_size);
     // (M + g D + g^2 K) x_v = M b_v - g K b_u
@@ -123,7 +134,7 @@ class ReducedNewtonSolver {
     if (m_use_lu)
       m_x_v = m_lu.solve(m_rhs);
     else
-      m_x_v = m_cholesky.solve(m_rhs);
+      m_cholesky.solve_in_place(m_rhs, m_x_v);
     // x_u = b_u + g x_v (reads b_u before writing x_u, entry by entry)
     x.head(m_size) = b_u + m_gamma * m_x_v;
     x.tail(m_size) = m_x_v;
@@ -139,6 +150,7 @@ class ReducedNewtonSolver {
 
   /// K and D at the state y = [u; v] (2n) and time (s).
   void evaluate_tangents(double time, const Eigen::Map<Eigen::VectorXd>& state) {
+    MYOFEM_PROFILE_SCOPE("solve.jacobian");
     m_have_tangents = false;
     m_u = state.head(m_size);
     m_v = state.tail(m_size);
@@ -156,6 +168,7 @@ class ReducedNewtonSolver {
   /// Assembles and factorises M + gamma D + gamma^2 K with the last tangents.
   /// Throws SolverError when the matrix is singular.
   void factorize(double gamma) {
+    MYOFEM_PROFILE_SCOPE("solve.factorization");
     m_have_factorization = false;
     // A = M + g D + g^2 K, entry by entry in the shared pattern
     const Eigen::Index num_values = m_mass.nonZeros();
@@ -165,6 +178,7 @@ class ReducedNewtonSolver {
     double* newton = m_newton_matrix.valuePtr();
     const double gamma2 = gamma * gamma;
     for (Eigen::Index i = 0; i < num_values; ++i) newton[i] = mass[i] + gamma * damping[i] + gamma2 * stiffness[i];
+    if (m_symmetrize && !m_use_lu) symmetrize_lower();
     ++m_num_setups;
 
     if (!m_use_lu) {
@@ -176,8 +190,10 @@ class ReducedNewtonSolver {
         return;
       } catch (const SolverError&) {
         // not positive definite (e.g. buckling, tangents flagged symmetric but
-        // indefinite): sparse LU from now on
+        // indefinite): sparse LU from now on, on the exact matrix
         m_use_lu = true;
+        for (Eigen::Index i = 0; i < num_values; ++i)
+          newton[i] = mass[i] + gamma * damping[i] + gamma2 * stiffness[i];
       }
     }
     if (!m_lu_analysed) {
@@ -194,6 +210,35 @@ class ReducedNewtonSolver {
   }
 
  private:
+  // for each stored entry (i, j) of a structurally symmetric compressed
+  // matrix, the position of its (j, i)
+  static std::vector<Eigen::Index> transpose_positions(const SparseMatrix& a) {
+    std::vector<Eigen::Index> result(static_cast<std::size_t>(a.nonZeros()));
+    for (int col = 0; col < a.outerSize(); ++col)
+      for (Eigen::Index k = a.outerIndexPtr()[col]; k < a.outerIndexPtr()[col + 1]; ++k) {
+        const int row = a.innerIndexPtr()[k];
+        const int* begin = a.innerIndexPtr() + a.outerIndexPtr()[row];
+        const int* end = a.innerIndexPtr() + a.outerIndexPtr()[row + 1];
+        const int* found = std::lower_bound(begin, end, col);
+        if (found == end || *found != col)
+          throw std::invalid_argument("CvodeIntegrator: the mass matrix pattern is not symmetric");
+        result[static_cast<std::size_t>(k)] = found - a.innerIndexPtr();
+      }
+    return result;
+  }
+
+  // the lower triangle (all Cholesky reads) becomes (A + A^T) / 2
+  void symmetrize_lower() {
+    double* values = m_newton_matrix.valuePtr();
+    const int* rows = m_newton_matrix.innerIndexPtr();
+    for (int col = 0; col < m_newton_matrix.outerSize(); ++col)
+      for (Eigen::Index k = m_newton_matrix.outerIndexPtr()[col]; k < m_newton_matrix.outerIndexPtr()[col + 1]; ++k)
+        if (rows[k] > col) {
+          const Eigen::Index t = m_transposed[static_cast<std::size_t>(k)];
+          values[k] = values[t] = 0.5 * (values[k] + values[t]);
+        }
+  }
+
   const SecondOrderSystem& m_system;
   const SparseMatrix& m_mass;
   int m_size;
@@ -202,7 +247,12 @@ class ReducedNewtonSolver {
   SparseMatrix m_newton_matrix;  // M + gamma D + gamma^2 K, likewise
   SparseCholesky m_cholesky;
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> m_lu;
+  bool m_symmetrize;                       // Cholesky of the symmetric part of a non-symmetric matrix
+  std::vector<Eigen::Index> m_transposed;  // for m_symmetrize
   bool m_use_lu;
+  long m_steps_between_setups;
+  long m_steps_between_tangents;
+  double m_gamma_change;
   bool m_lu_analysed = false;
   bool m_have_tangents = false;
   bool m_have_factorization = false;
@@ -229,7 +279,7 @@ struct CvodeIntegrator::Impl {
     mass_solver.factorize(system.mass());
     if (options.method == IntegratorOptions::Method::bdf &&
         options.linear_solver != IntegratorOptions::LinearSolver::dense)
-      newton.emplace(system, system.mass());
+      newton.emplace(system, system.mass(), options);
   }
 
   bool uses_reduced_solver() const { return newton.has_value(); }
@@ -289,7 +339,21 @@ struct CvodeIntegrator::Impl {
     check_sundials(CVodeInit(memory, &Impl::rhs_callback, t0, state.get()), "CVodeInit");
     check_sundials(CVodeSetUserData(memory, this), "CVodeSetUserData");
     check_sundials(CVodeSetErrHandlerFn(memory, &Impl::error_callback, this), "CVodeSetErrHandlerFn");
-    check_sundials(CVodeSStolerances(memory, options.rtol, options.atol), "CVodeSStolerances");
+    if (options.atol_velocity > 0.0) {
+      // u and v in their own units: CVODE copies the vector
+      const SunVector atol = make_serial_vector(length, context.get());
+      auto weights = serial_view(atol.get());
+      weights.head(size).setConstant(options.atol);
+      weights.tail(size).setConstant(options.atol_velocity);
+      check_sundials(CVodeSVtolerances(memory, options.rtol, atol.get()), "CVodeSVtolerances");
+    } else {
+      check_sundials(CVodeSStolerances(memory, options.rtol, options.atol), "CVodeSStolerances");
+    }
+    if (options.nonlinear_convergence_coefficient > 0.0)
+      check_sundials(CVodeSetNonlinConvCoef(memory, options.nonlinear_convergence_coefficient),
+                     "CVodeSetNonlinConvCoef");
+    if (options.max_nonlinear_iterations > 0)
+      check_sundials(CVodeSetMaxNonlinIters(memory, options.max_nonlinear_iterations), "CVodeSetMaxNonlinIters");
     if (options.max_step > 0.0) check_sundials(CVodeSetMaxStep(memory, options.max_step), "CVodeSetMaxStep");
     if (options.max_order > 0) check_sundials(CVodeSetMaxOrd(memory, options.max_order), "CVodeSetMaxOrd");
     if (bdf && options.stability_limit_detection)
@@ -317,6 +381,7 @@ struct CvodeIntegrator::Impl {
                      SundialsFlagTable::cvode_linear_solver);
       check_sundials(CVodeSetLinSysFn(memory, &Impl::linsys_callback), "CVodeSetLinSysFn",
                      SundialsFlagTable::cvode_linear_solver);
+      set_setup_frequencies(memory);
     } else if (uses_reduced_solver()) {
       linear_solver = make_empty_linear_solver(context.get());
       SUNLinearSolver solver = linear_solver.get();
@@ -335,11 +400,23 @@ struct CvodeIntegrator::Impl {
       linear_solver = make_dense_linear_solver(state.get(), dense_matrix.get(), context.get());
       check_sundials(CVodeSetLinearSolver(memory, linear_solver.get(), dense_matrix.get()), "CVodeSetLinearSolver",
                      SundialsFlagTable::cvode_linear_solver);
+      set_setup_frequencies(memory);
     } else {
       // Adams: functional iteration, no Anderson acceleration
       nonlinear_solver = make_fixed_point_solver(state.get(), 0, context.get());
       check_sundials(CVodeSetNonlinearSolver(memory, nonlinear_solver.get()), "CVodeSetNonlinearSolver");
     }
+  }
+
+  // CVODE's rules for a matrix-based solver (the embedded one applies them itself)
+  void set_setup_frequencies(void* memory) {
+    if (options.max_steps_between_setups > 0)
+      check_sundials(CVodeSetLSetupFrequency(memory, options.max_steps_between_setups), "CVodeSetLSetupFrequency");
+    if (options.max_steps_between_jacobians > 0)
+      check_sundials(CVodeSetJacEvalFrequency(memory, options.max_steps_between_jacobians),
+                     "CVodeSetJacEvalFrequency", SundialsFlagTable::cvode_linear_solver);
+    if (options.max_gamma_change > 0.0)
+      check_sundials(CVodeSetDeltaGammaMaxLSetup(memory, options.max_gamma_change), "CVodeSetDeltaGammaMaxLSetup");
   }
 
   void restart(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
@@ -436,8 +513,12 @@ struct CvodeIntegrator::Impl {
       if (++steps > options.max_num_steps)
         throw_failure(cvode_flag_name(CV_TOO_MUCH_WORK) + " (took max_num_steps = " +
                       std::to_string(options.max_num_steps) + " internal steps towards t = " + format_time(t) + " s)");
+      // CVODE sizes its first step after a (re)start by the distance to the
+      // tout it is given: hand it the stop time (the next kink or the end),
+      // not the output time, so that the steps do not depend on the outputs
+      const double horizon = cvode_stop_pending ? cvode_stop_time : t;
       double returned = 0.0;
-      const int flag = CVode(cvode.get(), t, output.get(), &returned, CV_ONE_STEP);
+      const int flag = CVode(cvode.get(), horizon, output.get(), &returned, CV_ONE_STEP);
       if (flag < 0) throw_failure(flag_cause(flag));
       if (flag == CV_TSTOP_RETURN)
         cvode_stop_pending = false;  // CVODE 6.4 clears its stop time; the landing step may be short
@@ -509,12 +590,16 @@ struct CvodeIntegrator::Impl {
 
   // y' = [v; M^-1 f(t, u, v)]
   int evaluate_rhs(double t, N_Vector y, N_Vector y_dot) {
+    MYOFEM_PROFILE_SCOPE("solve.rhs");
     const auto state_view = serial_view(y);
     auto derivative = serial_view(y_dot);
     displacement = state_view.head(size);
     velocity = state_view.tail(size);
     system.force(t, displacement, velocity, force);
-    acceleration = mass_solver.solve(force);
+    {
+      MYOFEM_PROFILE_SCOPE("solve.mass_solve");
+      mass_solver.solve_in_place(force, acceleration);
+    }
     if (!acceleration.allFinite())
       throw SolverError("the force is not finite (NaN or Inf) at t = " + format_time(t) + " s");
     derivative.head(size) = velocity;
@@ -651,6 +736,17 @@ struct CvodeIntegrator::Impl {
   SunNonlinearSolver nonlinear_solver;
   CvodeMemory cvode;
 };
+
+void record_in_profile(const IntegratorStats& stats) {
+  profile::add_count("cvode.steps", stats.steps);
+  profile::add_count("cvode.rhs_evals", stats.rhs_evals);
+  profile::add_count("cvode.linear_setups", stats.linear_setups);
+  profile::add_count("cvode.factorizations", stats.factorizations);
+  profile::add_count("cvode.jacobian_evals", stats.jacobian_evals);
+  profile::add_count("cvode.newton_iters", stats.newton_iters);
+  profile::add_count("cvode.newton_conv_fails", stats.newton_conv_fails);
+  profile::add_count("cvode.error_test_fails", stats.error_test_fails);
+}
 
 CvodeIntegrator::CvodeIntegrator(const SecondOrderSystem& system, const IntegratorOptions& options)
     : m_impl(std::make_unique<Impl>(system, options)) {}

@@ -68,6 +68,29 @@ struct IntegratorOptions {
   int max_order = 0;
   /// CVODE's BDF stability limit detection (CVodeSetStabLimDet), bdf only.
   bool stability_limit_detection = false;
+
+  /// Absolute tolerance of the velocities, cm/s; 0 = atol. An error of
+  /// atol / T in a velocity moves a node by atol in a time T, so
+  /// atol_velocity = atol / T weighs both alike on the time scale T of the
+  /// motion (CVodeSVtolerances).
+  double atol_velocity = 0.0;
+
+  // When the Newton matrix is rebuilt (bdf; 0 = CVODE's defaults). Fewer
+  // setups trade factorisations for Newton iterations on a stale matrix;
+  // accuracy is unaffected (Newton still converges to the same test).
+  long max_steps_between_setups = 0;     ///< CVodeSetLSetupFrequency (20)
+  long max_steps_between_jacobians = 0;  ///< CVodeSetJacEvalFrequency (51)
+  double max_gamma_change = 0.0;         ///< CVodeSetDeltaGammaMaxLSetup (0.3): relative change of gamma forcing a setup
+  double nonlinear_convergence_coefficient = 0.0;  ///< CVodeSetNonlinConvCoef (0.1)
+  int max_nonlinear_iterations = 0;      ///< CVodeSetMaxNonlinIters (3)
+
+  /// Non-symmetric tangents (force-velocity: the fiber velocity depends on
+  /// the fiber direction): factorise the symmetric part of the Newton
+  /// matrix by Cholesky (an approximate Jacobian: Newton takes a few more
+  /// iterations, the solution and its error test are the same) instead of
+  /// the exact matrix by sparse LU. Falls back to LU if it is not positive
+  /// definite.
+  bool symmetric_newton_matrix = false;
 };
 
 /// Cumulative counters since initialize(), summed over reinitialize() restarts.
@@ -83,6 +106,9 @@ struct IntegratorStats {
   long jacobian_rhs_evals = 0;///< dense only: RHS evaluations spent on difference quotients
   double last_step = 0.0;     ///< size of the last successful step, s
 };
+
+/// Adds the counters to the profile (cvode.steps, cvode.rhs_evals, ...), when profiling is on.
+void record_in_profile(const IntegratorStats& stats);
 
 class CvodeIntegrator {
  public:

@@ -1,6 +1,7 @@
 #include "solve/muscle_system.hpp"
 
 #include "fem/nodal_block_writer.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::solve {
 
@@ -54,6 +55,7 @@ Eigen::VectorXd MuscleSystem::positions(const Eigen::VectorXd& displacement) con
 
 void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
                          Eigen::VectorXd& force) const {
+  MYOFEM_PROFILE_SCOPE("solve.force");
   // elastic, damping and external parts on the free DOFs
   force = m_operators.external_force;
   if (m_operators.nonlinear) {
@@ -67,6 +69,7 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
 
   // fibers and tendons act on nodes: evaluate on full vectors, then restrict
   if (!m_fibers && m_tendons.num_tendons() == 0) return;
+  MYOFEM_PROFILE_SCOPE("solve.force.fibers_tendons");
   const auto& dofs = m_body.dofs();
   load_nodal_state(displacement, velocity);
   m_nodal.setZero();

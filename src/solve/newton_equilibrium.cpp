@@ -6,11 +6,13 @@
 #include <cstdio>
 
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::solve {
 
 NewtonResult solve_equilibrium(const SecondOrderSystem& system, double time, const Eigen::VectorXd& initial,
                                const NewtonOptions& options) {
+  MYOFEM_PROFILE_SCOPE("statics.newton");
   const int n = system.size();
   const Eigen::VectorXd zero_velocity = Eigen::VectorXd::Zero(n);
   NewtonResult result;

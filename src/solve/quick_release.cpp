@@ -2,6 +2,7 @@
 
 #include "solve/tension_length.hpp"
 #include "solve/trajectory.hpp"
+#include "solve/cvode_integrator.hpp"
 
 namespace myofem::solve {
 
@@ -43,6 +44,7 @@ std::vector<QuickReleaseSample> run_quick_release(const MuscleSystem& system, in
         samples.push_back({t, released.muscle_force(clamp_group, t, u), length / axis.rest_length});
       });
   if (stats) *stats = counters;
+  record_in_profile(counters);
   return samples;
 }
 

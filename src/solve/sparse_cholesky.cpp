@@ -1,16 +1,62 @@
 #include "solve/sparse_cholesky.hpp"
 
-#include <Eigen/CholmodSupport>
+#include <cholmod.h>
+
+#include <cstring>
+#include <stdexcept>
 
 #include "util/errors.hpp"
 
 namespace myofem::solve {
 
+// CHOLMOD's own objects; the workspace of cholmod_solve2 (solution, Y, E)
+// lives as long as the factor and is reused by every solve
 struct SparseCholesky::Impl {
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt;
+  cholmod_common common;
+  cholmod_factor* factor = nullptr;
+  mutable cholmod_dense* solution = nullptr;
+  mutable cholmod_dense* workspace_y = nullptr;
+  mutable cholmod_dense* workspace_e = nullptr;
   Eigen::Index rows = -1;
   Eigen::Index nonzeros = -1;
+
+  Impl() {
+    cholmod_start(&common);
+    common.supernodal = CHOLMOD_SUPERNODAL;
+  }
+  ~Impl() {
+    cholmod_free_dense(&solution, &common);
+    cholmod_free_dense(&workspace_y, &common);
+    cholmod_free_dense(&workspace_e, &common);
+    cholmod_free_factor(&factor, &common);
+    cholmod_finish(&common);
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
 };
+
+namespace {
+
+// a non-owning CHOLMOD view of the lower triangle of a compressed matrix
+cholmod_sparse lower_view(const SparseMatrix& a) {
+  cholmod_sparse view;
+  std::memset(&view, 0, sizeof view);
+  view.nrow = static_cast<size_t>(a.rows());
+  view.ncol = static_cast<size_t>(a.cols());
+  view.nzmax = static_cast<size_t>(a.nonZeros());
+  view.p = const_cast<int*>(a.outerIndexPtr());
+  view.i = const_cast<int*>(a.innerIndexPtr());
+  view.x = const_cast<double*>(a.valuePtr());
+  view.stype = -1;  // symmetric, lower triangle used
+  view.itype = CHOLMOD_INT;
+  view.xtype = CHOLMOD_REAL;
+  view.dtype = CHOLMOD_DOUBLE;
+  view.sorted = 1;
+  view.packed = 1;
+  return view;
+}
+
+}  // namespace
 
 SparseCholesky::SparseCholesky() : m_impl(std::make_unique<Impl>()) {}
 SparseCholesky::~SparseCholesky() = default;
@@ -18,18 +64,44 @@ SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
 void SparseCholesky::factorize(const SparseMatrix& a) {
-  if (a.rows() != m_impl->rows || a.nonZeros() != m_impl->nonzeros) {
-    m_impl->llt.analyzePattern(a);
-    m_impl->rows = a.rows();
-    m_impl->nonzeros = a.nonZeros();
+  if (!a.isCompressed() || a.rows() != a.cols()) throw std::invalid_argument("SparseCholesky: a square compressed matrix");
+  Impl& impl = *m_impl;
+  cholmod_sparse view = lower_view(a);
+  if (a.rows() != impl.rows || a.nonZeros() != impl.nonzeros || !impl.factor) {
+    cholmod_free_factor(&impl.factor, &impl.common);
+    impl.factor = cholmod_analyze(&view, &impl.common);
+    if (!impl.factor) throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(impl.common.status) + ")");
+    impl.rows = a.rows();
+    impl.nonzeros = a.nonZeros();
   }
-  m_impl->llt.factorize(a);
   ++m_num_factorizations;
-  if (m_impl->llt.info() != Eigen::Success)
+  const int ok = cholmod_factorize(&view, impl.factor, &impl.common);
+  if (!ok || impl.common.status == CHOLMOD_NOT_POSDEF || impl.factor->minor < impl.factor->n)
     throw SolverError("sparse Cholesky factorisation failed: the matrix is not positive definite"
                       " (is the body held by a [[fixed]] node set?)");
 }
 
-Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const { return m_impl->llt.solve(b); }
+void SparseCholesky::solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) const {
+  Impl& impl = *m_impl;
+  if (!impl.factor || b.size() != impl.rows) throw std::logic_error("SparseCholesky: solve without a matching factorisation");
+  cholmod_dense rhs;
+  std::memset(&rhs, 0, sizeof rhs);
+  rhs.nrow = rhs.nzmax = rhs.d = static_cast<size_t>(b.size());
+  rhs.ncol = 1;
+  rhs.x = const_cast<double*>(b.data());
+  rhs.xtype = CHOLMOD_REAL;
+  rhs.dtype = CHOLMOD_DOUBLE;
+  if (!cholmod_solve2(CHOLMOD_A, impl.factor, &rhs, nullptr, &impl.solution, nullptr, &impl.workspace_y,
+                      &impl.workspace_e, &impl.common))
+    throw SolverError("sparse Cholesky solve failed (CHOLMOD status " + std::to_string(impl.common.status) + ")");
+  if (x.size() != b.size()) x.resize(b.size());
+  std::memcpy(x.data(), impl.solution->x, sizeof(double) * static_cast<std::size_t>(b.size()));
+}
+
+Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
+  Eigen::VectorXd x(b.size());
+  solve_in_place(b, x);
+  return x;
+}
 
 }  // namespace myofem::solve

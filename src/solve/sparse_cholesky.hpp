@@ -2,7 +2,8 @@
 /// @file sparse_cholesky.hpp
 /// Sparse Cholesky factorisation of symmetric positive definite matrices with
 /// CHOLMOD's supernodal LL^T (fastest here from a few thousand DOF up). The
-/// symbolic analysis is kept while the sparsity pattern does not change.
+/// symbolic analysis is kept while the sparsity pattern does not change, and
+/// solves reuse CHOLMOD's workspace (cholmod_solve2): no allocation per solve.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -22,12 +23,14 @@ class SparseCholesky {
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
-  /// Factorises a (both triangles stored, only the lower one read); analyses
-  /// the pattern on the first call and whenever the size or nonzero count
-  /// changes. Throws SolverError when a is not positive definite.
+  /// Factorises a (compressed, both triangles stored, only the lower one
+  /// read); analyses the pattern on the first call and whenever the size or
+  /// nonzero count changes. Throws SolverError when a is not positive definite.
   void factorize(const SparseMatrix& a);
   /// x = a^-1 b for the last factorised a.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  /// x = a^-1 b into x (resized only when its size differs); b and x must not alias.
+  void solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) const;
   /// Number of numeric factorisations so far.
   long num_factorizations() const { return m_num_factorizations; }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "util/profiler.hpp"
+
 namespace myofem::solve {
 
 std::vector<double> loading_kinks(const MuscleSystem& system, double duration) {
@@ -20,6 +22,7 @@ std::vector<double> loading_kinks(const MuscleSystem& system, double duration) {
 IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
                                      double duration, double interval, const OutputCallback& output,
                                      double until) {
+  MYOFEM_PROFILE_SCOPE("solve.integrate");
   const int n = system.size();
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
   CvodeIntegrator integrator(system, options);
@@ -47,6 +50,7 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
     integrator.solution_at(t, u, v);
     output(t, u, v);
   }
+  record_in_profile(integrator.stats());
   return integrator.stats();
 }
 
