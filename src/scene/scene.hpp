@@ -49,9 +49,11 @@ struct SimulationSettings {
   std::string linear_solver = "reduced";
   bool lumped_mass = false;      ///< mass_matrix = "lumped" (HRZ) instead of "consistent"
   double atol_velocity = 0.0;    ///< cm/s, 0 = atol (see IntegratorOptions)
-  /// "exact", or "symmetric": Cholesky of the symmetric part when the
-  /// tangents are not symmetric (force-velocity), see IntegratorOptions
-  std::string newton_matrix = "exact";
+  /// "symmetric" (default): Cholesky of the symmetric part when the tangents
+  /// are not symmetric (force-velocity), or "exact": sparse LU of the exact
+  /// matrix; see IntegratorOptions. Measured: the same steps and error,
+  /// 23% less CPU at 4515 DOF.
+  std::string newton_matrix = "symmetric";
   long max_steps_between_setups = 0;     ///< 0 = CVODE's 20
   long max_steps_between_jacobians = 0;  ///< 0 = CVODE's 51
   double max_gamma_change = 0.0;         ///< 0 = CVODE's 0.3

@@ -5,6 +5,7 @@ add_library(myofem_solve STATIC
   muscle_system.cpp
   newton_equilibrium.cpp
   quick_release.cpp
+  shared_pattern_product.cpp
   sparse_cholesky.cpp
   tension_length.cpp
   trajectory.cpp

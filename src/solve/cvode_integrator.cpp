@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "solve/shared_pattern_product.hpp"
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sundials_handles.hpp"
 #include "util/errors.hpp"
@@ -70,7 +71,7 @@ class ReducedNewtonSolver {
       : m_system(system), m_mass(mass), m_size(system.size()), m_stiffness(mass), m_damping(mass),
         m_newton_matrix(mass), m_symmetrize(!system.symmetric_tangents() && options.symmetric_newton_matrix),
         m_use_lu(!system.symmetric_tangents() && !m_symmetrize), m_u(m_size), m_v(m_size),
-        m_rhs(m_size), m_scaled(m_size), m_x_v(m_size) {
+        m_rhs(m_size), m_x_v(m_size) {
     if (!mass.isCompressed()) throw std::invalid_argument("CvodeIntegrator: the mass matrix must be compressed");
     m_steps_between_setups = options.max_steps_between_setups > 0 ? options.max_steps_between_setups
                                                                    : default_steps_between_setups;
@@ -128,9 +129,8 @@ class ReducedNewtonSolver {
     const auto b_u = b.head(m_size);
     const auto b_v = b.tail(m_size);
     // (M + g D + g^2 K) x_v = M b_v - g K b_u
-    m_scaled = m_gamma * b_u;
-    m_rhs.noalias() = m_mass * b_v;
-    m_rhs.noalias() -= m_stiffness * m_scaled;
+    m_rhs.setZero();
+    add_shared_pattern_product(m_mass, b_v, 1.0, m_stiffness, b_u, -m_gamma, m_rhs);
     if (m_use_lu)
       m_x_v = m_lu.solve(m_rhs);
     else
@@ -265,7 +265,7 @@ class ReducedNewtonSolver {
   long m_num_factorizations = 0;
   long m_num_tangent_evaluations = 0;
   // scratch, n each
-  Eigen::VectorXd m_u, m_v, m_rhs, m_scaled, m_x_v;
+  Eigen::VectorXd m_u, m_v, m_rhs, m_x_v;
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "solve/muscle_system.hpp"
 
 #include "fem/nodal_block_writer.hpp"
+#include "solve/shared_pattern_product.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::solve {
@@ -37,6 +38,7 @@ MuscleSystem::MuscleSystem(const fem::ElasticBody& body, const ElasticOperators&
   m_x.resize(m_reference.size());
   m_v.resize(m_reference.size());
   m_nodal.resize(m_reference.size());
+  m_fused_elastic_damping = same_pattern(operators.stiffness, operators.damping);
 }
 
 void MuscleSystem::load_nodal_state(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) const {
@@ -62,10 +64,13 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
     m_elastic.resize(force.size());
     m_operators.nonlinear->internal_force(m_body.dofs().expand(displacement), m_elastic);
     force -= m_elastic;
+    force.noalias() -= m_operators.damping * velocity;
+  } else if (m_fused_elastic_damping) {
+    add_shared_pattern_product(m_operators.stiffness, displacement, -1.0, m_operators.damping, velocity, -1.0, force);
   } else {
     force.noalias() -= m_operators.stiffness * displacement;
+    force.noalias() -= m_operators.damping * velocity;
   }
-  force.noalias() -= m_operators.damping * velocity;
 
   // fibers and tendons act on nodes: evaluate on full vectors, then restrict
   if (!m_fibers && m_tendons.num_tendons() == 0) return;

@@ -96,6 +96,7 @@ class MuscleSystem : public SecondOrderSystem {
   Eigen::VectorXd m_reference;  // full 3n reference positions
   mutable Eigen::VectorXd m_x, m_v, m_nodal;  // scratch, full length
   mutable Eigen::VectorXd m_elastic;          // scratch, free DOFs
+  bool m_fused_elastic_damping = false;       // K and C share a pattern: K u + C v in one pass
 };
 
 }  // namespace myofem::solve

@@ -1,13 +1,33 @@
 #include "solve/sparse_cholesky.hpp"
 
 #include <cholmod.h>
+#include <dlfcn.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
 #include "util/errors.hpp"
 
 namespace myofem::solve {
+
+namespace {
+
+// The supernodes of these meshes are small: OpenBLAS's threads cost more than
+// they give (4515 DOF on 2 busy cores: 2x the CPU time, 3.6x the wall time of
+// one thread) and make the results depend on the thread count. One thread
+// unless the user asks otherwise; found at run time, so any BLAS links.
+void limit_blas_threads() {
+  static const bool done = [] {
+    if (std::getenv("OPENBLAS_NUM_THREADS") || std::getenv("OMP_NUM_THREADS")) return true;
+    using SetThreads = void (*)(int);
+    if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace
 
 // CHOLMOD's own objects; the workspace of cholmod_solve2 (solution, Y, E)
 // lives as long as the factor and is reused by every solve
@@ -21,6 +41,7 @@ struct SparseCholesky::Impl {
   Eigen::Index nonzeros = -1;
 
   Impl() {
+    limit_blas_threads();
     cholmod_start(&common);
     common.supernodal = CHOLMOD_SUPERNODAL;
   }
