@@ -118,7 +118,7 @@ TEST(Profile, EquilibriaRunNoDynamicsAndNoRendering) {
 
   const std::string sag = frog_sag("profile_static.toml", {});
   const std::string frog_static = std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_static.toml";
-  for (const std::string command : {"static '" + frog_static + "'", "info '" + sag + "'", "modes '" + std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_static.toml' --count 3"}) {
+  for (const std::string& command : {"static '" + frog_static + "'", "info '" + sag + "'", "modes '" + std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_static.toml' --count 3"}) {
     const auto s = run_myofem(command + " --profile", scratch);
     ASSERT_EQ(s.exit_code, 0) << command << "\n" << s.err;
     const auto c = profile_counts(s.err);
