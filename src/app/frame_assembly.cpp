@@ -5,6 +5,7 @@
 #include "embed/vertex_normals.hpp"
 #include "fem/hex20.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::app {
 
@@ -23,6 +24,7 @@ FrameAssembly::FrameAssembly(const scene::Scene& scene)
     : m_scene(scene),
       m_reference(Eigen::Map<const Eigen::VectorXd>(scene.mesh.nodes.data(), scene.mesh.nodes.size())),
       m_to_render(rotation_to_z_up(scene.camera.up)) {
+  MYOFEM_PROFILE_SCOPE("render.embedding");
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
     const auto& spec = scene.surfaces[i];
     Surface surface;
@@ -69,6 +71,7 @@ embed::SurfaceVertices FrameAssembly::surface_vertices(std::size_t index, const 
 }
 
 render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const {
+  MYOFEM_PROFILE_SCOPE("render.frame_assembly");
   const auto& r = m_scene.render;
   render::Frame frame;
   const auto& camera = m_scene.camera;
@@ -89,11 +92,15 @@ render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const 
   const embed::SurfaceVertices nodes = node_positions(sample);
   const int num_nodes = m_scene.mesh.num_nodes();
 
-  for (const auto& surface : m_surfaces)
-    frame.meshes.push_back(surface.embedded ? draw(surface, surface.embedding.deform(nodes)) : surface.rest);
+  {
+    MYOFEM_PROFILE_SCOPE("render.deform");
+    for (const auto& surface : m_surfaces)
+      frame.meshes.push_back(surface.embedded ? draw(surface, surface.embedding.deform(nodes)) : surface.rest);
+  }
 
   // the paper's arrows: direction of the applied nodal force, fixed length or scaled
   if (r.arrows) {
+    MYOFEM_PROFILE_SCOPE("render.arrows");
     const Eigen::VectorXd& forces = sample.force;
     double largest = 0.0;
     for (int n = 0; n < num_nodes; ++n) largest = std::max(largest, forces.segment<3>(3 * n).norm());

@@ -20,6 +20,7 @@
 #include "solve/trajectory.hpp"
 #include "solve/trajectory_sample.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::app {
 
@@ -130,11 +131,22 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   if (!fs::is_directory(request.output_dir)) throw InputError(request.output_dir, 0, "cannot create the output directory");
 
   const FrameAssembly assembly(scene);
-  render::Renderer renderer(spec.width, spec.height, std::string(MYOFEM_SOURCE_DIR) + "/shaders", spec.msaa);
+  render::Renderer renderer = [&] {
+    MYOFEM_PROFILE_SCOPE("render.gl_context");
+    return render::Renderer(spec.width, spec.height, std::string(MYOFEM_SOURCE_DIR) + "/shaders", spec.msaa);
+  }();
   render::FrameWriter writer;
   Progress progress(range.end - range.first, log);
   auto draw = [&](long frame, const solve::TrajectorySample& sample) {
-    writer.submit(renderer.render(assembly.frame(sample)), (fs::path(request.output_dir) / frame_name(frame)).string());
+    const render::Frame drawn = assembly.frame(sample);
+    render::RgbImage image = [&] {
+      MYOFEM_PROFILE_SCOPE("render.draw");
+      return renderer.render(drawn);
+    }();
+    {
+      MYOFEM_PROFILE_SCOPE("render.png_wait");  // blocked on a full queue
+      writer.submit(std::move(image), (fs::path(request.output_dir) / frame_name(frame)).string());
+    }
     progress.frame_done(frame - range.first + 1, frame, sample.time);
   };
 
@@ -160,7 +172,10 @@ void run_render(const RenderRequest& request, std::ostream& log) {
       throw;
     }
   }
-  writer.finish();
+  {
+    MYOFEM_PROFILE_SCOPE("render.png_wait");
+    writer.finish();
+  }
   log << "wrote " << (range.end - range.first) << " frames to " << request.output_dir << "\n";
   if (!request.movie.empty()) encode_movie(request, spec, range, log);
 }

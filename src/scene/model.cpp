@@ -5,6 +5,7 @@
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::scene {
 
@@ -76,6 +77,7 @@ std::shared_ptr<const contact::ContactSet> make_contact(const Scene& scene) {
 }  // namespace
 
 Model build_model(const Scene& scene, double end_time) {
+  MYOFEM_PROFILE_SCOPE("scene.build_model");
   Model model;
   model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
   model.operators = std::make_unique<solve::ElasticOperators>(solve::make_elastic_operators(
@@ -120,6 +122,11 @@ solve::IntegratorOptions integrator_options(const SimulationSettings& sim) {
   options.atol = sim.atol;
   options.max_step = sim.max_step;
   options.max_num_steps = sim.max_num_steps;
+  options.atol_velocity = sim.atol_velocity;
+  options.symmetric_newton_matrix = sim.newton_matrix == "symmetric";
+  options.max_steps_between_setups = sim.max_steps_between_setups;
+  options.max_steps_between_jacobians = sim.max_steps_between_jacobians;
+  options.max_gamma_change = sim.max_gamma_change;
   return options;
 }
 

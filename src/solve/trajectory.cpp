@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "util/profiler.hpp"
+
 namespace myofem::solve {
 
 std::vector<double> loading_kinks(const MuscleSystem& system, double duration) {
@@ -29,6 +31,7 @@ std::vector<double> output_times(double duration, double interval) {
 IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
                                      double duration, double interval, const OutputCallback& output,
                                      double until) {
+  MYOFEM_PROFILE_SCOPE("solve.integrate");
   const int n = system.size();
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
   CvodeIntegrator integrator(system, options);
@@ -52,6 +55,7 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
     integrator.solution_at(t, u, v);
     output(t, u, v);
   }
+  record_in_profile(integrator.stats());
   return integrator.stats();
 }
 

@@ -1,9 +1,12 @@
 #include "solve/trajectory_sample.hpp"
 
+#include "util/profiler.hpp"
+
 namespace myofem::solve {
 
 TrajectorySample sample_state(const MuscleSystem& system, double time, const Eigen::VectorXd& displacement,
                               const Eigen::VectorXd& velocity) {
+  MYOFEM_PROFILE_SCOPE("solve.sample_state");  // per output: applied forces, fiber tensions
   TrajectorySample s;
   s.time = time;
   s.activation = system.activation()(time);
