@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "scene/dynamics.hpp"
 #include "scene/model.hpp"
 #include "scene/scene.hpp"
 #include "solve/quick_release.hpp"
@@ -72,6 +73,30 @@ void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) 
       << ", error test failures " << s.error_test_fails << "\n";
 }
 
+std::string json_vector(const Eigen::Vector3d& v) {
+  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+}
+
+double degrees(double radians) { return radians * 180.0 / M_PI; }
+
+std::string joint_json(const scene::JointModel& joint) {
+  const auto& body = joint.body;
+  std::ostringstream out;
+  out << "{\"name\": " << json_string(joint.name) << ", \"coupling\": \"" << (joint.dynamic ? "dynamic" : "kinematic")
+      << "\", \"hinge\": " << json_vector(body.joint.hinge) << ", \"axis\": " << json_vector(body.joint.axis)
+      << ", \"insertion\": " << json_vector(body.insertion)
+      << ", \"rest_angle_deg\": " << format_number(degrees(body.joint.rest_angle)) << ", \"limits_deg\": ["
+      << format_number(degrees(body.joint.min_angle)) << ", " << format_number(degrees(body.joint.max_angle))
+      << "], \"end_nodes\": " << joint.nodes.size();
+  if (joint.dynamic)
+    out << ", \"mass_g\": " << format_number(body.mass) << ", \"hand_mass_g\": " << format_number(body.hand_mass)
+        << ", \"inertia_g_cm2\": " << format_number(body.inertia)
+        << ", \"initial_angle_deg\": " << format_number(degrees(joint.initial_angle))
+        << ", \"insertion_tendons\": " << joint.tendons.nodes.size();
+  out << "}";
+  return out.str();
+}
+
 }  // namespace
 
 void run_info(const std::string& scene_path, std::ostream& out) {
@@ -89,8 +114,9 @@ void run_info(const std::string& scene_path, std::ostream& out) {
       << "  \"tendons\": " << model.tendons.num_tendons() << ",\n"
       << "  \"surfaces\": " << scene.surfaces.size() << ",\n"
       << "  \"material\": " << json_string(scene.material_model) << ",\n"
-      << "  \"mass_g\": " << format_number(body.total_mass()) << "\n"
-      << "}\n";
+      << "  \"mass_g\": " << format_number(body.total_mass());
+  if (model.joint) out << ",\n  \"joint\": " << joint_json(*model.joint);
+  out << "\n}\n";
 }
 
 void run_static(const std::string& scene_path, const std::string& csv_path, std::ostream& log) {
@@ -204,17 +230,21 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
     set_nodes = *set;
   }
   const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  const solve::MuscleSystem system = model.system();
+  const scene::Dynamics dynamics(model);
+  const solve::MuscleSystem& system = dynamics.muscle();
 
   std::ostringstream rows;
-  rows << "time_s,force_dyn,activation" << (set_nodes.empty() ? "" : ",ux,uy,uz") << "\n";
+  rows << "time_s,force_dyn,activation" << (dynamics.has_joint() ? ",elbow_angle_deg" : "")
+       << (set_nodes.empty() ? "" : ",ux,uy,uz") << "\n";
   auto write = [&] { write_file_atomically(csv_path, [&](std::ostream& csv) { csv << rows.str(); }); };
   try {
-    const auto stats = solve::integrate_trajectory(
-        system, scene::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
-        [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd&) {
+    const auto stats = dynamics.integrate(
+        scene::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
+        [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
+          const Eigen::VectorXd u = dynamics.muscle_part(state);
           const double force = model.measured_tendon >= 0 ? system.muscle_force(model.measured_tendon, t, u) : 0.0;
           rows << format_number(t) << ',' << format_number(force) << ',' << format_number(system.activation()(t));
+          if (dynamics.has_joint()) rows << ',' << format_number(degrees(dynamics.joint_angle(state)));
           if (!set_nodes.empty()) {
             const Eigen::VectorXd full = body_displacement(system, u);
             Eigen::Vector3d mean = Eigen::Vector3d::Zero();

@@ -20,13 +20,14 @@ Eigen::Matrix3d rotation_to_z_up(const Eigen::Vector3d& up) {
 }  // namespace
 
 FrameAssembly::FrameAssembly(const scene::Scene& scene, const scene::Model& model)
-    : m_scene(scene), m_model(model), m_system(model.system()), m_to_render(rotation_to_z_up(scene.camera.up)) {
+    : m_scene(scene), m_model(model), m_dynamics(model), m_to_render(rotation_to_z_up(scene.camera.up)) {
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
     const auto& spec = scene.surfaces[i];
     Surface surface;
     surface.spec_index = i;
     surface.mesh = embed::load_surface(spec.file, spec.scale);
     surface.embedded = spec.embedded;
+    surface.on_joint = !spec.body.empty();
     if (spec.embedded) {
       try {
         surface.embedding = embed::SurfaceEmbedding::embed(scene.mesh, surface.mesh, spec.tolerance, spec.file);
@@ -76,16 +77,28 @@ render::Frame FrameAssembly::frame(double time, const Eigen::VectorXd& displacem
   frame.ground_color = r.ground_color.cast<float>();
 
   // current node positions
-  const Eigen::VectorXd x = m_system.positions(displacement);
+  const Eigen::VectorXd x = m_dynamics.muscle().positions(m_dynamics.muscle_part(displacement));
   const int num_nodes = m_scene.mesh.num_nodes();
   const Eigen::Map<const embed::SurfaceVertices> nodes(x.data(), num_nodes, 3);
 
-  for (const auto& surface : m_surfaces)
-    frame.meshes.push_back(surface.embedded ? draw(surface, surface.embedding.deform(nodes)) : surface.rest);
+  Eigen::Isometry3d joint = Eigen::Isometry3d::Identity();
+  if (m_dynamics.has_joint()) joint = m_dynamics.joint_transform(displacement);
+  for (const auto& surface : m_surfaces) {
+    if (surface.embedded) {
+      frame.meshes.push_back(draw(surface, surface.embedding.deform(nodes)));
+    } else if (surface.on_joint) {
+      // rigid: every vertex by the joint's transform (normals follow in draw)
+      embed::SurfaceVertices moved = (surface.mesh.vertices * joint.linear().transpose()).rowwise() +
+                                     joint.translation().transpose();
+      frame.meshes.push_back(draw(surface, moved));
+    } else {
+      frame.meshes.push_back(surface.rest);
+    }
+  }
 
   // the paper's arrows: direction of the applied nodal force, fixed length or scaled
   if (r.arrows) {
-    const Eigen::VectorXd forces = m_system.applied_forces(time, displacement, velocity);
+    const Eigen::VectorXd forces = m_dynamics.applied_forces(time, displacement, velocity);
     double largest = 0.0;
     for (int n = 0; n < num_nodes; ++n) largest = std::max(largest, forces.segment<3>(3 * n).norm());
     for (int n = 0; n < num_nodes; ++n) {

@@ -12,6 +12,7 @@
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
 #include "render/frame.hpp"
+#include "scene/dynamics.hpp"
 #include "scene/model.hpp"
 #include "scene/scene.hpp"
 
@@ -23,11 +24,15 @@ class FrameAssembly {
   /// (once). Keeps references to scene and model (they must outlive it).
   FrameAssembly(const scene::Scene& scene, const scene::Model& model);
 
-  /// The frame at one state (free-DOF displacement and velocity).
+  /// The frame at one state of dynamics() (displacement and velocity).
+  /// Props on the [joint]'s body are drawn with its rigid transform there.
   render::Frame frame(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) const;
 
   /// The scene's world (up = camera up) to the renderer's (up = +z).
   const Eigen::Matrix3d& to_render() const { return m_to_render; }
+
+  /// The equations whose states frame() draws.
+  const scene::Dynamics& dynamics() const { return m_dynamics; }
 
  private:
   struct Surface {
@@ -35,6 +40,7 @@ class FrameAssembly {
     embed::TriangleMesh mesh;
     embed::SurfaceEmbedding embedding;  // empty for props
     bool embedded;
+    bool on_joint;  // a prop moved by the joint's transform
     std::vector<std::uint32_t> triangles;
     render::SurfaceMesh rest;  // props: drawn as they are
   };
@@ -42,7 +48,7 @@ class FrameAssembly {
 
   const scene::Scene& m_scene;
   const scene::Model& m_model;
-  solve::MuscleSystem m_system;
+  scene::Dynamics m_dynamics;
   Eigen::Matrix3d m_to_render;
   std::vector<Surface> m_surfaces;
 };

@@ -11,6 +11,7 @@
 #include "app/frame_assembly.hpp"
 #include "render/frame_writer.hpp"
 #include "render/renderer.hpp"
+#include "scene/dynamics.hpp"
 #include "scene/model.hpp"
 #include "scene/scene.hpp"
 #include "solve/trajectory.hpp"
@@ -128,14 +129,13 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   render::FrameWriter writer;
   Progress progress(range.end - range.first, log);
 
-  const solve::MuscleSystem system = model.system();
   const solve::IntegratorOptions options = scene::integrator_options(scene.simulation);
 
   long index = 0;
   const double last_time = (range.end - 1) * frame_interval;
   try {
-    const auto stats = solve::integrate_trajectory(
-        system, options, scene.simulation.duration, frame_interval,
+    const auto stats = assembly.dynamics().integrate(
+        options, scene.simulation.duration, frame_interval,
         [&](double time, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
           const long frame = index++;
           if (frame < range.first || frame >= range.end) return;

@@ -1,4 +1,5 @@
 add_library(myofem_scene STATIC
+  dynamics.cpp
   model.cpp
   scene.cpp
   table_reader.cpp

@@ -1,5 +1,7 @@
 #include "scene/model.hpp"
 
+#include <algorithm>
+
 namespace myofem::scene {
 
 namespace {
@@ -30,6 +32,36 @@ std::optional<fem::NonlinearModel> nonlinear_model(const std::string& name) {
   if (name == "corotational") return fem::NonlinearModel::corotational;
   if (name == "neo_hookean") return fem::NonlinearModel::neo_hookean;
   return std::nullopt;
+}
+
+JointModel make_joint(const Scene& scene, const JointSpec& spec) {
+  JointModel joint;
+  joint.name = spec.name;
+  joint.dynamic = spec.dynamic;
+  joint.nodes = spec.nodes;
+  joint.initial_angle = spec.initial_angle;
+  joint.gravity = scene.gravity;
+  rigid::HingedBody& body = joint.body;
+  body.joint = {spec.hinge, spec.axis, spec.rest_angle, spec.min_angle, spec.max_angle};
+  body.mass = spec.mass;
+  body.center_of_mass = spec.center_of_mass;
+  body.hand = spec.hand;
+  body.hand_mass = spec.hand_mass;
+  body.insertion = spec.insertion;
+  body.applied_force = spec.applied_force;
+  body.damping = spec.damping;
+  body.limit_stiffness = spec.limit_stiffness;
+  body.inertia = spec.inertia > 0.0 ? spec.inertia : body.rod_inertia();
+  if (spec.dynamic) {
+    const double per_tendon = spec.tendon_max_force / static_cast<double>(std::max<std::size_t>(1, spec.nodes.size()));
+    for (int node : spec.nodes) {
+      const double distance = (scene.mesh.nodes.row(node).transpose() - spec.insertion).norm();
+      joint.tendons.nodes.push_back(node);
+      joint.tendons.rest_lengths.push_back(spec.tendon_rest_length > 0.0 ? spec.tendon_rest_length : distance);
+      joint.tendons.max_forces.push_back(per_tendon);
+    }
+  }
+  return joint;
 }
 
 }  // namespace
@@ -64,6 +96,7 @@ Model build_model(const Scene& scene, double end_time) {
   for (const auto& spec : scene.tendons) groups.push_back(make_tendon_group(scene, spec));
   model.tendons = muscle::TendonSet(std::move(groups));
   model.measured_tendon = scene.measured_tendon;
+  if (scene.joint) model.joint = make_joint(scene, *scene.joint);
   return model;
 }
 

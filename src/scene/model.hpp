@@ -10,11 +10,24 @@
 #include "muscle/activation.hpp"
 #include "muscle/fiber_bundle.hpp"
 #include "muscle/tendon.hpp"
+#include "rigid/hinged_body.hpp"
 #include "scene/scene.hpp"
 #include "solve/cvode_integrator.hpp"
+#include "solve/jointed_muscle_system.hpp"
 #include "solve/muscle_system.hpp"
 
 namespace myofem::scene {
+
+/// The [joint]: the hinged body and how the muscle drives it.
+struct JointModel {
+  std::string name;
+  bool dynamic = false;
+  rigid::HingedBody body;           ///< hinge, limits, insertion; mass and loads (dynamic)
+  std::vector<int> nodes;           ///< the muscle's end (node indices)
+  solve::InsertionTendons tendons;  ///< dynamic: from each node to the insertion
+  double initial_angle = 0.0;       ///< rad, dynamic
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< cm/s^2
+};
 
 struct Model {
   std::unique_ptr<fem::ElasticBody> body;            ///< owned; stable address for the system
@@ -24,6 +37,7 @@ struct Model {
   std::optional<muscle::Activation> activation;
   int measured_tendon = -1;   ///< tendon group whose reaction is the muscle force
   double max_isometric_force = 0.0;  ///< F0, dyne (0 without a muscle)
+  std::optional<JointModel> joint;
 
   /// The equations of motion (refers to body and operators).
   solve::MuscleSystem system() const;

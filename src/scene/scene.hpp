@@ -96,6 +96,39 @@ struct SurfaceSpec {
   bool embedded = true;
   double tolerance = 0.05;             ///< cm a vertex may lie outside the mesh
   double scale = 1.0;                  ///< file units to cm
+  std::string body;                    ///< props only: rides on the [joint] of this name
+};
+
+/// [joint]: a rigid body (the forearm) on a hinge that the muscle's end
+/// moves. Points are given at the rest angle (the pose of the body's
+/// surfaces in their files). coupling = "kinematic" (the paper's Fig. 17):
+/// the angle follows the mean position of the nset's nodes by inverse
+/// kinematics (the muscle's end is free). "dynamic": each node of the nset
+/// is tied to the insertion by a tendon and the angle is a state of the
+/// dynamics, with the body's mass, inertia and hand load.
+struct JointSpec {
+  std::string name = "forearm";                 ///< what [[surface]] body = ... refers to
+  bool dynamic = false;                         ///< coupling = "dynamic"
+  Eigen::Vector3d hinge = Eigen::Vector3d::Zero();  ///< cm
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit; positive rotation = flexion
+  Eigen::Vector3d insertion = Eigen::Vector3d::Zero();  ///< tendon insertion on the body, cm
+  std::vector<int> nodes;                       ///< the muscle's end (node indices)
+  std::string nset;
+  double rest_angle = 0.0;                      ///< rad
+  double initial_angle = 0.0;                   ///< rad (dynamic)
+  double min_angle = -M_PI, max_angle = M_PI;   ///< rad
+  // dynamic only
+  double mass = 0.0;                            ///< g
+  Eigen::Vector3d hand = Eigen::Vector3d::Zero();  ///< cm
+  Eigen::Vector3d center_of_mass = Eigen::Vector3d::Zero();  ///< cm (default: mid hinge-hand)
+  double inertia = 0.0;                         ///< g cm^2 about the axis; 0 = uniform rod + hand mass
+  double hand_mass = 0.0;                       ///< g
+  double damping = 0.0;                         ///< dyne cm s
+  double limit_stiffness = 1e11;                ///< dyne cm / rad^2
+  double tendon_rest_length = 0.0;              ///< cm; 0 = each node's rest distance to the insertion
+  double tendon_max_force = 0.0;                ///< dyne, whole group; 0 = the muscle's F0
+  Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();  ///< constant world force at the insertion, dyne
+  int line = 0;                                 ///< of the table, for messages
 };
 
 /// [camera]
@@ -146,6 +179,7 @@ struct Scene {
   std::optional<MuscleSpec> muscle;
   std::vector<TendonSpec> tendons;
   std::optional<QuickReleaseSpec> quick_release;
+  std::optional<JointSpec> joint;
   std::vector<SurfaceSpec> surfaces;
   CameraSpec camera;
   std::vector<LightSpec> lights;  ///< defaults to a key and a fill light when empty

@@ -1,5 +1,6 @@
 add_library(myofem_solve STATIC
   cvode_integrator.cpp
+  jointed_muscle_system.cpp
   linear_static.cpp
   modal_analysis.cpp
   muscle_system.cpp
@@ -12,7 +13,7 @@ add_library(myofem_solve STATIC
 )
 add_library(myofem::solve ALIAS myofem_solve)
 target_link_libraries(myofem_solve
-  PUBLIC myofem::fem myofem::muscle myofem::util Eigen3::Eigen
+  PUBLIC myofem::fem myofem::muscle myofem::rigid myofem::util Eigen3::Eigen
   PRIVATE Cholmod::Cholmod Spectra::Spectra myofem::warnings
     SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
     SUNDIALS::sunnonlinsolfixedpoint)

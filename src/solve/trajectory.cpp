@@ -20,6 +20,12 @@ std::vector<double> loading_kinks(const MuscleSystem& system, double duration) {
 IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
                                      double duration, double interval, const OutputCallback& output,
                                      double until) {
+  return integrate_trajectory(system, loading_kinks(system, duration), options, duration, interval, output, until);
+}
+
+IntegratorStats integrate_trajectory(const SecondOrderSystem& system, const std::vector<double>& kinks,
+                                     const IntegratorOptions& options, double duration, double interval,
+                                     const OutputCallback& output, double until) {
   const int n = system.size();
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
   CvodeIntegrator integrator(system, options);
@@ -32,7 +38,6 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
   for (long k = 1; k <= num_outputs; ++k) times.push_back(std::min(k * interval, duration));
   if (times.empty() || times.back() < duration * (1.0 - 1e-12)) times.push_back(duration);
 
-  const std::vector<double> kinks = loading_kinks(system, duration);
   auto next_kink = kinks.begin();
   integrator.set_stop_time(next_kink != kinks.end() ? *next_kink : duration);
   for (double t : times) {

@@ -31,6 +31,12 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
                                      double duration, double interval, const OutputCallback& output,
                                      double until = 1e300);
 
+/// The same for any system (e.g. a muscle with a jointed body), restarting
+/// at the given kinks (times in (0, duration), sorted).
+IntegratorStats integrate_trajectory(const SecondOrderSystem& system, const std::vector<double>& kinks,
+                                     const IntegratorOptions& options, double duration, double interval,
+                                     const OutputCallback& output, double until = 1e300);
+
 /// Times in (0, duration) where the system's loading has a kink, sorted, unique.
 std::vector<double> loading_kinks(const MuscleSystem& system, double duration);
 

@@ -1,0 +1,60 @@
+#pragma once
+/// @file dynamics.hpp
+/// What the integrators run for a scene, and how its state reads: the muscle
+/// alone, or the muscle with its jointed body (coupling = "dynamic", the joint
+/// angle an extra state). With coupling = "kinematic" the muscle runs alone
+/// and the joint angle follows its end by inverse kinematics at each output.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "scene/model.hpp"
+#include "solve/cvode_integrator.hpp"
+#include "solve/jointed_muscle_system.hpp"
+#include "solve/trajectory.hpp"
+
+namespace myofem::scene {
+
+class Dynamics {
+ public:
+  /// Keeps a reference to the model (it must outlive this).
+  explicit Dynamics(const Model& model);
+
+  const solve::SecondOrderSystem& system() const;
+  const solve::MuscleSystem& muscle() const { return *m_muscle; }
+  /// Null unless the joint is dynamic.
+  const solve::JointedMuscleSystem* jointed() const { return m_jointed.get(); }
+
+  /// The muscle's free displacements (or velocities) out of a system state.
+  Eigen::VectorXd muscle_part(const Eigen::VectorXd& state) const { return state.head(m_muscle->size()); }
+
+  bool has_joint() const { return m_model.joint.has_value(); }
+  /// The joint angle of a state, rad: the state's (dynamic) or the inverse
+  /// kinematics' (kinematic: the angle putting the insertion nearest the mean
+  /// position of the joint's nodes). Requires has_joint().
+  double joint_angle(const Eigen::VectorXd& state) const;
+  /// The hinged body's rigid transform at a state. Requires has_joint().
+  Eigen::Isometry3d joint_transform(const Eigen::VectorXd& state) const;
+  /// Distance from the insertion to the muscle's end (mean of the joint's nodes), cm.
+  double insertion_gap(const Eigen::VectorXd& state) const;
+
+  /// Applied nodal forces (the muscle's, plus the insertion tendons' pull), full 3n, dyne.
+  Eigen::VectorXd applied_forces(double time, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) const;
+
+  /// Integrates from rest, restarting at the loading's kinks (integrate_trajectory).
+  solve::IntegratorStats integrate(const solve::IntegratorOptions& options, double duration, double interval,
+                                   const solve::OutputCallback& output, double until = 1e300) const;
+
+ private:
+  Eigen::Vector3d muscle_end(const Eigen::VectorXd& state) const;
+
+  const Model& m_model;
+  std::unique_ptr<solve::MuscleSystem> m_muscle;
+  std::unique_ptr<solve::JointedMuscleSystem> m_jointed;
+};
+
+}  // namespace myofem::scene
