@@ -28,6 +28,10 @@ myofem_add_test_binary(test_muscle
   SOURCES muscle/test_zajac_curves.cpp muscle/test_fiber_bundle.cpp muscle/test_activation.cpp
   LIBS myofem::muscle myofem::fem)
 
+myofem_add_test_binary(test_rigid
+  SOURCES rigid/test_hinge_joint.cpp
+  LIBS myofem::rigid)
+
 myofem_add_test_binary(test_solve
   SOURCES
     solve/test_patch.cpp
@@ -35,6 +39,7 @@ myofem_add_test_binary(test_solve
     solve/test_cantilever.cpp
     solve/test_muscle_system.cpp
     solve/test_cvode_integrator.cpp
+    solve/test_jointed_muscle_system.cpp
   LIBS myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_embed
@@ -61,6 +66,7 @@ myofem_add_test_binary(test_app
     app/test_golden_frames.cpp
     app/test_static_neo_hookean.cpp
     app/test_frog_sag.cpp
+    app/test_biceps_flexion.cpp
   LIBS myofem::muscle myofem::render myofem::util PNG::PNG)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")
 add_dependencies(test_app myofem)

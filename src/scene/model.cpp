@@ -52,7 +52,7 @@ JointModel make_joint(const Scene& scene, const JointSpec& spec) {
   body.damping = spec.damping;
   body.limit_stiffness = spec.limit_stiffness;
   body.inertia = spec.inertia > 0.0 ? spec.inertia : body.rod_inertia();
-  if (spec.dynamic) {
+  if (spec.dynamic && spec.tendon_max_force > 0.0) {
     const double per_tendon = spec.tendon_max_force / static_cast<double>(std::max<std::size_t>(1, spec.nodes.size()));
     for (int node : spec.nodes) {
       const double distance = (scene.mesh.nodes.row(node).transpose() - spec.insertion).norm();

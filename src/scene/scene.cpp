@@ -201,11 +201,13 @@ JointSpec read_joint(TableReader& table, const fem::Mesh& mesh, const MuscleSpec
   if (j.dynamic) {
     if (!table.has("mass") || !(j.mass > 0.0)) table.fail("mass", "coupling = \"dynamic\" needs the body's mass > 0, g");
     if (!table.has("hand")) table.fail("hand", "coupling = \"dynamic\" needs the hand point [x, y, z], cm");
-    if (!(j.tendon_max_force > 0.0) && !j.nodes.empty())
+    // tendon_max_force = 0 given on purpose: no tendons (the body moves alone, e.g. under applied_force)
+    if (!(j.tendon_max_force > 0.0) && !table.has("tendon_max_force"))
       table.fail("tendon_max_force", "missing: give tendon_max_force or a [muscle] max_isometric_force");
-    for (int node : j.nodes)
-      if ((mesh.nodes.row(node).transpose() - j.insertion).norm() < 1e-6)
-        table.fail("insertion", "coincides with a node of '" + j.nset + "' (a tendon needs a length)");
+    if (j.tendon_max_force > 0.0)
+      for (int node : j.nodes)
+        if ((mesh.nodes.row(node).transpose() - j.insertion).norm() < 1e-6)
+          table.fail("insertion", "coincides with a node of '" + j.nset + "' (a tendon needs a length)");
     const double inertia = j.inertia > 0.0 ? j.inertia
                                            : (j.mass / 3.0 + j.hand_mass) * (j.hand - j.hinge).squaredNorm();
     if (!(inertia > 0.0)) table.fail("hand", "the inertia is zero: give inertia or a hand away from the hinge");

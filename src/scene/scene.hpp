@@ -126,7 +126,7 @@ struct JointSpec {
   double damping = 0.0;                         ///< dyne cm s
   double limit_stiffness = 1e11;                ///< dyne cm / rad^2
   double tendon_rest_length = 0.0;              ///< cm; 0 = each node's rest distance to the insertion
-  double tendon_max_force = 0.0;                ///< dyne, whole group; 0 = the muscle's F0
+  double tendon_max_force = 0.0;                ///< dyne, whole group (default the muscle's F0); 0 = no tendons
   Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();  ///< constant world force at the insertion, dyne
   int line = 0;                                 ///< of the table, for messages
 };
