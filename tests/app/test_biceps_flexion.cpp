@@ -170,7 +170,9 @@ TEST(BicepsFlexion, BadJointInputIsReportedWithItsLine) {
   };
   int index = 0;
   for (const auto& c : cases) {
-    const std::string path = scene_copy("biceps_flexion_dynamic.toml", c.from, c.to, "bad" + std::to_string(index++));
+    // at a line's start: the header's comments mention some of these
+    const std::string path =
+        scene_copy("biceps_flexion_dynamic.toml", "\n" + c.from, "\n" + c.to, "bad" + std::to_string(index++));
     const auto r = run_myofem("info '" + path + "'", ::testing::TempDir());
     EXPECT_EQ(r.exit_code, 2) << c.to;
     EXPECT_NE(r.err.find("error: " + path + ":"), std::string::npos) << r.err;

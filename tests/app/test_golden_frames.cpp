@@ -1,6 +1,9 @@
-// Golden frames: small renders (320 x 180) of scenes/frog_sag.toml at rest
-// (frame 0), sagging (frame 30, t = 1 s) and pulled taut (frame 75, t = 2.5 s)
-// compared with tests/golden/frog_sag_NNNN.png.
+// Golden frames: small renders (320 x 180) of shipped scenes compared with
+// tests/golden/<scene>_NNNN.png: frog_sag at rest (frame 0), sagging (30,
+// t = 1 s) and pulled taut (75, t = 2.5 s); biceps_flexion and
+// biceps_flexion_dynamic relaxed (0), flexing (30, t = 1 s) and flexed (60,
+// t = 2 s). Add a scene by adding its frames to the list at the bottom and
+// to tools/update_goldens.sh.
 //
 // Metric: per pixel, the largest difference over the R, G, B channels (0-255).
 // A frame passes when fewer than 0.5% of its pixels differ by more than 8 and
@@ -47,22 +50,29 @@ RgbImage read_png(const std::string& path) {
   return out;
 }
 
-class GoldenFrames : public ::testing::TestWithParam<int> {};
+struct GoldenCase {
+  const char* scene;  // scenes/<scene>.toml
+  int frame;
+};
+
+class GoldenFrames : public ::testing::TestWithParam<GoldenCase> {};
 
 }  // namespace
 
-TEST_P(GoldenFrames, FrogSagMatchesGolden) {
-  const int frame = GetParam();
+TEST_P(GoldenFrames, MatchesGolden) {
+  const std::string scene = GetParam().scene;
+  const int frame = GetParam().frame;
   char name[32];
   std::snprintf(name, sizeof name, "frame_%04d.png", frame);
-  const fs::path out_dir = fs::path(::testing::TempDir()) / ("golden_" + std::to_string(frame));
+  const fs::path out_dir = fs::path(::testing::TempDir()) / ("golden_" + scene + "_" + std::to_string(frame) + "_" +
+                                                             std::to_string(::getpid()));
   fs::remove_all(out_dir);
-  const auto r = run_myofem(std::string("render '") + MYOFEM_SOURCE_DIR + "/scenes/frog_sag.toml' --size 320x180 --frames " +
+  const auto r = run_myofem(std::string("render '") + MYOFEM_SOURCE_DIR + "/scenes/" + scene + ".toml' --size 320x180 --frames " +
                                 std::to_string(frame) + ":" + std::to_string(frame + 1) + " -o '" + out_dir.string() + "'",
                             ::testing::TempDir());
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
-  const std::string golden_path = std::string(MYOFEM_SOURCE_DIR) + "/tests/golden/frog_sag_" + std::string(name).substr(6);
+  const std::string golden_path = std::string(MYOFEM_SOURCE_DIR) + "/tests/golden/" + scene + "_" + std::string(name).substr(6);
   const RgbImage actual = read_png((out_dir / name).string());
   const RgbImage golden = read_png(golden_path);
   ASSERT_TRUE(actual.is_valid()) << "no frame rendered";
@@ -85,18 +95,26 @@ TEST_P(GoldenFrames, FrogSagMatchesGolden) {
   }
   const double fraction = static_cast<double>(over) / static_cast<double>(num_pixels);
   const double mean = total / static_cast<double>(num_pixels);
-  std::printf("frame %d: %.4f%% of pixels differ by more than %d, mean difference %.4f\n", frame, 100 * fraction,
+  std::printf("%s frame %d: %.4f%% of pixels differ by more than %d, mean difference %.4f\n", scene.c_str(), frame, 100 * fraction,
               channel_threshold, mean);
   const bool pass = fraction < max_fraction_over && mean < max_mean_difference;
   if (!pass) {
     const fs::path failures = fs::path(MYOFEM_BINARY_DIR) / "golden_failures";
     fs::create_directories(failures);
-    myofem::render::write_png(actual, (failures / ("frog_sag_actual_" + std::string(name).substr(6))).string());
-    myofem::render::write_png(diff, (failures / ("frog_sag_diff_" + std::string(name).substr(6))).string());
+    myofem::render::write_png(actual, (failures / (scene + "_actual_" + std::string(name).substr(6))).string());
+    myofem::render::write_png(diff, (failures / (scene + "_diff_" + std::string(name).substr(6))).string());
     std::printf("wrote the actual frame and the diff to %s\n", failures.c_str());
   }
   EXPECT_LT(fraction, max_fraction_over);
   EXPECT_LT(mean, max_mean_difference);
 }
 
-INSTANTIATE_TEST_SUITE_P(AtRestSaggingTaut, GoldenFrames, ::testing::Values(0, 30, 75));
+INSTANTIATE_TEST_SUITE_P(Scenes, GoldenFrames,
+                         ::testing::Values(GoldenCase{"frog_sag", 0}, GoldenCase{"frog_sag", 30}, GoldenCase{"frog_sag", 75},
+                                           GoldenCase{"biceps_flexion", 0}, GoldenCase{"biceps_flexion", 30},
+                                           GoldenCase{"biceps_flexion", 60}, GoldenCase{"biceps_flexion_dynamic", 0},
+                                           GoldenCase{"biceps_flexion_dynamic", 30},
+                                           GoldenCase{"biceps_flexion_dynamic", 60}),
+                         [](const ::testing::TestParamInfo<GoldenCase>& info) {
+                           return std::string(info.param.scene) + "_" + std::to_string(info.param.frame);
+                         });
