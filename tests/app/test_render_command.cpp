@@ -24,7 +24,8 @@ namespace {
 const std::string scene = std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_sag.toml";
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / name;
+  // per process: other checkouts may run this suite in the same temporary directory at once
+  const fs::path dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }
