@@ -168,6 +168,7 @@ JointSpec read_joint(TableReader& table, const fem::Mesh& mesh, const MuscleSpec
   if ((arm - j.axis.dot(arm) * j.axis).norm() < 1e-6) table.fail("insertion", "must not lie on the hinge axis");
   j.nset = table.required_string("nset");
   j.nodes = node_set(mesh, table);
+  if (j.nodes.empty()) table.fail("nset", "node set '" + j.nset + "' is empty (the muscle's end needs a node)");
   j.rest_angle = radians(table.number("rest_angle_deg", 0.0));
   if (table.has("limits_deg")) {
     const std::vector<double> limits = table.number_array("limits_deg");
