@@ -153,7 +153,6 @@ double radians(double degrees) { return degrees * M_PI / 180.0; }
 
 JointSpec read_joint(TableReader& table, const fem::Mesh& mesh, const MuscleSpec* muscle) {
   JointSpec j;
-  j.line = table.line_of("coupling");
   j.name = table.string("name", j.name);
   if (j.name.empty()) table.fail("name", "must not be empty");
   const std::string coupling = table.string("coupling", "kinematic");

@@ -128,7 +128,6 @@ struct JointSpec {
   double tendon_rest_length = 0.0;              ///< cm; 0 = each node's rest distance to the insertion
   double tendon_max_force = 0.0;                ///< dyne, whole group (default the muscle's F0); 0 = no tendons
   Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();  ///< constant world force at the insertion, dyne
-  int line = 0;                                 ///< of the table, for messages
 };
 
 /// [camera]
