@@ -135,7 +135,9 @@ TEST_P(CoupledTangents, MatchFiniteDifferences) {
   }
   EXPECT_LT((dense(damping) - fd_d).norm(), 1e-6 * fd_d.norm()) << "damping";
   EXPECT_EQ(system.symmetric_tangents(), !force_velocity);
-  if (!force_velocity) EXPECT_LT((k - k.transpose()).norm(), 1e-12 * k.norm());
+  if (!force_velocity) {
+    EXPECT_LT((k - k.transpose()).norm(), 1e-12 * k.norm());
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(InsideAndBeyondTheLimit, CoupledTangents,
