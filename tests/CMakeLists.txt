@@ -46,6 +46,10 @@ myofem_add_test_binary(test_embed
   SOURCES embed/test_embedding.cpp embed/test_point_location.cpp embed/test_surface_loading.cpp
   LIBS myofem::embed myofem::fem)
 
+myofem_add_test_binary(test_contact
+  SOURCES contact/test_analytic_distances.cpp contact/test_mesh_distance.cpp contact/test_contact_set.cpp
+  LIBS myofem::contact myofem::embed myofem::fem)
+
 myofem_add_test_binary(test_render
   SOURCES render/test_renderer.cpp render/test_png_writer.cpp render/test_frame_writer.cpp
           render/test_transforms.cpp render/test_arrow_mesh.cpp render/test_ground_plane.cpp
@@ -67,9 +71,19 @@ myofem_add_test_binary(test_app
     app/test_static_neo_hookean.cpp
     app/test_frog_sag.cpp
     app/test_biceps_flexion.cpp
-  LIBS myofem::muscle myofem::render myofem::util PNG::PNG)
+    app/test_trajectory_cache.cpp
+    app/test_exports.cpp
+    app/test_contact.cpp
+  LIBS myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")
 add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)
   target_sources(test_app PRIVATE app/test_ccx_agreement.cpp)
 endif()
+
+# the Slurm farm scripts on a throwaway one-node cluster (skips, exit 77, where
+# slurm-wlm or munge cannot start); its own limits stay below TIMEOUT so that
+# it always gets to stop the daemons
+add_test(NAME farm.slurm_clip
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_slurm_farm.sh $<TARGET_FILE:myofem> ${PROJECT_SOURCE_DIR})
+set_tests_properties(farm.slurm_clip PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS "farm;slurm")

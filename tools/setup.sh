@@ -12,6 +12,8 @@ packages=(
   libassimp-dev libosmesa6-dev libpng-dev
   libtomlplusplus-dev libcli11-dev libgtest-dev libbenchmark-dev
   calculix-ccx python3 python3-numpy python3-matplotlib
+  python3-vtk9 blender   # the export tests read our .vtu with VTK and play our PC2/MDD in Blender
+  slurm-wlm munge        # the farm test starts a throwaway one-node Slurm (tests/farm)
 )
 
 missing=()

@@ -4,6 +4,7 @@
 
 #include "embed/vertex_normals.hpp"
 #include "fem/hex20.hpp"
+#include "scene/dynamics.hpp"
 #include "util/errors.hpp"
 
 namespace myofem::app {
@@ -19,8 +20,10 @@ Eigen::Matrix3d rotation_to_z_up(const Eigen::Vector3d& up) {
 
 }  // namespace
 
-FrameAssembly::FrameAssembly(const scene::Scene& scene, const scene::Model& model)
-    : m_scene(scene), m_model(model), m_dynamics(model), m_to_render(rotation_to_z_up(scene.camera.up)) {
+FrameAssembly::FrameAssembly(const scene::Scene& scene)
+    : m_scene(scene),
+      m_reference(Eigen::Map<const Eigen::VectorXd>(scene.mesh.nodes.data(), scene.mesh.nodes.size())),
+      m_to_render(rotation_to_z_up(scene.camera.up)) {
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
     const auto& spec = scene.surfaces[i];
     Surface surface;
@@ -57,8 +60,28 @@ render::SurfaceMesh FrameAssembly::draw(const Surface& surface, const embed::Sur
   return out;
 }
 
-render::Frame FrameAssembly::frame(double time, const Eigen::VectorXd& displacement,
-                                   const Eigen::VectorXd& velocity) const {
+embed::SurfaceVertices FrameAssembly::node_positions(const solve::TrajectorySample& sample) const {
+  const Eigen::VectorXd x = m_reference + sample.displacement;
+  return Eigen::Map<const embed::SurfaceVertices>(x.data(), m_scene.mesh.num_nodes(), 3);
+}
+
+embed::SurfaceVertices FrameAssembly::surface_vertices(std::size_t index, const embed::SurfaceVertices& nodes,
+                                                       const Eigen::Isometry3d& joint) const {
+  const Surface& surface = m_surfaces.at(index);
+  if (surface.embedded) return surface.embedding.deform(nodes);
+  if (surface.on_joint)  // rigid: every vertex by the joint's transform
+    return (surface.mesh.vertices * joint.linear().transpose()).rowwise() + joint.translation().transpose();
+  return surface.mesh.vertices;
+}
+
+Eigen::Isometry3d FrameAssembly::joint_transform(const solve::TrajectorySample& sample) const {
+  if (!m_scene.joint) return Eigen::Isometry3d::Identity();
+  const scene::JointSpec& joint = *m_scene.joint;
+  const double angle = joint.dynamic ? sample.joint_angle : scene::follow_angle(joint, m_scene.mesh.nodes, sample.displacement);
+  return scene::hinge_joint(joint).transform(angle);
+}
+
+render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const {
   const auto& r = m_scene.render;
   render::Frame frame;
   const auto& camera = m_scene.camera;
@@ -76,29 +99,19 @@ render::Frame FrameAssembly::frame(double time, const Eigen::VectorXd& displacem
   frame.ground_height = static_cast<float>(r.ground_height);
   frame.ground_color = r.ground_color.cast<float>();
 
-  // current node positions
-  const Eigen::VectorXd x = m_dynamics.muscle().positions(m_dynamics.muscle_part(displacement));
+  const embed::SurfaceVertices nodes = node_positions(sample);
   const int num_nodes = m_scene.mesh.num_nodes();
-  const Eigen::Map<const embed::SurfaceVertices> nodes(x.data(), num_nodes, 3);
 
-  Eigen::Isometry3d joint = Eigen::Isometry3d::Identity();
-  if (m_dynamics.has_joint()) joint = m_dynamics.joint_transform(displacement);
-  for (const auto& surface : m_surfaces) {
-    if (surface.embedded) {
-      frame.meshes.push_back(draw(surface, surface.embedding.deform(nodes)));
-    } else if (surface.on_joint) {
-      // rigid: every vertex by the joint's transform (normals follow in draw)
-      embed::SurfaceVertices moved = (surface.mesh.vertices * joint.linear().transpose()).rowwise() +
-                                     joint.translation().transpose();
-      frame.meshes.push_back(draw(surface, moved));
-    } else {
-      frame.meshes.push_back(surface.rest);
-    }
+  const Eigen::Isometry3d joint = joint_transform(sample);
+  for (std::size_t i = 0; i < m_surfaces.size(); ++i) {
+    const Surface& surface = m_surfaces[i];
+    frame.meshes.push_back(surface.embedded || surface.on_joint ? draw(surface, surface_vertices(i, nodes, joint))
+                                                                : surface.rest);
   }
 
   // the paper's arrows: direction of the applied nodal force, fixed length or scaled
   if (r.arrows) {
-    const Eigen::VectorXd forces = m_dynamics.applied_forces(time, displacement, velocity);
+    const Eigen::VectorXd& forces = sample.force;
     double largest = 0.0;
     for (int n = 0; n < num_nodes; ++n) largest = std::max(largest, forces.segment<3>(3 * n).norm());
     for (int n = 0; n < num_nodes; ++n) {

@@ -4,6 +4,17 @@
 
 namespace myofem::scene {
 
+rigid::HingeJoint hinge_joint(const JointSpec& spec) {
+  return {spec.hinge, spec.axis, spec.rest_angle, spec.min_angle, spec.max_angle};
+}
+
+double follow_angle(const JointSpec& spec, const Eigen::MatrixXd& rest_nodes, const Eigen::VectorXd& displacement) {
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();
+  for (int node : spec.nodes) end += rest_nodes.row(node).transpose() + displacement.segment<3>(3 * node);
+  end /= static_cast<double>(spec.nodes.size());
+  return rigid::follow_target(hinge_joint(spec), spec.insertion, end).angle;
+}
+
 Dynamics::Dynamics(const Model& model)
     : m_model(model), m_muscle(std::make_unique<solve::MuscleSystem>(model.system())) {
   if (model.joint && model.joint->dynamic)
@@ -25,8 +36,17 @@ Eigen::Vector3d Dynamics::muscle_end(const Eigen::VectorXd& state) const {
 
 double Dynamics::joint_angle(const Eigen::VectorXd& state) const {
   if (m_jointed) return m_jointed->angle(state);
-  const auto& body = m_model.joint->body;
-  return rigid::follow_target(body.joint, body.insertion, muscle_end(state)).angle;
+  return follow_angle(*m_model.joint_spec, m_muscle->body().mesh().nodes, m_muscle->full(muscle_part(state)));
+}
+
+solve::TrajectorySample Dynamics::sample(double time, const Eigen::VectorXd& state,
+                                         const Eigen::VectorXd& velocity) const {
+  solve::TrajectorySample s = solve::sample_state(*m_muscle, time, muscle_part(state), muscle_part(velocity));
+  if (m_jointed) {
+    s.force = m_jointed->applied_forces(time, state, velocity);
+    s.joint_angle = m_jointed->angle(state);
+  }
+  return s;
 }
 
 Eigen::Isometry3d Dynamics::joint_transform(const Eigen::VectorXd& state) const {

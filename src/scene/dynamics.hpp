@@ -16,8 +16,18 @@
 #include "solve/cvode_integrator.hpp"
 #include "solve/jointed_muscle_system.hpp"
 #include "solve/trajectory.hpp"
+#include "solve/trajectory_sample.hpp"
 
 namespace myofem::scene {
+
+/// The [joint]'s hinge: geometry and limits.
+rigid::HingeJoint hinge_joint(const JointSpec& spec);
+
+/// A kinematic joint's angle, rad: the inverse kinematics' angle putting the
+/// insertion nearest the mean of the joint's nodes at X + displacement.
+/// @param[in] rest_nodes the mesh's nodes, #nodes x 3, cm
+/// @param[in] displacement full 3n, cm
+double follow_angle(const JointSpec& spec, const Eigen::MatrixXd& rest_nodes, const Eigen::VectorXd& displacement);
 
 class Dynamics {
  public:
@@ -44,6 +54,10 @@ class Dynamics {
 
   /// Applied nodal forces (the muscle's, plus the insertion tendons' pull), full 3n, dyne.
   Eigen::VectorXd applied_forces(double time, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) const;
+
+  /// The sample (all nodes) at a state: the muscle's, with the insertion
+  /// tendons' pull in the forces and the joint's angle.
+  solve::TrajectorySample sample(double time, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) const;
 
   /// Integrates from rest, restarting at the loading's kinks (integrate_trajectory).
   solve::IntegratorStats integrate(const solve::IntegratorOptions& options, double duration, double interval,

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <vector>
 
 #include "solve/cvode_integrator.hpp"
 #include "solve/muscle_system.hpp"
@@ -36,6 +37,9 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
 IntegratorStats integrate_trajectory(const SecondOrderSystem& system, const std::vector<double>& kinks,
                                      const IntegratorOptions& options, double duration, double interval,
                                      const OutputCallback& output, double until = 1e300);
+/// The output times after t = 0 that integrate_trajectory uses: interval,
+/// 2 interval, ... <= duration, and duration itself when it is off the grid.
+std::vector<double> output_times(double duration, double interval);
 
 /// Times in (0, duration) where the system's loading has a kink, sorted, unique.
 std::vector<double> loading_kinks(const MuscleSystem& system, double duration);

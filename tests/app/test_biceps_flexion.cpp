@@ -80,8 +80,12 @@ TEST(BicepsFlexion, KinematicForearmFollowsTheShorteningMuscle) {
   double previous = -1.0, largest_residual = 0.0;
   for (const auto& row : rows) {
     const double t = row[0], a = row[angle];
-    if (t <= 0.3) EXPECT_LT(a, 0.5) << "relaxed at t = " << t;
-    if (t > 0.3) EXPECT_GE(a, previous - 1e-6) << "monotone at t = " << t;
+    if (t <= 0.3) {
+      EXPECT_LT(a, 0.5) << "relaxed at t = " << t;
+    }
+    if (t > 0.3) {
+      EXPECT_GE(a, previous - 1e-6) << "monotone at t = " << t;
+    }
     previous = a;
     // the muscle's end: the YMIN face's rest centre plus its mean displacement
     const double ex = 1.6 + row[angle + 1], ey = -3.5 + row[angle + 2], ez = row[angle + 3];
@@ -179,4 +183,29 @@ TEST(BicepsFlexion, BadJointInputIsReportedWithItsLine) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+}
+
+// A kinematic joint's angle follows from the displacement, so a cached clip
+// draws the forearm exactly as a simulating render does; a dynamic joint's
+// angle is a state the cache (format 1) does not hold: refused, not drawn wrong.
+TEST(BicepsFlexion, CachedKinematicClipRendersTheSameFramesAndDynamicIsRefused) {
+  const std::string cache = temp("kinematic") + ".cache";
+  const auto sim = run_myofem("simulate '" + scenes + "biceps_flexion.toml' --cache '" + cache + "'", ::testing::TempDir());
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const std::string direct = temp("direct"), cached = temp("cached");
+  for (const auto& [dir, extra] : {std::pair{direct, std::string()}, std::pair{cached, " --from-cache '" + cache + "'"}}) {
+    const auto r = run_myofem("render '" + scenes + "biceps_flexion.toml' --size 160x90 --frames 44:46 -o '" + dir + "'" + extra,
+                              ::testing::TempDir());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  for (const char* name : {"/frame_0044.png", "/frame_0045.png"}) {
+    const std::string a = read_text(direct + name), b = read_text(cached + name);
+    EXPECT_FALSE(a.empty());
+    EXPECT_EQ(a, b) << name;
+  }
+  const auto refused = run_myofem("simulate '" + scenes + "biceps_flexion_dynamic.toml' --cache '" + temp("dynamic") +
+                                      ".cache'",
+                                  ::testing::TempDir());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("coupling = \"dynamic\""), std::string::npos) << refused.err;
 }
