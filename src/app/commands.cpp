@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/cache_match.hpp"
+#include "scene/dynamics.hpp"
 #include "io/trajectory_cache.hpp"
 #include "scene/frame_clip.hpp"
 #include "scene/model.hpp"
@@ -80,19 +81,46 @@ void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) 
 /// (nothing on a failure: a cache holds the whole clip or does not exist).
 void write_cache(const scene::Scene& scene, const scene::Model& model, const std::string& path, bool print_stats,
                  std::ostream& log) {
-  const solve::MuscleSystem system = model.system();
+  if (model.joint && model.joint->dynamic)
+    throw InputError(scene.file, 0, "--cache: a [joint] with coupling = \"dynamic\" has an angle the trajectory cache "
+                                    "(format 1) does not store; render the scene directly");
+  const scene::Dynamics dynamics(model);
   io::TrajectoryCache cache;
   cache.header = clip_cache_header(scene, model.fibers ? model.fibers->num_fibers() : 0);
   const auto& times = cache.header.frame_times;
-  const auto stats = solve::integrate_trajectory(
-      system, scene::integrator_options(scene.simulation), scene.simulation.duration, 1.0 / scene.render.fps,
+  const auto stats = dynamics.integrate(
+      scene::integrator_options(scene.simulation), scene.simulation.duration, 1.0 / scene.render.fps,
       [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
-        if (cache.frames.size() < times.size()) cache.frames.push_back(solve::sample_state(system, t, u, v));
+        if (cache.frames.size() < times.size()) cache.frames.push_back(dynamics.sample(t, u, v));
       },
       times.back());
   if (print_stats) print_integrator_stats(stats, log);
   io::write_trajectory_cache(path, cache);
   log << "wrote " << cache.frames.size() << " frames to " << path << "\n";
+}
+
+std::string json_vector(const Eigen::Vector3d& v) {
+  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+}
+
+double degrees(double radians) { return radians * 180.0 / M_PI; }
+
+std::string joint_json(const scene::JointModel& joint) {
+  const auto& body = joint.body;
+  std::ostringstream out;
+  out << "{\"name\": " << json_string(joint.name) << ", \"coupling\": \"" << (joint.dynamic ? "dynamic" : "kinematic")
+      << "\", \"hinge\": " << json_vector(body.joint.hinge) << ", \"axis\": " << json_vector(body.joint.axis)
+      << ", \"insertion\": " << json_vector(body.insertion)
+      << ", \"rest_angle_deg\": " << format_number(degrees(body.joint.rest_angle)) << ", \"limits_deg\": ["
+      << format_number(degrees(body.joint.min_angle)) << ", " << format_number(degrees(body.joint.max_angle))
+      << "], \"end_nodes\": " << joint.nodes.size();
+  if (joint.dynamic)
+    out << ", \"mass_g\": " << format_number(body.mass) << ", \"hand_mass_g\": " << format_number(body.hand_mass)
+        << ", \"inertia_g_cm2\": " << format_number(body.inertia)
+        << ", \"initial_angle_deg\": " << format_number(degrees(joint.initial_angle))
+        << ", \"insertion_tendons\": " << joint.tendons.nodes.size();
+  out << "}";
+  return out.str();
 }
 
 /// One JSON object per [[collider]]: what it is and what collides with it.
@@ -153,8 +181,9 @@ void run_info(const std::string& scene_path, std::ostream& out) {
       << "  \"mass_g\": " << format_number(body.total_mass()) << ",\n"
       // the clip `render` draws, so that a farm can split it without simulating
       << "  \"frames\": " << scene::frame_clip(scene).size() << ",\n"
-      << "  \"fps\": " << format_number(scene.render.fps) << "\n"
-      << "}\n";
+      << "  \"fps\": " << format_number(scene.render.fps);
+  if (model.joint) out << ",\n  \"joint\": " << joint_json(*model.joint);
+  out << "\n}\n";
 }
 
 void run_static(const std::string& scene_path, const std::string& csv_path, std::ostream& log) {
@@ -273,12 +302,13 @@ void write_node_rows(double time, const fem::Mesh& mesh, const Eigen::VectorXd& 
         << ',' << format_number(full[3 * n + 2]) << '\n';
 }
 
-void write_csv(const scene::Scene& scene, const scene::Model& model, const solve::MuscleSystem& system,
+void write_csv(const scene::Scene& scene, const scene::Model& model, const scene::Dynamics& dynamics,
                const std::vector<int>& set_nodes, const std::string& csv_path, const std::string& nodes_csv_path,
                bool print_stats, std::ostream& log) {
+  const solve::MuscleSystem& system = dynamics.muscle();
   std::ostringstream rows;
-  rows << "time_s,force_dyn,activation" << (set_nodes.empty() ? "" : ",ux,uy,uz")
-       << (model.contact ? ",penetration_cm" : "") << "\n";
+  rows << "time_s,force_dyn,activation" << (dynamics.has_joint() ? ",elbow_angle_deg" : "")
+       << (set_nodes.empty() ? "" : ",ux,uy,uz") << (model.contact ? ",penetration_cm" : "") << "\n";
   // --nodes-csv: every node at every output time (long format, for measures a mean cannot give)
   std::ostringstream node_rows;
   node_rows << "time_s,node,ux,uy,uz\n";
@@ -288,11 +318,13 @@ void write_csv(const scene::Scene& scene, const scene::Model& model, const solve
       write_file_atomically(nodes_csv_path, [&](std::ostream& csv) { csv << node_rows.str(); });
   };
   try {
-    const auto stats = solve::integrate_trajectory(
-        system, scene::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
-        [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd&) {
+    const auto stats = dynamics.integrate(
+        scene::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
+        [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
+          const Eigen::VectorXd u = dynamics.muscle_part(state);
           const double force = model.measured_tendon >= 0 ? system.muscle_force(model.measured_tendon, t, u) : 0.0;
           rows << format_number(t) << ',' << format_number(force) << ',' << format_number(system.activation()(t));
+          if (dynamics.has_joint()) rows << ',' << format_number(degrees(dynamics.joint_angle(state)));
           if (!set_nodes.empty()) {
             const Eigen::VectorXd full = body_displacement(system, u);
             Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -325,9 +357,9 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
     set_nodes = *set;
   }
   const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  const solve::MuscleSystem system = model.system();
+  const scene::Dynamics dynamics(model);
   if (!nodes_csv_path.empty() && csv_path.empty()) throw InputError(scene_path, 0, "--nodes-csv needs --csv");
-  if (!csv_path.empty()) write_csv(scene, model, system, set_nodes, csv_path, nodes_csv_path, print_stats, log);
+  if (!csv_path.empty()) write_csv(scene, model, dynamics, set_nodes, csv_path, nodes_csv_path, print_stats, log);
   if (!cache_path.empty()) write_cache(scene, model, cache_path, print_stats, log);
 }
 

@@ -49,7 +49,7 @@ void export_surfaces(const ExportRequest& request, const scene::Scene& scene, co
     std::vector<embed::SurfaceVertices> surfaces;
     Eigen::Index total = 0;
     for (std::size_t i = 0; i < assembly.num_surfaces(); ++i) {
-      surfaces.push_back(assembly.surface_vertices(i, nodes));
+      surfaces.push_back(assembly.surface_vertices(i, nodes, assembly.joint_transform(sample)));
       total += surfaces.back().rows();
     }
     io::FloatVertices all(total, 3);

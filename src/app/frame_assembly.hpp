@@ -6,6 +6,7 @@
 /// Only `render` builds one: no other command loads or embeds surfaces.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <vector>
 
@@ -28,8 +29,15 @@ class FrameAssembly {
   render::Frame frame(const solve::TrajectorySample& sample) const;
 
   /// Surface `index`'s vertices (scene order, scene coordinates, cm) with the
-  /// mesh's nodes at `nodes` (#nodes x 3): deformed when embedded, else at rest.
-  embed::SurfaceVertices surface_vertices(std::size_t index, const embed::SurfaceVertices& nodes) const;
+  /// mesh's nodes at `nodes` (#nodes x 3): deformed when embedded, moved by
+  /// `joint` (the [joint]'s rigid transform, joint_transform()) when it rides
+  /// on the joint's body, else at rest.
+  embed::SurfaceVertices surface_vertices(std::size_t index, const embed::SurfaceVertices& nodes,
+                                          const Eigen::Isometry3d& joint = Eigen::Isometry3d::Identity()) const;
+  /// The [joint]'s body transform at a sample (identity without a joint): a
+  /// dynamic joint's angle is the sample's, a kinematic one's follows the
+  /// muscle's end by inverse kinematics.
+  Eigen::Isometry3d joint_transform(const solve::TrajectorySample& sample) const;
   /// Surface `index` as loaded (rest vertices, triangles).
   const embed::TriangleMesh& surface_mesh(std::size_t index) const { return m_surfaces[index].mesh; }
   std::size_t num_surfaces() const { return m_surfaces.size(); }
@@ -45,6 +53,7 @@ class FrameAssembly {
     embed::TriangleMesh mesh;
     embed::SurfaceEmbedding embedding;  // empty for props
     bool embedded;
+    bool on_joint;  // a prop moved by the joint's transform
     std::vector<std::uint32_t> triangles;
     render::SurfaceMesh rest;  // props: drawn as they are
   };

@@ -14,6 +14,7 @@
 #include "io/trajectory_cache.hpp"
 #include "render/frame_writer.hpp"
 #include "render/renderer.hpp"
+#include "scene/dynamics.hpp"
 #include "scene/frame_clip.hpp"
 #include "scene/model.hpp"
 #include "scene/scene.hpp"
@@ -154,14 +155,14 @@ void run_render(const RenderRequest& request, std::ostream& log) {
     for (long frame = range.first; frame < range.end; ++frame) draw(frame, cache->frames[frame]);
   } else {
     const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-    const solve::MuscleSystem system = model.system();
+    const scene::Dynamics dynamics(model);
     long index = 0;
     try {
-      const auto stats = solve::integrate_trajectory(
-          system, scene::integrator_options(scene.simulation), scene.simulation.duration, clip.interval,
+      const auto stats = dynamics.integrate(
+          scene::integrator_options(scene.simulation), scene.simulation.duration, clip.interval,
           [&](double time, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
             const long frame = index++;
-            if (frame >= range.first && frame < range.end) draw(frame, solve::sample_state(system, time, u, v));
+            if (frame >= range.first && frame < range.end) draw(frame, dynamics.sample(time, u, v));
           },
           clip.times[range.end - 1]);
       if (request.print_stats)

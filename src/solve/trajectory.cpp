@@ -31,6 +31,12 @@ std::vector<double> output_times(double duration, double interval) {
 IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
                                      double duration, double interval, const OutputCallback& output,
                                      double until) {
+  return integrate_trajectory(system, loading_kinks(system, duration), options, duration, interval, output, until);
+}
+
+IntegratorStats integrate_trajectory(const SecondOrderSystem& system, const std::vector<double>& kinks,
+                                     const IntegratorOptions& options, double duration, double interval,
+                                     const OutputCallback& output, double until) {
   MYOFEM_PROFILE_SCOPE("solve.integrate");
   const int n = system.size();
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
@@ -40,7 +46,6 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
 
   const std::vector<double> times = output_times(duration, interval);
 
-  const std::vector<double> kinks = loading_kinks(system, duration);
   auto next_kink = kinks.begin();
   integrator.set_stop_time(next_kink != kinks.end() ? *next_kink : duration);
   for (double t : times) {

@@ -82,11 +82,12 @@ class GoldenFrames : public ::testing::TestWithParam<GoldenCase> {};
 }  // namespace
 
 TEST_P(GoldenFrames, MatchesGolden) {
-  const std::string& scene = GetParam().scene;
+  const std::string scene = GetParam().scene;
   const int frame = GetParam().frame;
   char name[32];
   std::snprintf(name, sizeof name, "frame_%04d.png", frame);
-  const fs::path out_dir = fs::path(::testing::TempDir()) / ("golden_" + scene + "_" + std::to_string(frame));
+  const fs::path out_dir = fs::path(::testing::TempDir()) / ("golden_" + scene + "_" + std::to_string(frame) + "_" +
+                                                             std::to_string(::getpid()));
   fs::remove_all(out_dir);
   const auto r = run_myofem(std::string("render '") + MYOFEM_SOURCE_DIR + "/scenes/" + scene + ".toml' --size 320x180 --frames " +
                                 std::to_string(frame) + ":" + std::to_string(frame + 1) + " -o '" + out_dir.string() + "'",
