@@ -67,3 +67,11 @@ add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)
   target_sources(test_app PRIVATE app/test_ccx_agreement.cpp)
 endif()
+
+# numerical stability sweeps through the real command (ctest -L stress)
+add_executable(test_stress app/test_stress.cpp)
+target_link_libraries(test_stress PRIVATE GTest::gtest_main myofem::warnings)
+target_compile_definitions(test_stress PRIVATE
+  MYOFEM_EXECUTABLE="$<TARGET_FILE:myofem>" MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_stress myofem)
+gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS stress)

@@ -195,7 +195,7 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
 }
 
 void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
-                  bool print_stats, std::ostream& log) {
+                  bool print_stats, std::ostream& log, const std::string& displacements_path) {
   const scene::Scene scene = scene::load_scene(scene_path);
   std::vector<int> set_nodes;
   if (!nset.empty()) {
@@ -208,13 +208,33 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
 
   std::ostringstream rows;
   rows << "time_s,force_dyn,activation" << (set_nodes.empty() ? "" : ",ux,uy,uz") << "\n";
-  auto write = [&] { write_file_atomically(csv_path, [&](std::ostream& csv) { csv << rows.str(); }); };
+  // every node's displacement per output row (--displacements)
+  std::ostringstream nodal_rows;
+  if (!displacements_path.empty()) {
+    nodal_rows << "time_s";
+    for (int n = 0; n < scene.mesh.num_nodes(); ++n) {
+      const std::string id = std::to_string(scene.mesh.node_ids[n]);
+      nodal_rows << ",ux_" << id << ",uy_" << id << ",uz_" << id;
+    }
+    nodal_rows << '\n';
+  }
+  auto write = [&] {
+    if (!csv_path.empty()) write_file_atomically(csv_path, [&](std::ostream& csv) { csv << rows.str(); });
+    if (!displacements_path.empty())
+      write_file_atomically(displacements_path, [&](std::ostream& csv) { csv << nodal_rows.str(); });
+  };
   try {
     const auto stats = solve::integrate_trajectory(
         system, scene::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
         [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd&) {
           const double force = model.measured_tendon >= 0 ? system.muscle_force(model.measured_tendon, t, u) : 0.0;
           rows << format_number(t) << ',' << format_number(force) << ',' << format_number(system.activation()(t));
+          if (!displacements_path.empty()) {
+            const Eigen::VectorXd full = body_displacement(system, u);
+            nodal_rows << format_number(t);
+            for (Eigen::Index i = 0; i < full.size(); ++i) nodal_rows << ',' << format_number(full[i]);
+            nodal_rows << '\n';
+          }
           if (!set_nodes.empty()) {
             const Eigen::VectorXd full = body_displacement(system, u);
             Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -226,10 +246,10 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
         });
     if (print_stats) print_integrator_stats(stats, log);
   } catch (const SolverError&) {
-    if (!csv_path.empty()) write();
+    write();
     throw;
   }
-  if (!csv_path.empty()) write();
+  write();
 }
 
 void run_quick_release(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,

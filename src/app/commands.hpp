@@ -25,9 +25,12 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
 
 /// Dynamics without rendering: CSV time_s, force_dyn, activation [, ux, uy, uz
 /// (mean over node set `nset`, cm)], one row per [simulation] output_interval.
+/// With `displacements_path`, a second CSV with every node's displacement at
+/// the same times: time_s, then ux_<id>, uy_<id>, uz_<id> for each mesh node
+/// in mesh order (ids of the input mesh; fixed nodes are zero), cm.
 /// On a failure the rows so far are written, then the SolverError is rethrown.
 void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
-                  bool print_stats, std::ostream& log);
+                  bool print_stats, std::ostream& log, const std::string& displacements_path = "");
 
 /// Quick-release experiment: CSV time_s, force_dyn, length_norm; a second CSV
 /// <csv>_no_force_velocity.csv with f_V switched off; both in one plot.

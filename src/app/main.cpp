@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
   simulate->add_option("scene", scene_path, "scene file (.toml)")->required();
   simulate->add_option("--csv", csv_path, "output CSV: time_s,force_dyn,activation[,ux,uy,uz]")->required();
   simulate->add_option("--nset", nset, "node set whose mean displacement is written");
+  std::string displacements_path;
+  simulate->add_option("--displacements", displacements_path,
+                       "also write every node's displacement per row: time_s,ux_<id>,uy_<id>,uz_<id>,... (cm)");
   simulate->add_flag("--stats", print_stats, "print CVODE's counters");
 
   myofem::app::RenderRequest render_request;
@@ -83,7 +86,7 @@ int main(int argc, char** argv) {
     if (*modes) myofem::app::run_modes(scene_path, mode_count, csv_path, std::cout);
     if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr);
     if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr);
-    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, print_stats, std::cerr);
+    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, print_stats, std::cerr, displacements_path);
     if (*render) myofem::app::run_render(render_request, std::cerr);
   } catch (const myofem::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

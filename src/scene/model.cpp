@@ -72,6 +72,7 @@ solve::IntegratorOptions integrator_options(const SimulationSettings& sim) {
   Options options;
   options.method = sim.method == "adams" ? Options::Method::adams : Options::Method::bdf;
   options.linear_solver = sim.linear_solver == "dense"              ? Options::LinearSolver::dense
+                          : sim.linear_solver == "klu"              ? Options::LinearSolver::klu
                           : sim.linear_solver == "reduced_embedded" ? Options::LinearSolver::reduced
                                                                     : Options::LinearSolver::reduced_direct;
   options.rtol = sim.rtol;

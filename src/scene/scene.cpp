@@ -246,8 +246,9 @@ Scene load_scene(const std::string& path) {
     sim.method = table.string("method", sim.method);
     if (sim.method != "bdf" && sim.method != "adams") table.fail("method", "must be \"bdf\" or \"adams\"");
     sim.linear_solver = table.string("linear_solver", sim.linear_solver);
-    if (sim.linear_solver != "reduced" && sim.linear_solver != "reduced_embedded" && sim.linear_solver != "dense")
-      table.fail("linear_solver", "must be \"reduced\", \"reduced_embedded\" or \"dense\"");
+    if (sim.linear_solver != "reduced" && sim.linear_solver != "reduced_embedded" && sim.linear_solver != "dense" &&
+        sim.linear_solver != "klu")
+      table.fail("linear_solver", "must be \"reduced\", \"reduced_embedded\", \"klu\" or \"dense\"");
     const std::string mass_matrix = table.string("mass_matrix", "consistent");
     if (mass_matrix != "consistent" && mass_matrix != "lumped")
       table.fail("mass_matrix", "must be \"consistent\" or \"lumped\"");

@@ -45,7 +45,8 @@ struct SimulationSettings {
   std::string method = "bdf";    ///< "bdf" (stiff, Newton) or "adams" (non-stiff, fixed point)
   /// "reduced": our sparse n x n Newton solver through CVODE's linear-system
   /// interface; "reduced_embedded": the same as a matrix-embedded solver that
-  /// decides its own refactorisations; "dense": CVODE's own (small meshes)
+  /// decides its own refactorisations; "klu": CVODE's KLU sparse LU on the
+  /// 2n first-order system; "dense": CVODE's own (small meshes)
   std::string linear_solver = "reduced";
   bool lumped_mass = false;      ///< mass_matrix = "lumped" (HRZ) instead of "consistent"
 };

@@ -1,5 +1,6 @@
 add_library(myofem_solve STATIC
   cvode_integrator.cpp
+  first_order_newton_matrix.cpp
   linear_static.cpp
   modal_analysis.cpp
   muscle_system.cpp
@@ -15,4 +16,5 @@ target_link_libraries(myofem_solve
   PUBLIC myofem::fem myofem::muscle myofem::util Eigen3::Eigen
   PRIVATE Cholmod::Cholmod Spectra::Spectra myofem::warnings
     SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+    SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
     SUNDIALS::sunnonlinsolfixedpoint)

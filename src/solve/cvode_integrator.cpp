@@ -2,9 +2,11 @@
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
 #include <Eigen/SparseLU>
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -15,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "solve/first_order_newton_matrix.hpp"
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sundials_handles.hpp"
 #include "util/errors.hpp"
@@ -228,7 +231,10 @@ struct CvodeIntegrator::Impl {
       throw std::invalid_argument("CvodeIntegrator: mass() is not size() x size()");
     mass_solver.factorize(system.mass());
     if (options.method == IntegratorOptions::Method::bdf &&
-        options.linear_solver != IntegratorOptions::LinearSolver::dense)
+        options.linear_solver == IntegratorOptions::LinearSolver::klu)
+      first_order_matrix.emplace(system.mass());
+    else if (options.method == IntegratorOptions::Method::bdf &&
+             options.linear_solver != IntegratorOptions::LinearSolver::dense)
       newton.emplace(system, system.mass());
   }
 
@@ -240,6 +246,8 @@ struct CvodeIntegrator::Impl {
     return options.method == IntegratorOptions::Method::bdf &&
            options.linear_solver == IntegratorOptions::LinearSolver::dense;
   }
+
+  bool uses_klu_solver() const { return first_order_matrix.has_value(); }
 
   void require_initialized() const {
     if (!cvode) throw std::logic_error("CvodeIntegrator: call initialize() first");
@@ -269,6 +277,9 @@ struct CvodeIntegrator::Impl {
     cvode.reset();
     nonlinear_solver.reset();
     linear_solver.reset();
+    klu_solver.reset();
+    klu_rhs.reset();
+    sparse_matrix.reset();
     placeholder_matrix.reset();
     dense_matrix.reset();
     output.reset();
@@ -330,6 +341,8 @@ struct CvodeIntegrator::Impl {
       solver->ops->free = &Impl::free_op;
       check_sundials(CVodeSetLinearSolver(memory, solver, nullptr), "CVodeSetLinearSolver",
                      SundialsFlagTable::cvode_linear_solver);
+    } else if (uses_klu_solver()) {
+      configure_klu(memory, length);
     } else if (uses_dense_solver()) {
       dense_matrix = make_dense_matrix(length, length, context.get());
       linear_solver = make_dense_linear_solver(state.get(), dense_matrix.get(), context.get());
@@ -340,6 +353,32 @@ struct CvodeIntegrator::Impl {
       nonlinear_solver = make_fixed_point_solver(state.get(), 0, context.get());
       check_sundials(CVodeSetNonlinearSolver(memory, nonlinear_solver.get()), "CVodeSetNonlinearSolver");
     }
+  }
+
+  // SUNLinSol_KLU on the row-scaled 2n system, wrapped in a "direct" solver
+  // that scales the right-hand side the same way (b_v -> M b_v)
+  void configure_klu(void* memory, long length) {
+    const FirstOrderNewtonMatrix& pattern = *first_order_matrix;
+    sparse_matrix = make_sparse_matrix(length, length, pattern.num_nonzeros(), context.get());
+    std::copy(pattern.column_starts().begin(), pattern.column_starts().end(), SM_INDEXPTRS_S(sparse_matrix.get()));
+    std::copy(pattern.row_indices().begin(), pattern.row_indices().end(), SM_INDEXVALS_S(sparse_matrix.get()));
+    std::fill_n(SM_DATA_S(sparse_matrix.get()), pattern.num_nonzeros(), 0.0);
+    klu_solver = make_klu_linear_solver(state.get(), sparse_matrix.get(), context.get());
+    klu_rhs = make_serial_vector(length, context.get());
+    linear_solver = make_empty_linear_solver(context.get());
+    SUNLinearSolver solver = linear_solver.get();
+    solver->content = this;  // not owned: free_op leaves it alone
+    solver->ops->gettype = &Impl::gettype_direct_op;
+    solver->ops->getid = &Impl::getid_op;
+    solver->ops->initialize = &Impl::initialize_klu_op;
+    solver->ops->setup = &Impl::setup_klu_op;
+    solver->ops->solve = &Impl::solve_klu_op;
+    solver->ops->lastflag = &Impl::lastflag_op;
+    solver->ops->free = &Impl::free_op;
+    check_sundials(CVodeSetLinearSolver(memory, solver, sparse_matrix.get()), "CVodeSetLinearSolver",
+                   SundialsFlagTable::cvode_linear_solver);
+    check_sundials(CVodeSetLinSysFn(memory, &Impl::klu_linsys_callback), "CVodeSetLinSysFn",
+                   SundialsFlagTable::cvode_linear_solver);
   }
 
   void restart(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
@@ -392,6 +431,11 @@ struct CvodeIntegrator::Impl {
 
   IntegratorStats stats() const {
     IntegratorStats result = cvode_counters();
+    if (first_order_matrix) {
+      result.linear_setups = klu_setups;
+      result.factorizations = klu_setups;  // each setup is one KLU (re)factorisation
+      result.jacobian_evals = klu_tangent_evaluations;
+    }
     if (newton) {
       // our solver's counters already span restarts
       result.linear_setups = newton->num_setups();
@@ -605,6 +649,42 @@ struct CvodeIntegrator::Impl {
         SUNLS_PACKAGE_FAIL_REC, SUNLS_PACKAGE_FAIL_UNREC);
     return impl.last_linear_flag;
   }
+  // klu: A = diag(I, M) (I - gamma J) is filled here, KLU factorises it in setup_klu_op
+  int setup_klu_system(double t, N_Vector y, booleantype jacobian_ok, booleantype* jacobian_current, double gamma,
+                       SUNMatrix matrix) {
+    *jacobian_current = SUNFALSE;
+    if (!jacobian_ok || !first_order_matrix->has_tangents()) {
+      first_order_matrix->evaluate_tangents(system, t, serial_view(y));
+      ++klu_tangent_evaluations;
+      *jacobian_current = SUNTRUE;
+    }
+    first_order_matrix->write_values(gamma, SM_DATA_S(matrix));
+    ++klu_setups;
+    return 0;
+  }
+  static int klu_linsys_callback(realtype t, N_Vector y, N_Vector, SUNMatrix matrix, booleantype jacobian_ok,
+                                 booleantype* jacobian_current, realtype gamma, void* user_data, N_Vector, N_Vector,
+                                 N_Vector) {
+    Impl& impl = from(user_data);
+    return impl.guarded(
+        [&] { return impl.setup_klu_system(t, y, jacobian_ok, jacobian_current, gamma, matrix); }, 1, -1);
+  }
+  static int initialize_klu_op(SUNLinearSolver solver) {
+    return SUNLinSolInitialize(from(solver->content).klu_solver.get());
+  }
+  static int setup_klu_op(SUNLinearSolver solver, SUNMatrix matrix) {
+    Impl& impl = from(solver->content);
+    impl.last_linear_flag = SUNLinSolSetup(impl.klu_solver.get(), matrix);
+    return impl.last_linear_flag;
+  }
+  static int solve_klu_op(SUNLinearSolver solver, SUNMatrix matrix, N_Vector x, N_Vector b, realtype tolerance) {
+    Impl& impl = from(solver->content);
+    // CVODE scales the solution for a changed gamma itself (a direct solver)
+    impl.first_order_matrix->scale_rhs(serial_view(b), serial_view(impl.klu_rhs.get()));
+    impl.last_linear_flag = SUNLinSolSolve(impl.klu_solver.get(), matrix, x, impl.klu_rhs.get(), tolerance);
+    return impl.last_linear_flag;
+  }
+
   static SUNMatrix_ID matrix_getid_op(SUNMatrix) { return SUNMATRIX_CUSTOM; }
   static void matrix_destroy_op(SUNMatrix matrix) { SUNMatFreeEmpty(matrix); }
 
@@ -623,6 +703,9 @@ struct CvodeIntegrator::Impl {
   int size;
   SparseCholesky mass_solver;
   std::optional<ReducedNewtonSolver> newton;  // bdf + reduced only
+  std::optional<FirstOrderNewtonMatrix> first_order_matrix;  // bdf + klu only
+  long klu_setups = 0;               // klu: matrix fills + KLU factorisations, across restarts
+  long klu_tangent_evaluations = 0;  // klu: tangents() calls
 
   // scratch for the RHS, n each
   Eigen::VectorXd force, displacement, velocity, acceleration;
@@ -647,6 +730,9 @@ struct CvodeIntegrator::Impl {
   SunVector output;  // dense output
   SunMatrix dense_matrix;
   SunMatrix placeholder_matrix;  // reduced_direct: no data, only its identity
+  SunMatrix sparse_matrix;       // klu: the 2n x 2n CSC Newton matrix
+  SunVector klu_rhs;             // klu: the scaled right-hand side
+  SunLinearSolver klu_solver;    // klu: SUNLinSol_KLU, wrapped by linear_solver
   SunLinearSolver linear_solver;
   SunNonlinearSolver nonlinear_solver;
   CvodeMemory cvode;
@@ -671,6 +757,7 @@ void CvodeIntegrator::initialize(double t0, const Eigen::VectorXd& u0, const Eig
     impl.stop_time.reset();
     impl.accumulated = IntegratorStats{};
     if (impl.newton) impl.newton->reset_counters();
+    impl.klu_setups = impl.klu_tangent_evaluations = 0;
     return;
   }
   impl.create(t0, u0, v0);

@@ -52,6 +52,12 @@ struct IntegratorOptions {
     /// CVODE's SUNDenseMatrix + SUNLinSol_Dense on the 2n system with CVODE's
     /// difference-quotient Jacobian (small systems, cross-checks)
     dense,
+    /// CVODE's SUNLinSol_KLU (sparse LU) on the 2n first-order system in a
+    /// SUNSparseMatrix, filled with the exact tangents through
+    /// CVodeSetLinSysFn; the second block row is multiplied by M to keep it
+    /// sparse (FirstOrderNewtonMatrix). CVODE decides the setups, as for
+    /// reduced_direct; a baseline for the reduced solver's speed.
+    klu,
   };
   /// Used by bdf only (adams needs no linear solver).
   LinearSolver linear_solver = LinearSolver::reduced;

@@ -3,6 +3,8 @@
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
@@ -70,6 +72,14 @@ SunMatrix make_dense_matrix(long rows, long columns, SUNContext context) {
 
 SunLinearSolver make_dense_linear_solver(N_Vector like, SUNMatrix matrix, SUNContext context) {
   return SunLinearSolver(require_created(SUNLinSol_Dense(like, matrix, context), "SUNLinSol_Dense"));
+}
+
+SunMatrix make_sparse_matrix(long rows, long columns, long num_nonzeros, SUNContext context) {
+  return SunMatrix(require_created(SUNSparseMatrix(rows, columns, num_nonzeros, CSC_MAT, context), "SUNSparseMatrix"));
+}
+
+SunLinearSolver make_klu_linear_solver(N_Vector like, SUNMatrix matrix, SUNContext context) {
+  return SunLinearSolver(require_created(SUNLinSol_KLU(like, matrix, context), "SUNLinSol_KLU"));
 }
 
 SunNonlinearSolver make_fixed_point_solver(N_Vector like, int acceleration_vectors, SUNContext context) {

@@ -120,6 +120,10 @@ CvodeMemory make_cvode_memory(int multistep_method, SUNContext context);
 SunMatrix make_dense_matrix(long rows, long columns, SUNContext context);
 /// SUNDIALS' dense LU solver for `matrix` (which must outlive it).
 SunLinearSolver make_dense_linear_solver(N_Vector like, SUNMatrix matrix, SUNContext context);
+/// A rows x columns compressed-sparse-column matrix with room for num_nonzeros entries.
+SunMatrix make_sparse_matrix(long rows, long columns, long num_nonzeros, SUNContext context);
+/// SUNDIALS' KLU sparse LU solver for the CSC `matrix` (which must outlive it).
+SunLinearSolver make_klu_linear_solver(N_Vector like, SUNMatrix matrix, SUNContext context);
 /// SUNDIALS' fixed-point (functional) iteration with `acceleration_vectors`
 /// Anderson vectors (0 = plain fixed point).
 SunNonlinearSolver make_fixed_point_solver(N_Vector like, int acceleration_vectors, SUNContext context);

@@ -316,6 +316,45 @@ TEST(CvodeIntegrator, ReducedSolverMatchesCvodeDenseSolver) {
   EXPECT_LT(direct_difference, 100.0 * rtol);
 }
 
+// CVODE's KLU on the 2n first-order system (row-scaled by diag(I, M)) takes
+// CVODE's own setup decisions like reduced_direct: the same trajectory as
+// CVODE's dense solver and as our reduced solver
+TEST(CvodeIntegrator, KluSolverMatchesDenseAndReducedSolvers) {
+  const fem::ElasticBody body = make_column(4);
+  LinearElasticSystem system(body, 0.5, 0.01);
+  system.set_load(body.body_force({-980.0, -300.0, -200.0}));
+  const double period = 2.0 * pi / lowest_angular_frequency(body);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.size());
+  const std::vector<double> times = uniform_times(2.0 * period, 40);
+  const double rtol = 1e-6;
+  const auto run = [&](IntegratorOptions::LinearSolver solver, const char* label, IntegratorStats& stats) {
+    IntegratorOptions options;
+    options.linear_solver = solver;
+    options.rtol = rtol;
+    options.atol = 1e-8;
+    CvodeIntegrator integrator(system, options);
+    integrator.initialize(0.0, zero, zero);
+    const auto start = std::chrono::steady_clock::now();
+    auto result = trajectory(integrator, times);
+    stats = integrator.stats();
+    print_stats(label, stats, seconds_since(start));
+    return result;
+  };
+  IntegratorStats klu_stats, direct_stats, dense_stats;
+  const auto klu = run(IntegratorOptions::LinearSolver::klu, "bdf klu", klu_stats);
+  const auto direct = run(IntegratorOptions::LinearSolver::reduced_direct, "bdf red.direct", direct_stats);
+  const auto dense = run(IntegratorOptions::LinearSolver::dense, "bdf dense", dense_stats);
+  const double to_dense = relative_error(klu, dense), to_reduced = relative_error(klu, direct);
+  std::printf("[ compare  ] %d DOF: klu relative difference to dense %.3e, to reduced_direct %.3e\n", system.size(),
+              to_dense, to_reduced);
+  EXPECT_LT(to_dense, 100.0 * rtol);
+  EXPECT_LT(to_reduced, 100.0 * rtol);
+  // exact tangents, CVODE's setup heuristics: about the same step sequence as reduced_direct
+  EXPECT_NEAR(static_cast<double>(klu_stats.steps), static_cast<double>(direct_stats.steps), 0.2 * direct_stats.steps);
+  EXPECT_GT(klu_stats.factorizations, 0);
+  EXPECT_LE(klu_stats.jacobian_evals, klu_stats.factorizations);
+}
+
 // the sparse LU path (non-symmetric tangents) agrees with the Cholesky path
 TEST(CvodeIntegrator, SparseLuPathMatchesCholeskyPath) {
   const fem::ElasticBody body = make_column(3);
@@ -397,7 +436,8 @@ TEST(CvodeIntegrator, NotANumberInForceEndsCleanly) {
   FailingSystem system(body, 0.3, FailingSystem::Failure::not_a_number);
   system.set_load(tip_load(body, 1.0));
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.size());
-  for (const auto solver : {IntegratorOptions::LinearSolver::reduced, IntegratorOptions::LinearSolver::dense}) {
+  for (const auto solver : {IntegratorOptions::LinearSolver::reduced, IntegratorOptions::LinearSolver::dense,
+                            IntegratorOptions::LinearSolver::klu}) {
     IntegratorOptions options;
     options.linear_solver = solver;
     CvodeIntegrator integrator(system, options);

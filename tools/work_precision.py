@@ -1,0 +1,621 @@
+#!/usr/bin/python3
+"""Work-precision benchmark of myofem's dynamics, and a side-by-side with CalculiX.
+
+What it measures
+----------------
+1. Scene families (FAMILIES below: frog sag, frog quick release, the refined
+   ~4,500-DOF frog, and the human gastrocnemius and biceps scenes once they
+   exist in scenes/).  For each family, a ladder of tolerances (rtol 1e-3 ..
+   1e-8, atol = rtol * the family's displacement scale, cm) and solver choices:
+
+     bdf-reduced   BDF + our reduced n x n sparse Newton solver ("reduced")
+     bdf-klu       BDF + CVODE's SUNLinSol_KLU on the 2n first-order system ("klu")
+     adams         Adams-Moulton with fixed-point iteration
+     bdf-reduced at coarser / finer meshes (box-generated meshes only)
+
+   each against a reference trajectory of the same mesh at rtol 1e-10 (BDF,
+   reduced).  Error = the largest, over output times, of
+     max over nodes |u - u_ref| / max over nodes and times |u_ref|   and
+     |F - F_ref| / F0                     (the measured tendon force, F0 of [muscle]).
+   Nodal displacements come from `myofem simulate --displacements`.
+
+2. CalculiX (ccx *DYNAMIC, DIRECT: fixed increments, HHT-alpha Newmark) and
+   myofem on one linear elastic dynamic problem: a 1 x 1 x 6 cm bar of C3D20
+   bricks held at z = 0, gravity switched on at t = 0 along -y, Rayleigh
+   damping C = alpha M + beta K (ccx: *DAMPING, ALPHA=, BETA= under *MATERIAL,
+   which ccx's implicit direct integration applies as alpha M + beta K), on a
+   2x2x8 mesh (783 DOF) and a 4x4x16 mesh (4,515 DOF).  ccx runs a ladder of
+   increments, myofem a ladder of tolerances; both are measured against one
+   shared reference, myofem at rtol 1e-11, which the tool checks against ccx at
+   its smallest increment (the difference is printed).  ccx prints nodal
+   displacements with 7 significant digits (*NODE PRINT), so its errors below
+   ~1e-6 are not resolved.  The wall-time ratio ccx / myofem at equal error is
+   interpolated in log-log between the measured points of each curve.
+
+Every wall time is the median of --repeats runs of the real command (process
+start, scene loading, CSV writing included), single-threaded
+(OMP_NUM_THREADS=1 etc. for both programs), without the nodal CSV, which is
+written by one extra run used only for the errors.
+
+Run from the repository root after building myofem:
+
+    /usr/bin/python3 tools/work_precision.py            # everything (~15-30 min on 2 cores)
+    /usr/bin/python3 tools/work_precision.py --quick    # fewer tolerances, 1 repeat (a few minutes)
+    /usr/bin/python3 tools/work_precision.py --only ccx          # only the CalculiX side-by-side
+    /usr/bin/python3 tools/work_precision.py --only frog_sag,frog_refined
+
+Options: --myofem PATH (default build/src/app/myofem), --ccx PATH, --out DIR
+(default out/work_precision), --repeats N, --timeout S (a run past it is
+recorded as "timeout").  Writes DIR/work_precision.csv, DIR/work_precision.png,
+DIR/ccx_comparison.csv, DIR/ccx_work_precision.png, and prints the tables.
+"""
+
+import os
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+             "CCX_NPROC_STIFFNESS", "CCX_NPROC_EQUATION_SOLVER",
+             "CCX_NPROC_RESULTS", "NUMBER_OF_CPUS"):
+    os.environ[_var] = "1"
+
+import argparse
+import csv
+import math
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tools"))
+import ccx_reference  # noqa: E402  (C3D20 box meshes, deck helpers, .dat parser)
+
+REFERENCE_RTOL = 1e-10
+CCX_REFERENCE_RTOL = 1e-11
+
+
+# ---------------------------------------------------------------------------
+# scene families: add one line when a scene lands in scenes/
+# ---------------------------------------------------------------------------
+
+@dataclass
+class Family:
+    name: str
+    scene: str                   # relative to the repository root
+    atol_scale: float = 0.1      # atol = rtol * atol_scale (cm, cm/s)
+    duration: float = 0.0        # s; 0 = the scene's own
+    refinements: list = field(default_factory=list)   # extra box divisions, bdf-reduced only
+    solvers: tuple = ("bdf-reduced", "bdf-klu", "adams")
+    fallback: str = ""           # scene to derive it from when `scene` is missing
+    fallback_divisions: tuple = ()
+    quick_release: bool = False  # turn the scene's [quick_release] into clamp motion
+
+
+FAMILIES = [
+    Family("frog_sag", "scenes/frog_sag.toml", refinements=[(2, 2, 8)]),
+    Family("frog_quick_release", "scenes/frog_quick_release.toml", duration=0.6, quick_release=True),
+    Family("frog_refined", "scenes/frog_sag_refined.toml", duration=2.0, solvers=("bdf-reduced", "bdf-klu"),
+           fallback="scenes/frog_sag.toml", fallback_divisions=(4, 4, 16)),
+    Family("human_gastrocnemius", "scenes/human_gastrocnemius.toml", solvers=("bdf-reduced", "bdf-klu")),
+    Family("biceps", "scenes/biceps_flexion.toml", solvers=("bdf-reduced", "bdf-klu")),
+]
+
+SOLVERS = {
+    "bdf-reduced": {"method": '"bdf"', "linear_solver": '"reduced"'},
+    "bdf-klu": {"method": '"bdf"', "linear_solver": '"klu"'},
+    "adams": {"method": '"adams"'},
+}
+
+
+# ---------------------------------------------------------------------------
+# scene text editing (line based: keeps the scene's comments and key order)
+# ---------------------------------------------------------------------------
+
+def split_sections(text):
+    """[(header line or '', [lines])] in order; the first has no header."""
+    sections = [("", [])]
+    for line in text.splitlines():
+        if re.match(r"^\s*\[", line):
+            sections.append((line.strip().split("#")[0].strip(), []))
+        else:
+            sections[-1][1].append(line)
+    return sections
+
+
+def join_sections(sections):
+    out = []
+    for header, lines in sections:
+        if header:
+            out.append(header)
+        out.extend(lines)
+    return "\n".join(out) + "\n"
+
+
+def set_key(lines, key, value):
+    pattern = re.compile(rf"^\s*{re.escape(key)}\s*=")
+    for i, line in enumerate(lines):
+        if pattern.match(line):
+            lines[i] = f"{key} = {value}"
+            return
+    lines.insert(0, f"{key} = {value}")
+
+
+def section(sections, header, create=True):
+    for h, lines in sections:
+        if h == header:
+            return lines
+    if not create:
+        return None
+    sections.append((header, []))
+    return sections[-1][1]
+
+
+def variant_scene(source, settings, divisions=None, quick_release=False):
+    """The scene text of `source` with [simulation] keys replaced, surfaces and
+    camera dropped (simulate ignores them), relative mesh paths made absolute."""
+    text = Path(source).read_text()
+    parsed = tomllib.loads(text)
+    sections = [s for s in split_sections(text)
+                if s[0] not in ("[[surface]]", "[camera]", "[[light]]", "[render]")]
+    mesh = section(sections, "[mesh]")
+    for i, line in enumerate(mesh):
+        m = re.match(r'^(\s*file\s*=\s*)"([^"]+)"(.*)$', line)
+        if m and not os.path.isabs(m.group(2)):
+            mesh[i] = f'{m.group(1)}"{(Path(source).parent / m.group(2)).resolve()}"{m.group(3)}'
+    if divisions is not None:
+        set_key(mesh, "divisions", "[" + ", ".join(str(d) for d in divisions) + "]")
+    simulation = section(sections, "[simulation]")
+    for key, value in settings.items():
+        set_key(simulation, key, value)
+    if quick_release and "quick_release" in parsed:
+        # the experiment's stop as a scene: the measured tendon's anchors jump
+        # toward the muscle by `shortening` during the release
+        qr = parsed["quick_release"]
+        sections = [s for s in sections if s[0] != "[quick_release]"]
+        t0 = qr.get("release_time", 0.3)
+        t1 = t0 + qr.get("release_duration", 0.001)
+        tendons = [s for s in sections if s[0] == "[[tendon]]"]
+        for (h, lines), spec in zip(tendons, parsed["tendon"]):
+            if spec.get("measure"):
+                d = np.array(spec["direction"], dtype=float)
+                jump = -qr["shortening"] * d / np.linalg.norm(d)
+                lines.insert(0, f"motion = [[{t0!r}, 0.0, 0.0, 0.0], [{t1!r}, {jump[0]!r}, {jump[1]!r}, {jump[2]!r}]]")
+    return join_sections(sections)
+
+
+# ---------------------------------------------------------------------------
+# running myofem
+# ---------------------------------------------------------------------------
+
+@dataclass
+class Run:
+    status: str            # ok, failed (exit 1), timeout
+    walls: list
+    steps: int = -1
+    times: np.ndarray = None
+    force: np.ndarray = None
+    u: np.ndarray = None   # (rows, nodes, 3)
+    message: str = ""
+
+
+def run_simulate(myofem, scene_path, workdir, repeats, timeout, want_nodal=True):
+    csv_path = Path(workdir) / "out.csv"
+    nodal_path = Path(workdir) / "nodal.csv"
+    walls = []
+    result = Run("ok", walls)
+    for k in range(repeats + (1 if want_nodal else 0)):
+        nodal = want_nodal and k == 0
+        cmd = [myofem, "simulate", str(scene_path), "--csv", str(csv_path), "--stats"]
+        if nodal:
+            cmd += ["--displacements", str(nodal_path)]
+        start = time.perf_counter()
+        try:
+            res = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            result.status = "timeout"
+            result.message = f"killed after {timeout} s"
+            return result
+        wall = time.perf_counter() - start
+        if res.returncode != 0:
+            result.status = "failed"
+            result.message = res.stderr.strip().splitlines()[-1] if res.stderr.strip() else f"exit {res.returncode}"
+            return result
+        if not nodal:
+            walls.append(wall)
+        m = re.search(r"cvode: steps (\d+)", res.stderr)
+        if m:
+            result.steps = int(m.group(1))
+        if nodal:
+            table = np.loadtxt(csv_path, delimiter=",", skiprows=1, ndmin=2)
+            result.times, result.force = table[:, 0], table[:, 1]
+            data = np.loadtxt(nodal_path, delimiter=",", skiprows=1, ndmin=2)
+            result.u = data[:, 1:].reshape(len(data), -1, 3)
+    return result
+
+
+def trajectory_error(run, ref, f0):
+    """(displacement error, force error) of run against ref, see the module doc."""
+    if run.u.shape != ref.u.shape or not np.allclose(run.times, ref.times, rtol=0, atol=1e-9):
+        raise SystemExit("error: run and reference have different output rows")
+    scale = np.linalg.norm(ref.u, axis=2).max()
+    disp = np.linalg.norm(run.u - ref.u, axis=2).max() / scale if scale > 0 else 0.0
+    force = np.abs(run.force - ref.force).max() / f0 if f0 > 0 else 0.0
+    return disp, force
+
+
+def family_scene_source(family, workdir):
+    path = ROOT / family.scene
+    if path.exists():
+        return path, "scene"
+    if family.fallback and (ROOT / family.fallback).exists():
+        # not on this branch yet: a generated copy with the family's divisions
+        text = variant_scene(ROOT / family.fallback, {}, divisions=family.fallback_divisions)
+        generated = Path(workdir) / f"{family.name}_generated.toml"
+        generated.write_text(text)
+        return generated, f"generated from {family.fallback} with divisions {list(family.fallback_divisions)}"
+    return None, "missing"
+
+
+def run_families(args, families, workdir):
+    rows = []
+    rtols = [1e-3, 1e-5, 1e-7] if args.quick else [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
+    for family in families:
+        source, origin = family_scene_source(family, workdir)
+        if source is None:
+            print(f"\n== {family.name}: {family.scene} not found, skipped")
+            continue
+        parsed = tomllib.loads(Path(source).read_text())
+        f0 = parsed.get("muscle", {}).get("max_isometric_force", 0.0)
+        base_div = tuple(parsed["mesh"].get("divisions", ())) if parsed["mesh"].get("generator") == "box" else None
+        meshes = [None] + ([tuple(d) for d in family.refinements] if base_div else [])
+        print(f"\n== {family.name} ({family.scene}: {origin})")
+        for divisions in meshes:
+            mesh_label = "x".join(str(d) for d in (divisions or base_div)) if (divisions or base_div) else "file"
+            common = {}
+            if family.duration > 0:
+                common["duration"] = repr(family.duration)
+
+            def scene_for(settings, tag):
+                text = variant_scene(source, {**common, **settings}, divisions, family.quick_release)
+                path = Path(workdir) / f"{family.name}_{mesh_label}_{tag}.toml"
+                path.write_text(text)
+                return path
+
+            ref_settings = {**SOLVERS["bdf-reduced"], "rtol": repr(REFERENCE_RTOL),
+                            "atol": repr(REFERENCE_RTOL * family.atol_scale), "max_num_steps": "10000000"}
+            ref = run_simulate(args.myofem, scene_for(ref_settings, "ref"), workdir, 0, args.ref_timeout)
+            if ref.status != "ok":
+                print(f"   reference {mesh_label}: {ref.status} {ref.message}; skipped")
+                continue
+            dofs = ref.u.shape[1] * 3
+            solvers = ["bdf-reduced"] if divisions is not None else list(family.solvers)
+            for solver in solvers:
+                for rtol in rtols:
+                    atol = rtol * family.atol_scale
+                    settings = {**SOLVERS[solver], "rtol": repr(rtol), "atol": repr(atol),
+                                "max_num_steps": "1000000"}
+                    run = run_simulate(args.myofem, scene_for(settings, f"{solver}_{rtol:g}"), workdir,
+                                       args.repeats, args.timeout)
+                    row = {"family": family.name, "mesh": mesh_label, "dofs": dofs, "solver": solver,
+                           "rtol": rtol, "atol": atol, "status": run.status, "steps": run.steps,
+                           "wall_s": "", "disp_error": "", "force_error": "", "error": "",
+                           "note": run.message}
+                    if run.status == "ok":
+                        disp, force = trajectory_error(run, ref, f0)
+                        row.update(wall_s=statistics.median(run.walls), disp_error=disp, force_error=force,
+                                   error=max(disp, force))
+                    rows.append(row)
+                    print(format_family_row(row), flush=True)
+    return rows
+
+
+def format_family_row(r):
+    if r["status"] != "ok":
+        return (f"   {r['family']:<20} {r['mesh']:>7} {r['dofs']:>6} {r['solver']:<12} {r['rtol']:>7.0e}  "
+                f"{r['status']}: {r['note']}")
+    return (f"   {r['family']:<20} {r['mesh']:>7} {r['dofs']:>6} {r['solver']:<12} {r['rtol']:>7.0e} "
+            f"{r['steps']:>7} {r['wall_s'] * 1000:>10.1f} {r['disp_error']:>10.2e} {r['force_error']:>10.2e}")
+
+
+FAMILY_HEADER = (f"   {'family':<20} {'mesh':>7} {'dofs':>6} {'solver':<12} {'rtol':>7} {'steps':>7} "
+                 f"{'wall_ms':>10} {'u_error':>10} {'F_error':>10}")
+
+
+# ---------------------------------------------------------------------------
+# CalculiX side by side
+# ---------------------------------------------------------------------------
+
+CCX_E = 1.0e7          # dyne/cm^2
+CCX_NU = 0.45
+CCX_RHO = 1.04         # g/cm^3
+CCX_G = 980.0          # cm/s^2 along -y
+CCX_ALPHA = 2.0        # 1/s   (C = alpha M + beta K)
+CCX_BETA = 1.0e-4      # s
+CCX_INTERVAL = 0.01    # s between outputs
+
+
+def box_mesh(n):
+    size = (1.0, 1.0, 6.0)
+    return ccx_reference.structured_c3d20(
+        f"bar{n[0]}x{n[1]}x{n[2]}", n,
+        lambda s, t, u: (size[0] * s / n[0] - 0.5, size[1] * t / n[1] - 0.5, size[2] * u / n[2]))
+
+
+def ccx_deck(mesh, mesh_file, dt, duration, alpha_hht):
+    every = round(CCX_INTERVAL / dt)
+    fmt = ccx_reference.fmt
+    return "\n".join([
+        f"** {mesh.name}: linear elastic dynamics under gravity, Rayleigh damping (tools/work_precision.py)",
+        f"*INCLUDE, INPUT={mesh_file}",
+        "*NSET, NSET=NALL, GENERATE",
+        f"1, {len(mesh.coords)}, 1",
+        "*MATERIAL, NAME=MAT",
+        "*ELASTIC",
+        f"{fmt(CCX_E)}, {fmt(CCX_NU)}",
+        "*DENSITY",
+        f"{fmt(CCX_RHO)}",
+        f"*DAMPING, ALPHA={fmt(CCX_ALPHA)}, BETA={fmt(CCX_BETA)}",
+        "*SOLID SECTION, ELSET=EALL, MATERIAL=MAT",
+        "*AMPLITUDE, NAME=ON",
+        "0., 1., 1000., 1.",
+        "*STEP, INC=10000000",
+        f"*DYNAMIC, DIRECT, ALPHA={fmt(alpha_hht)}",
+        f"{fmt(dt)}, {fmt(duration)}",
+        "*BOUNDARY",
+        "FIX, 1, 3",
+        "*DLOAD, AMPLITUDE=ON",
+        f"EALL, GRAV, {fmt(CCX_G)}, 0., -1., 0.",
+        f"*NODE PRINT, NSET=NALL, FREQUENCY={every}",
+        "U",
+        "*END STEP",
+    ]) + "\n"
+
+
+def myofem_bar_scene(mesh_file, duration, rtol, atol):
+    return "\n".join([
+        "# the bar of tools/work_precision.py's CalculiX comparison",
+        "[mesh]", f'file = "{mesh_file}"',
+        "[material]", 'model = "linear"', f"youngs_modulus = {CCX_E!r}", f"poisson_ratio = {CCX_NU!r}",
+        f"density = {CCX_RHO!r}",
+        "[gravity]", f"acceleration = [0.0, {-CCX_G!r}, 0.0]",
+        "[damping]", f"mass = {CCX_ALPHA!r}", f"stiffness = {CCX_BETA!r}",
+        "[[fixed]]", 'nset = "FIX"',
+        "[simulation]", f"duration = {duration!r}", f"output_interval = {CCX_INTERVAL!r}",
+        f"rtol = {rtol!r}", f"atol = {atol!r}", 'method = "bdf"', 'linear_solver = "reduced"',
+        "max_num_steps = 10000000",
+    ]) + "\n"
+
+
+def parse_dat_series(path, n_nodes):
+    """(times, u (rows, nodes, 3)) from every 'displacements' block of a .dat."""
+    times, blocks = [], []
+    current = None
+    with open(path) as f:
+        for line in f:
+            m = re.search(r"displacements \(vx,vy,vz\).*time\s+([-+0-9.Ee]+)", line)
+            if m:
+                times.append(float(m.group(1)))
+                current = np.full((n_nodes, 3), np.nan)
+                blocks.append(current)
+                continue
+            if current is not None:
+                parts = line.split()
+                if len(parts) == 4 and parts[0].isdigit():
+                    current[int(parts[0]) - 1] = [float(v) for v in parts[1:]]
+    u = np.array(blocks)
+    if u.size == 0 or np.isnan(u).any():
+        raise SystemExit(f"error: {path}: missing displacements")
+    return np.array(times), u
+
+
+def run_ccx_case(ccx, workdir, mesh, mesh_file, dt, duration, alpha_hht, repeats, timeout):
+    job = f"{mesh.name}_dt{dt:.3e}".replace(".", "p").replace("+", "").replace("-", "m")
+    (Path(workdir) / f"{job}.inp").write_text(ccx_deck(mesh, mesh_file, dt, duration, alpha_hht))
+    walls = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        try:
+            res = subprocess.run([ccx, "-i", job], cwd=workdir, capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return None, None, None
+        walls.append(time.perf_counter() - start)
+        if res.returncode != 0 or "*ERROR" in res.stdout:
+            sys.stderr.write(res.stdout[-2000:])
+            raise SystemExit(f"error: ccx failed on {job}.inp")
+    times, u = parse_dat_series(Path(workdir) / f"{job}.dat", len(mesh.coords))
+    return statistics.median(walls), times, u
+
+
+def compare_at_times(times, u, ref_times, ref_u, scale):
+    index = {round(t / CCX_INTERVAL): i for i, t in enumerate(ref_times)}
+    err = 0.0
+    for t, ut in zip(times, u):
+        k = round(t / CCX_INTERVAL)
+        if abs(t - k * CCX_INTERVAL) > 1e-9 or k not in index:
+            raise SystemExit(f"error: output time {t} is not on the reference grid")
+        err = max(err, np.linalg.norm(ut - ref_u[index[k]], axis=1).max())
+    return err / scale
+
+
+def interpolate_time(points, error):
+    """Wall time at `error` by log-log interpolation of (error, wall) points, or None
+    when `error` lies outside the measured errors."""
+    pts = sorted((e, w) for e, w in points if e > 0)
+    if len(pts) < 2 or not (pts[0][0] <= error <= pts[-1][0]):
+        return None
+    return float(np.exp(np.interp(math.log(error), [math.log(p[0]) for p in pts], [math.log(p[1]) for p in pts])))
+
+
+def run_ccx_comparison(args, workdir):
+    rows, ratio_rows = [], []
+    if not shutil.which(args.ccx):
+        print(f"\n== ccx: {args.ccx} not found, skipped")
+        return rows, ratio_rows
+    cases = [((2, 2, 8), 0.3, [1, 2, 4, 8, 16] if args.quick else [1, 2, 4, 8, 16, 32]),
+             ((4, 4, 16), 0.2 if args.quick else 0.3, [1, 2, 4] if args.quick else [1, 2, 4, 8])]
+    rtols = [1e-3, 1e-4, 1e-5, 1e-6] if args.quick else [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
+    for n, duration, subdivisions in cases:
+        mesh = box_mesh(n)
+        mesh_file = f"{mesh.name}_mesh.inp"
+        (Path(workdir) / mesh_file).write_text(ccx_reference.mesh_file_text(mesh))
+        dofs = 3 * len(mesh.coords)
+        print(f"\n== ccx comparison: {mesh.name}, {dofs} DOF, {duration} s of motion")
+
+        def myofem_run(rtol, repeats, nodal=True, timeout=args.timeout):
+            path = Path(workdir) / f"{mesh.name}_myofem_{rtol:g}.toml"
+            path.write_text(myofem_bar_scene(str(Path(workdir) / mesh_file), duration, rtol, rtol * 1e-2))
+            return run_simulate(args.myofem, path, workdir, repeats, timeout, nodal)
+
+        ref = myofem_run(CCX_REFERENCE_RTOL, 0, timeout=args.ref_timeout)
+        if ref.status != "ok":
+            raise SystemExit(f"error: myofem reference failed: {ref.message}")
+        scale = np.linalg.norm(ref.u, axis=2).max()
+        # the shared reference checked against ccx at its smallest increment
+        finest = CCX_INTERVAL / (2 * subdivisions[-1])
+        _, t_fine, u_fine = run_ccx_case(args.ccx, workdir, mesh, mesh_file, finest, duration, 0.0, 1, args.ref_timeout)
+        agreement = compare_at_times(t_fine, u_fine, ref.times, ref.u, scale)
+        print(f"   reference: myofem rtol {CCX_REFERENCE_RTOL:g}; max |u| = {scale:.5g} cm; "
+              f"ccx at dt = {finest:.3g} s (ALPHA=0) differs by {agreement:.2e} of max |u|")
+        points = {"ccx": [], "myofem": []}
+        for k in subdivisions:
+            dt = CCX_INTERVAL / k
+            wall, t, u = run_ccx_case(args.ccx, workdir, mesh, mesh_file, dt, duration, 0.0, args.repeats,
+                                      args.timeout)
+            if wall is None:
+                print(f"   ccx dt {dt:.3e}: timeout")
+                continue
+            err = compare_at_times(t, u, ref.times, ref.u, scale)
+            rows.append({"mesh": mesh.name, "dofs": dofs, "program": "ccx", "setting": f"dt={dt:.4g}",
+                         "wall_s": wall, "error": err, "agreement_of_references": agreement})
+            points["ccx"].append((err, wall))
+            print(f"   ccx     dt   {dt:9.3e} {wall * 1000:10.1f} ms  error {err:.2e}", flush=True)
+        for rtol in rtols:
+            run = myofem_run(rtol, args.repeats)
+            if run.status != "ok":
+                print(f"   myofem rtol {rtol:g}: {run.status} {run.message}")
+                continue
+            err, _ = trajectory_error(run, ref, 0.0)
+            wall = statistics.median(run.walls)
+            rows.append({"mesh": mesh.name, "dofs": dofs, "program": "myofem", "setting": f"rtol={rtol:g}",
+                         "wall_s": wall, "error": err, "agreement_of_references": agreement})
+            points["myofem"].append((err, wall))
+            print(f"   myofem  rtol {rtol:9.0e} {wall * 1000:10.1f} ms  error {err:.2e}  steps {run.steps}",
+                  flush=True)
+        for level in (1e-2, 1e-3, 1e-4, 1e-5):
+            w_ccx = interpolate_time(points["ccx"], level)
+            w_my = interpolate_time(points["myofem"], level)
+            ratio_rows.append({"mesh": mesh.name, "dofs": dofs, "error": level,
+                               "ccx_wall_s": w_ccx if w_ccx else "", "myofem_wall_s": w_my if w_my else "",
+                               "ratio": (w_ccx / w_my) if (w_ccx and w_my) else ""})
+        plot_ccx(args, mesh, points)
+    return rows, ratio_rows
+
+
+# ---------------------------------------------------------------------------
+# output
+# ---------------------------------------------------------------------------
+
+def write_csv(path, rows):
+    if not rows:
+        return
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        writer.writeheader()
+        writer.writerows(rows)
+    print(f"wrote {path}")
+
+
+def plot_families(args, rows):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    families = sorted({r["family"] for r in rows}, key=[f.name for f in FAMILIES].index)
+    if not families:
+        return
+    fig, axes = plt.subplots(1, len(families), figsize=(5 * len(families), 4.2), squeeze=False)
+    for ax, name in zip(axes[0], families):
+        curves = {}
+        for r in rows:
+            if r["family"] == name and r["status"] == "ok":
+                curves.setdefault(f"{r['solver']} {r['mesh']} ({r['dofs']} DOF)", []).append((r["error"], r["wall_s"]))
+        for label, pts in curves.items():
+            pts.sort()
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=label)
+        ax.set_title(name)
+        ax.set_xlabel("error (max of |u - u_ref| / max |u_ref|, |F - F_ref| / F0)")
+        ax.set_ylabel("wall time, s (median)")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    path = Path(args.out) / "work_precision.png"
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
+
+
+def plot_ccx(args, mesh, points):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    path = Path(args.out) / f"ccx_work_precision_{mesh.name}.png"
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    for label, pts in points.items():
+        pts = sorted(pts)
+        if pts:
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=label)
+    ax.set_title(f"{mesh.name} ({3 * len(mesh.coords)} DOF): ccx *DYNAMIC vs myofem")
+    ax.set_xlabel("error (max |u - u_ref| / max |u_ref|)")
+    ax.set_ylabel("wall time, s (median)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--myofem", default=str(ROOT / "build/src/app/myofem"))
+    parser.add_argument("--ccx", default="ccx")
+    parser.add_argument("--out", default=str(ROOT / "out/work_precision"))
+    parser.add_argument("--quick", action="store_true", help="fewer tolerances and increments, 1 repeat")
+    parser.add_argument("--repeats", type=int, default=0, help="runs per wall time (default 3, --quick 1)")
+    parser.add_argument("--timeout", type=float, default=120.0, help="s per run")
+    parser.add_argument("--ref-timeout", type=float, default=900.0, help="s per reference run")
+    parser.add_argument("--only", default="", help="comma-separated family names and/or 'ccx'")
+    args = parser.parse_args()
+    args.repeats = args.repeats or (1 if args.quick else 3)
+    if not Path(args.myofem).exists():
+        raise SystemExit(f"error: {args.myofem} not found (build it: cmake --build build --target myofem)")
+    Path(args.out).mkdir(parents=True, exist_ok=True)
+    only = {s for s in args.only.split(",") if s}
+    families = [f for f in FAMILIES if not only or f.name in only]
+    with tempfile.TemporaryDirectory(prefix="myofem_wp_") as workdir:
+        print(FAMILY_HEADER)
+        rows = run_families(args, families, workdir)
+        write_csv(Path(args.out) / "work_precision.csv", rows)
+        if rows:
+            plot_families(args, rows)
+        if not only or "ccx" in only:
+            ccx_rows, ratio_rows = run_ccx_comparison(args, workdir)
+            write_csv(Path(args.out) / "ccx_comparison.csv", ccx_rows)
+            write_csv(Path(args.out) / "ccx_equal_error.csv", ratio_rows)
+            if ratio_rows:
+                print("\n   wall time at equal error (log-log interpolation), ccx / myofem")
+                print(f"   {'mesh':<12} {'dofs':>6} {'error':>8} {'ccx_ms':>10} {'myofem_ms':>10} {'ratio':>8}")
+                for r in ratio_rows:
+                    if r["ratio"] == "":
+                        print(f"   {r['mesh']:<12} {r['dofs']:>6} {r['error']:>8.0e}   (outside a measured range)")
+                    else:
+                        print(f"   {r['mesh']:<12} {r['dofs']:>6} {r['error']:>8.0e} {r['ccx_wall_s'] * 1000:>10.1f} "
+                              f"{r['myofem_wall_s'] * 1000:>10.1f} {r['ratio']:>8.1f}")
+
+
+if __name__ == "__main__":
+    main()
