@@ -61,6 +61,7 @@ import argparse
 import csv
 import math
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -91,6 +92,7 @@ class Family:
     scene: str                   # relative to the repository root
     atol_scale: float = 0.1      # atol = rtol * atol_scale (cm, cm/s)
     duration: float = 0.0        # s; 0 = the scene's own
+    quick_duration: float = 0.0  # s with --quick; 0 = duration
     refinements: list = field(default_factory=list)   # extra box divisions, bdf-reduced only
     solvers: tuple = ("bdf-reduced", "bdf-klu", "adams")
     fallback: str = ""           # scene to derive it from when `scene` is missing
@@ -101,10 +103,12 @@ class Family:
 FAMILIES = [
     Family("frog_sag", "scenes/frog_sag.toml", refinements=[(2, 2, 8)]),
     Family("frog_quick_release", "scenes/frog_quick_release.toml", duration=0.6, quick_release=True),
-    Family("frog_refined", "scenes/frog_sag_refined.toml", duration=2.0, solvers=("bdf-reduced", "bdf-klu"),
+    Family("frog_refined", "scenes/frog_sag_refined.toml", duration=2.0, quick_duration=0.5,
+           solvers=("bdf-reduced", "bdf-klu"),
            fallback="scenes/frog_sag.toml", fallback_divisions=(4, 4, 16)),
-    Family("human_gastrocnemius", "scenes/human_gastrocnemius.toml", solvers=("bdf-reduced", "bdf-klu")),
-    Family("biceps", "scenes/biceps_flexion.toml", solvers=("bdf-reduced", "bdf-klu")),
+    Family("human_gastrocnemius", "scenes/human_gastrocnemius.toml", quick_duration=0.5,
+           solvers=("bdf-reduced", "bdf-klu")),
+    Family("biceps", "scenes/biceps_flexion.toml", quick_duration=0.5, solvers=("bdf-reduced", "bdf-klu")),
 ]
 
 SOLVERS = {
@@ -112,6 +116,9 @@ SOLVERS = {
     "bdf-klu": {"method": '"bdf"', "linear_solver": '"klu"'},
     "adams": {"method": '"adams"'},
 }
+# steps allowed between two outputs: Adams on a stiff scene then fails at
+# once (CV_TOO_MUCH_WORK, recorded as "failed") instead of running to the timeout
+MAX_STEPS = {"bdf-reduced": "1000000", "bdf-klu": "1000000", "adams": "20000"}
 
 
 # ---------------------------------------------------------------------------
@@ -194,10 +201,25 @@ def variant_scene(source, settings, divisions=None, quick_release=False):
 # running myofem
 # ---------------------------------------------------------------------------
 
+def timed_run(cmd, timeout, cwd=None):
+    """(CompletedProcess or None on timeout, wall s, CPU s of the child: user + system)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    try:
+        res = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, time.perf_counter() - start, math.nan
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return res, wall, cpu
+
+
 @dataclass
 class Run:
     status: str            # ok, failed (exit 1), timeout
     walls: list
+    cpus: list = field(default_factory=list)
     steps: int = -1
     times: np.ndarray = None
     force: np.ndarray = None
@@ -215,20 +237,18 @@ def run_simulate(myofem, scene_path, workdir, repeats, timeout, want_nodal=True)
         cmd = [myofem, "simulate", str(scene_path), "--csv", str(csv_path), "--stats"]
         if nodal:
             cmd += ["--displacements", str(nodal_path)]
-        start = time.perf_counter()
-        try:
-            res = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-        except subprocess.TimeoutExpired:
+        res, wall, cpu = timed_run(cmd, timeout)
+        if res is None:
             result.status = "timeout"
-            result.message = f"killed after {timeout} s"
+            result.message = f"killed after {timeout:g} s"
             return result
-        wall = time.perf_counter() - start
         if res.returncode != 0:
             result.status = "failed"
             result.message = res.stderr.strip().splitlines()[-1] if res.stderr.strip() else f"exit {res.returncode}"
             return result
         if not nodal:
             walls.append(wall)
+            result.cpus.append(cpu)
         m = re.search(r"cvode: steps (\d+)", res.stderr)
         if m:
             result.steps = int(m.group(1))
@@ -279,8 +299,9 @@ def run_families(args, families, workdir):
         for divisions in meshes:
             mesh_label = "x".join(str(d) for d in (divisions or base_div)) if (divisions or base_div) else "file"
             common = {}
-            if family.duration > 0:
-                common["duration"] = repr(family.duration)
+            duration = family.quick_duration if (args.quick and family.quick_duration > 0) else family.duration
+            if duration > 0:
+                common["duration"] = repr(duration)
 
             def scene_for(settings, tag):
                 text = variant_scene(source, {**common, **settings}, divisions, family.quick_release)
@@ -300,16 +321,17 @@ def run_families(args, families, workdir):
                 for rtol in rtols:
                     atol = rtol * family.atol_scale
                     settings = {**SOLVERS[solver], "rtol": repr(rtol), "atol": repr(atol),
-                                "max_num_steps": "1000000"}
+                                "max_num_steps": MAX_STEPS[solver]}
                     run = run_simulate(args.myofem, scene_for(settings, f"{solver}_{rtol:g}"), workdir,
                                        args.repeats, args.timeout)
                     row = {"family": family.name, "mesh": mesh_label, "dofs": dofs, "solver": solver,
                            "rtol": rtol, "atol": atol, "status": run.status, "steps": run.steps,
-                           "wall_s": "", "disp_error": "", "force_error": "", "error": "",
+                           "wall_s": "", "cpu_s": "", "disp_error": "", "force_error": "", "error": "",
                            "note": run.message}
                     if run.status == "ok":
                         disp, force = trajectory_error(run, ref, f0)
-                        row.update(wall_s=statistics.median(run.walls), disp_error=disp, force_error=force,
+                        row.update(wall_s=statistics.median(run.walls), cpu_s=statistics.median(run.cpus),
+                                   disp_error=disp, force_error=force,
                                    error=max(disp, force))
                     rows.append(row)
                     print(format_family_row(row), flush=True)
@@ -321,11 +343,12 @@ def format_family_row(r):
         return (f"   {r['family']:<20} {r['mesh']:>7} {r['dofs']:>6} {r['solver']:<12} {r['rtol']:>7.0e}  "
                 f"{r['status']}: {r['note']}")
     return (f"   {r['family']:<20} {r['mesh']:>7} {r['dofs']:>6} {r['solver']:<12} {r['rtol']:>7.0e} "
-            f"{r['steps']:>7} {r['wall_s'] * 1000:>10.1f} {r['disp_error']:>10.2e} {r['force_error']:>10.2e}")
+            f"{r['steps']:>7} {r['wall_s'] * 1000:>10.1f} {r['cpu_s'] * 1000:>10.1f} {r['disp_error']:>10.2e} "
+            f"{r['force_error']:>10.2e}")
 
 
 FAMILY_HEADER = (f"   {'family':<20} {'mesh':>7} {'dofs':>6} {'solver':<12} {'rtol':>7} {'steps':>7} "
-                 f"{'wall_ms':>10} {'u_error':>10} {'F_error':>10}")
+                 f"{'wall_ms':>10} {'cpu_ms':>10} {'u_error':>10} {'F_error':>10}")
 
 
 # ---------------------------------------------------------------------------
@@ -416,21 +439,21 @@ def parse_dat_series(path, n_nodes):
 
 
 def run_ccx_case(ccx, workdir, mesh, mesh_file, dt, duration, alpha_hht, repeats, timeout):
+    """(median wall s, median CPU s, output times, u) of ccx at increment dt, or Nones on a timeout."""
     job = f"{mesh.name}_dt{dt:.3e}".replace(".", "p").replace("+", "").replace("-", "m")
     (Path(workdir) / f"{job}.inp").write_text(ccx_deck(mesh, mesh_file, dt, duration, alpha_hht))
-    walls = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        try:
-            res = subprocess.run([ccx, "-i", job], cwd=workdir, capture_output=True, text=True, timeout=timeout)
-        except subprocess.TimeoutExpired:
-            return None, None, None
-        walls.append(time.perf_counter() - start)
+    walls, cpus = [], []
+    for _ in range(max(repeats, 1)):
+        res, wall, cpu = timed_run([ccx, "-i", job], timeout, cwd=workdir)
+        if res is None:
+            return None, None, None, None
         if res.returncode != 0 or "*ERROR" in res.stdout:
             sys.stderr.write(res.stdout[-2000:])
             raise SystemExit(f"error: ccx failed on {job}.inp")
+        walls.append(wall)
+        cpus.append(cpu)
     times, u = parse_dat_series(Path(workdir) / f"{job}.dat", len(mesh.coords))
-    return statistics.median(walls), times, u
+    return statistics.median(walls), statistics.median(cpus), times, u
 
 
 def compare_at_times(times, u, ref_times, ref_u, scale):
@@ -458,15 +481,17 @@ def run_ccx_comparison(args, workdir):
     if not shutil.which(args.ccx):
         print(f"\n== ccx: {args.ccx} not found, skipped")
         return rows, ratio_rows
-    cases = [((2, 2, 8), 0.3, [1, 2, 4, 8, 16] if args.quick else [1, 2, 4, 8, 16, 32]),
-             ((4, 4, 16), 0.2 if args.quick else 0.3, [1, 2, 4] if args.quick else [1, 2, 4, 8])]
+    # (bricks, seconds of motion, ccx increments per output interval, extra finer ccx check)
+    cases = [((2, 2, 8), 0.3, [1, 2, 4, 8] if args.quick else [1, 2, 4, 8, 16], 16 if args.quick else 32),
+             ((4, 4, 16), 0.1, [1, 2, 4] if args.quick else [1, 2, 4, 8], 0)]
     rtols = [1e-3, 1e-4, 1e-5, 1e-6] if args.quick else [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
-    for n, duration, subdivisions in cases:
+    for n, duration, subdivisions, check in cases:
         mesh = box_mesh(n)
         mesh_file = f"{mesh.name}_mesh.inp"
         (Path(workdir) / mesh_file).write_text(ccx_reference.mesh_file_text(mesh))
         dofs = 3 * len(mesh.coords)
-        print(f"\n== ccx comparison: {mesh.name}, {dofs} DOF, {duration} s of motion")
+        print(f"\n== ccx comparison: {mesh.name}, {dofs} DOF, {duration} s of motion; "
+              "wall and CPU time: median of the runs")
 
         def myofem_run(rtol, repeats, nodal=True, timeout=args.timeout):
             path = Path(workdir) / f"{mesh.name}_myofem_{rtol:g}.toml"
@@ -477,43 +502,50 @@ def run_ccx_comparison(args, workdir):
         if ref.status != "ok":
             raise SystemExit(f"error: myofem reference failed: {ref.message}")
         scale = np.linalg.norm(ref.u, axis=2).max()
-        # the shared reference checked against ccx at its smallest increment
-        finest = CCX_INTERVAL / (2 * subdivisions[-1])
-        _, t_fine, u_fine = run_ccx_case(args.ccx, workdir, mesh, mesh_file, finest, duration, 0.0, 1, args.ref_timeout)
-        agreement = compare_at_times(t_fine, u_fine, ref.times, ref.u, scale)
-        print(f"   reference: myofem rtol {CCX_REFERENCE_RTOL:g}; max |u| = {scale:.5g} cm; "
-              f"ccx at dt = {finest:.3g} s (ALPHA=0) differs by {agreement:.2e} of max |u|")
+        print(f"   shared reference: myofem rtol {CCX_REFERENCE_RTOL:g}, {ref.steps} steps; max |u| = {scale:.5g} cm")
+        if check:
+            # the shared reference checked against ccx at a much smaller increment
+            dt = CCX_INTERVAL / check
+            _, _, t_fine, u_fine = run_ccx_case(args.ccx, workdir, mesh, mesh_file, dt, duration, 0.0, 1,
+                                                args.ref_timeout)
+            agreement = compare_at_times(t_fine, u_fine, ref.times, ref.u, scale)
+            print(f"   check: ccx at dt = {dt:.3g} s differs from it by {agreement:.2e} of max |u| "
+                  "(ccx's own error at that increment, and its 7-digit print)")
         points = {"ccx": [], "myofem": []}
         for k in subdivisions:
             dt = CCX_INTERVAL / k
-            wall, t, u = run_ccx_case(args.ccx, workdir, mesh, mesh_file, dt, duration, 0.0, args.repeats,
-                                      args.timeout)
+            wall, cpu, t, u = run_ccx_case(args.ccx, workdir, mesh, mesh_file, dt, duration, 0.0, args.repeats,
+                                           args.timeout)
             if wall is None:
-                print(f"   ccx dt {dt:.3e}: timeout")
+                print(f"   ccx     dt   {dt:9.3e}: timeout")
                 continue
             err = compare_at_times(t, u, ref.times, ref.u, scale)
             rows.append({"mesh": mesh.name, "dofs": dofs, "program": "ccx", "setting": f"dt={dt:.4g}",
-                         "wall_s": wall, "error": err, "agreement_of_references": agreement})
-            points["ccx"].append((err, wall))
-            print(f"   ccx     dt   {dt:9.3e} {wall * 1000:10.1f} ms  error {err:.2e}", flush=True)
+                         "increments": round(duration / dt), "wall_s": wall, "cpu_s": cpu, "error": err})
+            points["ccx"].append((err, wall, cpu))
+            print(f"   ccx     dt   {dt:9.3e} {round(duration / dt):>6} incr {wall * 1000:10.1f} ms wall "
+                  f"{cpu * 1000:10.1f} ms cpu  error {err:.2e}", flush=True)
         for rtol in rtols:
             run = myofem_run(rtol, args.repeats)
             if run.status != "ok":
                 print(f"   myofem rtol {rtol:g}: {run.status} {run.message}")
                 continue
             err, _ = trajectory_error(run, ref, 0.0)
-            wall = statistics.median(run.walls)
+            wall, cpu = statistics.median(run.walls), statistics.median(run.cpus)
             rows.append({"mesh": mesh.name, "dofs": dofs, "program": "myofem", "setting": f"rtol={rtol:g}",
-                         "wall_s": wall, "error": err, "agreement_of_references": agreement})
-            points["myofem"].append((err, wall))
-            print(f"   myofem  rtol {rtol:9.0e} {wall * 1000:10.1f} ms  error {err:.2e}  steps {run.steps}",
-                  flush=True)
-        for level in (1e-2, 1e-3, 1e-4, 1e-5):
-            w_ccx = interpolate_time(points["ccx"], level)
-            w_my = interpolate_time(points["myofem"], level)
-            ratio_rows.append({"mesh": mesh.name, "dofs": dofs, "error": level,
-                               "ccx_wall_s": w_ccx if w_ccx else "", "myofem_wall_s": w_my if w_my else "",
-                               "ratio": (w_ccx / w_my) if (w_ccx and w_my) else ""})
+                         "increments": run.steps, "wall_s": wall, "cpu_s": cpu, "error": err})
+            points["myofem"].append((err, wall, cpu))
+            print(f"   myofem  rtol {rtol:9.0e} {run.steps:>6} step {wall * 1000:10.1f} ms wall "
+                  f"{cpu * 1000:10.1f} ms cpu  error {err:.2e}", flush=True)
+        for level in (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 1e-5):
+            row = {"mesh": mesh.name, "dofs": dofs, "error": level}
+            for kind, column in (("wall", 1), ("cpu", 2)):
+                w_ccx = interpolate_time([(p[0], p[column]) for p in points["ccx"]], level)
+                w_my = interpolate_time([(p[0], p[column]) for p in points["myofem"]], level)
+                row[f"ccx_{kind}_s"] = w_ccx if w_ccx else ""
+                row[f"myofem_{kind}_s"] = w_my if w_my else ""
+                row[f"{kind}_ratio"] = (w_ccx / w_my) if (w_ccx and w_my) else ""
+            ratio_rows.append(row)
         plot_ccx(args, mesh, points)
     return rows, ratio_rows
 
@@ -568,7 +600,8 @@ def plot_ccx(args, mesh, points):
     for label, pts in points.items():
         pts = sorted(pts)
         if pts:
-            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=label)
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=f"{label} wall")
+            ax.loglog([p[0] for p in pts], [p[2] for p in pts], "x--", label=f"{label} CPU")
     ax.set_title(f"{mesh.name} ({3 * len(mesh.coords)} DOF): ccx *DYNAMIC vs myofem")
     ax.set_xlabel("error (max |u - u_ref| / max |u_ref|)")
     ax.set_ylabel("wall time, s (median)")
@@ -607,14 +640,16 @@ def main():
             write_csv(Path(args.out) / "ccx_comparison.csv", ccx_rows)
             write_csv(Path(args.out) / "ccx_equal_error.csv", ratio_rows)
             if ratio_rows:
-                print("\n   wall time at equal error (log-log interpolation), ccx / myofem")
-                print(f"   {'mesh':<12} {'dofs':>6} {'error':>8} {'ccx_ms':>10} {'myofem_ms':>10} {'ratio':>8}")
+                print("\n   time at equal error (log-log interpolation), ccx / myofem")
+                print(f"   {'mesh':<12} {'dofs':>6} {'error':>8} {'ccx_wall':>10} {'my_wall':>10} {'ratio':>7} "
+                      f"{'ccx_cpu':>10} {'my_cpu':>10} {'ratio':>7}")
                 for r in ratio_rows:
-                    if r["ratio"] == "":
+                    if r["wall_ratio"] == "":
                         print(f"   {r['mesh']:<12} {r['dofs']:>6} {r['error']:>8.0e}   (outside a measured range)")
                     else:
-                        print(f"   {r['mesh']:<12} {r['dofs']:>6} {r['error']:>8.0e} {r['ccx_wall_s'] * 1000:>10.1f} "
-                              f"{r['myofem_wall_s'] * 1000:>10.1f} {r['ratio']:>8.1f}")
+                        print(f"   {r['mesh']:<12} {r['dofs']:>6} {r['error']:>8.0e} {r['ccx_wall_s']:>9.3f}s "
+                              f"{r['myofem_wall_s']:>9.3f}s {r['wall_ratio']:>7.1f} {r['ccx_cpu_s']:>9.3f}s "
+                              f"{r['myofem_cpu_s']:>9.3f}s {r['cpu_ratio']:>7.1f}")
 
 
 if __name__ == "__main__":

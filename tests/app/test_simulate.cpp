@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -102,4 +104,46 @@ TEST(Simulate, ReducedSolverMatchesCvodesDenseSolver) {
   // both at rtol 1e-6: agreement to well within the integration error of the release
   EXPECT_LT(force_error, 2e-3 * f0);
   EXPECT_LT(displacement_error, 1e-3);
+}
+
+// --displacements: every node's displacement at the rows of --csv; the mean over
+// a node set equals --nset's columns, the bone-end corners (held by stiff
+// tendons) move least, and the scene's KLU solver gives the same nodal trajectory
+TEST(Simulate, DisplacementsWriteEveryNodePerRow) {
+  std::vector<std::vector<double>> nodal[2];
+  std::vector<std::vector<double>> means;
+  const char* solvers[2] = {"reduced", "klu"};
+  for (int i = 0; i < 2; ++i) {
+    const std::string scene = write(std::string("nodal_") + solvers[i] + ".toml",
+                                    frog_scene(std::string("linear_solver = \"") + solvers[i] + "\"", "0.35"));
+    const std::string csv = ::testing::TempDir() + "/nodal_" + solvers[i] + ".csv";
+    const std::string all = ::testing::TempDir() + "/nodal_" + solvers[i] + "_u.csv";
+    const auto r = run_myofem("simulate '" + scene + "' --csv '" + csv + "' --nset ALL --displacements '" + all + "'",
+                              ::testing::TempDir());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::string header;
+    nodal[i] = myofem::testing::read_numeric_csv(all, header);
+    EXPECT_EQ(header.rfind("time_s,ux_1,uy_1,uz_1,ux_2,", 0), 0u) << header.substr(0, 80);
+    EXPECT_EQ(std::count(header.begin(), header.end(), ','), 3 * 56);  // the frog mesh: 56 nodes
+    if (i == 0) means = myofem::testing::read_numeric_csv(csv, header);
+  }
+  ASSERT_EQ(nodal[0].size(), means.size());
+  ASSERT_EQ(nodal[0].size(), 351u);
+  double largest = 0.0, klu_difference = 0.0;
+  for (std::size_t k = 0; k < means.size(); ++k) {
+    ASSERT_EQ(nodal[0][k].size(), 1u + 3 * 56);
+    EXPECT_EQ(nodal[0][k][0], means[k][0]);
+    for (int d = 0; d < 3; ++d) {
+      double mean = 0.0;
+      for (int n = 0; n < 56; ++n) mean += nodal[0][k][1 + 3 * n + d] / 56.0;
+      EXPECT_NEAR(mean, means[k][3 + d], 1e-9 + 1e-9 * std::abs(mean));
+    }
+    for (std::size_t j = 1; j < nodal[0][k].size(); ++j) {
+      largest = std::max(largest, std::abs(nodal[0][k][j]));
+      klu_difference = std::max(klu_difference, std::abs(nodal[0][k][j] - nodal[1][k][j]));
+    }
+  }
+  EXPECT_GT(largest, 1e-3);  // the clamp end moved
+  std::printf("largest nodal displacement %.4g cm; reduced vs klu: %.3g cm\n", largest, klu_difference);
+  EXPECT_LT(klu_difference, 1e-4 * largest);  // both at rtol 1e-6
 }
