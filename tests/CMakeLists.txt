@@ -74,4 +74,4 @@ target_link_libraries(test_stress PRIVATE GTest::gtest_main myofem::warnings)
 target_compile_definitions(test_stress PRIVATE
   MYOFEM_EXECUTABLE="$<TARGET_FILE:myofem>" MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_stress myofem)
-gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS stress)
+gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS stress)

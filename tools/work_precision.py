@@ -24,13 +24,18 @@ What it measures
    bricks held at z = 0, gravity switched on at t = 0 along -y, Rayleigh
    damping C = alpha M + beta K (ccx: *DAMPING, ALPHA=, BETA= under *MATERIAL,
    which ccx's implicit direct integration applies as alpha M + beta K), on a
-   2x2x8 mesh (783 DOF) and a 4x4x16 mesh (4,515 DOF).  ccx runs a ladder of
-   increments, myofem a ladder of tolerances; both are measured against one
-   shared reference, myofem at rtol 1e-11, which the tool checks against ccx at
-   its smallest increment (the difference is printed).  ccx prints nodal
-   displacements with 7 significant digits (*NODE PRINT), so its errors below
-   ~1e-6 are not resolved.  The wall-time ratio ccx / myofem at equal error is
-   interpolated in log-log between the measured points of each curve.
+   2x2x8 mesh (783 DOF, 0.3 s of motion) and a 4x4x16 mesh (4,515 DOF, 0.1 s).
+   ccx runs a ladder of fixed increments (ALPHA=0: trapezoidal Newmark, no
+   numerical damping; ccx does two Newton iterations per increment even on
+   this linear problem), myofem a ladder of tolerances; both are measured
+   against one shared reference, myofem at rtol 1e-10, which the tool checks
+   on the 783-DOF bar against ccx at an increment 2x below its ladder (the
+   difference printed is ccx's own error there: it falls as dt^2 towards the
+   reference).  ccx prints nodal displacements with 7 significant digits
+   (*NODE PRINT), so errors below ~1e-6 are not resolved for ccx.  The time
+   ratio ccx / myofem at equal error is interpolated in log-log between the
+   measured points of each curve, for wall and for CPU time (user + system of
+   the child process: the fairer figure on a loaded machine).
 
 Every wall time is the median of --repeats runs of the real command (process
 start, scene loading, CSV writing included), single-threaded
@@ -79,7 +84,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 import ccx_reference  # noqa: E402  (C3D20 box meshes, deck helpers, .dat parser)
 
 REFERENCE_RTOL = 1e-10
-CCX_REFERENCE_RTOL = 1e-11
+CCX_REFERENCE_RTOL = 1e-10
 
 
 # ---------------------------------------------------------------------------
@@ -171,11 +176,13 @@ def variant_scene(source, settings, divisions=None, quick_release=False):
     parsed = tomllib.loads(text)
     sections = [s for s in split_sections(text)
                 if s[0] not in ("[[surface]]", "[camera]", "[[light]]", "[render]")]
+    # any relative `file = "..."` (mesh, props) relative to the source scene
+    for _, lines in sections:
+        for i, line in enumerate(lines):
+            m = re.match(r'^(\s*\w*file\s*=\s*)"([^"]+)"(.*)$', line)
+            if m and not os.path.isabs(m.group(2)):
+                lines[i] = f'{m.group(1)}"{(Path(source).parent / m.group(2)).resolve()}"{m.group(3)}'
     mesh = section(sections, "[mesh]")
-    for i, line in enumerate(mesh):
-        m = re.match(r'^(\s*file\s*=\s*)"([^"]+)"(.*)$', line)
-        if m and not os.path.isabs(m.group(2)):
-            mesh[i] = f'{m.group(1)}"{(Path(source).parent / m.group(2)).resolve()}"{m.group(3)}'
     if divisions is not None:
         set_key(mesh, "divisions", "[" + ", ".join(str(d) for d in divisions) + "]")
     simulation = section(sections, "[simulation]")
@@ -309,11 +316,17 @@ def run_families(args, families, workdir):
                 path.write_text(text)
                 return path
 
-            ref_settings = {**SOLVERS["bdf-reduced"], "rtol": repr(REFERENCE_RTOL),
-                            "atol": repr(REFERENCE_RTOL * family.atol_scale), "max_num_steps": "10000000"}
-            ref = run_simulate(args.myofem, scene_for(ref_settings, "ref"), workdir, 0, args.ref_timeout)
+            # the reference: rtol 1e-10, or 1e-9 where CVODE cannot reach 1e-10 (said so)
+            for ref_rtol in (REFERENCE_RTOL, 10 * REFERENCE_RTOL):
+                ref_settings = {**SOLVERS["bdf-reduced"], "rtol": repr(ref_rtol),
+                                "atol": repr(ref_rtol * family.atol_scale), "max_num_steps": "10000000"}
+                ref = run_simulate(args.myofem, scene_for(ref_settings, "ref"), workdir, 0, args.ref_timeout)
+                print(f"   reference {mesh_label} at rtol {ref_rtol:g}: {ref.status} {ref.message} "
+                      f"({ref.steps} steps)", flush=True)
+                if ref.status == "ok":
+                    break
             if ref.status != "ok":
-                print(f"   reference {mesh_label}: {ref.status} {ref.message}; skipped")
+                print(f"   reference {mesh_label}: skipped")
                 continue
             dofs = ref.u.shape[1] * 3
             solvers = ["bdf-reduced"] if divisions is not None else list(family.solvers)
@@ -324,7 +337,8 @@ def run_families(args, families, workdir):
                                 "max_num_steps": MAX_STEPS[solver]}
                     run = run_simulate(args.myofem, scene_for(settings, f"{solver}_{rtol:g}"), workdir,
                                        args.repeats, args.timeout)
-                    row = {"family": family.name, "mesh": mesh_label, "dofs": dofs, "solver": solver,
+                    row = {"family": family.name, "mesh": mesh_label, "dofs": dofs, "reference_rtol": ref_rtol,
+                           "solver": solver,
                            "rtol": rtol, "atol": atol, "status": run.status, "steps": run.steps,
                            "wall_s": "", "cpu_s": "", "disp_error": "", "force_error": "", "error": "",
                            "note": run.message}
@@ -484,7 +498,10 @@ def run_ccx_comparison(args, workdir):
     # (bricks, seconds of motion, ccx increments per output interval, extra finer ccx check)
     cases = [((2, 2, 8), 0.3, [1, 2, 4, 8] if args.quick else [1, 2, 4, 8, 16], 16 if args.quick else 32),
              ((4, 4, 16), 0.1, [1, 2, 4] if args.quick else [1, 2, 4, 8], 0)]
-    rtols = [1e-3, 1e-4, 1e-5, 1e-6] if args.quick else [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
+    if args.ccx_meshes:
+        cases = [c for c in cases if "x".join(map(str, c[0])) in args.ccx_meshes.split(",")]
+    # myofem meets ccx's errors (1e-1 .. 1e-3 at these increments) at loose tolerances
+    rtols = [1e-1, 1e-2, 1e-3, 1e-5] if args.quick else [3e-1, 1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 1e-4, 1e-5, 1e-6]
     for n, duration, subdivisions, check in cases:
         mesh = box_mesh(n)
         mesh_file = f"{mesh.name}_mesh.inp"
@@ -622,6 +639,7 @@ def main():
     parser.add_argument("--timeout", type=float, default=120.0, help="s per run")
     parser.add_argument("--ref-timeout", type=float, default=900.0, help="s per reference run")
     parser.add_argument("--only", default="", help="comma-separated family names and/or 'ccx'")
+    parser.add_argument("--ccx-meshes", default="", help="comma-separated bar meshes for ccx: 2x2x8,4x4x16 (default both)")
     args = parser.parse_args()
     args.repeats = args.repeats or (1 if args.quick else 3)
     if not Path(args.myofem).exists():

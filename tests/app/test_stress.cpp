@@ -1,7 +1,8 @@
 // Numerical stability stress tests (ctest label "stress"): `myofem simulate`
 // through the real command over sweeps of Poisson's ratio, Young's modulus,
 // tendon stiffness, instantaneous activation steps, Vmax, mesh refinement,
-// tolerances, materials and methods, each under a wall-clock limit.
+// tolerances, materials and methods, each under a wall-clock and a CPU-time
+// limit (killed past either: a hang is a failure).
 //
 // Every run must either
 //   - exit 0 with finite CSVs (no NaN or inf in the force or in any node's
@@ -15,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -33,7 +35,10 @@ namespace {
 
 constexpr double kRestLength = 6.0;                       // cm, the frog muscle
 constexpr double kDisplacementBound = 3.0 * kRestLength;  // cm
-constexpr int kTimeLimitSeconds = 60;                     // per run; killed past it
+// per run: killed past either limit (wall: a blocked hang; CPU: a spinning one,
+// and robust to a loaded machine, where wall time runs 5-10x the CPU time)
+constexpr int kWallLimitSeconds = 240;
+constexpr int kCpuLimitSeconds = 60;
 
 struct StressCase {
   std::string name;
@@ -126,18 +131,26 @@ struct Outcome {
   int exit_code = -1;  // 128 + signal when killed; 124 when past the time limit
   std::string err;
   double wall_s = 0.0;
+  double cpu_s = 0.0;  // user + system of the child processes
   long steps = -1;
 };
 
 Outcome run_limited(const std::string& args, const std::string& stem) {
   const std::string err_file = stem + ".stderr";
-  // coreutils timeout: SIGKILL after the limit (exit 137), so a hang fails fast
-  const std::string command = "timeout -s KILL " + std::to_string(kTimeLimitSeconds) + " '" + MYOFEM_EXECUTABLE +
-                              "' " + args + " >/dev/null 2>'" + err_file + "' </dev/null";
+  // coreutils timeout: SIGKILL past the wall limit (exit 137); ulimit -t: SIGKILL
+  // past the CPU limit (exit 137 too)
+  const std::string command = "ulimit -t " + std::to_string(kCpuLimitSeconds) + "; timeout -s KILL " +
+                              std::to_string(kWallLimitSeconds) + " '" + MYOFEM_EXECUTABLE + "' " + args +
+                              " >/dev/null 2>'" + err_file + "' </dev/null";
+  rusage before{}, after{};
+  getrusage(RUSAGE_CHILDREN, &before);
   const auto start = std::chrono::steady_clock::now();
   const int status = std::system(command.c_str());
   Outcome o;
   o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  getrusage(RUSAGE_CHILDREN, &after);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
+  o.cpu_s = seconds(after.ru_utime) - seconds(before.ru_utime) + seconds(after.ru_stime) - seconds(before.ru_stime);
   o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   o.err = myofem::testing::read_text(err_file);
   std::remove(err_file.c_str());
@@ -168,7 +181,7 @@ bool all_finite(const std::string& path, std::vector<std::vector<double>>& rows)
 struct TableRow {
   std::string name, outcome;
   long steps;
-  double wall_s;
+  double wall_s, cpu_s;
 };
 std::vector<TableRow>& table() {
   static std::vector<TableRow> rows;
@@ -179,10 +192,10 @@ class Stress : public ::testing::TestWithParam<StressCase> {
  public:
   static void TearDownTestSuite() {
     if (table().size() < 2) return;
-    std::printf("\nstress table (%zu cases)\n%-28s %-60s %8s %8s\n", table().size(), "case", "outcome", "steps",
-                "wall_s");
+    std::printf("\nstress table (%zu cases)\n%-30s %-60s %7s %7s %7s\n", table().size(), "case", "outcome", "steps",
+                "wall_s", "cpu_s");
     for (const auto& r : table())
-      std::printf("%-28s %-60s %8ld %8.2f\n", r.name.c_str(), r.outcome.c_str(), r.steps, r.wall_s);
+      std::printf("%-30s %-60s %7ld %7.2f %7.2f\n", r.name.c_str(), r.outcome.c_str(), r.steps, r.wall_s, r.cpu_s);
   }
 };
 
@@ -205,11 +218,12 @@ TEST_P(Stress, CompletesBoundedOrFailsCleanly) {
   } else {
     outcome = "BAD: exit " + std::to_string(o.exit_code);
   }
-  table().push_back({c.name, outcome, o.steps, o.wall_s});
-  std::printf("stress | %s | %s | %ld | %.2f s\n", c.name.c_str(), outcome.c_str(), o.steps, o.wall_s);
+  table().push_back({c.name, outcome, o.steps, o.wall_s, o.cpu_s});
+  std::printf("stress | %s | %s | %ld steps | %.2f s wall | %.2f s cpu\n", c.name.c_str(), outcome.c_str(), o.steps,
+              o.wall_s, o.cpu_s);
 
   ASSERT_TRUE(o.exit_code == 0 || o.exit_code == 1)
-      << "exit " << o.exit_code << (o.exit_code == 137 ? " (killed: past the time limit)" : "") << "\n"
+      << "exit " << o.exit_code << (o.exit_code == 137 ? " (killed: past the wall or CPU time limit)" : "") << "\n"
       << o.err;
   std::vector<std::vector<double>> force_rows, nodal_rows;
   EXPECT_TRUE(all_finite(csv, force_rows)) << "a non-finite value in " << csv;
