@@ -37,7 +37,8 @@ What it measures
    measured points of each curve, for wall and for CPU time (user + system of
    the child process: the fairer figure on a loaded machine).
 
-Every wall time is the median of --repeats runs of the real command (process
+Every wall and CPU time is the median of --repeats runs (one only when the
+first takes over 20 s of CPU) of the real command (process
 start, scene loading, CSV writing included), single-threaded
 (OMP_NUM_THREADS=1 etc. for both programs), without the nodal CSV, which is
 written by one extra run used only for the errors.
@@ -84,6 +85,9 @@ sys.path.insert(0, str(ROOT / "tools"))
 import ccx_reference  # noqa: E402  (C3D20 box meshes, deck helpers, .dat parser)
 
 REFERENCE_RTOL = 1e-10
+# a timed run longer than this (CPU s) is not repeated: its noise is small
+LONG_RUN_CPU_S = 20.0
+WALL_PER_CPU_LIMIT = 20.0
 CCX_REFERENCE_RTOL = 1e-10
 
 
@@ -108,7 +112,7 @@ class Family:
 FAMILIES = [
     Family("frog_sag", "scenes/frog_sag.toml", refinements=[(2, 2, 8)]),
     Family("frog_quick_release", "scenes/frog_quick_release.toml", duration=0.6, quick_release=True),
-    Family("frog_refined", "scenes/frog_sag_refined.toml", duration=2.0, quick_duration=0.5,
+    Family("frog_refined", "scenes/frog_sag_refined.toml", duration=2.0, quick_duration=0.2,
            solvers=("bdf-reduced", "bdf-klu"),
            fallback="scenes/frog_sag.toml", fallback_divisions=(4, 4, 16)),
     Family("human_gastrocnemius", "scenes/human_gastrocnemius.toml", quick_duration=0.5,
@@ -209,12 +213,20 @@ def variant_scene(source, settings, divisions=None, quick_release=False):
 # ---------------------------------------------------------------------------
 
 def timed_run(cmd, timeout, cwd=None):
-    """(CompletedProcess or None on timeout, wall s, CPU s of the child: user + system)."""
+    """(CompletedProcess or None past the limit, wall s, CPU s of the child: user + system).
+    `timeout` is a CPU-time limit (RLIMIT_CPU: on a loaded machine wall time runs
+    many times the CPU time), with a wall-clock limit of WALL_PER_CPU_LIMIT times it."""
+    def limit_cpu():
+        seconds = max(1, int(math.ceil(timeout)))
+        resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 5))
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     try:
-        res = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+        res = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=WALL_PER_CPU_LIMIT * timeout,
+                             preexec_fn=limit_cpu)
     except subprocess.TimeoutExpired:
+        return None, time.perf_counter() - start, math.nan
+    if res.returncode < 0 or res.returncode == 137:  # SIGXCPU / SIGKILL from the CPU limit
         return None, time.perf_counter() - start, math.nan
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -241,13 +253,15 @@ def run_simulate(myofem, scene_path, workdir, repeats, timeout, want_nodal=True)
     result = Run("ok", walls)
     for k in range(repeats + (1 if want_nodal else 0)):
         nodal = want_nodal and k == 0
+        if result.cpus and result.cpus[0] > LONG_RUN_CPU_S:
+            break
         cmd = [myofem, "simulate", str(scene_path), "--csv", str(csv_path), "--stats"]
         if nodal:
             cmd += ["--displacements", str(nodal_path)]
         res, wall, cpu = timed_run(cmd, timeout)
         if res is None:
             result.status = "timeout"
-            result.message = f"killed after {timeout:g} s"
+            result.message = f"killed after {timeout:g} s of CPU"
             return result
         if res.returncode != 0:
             result.status = "failed"
@@ -335,8 +349,10 @@ def run_families(args, families, workdir):
                     atol = rtol * family.atol_scale
                     settings = {**SOLVERS[solver], "rtol": repr(rtol), "atol": repr(atol),
                                 "max_num_steps": MAX_STEPS[solver]}
+                    # Adams on a stiff scene crawls: a short limit, recorded as "timeout"
+                    timeout = min(args.timeout, 20.0) if solver == "adams" else args.timeout
                     run = run_simulate(args.myofem, scene_for(settings, f"{solver}_{rtol:g}"), workdir,
-                                       args.repeats, args.timeout)
+                                       args.repeats, timeout)
                     row = {"family": family.name, "mesh": mesh_label, "dofs": dofs, "reference_rtol": ref_rtol,
                            "solver": solver,
                            "rtol": rtol, "atol": atol, "status": run.status, "steps": run.steps,
@@ -458,6 +474,8 @@ def run_ccx_case(ccx, workdir, mesh, mesh_file, dt, duration, alpha_hht, repeats
     (Path(workdir) / f"{job}.inp").write_text(ccx_deck(mesh, mesh_file, dt, duration, alpha_hht))
     walls, cpus = [], []
     for _ in range(max(repeats, 1)):
+        if walls and cpus[0] > LONG_RUN_CPU_S:
+            break
         res, wall, cpu = timed_run([ccx, "-i", job], timeout, cwd=workdir)
         if res is None:
             return None, None, None, None
@@ -497,11 +515,11 @@ def run_ccx_comparison(args, workdir):
         return rows, ratio_rows
     # (bricks, seconds of motion, ccx increments per output interval, extra finer ccx check)
     cases = [((2, 2, 8), 0.3, [1, 2, 4, 8] if args.quick else [1, 2, 4, 8, 16], 16 if args.quick else 32),
-             ((4, 4, 16), 0.1, [1, 2, 4] if args.quick else [1, 2, 4, 8], 0)]
+             ((4, 4, 16), 0.1, [1, 2, 4, 8] if args.quick else [1, 2, 4, 8, 16], 0)]
     if args.ccx_meshes:
         cases = [c for c in cases if "x".join(map(str, c[0])) in args.ccx_meshes.split(",")]
     # myofem meets ccx's errors (1e-1 .. 1e-3 at these increments) at loose tolerances
-    rtols = [1e-1, 1e-2, 1e-3, 1e-5] if args.quick else [3e-1, 1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 1e-4, 1e-5, 1e-6]
+    rtols = [3e-1, 1e-1, 1e-2, 1e-3, 1e-5] if args.quick else [3e-1, 1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 1e-4, 1e-5, 1e-6]
     for n, duration, subdivisions, check in cases:
         mesh = box_mesh(n)
         mesh_file = f"{mesh.name}_mesh.inp"
@@ -593,13 +611,13 @@ def plot_families(args, rows):
         curves = {}
         for r in rows:
             if r["family"] == name and r["status"] == "ok":
-                curves.setdefault(f"{r['solver']} {r['mesh']} ({r['dofs']} DOF)", []).append((r["error"], r["wall_s"]))
+                curves.setdefault(f"{r['solver']} {r['mesh']} ({r['dofs']} DOF)", []).append((r["error"], r["cpu_s"]))
         for label, pts in curves.items():
             pts.sort()
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=label)
         ax.set_title(name)
         ax.set_xlabel("error (max of |u - u_ref| / max |u_ref|, |F - F_ref| / F0)")
-        ax.set_ylabel("wall time, s (median)")
+        ax.set_ylabel("CPU time, s (median)")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
@@ -621,7 +639,7 @@ def plot_ccx(args, mesh, points):
             ax.loglog([p[0] for p in pts], [p[2] for p in pts], "x--", label=f"{label} CPU")
     ax.set_title(f"{mesh.name} ({3 * len(mesh.coords)} DOF): ccx *DYNAMIC vs myofem")
     ax.set_xlabel("error (max |u - u_ref| / max |u_ref|)")
-    ax.set_ylabel("wall time, s (median)")
+    ax.set_ylabel("time, s (median): wall o-, CPU x--")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     fig.tight_layout()
@@ -636,8 +654,9 @@ def main():
     parser.add_argument("--out", default=str(ROOT / "out/work_precision"))
     parser.add_argument("--quick", action="store_true", help="fewer tolerances and increments, 1 repeat")
     parser.add_argument("--repeats", type=int, default=0, help="runs per wall time (default 3, --quick 1)")
-    parser.add_argument("--timeout", type=float, default=120.0, help="s per run")
-    parser.add_argument("--ref-timeout", type=float, default=900.0, help="s per reference run")
+    parser.add_argument("--timeout", type=float, default=120.0,
+                        help="CPU s per run (wall limit: 20x that); Adams runs get 20 s at most")
+    parser.add_argument("--ref-timeout", type=float, default=600.0, help="CPU s per reference run")
     parser.add_argument("--only", default="", help="comma-separated family names and/or 'ccx'")
     parser.add_argument("--ccx-meshes", default="", help="comma-separated bar meshes for ccx: 2x2x8,4x4x16 (default both)")
     args = parser.parse_args()
