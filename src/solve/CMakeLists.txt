@@ -9,11 +9,12 @@ add_library(myofem_solve STATIC
   sparse_cholesky.cpp
   tension_length.cpp
   trajectory.cpp
+  trajectory_sample.cpp
   sundials_handles.cpp
 )
 add_library(myofem::solve ALIAS myofem_solve)
 target_link_libraries(myofem_solve
-  PUBLIC myofem::fem myofem::muscle myofem::util Eigen3::Eigen
+  PUBLIC myofem::fem myofem::muscle myofem::contact myofem::util Eigen3::Eigen
   PRIVATE Cholmod::Cholmod Spectra::Spectra myofem::warnings
     SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
     SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
