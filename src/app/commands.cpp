@@ -294,28 +294,27 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
 
 namespace {
 
-/// Rows time_s,node,ux,uy,uz of every node (ids of the mesh file), cm.
-void write_node_rows(double time, const fem::Mesh& mesh, const Eigen::VectorXd& full, std::ostream& out) {
-  const std::string t = format_number(time);
-  for (int n = 0; n < mesh.num_nodes(); ++n)
-    out << t << ',' << mesh.node_ids[n] << ',' << format_number(full[3 * n]) << ',' << format_number(full[3 * n + 1])
-        << ',' << format_number(full[3 * n + 2]) << '\n';
-}
-
 void write_csv(const scene::Scene& scene, const scene::Model& model, const scene::Dynamics& dynamics,
-               const std::vector<int>& set_nodes, const std::string& csv_path, const std::string& nodes_csv_path,
+               const std::vector<int>& set_nodes, const std::string& csv_path, const std::string& displacements_path,
                bool print_stats, std::ostream& log) {
   const solve::MuscleSystem& system = dynamics.muscle();
   std::ostringstream rows;
   rows << "time_s,force_dyn,activation" << (dynamics.has_joint() ? ",elbow_angle_deg" : "")
        << (set_nodes.empty() ? "" : ",ux,uy,uz") << (model.contact ? ",penetration_cm" : "") << "\n";
-  // --nodes-csv: every node at every output time (long format, for measures a mean cannot give)
-  std::ostringstream node_rows;
-  node_rows << "time_s,node,ux,uy,uz\n";
+  // every node's displacement per output row (--displacements)
+  std::ostringstream nodal_rows;
+  if (!displacements_path.empty()) {
+    nodal_rows << "time_s";
+    for (int n = 0; n < scene.mesh.num_nodes(); ++n) {
+      const std::string id = std::to_string(scene.mesh.node_ids[n]);
+      nodal_rows << ",ux_" << id << ",uy_" << id << ",uz_" << id;
+    }
+    nodal_rows << '\n';
+  }
   auto write = [&] {
-    write_file_atomically(csv_path, [&](std::ostream& csv) { csv << rows.str(); });
-    if (!nodes_csv_path.empty())
-      write_file_atomically(nodes_csv_path, [&](std::ostream& csv) { csv << node_rows.str(); });
+    if (!csv_path.empty()) write_file_atomically(csv_path, [&](std::ostream& csv) { csv << rows.str(); });
+    if (!displacements_path.empty())
+      write_file_atomically(displacements_path, [&](std::ostream& csv) { csv << nodal_rows.str(); });
   };
   try {
     const auto stats = dynamics.integrate(
@@ -325,6 +324,12 @@ void write_csv(const scene::Scene& scene, const scene::Model& model, const scene
           const double force = model.measured_tendon >= 0 ? system.muscle_force(model.measured_tendon, t, u) : 0.0;
           rows << format_number(t) << ',' << format_number(force) << ',' << format_number(system.activation()(t));
           if (dynamics.has_joint()) rows << ',' << format_number(degrees(dynamics.joint_angle(state)));
+          if (!displacements_path.empty()) {
+            const Eigen::VectorXd full = body_displacement(system, u);
+            nodal_rows << format_number(t);
+            for (Eigen::Index i = 0; i < full.size(); ++i) nodal_rows << ',' << format_number(full[i]);
+            nodal_rows << '\n';
+          }
           if (!set_nodes.empty()) {
             const Eigen::VectorXd full = body_displacement(system, u);
             Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -334,7 +339,6 @@ void write_csv(const scene::Scene& scene, const scene::Model& model, const scene
           }
           if (model.contact) rows << ',' << format_number(deepest_penetration(*model.contact, system.positions(u)));
           rows << '\n';
-          if (!nodes_csv_path.empty()) write_node_rows(t, scene.mesh, body_displacement(system, u), node_rows);
         });
     if (print_stats) print_integrator_stats(stats, log);
   } catch (const SolverError&) {
@@ -348,7 +352,7 @@ void write_csv(const scene::Scene& scene, const scene::Model& model, const scene
 
 void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
                   const std::string& cache_path, bool print_stats, std::ostream& log,
-                  const std::string& nodes_csv_path) {
+                  const std::string& displacements_path) {
   const scene::Scene scene = scene::load_scene(scene_path);
   std::vector<int> set_nodes;
   if (!nset.empty()) {
@@ -358,8 +362,8 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
   }
   const scene::Model model = scene::build_model(scene, scene.simulation.duration);
   const scene::Dynamics dynamics(model);
-  if (!nodes_csv_path.empty() && csv_path.empty()) throw InputError(scene_path, 0, "--nodes-csv needs --csv");
-  if (!csv_path.empty()) write_csv(scene, model, dynamics, set_nodes, csv_path, nodes_csv_path, print_stats, log);
+  if (!csv_path.empty() || !displacements_path.empty())
+    write_csv(scene, model, dynamics, set_nodes, csv_path, displacements_path, print_stats, log);
   if (!cache_path.empty()) write_cache(scene, model, cache_path, print_stats, log);
 }
 

@@ -25,15 +25,18 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
 
 /// Dynamics without rendering: CSV time_s, force_dyn, activation [, ux, uy, uz
 /// (mean over node set `nset`, cm)], one row per [simulation] output_interval.
+/// With `displacements_path`, a second CSV with every node's displacement at
+/// the same times: time_s, then ux_<id>, uy_<id>, uz_<id> for each mesh node
+/// in mesh order (ids of the input mesh; fixed nodes are zero), cm.
 /// On a failure the rows so far are written, then the SolverError is rethrown.
 /// With `cache_path`, also simulates the render clip's frames (1/fps apart)
 /// and writes them as a trajectory cache (io/trajectory_cache.hpp), whole or
 /// not at all. Either path may be empty (not both: the CLI requires one).
-/// With `nodes_csv_path`, also every node's displacement at each CSV row's
-/// time (time_s, node, ux, uy, uz).
+/// With `displacements_path`, also every node's displacement at each output
+/// row: time_s, ux_<id>, uy_<id>, uz_<id>, ... (cm).
 void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
                   const std::string& cache_path, bool print_stats, std::ostream& log,
-                  const std::string& nodes_csv_path = "");
+                  const std::string& displacements_path = "");
 
 /// Quick-release experiment: CSV time_s, force_dyn, length_norm; a second CSV
 /// <csv>_no_force_velocity.csv with f_V switched off; both in one plot.

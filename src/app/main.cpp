@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   bool print_stats = false;
   quick_release->add_flag("--stats", print_stats, "print CVODE's counters");
 
-  std::string nset, cache_path, nodes_csv_path;
+  std::string nset, cache_path;
   auto* simulate = app.add_subcommand("simulate", "dynamics without rendering, as CSV and/or a trajectory cache");
   simulate->add_option("scene", scene_path, "scene file (.toml)")->required();
   auto* simulate_csv = simulate->add_option("--csv", csv_path, "output CSV: time_s,force_dyn,activation[,ux,uy,uz]");
@@ -62,7 +62,9 @@ int main(int argc, char** argv) {
       throw CLI::ValidationError("simulate: needs --csv F or --cache F (or both)");
   });
   simulate->add_option("--nset", nset, "node set whose mean displacement is written");
-  simulate->add_option("--nodes-csv", nodes_csv_path, "also every node's displacement: time_s,node,ux,uy,uz");
+  std::string displacements_path;
+  simulate->add_option("--displacements", displacements_path,
+                       "also write every node's displacement per row: time_s,ux_<id>,uy_<id>,uz_<id>,... (cm)");
   simulate->add_flag("--stats", print_stats, "print CVODE's counters");
 
   myofem::app::RenderRequest render_request;
@@ -119,7 +121,8 @@ int main(int argc, char** argv) {
     if (*modes) myofem::app::run_modes(scene_path, mode_count, csv_path, std::cout);
     if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr);
     if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr);
-    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, cache_path, print_stats, std::cerr, nodes_csv_path);
+    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, cache_path, print_stats, std::cerr,
+                                             displacements_path);
     if (*render) myofem::app::run_render(render_request, std::cerr);
     if (*exporter) myofem::app::run_export(export_request, std::cerr);
   } catch (const myofem::InputError& e) {

@@ -1,6 +1,7 @@
 add_library(myofem_solve STATIC
   cvode_integrator.cpp
   jointed_muscle_system.cpp
+  first_order_newton_matrix.cpp
   linear_static.cpp
   modal_analysis.cpp
   muscle_system.cpp
@@ -18,4 +19,5 @@ target_link_libraries(myofem_solve
   PUBLIC myofem::fem myofem::muscle myofem::rigid myofem::contact myofem::util Eigen3::Eigen
   PRIVATE Cholmod::Cholmod Spectra::Spectra myofem::warnings
     SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+    SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
     SUNDIALS::sunnonlinsolfixedpoint)

@@ -1,5 +1,5 @@
 // The paper's Fig. 16 (section 5.3) on scenes/human_gastrocnemius.toml,
-// measured through the real command (`simulate --nset BELLY --nodes-csv`):
+// measured through the real command (`simulate --nset BELLY --displacements`):
 //  - relaxed (t < 1.5 s) the belly sags along gravity, onto the soleus;
 //  - activated it pulls taut: the sag across the leg axis (the line of action)
 //    mostly goes, and the Achilles tendon carries what the lumped Zajac model
@@ -20,6 +20,8 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <sstream>
+#include <vector>
 
 #include "muscle/zajac_curves.hpp"
 #include "run_command.hpp"
@@ -77,13 +79,31 @@ struct GastroRun {
   double wall_s = 0.0;
 };
 
+/// Reads `simulate --displacements`: time_s, then ux_<id>, uy_<id>, uz_<id> per node.
+std::map<double, std::map<long, Vec3>> read_displacements(const std::string& path) {
+  std::string header;
+  const auto rows = read_numeric_csv(path, header);
+  std::vector<long> ids;
+  std::stringstream columns(header);
+  for (std::string column; std::getline(columns, column, ',');)
+    if (column.rfind("ux_", 0) == 0) ids.push_back(std::stol(column.substr(3)));
+  EXPECT_EQ(header.rfind("time_s,ux_", 0), 0u) << header;
+  std::map<double, std::map<long, Vec3>> out;
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.size(), 1 + 3 * ids.size());
+    for (std::size_t k = 0; k < ids.size() && 3 + 3 * k < row.size(); ++k)
+      out[row[0]][ids[k]] = {row[1 + 3 * k], row[2 + 3 * k], row[3 + 3 * k]};
+  }
+  return out;
+}
+
 GastroRun simulated() {
   return [] {
     GastroRun r;
     const std::string csv = ::testing::TempDir() + "/human_gastrocnemius.csv";
     const std::string nodes_csv = ::testing::TempDir() + "/human_gastrocnemius_nodes.csv";
     const auto start = std::chrono::steady_clock::now();
-    const auto result = run_myofem("simulate '" + scene_path + "' --csv '" + csv + "' --nset BELLY --nodes-csv '" +
+    const auto result = run_myofem("simulate '" + scene_path + "' --csv '" + csv + "' --nset BELLY --displacements '" +
                                        nodes_csv + "'",
                                    ::testing::TempDir());
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -91,9 +111,7 @@ GastroRun simulated() {
     std::string header;
     r.rows = read_numeric_csv(csv, header);
     EXPECT_EQ(header, "time_s,force_dyn,activation,ux,uy,uz,penetration_cm");
-    for (const auto& row : read_numeric_csv(nodes_csv, header))
-      r.displacements[row[0]][static_cast<long>(row[1])] = {row[2], row[3], row[4]};
-    EXPECT_EQ(header, "time_s,node,ux,uy,uz");
+    r.displacements = read_displacements(nodes_csv);
     std::printf("simulate: %zu rows, %.2f s wall\n", r.rows.size(), r.wall_s);
     return r;
   }();
@@ -215,12 +233,10 @@ GastroRun simulated_without_fascia() {
   GastroRun r;
   const std::string nodes_csv = ::testing::TempDir() + "/human_gastrocnemius_no_fascia_nodes.csv";
   const auto result = run_myofem("simulate '" + scene + "' --csv '" + ::testing::TempDir() +
-                                     "/human_gastrocnemius_no_fascia.csv' --nodes-csv '" + nodes_csv + "'",
+                                     "/human_gastrocnemius_no_fascia.csv' --displacements '" + nodes_csv + "'",
                                  ::testing::TempDir());
   EXPECT_EQ(result.exit_code, 0) << result.err;
-  std::string header;
-  for (const auto& row : read_numeric_csv(nodes_csv, header))
-    r.displacements[row[0]][static_cast<long>(row[1])] = {row[2], row[3], row[4]};
+  r.displacements = read_displacements(nodes_csv);
   return r;
 }
 
