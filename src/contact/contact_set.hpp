@@ -29,9 +29,25 @@ namespace myofem::contact {
 
 /// Surface vertices riding on the FEM mesh: row v of `interpolation` holds
 /// N_i(xi_v) at the columns of its host element's nodes (#vertices x #nodes).
+///
+/// Broad phase: the vertices are grouped by host nodes; a group's vertices lie
+/// within spread * max_i |x_i - c| of the centre c of its nodes (|x_v - c| =
+/// |sum N_i (x_i - c)| <= sum |N_i| max |x_i - c|), and a signed distance is
+/// 1-Lipschitz, so a group whose centre is farther than margin + that radius
+/// from a collider is skipped without touching its vertices.
 struct EmbeddedPoints {
+  using Weights = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+  struct Group {
+    std::vector<int> nodes;     ///< the host nodes (the columns of its rows)
+    std::vector<int> vertices;  ///< rows of `interpolation`
+    double spread = 1.0;        ///< max over its vertices of sum |N_i|
+  };
   std::string name;
-  Eigen::SparseMatrix<double, Eigen::RowMajor> interpolation;
+  Weights interpolation;
+  std::vector<Group> groups;
+
+  /// Groups the rows of `interpolation` by their columns.
+  static EmbeddedPoints from_interpolation(std::string name, Weights interpolation);
 };
 
 struct Collider {

@@ -3,7 +3,8 @@
 /// A rigid collider's signed distance field: d(x) > 0 outside, < 0 inside,
 /// with its gradient (the outward unit normal at the closest surface point)
 /// and its Hessian (the change of that normal with x), which the contact
-/// Jacobian needs.
+/// Jacobian needs. Implementations are true Euclidean distances, hence
+/// 1-Lipschitz: |d(x) - d(y)| <= |x - y|, which the contact broad phase uses.
 
 #include <Eigen/Core>
 

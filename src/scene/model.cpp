@@ -55,16 +55,14 @@ std::shared_ptr<const contact::ContactSet> make_contact(const Scene& scene) {
       auto& points = embedded[index];
       if (!points) {
         const SurfaceSpec& surface = scene.surfaces[index];
-        auto made = std::make_shared<contact::EmbeddedPoints>();
-        made->name = surface.name;
         try {
           const auto mesh = embed::load_surface(surface.file, surface.scale);
-          made->interpolation =
-              embed::SurfaceEmbedding::embed(scene.mesh, mesh, surface.tolerance, surface.file).interpolation();
+          points = std::make_shared<const contact::EmbeddedPoints>(contact::EmbeddedPoints::from_interpolation(
+              surface.name,
+              embed::SurfaceEmbedding::embed(scene.mesh, mesh, surface.tolerance, surface.file).interpolation()));
         } catch (const InputError& e) {
           throw InputError(scene.file, surface.line, e.reason());
         }
-        points = made;
       }
       collider.surfaces.push_back(points);
     }

@@ -176,12 +176,14 @@ TEST(ContactSet, TangentsAreTheForcesDerivativesForEveryCollider) {
 
 TEST(ContactSet, EmbeddedVerticesSpreadForceAndStiffnessOverTheirHostNodes) {
   // three vertices, each a fixed combination of the nodes (weights sum to 1)
-  auto points = std::make_shared<contact::EmbeddedPoints>();
-  points->name = "skin";
-  points->interpolation.resize(3, num_nodes);
+  contact::EmbeddedPoints::Weights weights(3, num_nodes);
   std::vector<Eigen::Triplet<double>> w = {{0, 0, 0.5}, {0, 1, 0.3}, {0, 2, 0.2}, {1, 2, 0.7}, {1, 3, 0.4},
                                            {1, 4, -0.1}, {2, 5, 0.6}, {2, 0, 0.25}, {2, 3, 0.15}};
-  points->interpolation.setFromTriplets(w.begin(), w.end());
+  weights.setFromTriplets(w.begin(), w.end());
+  const auto points =
+      std::make_shared<contact::EmbeddedPoints>(contact::EmbeddedPoints::from_interpolation("skin", weights));
+  ASSERT_EQ(points->groups.size(), 3u);
+  EXPECT_NEAR(points->groups[1].spread, 1.2, 1e-15);
   const auto sphere = std::make_shared<contact::SphereDistance>(Eigen::Vector3d(0, 0, -1), 1.0);
   contact::Collider collider = collider_for(sphere);
   collider.nodes.clear();
@@ -221,4 +223,49 @@ TEST(ContactSet, ReportsTheDeepestPenetration) {
   EXPECT_NEAR(p[0].nodes, 0.05, 1e-15);
   EXPECT_NEAR(p[0].closest_distance, -0.05, 1e-15);
   EXPECT_EQ(p[0].vertices, 0.0);
+}
+
+TEST(ContactSet, BroadPhaseSkipsOnlyVerticesThatCannotTouch) {
+  // many vertices on spread-out, partly extrapolating (negative) weights over
+  // random node triples; the forces must equal a scan of every vertex
+  constexpr int nodes = num_nodes;
+  std::srand(5);
+  std::vector<Eigen::Triplet<double>> w;
+  const int vertices = 400;
+  for (int v = 0; v < vertices; ++v) {
+    const int a = v % nodes, b = (v / nodes) % nodes, c = (v / (nodes * nodes)) % nodes;
+    if (a == b || b == c || a == c) continue;
+    const double s = Eigen::Vector2d::Random().x() * 0.6, t = Eigen::Vector2d::Random().y() * 0.6;
+    w.emplace_back(v, a, 1.0 - s - t);
+    w.emplace_back(v, b, s + 0.2);
+    w.emplace_back(v, c, t - 0.2);
+  }
+  contact::EmbeddedPoints::Weights weights(vertices, nodes);
+  weights.setFromTriplets(w.begin(), w.end());
+  const auto points =
+      std::make_shared<contact::EmbeddedPoints>(contact::EmbeddedPoints::from_interpolation("cloud", weights));
+  const auto sphere = std::make_shared<contact::SphereDistance>(Eigen::Vector3d(0, 0, -1), 1.0);
+  contact::Collider collider = collider_for(sphere);
+  collider.nodes.clear();
+  collider.surfaces.push_back(points);
+  const contact::ContactSet set({collider});
+  int touching_runs = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    const Eigen::VectorXd x = positions_near(Eigen::Vector3d(0, 0, 0.3), 0.5, seed);
+    const Eigen::VectorXd f = forces(set, x, Eigen::VectorXd::Zero(x.size()));
+    Eigen::VectorXd expected = Eigen::VectorXd::Zero(x.size());
+    for (int v = 0; v < vertices; ++v) {
+      Eigen::Vector3d position = Eigen::Vector3d::Zero();
+      for (contact::EmbeddedPoints::Weights::InnerIterator it(weights, v); it; ++it)
+        position += it.value() * x.segment<3>(3 * it.col());
+      const auto s = sphere->evaluate(position);
+      const double p = collider.law(s.distance).force;
+      for (contact::EmbeddedPoints::Weights::InnerIterator it(weights, v); it; ++it)
+        expected.segment<3>(3 * it.col()) += it.value() * p * s.normal;
+    }
+    EXPECT_LE((f - expected).cwiseAbs().maxCoeff(), 1e-9 * (1 + expected.cwiseAbs().maxCoeff())) << seed;
+    touching_runs += expected.norm() > 0;
+  }
+  EXPECT_GT(touching_runs, 5);
+  EXPECT_LT(touching_runs, 40);  // some configurations are out of reach entirely
 }
