@@ -6,11 +6,15 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/cache_match.hpp"
+#include "io/trajectory_cache.hpp"
+#include "scene/frame_clip.hpp"
 #include "scene/model.hpp"
 #include "scene/scene.hpp"
 #include "solve/quick_release.hpp"
 #include "solve/tension_length.hpp"
 #include "solve/trajectory.hpp"
+#include "solve/trajectory_sample.hpp"
 #include "solve/linear_static.hpp"
 #include "solve/newton_equilibrium.hpp"
 #include "solve/modal_analysis.hpp"
@@ -72,6 +76,25 @@ void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) 
       << ", error test failures " << s.error_test_fails << "\n";
 }
 
+/// Simulates the render clip's frames and writes them as a trajectory cache
+/// (nothing on a failure: a cache holds the whole clip or does not exist).
+void write_cache(const scene::Scene& scene, const scene::Model& model, const std::string& path, bool print_stats,
+                 std::ostream& log) {
+  const solve::MuscleSystem system = model.system();
+  io::TrajectoryCache cache;
+  cache.header = clip_cache_header(scene, model.fibers ? model.fibers->num_fibers() : 0);
+  const auto& times = cache.header.frame_times;
+  const auto stats = solve::integrate_trajectory(
+      system, scene::integrator_options(scene.simulation), scene.simulation.duration, 1.0 / scene.render.fps,
+      [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+        if (cache.frames.size() < times.size()) cache.frames.push_back(solve::sample_state(system, t, u, v));
+      },
+      times.back());
+  if (print_stats) print_integrator_stats(stats, log);
+  io::write_trajectory_cache(path, cache);
+  log << "wrote " << cache.frames.size() << " frames to " << path << "\n";
+}
+
 /// One JSON object per [[collider]]: what it is and what collides with it.
 std::string colliders_json(const scene::Scene& scene) {
   if (scene.colliders.empty()) return "[]";
@@ -127,7 +150,10 @@ void run_info(const std::string& scene_path, std::ostream& out) {
       << "  \"surfaces\": " << scene.surfaces.size() << ",\n"
       << "  \"colliders\": " << colliders_json(scene) << ",\n"
       << "  \"material\": " << json_string(scene.material_model) << ",\n"
-      << "  \"mass_g\": " << format_number(body.total_mass()) << "\n"
+      << "  \"mass_g\": " << format_number(body.total_mass()) << ",\n"
+      // the clip `render` draws, so that a farm can split it without simulating
+      << "  \"frames\": " << scene::frame_clip(scene).size() << ",\n"
+      << "  \"fps\": " << format_number(scene.render.fps) << "\n"
       << "}\n";
 }
 
@@ -237,18 +263,10 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
   plot("tension-length", {csv_path}, plot_path, log);
 }
 
-void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
-                  bool print_stats, std::ostream& log) {
-  const scene::Scene scene = scene::load_scene(scene_path);
-  std::vector<int> set_nodes;
-  if (!nset.empty()) {
-    const std::vector<int>* set = scene.mesh.find_node_set(nset);
-    if (!set) throw InputError(scene_path, 0, "--nset: unknown node set '" + nset + "'");
-    set_nodes = *set;
-  }
-  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  const solve::MuscleSystem system = model.system();
+namespace {
 
+void write_csv(const scene::Scene& scene, const scene::Model& model, const solve::MuscleSystem& system,
+               const std::vector<int>& set_nodes, const std::string& csv_path, bool print_stats, std::ostream& log) {
   std::ostringstream rows;
   rows << "time_s,force_dyn,activation" << (set_nodes.empty() ? "" : ",ux,uy,uz")
        << (model.contact ? ",penetration_cm" : "") << "\n";
@@ -271,10 +289,27 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
         });
     if (print_stats) print_integrator_stats(stats, log);
   } catch (const SolverError&) {
-    if (!csv_path.empty()) write();
+    write();
     throw;
   }
-  if (!csv_path.empty()) write();
+  write();
+}
+
+}  // namespace
+
+void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
+                  const std::string& cache_path, bool print_stats, std::ostream& log) {
+  const scene::Scene scene = scene::load_scene(scene_path);
+  std::vector<int> set_nodes;
+  if (!nset.empty()) {
+    const std::vector<int>* set = scene.mesh.find_node_set(nset);
+    if (!set) throw InputError(scene_path, 0, "--nset: unknown node set '" + nset + "'");
+    set_nodes = *set;
+  }
+  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+  const solve::MuscleSystem system = model.system();
+  if (!csv_path.empty()) write_csv(scene, model, system, set_nodes, csv_path, print_stats, log);
+  if (!cache_path.empty()) write_cache(scene, model, cache_path, print_stats, log);
 }
 
 void run_quick_release(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
