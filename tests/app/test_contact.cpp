@@ -24,6 +24,8 @@
 #include <functional>
 #include <map>
 
+#include <unistd.h>
+
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
 #include "fem/box_mesh.hpp"
@@ -197,7 +199,10 @@ std::vector<Case> cases(const fs::path& dir) {
 class Contact : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = fs::path(::testing::TempDir()) / ("contact_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    // per test and per process: other checkouts may run this suite in the same /tmp at once
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    m_dir = fs::path(::testing::TempDir()) / ("contact_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(m_dir);
     fs::create_directories(m_dir);
   }
@@ -205,6 +210,7 @@ class Contact : public ::testing::Test {
     std::ofstream(m_dir / name) << text;
     return (m_dir / name).string();
   }
+  void TearDown() override { fs::remove_all(m_dir); }
   fs::path m_dir;
 };
 

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "contact/mesh_distance.hpp"
 #include "contact/sphere_distance.hpp"
 #include "distance_checks.hpp"
@@ -157,7 +159,8 @@ TEST(MeshDistance, RefusesOpenAndInconsistentMeshes) {
 TEST(MeshDistance, LoadsAClosedStlThroughAssimp) {
   // an ascii STL has three vertices per facet: assimp's welding closes it
   const Mesh m = cube(0.5);
-  const std::string path = ::testing::TempDir() + "/contact_cube.stl";
+  // unique per process: other checkouts may run this suite in the same /tmp
+  const std::string path = ::testing::TempDir() + "/contact_cube_" + std::to_string(::getpid()) + ".stl";
   {
     std::ofstream out(path);
     out << "solid cube\n";
@@ -175,4 +178,5 @@ TEST(MeshDistance, LoadsAClosedStlThroughAssimp) {
   const contact::MeshDistance field(loaded.vertices, loaded.triangles);
   EXPECT_NEAR(field.evaluate(Eigen::Vector3d(0.2, 0.3, 0.1)).distance, box_distance({0.2, 0.3, 0.1}, 1.0), 1e-12);
   EXPECT_NEAR(field.volume(), 8.0, 1e-12);
+  std::remove(path.c_str());
 }
