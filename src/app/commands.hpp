@@ -29,8 +29,11 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
 /// With `cache_path`, also simulates the render clip's frames (1/fps apart)
 /// and writes them as a trajectory cache (io/trajectory_cache.hpp), whole or
 /// not at all. Either path may be empty (not both: the CLI requires one).
+/// With `nodes_csv_path`, also every node's displacement at each CSV row's
+/// time (time_s, node, ux, uy, uz).
 void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
-                  const std::string& cache_path, bool print_stats, std::ostream& log);
+                  const std::string& cache_path, bool print_stats, std::ostream& log,
+                  const std::string& nodes_csv_path = "");
 
 /// Quick-release experiment: CSV time_s, force_dyn, length_norm; a second CSV
 /// <csv>_no_force_velocity.csv with f_V switched off; both in one plot.

@@ -4,7 +4,9 @@
 
 #include "embed/vertex_normals.hpp"
 #include "fem/hex20.hpp"
+#include "scene/dynamics.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::app {
 
@@ -23,12 +25,14 @@ FrameAssembly::FrameAssembly(const scene::Scene& scene)
     : m_scene(scene),
       m_reference(Eigen::Map<const Eigen::VectorXd>(scene.mesh.nodes.data(), scene.mesh.nodes.size())),
       m_to_render(rotation_to_z_up(scene.camera.up)) {
+  MYOFEM_PROFILE_SCOPE("render.embedding");
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
     const auto& spec = scene.surfaces[i];
     Surface surface;
     surface.spec_index = i;
     surface.mesh = embed::load_surface(spec.file, spec.scale);
     surface.embedded = spec.embedded;
+    surface.on_joint = !spec.body.empty();
     if (spec.embedded) {
       try {
         surface.embedding = embed::SurfaceEmbedding::embed(scene.mesh, surface.mesh, spec.tolerance, spec.file);
@@ -63,12 +67,24 @@ embed::SurfaceVertices FrameAssembly::node_positions(const solve::TrajectorySamp
   return Eigen::Map<const embed::SurfaceVertices>(x.data(), m_scene.mesh.num_nodes(), 3);
 }
 
-embed::SurfaceVertices FrameAssembly::surface_vertices(std::size_t index, const embed::SurfaceVertices& nodes) const {
+embed::SurfaceVertices FrameAssembly::surface_vertices(std::size_t index, const embed::SurfaceVertices& nodes,
+                                                       const Eigen::Isometry3d& joint) const {
   const Surface& surface = m_surfaces.at(index);
-  return surface.embedded ? embed::SurfaceVertices(surface.embedding.deform(nodes)) : surface.mesh.vertices;
+  if (surface.embedded) return surface.embedding.deform(nodes);
+  if (surface.on_joint)  // rigid: every vertex by the joint's transform
+    return (surface.mesh.vertices * joint.linear().transpose()).rowwise() + joint.translation().transpose();
+  return surface.mesh.vertices;
+}
+
+Eigen::Isometry3d FrameAssembly::joint_transform(const solve::TrajectorySample& sample) const {
+  if (!m_scene.joint) return Eigen::Isometry3d::Identity();
+  const scene::JointSpec& joint = *m_scene.joint;
+  const double angle = joint.dynamic ? sample.joint_angle : scene::follow_angle(joint, m_scene.mesh.nodes, sample.displacement);
+  return scene::hinge_joint(joint).transform(angle);
 }
 
 render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const {
+  MYOFEM_PROFILE_SCOPE("render.frame_assembly");
   const auto& r = m_scene.render;
   render::Frame frame;
   const auto& camera = m_scene.camera;
@@ -89,11 +105,19 @@ render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const 
   const embed::SurfaceVertices nodes = node_positions(sample);
   const int num_nodes = m_scene.mesh.num_nodes();
 
-  for (const auto& surface : m_surfaces)
-    frame.meshes.push_back(surface.embedded ? draw(surface, surface.embedding.deform(nodes)) : surface.rest);
+  const Eigen::Isometry3d joint = joint_transform(sample);
+  {
+    MYOFEM_PROFILE_SCOPE("render.deform");
+    for (std::size_t i = 0; i < m_surfaces.size(); ++i) {
+      const Surface& surface = m_surfaces[i];
+      frame.meshes.push_back(surface.embedded || surface.on_joint ? draw(surface, surface_vertices(i, nodes, joint))
+                                                                  : surface.rest);
+    }
+  }
 
   // the paper's arrows: direction of the applied nodal force, fixed length or scaled
   if (r.arrows) {
+    MYOFEM_PROFILE_SCOPE("render.arrows");
     const Eigen::VectorXd& forces = sample.force;
     double largest = 0.0;
     for (int n = 0; n < num_nodes; ++n) largest = std::max(largest, forces.segment<3>(3 * n).norm());

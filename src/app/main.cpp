@@ -13,6 +13,7 @@
 #include "app/export_command.hpp"
 #include "app/render_command.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"myofem: finite element muscle simulation and rendering"};
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
   bool print_stats = false;
   quick_release->add_flag("--stats", print_stats, "print CVODE's counters");
 
-  std::string nset, cache_path;
+  std::string nset, cache_path, nodes_csv_path;
   auto* simulate = app.add_subcommand("simulate", "dynamics without rendering, as CSV and/or a trajectory cache");
   simulate->add_option("scene", scene_path, "scene file (.toml)")->required();
   auto* simulate_csv = simulate->add_option("--csv", csv_path, "output CSV: time_s,force_dyn,activation[,ux,uy,uz]");
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
       throw CLI::ValidationError("simulate: needs --csv F or --cache F (or both)");
   });
   simulate->add_option("--nset", nset, "node set whose mean displacement is written");
+  simulate->add_option("--nodes-csv", nodes_csv_path, "also every node's displacement: time_s,node,ux,uy,uz");
   simulate->add_flag("--stats", print_stats, "print CVODE's counters");
 
   myofem::app::RenderRequest render_request;
@@ -86,6 +88,11 @@ int main(int argc, char** argv) {
       throw CLI::ValidationError("export: needs at least one of --obj, --pc2, --mdd, --vtu");
   });
 
+  // --profile on every command: where the time went, on stderr after the run
+  bool profile = false;
+  for (auto* command : {info, statics, modes, tension_length, quick_release, simulate, render})
+    command->add_flag("--profile", profile, "print where the time went (sections, counts, seconds) on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -97,13 +104,22 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  myofem::profile::set_enabled(profile);
+  // prints the profile however the command ends
+  struct ProfileReport {
+    bool on;
+    ~ProfileReport() {
+      if (on) myofem::profile::report(std::cerr);
+    }
+  } report{profile};
   try {
+    MYOFEM_PROFILE_SCOPE("command");
     if (*info) myofem::app::run_info(scene_path, std::cout);
     if (*statics) myofem::app::run_static(scene_path, csv_path, std::cerr);
     if (*modes) myofem::app::run_modes(scene_path, mode_count, csv_path, std::cout);
     if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr);
     if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr);
-    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, cache_path, print_stats, std::cerr);
+    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, cache_path, print_stats, std::cerr, nodes_csv_path);
     if (*render) myofem::app::run_render(render_request, std::cerr);
     if (*exporter) myofem::app::run_export(export_request, std::cerr);
   } catch (const myofem::InputError& e) {

@@ -14,12 +14,14 @@
 #include "io/trajectory_cache.hpp"
 #include "render/frame_writer.hpp"
 #include "render/renderer.hpp"
+#include "scene/dynamics.hpp"
 #include "scene/frame_clip.hpp"
 #include "scene/model.hpp"
 #include "scene/scene.hpp"
 #include "solve/trajectory.hpp"
 #include "solve/trajectory_sample.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::app {
 
@@ -130,11 +132,22 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   if (!fs::is_directory(request.output_dir)) throw InputError(request.output_dir, 0, "cannot create the output directory");
 
   const FrameAssembly assembly(scene);
-  render::Renderer renderer(spec.width, spec.height, std::string(MYOFEM_SOURCE_DIR) + "/shaders", spec.msaa);
+  render::Renderer renderer = [&] {
+    MYOFEM_PROFILE_SCOPE("render.gl_context");
+    return render::Renderer(spec.width, spec.height, std::string(MYOFEM_SOURCE_DIR) + "/shaders", spec.msaa);
+  }();
   render::FrameWriter writer;
   Progress progress(range.end - range.first, log);
   auto draw = [&](long frame, const solve::TrajectorySample& sample) {
-    writer.submit(renderer.render(assembly.frame(sample)), (fs::path(request.output_dir) / frame_name(frame)).string());
+    const render::Frame drawn = assembly.frame(sample);
+    render::RgbImage image = [&] {
+      MYOFEM_PROFILE_SCOPE("render.draw");
+      return renderer.render(drawn);
+    }();
+    {
+      MYOFEM_PROFILE_SCOPE("render.png_wait");  // blocked on a full queue
+      writer.submit(std::move(image), (fs::path(request.output_dir) / frame_name(frame)).string());
+    }
     progress.frame_done(frame - range.first + 1, frame, sample.time);
   };
 
@@ -142,14 +155,14 @@ void run_render(const RenderRequest& request, std::ostream& log) {
     for (long frame = range.first; frame < range.end; ++frame) draw(frame, cache->frames[frame]);
   } else {
     const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-    const solve::MuscleSystem system = model.system();
+    const scene::Dynamics dynamics(model);
     long index = 0;
     try {
-      const auto stats = solve::integrate_trajectory(
-          system, scene::integrator_options(scene.simulation), scene.simulation.duration, clip.interval,
+      const auto stats = dynamics.integrate(
+          scene::integrator_options(scene.simulation), scene.simulation.duration, clip.interval,
           [&](double time, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
             const long frame = index++;
-            if (frame >= range.first && frame < range.end) draw(frame, solve::sample_state(system, time, u, v));
+            if (frame >= range.first && frame < range.end) draw(frame, dynamics.sample(time, u, v));
           },
           clip.times[range.end - 1]);
       if (request.print_stats)
@@ -160,7 +173,10 @@ void run_render(const RenderRequest& request, std::ostream& log) {
       throw;
     }
   }
-  writer.finish();
+  {
+    MYOFEM_PROFILE_SCOPE("render.png_wait");
+    writer.finish();
+  }
   log << "wrote " << (range.end - range.first) << " frames to " << request.output_dir << "\n";
   if (!request.movie.empty()) encode_movie(request, spec, range, log);
 }

@@ -1,4 +1,5 @@
 add_library(myofem_scene STATIC
+  dynamics.cpp
   frame_clip.cpp
   model.cpp
   scene_fingerprint.cpp

@@ -1,10 +1,12 @@
 #include "scene/model.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::scene {
 
@@ -17,7 +19,7 @@ muscle::TendonGroup make_tendon_group(const Scene& scene, const TendonSpec& spec
   const double per_tendon = spec.max_force / static_cast<double>(spec.nodes.size());
   for (int node : spec.nodes) {
     const Eigen::Vector3d rest = scene.mesh.nodes.row(node).transpose();
-    group.anchors.push_back(rest + spec.rest_length * spec.direction);
+    group.anchors.push_back(rest + (spec.rest_length - spec.slack) * spec.direction);
     group.rest_lengths.push_back(spec.rest_length);
     group.max_forces.push_back(per_tendon);
   }
@@ -36,6 +38,36 @@ std::optional<fem::NonlinearModel> nonlinear_model(const std::string& name) {
   if (name == "corotational") return fem::NonlinearModel::corotational;
   if (name == "neo_hookean") return fem::NonlinearModel::neo_hookean;
   return std::nullopt;
+}
+
+JointModel make_joint(const Scene& scene, const JointSpec& spec) {
+  JointModel joint;
+  joint.name = spec.name;
+  joint.dynamic = spec.dynamic;
+  joint.nodes = spec.nodes;
+  joint.initial_angle = spec.initial_angle;
+  joint.gravity = scene.gravity;
+  rigid::HingedBody& body = joint.body;
+  body.joint = rigid::HingeJoint{spec.hinge, spec.axis, spec.rest_angle, spec.min_angle, spec.max_angle};
+  body.mass = spec.mass;
+  body.center_of_mass = spec.center_of_mass;
+  body.hand = spec.hand;
+  body.hand_mass = spec.hand_mass;
+  body.insertion = spec.insertion;
+  body.applied_force = spec.applied_force;
+  body.damping = spec.damping;
+  body.limit_stiffness = spec.limit_stiffness;
+  body.inertia = spec.inertia > 0.0 ? spec.inertia : body.rod_inertia();
+  if (spec.dynamic && spec.tendon_max_force > 0.0) {
+    const double per_tendon = spec.tendon_max_force / static_cast<double>(std::max<std::size_t>(1, spec.nodes.size()));
+    for (int node : spec.nodes) {
+      const double distance = (scene.mesh.nodes.row(node).transpose() - spec.insertion).norm();
+      joint.tendons.nodes.push_back(node);
+      joint.tendons.rest_lengths.push_back(spec.tendon_rest_length > 0.0 ? spec.tendon_rest_length : distance);
+      joint.tendons.max_forces.push_back(per_tendon);
+    }
+  }
+  return joint;
 }
 
 /// The contact set of the scene's colliders; each surface a collider names is
@@ -74,6 +106,7 @@ std::shared_ptr<const contact::ContactSet> make_contact(const Scene& scene) {
 }  // namespace
 
 Model build_model(const Scene& scene, double end_time) {
+  MYOFEM_PROFILE_SCOPE("scene.build_model");
   Model model;
   model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
   model.operators = std::make_unique<solve::ElasticOperators>(solve::make_elastic_operators(
@@ -103,6 +136,10 @@ Model build_model(const Scene& scene, double end_time) {
   for (const auto& spec : scene.tendons) groups.push_back(make_tendon_group(scene, spec));
   model.tendons = muscle::TendonSet(std::move(groups));
   model.measured_tendon = scene.measured_tendon;
+  if (scene.joint) {
+    model.joint = make_joint(scene, *scene.joint);
+    model.joint_spec = scene.joint;
+  }
   model.contact = make_contact(scene);
   return model;
 }
@@ -118,6 +155,11 @@ solve::IntegratorOptions integrator_options(const SimulationSettings& sim) {
   options.atol = sim.atol;
   options.max_step = sim.max_step;
   options.max_num_steps = sim.max_num_steps;
+  options.atol_velocity = sim.atol_velocity;
+  options.symmetric_newton_matrix = sim.newton_matrix == "symmetric";
+  options.max_steps_between_setups = sim.max_steps_between_setups;
+  options.max_steps_between_jacobians = sim.max_steps_between_jacobians;
+  options.max_gamma_change = sim.max_gamma_change;
   return options;
 }
 

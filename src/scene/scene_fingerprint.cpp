@@ -64,6 +64,12 @@ void add_simulation(Fnv1a64& hash, const SimulationSettings& s) {
   hash.add(s.method);
   hash.add(s.linear_solver);
   hash.add(s.lumped_mass);
+  // the solver's tuning changes the steps, so the trajectory (at the tolerance)
+  hash.add(s.atol_velocity);
+  hash.add(s.newton_matrix);
+  hash.add(s.max_steps_between_setups);
+  hash.add(s.max_steps_between_jacobians);
+  hash.add(s.max_gamma_change);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "util/profiler.hpp"
+
 namespace myofem::solve {
 
 std::vector<double> loading_kinks(const MuscleSystem& system, double duration) {
@@ -29,6 +31,13 @@ std::vector<double> output_times(double duration, double interval) {
 IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
                                      double duration, double interval, const OutputCallback& output,
                                      double until) {
+  return integrate_trajectory(system, loading_kinks(system, duration), options, duration, interval, output, until);
+}
+
+IntegratorStats integrate_trajectory(const SecondOrderSystem& system, const std::vector<double>& kinks,
+                                     const IntegratorOptions& options, double duration, double interval,
+                                     const OutputCallback& output, double until) {
+  MYOFEM_PROFILE_SCOPE("solve.integrate");
   const int n = system.size();
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
   CvodeIntegrator integrator(system, options);
@@ -37,7 +46,6 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
 
   const std::vector<double> times = output_times(duration, interval);
 
-  const std::vector<double> kinks = loading_kinks(system, duration);
   auto next_kink = kinks.begin();
   integrator.set_stop_time(next_kink != kinks.end() ? *next_kink : duration);
   for (double t : times) {
@@ -52,6 +60,7 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
     integrator.solution_at(t, u, v);
     output(t, u, v);
   }
+  record_in_profile(integrator.stats());
   return integrator.stats();
 }
 

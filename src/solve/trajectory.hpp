@@ -32,6 +32,11 @@ IntegratorStats integrate_trajectory(const MuscleSystem& system, const Integrato
                                      double duration, double interval, const OutputCallback& output,
                                      double until = 1e300);
 
+/// The same for any system (e.g. a muscle with a jointed body), restarting
+/// at the given kinks (times in (0, duration), sorted).
+IntegratorStats integrate_trajectory(const SecondOrderSystem& system, const std::vector<double>& kinks,
+                                     const IntegratorOptions& options, double duration, double interval,
+                                     const OutputCallback& output, double until = 1e300);
 /// The output times after t = 0 that integrate_trajectory uses: interval,
 /// 2 interval, ... <= duration, and duration itself when it is off the grid.
 std::vector<double> output_times(double duration, double interval);
