@@ -4,9 +4,11 @@
 What it measures
 ----------------
 1. Scene families (FAMILIES below: frog sag, frog quick release, the refined
-   ~4,500-DOF frog, and the human gastrocnemius and biceps scenes once they
-   exist in scenes/).  For each family, a ladder of tolerances (rtol 1e-3 ..
-   1e-8, atol = rtol * the family's displacement scale, cm) and solver choices:
+   4,515-DOF frog, the human gastrocnemius, the kinematic and the dynamic
+   biceps; each family says its duration and reference tolerance where it
+   differs from the scene's / 1e-10).  For each family, a ladder of tolerances
+   (rtol 1e-3 .. 1e-8, atol = rtol * the family's displacement scale, cm; only
+   rtols 100x or more above the reference's) and solver choices:
 
      bdf-reduced   BDF + our reduced n x n sparse Newton solver ("reduced")
      bdf-klu       BDF + CVODE's SUNLinSol_KLU on the 2n first-order system ("klu")
@@ -15,8 +17,10 @@ What it measures
 
    each against a reference trajectory of the same mesh at rtol 1e-10 (BDF,
    reduced).  Error = the largest, over output times, of
-     max over nodes |u - u_ref| / max over nodes and times |u_ref|   and
-     |F - F_ref| / F0                     (the measured tendon force, F0 of [muscle]).
+     max over nodes |u - u_ref| / max over nodes and times |u_ref|,
+     |F - F_ref| / F0                     (the measured tendon force, F0 of [muscle]) and,
+     where the CSV has elbow_angle_deg (a [joint]),
+     |angle - angle_ref| / (max - min of angle_ref)   (the flexion the reference sweeps).
    Nodal displacements come from `myofem simulate --displacements`.
 
 2. CalculiX (ccx *DYNAMIC, DIRECT: fixed increments, HHT-alpha Newmark) and
@@ -107,17 +111,27 @@ class Family:
     fallback: str = ""           # scene to derive it from when `scene` is missing
     fallback_divisions: tuple = ()
     quick_release: bool = False  # turn the scene's [quick_release] into clamp motion
+    reference_rtol: float = 0.0  # 0 = REFERENCE_RTOL (1e-10), else this (where 1e-10 takes too long)
 
 
 FAMILIES = [
     Family("frog_sag", "scenes/frog_sag.toml", refinements=[(2, 2, 8)]),
     Family("frog_quick_release", "scenes/frog_quick_release.toml", duration=0.6, quick_release=True),
+    # 4,515 DOF: the first 0.2 s (sag only) with --quick, reference at rtol 1e-9
     Family("frog_refined", "scenes/frog_sag_refined.toml", duration=2.0, quick_duration=0.2,
-           solvers=("bdf-reduced", "bdf-klu"),
+           solvers=("bdf-reduced", "bdf-klu"), reference_rtol=1e-9,
            fallback="scenes/frog_sag.toml", fallback_divisions=(4, 4, 16)),
-    Family("human_gastrocnemius", "scenes/human_gastrocnemius.toml", quick_duration=0.5,
-           solvers=("bdf-reduced", "bdf-klu")),
-    Family("biceps", "scenes/biceps_flexion.toml", quick_duration=0.5, solvers=("bdf-reduced", "bdf-klu")),
+    # 2.0 s of the scene's 3 s: the sag, the activation at 1.5-1.6 s and the pull
+    # taut; reference at rtol 1e-9 (1e-8 alone takes ~50 s of CPU over 3 s)
+    Family("human_gastrocnemius", "scenes/human_gastrocnemius.toml", duration=2.0,
+           solvers=("bdf-reduced", "bdf-klu"), reference_rtol=1e-9),
+    # the whole 2 s (flexion to 92 / 74 degrees): seconds of CPU even at rtol 1e-8
+    # reference at 1e-9: at 1e-10 CVODE stalls at t = 0.30 s, the activation ramp's kink
+    Family("biceps", "scenes/biceps_flexion.toml", solvers=("bdf-reduced", "bdf-klu"), reference_rtol=1e-9),
+    # CVODE stalls on it at rtol 1e-10 (t = 0.08 s) and 1e-9 (t = 0.31 s, as the
+    # activation starts and the elbow leaves its 0-degree limit spring)
+    Family("biceps_dynamic", "scenes/biceps_flexion_dynamic.toml", solvers=("bdf-reduced", "bdf-klu"),
+           reference_rtol=1e-8),
 ]
 
 SOLVERS = {
@@ -242,6 +256,7 @@ class Run:
     steps: int = -1
     times: np.ndarray = None
     force: np.ndarray = None
+    angle: np.ndarray = None  # elbow_angle_deg where the scene has a [joint]
     u: np.ndarray = None   # (rows, nodes, 3)
     message: str = ""
 
@@ -275,20 +290,29 @@ def run_simulate(myofem, scene_path, workdir, repeats, timeout, want_nodal=True)
             result.steps = int(m.group(1))
         if nodal:
             table = np.loadtxt(csv_path, delimiter=",", skiprows=1, ndmin=2)
+            header = csv_path.read_text().split("\n", 1)[0].strip().split(",")
             result.times, result.force = table[:, 0], table[:, 1]
+            if "elbow_angle_deg" in header:
+                result.angle = table[:, header.index("elbow_angle_deg")]
             data = np.loadtxt(nodal_path, delimiter=",", skiprows=1, ndmin=2)
             result.u = data[:, 1:].reshape(len(data), -1, 3)
     return result
 
 
 def trajectory_error(run, ref, f0):
-    """(displacement error, force error) of run against ref, see the module doc."""
+    """(displacement error, force error, elbow angle error or None) of run against
+    ref, see the module doc."""
     if run.u.shape != ref.u.shape or not np.allclose(run.times, ref.times, rtol=0, atol=1e-9):
         raise SystemExit("error: run and reference have different output rows")
     scale = np.linalg.norm(ref.u, axis=2).max()
     disp = np.linalg.norm(run.u - ref.u, axis=2).max() / scale if scale > 0 else 0.0
     force = np.abs(run.force - ref.force).max() / f0 if f0 > 0 else 0.0
-    return disp, force
+    angle = None
+    if ref.angle is not None and run.angle is not None:
+        # relative to the angle range the reference sweeps (the flexion), as u to max |u|
+        swept = ref.angle.max() - ref.angle.min()
+        angle = np.abs(run.angle - ref.angle).max() / swept if swept > 0 else 0.0
+    return disp, force, angle
 
 
 def family_scene_source(family, workdir):
@@ -331,7 +355,8 @@ def run_families(args, families, workdir):
                 return path
 
             # the reference: rtol 1e-10, or 1e-9 where CVODE cannot reach 1e-10 (said so)
-            for ref_rtol in (REFERENCE_RTOL, 10 * REFERENCE_RTOL):
+            first_rtol = family.reference_rtol or REFERENCE_RTOL
+            for ref_rtol in (first_rtol, 10 * first_rtol):
                 ref_settings = {**SOLVERS["bdf-reduced"], "rtol": repr(ref_rtol),
                                 "atol": repr(ref_rtol * family.atol_scale), "max_num_steps": "10000000"}
                 ref = run_simulate(args.myofem, scene_for(ref_settings, "ref"), workdir, 0, args.ref_timeout)
@@ -343,9 +368,11 @@ def run_families(args, families, workdir):
                 print(f"   reference {mesh_label}: skipped")
                 continue
             dofs = ref.u.shape[1] * 3
+            # a run is measured only 100x or more above the reference's rtol
+            ladder = [r for r in rtols if r >= 100 * ref_rtol * (1 - 1e-9)]
             solvers = ["bdf-reduced"] if divisions is not None else list(family.solvers)
             for solver in solvers:
-                for rtol in rtols:
+                for rtol in ladder:
                     atol = rtol * family.atol_scale
                     settings = {**SOLVERS[solver], "rtol": repr(rtol), "atol": repr(atol),
                                 "max_num_steps": MAX_STEPS[solver]}
@@ -356,13 +383,15 @@ def run_families(args, families, workdir):
                     row = {"family": family.name, "mesh": mesh_label, "dofs": dofs, "reference_rtol": ref_rtol,
                            "solver": solver,
                            "rtol": rtol, "atol": atol, "status": run.status, "steps": run.steps,
-                           "wall_s": "", "cpu_s": "", "disp_error": "", "force_error": "", "error": "",
+                           "wall_s": "", "cpu_s": "", "disp_error": "", "force_error": "", "angle_error": "",
+                           "error": "",
                            "note": run.message}
                     if run.status == "ok":
-                        disp, force = trajectory_error(run, ref, f0)
+                        disp, force, angle = trajectory_error(run, ref, f0)
                         row.update(wall_s=statistics.median(run.walls), cpu_s=statistics.median(run.cpus),
                                    disp_error=disp, force_error=force,
-                                   error=max(disp, force))
+                                   angle_error="" if angle is None else angle,
+                                   error=max(disp, force, angle or 0.0))
                     rows.append(row)
                     print(format_family_row(row), flush=True)
     return rows
@@ -374,11 +403,11 @@ def format_family_row(r):
                 f"{r['status']}: {r['note']}")
     return (f"   {r['family']:<20} {r['mesh']:>7} {r['dofs']:>6} {r['solver']:<12} {r['rtol']:>7.0e} "
             f"{r['steps']:>7} {r['wall_s'] * 1000:>10.1f} {r['cpu_s'] * 1000:>10.1f} {r['disp_error']:>10.2e} "
-            f"{r['force_error']:>10.2e}")
+            f"{r['force_error']:>10.2e}" + (f" {r['angle_error']:>10.2e}" if r["angle_error"] != "" else ""))
 
 
 FAMILY_HEADER = (f"   {'family':<20} {'mesh':>7} {'dofs':>6} {'solver':<12} {'rtol':>7} {'steps':>7} "
-                 f"{'wall_ms':>10} {'cpu_ms':>10} {'u_error':>10} {'F_error':>10}")
+                 f"{'wall_ms':>10} {'cpu_ms':>10} {'u_error':>10} {'F_error':>10} {'angle_error':>10}")
 
 
 # ---------------------------------------------------------------------------
@@ -565,7 +594,7 @@ def run_ccx_comparison(args, workdir):
             if run.status != "ok":
                 print(f"   myofem rtol {rtol:g}: {run.status} {run.message}")
                 continue
-            err, _ = trajectory_error(run, ref, 0.0)
+            err, _, _ = trajectory_error(run, ref, 0.0)
             wall, cpu = statistics.median(run.walls), statistics.median(run.cpus)
             rows.append({"mesh": mesh.name, "dofs": dofs, "program": "myofem", "setting": f"rtol={rtol:g}",
                          "increments": run.steps, "wall_s": wall, "cpu_s": cpu, "error": err})
