@@ -32,6 +32,7 @@ io::TrajectoryCacheHeader clip_cache_header(const scene::Scene& scene, int num_f
   h.num_nodes = static_cast<std::uint32_t>(scene.mesh.num_nodes());
   h.num_free_dofs = static_cast<std::uint32_t>(scene.mesh.num_dofs() - static_cast<int>(scene.fixed_dofs().size()));
   h.num_fibers = static_cast<std::uint32_t>(num_fibers);
+  h.has_joint = scene.joint && scene.joint->dynamic;  // a kinematic angle follows from the displacement
   h.frame_times = scene::frame_clip(scene).times;
   return h;
 }
@@ -47,6 +48,9 @@ io::TrajectoryCache load_matching_cache(const std::string& path, const scene::Sc
     refuse("the cache has " + std::to_string(got.num_nodes) + " nodes, the mesh " + std::to_string(want.num_nodes));
   if (got.num_free_dofs != want.num_free_dofs)
     refuse("the cache has " + std::to_string(got.num_free_dofs) + " free DOFs, the scene " + std::to_string(want.num_free_dofs));
+  if (got.has_joint != want.has_joint)
+    refuse(want.has_joint ? "the cache stores no joint angle, the scene's [joint] is dynamic"
+                          : "the cache stores a joint angle, the scene has no dynamic [joint]");
   if (got.fps != want.fps) refuse("the cache is at " + number(got.fps) + " fps, the scene at " + number(want.fps));
   if (got.duration != want.duration)
     refuse("the cache lasts " + number(got.duration) + " s, the scene " + number(want.duration) + " s");
@@ -59,7 +63,7 @@ io::TrajectoryCache load_matching_cache(const std::string& path, const scene::Sc
              number(want.frame_times[k]) + " s in the clip");
   if (got.fingerprint != want.fingerprint)
     refuse("scene fingerprint " + hex(got.fingerprint) + " in the cache, " + hex(want.fingerprint) +
-           " for the scene (its mesh, material, loads, muscle, tendons or integrator settings differ)");
+           " for the scene (its mesh, material, loads, muscle, tendons, joint or integrator settings differ)");
   return cache;
 }
 

@@ -81,9 +81,6 @@ void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) 
 /// (nothing on a failure: a cache holds the whole clip or does not exist).
 void write_cache(const scene::Scene& scene, const scene::Model& model, const std::string& path, bool print_stats,
                  std::ostream& log) {
-  if (model.joint && model.joint->dynamic)
-    throw InputError(scene.file, 0, "--cache: a [joint] with coupling = \"dynamic\" has an angle the trajectory cache "
-                                    "(format 1) does not store; render the scene directly");
   const scene::Dynamics dynamics(model);
   io::TrajectoryCache cache;
   cache.header = clip_cache_header(scene, model.fibers ? model.fibers->num_fibers() : 0);

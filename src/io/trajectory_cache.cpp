@@ -61,11 +61,17 @@ class Decoder {
   std::size_t m_at;
 };
 
-std::uint64_t record_bytes(std::uint64_t nodes, std::uint64_t fibers) { return 8 * (1 + 9 * nodes + fibers); }
+constexpr std::uint32_t joint_values = 2;  // angle, rate
+
+std::uint32_t joint_count(bool has_joint) { return has_joint ? joint_values : 0; }
+
+std::uint64_t record_bytes(std::uint64_t nodes, std::uint64_t fibers, std::uint64_t joint) {
+  return 8 * (1 + 9 * nodes + fibers + joint);
+}
 
 /// The file size the counts imply; 0 when it would not fit in 64 bits.
-std::uint64_t expected_size(std::uint64_t nodes, std::uint64_t fibers, std::uint64_t frames) {
-  const std::uint64_t fixed = header_size + 8 * frames, record = record_bytes(nodes, fibers);
+std::uint64_t expected_size(std::uint64_t nodes, std::uint64_t fibers, std::uint64_t joint, std::uint64_t frames) {
+  const std::uint64_t fixed = header_size + 8 * frames, record = record_bytes(nodes, fibers, joint);
   if (frames != 0 && record > (std::numeric_limits<std::uint64_t>::max() - fixed) / frames) return 0;
   return fixed + frames * record;
 }
@@ -89,7 +95,7 @@ void write_trajectory_cache(const std::string& path, const TrajectoryCache& cach
   const auto& h = cache.header;
   if (cache.frames.size() != h.frame_times.size())
     throw InputError(path, 0, "internal: frame count and frame times disagree");
-  const std::uint64_t size = expected_size(h.num_nodes, h.num_fibers, h.frame_times.size());
+  const std::uint64_t size = expected_size(h.num_nodes, h.num_fibers, joint_count(h.has_joint), h.frame_times.size());
   std::string bytes;
   bytes.reserve(size);
   Encoder out(bytes);
@@ -106,7 +112,7 @@ void write_trajectory_cache(const std::string& path, const TrajectoryCache& cach
   out.u32(h.num_free_dofs);
   out.u32(h.num_fibers);
   out.u32(static_cast<std::uint32_t>(h.frame_times.size()));
-  out.u32(0);
+  out.u32(joint_count(h.has_joint));
   for (double t : h.frame_times) out.f64(t);
   for (const auto& s : cache.frames) {
     check_sample(s, h, path);
@@ -114,6 +120,10 @@ void write_trajectory_cache(const std::string& path, const TrajectoryCache& cach
     for (const Eigen::VectorXd* v : {&s.displacement, &s.velocity, &s.force})
       for (Eigen::Index i = 0; i < v->size(); ++i) out.f64((*v)[i]);
     for (Eigen::Index i = 0; i < s.fiber_force.size(); ++i) out.f64(s.fiber_force[i]);
+    if (h.has_joint) {
+      out.f64(s.joint_angle);
+      out.f64(s.joint_rate);
+    }
   }
   std::string sum;
   Encoder(sum).u64(checksum(bytes));
@@ -155,10 +165,11 @@ TrajectoryCache read_trajectory_cache(const std::string& path) {
   h.num_free_dofs = in.u32();
   h.num_fibers = in.u32();
   const std::uint32_t frames = in.u32();
-  in.u32();
+  const std::uint32_t joint = in.u32();
+  h.has_joint = joint == joint_values;
   // a file with a valid checksum but inconsistent counts was written wrongly: refuse it too
-  if (dofs != 3ull * h.num_nodes || h.num_free_dofs > dofs ||
-      expected_size(h.num_nodes, h.num_fibers, frames) != bytes.size())
+  if (dofs != 3ull * h.num_nodes || h.num_free_dofs > dofs || (joint != 0 && joint != joint_values) ||
+      expected_size(h.num_nodes, h.num_fibers, joint, frames) != bytes.size())
     throw InputError(path, 0, "inconsistent trajectory cache: its counts do not add up to its size");
   h.frame_times.resize(frames);
   for (auto& t : h.frame_times) t = in.f64();
@@ -173,6 +184,10 @@ TrajectoryCache read_trajectory_cache(const std::string& path) {
     }
     s.fiber_force.resize(h.num_fibers);
     for (std::uint32_t i = 0; i < h.num_fibers; ++i) s.fiber_force[i] = in.f64();
+    if (h.has_joint) {
+      s.joint_angle = in.f64();
+      s.joint_rate = in.f64();
+    }
   }
   return cache;
 }

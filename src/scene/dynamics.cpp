@@ -45,6 +45,7 @@ solve::TrajectorySample Dynamics::sample(double time, const Eigen::VectorXd& sta
   if (m_jointed) {
     s.force = m_jointed->applied_forces(time, state, velocity);
     s.joint_angle = m_jointed->angle(state);
+    s.joint_rate = velocity[m_jointed->num_muscle_dofs()];
   }
   return s;
 }

@@ -7,7 +7,7 @@ namespace myofem::scene {
 namespace {
 
 /// Bumped whenever the list of hashed values changes.
-constexpr int fingerprint_layout = 1;
+constexpr int fingerprint_layout = 2;  // 2: the [joint]
 
 template <class Container>
 void add_all(Fnv1a64& hash, const Container& values) {
@@ -55,6 +55,28 @@ void add_tendon(Fnv1a64& hash, const TendonSpec& t) {
   hash.add(t.measure);
 }
 
+void add_joint(Fnv1a64& hash, const JointSpec& j) {
+  hash.add(j.dynamic);
+  add_vector(hash, j.hinge);
+  add_vector(hash, j.axis);
+  add_vector(hash, j.insertion);
+  add_all(hash, j.nodes);
+  hash.add(j.rest_angle);
+  hash.add(j.initial_angle);
+  hash.add(j.min_angle);
+  hash.add(j.max_angle);
+  hash.add(j.mass);
+  add_vector(hash, j.hand);
+  add_vector(hash, j.center_of_mass);
+  hash.add(j.inertia);
+  hash.add(j.hand_mass);
+  hash.add(j.damping);
+  hash.add(j.limit_stiffness);
+  hash.add(j.tendon_rest_length);
+  hash.add(j.tendon_max_force);
+  add_vector(hash, j.applied_force);
+}
+
 void add_simulation(Fnv1a64& hash, const SimulationSettings& s) {
   hash.add(s.duration);
   hash.add(s.rtol);
@@ -95,6 +117,8 @@ std::uint64_t trajectory_fingerprint(const Scene& scene) {
   if (scene.muscle) add_muscle(hash, *scene.muscle);
   hash.add(scene.tendons.size());
   for (const auto& tendon : scene.tendons) add_tendon(hash, tendon);
+  hash.add(scene.joint.has_value());
+  if (scene.joint) add_joint(hash, *scene.joint);
   add_simulation(hash, scene.simulation);
   hash.add(scene.render.fps);
   return hash.value();

@@ -17,9 +17,10 @@ struct TrajectorySample {
   Eigen::VectorXd velocity;     ///< full 3n, cm/s
   Eigen::VectorXd force;        ///< full 3n applied nodal forces (the arrows'), dyne
   Eigen::VectorXd fiber_force;  ///< one tension per fiber, dyne (empty without a muscle)
-  /// rad: the angle of a dynamic [joint] (a state; not in the trajectory
+  /// rad: the angle of a dynamic [joint] (a state, stored in the trajectory
   /// cache). A kinematic joint's angle follows from the displacement.
   double joint_angle = 0.0;
+  double joint_rate = 0.0;      ///< rad/s: a dynamic joint's angular velocity
 };
 
 /// The sample at free-DOF state (u, v) at `time`.

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <unistd.h>
 #include <fstream>
 #include <regex>
 
@@ -23,11 +26,12 @@ std::string temp(const std::string& name) {
   return ::testing::TempDir() + "/biceps_" + name + "_" + std::to_string(::getpid());
 }
 
-/// A copy of a shipped scene with one text replaced, asset paths made absolute.
-std::string scene_copy(const std::string& scene, const std::string& from, const std::string& to,
+/// A copy of a shipped scene with texts replaced, asset paths made absolute.
+std::string scene_copy(const std::string& scene, const std::vector<std::pair<std::string, std::string>>& edits,
                        const std::string& name) {
   std::string text = read_text(scenes + scene);
-  if (!from.empty()) {
+  for (const auto& [from, to] : edits) {
+    if (from.empty()) continue;
     const auto at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) text.replace(at, from.size(), to);
@@ -36,6 +40,11 @@ std::string scene_copy(const std::string& scene, const std::string& from, const 
   const std::string path = temp(name) + ".toml";
   std::ofstream(path) << text;
   return path;
+}
+
+std::string scene_copy(const std::string& scene, const std::string& from, const std::string& to,
+                       const std::string& name) {
+  return scene_copy(scene, {{from, to}}, name);
 }
 
 int column(const std::string& header, const std::string& name) {
@@ -186,9 +195,8 @@ TEST(BicepsFlexion, BadJointInputIsReportedWithItsLine) {
 }
 
 // A kinematic joint's angle follows from the displacement, so a cached clip
-// draws the forearm exactly as a simulating render does; a dynamic joint's
-// angle is a state the cache (format 1) does not hold: refused, not drawn wrong.
-TEST(BicepsFlexion, CachedKinematicClipRendersTheSameFramesAndDynamicIsRefused) {
+// draws the forearm exactly as a simulating render does.
+TEST(BicepsFlexion, CachedKinematicClipRendersTheSameFrames) {
   const std::string cache = temp("kinematic") + ".cache";
   const auto sim = run_myofem("simulate '" + scenes + "biceps_flexion.toml' --cache '" + cache + "'", ::testing::TempDir());
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
@@ -203,9 +211,109 @@ TEST(BicepsFlexion, CachedKinematicClipRendersTheSameFramesAndDynamicIsRefused) 
     EXPECT_FALSE(a.empty());
     EXPECT_EQ(a, b) << name;
   }
-  const auto refused = run_myofem("simulate '" + scenes + "biceps_flexion_dynamic.toml' --cache '" + temp("dynamic") +
-                                      ".cache'",
+}
+
+namespace {
+
+template <class T>
+T little_endian(const std::string& bytes, std::size_t at) {
+  std::uint64_t bits = 0;
+  for (std::size_t i = 0; i < sizeof(T); ++i) bits |= std::uint64_t(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
+  T value;
+  std::memcpy(&value, &bits, sizeof(T));
+  return value;
+}
+
+std::string frame_name(int frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%04d.png", frame);
+  return name;
+}
+
+}  // namespace
+
+// A dynamic joint's angle is a state: the cache (format 2) stores it and its
+// rate with every frame (checked here against the --csv of the same scene),
+// frames drawn from the cache in two splits are those of a simulating render,
+// and `export` turns the forearm's props by the cached angle.
+TEST(BicepsFlexion, CachedDynamicClipStoresTheAngleAndRendersTheSameFrames) {
+  const std::string scene = scene_copy("biceps_flexion_dynamic.toml",
+                                       {{"duration = 2.0", "duration = 0.9"}, {"fps = 30.0", "fps = 10.0"}}, "dyn_short");
+  const std::string cache = temp("dyn_short") + ".cache", csv = temp("dyn_short") + ".csv";
+  const auto sim = run_myofem("simulate '" + scene + "' --cache '" + cache + "' --csv '" + csv + "'", ::testing::TempDir());
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+
+  // the layout of io/trajectory_cache.hpp: J = 2 values after each record's fiber forces
+  const std::string bytes = read_text(cache);
+  ASSERT_GE(bytes.size(), 80u);
+  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 8), 2u);
+  const std::uint64_t nodes = little_endian<std::uint32_t>(bytes, 56), fibers = little_endian<std::uint32_t>(bytes, 68);
+  const std::uint64_t frames = little_endian<std::uint32_t>(bytes, 72), joint = little_endian<std::uint32_t>(bytes, 76);
+  ASSERT_EQ(frames, 10u);
+  ASSERT_EQ(joint, 2u);
+  const std::uint64_t record = 8 * (1 + 9 * nodes + fibers + joint), records = 80 + 8 * frames;
+  ASSERT_EQ(bytes.size(), records + frames * record);
+  auto angle_at = [&](std::uint64_t k) { return little_endian<double>(bytes, records + k * record + record - 16); };
+  auto rate_at = [&](std::uint64_t k) { return little_endian<double>(bytes, records + k * record + record - 8); };
+  EXPECT_EQ(angle_at(0), 0.0);
+  EXPECT_EQ(rate_at(0), 0.0);
+  std::string header;
+  const auto rows = read_numeric_csv(csv, header);
+  const int angle_column = column(header, "elbow_angle_deg");
+  ASSERT_GE(angle_column, 0);
+  ASSERT_GE(rows.size(), 3u);
+  const double last_deg = rows.back()[angle_column], before_deg = rows[rows.size() - 2][angle_column];
+  const double rate_deg = (last_deg - before_deg) / (rows.back()[0] - rows[rows.size() - 2][0]);  // backward difference
+  const double cached_deg = angle_at(frames - 1) * 180.0 / M_PI, cached_rate_deg = rate_at(frames - 1) * 180.0 / M_PI;
+  std::printf("dynamic cache: elbow at 0.9 s %.4f deg (csv %.4f), rate %.3f deg/s (csv backward difference %.3f)\n",
+              cached_deg, last_deg, cached_rate_deg, rate_deg);
+  EXPECT_GT(cached_deg, 2.0) << "the forearm moves in the clip";
+  EXPECT_NEAR(cached_deg, last_deg, 1e-2);
+  EXPECT_NEAR(cached_rate_deg, rate_deg, 0.1 * std::abs(rate_deg) + 0.5);
+
+  const std::string direct = temp("dyn_direct"), cached = temp("dyn_cached");
+  const auto r = run_myofem("render '" + scene + "' --size 96x54 -o '" + direct + "'", ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const std::string range : {"0:4", "4:10"}) {
+    const auto p = run_myofem("render '" + scene + "' --from-cache '" + cache + "' --frames " + range + " --size 96x54 -o '" +
+                                  cached + "'",
+                              ::testing::TempDir());
+    ASSERT_EQ(p.exit_code, 0) << range << ": " << p.err;
+  }
+  for (int f = 0; f < 10; ++f) {
+    const std::string a = read_text(direct + frame_name(f)), b = read_text(cached + frame_name(f));
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, b) << "frame " << f;
+  }
+  EXPECT_NE(read_text(direct + frame_name(0)), read_text(direct + frame_name(9)));
+
+  // the fingerprint covers the [joint]: a heavier hand makes another clip
+  const std::string heavier = scene_copy(
+      "biceps_flexion_dynamic.toml",
+      {{"duration = 2.0", "duration = 0.9"}, {"fps = 30.0", "fps = 10.0"}, {"hand_mass = 1000.0", "hand_mass = 1200.0"}},
+      "dyn_heavier");
+  const auto refused = run_myofem("render '" + heavier + "' --from-cache '" + cache + "' --frames 0:1 --size 32x18 -o '" +
+                                      temp("dyn_refused") + "'",
                                   ::testing::TempDir());
-  EXPECT_EQ(refused.exit_code, 2);
-  EXPECT_NE(refused.err.find("coupling = \"dynamic\""), std::string::npos) << refused.err;
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("fingerprint"), std::string::npos) << refused.err;
+
+  // export: the hand (the last surface) at the last frame is its rest pose
+  // (frame 0, angle 0) turned about the elbow (origin, +z) by the cached angle
+  const std::string pc2 = temp("dyn_short") + ".pc2";
+  const auto e = run_myofem("export '" + scene + "' --from-cache '" + cache + "' --pc2 '" + pc2 + "'", ::testing::TempDir());
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const std::string points = read_text(pc2);
+  ASSERT_GE(points.size(), 32u);
+  const std::uint64_t count = little_endian<std::int32_t>(points, 16), samples = little_endian<std::int32_t>(points, 28);
+  ASSERT_EQ(samples, frames);
+  ASSERT_EQ(points.size(), 32 + 12 * count * samples);
+  const double theta = angle_at(frames - 1), c = std::cos(theta), s = std::sin(theta);
+  for (const std::uint64_t v : {count - 1, count - 100}) {
+    const std::size_t rest = 32 + 12 * v, last = 32 + 12 * (count * (frames - 1) + v);
+    const double x = little_endian<float>(points, rest), y = little_endian<float>(points, rest + 4);
+    EXPECT_NEAR(little_endian<float>(points, last), c * x - s * y, 1e-3) << v;
+    EXPECT_NEAR(little_endian<float>(points, last + 4), s * x + c * y, 1e-3) << v;
+    EXPECT_NEAR(little_endian<float>(points, last + 8), little_endian<float>(points, rest + 8), 1e-4) << v;
+  }
 }

@@ -111,9 +111,18 @@ TEST(TrajectoryCache, ACacheOfAnotherSceneOrDamagedIsRefused) {
     expect_refused(scene, damaged("flipped_" + std::to_string(at) + ".cache", flipped),
                    "bit flipped at byte " + std::to_string(at), out);
   }
-  std::string version = bytes;
-  version[8] = 2;
-  expect_refused(scene, damaged("version.cache", version), "another format version", out);
+  // a version 1 file: the same bytes (no joint values, J = 0 was reserved),
+  // with a valid checksum (it starts after the version); and a future version
+  for (const char v : {char{1}, char{3}}) {
+    std::string version = bytes;
+    version[8] = v;
+    const fs::path path = damaged("version" + std::to_string(int(v)) + ".cache", version);
+    expect_refused(scene, path, "format version " + std::to_string(int(v)), out);
+    const auto r = run_myofem("render " + quoted(scene) + " --from-cache " + quoted(path) + " --size 32x18 -o " + quoted(out),
+                              ::testing::TempDir());
+    EXPECT_NE(r.err.find("format version " + std::to_string(int(v)) + "; this myofem reads version 2"), std::string::npos)
+        << r.err;
+  }
 
   // the cache itself still renders
   const auto ok = run_myofem("render " + quoted(scene) + " --from-cache " + quoted(cache) + " --frames 0:1 --size 32x18 -o " +
@@ -170,7 +179,7 @@ TEST(TrajectoryCache, TheFileIsLaidOutAsDocumented) {
   const std::string bytes = read_text(cache.string());
   ASSERT_GE(bytes.size(), 80u);
   EXPECT_EQ(bytes.substr(0, 8), "MYOFEMTC");
-  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 8), 1u);
+  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 8), 2u);
   std::uint64_t fnv = 0xcbf29ce484222325ULL;
   for (std::size_t i = 24; i < bytes.size(); ++i) fnv = (fnv ^ static_cast<unsigned char>(bytes[i])) * 0x100000001b3ULL;
   EXPECT_EQ(little_endian<std::uint64_t>(bytes, 16), fnv);
@@ -182,6 +191,7 @@ TEST(TrajectoryCache, TheFileIsLaidOutAsDocumented) {
   EXPECT_EQ(little_endian<std::uint32_t>(bytes, 64), static_cast<std::uint32_t>(free_dofs));
   EXPECT_EQ(little_endian<std::uint32_t>(bytes, 68), static_cast<std::uint32_t>(fibers));
   EXPECT_EQ(little_endian<std::uint32_t>(bytes, 72), static_cast<std::uint32_t>(frames));
+  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 76), 0u) << "no joint values without a dynamic [joint]";
   EXPECT_EQ(bytes.size(), static_cast<std::size_t>(80 + 8 * frames + frames * 8 * (1 + 9 * nodes + fibers)));
   for (long k = 0; k < frames; ++k) EXPECT_NEAR(little_endian<double>(bytes, 80 + 8 * k), k / 100.0, 1e-12) << k;
   // frame 0 starts from rest, relaxed; the last one is fully activated and has moved
