@@ -37,7 +37,7 @@ TEST(FrogMesh, InfoReportsTheClipsFrames) {
 }
 
 TEST(FrogMesh, StaticWritesEveryNode) {
-  const std::string csv = ::testing::TempDir() + "/frog_static.csv";
+  const std::string csv = ::testing::TempDir() + "/frog_static_" + std::to_string(::getpid()) + ".csv";
   const auto r = run_myofem(std::string("static '") + MYOFEM_SOURCE_DIR + "/scenes/frog_static.toml' --csv '" + csv + "'",
                             ::testing::TempDir());
   ASSERT_EQ(r.exit_code, 0) << r.err;

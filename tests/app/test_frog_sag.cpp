@@ -25,7 +25,7 @@ struct SagMeasures {
 };
 
 SagMeasures measure(const std::string& scene_name) {
-  const std::string csv = ::testing::TempDir() + "/" + scene_name + ".csv";
+  const std::string csv = ::testing::TempDir() + "/" + scene_name + "_" + std::to_string(::getpid()) + ".csv";
   const auto r = run_myofem(std::string("simulate '") + MYOFEM_SOURCE_DIR + "/scenes/" + scene_name + ".toml' --csv '" +
                                 csv + "' --nset ALL",
                             ::testing::TempDir());

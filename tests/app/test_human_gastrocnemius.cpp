@@ -100,8 +100,8 @@ std::map<double, std::map<long, Vec3>> read_displacements(const std::string& pat
 GastroRun simulated() {
   return [] {
     GastroRun r;
-    const std::string csv = ::testing::TempDir() + "/human_gastrocnemius.csv";
-    const std::string nodes_csv = ::testing::TempDir() + "/human_gastrocnemius_nodes.csv";
+    const std::string csv = ::testing::TempDir() + "/human_gastrocnemius_" + std::to_string(::getpid()) + ".csv";
+    const std::string nodes_csv = ::testing::TempDir() + "/human_gastrocnemius_nodes_" + std::to_string(::getpid()) + ".csv";
     const auto start = std::chrono::steady_clock::now();
     const auto result = run_myofem("simulate '" + scene_path + "' --csv '" + csv + "' --nset BELLY --displacements '" +
                                        nodes_csv + "'",
@@ -228,12 +228,12 @@ GastroRun simulated_without_fascia() {
   for (std::size_t at; (at = text.find("\"../assets/")) != std::string::npos;)
     text.replace(at, 11, "\"" + std::string(MYOFEM_SOURCE_DIR) + "/assets/");
   text = std::regex_replace(text, std::regex("\nduration = [0-9.]+"), "\nduration = 1.5");
-  const std::string scene = ::testing::TempDir() + "/human_gastrocnemius_no_fascia.toml";
+  const std::string scene = ::testing::TempDir() + "/human_gastrocnemius_no_fascia_" + std::to_string(::getpid()) + ".toml";
   std::ofstream(scene) << text;
   GastroRun r;
-  const std::string nodes_csv = ::testing::TempDir() + "/human_gastrocnemius_no_fascia_nodes.csv";
+  const std::string nodes_csv = ::testing::TempDir() + "/human_gastrocnemius_no_fascia_nodes_" + std::to_string(::getpid()) + ".csv";
   const auto result = run_myofem("simulate '" + scene + "' --csv '" + ::testing::TempDir() +
-                                     "/human_gastrocnemius_no_fascia.csv' --displacements '" + nodes_csv + "'",
+                                     "/human_gastrocnemius_no_fascia_" + std::to_string(::getpid()) + ".csv' --displacements '" + nodes_csv + "'",
                                  ::testing::TempDir());
   EXPECT_EQ(result.exit_code, 0) << result.err;
   r.displacements = read_displacements(nodes_csv);

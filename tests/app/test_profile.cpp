@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -18,6 +19,15 @@ using myofem::testing::read_text;
 using myofem::testing::run_myofem;
 
 namespace {
+
+/// This run's folder: other checkouts run this suite in the same TempDir.
+std::string make_scratch() {
+  const std::string dir = ::testing::TempDir() + "/profile_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+const std::string scratch = make_scratch();
 
 // "profile: <section> <count> <seconds>" lines, by section
 std::map<std::string, long> profile_counts(const std::string& err) {
@@ -49,12 +59,10 @@ std::string frog_sag(const std::string& name, const std::map<std::string, std::s
     for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
       text.replace(at, from.size(), to);
   }
-  const std::string path = ::testing::TempDir() + "/" + name;
+  const std::string path = scratch + "/" + name;
   std::ofstream(path) << text;
   return path;
 }
-
-const std::string scratch = ::testing::TempDir();
 
 }  // namespace
 

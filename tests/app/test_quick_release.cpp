@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <sstream>
 
 #include "muscle/zajac_curves.hpp"
@@ -53,7 +54,9 @@ double recovery_time(const std::vector<Sample>& samples, double fraction) {
 }  // namespace
 
 TEST(QuickRelease, DropsAndRecoversSlowlyTowardTheNewIsometricForce) {
-  const std::string dir = ::testing::TempDir();
+  // its own folder: the experiment names its second CSV after the first
+  const std::string dir = ::testing::TempDir() + "/quick_release_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
   const std::string csv = dir + "/quick_release.csv";
   const auto r = run_myofem(std::string("experiment quick-release '") + MYOFEM_SOURCE_DIR +
                                 "/scenes/frog_quick_release.toml' --csv '" + csv + "' --stats",

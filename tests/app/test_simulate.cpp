@@ -31,7 +31,7 @@ std::string frog_scene(const std::string& extra_simulation_keys, const std::stri
 }
 
 std::string write(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  const std::string path = ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
 }
@@ -41,7 +41,7 @@ std::string write(const std::string& name, const std::string& text) {
 
 TEST(Simulate, WritesForceActivationAndNodeSetDisplacement) {
   const std::string scene = write("simulate.toml", frog_scene("", "0.35"));
-  const std::string csv = ::testing::TempDir() + "/simulate.csv";
+  const std::string csv = ::testing::TempDir() + "/simulate_" + std::to_string(::getpid()) + ".csv";
   const auto r = run_myofem("simulate '" + scene + "' --csv '" + csv + "' --nset ZMAX --stats", ::testing::TempDir());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("steps"), std::string::npos);  // --stats
@@ -61,7 +61,7 @@ TEST(Simulate, WritesForceActivationAndNodeSetDisplacement) {
 
 TEST(Simulate, FailureExitsOneWithTimeAndCauseAndKeepsRows) {
   const std::string scene = write("diverge.toml", frog_scene("max_num_steps = 40"));
-  const std::string csv = ::testing::TempDir() + "/diverge.csv";
+  const std::string csv = ::testing::TempDir() + "/diverge_" + std::to_string(::getpid()) + ".csv";
   std::filesystem::remove(csv);
   const auto r = run_myofem("simulate '" + scene + "' --csv '" + csv + "'", ::testing::TempDir());
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -83,7 +83,7 @@ TEST(Simulate, ReducedSolverMatchesCvodesDenseSolver) {
   for (int i = 0; i < 2; ++i) {
     const std::string scene =
         write(std::string("solver_") + solvers[i] + ".toml", frog_scene(std::string("linear_solver = \"") + solvers[i] + "\"", "0.4"));
-    const std::string csv = ::testing::TempDir() + "/solver_" + solvers[i] + ".csv";
+    const std::string csv = ::testing::TempDir() + "/solver_" + solvers[i] + "_" + std::to_string(::getpid()) + ".csv";
     const auto start = std::chrono::steady_clock::now();
     const auto r = run_myofem("simulate '" + scene + "' --csv '" + csv + "' --nset ZMAX --stats", ::testing::TempDir());
     seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -116,8 +116,8 @@ TEST(Simulate, DisplacementsWriteEveryNodePerRow) {
   for (int i = 0; i < 2; ++i) {
     const std::string scene = write(std::string("nodal_") + solvers[i] + ".toml",
                                     frog_scene(std::string("linear_solver = \"") + solvers[i] + "\"", "0.35"));
-    const std::string csv = ::testing::TempDir() + "/nodal_" + solvers[i] + ".csv";
-    const std::string all = ::testing::TempDir() + "/nodal_" + solvers[i] + "_u.csv";
+    const std::string csv = ::testing::TempDir() + "/nodal_" + solvers[i] + "_" + std::to_string(::getpid()) + ".csv";
+    const std::string all = ::testing::TempDir() + "/nodal_" + solvers[i] + "_u_" + std::to_string(::getpid()) + ".csv";
     const auto r = run_myofem("simulate '" + scene + "' --csv '" + csv + "' --nset ALL --displacements '" + all + "'",
                               ::testing::TempDir());
     ASSERT_EQ(r.exit_code, 0) << r.err;

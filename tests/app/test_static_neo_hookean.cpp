@@ -18,12 +18,12 @@ namespace {
 
 /// Largest nodal difference from CalculiX over the largest CalculiX displacement.
 double difference_from_ccx(const std::string& model) {
-  const std::string scene = ::testing::TempDir() + "/bar_" + model + ".toml";
+  const std::string scene = ::testing::TempDir() + "/bar_" + model + "_" + std::to_string(::getpid()) + ".toml";
   std::ofstream(scene) << "[mesh]\nfile = \"" << MYOFEM_TEST_DATA_DIR << "/ccx_hyperelastic/bar_mesh.inp\"\n"
                        << "[material]\nmodel = \"" << model
                        << "\"\nyoungs_modulus = 1000.0\npoisson_ratio = 0.45\ndensity = 1.0\n"
                        << "[[fixed]]\nnset = \"FIX\"\n[[nodal_load]]\nnset = \"TIP\"\nforce = [-1.0, 0.3, 0.0]\n";
-  const std::string csv = ::testing::TempDir() + "/bar_" + model + ".csv";
+  const std::string csv = ::testing::TempDir() + "/bar_" + model + "_" + std::to_string(::getpid()) + ".csv";
   const auto r = run_myofem("static '" + scene + "' --csv '" + csv + "'", ::testing::TempDir());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::string header, ref_header;

@@ -23,7 +23,7 @@ constexpr double f0 = 2.77e5;  // dyne, the scene's F0
 }  // namespace
 
 TEST(TensionLength, FrogFollowsTheLumpedZajacModel) {
-  const std::string csv = ::testing::TempDir() + "/tension_length.csv";
+  const std::string csv = ::testing::TempDir() + "/tension_length_" + std::to_string(::getpid()) + ".csv";
   const auto r = run_myofem(std::string("experiment tension-length '") + MYOFEM_SOURCE_DIR +
                                 "/scenes/frog_tension_length.toml' --csv '" + csv + "'",
                             ::testing::TempDir());

@@ -1,6 +1,7 @@
 #include "fem/inp_reader.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -21,7 +22,7 @@ namespace {
 /// Writes a deck into the test temp dir, named after the running test.
 std::string write_deck(const std::string& text, const std::string& suffix = "") {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string path = ::testing::TempDir() + "myofem_inp_" + info->name() + suffix + ".inp";
+  const std::string path = ::testing::TempDir() + "myofem_inp_" + info->name() + suffix + "_" + std::to_string(::getpid()) + ".inp";
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -318,7 +319,7 @@ TEST(InpReader, ReadsALargeDeckQuickly) {
 // ---- errors: each names the problem and the line of the offending text ----
 
 TEST(InpReader, ErrorCannotOpenFile) {
-  const std::string path = ::testing::TempDir() + "myofem_inp_does_not_exist.inp";
+  const std::string path = ::testing::TempDir() + "myofem_inp_does_not_exist_" + std::to_string(::getpid()) + ".inp";
   const Failure f = read_failure(path);
   EXPECT_EQ(f.file, path);
   EXPECT_EQ(f.line, 0);
