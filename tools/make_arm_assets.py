@@ -42,6 +42,8 @@ import sys
 
 import numpy as np
 
+from polygon_mesh import check_closed_and_oriented, signed_volume, write_obj
+
 AROUND = 20          # points around each ring
 FEM_BOX = (np.array([-0.2, -3.5, -1.5]), np.array([3.4, 27.0, 1.5]))
 
@@ -103,27 +105,9 @@ def merge(parts):
     return np.vstack(vertices), polygons
 
 
-def triangles_of(polygons):
-    return [(p[0], p[k], p[k + 1]) for p in polygons for k in range(1, len(p) - 1)]
-
-
-def signed_volume(vertices, polygons):
-    total = 0.0
-    for a, b, c in triangles_of(polygons):
-        total += np.dot(vertices[a], np.cross(vertices[b], vertices[c]))
-    return total / 6.0
-
-
-def check_closed_and_oriented(name, vertices, polygons):
-    """Every directed edge once and its reverse once; positive volume."""
-    directed = {}
-    for p in polygons:
-        for k in range(len(p)):
-            edge = (p[k], p[(k + 1) % len(p)])
-            directed[edge] = directed.get(edge, 0) + 1
-    for (a, b), count in directed.items():
-        if count != 1 or directed.get((b, a)) != 1:
-            sys.exit(f"{name}: edge {a}-{b} is not shared by exactly two polygons")
+def check_closed_and_positive(name, vertices, polygons):
+    """Closed, consistently oriented, and outward: a positive enclosed volume."""
+    check_closed_and_oriented(name, polygons)
     if signed_volume(vertices, polygons) <= 0.0:
         sys.exit(f"{name}: encloses no positive volume (inward normals)")
 
@@ -191,28 +175,6 @@ def number(x):
     return "0" if text in ("-0", "") else text
 
 
-def write_obj(path, name, description, vertices, polygons):
-    counts = {3: 0, 4: 0}
-    for p in polygons:
-        counts[len(p)] += 1
-    lines = [
-        f"# {name}: {description}",
-        f"# {len(vertices)} vertices, {len(polygons)} polygons "
-        f"({counts[4]} quads, {counts[3]} triangles), cm",
-        "# made by tools/make_arm_assets.py; do not edit by hand",
-        f"o {name}",
-    ]
-    lines += [f"v {number(x)} {number(y)} {number(z)}" for x, y, z in vertices]
-    lines += ["f " + " ".join(str(i + 1) for i in p) for p in polygons]
-    with open(path, "w", newline="\n") as out:
-        out.write("\n".join(lines) + "\n")
-    low, high = vertices.min(axis=0), vertices.max(axis=0)
-    print(f"{path}: {len(polygons)} polygons, {len(vertices)} vertices, "
-          f"volume {signed_volume(vertices, polygons):.2f} cm^3, bounds "
-          f"({number(low[0])}, {number(low[1])}, {number(low[2])}) .. "
-          f"({number(high[0])}, {number(high[1])}, {number(high[2])}) cm")
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     default_out = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "assets")
@@ -227,12 +189,13 @@ def main():
         ("arm_weight", "the hand load, a ball at the hand", weight()),
     ]
     for name, description, (vertices, polygons) in shapes:
-        check_closed_and_oriented(name, vertices, polygons)
+        check_closed_and_positive(name, vertices, polygons)
         if name == "arm_biceps":
             low, high = FEM_BOX
             if (vertices < low - 1e-9).any() or (vertices > high + 1e-9).any():
                 sys.exit("arm_biceps: a vertex lies outside the FEM box")
-        write_obj(os.path.join(out_dir, name + ".obj"), name, description, vertices, polygons)
+        write_obj(os.path.join(out_dir, name + ".obj"), name, description, vertices, polygons,
+                  "tools/make_arm_assets.py", number)
 
 
 if __name__ == "__main__":
