@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include <Eigen/Geometry>
 
@@ -16,6 +17,7 @@
 #include "fem/box_mesh.hpp"
 #include "fem/inp_reader.hpp"
 #include "scene/table_reader.hpp"
+#include "util/fnv1a.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::scene {
@@ -246,8 +248,9 @@ double radius_of(TableReader& table) {
 }
 
 /// The shape's signed distance in its placed pose.
+/// `geometry` takes what the table does not say: a mesh collider's placed triangles.
 std::shared_ptr<const contact::SignedDistance> read_shape(TableReader& table, const fs::path& scene_dir,
-                                                          int& num_triangles) {
+                                                          int& num_triangles, Fnv1a64& geometry) {
   const std::string shape = table.required_string("shape");
   if (shape == "plane") {
     const Eigen::Vector3d point = table.required_vector3("point");
@@ -291,6 +294,8 @@ std::shared_ptr<const contact::SignedDistance> read_shape(TableReader& table, co
     }
     for (int v = 0; v < mesh.num_vertices(); ++v)
       mesh.vertices.row(v) = at.apply(mesh.vertices.row(v).transpose(), Eigen::Vector3d::Zero()).transpose();
+    for (Eigen::Index i = 0; i < mesh.vertices.size(); ++i) geometry.add(mesh.vertices.data()[i]);
+    for (Eigen::Index i = 0; i < mesh.triangles.size(); ++i) geometry.add(mesh.triangles.data()[i]);
     try {
       auto distance = std::make_shared<contact::MeshDistance>(mesh.vertices, mesh.triangles);
       num_triangles = distance->num_triangles();
@@ -306,7 +311,14 @@ ColliderSpec read_collider(TableReader& table, const toml::table& raw, const Sce
   ColliderSpec c;
   c.line = table.line_of("shape");
   c.name = table.string("name", "collider " + std::to_string(scene.colliders.size() + 1));
-  c.distance = read_shape(table, scene_dir, c.num_triangles);
+  Fnv1a64 geometry;
+  {
+    std::ostringstream text;  // the table as toml++ prints it: keys sorted, so stable
+    text << raw;
+    geometry.add(text.str());
+  }
+  c.distance = read_shape(table, scene_dir, c.num_triangles, geometry);
+  c.geometry_fingerprint = geometry.value();
   c.law.stiffness = table.positive_number("stiffness");
   c.law.margin = table.number("margin", 0.05);
   if (c.law.margin < 0.0) table.fail("margin", "must be >= 0");

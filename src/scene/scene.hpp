@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -160,6 +161,9 @@ struct ColliderSpec {
   std::vector<int> nodes;              ///< node indices that collide
   std::vector<int> surfaces;           ///< indices into Scene::surfaces whose vertices collide
   int num_triangles = 0;               ///< of a mesh collider (0 for analytic shapes)
+  /// Hash of the table and, for a mesh, of its placed triangles: what a
+  /// trajectory cache must match (the distance object itself is opaque).
+  std::uint64_t geometry_fingerprint = 0;
 };
 
 /// [camera]

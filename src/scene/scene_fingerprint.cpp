@@ -7,7 +7,7 @@ namespace myofem::scene {
 namespace {
 
 /// Bumped whenever the list of hashed values changes.
-constexpr int fingerprint_layout = 2;  // 2: the [joint]
+constexpr int fingerprint_layout = 3;  // 2: the [joint]; 3: the [[collider]]s
 
 template <class Container>
 void add_all(Fnv1a64& hash, const Container& values) {
@@ -77,6 +77,15 @@ void add_joint(Fnv1a64& hash, const JointSpec& j) {
   add_vector(hash, j.applied_force);
 }
 
+void add_collider(Fnv1a64& hash, const ColliderSpec& c) {
+  hash.add(c.geometry_fingerprint);
+  hash.add(c.law.stiffness);
+  hash.add(c.law.margin);
+  hash.add(c.damping);
+  add_all(hash, c.nodes);
+  add_all(hash, c.surfaces);
+}
+
 void add_simulation(Fnv1a64& hash, const SimulationSettings& s) {
   hash.add(s.duration);
   hash.add(s.rtol);
@@ -119,6 +128,8 @@ std::uint64_t trajectory_fingerprint(const Scene& scene) {
   for (const auto& tendon : scene.tendons) add_tendon(hash, tendon);
   hash.add(scene.joint.has_value());
   if (scene.joint) add_joint(hash, *scene.joint);
+  hash.add(scene.colliders.size());
+  for (const auto& collider : scene.colliders) add_collider(hash, collider);
   add_simulation(hash, scene.simulation);
   hash.add(scene.render.fps);
   return hash.value();

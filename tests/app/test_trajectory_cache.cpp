@@ -94,6 +94,19 @@ TEST(TrajectoryCache, ACacheOfAnotherSceneOrDamagedIsRefused) {
   expect_refused(short_scene(dir, "fps.toml", {{"\nfps = 100\\.0", "\nfps = 50.0"}}), cache, "frame times", out);
   expect_refused(source_scene, cache, "the full frog_sag scene", out);
 
+  // colliders decide the motion too: a cache made with one sphere fits neither another sphere nor none
+  auto with_sphere = [&](const std::string& name, double radius) {
+    const fs::path path = short_scene(dir, name);
+    std::ofstream(path, std::ios::app) << "\n[[collider]]\nshape = \"sphere\"\ncenter = [0.0, -50.0, 3.0]\nradius = "
+                                       << radius << "\nstiffness = 1e6\n";
+    return path;
+  };
+  const fs::path sphere_cache = dir / "sphere.cache";
+  ASSERT_EQ(run_myofem("simulate " + quoted(with_sphere("sphere.toml", 5.0)) + " --cache " + quoted(sphere_cache),
+                       ::testing::TempDir()).exit_code, 0);
+  expect_refused(with_sphere("bigger_sphere.toml", 6.0), sphere_cache, "another collider", out);
+  expect_refused(scene, sphere_cache, "no collider", out);
+
   // the cache itself damaged
   const std::string bytes = read_text(cache.string());
   ASSERT_GT(bytes.size(), 1000u);
