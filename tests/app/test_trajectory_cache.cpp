@@ -94,6 +94,19 @@ TEST(TrajectoryCache, ACacheOfAnotherSceneOrDamagedIsRefused) {
   expect_refused(short_scene(dir, "fps.toml", {{"\nfps = 100\\.0", "\nfps = 50.0"}}), cache, "frame times", out);
   expect_refused(source_scene, cache, "the full frog_sag scene", out);
 
+  // colliders decide the motion too: a cache made with one sphere fits neither another sphere nor none
+  auto with_sphere = [&](const std::string& name, double radius) {
+    const fs::path path = short_scene(dir, name);
+    std::ofstream(path, std::ios::app) << "\n[[collider]]\nshape = \"sphere\"\ncenter = [0.0, -50.0, 3.0]\nradius = "
+                                       << radius << "\nstiffness = 1e6\n";
+    return path;
+  };
+  const fs::path sphere_cache = dir / "sphere.cache";
+  ASSERT_EQ(run_myofem("simulate " + quoted(with_sphere("sphere.toml", 5.0)) + " --cache " + quoted(sphere_cache),
+                       ::testing::TempDir()).exit_code, 0);
+  expect_refused(with_sphere("bigger_sphere.toml", 6.0), sphere_cache, "another collider", out);
+  expect_refused(scene, sphere_cache, "no collider", out);
+
   // the cache itself damaged
   const std::string bytes = read_text(cache.string());
   ASSERT_GT(bytes.size(), 1000u);
@@ -111,9 +124,18 @@ TEST(TrajectoryCache, ACacheOfAnotherSceneOrDamagedIsRefused) {
     expect_refused(scene, damaged("flipped_" + std::to_string(at) + ".cache", flipped),
                    "bit flipped at byte " + std::to_string(at), out);
   }
-  std::string version = bytes;
-  version[8] = 2;
-  expect_refused(scene, damaged("version.cache", version), "another format version", out);
+  // a version 1 file: the same bytes (no joint values, J = 0 was reserved),
+  // with a valid checksum (it starts after the version); and a future version
+  for (const char v : {char{1}, char{3}}) {
+    std::string version = bytes;
+    version[8] = v;
+    const fs::path path = damaged("version" + std::to_string(int(v)) + ".cache", version);
+    expect_refused(scene, path, "format version " + std::to_string(int(v)), out);
+    const auto r = run_myofem("render " + quoted(scene) + " --from-cache " + quoted(path) + " --size 32x18 -o " + quoted(out),
+                              ::testing::TempDir());
+    EXPECT_NE(r.err.find("format version " + std::to_string(int(v)) + "; this myofem reads version 2"), std::string::npos)
+        << r.err;
+  }
 
   // the cache itself still renders
   const auto ok = run_myofem("render " + quoted(scene) + " --from-cache " + quoted(cache) + " --frames 0:1 --size 32x18 -o " +
@@ -170,7 +192,7 @@ TEST(TrajectoryCache, TheFileIsLaidOutAsDocumented) {
   const std::string bytes = read_text(cache.string());
   ASSERT_GE(bytes.size(), 80u);
   EXPECT_EQ(bytes.substr(0, 8), "MYOFEMTC");
-  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 8), 1u);
+  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 8), 2u);
   std::uint64_t fnv = 0xcbf29ce484222325ULL;
   for (std::size_t i = 24; i < bytes.size(); ++i) fnv = (fnv ^ static_cast<unsigned char>(bytes[i])) * 0x100000001b3ULL;
   EXPECT_EQ(little_endian<std::uint64_t>(bytes, 16), fnv);
@@ -182,6 +204,7 @@ TEST(TrajectoryCache, TheFileIsLaidOutAsDocumented) {
   EXPECT_EQ(little_endian<std::uint32_t>(bytes, 64), static_cast<std::uint32_t>(free_dofs));
   EXPECT_EQ(little_endian<std::uint32_t>(bytes, 68), static_cast<std::uint32_t>(fibers));
   EXPECT_EQ(little_endian<std::uint32_t>(bytes, 72), static_cast<std::uint32_t>(frames));
+  EXPECT_EQ(little_endian<std::uint32_t>(bytes, 76), 0u) << "no joint values without a dynamic [joint]";
   EXPECT_EQ(bytes.size(), static_cast<std::size_t>(80 + 8 * frames + frames * 8 * (1 + 9 * nodes + fibers)));
   for (long k = 0; k < frames; ++k) EXPECT_NEAR(little_endian<double>(bytes, 80 + 8 * k), k / 100.0, 1e-12) << k;
   // frame 0 starts from rest, relaxed; the last one is fully activated and has moved
