@@ -278,81 +278,76 @@ TEST(CvodeIntegrator, ErrorFallsAsToleranceTightens) {
   }
 }
 
-// (c) our reduced Newton solver and CVODE's dense one give the same trajectory
-TEST(CvodeIntegrator, ReducedSolverMatchesCvodeDenseSolver) {
-  const fem::ElasticBody body = make_column(4);
-  LinearElasticSystem system(body, 0.5, 0.01);
-  // oblique: no displacement component stays exactly zero by symmetry, which
-  // would give CVODE's difference quotients an increment of ~1e-16 cm there
-  system.set_load(body.body_force({-980.0, -300.0, -200.0}));
-  const double period = 2.0 * pi / lowest_angular_frequency(body);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.size());
-  const std::vector<double> times = uniform_times(2.0 * period, 40);
-  const double rtol = 1e-6;
+// (c) our reduced Newton solvers, CVODE's dense solver and CVODE's KLU on the
+// 2n first-order system (row-scaled by diag(I, M)) give the same trajectory
+namespace {
 
-  const auto run = [&](IntegratorOptions::LinearSolver solver, const char* label, double& wall) {
+struct SolverRun {
+  std::vector<Eigen::VectorXd> trajectory;
+  IntegratorStats stats;
+  double wall = 0.0;
+};
+
+/// The column under an oblique load (no displacement component stays exactly
+/// zero by symmetry, which would give CVODE's difference quotients an increment
+/// of ~1e-16 cm there), over two periods, with one linear solver.
+class SolverComparison : public ::testing::Test {
+ protected:
+  SolverComparison() : body(make_column(4)), system(body, 0.5, 0.01) {
+    system.set_load(body.body_force({-980.0, -300.0, -200.0}));
+    times = uniform_times(2.0 * (2.0 * pi / lowest_angular_frequency(body)), 40);
+  }
+  SolverRun run(IntegratorOptions::LinearSolver solver, const char* label) {
     IntegratorOptions options;
     options.linear_solver = solver;
     options.rtol = rtol;
     options.atol = 1e-8;
     CvodeIntegrator integrator(system, options);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.size());
     integrator.initialize(0.0, zero, zero);
     const auto start = std::chrono::steady_clock::now();
-    auto result = trajectory(integrator, times);
-    wall = seconds_since(start);
-    print_stats(label, integrator.stats(), wall);
+    SolverRun result;
+    result.trajectory = trajectory(integrator, times);
+    result.wall = seconds_since(start);
+    result.stats = integrator.stats();
+    print_stats(label, result.stats, result.wall);
     return result;
-  };
-  double reduced_wall = 0.0, direct_wall = 0.0, dense_wall = 0.0;
-  const auto reduced = run(IntegratorOptions::LinearSolver::reduced, "bdf reduced", reduced_wall);
-  const auto direct = run(IntegratorOptions::LinearSolver::reduced_direct, "bdf red.direct", direct_wall);
-  const auto dense = run(IntegratorOptions::LinearSolver::dense, "bdf dense", dense_wall);
-  const double difference = relative_error(reduced, dense);
-  const double direct_difference = relative_error(direct, dense);
+  }
+  const double rtol = 1e-6;
+  fem::ElasticBody body;
+  LinearElasticSystem system;
+  std::vector<double> times;
+};
+
+}  // namespace
+
+TEST_F(SolverComparison, ReducedSolverMatchesCvodeDenseSolver) {
+  const SolverRun reduced = run(IntegratorOptions::LinearSolver::reduced, "bdf reduced");
+  const SolverRun direct = run(IntegratorOptions::LinearSolver::reduced_direct, "bdf red.direct");
+  const SolverRun dense = run(IntegratorOptions::LinearSolver::dense, "bdf dense");
+  const double difference = relative_error(reduced.trajectory, dense.trajectory);
+  const double direct_difference = relative_error(direct.trajectory, dense.trajectory);
   std::printf("[ compare  ] %d DOF: relative difference to dense: reduced %.3e, reduced_direct %.3e; "
               "dense / reduced wall time %.1fx, dense / reduced_direct %.1fx\n",
-              system.size(), difference, direct_difference, dense_wall / reduced_wall, dense_wall / direct_wall);
+              system.size(), difference, direct_difference, dense.wall / reduced.wall, dense.wall / direct.wall);
   EXPECT_LT(difference, 100.0 * rtol);
   EXPECT_LT(direct_difference, 100.0 * rtol);
 }
 
-// CVODE's KLU on the 2n first-order system (row-scaled by diag(I, M)) takes
-// CVODE's own setup decisions like reduced_direct: the same trajectory as
-// CVODE's dense solver and as our reduced solver
-TEST(CvodeIntegrator, KluSolverMatchesDenseAndReducedSolvers) {
-  const fem::ElasticBody body = make_column(4);
-  LinearElasticSystem system(body, 0.5, 0.01);
-  system.set_load(body.body_force({-980.0, -300.0, -200.0}));
-  const double period = 2.0 * pi / lowest_angular_frequency(body);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.size());
-  const std::vector<double> times = uniform_times(2.0 * period, 40);
-  const double rtol = 1e-6;
-  const auto run = [&](IntegratorOptions::LinearSolver solver, const char* label, IntegratorStats& stats) {
-    IntegratorOptions options;
-    options.linear_solver = solver;
-    options.rtol = rtol;
-    options.atol = 1e-8;
-    CvodeIntegrator integrator(system, options);
-    integrator.initialize(0.0, zero, zero);
-    const auto start = std::chrono::steady_clock::now();
-    auto result = trajectory(integrator, times);
-    stats = integrator.stats();
-    print_stats(label, stats, seconds_since(start));
-    return result;
-  };
-  IntegratorStats klu_stats, direct_stats, dense_stats;
-  const auto klu = run(IntegratorOptions::LinearSolver::klu, "bdf klu", klu_stats);
-  const auto direct = run(IntegratorOptions::LinearSolver::reduced_direct, "bdf red.direct", direct_stats);
-  const auto dense = run(IntegratorOptions::LinearSolver::dense, "bdf dense", dense_stats);
-  const double to_dense = relative_error(klu, dense), to_reduced = relative_error(klu, direct);
+TEST_F(SolverComparison, KluSolverMatchesDenseAndReducedSolvers) {
+  const SolverRun klu = run(IntegratorOptions::LinearSolver::klu, "bdf klu");
+  const SolverRun direct = run(IntegratorOptions::LinearSolver::reduced_direct, "bdf red.direct");
+  const SolverRun dense = run(IntegratorOptions::LinearSolver::dense, "bdf dense");
+  const double to_dense = relative_error(klu.trajectory, dense.trajectory);
+  const double to_reduced = relative_error(klu.trajectory, direct.trajectory);
   std::printf("[ compare  ] %d DOF: klu relative difference to dense %.3e, to reduced_direct %.3e\n", system.size(),
               to_dense, to_reduced);
   EXPECT_LT(to_dense, 100.0 * rtol);
   EXPECT_LT(to_reduced, 100.0 * rtol);
   // exact tangents, CVODE's setup heuristics: about the same step sequence as reduced_direct
-  EXPECT_NEAR(static_cast<double>(klu_stats.steps), static_cast<double>(direct_stats.steps), 0.2 * direct_stats.steps);
-  EXPECT_GT(klu_stats.factorizations, 0);
-  EXPECT_LE(klu_stats.jacobian_evals, klu_stats.factorizations);
+  EXPECT_NEAR(static_cast<double>(klu.stats.steps), static_cast<double>(direct.stats.steps), 0.2 * direct.stats.steps);
+  EXPECT_GT(klu.stats.factorizations, 0);
+  EXPECT_LE(klu.stats.jacobian_evals, klu.stats.factorizations);
 }
 
 // the sparse LU path (non-symmetric tangents) agrees with the Cholesky path
