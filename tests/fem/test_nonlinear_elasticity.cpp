@@ -436,15 +436,21 @@ double compare_with_ccx(const Mesh& mesh, const Eigen::VectorXd& u, const std::s
 
 const std::string ccx_dir = std::string(MYOFEM_TEST_DATA_DIR) + "/ccx_hyperelastic/";
 
-// bar: 1 x 1 x 4 bricks, E = 1000, nu = 0.45, clamped at z = 0 (FIX), (-1, 0.3, 0) dyne
-// on each TIP node; see tools/ccx_hyperelastic_reference.py
-TEST(NonlinearStatics, NeoHookeanBarUnderLargeTipLoadMatchesCalculix) {
-  const Mesh mesh = read_inp(ccx_dir + "bar_mesh.inp");
+/// The ccx bar deck's problem: clamped at FIX, (-1, 0.3, 0) dyne on each TIP node.
+StaticProblem bar_problem(const Mesh& mesh) {
   StaticProblem problem;
   problem.fixed = set_dofs(mesh, "FIX", {0, 1, 2});
   problem.prescribed = Eigen::VectorXd::Zero(mesh.num_dofs());
   problem.load = Eigen::VectorXd::Zero(mesh.num_dofs());
   for (int n : mesh.node_sets.at("TIP")) problem.load.segment<3>(3 * n) << -1.0, 0.3, 0.0;
+  return problem;
+}
+
+// bar: 1 x 1 x 4 bricks, E = 1000, nu = 0.45, clamped at z = 0 (FIX), (-1, 0.3, 0) dyne
+// on each TIP node; see tools/ccx_hyperelastic_reference.py
+TEST(NonlinearStatics, NeoHookeanBarUnderLargeTipLoadMatchesCalculix) {
+  const Mesh mesh = read_inp(ccx_dir + "bar_mesh.inp");
+  const StaticProblem problem = bar_problem(mesh);
   const ElasticBody body(mesh, {1000.0, 0.45, 1.0}, problem.fixed);
   const NonlinearElasticity elasticity(body, Model::neo_hookean);
   NewtonReport report;
@@ -502,11 +508,7 @@ TEST(NonlinearStatics, NeoHookeanBlockUnderLargeCompressionMatchesCalculix) {
 // the corotational bar: the consistent tangent gives Newton's quadratic convergence
 TEST(NonlinearStatics, CorotationalBarNewtonConvergesQuadratically) {
   const Mesh mesh = read_inp(ccx_dir + "bar_mesh.inp");
-  StaticProblem problem;
-  problem.fixed = set_dofs(mesh, "FIX", {0, 1, 2});
-  problem.prescribed = Eigen::VectorXd::Zero(mesh.num_dofs());
-  problem.load = Eigen::VectorXd::Zero(mesh.num_dofs());
-  for (int n : mesh.node_sets.at("TIP")) problem.load.segment<3>(3 * n) << -1.0, 0.3, 0.0;
+  const StaticProblem problem = bar_problem(mesh);
   const ElasticBody body(mesh, {1000.0, 0.45, 1.0}, problem.fixed);
   const NonlinearElasticity elasticity(body, Model::corotational);
   NewtonReport report;
