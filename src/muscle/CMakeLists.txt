@@ -2,6 +2,7 @@ add_library(myofem_muscle STATIC
   activation.cpp
   cubic_spline.cpp
   fiber_bundle.cpp
+  series_chains.cpp
   tendon.cpp
   zajac_curves.cpp
 )

@@ -1,11 +1,17 @@
 #include "muscle/fiber_bundle.hpp"
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <functional>
 #include <map>
 #include <stdexcept>
+#include <string>
 
 #include "fem/element_geometry.hpp"
 #include "fem/element_matrices.hpp"
 #include "fem/hex20.hpp"
+#include "muscle/series_chains.hpp"
 #include "muscle/zajac_curves.hpp"
 
 namespace myofem::muscle {
@@ -38,53 +44,158 @@ TensionDerivatives fiber_tension(const Fiber& fiber, const FiberProperties& p, d
 
 }  // namespace
 
-std::vector<Fiber> make_edge_fibers(const fem::Mesh& mesh, const std::vector<int>& elements, int direction,
-                                    double max_isometric_force, ForceSplit split, double fiber_length) {
-  if (direction < 0 || direction > 2) throw std::invalid_argument("fiber direction must be 0, 1 or 2");
-  const auto rule = fem::gauss_hex(3);
+namespace {
 
-  // each segment (node pair) collects the volume it serves: 1/8 of each brick
-  std::map<std::pair<int, int>, double> served_volume;
-  std::vector<std::pair<int, int>> order;
-  double total_volume = 0.0;
+/// A fiber segment: an element edge half, node to mid-node.
+struct Segment {
+  int node_a;
+  int node_b;
+  double served_volume;  ///< cm^3: 1/8 of each brick it lies on
+  double rest_length;    ///< cm
+};
+
+/// The segments along natural direction `direction` of the elements, in
+/// order of first appearance, and the elements' total volume.
+std::vector<Segment> collect_segments(const fem::Mesh& mesh, const std::vector<int>& elements, int direction,
+                                      double& total_volume) {
+  const auto rule = fem::gauss_hex(3);
+  std::vector<Segment> segments;
+  std::map<std::pair<int, int>, int> index;  // (lower node, higher node) -> segment: either orientation is one edge
+  total_volume = 0.0;
   for (int e : elements) {
     const double volume = fem::element_volume(fem::reference_shapes(mesh.element_coords(e), rule));
     total_volume += volume;
     for (int edge_index : fem::hex20::edges_along[direction]) {
       const auto& edge = fem::hex20::edges[edge_index];
       for (auto [a, b] : {std::pair{edge.first, edge.mid}, std::pair{edge.mid, edge.second}}) {
-        const std::pair<int, int> key{mesh.elements(e, a), mesh.elements(e, b)};
-        auto [it, inserted] = served_volume.emplace(key, 0.0);
-        if (inserted) order.push_back(key);
-        it->second += volume / (2.0 * fem::hex20::edges_along[direction].size());
+        const int na = mesh.elements(e, a), nb = mesh.elements(e, b);
+        auto [it, inserted] = index.emplace(std::pair{std::min(na, nb), std::max(na, nb)}, static_cast<int>(segments.size()));
+        if (inserted) segments.push_back({na, nb, 0.0, (mesh.nodes.row(nb) - mesh.nodes.row(na)).norm()});
+        segments[it->second].served_volume += volume / (2.0 * fem::hex20::edges_along[direction].size());
       }
     }
   }
-  if (order.empty()) return {};
+  for (const Segment& s : segments)
+    if (!(s.rest_length > min_length) || !(s.served_volume > 0.0))
+      throw std::invalid_argument("fiber segment between nodes " + std::to_string(mesh.node_ids[s.node_a]) + " and " +
+                                  std::to_string(mesh.node_ids[s.node_b]) + " has no length or serves no volume");
+  return segments;
+}
 
-  if (fiber_length <= 0.0) {
-    // extent of the fiber elements along the mean fiber direction
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& [a, b] : order) mean += (mesh.nodes.row(b) - mesh.nodes.row(a)).transpose().normalized();
-    mean.normalize();
-    double lo = 1e300, hi = -1e300;
-    for (const auto& [a, b] : order)
-      for (int n : {a, b}) {
-        const double s = mesh.nodes.row(n).dot(mean);
-        lo = std::min(lo, s);
-        hi = std::max(hi, s);
-      }
-    fiber_length = hi - lo;
+Eigen::Vector3d unit_direction(const fem::Mesh& mesh, const Segment& s) {
+  return (mesh.nodes.row(s.node_b) - mesh.nodes.row(s.node_a)).transpose().normalized();
+}
+
+/// The muscle's line of action: the mean fiber direction, each segment
+/// counted in the orientation of the principal one (so that segments of
+/// opposite orientation do not cancel).
+Eigen::Vector3d line_of_action(const fem::Mesh& mesh, const std::vector<Segment>& segments) {
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Segment& s : segments) scatter += unit_direction(mesh, s) * unit_direction(mesh, s).transpose();
+  const Eigen::Vector3d principal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(2);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Segment& s : segments) {
+    const Eigen::Vector3d d = unit_direction(mesh, s);
+    mean += d.dot(principal) < 0.0 ? -d : d;
   }
+  return mean.normalized();
+}
+
+/// Extent of the segments' nodes along `axis`, cm.
+double extent_along(const fem::Mesh& mesh, const std::vector<Segment>& segments, const Eigen::Vector3d& axis) {
+  double lo = 1e300, hi = -1e300;
+  for (const Segment& s : segments)
+    for (int n : {s.node_a, s.node_b}) {
+      const double along = mesh.nodes.row(n).dot(axis);
+      lo = std::min(lo, along);
+      hi = std::max(hi, along);
+    }
+  return hi - lo;
+}
+
+/// The axial interval every connected fiber network crosses: from the
+/// highest of their lower ends to the lowest of their upper ends along
+/// `axis` (the whole extent where they do not overlap).
+std::pair<double, double> common_span(const fem::Mesh& mesh, const std::vector<Segment>& segments,
+                                      const Eigen::Vector3d& axis) {
+  std::map<int, int> root;  // union-find over the segments' nodes
+  std::function<int(int)> find = [&](int n) {
+    auto it = root.emplace(n, n).first;
+    return it->second == n ? n : it->second = find(it->second);
+  };
+  for (const Segment& s : segments) root[find(s.node_a)] = find(s.node_b);
+  std::map<int, std::pair<double, double>> span;  // network -> its lowest and highest node along axis
+  for (const Segment& s : segments)
+    for (int n : {s.node_a, s.node_b}) {
+      const double along = mesh.nodes.row(n).dot(axis);
+      auto [it, inserted] = span.emplace(find(n), std::pair{along, along});
+      it->second = {std::min(it->second.first, along), std::max(it->second.second, along)};
+    }
+  double lo = -1e300, hi = 1e300, low_end = 1e300, high_end = -1e300;
+  for (const auto& [network, range] : span) {
+    lo = std::max(lo, range.first);
+    hi = std::min(hi, range.second);
+    low_end = std::min(low_end, range.first);
+    high_end = std::max(high_end, range.second);
+  }
+  return hi > lo ? std::pair{lo, hi} : std::pair{low_end, high_end};
+}
+
+/// The series split's F0 of every segment (see make_edge_fibers).
+std::vector<double> series_split(const fem::Mesh& mesh, const std::vector<Segment>& segments, double max_force,
+                                 double fiber_length, const Eigen::Vector3d& axis, double extent) {
+  std::vector<std::pair<int, int>> pairs;
+  for (const Segment& s : segments) pairs.emplace_back(s.node_a, s.node_b);
+  const std::vector<int> chain = series_chains(pairs);
+  const int num_chains = chain.empty() ? 0 : *std::max_element(chain.begin(), chain.end()) + 1;
+  std::vector<double> chain_volume(num_chains, 0.0), chain_length(num_chains, 0.0);
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    chain_volume[chain[s]] += segments[s].served_volume;
+    chain_length[chain[s]] += segments[s].rest_length;
+  }
+  auto section = [&](std::size_t s) { return chain_volume[chain[s]] / chain_length[chain[s]]; };
+  // S: sum over a cut of the chains' sections times cos(theta), averaged over
+  // the cuts in the span that every fiber network crosses
+  const auto [lo, hi] = common_span(mesh, segments, axis);
+  double projected_section = 0.0;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const double ta = mesh.nodes.row(segments[s].node_a).dot(axis), tb = mesh.nodes.row(segments[s].node_b).dot(axis);
+    const double inside = std::max(0.0, std::min(hi, std::max(ta, tb)) - std::max(lo, std::min(ta, tb)));
+    const double cos_theta = std::abs(tb - ta) / segments[s].rest_length;
+    projected_section += section(s) * cos_theta * inside;
+  }
+  projected_section /= hi - lo;
+  std::vector<double> f0(segments.size());
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    f0[s] = max_force * (fiber_length / extent) * section(s) / projected_section;
+  return f0;
+}
+
+}  // namespace
+
+std::vector<Fiber> make_edge_fibers(const fem::Mesh& mesh, const std::vector<int>& elements, int direction,
+                                    double max_isometric_force, ForceSplit split, double fiber_length) {
+  if (direction < 0 || direction > 2) throw std::invalid_argument("fiber direction must be 0, 1 or 2");
+  double total_volume = 0.0;
+  const std::vector<Segment> segments = collect_segments(mesh, elements, direction, total_volume);
+  if (segments.empty()) return {};
+
+  const Eigen::Vector3d axis = line_of_action(mesh, segments);
+  const double extent = extent_along(mesh, segments, axis);
+  if (fiber_length <= 0.0) fiber_length = extent;
   const double pcsa = total_volume / fiber_length;
 
-  std::vector<Fiber> fibers;
-  for (const auto& key : order) {
-    const double rest = (mesh.nodes.row(key.second) - mesh.nodes.row(key.first)).norm();
-    const double f0 = split == ForceSplit::paper ? max_isometric_force / static_cast<double>(order.size())
-                                                 : max_isometric_force * (served_volume[key] / rest) / pcsa;
-    fibers.push_back({key.first, key.second, rest, f0});
+  std::vector<double> f0(segments.size());
+  if (split == ForceSplit::series) {
+    f0 = series_split(mesh, segments, max_isometric_force, fiber_length, axis, extent);
+  } else {
+    for (std::size_t s = 0; s < segments.size(); ++s)
+      f0[s] = split == ForceSplit::paper ? max_isometric_force / static_cast<double>(segments.size())
+                                         : max_isometric_force * (segments[s].served_volume / segments[s].rest_length) / pcsa;
   }
+  std::vector<Fiber> fibers;
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    fibers.push_back({segments[s].node_a, segments[s].node_b, segments[s].rest_length, f0[s]});
   return fibers;
 }
 

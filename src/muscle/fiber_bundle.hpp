@@ -24,10 +24,17 @@ struct Fiber {
   double max_force;    ///< F0 of this fiber, dyne
 };
 
-/// How F0 is divided among the fibers.
+/// How F0 is divided among the fibers (segments: element edge halves).
 enum class ForceSplit {
-  /// By the cross-section each fiber serves, so a fully active muscle at rest
-  /// length pulls its tendons with F0 whatever the number of fibers in series.
+  /// One F0 for each chain of segments in series (series_chains), since
+  /// fibers in series carry one tension: the chain's mean served
+  /// cross-section (its served volume / its rest length), scaled so that the
+  /// chains' axial force summed over a cut across the muscle is F0 (see
+  /// make_edge_fibers). On a prismatic mesh the same as cross_section.
+  series,
+  /// Each segment by the cross-section it serves locally (served volume /
+  /// rest length): segments in series differ where the cross-section varies,
+  /// and on a tapered muscle the wide part overstretches the narrow one.
   cross_section,
   /// As in the paper: F0 / #fibers each, and half of it applied at each node.
   paper,
@@ -43,12 +50,26 @@ struct FiberProperties {
 
 /// Fibers along the element edges of natural direction `direction` (0 = xi,
 /// 1 = eta, 2 = zeta) of the given elements, each edge split at its mid-node
-/// (8 per brick). An edge shared by several elements is one fiber serving
-/// all their cross-sections.
+/// (8 per brick). An edge shared by several elements (in either orientation)
+/// is one fiber serving all their cross-sections.
+///
+/// The series split: with the muscle's line of action e (the mean fiber
+/// direction), its extent H along e and PCSA = volume / fiber_length, chain
+/// c of mean served cross-section A_c = (its served volume) / (its rest
+/// length) gets
+///   F0_c = F0 (fiber_length / H) A_c / S,
+/// S = the mean over cuts normal to e of sum_{chains cut} A_c cos(theta),
+/// theta a segment's angle to e, over the cuts that every connected fiber
+/// network crosses. Where the chains run from end to end as straight lines
+/// (a box, a linearly tapered box) every cut then sums F0_c cos(theta) to
+/// exactly F0 (fiber_length / H), F0 by default; where they bend or branch,
+/// the mean over the cuts does. Prismatic: F0_c = F0 A_c / PCSA, the
+/// cross_section split.
 /// @param[in] max_isometric_force the muscle's F0, dyne
 /// @param[in] fiber_length the muscle's optimal fiber length, cm, for the
-///            cross-section split (PCSA = volume / fiber_length); <= 0 takes
+///            cross-section splits (PCSA = volume / fiber_length); <= 0 takes
 ///            the mesh's extent along the mean fiber direction
+/// @throws std::invalid_argument for a segment of no length or no volume
 std::vector<Fiber> make_edge_fibers(const fem::Mesh& mesh, const std::vector<int>& elements, int direction,
                                     double max_isometric_force, ForceSplit split, double fiber_length);
 
