@@ -117,13 +117,12 @@ Model build_model(const Scene& scene, double end_time) {
     const MuscleSpec& m = *scene.muscle;
     model.max_isometric_force = m.max_isometric_force;
     auto fibers = muscle::make_edge_fibers(scene.mesh, m.elements, m.fiber_direction, m.max_isometric_force,
-                                           m.paper_split ? muscle::ForceSplit::paper : muscle::ForceSplit::cross_section,
-                                           m.fiber_length);
+                                           m.force_split, m.fiber_length);
     muscle::FiberProperties properties;
     properties.max_shortening_velocity = m.max_shortening_velocity;
     properties.pennation = m.pennation;
     properties.force_velocity = m.force_velocity;
-    properties.applied_fraction = m.paper_split ? 0.5 : 1.0;
+    properties.applied_fraction = m.force_split == muscle::ForceSplit::paper ? 0.5 : 1.0;
     model.fibers.emplace(std::move(fibers), properties);
     muscle::PiecewiseLinear schedule(m.activation_times, m.activation_values);
     if (m.activation_dynamics)

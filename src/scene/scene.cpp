@@ -112,10 +112,11 @@ MuscleSpec read_muscle(TableReader& table, const toml::table& raw, const fem::Me
   else if (direction == "zeta") m.fiber_direction = 2;
   else table.fail("fiber_direction", "must be \"xi\", \"eta\" or \"zeta\" (the elements' natural direction)");
   if (table.has("fiber_length")) m.fiber_length = table.positive_number("fiber_length");
-  const std::string split = table.string("fiber_force_split", "cross_section");
-  if (split != "cross_section" && split != "paper")
-    table.fail("fiber_force_split", "must be \"cross_section\" or \"paper\"");
-  m.paper_split = split == "paper";
+  const std::string split = table.string("fiber_force_split", "series");
+  if (split == "series") m.force_split = muscle::ForceSplit::series;
+  else if (split == "cross_section") m.force_split = muscle::ForceSplit::cross_section;
+  else if (split == "paper") m.force_split = muscle::ForceSplit::paper;
+  else table.fail("fiber_force_split", "must be \"series\", \"cross_section\" or \"paper\"");
   m.max_shortening_velocity = table.positive_number("max_shortening_velocity", m.max_shortening_velocity);
   const double pennation_deg = table.number("pennation_deg", 0.0);
   if (pennation_deg < 0.0 || pennation_deg >= 90.0) table.fail("pennation_deg", "must lie in [0, 90)");

@@ -16,6 +16,7 @@
 #include "contact/signed_distance.hpp"
 #include "fem/elastic_body.hpp"
 #include "fem/mesh.hpp"
+#include "muscle/fiber_bundle.hpp"
 
 namespace myofem::scene {
 
@@ -70,7 +71,8 @@ struct MuscleSpec {
   std::vector<int> elements;            ///< element indices carrying fibers
   int fiber_direction = 2;              ///< natural direction: 0 xi, 1 eta, 2 zeta
   double fiber_length = 0.0;            ///< cm; 0 = the mesh's extent along the fibers
-  bool paper_split = false;             ///< fiber_force_split = "paper"
+  /// fiber_force_split: "series" (default), "cross_section" or "paper"
+  muscle::ForceSplit force_split = muscle::ForceSplit::series;
   double max_shortening_velocity = 10.0;  ///< l0/s
   double pennation = 0.0;               ///< rad
   bool force_velocity = true;

@@ -33,7 +33,7 @@ void add_muscle(Fnv1a64& hash, const MuscleSpec& m) {
   add_all(hash, m.elements);
   hash.add(m.fiber_direction);
   hash.add(m.fiber_length);
-  hash.add(m.paper_split);
+  hash.add(static_cast<int>(m.force_split));
   hash.add(m.max_shortening_velocity);
   hash.add(m.pennation);
   hash.add(m.force_velocity);
