@@ -25,7 +25,8 @@ myofem_add_test_binary(test_fem
   LIBS myofem::fem)
 
 myofem_add_test_binary(test_muscle
-  SOURCES muscle/test_zajac_curves.cpp muscle/test_fiber_bundle.cpp muscle/test_activation.cpp
+  SOURCES muscle/test_zajac_curves.cpp muscle/test_fiber_bundle.cpp muscle/test_series_split.cpp
+          muscle/test_activation.cpp
   LIBS myofem::muscle myofem::fem)
 
 myofem_add_test_binary(test_rigid
@@ -76,6 +77,7 @@ myofem_add_test_binary(test_app
     app/test_contact.cpp
     app/test_human_gastrocnemius.cpp
     app/test_profile.cpp
+    app/test_tapered_muscle.cpp
   LIBS myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")

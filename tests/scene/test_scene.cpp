@@ -140,3 +140,17 @@ TEST(Scene, TendonSlackMovesTheAnchorCloser) {
   EXPECT_EQ(error_line(base + "slack = 2.0\n", "slack"), 30);
   EXPECT_EQ(error_line(base + "slack = -2.5\n", "slack"), 30);
 }
+
+TEST(Scene, FiberForceSplitKey) {
+  const std::string muscle = std::string(box_scene) + "[muscle]\nmax_isometric_force = 2.77e5\n";
+  EXPECT_EQ(scene::load_scene(write_scene("default.toml", muscle)).muscle->force_split, muscle::ForceSplit::series);
+  const std::pair<const char*, muscle::ForceSplit> known[] = {{"series", muscle::ForceSplit::series},
+                                                             {"cross_section", muscle::ForceSplit::cross_section},
+                                                             {"paper", muscle::ForceSplit::paper}};
+  for (const auto& [name, split] : known) {
+    const auto s = scene::load_scene(write_scene("split.toml", muscle + "fiber_force_split = \"" + name + "\"\n"));
+    EXPECT_EQ(s.muscle->force_split, split) << name;
+  }
+  // line 27: after the 24 lines of box_scene and the two [muscle] lines
+  EXPECT_EQ(error_line(muscle + "fiber_force_split = \"local\"\n", "\"series\", \"cross_section\" or \"paper\""), 27);
+}
