@@ -13,6 +13,8 @@ namespace myofem::solve {
 
 namespace {
 
+constexpr double simplicial_below_flops_per_entry = 100.0;
+
 // The supernodes of these meshes are small: OpenBLAS's threads cost more than
 // they give (4515 DOF on 2 busy cores: 2x the CPU time, 3.6x the wall time of
 // one thread) and make the results depend on the thread count. One thread
@@ -43,7 +45,18 @@ struct SparseCholesky::Impl {
   Impl() {
     limit_blas_threads();
     cholmod_start(&common);
-    common.supernodal = CHOLMOD_SUPERNODAL;
+    // Simplicial below 100 flops per factor entry, supernodal above (CHOLMOD
+    // picks at analysis, from the pattern only, so the choice is
+    // deterministic). Reduced Newton matrices measured on one core:
+    //   n     flops/entry  supernodal   simplicial  (factorisation; solve)
+    //   168        44        330 us       175 us    (7.0 us; 4.3 us)
+    //   240        44        690 us       410 us    (13 us; 9.8 us)
+    //   423        85       1750 us      1460 us    (27 us; 20 us)
+    //   4515      420         64 ms       390 ms    (0.85 ms; 2.7 ms)
+    // CHOLMOD's own switch (40) keeps the small ones supernodal, where BLAS
+    // calls on tiny supernodes cost more than they save.
+    common.supernodal = CHOLMOD_AUTO;
+    common.supernodal_switch = simplicial_below_flops_per_entry;
   }
   ~Impl() {
     cholmod_free_dense(&solution, &common);
