@@ -36,6 +36,7 @@ myofem_add_test_binary(test_solve
   SOURCES
     solve/test_patch.cpp
     solve/test_modes.cpp
+    solve/test_linearised_modes.cpp
     solve/test_cantilever.cpp
     solve/test_muscle_system.cpp
     solve/test_cvode_integrator.cpp
@@ -76,6 +77,7 @@ myofem_add_test_binary(test_app
     app/test_contact.cpp
     app/test_human_gastrocnemius.cpp
     app/test_profile.cpp
+    app/test_modes_command.cpp
   LIBS myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")

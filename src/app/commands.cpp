@@ -1,6 +1,7 @@
 #include "app/commands.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,19 +17,16 @@
 #include "solve/tension_length.hpp"
 #include "solve/trajectory.hpp"
 #include "solve/trajectory_sample.hpp"
-#include "solve/linear_static.hpp"
-#include "solve/newton_equilibrium.hpp"
+#include "scene/static_equilibrium.hpp"
+#include "solve/linearised_modes.hpp"
 #include "solve/modal_analysis.hpp"
+#include "solve/spectrum_summary.hpp"
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
 
 namespace myofem::app {
 
 namespace {
-
-fem::ElasticBody make_body(const scene::Scene& scene) {
-  return fem::ElasticBody(scene.mesh, scene.material, scene.fixed_dofs());
-}
 
 std::string json_string(const std::string& text) {
   std::string out = "\"";
@@ -187,40 +185,9 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   const scene::Scene scene = scene::load_scene(scene_path);
   const scene::Model model = scene::build_model(scene, 0.0);
   const fem::ElasticBody& body = *model.body;
-  Eigen::VectorXd u;
-  if (!model.fibers && model.tendons.num_tendons() == 0 && !model.operators->nonlinear && !model.contact) {
-    // linear: one sparse Cholesky solve
-    u = solve::solve_linear_static(body, model.operators->external_force, Eigen::VectorXd::Zero(body.dofs().num_full()));
-  } else {
-    // muscle forces or large deformation: Newton, ramping the loads and the
-    // t = 0 activation; an increment that fails is halved (down to 1/1024)
-    const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
-    Eigen::VectorXd free = Eigen::VectorXd::Zero(body.dofs().num_free());
-    solve::NewtonOptions newton;
-    newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
-    auto solve_at = [&](double load, const Eigen::VectorXd& guess) {
-      solve::ElasticOperators scaled = *model.operators;
-      scaled.external_force *= load;
-      solve::MuscleSystem system(body, scaled, model.fibers, model.tendons,
-                                 muscle::Activation(muscle::PiecewiseLinear::constant(load * activation)));
-      system.set_contact(model.contact);
-      return solve::solve_equilibrium(system, 0.0, guess, newton).displacement;
-    };
-    double load = 0.0, increment = 0.1;
-    while (load < 1.0) {
-      const double next = std::min(1.0, load + increment);
-      try {
-        free = solve_at(next, free);
-        load = next;
-        increment = std::min(0.25, 1.5 * increment);
-      } catch (const SolverError& e) {
-        increment *= 0.5;
-        if (increment < 1.0 / 1024)
-          throw SolverError(std::string("static: no equilibrium beyond load factor ") + format_number(load) + ": " + e.what());
-      }
-    }
-    u = body.dofs().expand(free);
-  }
+  // muscle forces or large deformation: Newton, ramping the loads and the t = 0 activation
+  const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
+  const Eigen::VectorXd u = body.dofs().expand(scene::static_equilibrium(model, activation));
 
   const auto& mesh = scene.mesh;
   int largest = 0;
@@ -246,19 +213,114 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   });
 }
 
-void run_modes(const std::string& scene_path, int count, const std::string& csv_path, std::ostream& out) {
+namespace {
+
+/// What `modes` linearises: a line for the header.
+std::string linearisation_summary(const scene::Scene& scene, const scene::Model& model, const ModesRequest& request,
+                                  double activation) {
+  std::string what = request.elastic_only ? "the elastic body alone (no fibers, tendons, contact, loads)"
+                     : request.time       ? "the model `simulate` integrates, about its state at t = " +
+                                          format_number(*request.time) + " s"
+                                          : "the model `simulate` integrates, about the static equilibrium";
+  if (!request.elastic_only) {
+    if (model.fibers) what += ", fibers at activation " + format_number(activation);
+    if (model.tendons.num_tendons() > 0) what += ", " + std::to_string(model.tendons.num_tendons()) + " tendons";
+    if (model.contact) what += ", contact";
+    if (model.operators->nonlinear) what += ", " + scene.material_model + " elasticity";
+    if (model.joint) what += " (the [joint] is left out)";
+  }
+  return what;
+}
+
+std::string hz_or_nan(double omega) { return std::isfinite(omega) ? format_number(omega / (2.0 * M_PI)) : "nan"; }
+
+/// The state `modes` linearises about: free displacements and velocities, cm, cm/s.
+struct LinearisationPoint {
+  double time = 0.0;
+  Eigen::VectorXd displacement, velocity;
+};
+
+/// The state `simulate` reaches at `time` (its dense output there).
+LinearisationPoint simulated_state(const scene::Scene& scene, const scene::Model& model, double time) {
+  const scene::Dynamics dynamics(model);
+  LinearisationPoint point;
+  dynamics.integrate(scene::integrator_options(scene.simulation), time, time,
+                     [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) {
+                       point.time = t;
+                       point.displacement = dynamics.muscle_part(state);
+                       point.velocity = dynamics.muscle_part(velocity);
+                     });
+  return point;
+}
+
+}  // namespace
+
+void run_modes(const ModesRequest& request, std::ostream& out) {
+  const std::string& scene_path = request.scene_path;
   const scene::Scene scene = scene::load_scene(scene_path);
-  const fem::ElasticBody body = make_body(scene);
-  if (count >= body.dofs().num_free())
-    throw InputError(scene_path, 0, "--count " + std::to_string(count) + ": the model has only " +
-                                        std::to_string(body.dofs().num_free()) + " free DOFs");
-  const Eigen::VectorXd hz = solve::lowest_modes(body, count).frequencies_hz();
-  out << "mode frequency_hz\n";
-  for (int i = 0; i < hz.size(); ++i) out << i + 1 << ' ' << format_number(hz[i]) << '\n';
-  if (csv_path.empty()) return;
-  write_file_atomically(csv_path, [&](std::ostream& csv) {
-    csv << "mode,frequency_hz\n";
-    for (int i = 0; i < hz.size(); ++i) csv << i + 1 << ',' << format_number(hz[i]) << '\n';
+  const scene::Model model = scene::build_model(scene, request.time.value_or(0.0));
+  const fem::ElasticBody& body = *model.body;
+  const int n = body.dofs().num_free();
+  if (request.count >= n)
+    throw InputError(scene_path, 0, "--count " + std::to_string(request.count) + ": the model has only " +
+                                        std::to_string(n) + " free DOFs");
+  const bool damped = request.damped || request.spectrum;
+  if (damped && n > solve::max_dense_modal_dofs)
+    throw InputError(scene_path, 0, "--damped/--spectrum: the damped eigenproblem is solved densely, for at most " +
+                                        std::to_string(solve::max_dense_modal_dofs) + " free DOFs; this model has " +
+                                        std::to_string(n));
+  if (request.activation && !model.fibers)
+    throw InputError(scene_path, 0, "--activation: the scene has no [muscle] fibers to activate");
+  if (request.activation && request.time)
+    throw InputError(scene_path, 0, "--activation and --time: at --time the activation is the scene's");
+  if (request.elastic_only && (request.activation || request.time))
+    throw InputError(scene_path, 0, "--elastic: the body alone is linearised at rest (no --activation or --time)");
+  const double activation = request.activation ? *request.activation
+                            : model.activation ? (*model.activation)(request.time.value_or(0.0))
+                                               : 0.0;
+
+  // the elastic body alone: its Rayleigh damping, no fibers, tendons, contact or loads
+  const solve::MuscleSystem system =
+      request.elastic_only ? solve::MuscleSystem(body, *model.operators, std::nullopt, {},
+                                                 muscle::Activation(muscle::PiecewiseLinear::constant(0.0)))
+      : request.time ? model.system()
+                     : model.system_with_activation(activation);
+  LinearisationPoint point;
+  if (request.time) {
+    point = simulated_state(scene, model, *request.time);
+  } else {
+    point.displacement = request.elastic_only || scene::is_linear_elastic(model)
+                             ? Eigen::VectorXd::Zero(n)
+                             : scene::static_equilibrium(model, activation);
+    point.velocity = Eigen::VectorXd::Zero(n);
+  }
+  const solve::LinearisedModes modes =
+      solve::linearised_modes(system, point.time, point.displacement, point.velocity, request.count, damped);
+  const Eigen::VectorXd hz = modes.undamped_hz();
+
+  out << "# modes of " << linearisation_summary(scene, model, request, activation) << "; " << n << " free DOFs\n";
+  if (modes.stiffness_asymmetry > 1e-12)
+    out << "# K = -df/du is not symmetric (|K - K^T|/|K| = " << format_number(modes.stiffness_asymmetry)
+        << "): frequency_hz is of its symmetric part; the damped columns use K itself\n";
+  if (damped)
+    out << "# frequency_hz: K phi = w^2 M phi; natural_hz |lambda|/2pi, damped_hz Im(lambda)/2pi and damping_ratio "
+           "-Re(lambda)/|lambda| of (lambda^2 M + lambda D + K) phi = 0 (overdamped: the real pair's); nan: unpaired\n";
+  out << (damped ? "mode frequency_hz natural_hz damped_hz damping_ratio\n" : "mode frequency_hz\n");
+  auto row = [&](int i, char separator) {
+    std::string line = std::to_string(i + 1) + separator + format_number(hz[i]);
+    if (damped) {
+      const solve::DampedMode& d = modes.damped[static_cast<std::size_t>(i)];
+      line += separator + hz_or_nan(d.natural_omega) + separator + hz_or_nan(d.damped_omega) + separator +
+              (std::isnan(d.damping_ratio) ? std::string("nan") : format_number(d.damping_ratio));
+    }
+    return line + '\n';
+  };
+  for (int i = 0; i < hz.size(); ++i) out << row(i, ' ');
+  if (request.spectrum) solve::print_spectrum(modes.eigenvalues, out);
+  if (request.csv_path.empty()) return;
+  write_file_atomically(request.csv_path, [&](std::ostream& csv) {
+    csv << (damped ? "mode,frequency_hz,natural_hz,damped_hz,damping_ratio\n" : "mode,frequency_hz\n");
+    for (int i = 0; i < hz.size(); ++i) csv << row(i, ',');
   });
 }
 

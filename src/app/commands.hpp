@@ -4,6 +4,7 @@
 /// output needs, and writes its files atomically. They throw InputError or
 /// SolverError; main turns those into messages and exit codes.
 
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -15,8 +16,24 @@ void run_info(const std::string& scene_path, std::ostream& out);
 /// Linear elastic equilibrium; CSV node,x,y,z,ux,uy,uz (input node ids, cm).
 void run_static(const std::string& scene_path, const std::string& csv_path, std::ostream& log);
 
-/// Lowest `count` natural frequencies; printed, and as CSV mode,frequency_hz.
-void run_modes(const std::string& scene_path, int count, const std::string& csv_path, std::ostream& out);
+struct ModesRequest {
+  std::string scene_path;
+  int count = 10;
+  std::string csv_path;                ///< empty: none
+  std::optional<double> activation;    ///< fibers' activation; default the scene's at t = 0
+  bool damped = false;                 ///< also the damped problem's frequencies and damping ratios
+  bool spectrum = false;               ///< also the damped spectrum by decade (implies the damped solve)
+  bool elastic_only = false;           ///< the elastic body alone, at rest (the old `modes`)
+  /// Linearise about the state `simulate` reaches at this time, s (with its
+  /// velocity and activation) instead of the static equilibrium.
+  std::optional<double> time;
+};
+
+/// Lowest `count` natural frequencies of the model `simulate` integrates,
+/// linearised about the static equilibrium (`static`'s, at the activation
+/// asked for) or about the simulated state at a time: printed (with `# ` comment lines), and as CSV
+/// mode,frequency_hz[,natural_hz,damped_hz,damping_ratio].
+void run_modes(const ModesRequest& request, std::ostream& out);
 
 /// Tension-length experiment: CSV length_norm, fiber_length_passive_norm,
 /// fiber_length_active_norm, passive_force_dyn, total_force_dyn, active_force_dyn.

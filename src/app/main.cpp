@@ -21,7 +21,6 @@ int main(int argc, char** argv) {
 
   std::string scene_path;
   std::string csv_path;
-  int mode_count = 10;
 
   auto* info = app.add_subcommand("info", "JSON summary of a scene");
   info->add_option("scene", scene_path, "scene file (.toml)")->required();
@@ -30,10 +29,20 @@ int main(int argc, char** argv) {
   statics->add_option("scene", scene_path, "scene file (.toml)")->required();
   statics->add_option("--csv", csv_path, "output CSV: node,x,y,z,ux,uy,uz");
 
-  auto* modes = app.add_subcommand("modes", "lowest natural frequencies, Hz");
-  modes->add_option("scene", scene_path, "scene file (.toml)")->required();
-  modes->add_option("--count", mode_count, "number of modes")->check(CLI::Range(1, 100000));
-  modes->add_option("--csv", csv_path, "output CSV: mode,frequency_hz");
+  myofem::app::ModesRequest modes_request;
+  auto* modes = app.add_subcommand("modes", "natural frequencies (and damping) of the model linearised about its static equilibrium");
+  modes->add_option("scene", modes_request.scene_path, "scene file (.toml)")->required();
+  modes->add_option("--count", modes_request.count, "number of modes (default 10)")->check(CLI::Range(1, 100000));
+  modes->add_option("--csv", modes_request.csv_path, "output CSV: mode,frequency_hz[,natural_hz,damped_hz,damping_ratio]");
+  double modes_activation = 0.0;
+  auto* modes_activation_option = modes->add_option("--activation", modes_activation, "fiber activation of the equilibrium (default: the scene's at t = 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  modes->add_flag("--damped", modes_request.damped, "also solve (lambda^2 M + lambda D + K) phi = 0: natural and damped frequency, damping ratio");
+  modes->add_flag("--spectrum", modes_request.spectrum, "also the damped spectrum by decade of |lambda| (count, damping ratios)");
+  double modes_time = 0.0;
+  auto* modes_time_option = modes->add_option("--time", modes_time, "linearise about the simulated state at this time, s (not the static equilibrium)")
+      ->check(CLI::PositiveNumber);
+  modes->add_flag("--elastic", modes_request.elastic_only, "the elastic body alone at rest (no fibers, tendons, contact)");
 
   std::string plot_path;
   int num_lengths = 23;
@@ -118,7 +127,11 @@ int main(int argc, char** argv) {
     MYOFEM_PROFILE_SCOPE("command");
     if (*info) myofem::app::run_info(scene_path, std::cout);
     if (*statics) myofem::app::run_static(scene_path, csv_path, std::cerr);
-    if (*modes) myofem::app::run_modes(scene_path, mode_count, csv_path, std::cout);
+    if (*modes) {
+      if (modes_activation_option->count() > 0) modes_request.activation = modes_activation;
+      if (modes_time_option->count() > 0) modes_request.time = modes_time;
+      myofem::app::run_modes(modes_request, std::cout);
+    }
     if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr);
     if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr);
     if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, cache_path, print_stats, std::cerr,

@@ -4,6 +4,7 @@ add_library(myofem_scene STATIC
   model.cpp
   scene_fingerprint.cpp
   scene.cpp
+  static_equilibrium.cpp
   table_reader.cpp
 )
 add_library(myofem::scene ALIAS myofem_scene)

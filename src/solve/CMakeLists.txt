@@ -3,12 +3,14 @@ add_library(myofem_solve STATIC
   jointed_muscle_system.cpp
   first_order_newton_matrix.cpp
   linear_static.cpp
+  linearised_modes.cpp
   modal_analysis.cpp
   muscle_system.cpp
   newton_equilibrium.cpp
   quick_release.cpp
   shared_pattern_product.cpp
   sparse_cholesky.cpp
+  spectrum_summary.cpp
   tension_length.cpp
   trajectory.cpp
   trajectory_sample.cpp

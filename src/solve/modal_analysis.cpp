@@ -42,8 +42,10 @@ Eigen::VectorXd Modes::frequencies_hz() const {
 }
 
 Modes lowest_modes(const fem::ElasticBody& body, int count) {
-  const SparseMatrix stiffness = body.stiffness();
-  const SparseMatrix mass = body.consistent_mass();
+  return lowest_modes(body.stiffness(), body.consistent_mass(), count);
+}
+
+Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int count) {
   const int n = static_cast<int>(stiffness.rows());
   if (count < 1 || count >= n) throw SolverError("modes: count must be between 1 and " + std::to_string(n - 1));
 

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "fem/elastic_body.hpp"
+#include "solve/second_order_system.hpp"
 
 namespace myofem::solve {
 
@@ -20,5 +21,10 @@ struct Modes {
 /// The `count` lowest modes of the body with its fixed DOFs held.
 /// Throws SolverError when Lanczos does not converge.
 Modes lowest_modes(const fem::ElasticBody& body, int count);
+
+/// The `count` lowest modes of K phi = omega^2 M phi for symmetric K and SPD
+/// M (free DOFs). K - sigma M must be positive definite for a shift sigma a
+/// little below zero: K may be semi-definite (rigid modes), not indefinite.
+Modes lowest_modes(const SparseMatrix& stiffness, const SparseMatrix& mass, int count);
 
 }  // namespace myofem::solve

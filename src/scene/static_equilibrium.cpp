@@ -1,0 +1,52 @@
+#include "scene/static_equilibrium.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "solve/linear_static.hpp"
+#include "solve/newton_equilibrium.hpp"
+#include "util/errors.hpp"
+
+namespace myofem::scene {
+
+bool is_linear_elastic(const Model& model) {
+  return !model.fibers && model.tendons.num_tendons() == 0 && !model.operators->nonlinear && !model.contact;
+}
+
+Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
+  const fem::ElasticBody& body = *model.body;
+  if (is_linear_elastic(model))
+    return body.dofs().restrict(solve::solve_linear_static(body, model.operators->external_force,
+                                                           Eigen::VectorXd::Zero(body.dofs().num_full())));
+  Eigen::VectorXd free = Eigen::VectorXd::Zero(body.dofs().num_free());
+  solve::NewtonOptions newton;
+  newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
+  auto solve_at = [&](double load, const Eigen::VectorXd& guess) {
+    solve::ElasticOperators scaled = *model.operators;
+    scaled.external_force *= load;
+    solve::MuscleSystem system(body, scaled, model.fibers, model.tendons,
+                               muscle::Activation(muscle::PiecewiseLinear::constant(load * activation)));
+    system.set_contact(model.contact);
+    return solve::solve_equilibrium(system, 0.0, guess, newton).displacement;
+  };
+  double load = 0.0, increment = 0.1;
+  while (load < 1.0) {
+    const double next = std::min(1.0, load + increment);
+    try {
+      free = solve_at(next, free);
+      load = next;
+      increment = std::min(0.25, 1.5 * increment);
+    } catch (const SolverError& e) {
+      increment *= 0.5;
+      if (increment < 1.0 / 1024) {
+        char factor[40];
+        std::snprintf(factor, sizeof factor, "%.12g", load);
+        throw SolverError(std::string("static: no equilibrium beyond load factor ") + factor + ": " + e.what());
+      }
+    }
+  }
+  return free;
+}
+
+}  // namespace myofem::scene

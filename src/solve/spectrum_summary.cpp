@@ -1,0 +1,58 @@
+#include "solve/spectrum_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace myofem::solve {
+
+namespace {
+
+double damping_ratio(std::complex<double> lambda) { return -lambda.real() / std::abs(lambda); }
+
+}  // namespace
+
+std::vector<SpectrumDecade> spectrum_by_decade(const Eigen::VectorXcd& eigenvalues) {
+  std::vector<SpectrumDecade> decades;
+  if (eigenvalues.size() == 0) return decades;
+  const double largest = eigenvalues.cwiseAbs().maxCoeff();
+  for (const std::complex<double>& lambda : eigenvalues) {
+    const double magnitude = std::abs(lambda);
+    if (!(magnitude > 1e-6 * largest)) continue;
+    const double low = std::pow(10.0, std::floor(std::log10(magnitude)));
+    auto decade = std::find_if(decades.begin(), decades.end(), [&](const SpectrumDecade& d) { return d.low == low; });
+    const double zeta = damping_ratio(lambda);
+    if (decade == decades.end()) {
+      decades.push_back({low, 10.0 * low, 0, 0, zeta, zeta});
+      decade = decades.end() - 1;
+    }
+    ++decade->count;
+    decade->lightly_damped += zeta < lightly_damped_ratio;
+    decade->min_damping_ratio = std::min(decade->min_damping_ratio, zeta);
+    decade->max_damping_ratio = std::max(decade->max_damping_ratio, zeta);
+  }
+  std::sort(decades.begin(), decades.end(), [](const auto& a, const auto& b) { return a.low < b.low; });
+  return decades;
+}
+
+int lightly_damped_below(const Eigen::VectorXcd& eigenvalues, double omega) {
+  int count = 0;
+  for (const std::complex<double>& lambda : eigenvalues)
+    count += std::abs(lambda) < omega && std::abs(lambda) > 0.0 && damping_ratio(lambda) < lightly_damped_ratio;
+  return count;
+}
+
+void print_spectrum(const Eigen::VectorXcd& eigenvalues, std::ostream& out) {
+  out << "# spectrum of the damped problem (one eigenvalue per conjugate pair; zeta = -Re(lambda)/|lambda|)\n"
+      << "# |lambda|_rad_per_s  count  zeta<" << lightly_damped_ratio << "  zeta_min  zeta_max\n";
+  for (const SpectrumDecade& d : spectrum_by_decade(eigenvalues)) {
+    char line[160];
+    std::snprintf(line, sizeof line, "# %8.3g-%-8.3g %6d %8d %9.4g %9.4g\n", d.low, d.high, d.count, d.lightly_damped,
+                  d.min_damping_ratio, d.max_damping_ratio);
+    out << line;
+  }
+  out << "# lightly damped (zeta < " << lightly_damped_ratio << ") below 1000 rad/s (159 Hz): "
+      << lightly_damped_below(eigenvalues, 1000.0) << "\n";
+}
+
+}  // namespace myofem::solve
