@@ -78,6 +78,7 @@ myofem_add_test_binary(test_app
     app/test_human_gastrocnemius.cpp
     app/test_profile.cpp
     app/test_modes_command.cpp
+    app/test_static_continuation.cpp
   LIBS myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")

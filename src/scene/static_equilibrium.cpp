@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "solve/continuation_equilibrium.hpp"
 #include "solve/linear_static.hpp"
 #include "solve/newton_equilibrium.hpp"
 #include "util/errors.hpp"
@@ -40,6 +41,13 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
     } catch (const SolverError& e) {
       increment *= 0.5;
       if (increment < 1.0 / 1024) {
+        // e.g. slack tendons holding a free body: a singular tangent at the
+        // start; continuation from the last equilibrium to the full loads
+        try {
+          const solve::MuscleSystem system = model.system_with_activation(activation);
+          return solve::solve_equilibrium_by_continuation(system, 0.0, free, newton).displacement;
+        } catch (const SolverError&) {
+        }
         char factor[40];
         std::snprintf(factor, sizeof factor, "%.12g", load);
         throw SolverError(std::string("static: no equilibrium beyond load factor ") + factor + ": " + e.what());

@@ -16,7 +16,8 @@ bool is_linear_elastic(const Model& model);
 
 /// Free displacements at equilibrium, cm. Linear models: one sparse Cholesky
 /// solve. Otherwise Newton, ramping the loads and the activation together
-/// from zero; an increment that fails is halved (down to 1/1024). Throws
+/// from zero; an increment that fails is halved (down to 1/1024), and then
+/// pseudo-transient continuation goes to the full loads. Throws
 /// SolverError when no equilibrium is found.
 Eigen::VectorXd static_equilibrium(const Model& model, double activation);
 

@@ -1,4 +1,5 @@
 add_library(myofem_solve STATIC
+  continuation_equilibrium.cpp
   cvode_integrator.cpp
   jointed_muscle_system.cpp
   first_order_newton_matrix.cpp

@@ -8,6 +8,10 @@ namespace myofem::solve {
 
 namespace {
 
+/// |lambda| at or below this fraction of the largest is a zero (rigid-body)
+/// eigenvalue up to the companion matrix's roundoff.
+constexpr double rigid_fraction = 1e-10;
+
 double damping_ratio(std::complex<double> lambda) { return -lambda.real() / std::abs(lambda); }
 
 }  // namespace
@@ -18,7 +22,7 @@ std::vector<SpectrumDecade> spectrum_by_decade(const Eigen::VectorXcd& eigenvalu
   const double largest = eigenvalues.cwiseAbs().maxCoeff();
   for (const std::complex<double>& lambda : eigenvalues) {
     const double magnitude = std::abs(lambda);
-    if (!(magnitude > 1e-6 * largest)) continue;
+    if (!(magnitude > rigid_fraction * largest)) continue;
     const double low = std::pow(10.0, std::floor(std::log10(magnitude)));
     auto decade = std::find_if(decades.begin(), decades.end(), [&](const SpectrumDecade& d) { return d.low == low; });
     const double zeta = damping_ratio(lambda);
@@ -51,6 +55,10 @@ void print_spectrum(const Eigen::VectorXcd& eigenvalues, std::ostream& out) {
                   d.min_damping_ratio, d.max_damping_ratio);
     out << line;
   }
+  const double largest = eigenvalues.size() ? eigenvalues.cwiseAbs().maxCoeff() : 0.0;
+  const auto rigid = std::count_if(eigenvalues.begin(), eigenvalues.end(),
+                                   [&](const std::complex<double>& l) { return !(std::abs(l) > rigid_fraction * largest); });
+  if (rigid > 0) out << "# " << rigid << " eigenvalues of |lambda| <= " << rigid_fraction << " |lambda|_max (rigid-body motions) left out\n";
   out << "# lightly damped (zeta < " << lightly_damped_ratio << ") below 1000 rad/s (159 Hz): "
       << lightly_damped_below(eigenvalues, 1000.0) << "\n";
 }

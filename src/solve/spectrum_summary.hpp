@@ -23,8 +23,8 @@ struct SpectrumDecade {
 };
 
 /// Decades of |lambda| from the eigenvalues (Im >= 0, one per conjugate pair,
-/// rad/s); zeta = -Re lambda / |lambda|. Eigenvalues with |lambda| < 1e-6 of
-/// the largest (rigid-body motions) fall in no decade.
+/// rad/s); zeta = -Re lambda / |lambda|. Eigenvalues with |lambda| <= 1e-10
+/// of the largest (rigid-body motions, zero up to roundoff) fall in no decade.
 std::vector<SpectrumDecade> spectrum_by_decade(const Eigen::VectorXcd& eigenvalues);
 
 /// Eigenvalues with |lambda| below `omega` rad/s and zeta < lightly_damped_ratio.

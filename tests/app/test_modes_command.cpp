@@ -4,7 +4,8 @@
 //   (underdamped: damped frequency omega sqrt(1 - zeta^2); overdamped: a real
 //   pair with product omega^2), so the damped columns must match that formula;
 // - the frog sag (held only by tendons) has no rigid-body zero modes once the
-//   tendons are in the linearisation, and --spectrum summarises the damped spectrum;
+//   tendons are in the linearisation (about the static sag or a simulated
+//   state), and --spectrum summarises the damped spectrum;
 // - bad flags exit 2 with one error line.
 
 #include <gtest/gtest.h>
@@ -104,7 +105,11 @@ TEST_F(ModesCommand, UndampedColumnsKeepTheirMeaning) {
 TEST_F(ModesCommand, FrogSagHasNoRigidModesAndASpectrum) {
   const std::string scene = std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_sag.toml";
   const std::string csv = (m_dir / "frog.csv").string();
-  const auto r = run_myofem("modes '" + scene + "' --count 8 --spectrum --time 1.4 --csv '" + csv + "'", m_dir.string());
+  // about the static sag, and about the simulated state at 1.4 s (still settling)
+  const auto at_time = run_myofem("modes '" + scene + "' --count 8 --damped --time 1.4", m_dir.string());
+  ASSERT_EQ(at_time.exit_code, 0) << at_time.err;
+  EXPECT_NE(at_time.out.find("state at t = 1.4 s"), std::string::npos) << at_time.out;
+  const auto r = run_myofem("modes '" + scene + "' --count 8 --spectrum --csv '" + csv + "'", m_dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::string header;
   const auto rows = read_numeric_csv(csv, header);
