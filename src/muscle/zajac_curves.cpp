@@ -15,6 +15,8 @@ constexpr double pi = 3.14159265358979323846;
 static_assert(force_velocity_shortening_rate > 0.0, "atan(k) must be positive");
 static_assert(force_velocity_eccentric_plateau > 1.0, "F_ecc - 1 must be positive");
 static_assert(tendon_toe_strain > 0.0, "the toe region must not be empty");
+static_assert(tendon_knee_half_width > 0.0 && tendon_knee_half_width < tendon_toe_strain,
+              "the rounded knee must lie inside the toe region");
 
 // Delp 1990 / SIMM default active force-length curve: the `defaultmuscle`
 // block of SIMM's leg_r.msl (Delp's right-leg model; Delp et al. 1990 IEEE
@@ -62,6 +64,18 @@ CurveValue non_negative(const NaturalCubicSpline& spline, double x) {
   const double value = spline.value(x);
   if (!(value > 0.0)) return {0.0, 0.0};
   return {value, spline.derivative(x)};
+}
+
+// c1 max(strain, 0) with its knee rounded on |strain| < w: the slope rises as
+// the smoothstep c1 (3x^2 - 2x^3) over x = (strain + w) / 2w in [0, 1], whose
+// integral meets c1 strain (value and slope, and zero curvature) at x = 1
+CurveValue tendon_rounded_linear(double strain) {
+  constexpr double w = tendon_knee_half_width;
+  if (strain >= w) return {tendon_toe_linear * strain, tendon_toe_linear};
+  if (strain <= -w) return {0.0, 0.0};
+  const double x = (strain + w) / (2.0 * w);
+  return {tendon_toe_linear * 2.0 * w * x * x * x * (1.0 - 0.5 * x),
+          tendon_toe_linear * x * x * (3.0 - 2.0 * x)};
 }
 
 // toe polynomial of the tendon and its slope
@@ -133,8 +147,14 @@ CurveValue force_velocity(double v_norm) {
 
 CurveValue tendon_force_strain(double strain) {
   if (std::isnan(strain)) return {strain, strain};
-  if (strain <= 0.0) return {0.0, 0.0};
-  if (strain <= tendon_toe_strain) return {tendon_toe_value(strain), tendon_toe_slope(strain)};
+  if (strain <= -tendon_knee_half_width) return {0.0, 0.0};
+  if (strain <= tendon_toe_strain) {
+    // the cubic term is C2 at 0 by itself: only the linear one needs rounding
+    const CurveValue linear = tendon_rounded_linear(strain);
+    if (strain <= 0.0) return linear;
+    const double cubic = tendon_toe_cubic * strain * strain;
+    return {linear.value + cubic * strain, linear.slope + 3.0 * cubic};
+  }
   return {tendon_toe_end_force + tendon_linear_stiffness * (strain - tendon_toe_strain),
           tendon_linear_stiffness};
 }

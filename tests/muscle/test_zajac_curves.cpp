@@ -364,12 +364,52 @@ TEST(ZajacCurves, TendonForceStrainDefiningPoints) {
   EXPECT_NEAR(tendon_force_strain(0.033).value, 1.004, 1e-3);
   EXPECT_NEAR(tendon_force_strain(0.0329).value, 1.0, 1e-3);
   EXPECT_NEAR(tendon_force_strain(tendon_toe_strain).value, 0.227, 1e-5);
-  // zero in compression
-  for (double eps : {-1.0, -0.01, -1e-9, 0.0}) {
+  // zero in compression beyond the rounded knee
+  for (double eps : {-1.0, -0.01, -1e-3, -tendon_knee_half_width}) {
     EXPECT_EQ(tendon_force_strain(eps).value, 0.0) << eps;
     EXPECT_EQ(tendon_force_strain(eps).slope, 0.0) << eps;
   }
-  EXPECT_NEAR(tendon_force_strain(1e-12).slope, 8.920, 1e-9);
+  // above the knee, the toe is zajac_curves.md 4b's polynomial itself
+  for (double eps : {tendon_knee_half_width, 0.001, 0.005, 0.0123}) {
+    EXPECT_NEAR(tendon_force_strain(eps).value, 8.920 * eps + 63025.0 * eps * eps * eps, 1e-14) << eps;
+    EXPECT_NEAR(tendon_force_strain(eps).slope, 8.920 + 3.0 * 63025.0 * eps * eps, 1e-11) << eps;
+  }
+}
+
+// the knee at strain 0 is rounded so that the tendon's stiffness (and its
+// stiffness-proportional damping force) does not jump as it goes slack
+TEST(ZajacCurves, TendonForceStrainIsC2AcrossTheRoundedKnee) {
+  const double w = tendon_knee_half_width;
+  EXPECT_LE(w, 5e-4);  // narrower than SIMM's first toe interval (0, 0.00131)
+  const auto piecewise = [](double eps) {  // zajac_curves.md 4b as written
+    return eps <= 0.0 ? 0.0 : 8.920 * eps + 63025.0 * eps * eps * eps;
+  };
+  double largest_change = 0.0, previous = 0.0;
+  for (double eps = -2.0 * w; eps <= 2.0 * w; eps += w / 500.0) {
+    const CurveValue f = tendon_force_strain(eps);
+    EXPECT_GE(f.value, previous) << eps;  // monotone, never pushing
+    EXPECT_GE(f.slope, 0.0) << eps;
+    EXPECT_LE(f.slope, 8.920 + 3.0 * 63025.0 * eps * eps + 1e-12) << eps;
+    largest_change = std::max(largest_change, std::abs(f.value - piecewise(eps)));
+    EXPECT_NEAR(f.slope, central_difference(&tendon_force_strain, eps, 1e-8), 1e-6) << eps;
+    previous = f.value;
+  }
+  // the change is 0.1875 c1 w at eps = 0 (the smoothstep's integral), 8.4e-4 F0
+  EXPECT_NEAR(largest_change, 0.1875 * 8.920 * w, 1e-9);
+  EXPECT_NEAR(tendon_force_strain(0.0).value, 0.1875 * 8.920 * w, 1e-15);
+  EXPECT_NEAR(tendon_force_strain(0.0).slope, 0.5 * 8.920, 1e-12);
+  // value, slope and curvature continuous at both ends of the knee
+  const double h = 1e-7;
+  for (double end : {-w, w}) {
+    const CurveValue below = tendon_force_strain(std::nextafter(end, -1.0));
+    const CurveValue above = tendon_force_strain(std::nextafter(end, 1.0));
+    EXPECT_NEAR(below.value, above.value, 1e-15) << end;
+    EXPECT_NEAR(below.slope, above.slope, 1e-9) << end;
+    const double curvature_below = (tendon_force_strain(end).slope - tendon_force_strain(end - h).slope) / h;
+    const double curvature_above = (tendon_force_strain(end + h).slope - tendon_force_strain(end).slope) / h;
+    // smoothstep curvature near an end ~ 6 c1 h / (2w)^2 = 5.4 per unit strain; the cubic adds 6 c3 w = 189
+    EXPECT_NEAR(curvature_below, curvature_above, 10.0 + 6.0 * 63025.0 * h) << end;
+  }
 }
 
 TEST(ZajacCurves, TendonForceStrainIsC1AtTheToeEnd) {
@@ -383,7 +423,7 @@ TEST(ZajacCurves, TendonForceStrainIsC1AtTheToeEnd) {
 
 TEST(ZajacCurves, TendonForceStrainIsMonotone) {
   double previous = 0.0;
-  for (double eps = 1e-4; eps <= 0.1; eps += 1e-4) {
+  for (double eps = tendon_knee_half_width + 1e-4; eps <= 0.1; eps += 1e-4) {
     const CurveValue f = tendon_force_strain(eps);
     EXPECT_GT(f.value, previous) << eps;
     EXPECT_GE(f.slope, 8.92) << eps;
@@ -438,7 +478,9 @@ std::vector<SlopeCase> slope_cases() {
   append(sweep("passive_force_length_delp", &passive_force_length_delp, 0.7, 2.2, 0.0107,
                {0.8, 0.998, 0.999, 1.0, 1.6, 1.601, 1.602, 2.0}, 2e-3));
   append(sweep("force_velocity", &force_velocity, -1.5, 3.0, 0.0127, {-1.0}));
-  append(sweep("tendon_force_strain", &tendon_force_strain, -0.01, 0.06, 0.00037, {0.0}));
+  // the rounded knee (|eps| < w, third derivative ~4e7) has its own finer check
+  append(sweep("tendon_force_strain", &tendon_force_strain, -0.01, 0.06, 0.00037, {0.0},
+               tendon_knee_half_width + 2e-5));
   return all;
 }
 
