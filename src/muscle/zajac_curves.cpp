@@ -15,7 +15,7 @@ constexpr double pi = 3.14159265358979323846;
 static_assert(force_velocity_shortening_rate > 0.0, "atan(k) must be positive");
 static_assert(force_velocity_eccentric_plateau > 1.0, "F_ecc - 1 must be positive");
 static_assert(tendon_toe_strain > 0.0, "the toe region must not be empty");
-static_assert(tendon_knee_half_width > 0.0 && tendon_knee_half_width < tendon_toe_strain,
+static_assert(tendon_knee_strain > 0.0 && tendon_knee_strain < tendon_toe_strain,
               "the rounded knee must lie inside the toe region");
 
 // Delp 1990 / SIMM default active force-length curve: the `defaultmuscle`
@@ -66,16 +66,19 @@ CurveValue non_negative(const NaturalCubicSpline& spline, double x) {
   return {value, spline.derivative(x)};
 }
 
-// c1 max(strain, 0) with its knee rounded on |strain| < w: the slope rises as
-// the smoothstep c1 (3x^2 - 2x^3) over x = (strain + w) / 2w in [0, 1], whose
-// integral meets c1 strain (value and slope, and zero curvature) at x = 1
+// c1 max(strain, 0) with its knee rounded on 0 < strain < s_k (the knee
+// strain): the slope rises as c1 g'(x), x = strain / s_k, with
+// g'(x) = x^2 (18 - 32 x + 15 x^2) and g(x) = x^3 (6 - 8 x + 3 x^2), the
+// quintic with g = g' = g'' = 0 at x = 0 and g = g' = 1, g'' = 0 at x = 1: the
+// ramp meets 0 and c1 strain with equal value, slope and curvature (C2).
+// g' > 0 on (0, 1] (18 - 32 x + 15 x^2 has no real root), at most 1.512 at x = 0.6.
 CurveValue tendon_rounded_linear(double strain) {
-  constexpr double w = tendon_knee_half_width;
-  if (strain >= w) return {tendon_toe_linear * strain, tendon_toe_linear};
-  if (strain <= -w) return {0.0, 0.0};
-  const double x = (strain + w) / (2.0 * w);
-  return {tendon_toe_linear * 2.0 * w * x * x * x * (1.0 - 0.5 * x),
-          tendon_toe_linear * x * x * (3.0 - 2.0 * x)};
+  constexpr double knee = tendon_knee_strain;
+  if (strain <= 0.0) return {0.0, 0.0};
+  if (strain >= knee) return {tendon_toe_linear * strain, tendon_toe_linear};
+  const double x = strain / knee;
+  return {tendon_toe_linear * knee * x * x * x * (6.0 + x * (-8.0 + 3.0 * x)),
+          tendon_toe_linear * x * x * (18.0 + x * (-32.0 + 15.0 * x))};
 }
 
 // toe polynomial of the tendon and its slope
@@ -147,11 +150,10 @@ CurveValue force_velocity(double v_norm) {
 
 CurveValue tendon_force_strain(double strain) {
   if (std::isnan(strain)) return {strain, strain};
-  if (strain <= -tendon_knee_half_width) return {0.0, 0.0};
+  if (strain <= 0.0) return {0.0, 0.0};
   if (strain <= tendon_toe_strain) {
     // the cubic term is C2 at 0 by itself: only the linear one needs rounding
     const CurveValue linear = tendon_rounded_linear(strain);
-    if (strain <= 0.0) return linear;
     const double cubic = tendon_toe_cubic * strain * strain;
     return {linear.value + cubic * strain, linear.slope + 3.0 * cubic};
   }

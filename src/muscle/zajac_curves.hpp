@@ -44,16 +44,17 @@ inline constexpr double tendon_toe_strain = 0.0123;
 inline constexpr double tendon_toe_linear = 8.920;
 /// Cubic coefficient of the toe polynomial f_T = c1 eps + c3 eps^3.
 inline constexpr double tendon_toe_cubic = 63025.0;
-/// Half-width w of the rounded knee at strain 0: on -w < eps < w the linear
-/// toe term c1 max(eps, 0) becomes a smoothstep ramp (slope c1 (3x^2 - 2x^3),
-/// x = (eps + w) / 2w), so that f_T and its slope are continuous (C2).
-/// Without it the tendon's stiffness jumps from 0 to c1 F0 / l_slack as it
-/// goes slack, and so does its stiffness-proportional damping force: a jump
-/// in the equations of motion that made CVODE's step fall to 1e-14 s at tight
-/// tolerances. It changes f_T by at most 0.1875 c1 w = 8.4e-4 (at eps = 0)
-/// and only on |eps| < w; SIMM's own curve is a cubic spline through
-/// (-0.001, 0), (0, 0), (0.00131, 0.0108): rounded at 0 as well.
-inline constexpr double tendon_knee_half_width = 5e-4;
+/// Strain s_k at which the rounded knee of f_T ends: on 0 < eps < s_k the
+/// linear toe term c1 eps becomes a quintic ramp, C2 at both ends (its slope
+/// rises from 0 to c1, peaking at 1.512 c1 at 0.6 s_k). Without it f_T's slope
+/// jumps from 0 to c1 = 8.92 as a tendon goes slack, and so does the tendon's
+/// stiffness-proportional damping force: a jump in the equations of motion
+/// that made CVODE's step fall to 1e-14 s at tight tolerances. f_T is
+/// unchanged for eps <= 0 (a slack tendon pulls nothing) and eps >= s_k; in
+/// between it is lower by at most 0.1975 c1 s_k = 8.8e-4 (at eps = s_k / 3).
+/// SIMM's own curve, a cubic spline through (-0.001, 0), (0, 0),
+/// (0.00131, 0.0108), is rounded there too.
+inline constexpr double tendon_knee_strain = 5e-4;
 
 /// Active force-length curve f_L of Delp 1990 (SIMM): a natural cubic spline
 /// through its 15 control points. Zero outside [0.401, 1.621]; clamped at >= 0
@@ -90,9 +91,9 @@ CurveValue passive_force_length_delp(double l_norm);
 CurveValue force_velocity(double v_norm);
 
 /// Tendon force-strain curve f_T (a fit to Delp's SIMM tendon curve):
-/// - 0 for eps <= -w (w = tendon_knee_half_width; a tendon does not push),
-/// - \f$ 8.920\,\varepsilon + 63025\,\varepsilon^3 \f$ for w <= eps <= 0.0123 (toe),
-///   with the linear term rounded on -w < eps < w (f_T >= 0, C2 at +-w),
+/// - 0 for eps <= 0 (a tendon does not push),
+/// - \f$ 8.920\,\varepsilon + 63025\,\varepsilon^3 \f$ for 0 < eps <= 0.0123 (toe),
+///   with the linear term rounded on 0 < eps < 5e-4 (tendon_knee_strain: C2 at 0),
 /// - linear beyond, continuing the toe's value (0.227) and slope (37.525) at
 ///   0.0123, so f_T is C1 there; f_T(0.033) = 1.004.
 /// @param[in] strain tendon strain (l_T - l_slack) / l_slack

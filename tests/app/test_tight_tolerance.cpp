@@ -5,7 +5,7 @@
 // strain 0. While f_T's slope jumped there (0 to 8.92 F0 per unit strain), the
 // tendons' stiffness-proportional damping force jumped too, and CVODE's step
 // fell to ~1e-14 s (exit 1, "the integration stalled") at t = 0.302 s, 0.081 s
-// and 0.309 s. With the knee rounded (tendon_knee_half_width) every run must
+// and 0.309 s. With the knee rounded (tendon_knee_strain) every run must
 // reach its end, and the tight run must agree with a looser one.
 
 #include <gtest/gtest.h>

@@ -364,13 +364,13 @@ TEST(ZajacCurves, TendonForceStrainDefiningPoints) {
   EXPECT_NEAR(tendon_force_strain(0.033).value, 1.004, 1e-3);
   EXPECT_NEAR(tendon_force_strain(0.0329).value, 1.0, 1e-3);
   EXPECT_NEAR(tendon_force_strain(tendon_toe_strain).value, 0.227, 1e-5);
-  // zero in compression beyond the rounded knee
-  for (double eps : {-1.0, -0.01, -1e-3, -tendon_knee_half_width}) {
+  // zero in compression, and at the slack length itself
+  for (double eps : {-1.0, -0.01, -1e-9, 0.0}) {
     EXPECT_EQ(tendon_force_strain(eps).value, 0.0) << eps;
     EXPECT_EQ(tendon_force_strain(eps).slope, 0.0) << eps;
   }
-  // above the knee, the toe is zajac_curves.md 4b's polynomial itself
-  for (double eps : {tendon_knee_half_width, 0.001, 0.005, 0.0123}) {
+  // past the rounded knee, the toe is zajac_curves.md 4b's polynomial itself
+  for (double eps : {tendon_knee_strain, 0.001, 0.005, 0.0123}) {
     EXPECT_NEAR(tendon_force_strain(eps).value, 8.920 * eps + 63025.0 * eps * eps * eps, 1e-14) << eps;
     EXPECT_NEAR(tendon_force_strain(eps).slope, 8.920 + 3.0 * 63025.0 * eps * eps, 1e-11) << eps;
   }
@@ -379,36 +379,40 @@ TEST(ZajacCurves, TendonForceStrainDefiningPoints) {
 // the knee at strain 0 is rounded so that the tendon's stiffness (and its
 // stiffness-proportional damping force) does not jump as it goes slack
 TEST(ZajacCurves, TendonForceStrainIsC2AcrossTheRoundedKnee) {
-  const double w = tendon_knee_half_width;
-  EXPECT_LE(w, 5e-4);  // narrower than SIMM's first toe interval (0, 0.00131)
+  const double knee = tendon_knee_strain;
+  EXPECT_LE(knee, 5e-4);  // inside SIMM's first toe interval (0, 0.00131)
   const auto piecewise = [](double eps) {  // zajac_curves.md 4b as written
     return eps <= 0.0 ? 0.0 : 8.920 * eps + 63025.0 * eps * eps * eps;
   };
-  double largest_change = 0.0, previous = 0.0;
-  for (double eps = -2.0 * w; eps <= 2.0 * w; eps += w / 500.0) {
+  double largest_change = 0.0, previous = 0.0, stiffest = 0.0;
+  for (double eps = -knee; eps <= 2.0 * knee; eps += knee / 1000.0) {
     const CurveValue f = tendon_force_strain(eps);
     EXPECT_GE(f.value, previous) << eps;  // monotone, never pushing
     EXPECT_GE(f.slope, 0.0) << eps;
-    EXPECT_LE(f.slope, 8.920 + 3.0 * 63025.0 * eps * eps + 1e-12) << eps;
-    largest_change = std::max(largest_change, std::abs(f.value - piecewise(eps)));
+    EXPECT_LE(f.value, piecewise(eps) + 1e-15) << eps;  // the rounding only lowers it
     EXPECT_NEAR(f.slope, central_difference(&tendon_force_strain, eps, 1e-8), 1e-6) << eps;
+    largest_change = std::max(largest_change, piecewise(eps) - f.value);
+    stiffest = std::max(stiffest, f.slope);
     previous = f.value;
   }
-  // the change is 0.1875 c1 w at eps = 0 (the smoothstep's integral), 8.4e-4 F0
-  EXPECT_NEAR(largest_change, 0.1875 * 8.920 * w, 1e-9);
-  EXPECT_NEAR(tendon_force_strain(0.0).value, 0.1875 * 8.920 * w, 1e-15);
-  EXPECT_NEAR(tendon_force_strain(0.0).slope, 0.5 * 8.920, 1e-12);
+  // max of x - g(x) for the quintic ramp is 0.1975 at x = 1/3 (8.8e-4 F0 for s_k = 5e-4)
+  EXPECT_GT(largest_change, 0.197 * 8.920 * knee);
+  EXPECT_LT(largest_change, 0.198 * 8.920 * knee + 63025.0 * knee * knee * knee);
+  // c1 g'(0.6) = 1.512 c1, plus the cubic's slope 3 c3 (0.6 s_k)^2 there
+  EXPECT_NEAR(stiffest, 1.512 * 8.920 + 3.0 * 63025.0 * 0.36 * knee * knee, 0.01);
   // value, slope and curvature continuous at both ends of the knee
   const double h = 1e-7;
-  for (double end : {-w, w}) {
+  for (double end : {0.0, knee}) {
     const CurveValue below = tendon_force_strain(std::nextafter(end, -1.0));
     const CurveValue above = tendon_force_strain(std::nextafter(end, 1.0));
     EXPECT_NEAR(below.value, above.value, 1e-15) << end;
     EXPECT_NEAR(below.slope, above.slope, 1e-9) << end;
     const double curvature_below = (tendon_force_strain(end).slope - tendon_force_strain(end - h).slope) / h;
     const double curvature_above = (tendon_force_strain(end + h).slope - tendon_force_strain(end).slope) / h;
-    // smoothstep curvature near an end ~ 6 c1 h / (2w)^2 = 5.4 per unit strain; the cubic adds 6 c3 w = 189
-    EXPECT_NEAR(curvature_below, curvature_above, 10.0 + 6.0 * 63025.0 * h) << end;
+    // one-sided differences of a C2 slope differ by about h times the third
+    // derivative (36 c1 / s_k^2 = 1.3e9 at the ends: 130) plus the cubic's
+    // 6 c3 h; a kink in the slope would make them differ by c1 / s_k = 1.8e4
+    EXPECT_NEAR(curvature_below, curvature_above, 200.0) << end;
   }
 }
 
@@ -423,7 +427,7 @@ TEST(ZajacCurves, TendonForceStrainIsC1AtTheToeEnd) {
 
 TEST(ZajacCurves, TendonForceStrainIsMonotone) {
   double previous = 0.0;
-  for (double eps = tendon_knee_half_width + 1e-4; eps <= 0.1; eps += 1e-4) {
+  for (double eps = tendon_knee_strain + 1e-4; eps <= 0.1; eps += 1e-4) {
     const CurveValue f = tendon_force_strain(eps);
     EXPECT_GT(f.value, previous) << eps;
     EXPECT_GE(f.slope, 8.92) << eps;
@@ -478,9 +482,9 @@ std::vector<SlopeCase> slope_cases() {
   append(sweep("passive_force_length_delp", &passive_force_length_delp, 0.7, 2.2, 0.0107,
                {0.8, 0.998, 0.999, 1.0, 1.6, 1.601, 1.602, 2.0}, 2e-3));
   append(sweep("force_velocity", &force_velocity, -1.5, 3.0, 0.0127, {-1.0}));
-  // the rounded knee (|eps| < w, third derivative ~4e7) has its own finer check
-  append(sweep("tendon_force_strain", &tendon_force_strain, -0.01, 0.06, 0.00037, {0.0},
-               tendon_knee_half_width + 2e-5));
+  // the rounded knee (0 < eps < s_k, third derivative ~1e9) has its own finer check
+  append(sweep("tendon_force_strain", &tendon_force_strain, -0.01, 0.06, 0.00037, {0.5 * tendon_knee_strain},
+               0.5 * tendon_knee_strain + 2e-5));
   return all;
 }
 
