@@ -125,13 +125,11 @@ FAMILIES = [
     # taut; reference at rtol 1e-9 (1e-8 alone takes ~50 s of CPU over 3 s)
     Family("human_gastrocnemius", "scenes/human_gastrocnemius.toml", duration=2.0,
            solvers=("bdf-reduced", "bdf-klu"), reference_rtol=1e-9),
-    # the whole 2 s (flexion to 92 / 74 degrees): seconds of CPU even at rtol 1e-8
-    # reference at 1e-9: at 1e-10 CVODE stalls at t = 0.30 s, the activation ramp's kink
-    Family("biceps", "scenes/biceps_flexion.toml", solvers=("bdf-reduced", "bdf-klu"), reference_rtol=1e-9),
-    # CVODE stalls on it at rtol 1e-10 (t = 0.08 s) and 1e-9 (t = 0.31 s, as the
-    # activation starts and the elbow leaves its 0-degree limit spring)
-    Family("biceps_dynamic", "scenes/biceps_flexion_dynamic.toml", solvers=("bdf-reduced", "bdf-klu"),
-           reference_rtol=1e-8),
+    # the whole 2 s (flexion to 92 / 74 degrees): seconds of CPU even at the
+    # reference's rtol 1e-10 (CVODE stalled there while f_T's slope jumped at
+    # strain 0, as tendons went slack; the knee is rounded now)
+    Family("biceps", "scenes/biceps_flexion.toml", solvers=("bdf-reduced", "bdf-klu")),
+    Family("biceps_dynamic", "scenes/biceps_flexion_dynamic.toml", solvers=("bdf-reduced", "bdf-klu")),
 ]
 
 SOLVERS = {
