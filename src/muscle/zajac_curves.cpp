@@ -15,6 +15,8 @@ constexpr double pi = 3.14159265358979323846;
 static_assert(force_velocity_shortening_rate > 0.0, "atan(k) must be positive");
 static_assert(force_velocity_eccentric_plateau > 1.0, "F_ecc - 1 must be positive");
 static_assert(tendon_toe_strain > 0.0, "the toe region must not be empty");
+static_assert(tendon_knee_strain > 0.0 && tendon_knee_strain < tendon_toe_strain,
+              "the rounded knee must lie inside the toe region");
 
 // Delp 1990 / SIMM default active force-length curve: the `defaultmuscle`
 // block of SIMM's leg_r.msl (Delp's right-leg model; Delp et al. 1990 IEEE
@@ -62,6 +64,21 @@ CurveValue non_negative(const NaturalCubicSpline& spline, double x) {
   const double value = spline.value(x);
   if (!(value > 0.0)) return {0.0, 0.0};
   return {value, spline.derivative(x)};
+}
+
+// c1 max(strain, 0) with its knee rounded on 0 < strain < s_k (the knee
+// strain): the slope rises as c1 g'(x), x = strain / s_k, with
+// g'(x) = x^2 (18 - 32 x + 15 x^2) and g(x) = x^3 (6 - 8 x + 3 x^2), the
+// quintic with g = g' = g'' = 0 at x = 0 and g = g' = 1, g'' = 0 at x = 1: the
+// ramp meets 0 and c1 strain with equal value, slope and curvature (C2).
+// g' > 0 on (0, 1] (18 - 32 x + 15 x^2 has no real root), at most 1.512 at x = 0.6.
+CurveValue tendon_rounded_linear(double strain) {
+  constexpr double knee = tendon_knee_strain;
+  if (strain <= 0.0) return {0.0, 0.0};
+  if (strain >= knee) return {tendon_toe_linear * strain, tendon_toe_linear};
+  const double x = strain / knee;
+  return {tendon_toe_linear * knee * x * x * x * (6.0 + x * (-8.0 + 3.0 * x)),
+          tendon_toe_linear * x * x * (18.0 + x * (-32.0 + 15.0 * x))};
 }
 
 // toe polynomial of the tendon and its slope
@@ -134,7 +151,12 @@ CurveValue force_velocity(double v_norm) {
 CurveValue tendon_force_strain(double strain) {
   if (std::isnan(strain)) return {strain, strain};
   if (strain <= 0.0) return {0.0, 0.0};
-  if (strain <= tendon_toe_strain) return {tendon_toe_value(strain), tendon_toe_slope(strain)};
+  if (strain <= tendon_toe_strain) {
+    // the cubic term is C2 at 0 by itself: only the linear one needs rounding
+    const CurveValue linear = tendon_rounded_linear(strain);
+    const double cubic = tendon_toe_cubic * strain * strain;
+    return {linear.value + cubic * strain, linear.slope + 3.0 * cubic};
+  }
   return {tendon_toe_end_force + tendon_linear_stiffness * (strain - tendon_toe_strain),
           tendon_linear_stiffness};
 }
