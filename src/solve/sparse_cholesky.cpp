@@ -19,11 +19,16 @@ constexpr double simplicial_below_flops_per_entry = 100.0;
 // they give (4515 DOF on 2 busy cores: 2x the CPU time, 3.6x the wall time of
 // one thread) and make the results depend on the thread count. One thread
 // unless the user asks otherwise; found at run time, so any BLAS links.
-void limit_blas_threads() {
+// CHOLMOD's own OpenMP loops (Debian builds it with libgomp, 4 threads) are
+// made single-threaded too: their spinning team cost a 4515-DOF bar 40% of
+// its CPU (3.8 s against 2.3 s with OMP_THREAD_LIMIT=1) and a third of it in
+// the kernel. max-active-levels 0 makes every parallel region a team of one.
+void limit_numeric_threads() {
   static const bool done = [] {
     if (std::getenv("OPENBLAS_NUM_THREADS") || std::getenv("OMP_NUM_THREADS")) return true;
-    using SetThreads = void (*)(int);
-    if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    using SetCount = void (*)(int);
+    if (auto* set = reinterpret_cast<SetCount>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    if (auto* set = reinterpret_cast<SetCount>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"))) set(0);
     return true;
   }();
   (void)done;
@@ -43,7 +48,7 @@ struct SparseCholesky::Impl {
   Eigen::Index nonzeros = -1;
 
   Impl() {
-    limit_blas_threads();
+    limit_numeric_threads();
     cholmod_start(&common);
     // Simplicial below 100 flops per factor entry, supernodal above (CHOLMOD
     // picks at analysis, from the pattern only, so the choice is
