@@ -23,12 +23,16 @@ constexpr double simplicial_below_flops_per_entry = 100.0;
 // made single-threaded too: their spinning team cost a 4515-DOF bar 40% of
 // its CPU (3.8 s against 2.3 s with OMP_THREAD_LIMIT=1) and a third of it in
 // the kernel. max-active-levels 0 makes every parallel region a team of one.
+// OMP_NUM_THREADS=1 is honoured the same way: CHOLMOD's num_threads clause
+// would otherwise override it.
 void limit_numeric_threads() {
   static const bool done = [] {
-    if (std::getenv("OPENBLAS_NUM_THREADS") || std::getenv("OMP_NUM_THREADS")) return true;
     using SetCount = void (*)(int);
-    if (auto* set = reinterpret_cast<SetCount>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
-    if (auto* set = reinterpret_cast<SetCount>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"))) set(0);
+    const char* omp_threads = std::getenv("OMP_NUM_THREADS");
+    if (!std::getenv("OPENBLAS_NUM_THREADS") && !omp_threads)
+      if (auto* set = reinterpret_cast<SetCount>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    if (!omp_threads || std::strcmp(omp_threads, "1") == 0)
+      if (auto* set = reinterpret_cast<SetCount>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"))) set(0);
     return true;
   }();
   (void)done;
