@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include "app/cache_match.hpp"
@@ -298,9 +299,12 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
       solve::linearised_modes(system, point.time, point.displacement, point.velocity, request.count, damped);
   const Eigen::VectorXd hz = modes.undamped_hz();
 
-  out << "# modes of " << linearisation_summary(scene, model, request, activation) << "; " << n << " free DOFs\n";
+  // the plain listing keeps the contract's format (mode frequency_hz rows):
+  // what was linearised goes to stderr there, to the annotated listing otherwise
+  std::ostream& notes = damped ? out : std::cerr;
+  notes << "# modes of " << linearisation_summary(scene, model, request, activation) << "; " << n << " free DOFs\n";
   if (modes.stiffness_asymmetry > 1e-12)
-    out << "# K = -df/du is not symmetric (|K - K^T|/|K| = " << format_number(modes.stiffness_asymmetry)
+    notes << "# K = -df/du is not symmetric (|K - K^T|/|K| = " << format_number(modes.stiffness_asymmetry)
         << "): frequency_hz is of its symmetric part; the damped columns use K itself\n";
   if (damped)
     out << "# frequency_hz: K phi = w^2 M phi; natural_hz |lambda|/2pi, damped_hz Im(lambda)/2pi and damping_ratio "
