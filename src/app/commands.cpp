@@ -239,6 +239,7 @@ std::string hz_or_nan(double omega) { return std::isfinite(omega) ? format_numbe
 struct LinearisationPoint {
   double time = 0.0;
   Eigen::VectorXd displacement, velocity;
+  std::string at_rest_because;  ///< why the rest state stands in for the equilibrium, if it does
 };
 
 /// The state `simulate` reaches at `time` (its dense output there).
@@ -290,10 +291,17 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
   if (request.time) {
     point = simulated_state(scene, model, *request.time);
   } else {
-    point.displacement = request.elastic_only || scene::is_linear_elastic(model)
-                             ? Eigen::VectorXd::Zero(n)
-                             : scene::static_equilibrium(model, activation);
+    point.displacement = Eigen::VectorXd::Zero(n);
     point.velocity = Eigen::VectorXd::Zero(n);
+    if (!request.elastic_only && !scene::is_linear_elastic(model)) {
+      try {
+        point.displacement = scene::static_equilibrium(model, activation);
+      } catch (const SolverError& e) {
+        // a body nothing holds against its loads (free, under gravity) has no
+        // equilibrium: its modes about the rest state are still meaningful
+        point.at_rest_because = e.what();
+      }
+    }
   }
   const solve::LinearisedModes modes =
       solve::linearised_modes(system, point.time, point.displacement, point.velocity, request.count, damped);
@@ -303,6 +311,8 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
   // what was linearised goes to stderr there, to the annotated listing otherwise
   std::ostream& notes = damped ? out : std::cerr;
   notes << "# modes of " << linearisation_summary(scene, model, request, activation) << "; " << n << " free DOFs\n";
+  if (!point.at_rest_because.empty())
+    notes << "# no static equilibrium (" << point.at_rest_because << "): linearised about the rest state instead\n";
   if (modes.stiffness_asymmetry > 1e-12)
     notes << "# K = -df/du is not symmetric (|K - K^T|/|K| = " << format_number(modes.stiffness_asymmetry)
         << "): frequency_hz is of its symmetric part; the damped columns use K itself\n";

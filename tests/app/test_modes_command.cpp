@@ -130,6 +130,34 @@ TEST_F(ModesCommand, FrogSagHasNoRigidModesAndASpectrum) {
   EXPECT_NE(r.out.find("tendons"), std::string::npos) << "the header names what is linearised\n" << r.out;
 }
 
+// A muscle nothing holds, under gravity, has no static equilibrium: its modes
+// are taken about the rest state, where relaxed fibers at their optimal
+// length add no stiffness (f_PE and its slope vanish at l = l0, a = 0), so
+// the undamped frequencies are the free elastic body's, six zeros included.
+TEST_F(ModesCommand, FreeMuscleUnderGravityFallsBackToTheRestState) {
+  const std::string scene =
+      write("free_muscle.toml",
+            "[mesh]\ngenerator = \"box\"\nsize = [1.0, 1.0, 6.0]\ndivisions = [1, 1, 4]\n"
+            "[material]\nmodel = \"linear\"\nyoungs_modulus = 1000.0\npoisson_ratio = 0.49\ndensity = 1.04\n"
+            "[gravity]\nacceleration = [0.0, -980.0, 0.0]\n"
+            "[muscle]\nmax_isometric_force = 2.77e5\nmax_shortening_velocity = 1.0\n"
+            "activation = [[0.0, 0.0], [1.0, 0.0]]\n");
+  const std::string csv = (m_dir / "free.csv").string(), elastic_csv = (m_dir / "elastic.csv").string();
+  const auto r = run_myofem("modes '" + scene + "' --count 9 --csv '" + csv + "'", m_dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("mode frequency_hz\n", 0), 0u) << "the plain listing opens with the contract's header\n" << r.out;
+  EXPECT_NE(r.err.find("rest state"), std::string::npos) << r.err;
+  const auto e = run_myofem("modes '" + scene + "' --count 9 --elastic --csv '" + elastic_csv + "'", m_dir.string());
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  std::string header;
+  const auto rows = read_numeric_csv(csv, header);
+  const auto elastic_rows = read_numeric_csv(elastic_csv, header);
+  ASSERT_EQ(rows.size(), 9u);
+  ASSERT_EQ(elastic_rows.size(), 9u);
+  for (int i = 0; i < 6; ++i) EXPECT_LT(rows[i][1], 1e-3 * elastic_rows[6][1]) << "rigid mode " << i + 1;
+  for (int i = 6; i < 9; ++i) EXPECT_NEAR(rows[i][1], elastic_rows[i][1], 1e-9 * elastic_rows[i][1]) << "mode " << i + 1;
+}
+
 TEST_F(ModesCommand, BadFlagsExitTwoWithOneLine) {
   const std::string scene = "'" + rayleigh_scene() + "'";
   expect_one_line_error(scene + " --frobnicate", "frobnicate");
