@@ -15,6 +15,15 @@ namespace {
 
 constexpr double simplicial_below_flops_per_entry = 100.0;
 
+// From this size on the analysis tries all of CHOLMOD's orderings (AMD,
+// METIS, its nested dissection...) and keeps the least fill; below it, its
+// default (AMD, METIS only when AMD fills badly), whose analysis is cheaper.
+// The reduced Newton matrix of the 4515-DOF frog: AMD 5.8e8 flops, 32 ms a
+// factorisation; the nested dissection picked from all 2.8e8 flops, 19 ms
+// (the first 0.05 s of the refined frog: 6.8-7.8 s wall against 5.5-5.8 s).
+// At 168-783 DOF the choice made no measurable difference.
+constexpr Eigen::Index all_orderings_from_rows = 2000;
+
 // The supernodes of these meshes are small: OpenBLAS's threads cost more than
 // they give (4515 DOF on 2 busy cores: 2x the CPU time, 3.6x the wall time of
 // one thread) and make the results depend on the thread count. One thread
@@ -112,6 +121,7 @@ void SparseCholesky::factorize(const SparseMatrix& a) {
   cholmod_sparse view = lower_view(a);
   if (a.rows() != impl.rows || a.nonZeros() != impl.nonzeros || !impl.factor) {
     cholmod_free_factor(&impl.factor, &impl.common);
+    impl.common.nmethods = a.rows() >= all_orderings_from_rows ? 9 : 0;
     impl.factor = cholmod_analyze(&view, &impl.common);
     if (!impl.factor) throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(impl.common.status) + ")");
     impl.rows = a.rows();
