@@ -12,8 +12,10 @@
 #include <fstream>
 #include <regex>
 
+#include "little_endian.hpp"
 #include "run_command.hpp"
 
+using myofem::testing::little_endian;
 using myofem::testing::read_numeric_csv;
 using myofem::testing::read_text;
 using myofem::testing::run_myofem;
@@ -214,15 +216,6 @@ TEST(BicepsFlexion, CachedKinematicClipRendersTheSameFrames) {
 }
 
 namespace {
-
-template <class T>
-T little_endian(const std::string& bytes, std::size_t at) {
-  std::uint64_t bits = 0;
-  for (std::size_t i = 0; i < sizeof(T); ++i) bits |= std::uint64_t(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
-  T value;
-  std::memcpy(&value, &bits, sizeof(T));
-  return value;
-}
 
 std::string frame_name(int frame) {
   char name[32];

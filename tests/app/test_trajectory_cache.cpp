@@ -14,6 +14,9 @@
 
 #include "run_command.hpp"
 #include "short_clip.hpp"
+#include "little_endian.hpp"
+
+using myofem::testing::little_endian;
 
 namespace fs = std::filesystem;
 using myofem::testing::read_text;
@@ -159,15 +162,6 @@ TEST(TrajectoryCache, SimulateNeedsCsvOrCache) {
 }
 
 namespace {
-
-template <class T>
-T little_endian(const std::string& bytes, std::size_t at) {
-  std::uint64_t bits = 0;
-  for (std::size_t i = 0; i < sizeof(T); ++i) bits |= std::uint64_t(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
-  T value;
-  std::memcpy(&value, &bits, sizeof(T));
-  return value;
-}
 
 long json_count(const std::string& json, const std::string& key) {
   std::smatch m;

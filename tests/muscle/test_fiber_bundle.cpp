@@ -12,17 +12,10 @@
 #include <cmath>
 #include <map>
 
+#include "all_elements.hpp"
+
 using namespace myofem;
-
-namespace {
-
-std::vector<int> all_elements(const fem::Mesh& mesh) {
-  std::vector<int> all(mesh.num_elements());
-  for (int e = 0; e < mesh.num_elements(); ++e) all[e] = e;
-  return all;
-}
-
-}  // namespace
+using myofem::testing::all_elements;
 
 TEST(FiberBundle, FrogLayoutAndCrossSectionSplit) {
   const fem::Mesh mesh = fem::generate_box({1.0, 1.0, 6.0}, {1, 1, 4});

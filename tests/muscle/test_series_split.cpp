@@ -19,17 +19,13 @@
 #include "fem/inp_reader.hpp"
 #include "muscle/fiber_bundle.hpp"
 #include "muscle/series_chains.hpp"
+#include "all_elements.hpp"
 #include "tapered_mesh.hpp"
 
 using namespace myofem;
+using myofem::testing::all_elements;
 
 namespace {
-
-std::vector<int> all_elements(const fem::Mesh& mesh) {
-  std::vector<int> all(mesh.num_elements());
-  for (int e = 0; e < mesh.num_elements(); ++e) all[e] = e;
-  return all;
-}
 
 /// cos of the angle between a fiber and z, and its lower end's z
 double cos_to_z(const fem::Mesh& mesh, const muscle::Fiber& f) {
