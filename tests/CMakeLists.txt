@@ -82,9 +82,11 @@ myofem_add_test_binary(test_app
     app/test_tapered_muscle.cpp
     app/test_modes_command.cpp
     app/test_static_continuation.cpp
+    app/test_osmesa_loading.cpp
   LIBS myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
-target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests")
+target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests"
+  MYOFEM_OSMESA_SONAME="${MYOFEM_OSMESA_SONAME}")
 add_dependencies(test_app myofem)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)
   target_sources(test_app PRIVATE app/test_ccx_agreement.cpp)

@@ -1,9 +1,20 @@
 # Off-screen rendering: OSMesa (llvmpipe) GL 4.5 core, GLSL from shaders/
 # (the folder is a runtime argument of Renderer), PNG frames via libpng.
-# Link only libOSMesa for GL: it exports the GL entry points itself, and
-# libGL beside it would take them over and make every call a no-op.
+# libOSMesa is not linked: osmesa_library.cpp opens it with dlopen at the
+# first OSMesa context (loading it and libLLVM costs every process ~60 ms, and
+# most commands never draw), by the SONAME read here from the library that
+# pkg-config names. Never libGL: its entry points would do nothing.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OSMESA REQUIRED osmesa)
+find_library(MYOFEM_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} ${OSMESA_LIBDIR} REQUIRED)
+execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${MYOFEM_OSMESA_LIBRARY}
+  OUTPUT_VARIABLE osmesa_dynamic_section RESULT_VARIABLE osmesa_objdump_result ERROR_QUIET)
+string(REGEX MATCH "SONAME +([^ \n]+)" osmesa_soname_line "${osmesa_dynamic_section}")
+if(NOT osmesa_objdump_result EQUAL 0 OR NOT CMAKE_MATCH_1)
+  message(FATAL_ERROR "cannot read the SONAME of ${MYOFEM_OSMESA_LIBRARY} with '${CMAKE_OBJDUMP} -p'")
+endif()
+set(MYOFEM_OSMESA_SONAME "${CMAKE_MATCH_1}" CACHE INTERNAL "the SONAME myofem dlopens for OSMesa")
+message(STATUS "OSMesa: ${MYOFEM_OSMESA_LIBRARY}, loaded at run time as ${MYOFEM_OSMESA_SONAME}")
 find_package(Threads REQUIRED)
 # the tests read PNG files back with libpng: make PNG::PNG visible everywhere
 # (unless a parent directory found it already, where it is visible anyway)
@@ -19,6 +30,7 @@ add_library(myofem_render STATIC
   ground_plane.cpp
   gl_handles.cpp
   osmesa_context.cpp
+  osmesa_library.cpp
   png_writer.cpp
   renderer.cpp
   shader_program.cpp
@@ -27,4 +39,8 @@ add_library(myofem_render STATIC
 add_library(myofem::render ALIAS myofem_render)
 target_link_libraries(myofem_render
   PUBLIC Eigen3::Eigen myofem::util
-  PRIVATE PkgConfig::OSMESA PNG::PNG Threads::Threads myofem::warnings)
+  PRIVATE PNG::PNG Threads::Threads ${CMAKE_DL_LIBS} myofem::warnings)
+# the OSMesa and GL headers only (gl_api.hpp), and the library to open
+target_include_directories(myofem_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_compile_options(myofem_render PRIVATE ${OSMESA_CFLAGS_OTHER})
+target_compile_definitions(myofem_render PRIVATE MYOFEM_OSMESA_SONAME="${MYOFEM_OSMESA_SONAME}")

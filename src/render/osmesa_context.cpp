@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "render/gl_api.hpp"
+#include "render/osmesa_library.hpp"
 #include "render/render_error.hpp"
 
 namespace myofem::render {
@@ -38,6 +39,7 @@ std::string gl_string(GLenum name) {
 }  // namespace
 
 OsMesaContext::OsMesaContext() : m_placeholder(4, 0) {
+  load_osmesa();
   m_context = create_core_context(4, 5);
   if (m_context == nullptr) m_context = create_core_context(3, 3);
   if (m_context == nullptr) {

@@ -3,7 +3,8 @@
 /// An off-screen OpenGL context from OSMesa (Mesa's llvmpipe rasteriser), as a
 /// move-only RAII object. Rendering goes to framebuffer objects; the context's
 /// own (default) framebuffer is a 1 x 1 placeholder that OSMesaMakeCurrent
-/// requires.
+/// requires. The first context opens libOSMesa (osmesa_library.hpp); myofem
+/// does not link it.
 ///
 /// A GL context is current on one thread at a time: create, use and destroy
 /// it on the same thread. llvmpipe's worker threads follow LP_NUM_THREADS
@@ -21,7 +22,8 @@ namespace myofem::render {
 class OsMesaContext {
  public:
   /// Creates the context and makes it current on this thread. Throws
-  /// RenderError ("OSMesa: cannot create a GL 4.5 core context ...") when
+  /// RenderError ("cannot load libOSMesa.so.8: ...") when libOSMesa cannot be
+  /// loaded, ("OSMesa: cannot create a GL 4.5 core context ...") when
   /// neither 4.5 nor 3.3 core is available, or when the context cannot be
   /// made current.
   OsMesaContext();

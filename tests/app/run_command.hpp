@@ -41,13 +41,15 @@ inline std::vector<std::vector<double>> read_numeric_csv(const std::string& path
 }
 
 /// Runs `MYOFEM_EXECUTABLE args` through the shell (args are quoted by the caller).
-inline CommandResult run_myofem(const std::string& args, const std::string& scratch_dir) {
+/// `environment` ("NAME=value ...", shell-quoted) is set for myofem alone.
+inline CommandResult run_myofem(const std::string& args, const std::string& scratch_dir,
+                                const std::string& environment = "") {
   // names unique to this process and call: ctest runs tests in parallel in one temp dir
   static int call = 0;
   const std::string stem = scratch_dir + "/myofem_" + std::to_string(::getpid()) + "_" + std::to_string(++call);
   const std::string out_file = stem + ".stdout";
   const std::string err_file = stem + ".stderr";
-  const std::string command = std::string("'") + MYOFEM_EXECUTABLE + "' " + args + " >'" + out_file +
+  const std::string command = environment + " '" + MYOFEM_EXECUTABLE + "' " + args + " >'" + out_file +
                               "' 2>'" + err_file + "' </dev/null";
   const int status = std::system(command.c_str());
   CommandResult result;
