@@ -85,9 +85,15 @@ myofem_add_test_binary(test_app
     app/test_osmesa_loading.cpp
   LIBS myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
+# a library by libOSMesa's SONAME that lacks its entry points, alone in its
+# directory, for LD_LIBRARY_PATH in test_osmesa_loading.cpp
+add_library(myofem_fake_osmesa SHARED app/fake_osmesa.cpp)
+set_target_properties(myofem_fake_osmesa PROPERTIES PREFIX "" OUTPUT_NAME "${MYOFEM_OSMESA_SONAME}" SUFFIX ""
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/fake_osmesa")
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests"
-  MYOFEM_OSMESA_SONAME="${MYOFEM_OSMESA_SONAME}")
-add_dependencies(test_app myofem)
+  MYOFEM_OSMESA_SONAME="${MYOFEM_OSMESA_SONAME}"
+  MYOFEM_FAKE_OSMESA_DIR="$<TARGET_FILE_DIR:myofem_fake_osmesa>")
+add_dependencies(test_app myofem myofem_fake_osmesa)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_ccx_agreement.cpp)
   target_sources(test_app PRIVATE app/test_ccx_agreement.cpp)
 endif()

@@ -1,7 +1,8 @@
 // libOSMesa is opened only when a frame is drawn: the dynamic loader's own
 // log (LD_DEBUG=libs, on stderr) shows that `simulate` never loads it and
 // that `render` does; a libOSMesa that cannot be loaded is a render error
-// (exit 1, naming the library and dlerror's reason), not a failed start.
+// (exit 1, naming the library and dlerror's reason), not a failed start, and
+// so is one that lacks an entry point.
 
 #include <gtest/gtest.h>
 
@@ -53,5 +54,16 @@ TEST(OsMesaLoading, UnloadableOsMesaIsARenderError) {
   // dlerror's reason names the file it tried
   EXPECT_NE(r.err.find((dir.path() / osmesa).string() + ": "), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "frames" / "frame_0000.png"));
+}
+
+TEST(OsMesaLoading, MissingEntryPointIsARenderError) {
+  // fake_osmesa.cpp: loads, but has no GL function at all
+  const ScratchDir dir("osmesa_incomplete");
+  const auto r = run_myofem("render '" + scene + "' --frames 0:1 --size 64x36 -o " + quoted(dir.path() / "frames"),
+                            dir.path().string(), "LD_LIBRARY_PATH='" MYOFEM_FAKE_OSMESA_DIR "'");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  // the first entry point of gl_api.hpp's list
+  EXPECT_EQ(r.err, "error: " + osmesa + " has no entry point glActiveTexture\n");
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "frames" / "frame_0000.png"));
 }
