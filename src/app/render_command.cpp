@@ -5,18 +5,20 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
+#include <future>
+#include <memory>
 #include <optional>
 #include <regex>
 
 #include "app/cache_match.hpp"
 #include "app/frame_assembly.hpp"
+#include "app/simulation_thread.hpp"
 #include "io/trajectory_cache.hpp"
 #include "render/frame_writer.hpp"
 #include "render/renderer.hpp"
-#include "scene/dynamics.hpp"
 #include "scene/frame_clip.hpp"
-#include "scene/model.hpp"
 #include "scene/scene.hpp"
 #include "solve/trajectory.hpp"
 #include "solve/trajectory_sample.hpp"
@@ -94,6 +96,32 @@ void encode_movie(const RenderRequest& request, const scene::RenderSpec& spec, c
   log << "wrote " << request.movie << "\n";
 }
 
+struct DrawingSetup {
+  render::Renderer renderer;
+  std::unique_ptr<const FrameAssembly> assembly;
+};
+
+/// The GL context and shaders on this thread (they belong to it), the
+/// surfaces' loading and embedding meanwhile on a thread of its own.
+DrawingSetup start_drawing(const scene::Scene& scene) {
+  auto embedding = std::async(std::launch::async, [&scene] { return std::make_unique<const FrameAssembly>(scene); });
+  std::optional<render::Renderer> renderer;
+  std::exception_ptr gl_failure;
+  try {
+    MYOFEM_PROFILE_SCOPE("render.gl_context");
+    const auto& spec = scene.render;
+    renderer.emplace(spec.width, spec.height, std::string(MYOFEM_SOURCE_DIR) + "/shaders", spec.msaa);
+  } catch (...) {
+    gl_failure = std::current_exception();
+  }
+  std::unique_ptr<const FrameAssembly> assembly = [&] {
+    MYOFEM_PROFILE_SCOPE("render.embedding_wait");  // the GL context was ready first
+    return embedding.get();  // a bad surface is reported before a GL failure, as when they ran in turn
+  }();
+  if (gl_failure) std::rethrow_exception(gl_failure);
+  return {std::move(*renderer), std::move(assembly)};
+}
+
 class Progress {
  public:
   Progress(long total, std::ostream& log) : m_total(total), m_log(log), m_terminal(::isatty(STDERR_FILENO) != 0) {}
@@ -131,11 +159,15 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   fs::create_directories(request.output_dir, ec);
   if (!fs::is_directory(request.output_dir)) throw InputError(request.output_dir, 0, "cannot create the output directory");
 
-  const FrameAssembly assembly(scene);
-  render::Renderer renderer = [&] {
-    MYOFEM_PROFILE_SCOPE("render.gl_context");
-    return render::Renderer(spec.width, spec.height, std::string(MYOFEM_SOURCE_DIR) + "/shaders", spec.msaa);
+  // the simulation starts first: the model's build and the first steps overlap the renderer's start-up
+  std::optional<SimulationThread> simulation;
+  if (!cache) simulation.emplace(scene, clip, range.first, range.end);
+  DrawingSetup setup = [&] {
+    MYOFEM_PROFILE_SCOPE("render.startup");
+    return start_drawing(scene);
   }();
+  const FrameAssembly& assembly = *setup.assembly;
+  render::Renderer& renderer = setup.renderer;
   render::FrameWriter writer;
   Progress progress(range.end - range.first, log);
   auto draw = [&](long frame, const solve::TrajectorySample& sample) {
@@ -154,23 +186,16 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   if (cache) {
     for (long frame = range.first; frame < range.end; ++frame) draw(frame, cache->frames[frame]);
   } else {
-    const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-    const scene::Dynamics dynamics(model);
-    long index = 0;
     try {
-      const auto stats = dynamics.integrate(
-          scene::integrator_options(scene.simulation), scene.simulation.duration, clip.interval,
-          [&](double time, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
-            const long frame = index++;
-            if (frame >= range.first && frame < range.end) draw(frame, dynamics.sample(time, u, v));
-          },
-          clip.times[range.end - 1]);
-      if (request.print_stats)
-        log << "cvode: steps " << stats.steps << ", rhs evaluations " << stats.rhs_evals << ", factorizations "
-            << stats.factorizations << "\n";
+      while (std::optional<SimulationThread::Frame> next = simulation->next()) draw(next->index, next->sample);
     } catch (const SolverError&) {
       writer.finish();  // the frames before the failure stay, whole
       throw;
+    }
+    if (request.print_stats) {
+      const solve::IntegratorStats stats = simulation->stats();
+      log << "cvode: steps " << stats.steps << ", rhs evaluations " << stats.rhs_evals << ", factorizations "
+          << stats.factorizations << "\n";
     }
   }
   {

@@ -150,5 +150,10 @@ TEST(Profile, RenderEmbedsOnceAndComputesArrowsOnlyWhenShown) {
     EXPECT_EQ(count_of(counts, "render.deform"), 3) << r.err;
     EXPECT_EQ(count_of(counts, "render.png_encode"), 3) << r.err;
     EXPECT_EQ(count_of(counts, "render.arrows"), arrows ? 3 : 0) << r.err;
+    // simulated on its own thread: three frames and the end handed over, each one pushed once
+    EXPECT_EQ(count_of(counts, "render.startup"), 1) << r.err;
+    EXPECT_EQ(count_of(counts, "render.sim_wait"), 4) << r.err;
+    EXPECT_EQ(count_of(counts, "solve.output_wait"), 3) << r.err;
+    EXPECT_EQ(count_of(counts, "solve.sample_state"), 3) << r.err;
   }
 }

@@ -1,7 +1,10 @@
 // `myofem render` through the real command: six whole PNG frames, byte-
 // identical across two runs; a sub-range reproduces the same frames of the
 // full range byte for byte; a render killed with SIGKILL midway leaves only
-// whole PNGs; bad arguments exit 2.
+// whole PNGs; bad arguments exit 2. The simulation runs on a thread of its
+// own: when it fails mid-clip the frames before the failure are still drawn
+// and written whole, with the same error as `simulate`; when a frame cannot
+// be written the simulation stops soon after.
 
 #include <gtest/gtest.h>
 #include <png.h>
@@ -11,13 +14,19 @@
 
 #include <chrono>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include "run_command.hpp"
+#include "short_clip.hpp"
 
 namespace fs = std::filesystem;
 using myofem::testing::read_text;
 using myofem::testing::run_myofem;
+using myofem::testing::quoted;
+using myofem::testing::ScratchDir;
+using myofem::testing::short_clip_frames;
+using myofem::testing::short_scene;
 
 namespace {
 
@@ -46,6 +55,20 @@ bool is_whole_png(const std::string& path) {
   const bool ok = png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr) != 0;
   png_image_free(&image);
   return ok;
+}
+
+std::string last_line(const std::string& text) {
+  std::istringstream in(text);
+  std::string last;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) last = line;
+  return last;
+}
+
+long png_count(const fs::path& dir) {
+  long count = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) count += entry.path().extension() == ".png" && entry.is_regular_file();
+  return count;
 }
 
 }  // namespace
@@ -132,4 +155,57 @@ TEST(RenderCommand, MovieThroughFfmpegOrAClearMessage) {
     EXPECT_NE(info.find("height=92"), std::string::npos) << info;
     EXPECT_NE(info.find("nb_frames=4"), std::string::npos) << info;
   }
+}
+
+TEST(RenderCommand, SolverFailureMidClipWritesTheFramesBeforeItThenExitsOne) {
+  const ScratchDir dir("render_solver_failure");
+  // 100 steps between two frames suffice until the activation at 0.3 s, not after it
+  const fs::path failing = short_scene(dir, "failing.toml", {{"\natol = 1e-6", "\natol = 1e-6\nmax_num_steps = 100"}});
+  const fs::path healthy = short_scene(dir, "healthy.toml");
+  // the reference: simulate's report of the same failure and its rows, one per frame reached
+  const auto simulated = run_myofem("simulate " + quoted(failing) + " --csv " + quoted(dir.path() / "rows.csv"), dir.path().string());
+  ASSERT_EQ(simulated.exit_code, 1) << simulated.err;
+  std::string header;
+  const long reached = static_cast<long>(myofem::testing::read_numeric_csv((dir.path() / "rows.csv").string(), header).size());
+  ASSERT_GT(reached, 10);
+  ASSERT_LT(reached, short_clip_frames);
+
+  const fs::path out = dir.path() / "frames";
+  const auto r = run_myofem("render " + quoted(failing) + " --size 160x90 -o " + quoted(out), dir.path().string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(last_line(r.err), last_line(simulated.err));  // error: ... at t = <time> s: <cause>
+  EXPECT_NE(last_line(r.err).find("CV_TOO_MUCH_WORK"), std::string::npos) << r.err;
+
+  // every frame before the failure, whole and the same as a healthy run's, and none after
+  const fs::path reference = dir.path() / "reference";
+  ASSERT_EQ(run_myofem("render " + quoted(healthy) + " --frames 0:" + std::to_string(reached) + " --size 160x90 -o " +
+                           quoted(reference),
+                       dir.path().string())
+                .exit_code,
+            0);
+  for (long f = 0; f < reached; ++f) {
+    ASSERT_TRUE(is_whole_png(frame_path(out, f))) << "frame " << f << " of " << reached << "\n" << r.err;
+    EXPECT_EQ(read_text(frame_path(out, f)), read_text(frame_path(reference, f))) << "frame " << f;
+  }
+  EXPECT_EQ(png_count(out), reached);
+}
+
+TEST(RenderCommand, UnwritableFrameStopsTheSimulationAndExitsTwo) {
+  const ScratchDir dir("render_write_failure");
+  const fs::path scene = short_scene(dir, "clip.toml");
+  const fs::path out = dir.path() / "frames";
+  // frame 3's name is taken by a folder that is not empty: its PNG cannot be put in place
+  fs::create_directories(fs::path(frame_path(out, 3)) / "taken");
+  const auto r = run_myofem("render " + quoted(scene) + " --size 160x90 -o " + quoted(out) + " --profile", dir.path().string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("error: " + frame_path(out, 3) + ": cannot write file"), std::string::npos) << r.err;
+  for (int f = 0; f < 3; ++f) EXPECT_TRUE(is_whole_png(frame_path(out, f))) << f;
+  // the integration stopped a few frames later (the PNG and sample queues are
+  // short), not at the end of the clip's 91
+  long samples = -1;
+  std::istringstream lines(r.err);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("profile: solve.sample_state ", 0) == 0) std::istringstream(line.substr(28)) >> samples;
+  EXPECT_GT(samples, 3) << r.err;
+  EXPECT_LT(samples, short_clip_frames / 3) << r.err;
 }
