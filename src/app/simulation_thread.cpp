@@ -62,6 +62,11 @@ void SimulationThread::push(Frame frame) {
   m_frame_ready.notify_one();
 }
 
+void SimulationThread::stop_if_cancelled() const {
+  const std::lock_guard<std::mutex> lock(m_mutex);
+  if (m_cancelled) throw Cancelled{};
+}
+
 void SimulationThread::run() {
   // nothing leaves this thread: a failure goes to next(), a cancellation ends it quietly
   std::exception_ptr error;
@@ -74,7 +79,10 @@ void SimulationThread::run() {
         scene::integrator_options(m_scene.simulation), m_scene.simulation.duration, m_clip.interval,
         [&](double time, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
           const long frame = index++;
-          if (frame >= m_first && frame < m_end) push(Frame{frame, dynamics.sample(time, u, v)});
+          if (frame >= m_first && frame < m_end)
+            push(Frame{frame, dynamics.sample(time, u, v)});
+          else
+            stop_if_cancelled();  // also before the range: --frames A:B may start late in the clip
         },
         m_clip.times[m_end - 1]);
   } catch (const Cancelled&) {

@@ -36,8 +36,8 @@ class SimulationThread {
   /// @param[in] max_queued samples that may wait before the integration waits, >= 1
   SimulationThread(const scene::Scene& scene, const scene::FrameClip& clip, long first, long end,
                    std::size_t max_queued = 8);
-  /// Stops the integration at its next output (or the model's build at its
-  /// end) and joins the thread; a failure not yet reported is dropped.
+  /// Stops the integration at its next output, wanted or not (the model's
+  /// build at its end), and joins the thread; a failure not yet reported is dropped.
   ~SimulationThread();
   SimulationThread(const SimulationThread&) = delete;
   SimulationThread& operator=(const SimulationThread&) = delete;
@@ -55,6 +55,7 @@ class SimulationThread {
 
   void run();
   void push(Frame frame);
+  void stop_if_cancelled() const;
 
   const scene::Scene& m_scene;
   const scene::FrameClip& m_clip;
