@@ -22,6 +22,7 @@ myofem_add_test_binary(test_fem
     fem/test_box_mesh.cpp
     fem/test_inp_reader.cpp
     fem/test_nonlinear_elasticity.cpp
+    fem/test_sparse_assembler.cpp
   LIBS myofem::fem)
 
 myofem_add_test_binary(test_muscle

@@ -160,7 +160,7 @@ void report_contact(const contact::ContactSet& contact, const Eigen::VectorXd& p
 
 void run_info(const std::string& scene_path, std::ostream& out) {
   const scene::Scene scene = scene::load_scene(scene_path);
-  const scene::Model model = scene::build_model(scene, 0.0);
+  const scene::Model model = scene::build_model(scene, 0.0, scene::ModelParts::summary);
   const fem::ElasticBody& body = *model.body;
   const int num_fibers = model.fibers ? model.fibers->num_fibers() : 0;
   out << "{\n"

@@ -11,6 +11,7 @@ namespace myofem::fem {
 namespace {
 
 std::vector<std::vector<PointShape>> checked_shapes(const Mesh& mesh, int points_per_direction) {
+  MYOFEM_PROFILE_SCOPE("assembly.shapes");
   const auto rule = gauss_hex(points_per_direction);
   std::vector<std::vector<PointShape>> shapes(mesh.num_elements());
   for (int e = 0; e < mesh.num_elements(); ++e) {
@@ -36,52 +37,66 @@ ElasticBody::ElasticBody(Mesh mesh, const MaterialConstants& material,
       m_material(material),
       m_elasticity(isotropic_elasticity(material.youngs_modulus, material.poisson_ratio)),
       m_dofs(m_mesh.num_nodes(), fixed_dofs),
-      m_assembler(m_mesh, m_dofs),
       m_shapes(checked_shapes(m_mesh, points_per_direction)) {}
+
+const SparseAssembler& ElasticBody::assembler() const {
+  std::call_once(m_assembler_built, [this] { m_assembler = std::make_unique<const SparseAssembler>(m_mesh, m_dofs); });
+  return *m_assembler;
+}
 
 SparseMatrix ElasticBody::stiffness() const {
   MYOFEM_PROFILE_SCOPE("assembly.stiffness");
-  SparseMatrix k = m_assembler.zero_matrix();
+  const SparseAssembler& assembler = this->assembler();
+  SparseMatrix k = assembler.zero_matrix();
   hex20::ElementMatrix ke;
   for (int e = 0; e < m_mesh.num_elements(); ++e) {
     element_stiffness(m_shapes[e], m_elasticity, ke);
-    m_assembler.add_element_matrix(e, ke, k);
+    assembler.add_element_matrix(e, ke, k);
   }
   return k;
 }
 
 SparseMatrix ElasticBody::consistent_mass() const {
   MYOFEM_PROFILE_SCOPE("assembly.mass");
-  SparseMatrix m = m_assembler.zero_matrix();
+  const SparseAssembler& assembler = this->assembler();
+  SparseMatrix m = assembler.zero_matrix();
   hex20::ElementMatrix me;
   for (int e = 0; e < m_mesh.num_elements(); ++e) {
     element_consistent_mass(m_shapes[e], m_material.density, me);
-    m_assembler.add_element_matrix(e, me, m);
+    assembler.add_element_matrix(e, me, m);
   }
   return m;
 }
 
 Eigen::VectorXd ElasticBody::lumped_mass() const {
+  const SparseAssembler& assembler = this->assembler();
   Eigen::VectorXd m = Eigen::VectorXd::Zero(m_dofs.num_free());
   hex20::ElementVector me;
   for (int e = 0; e < m_mesh.num_elements(); ++e) {
     element_lumped_mass(m_shapes[e], m_material.density, me);
-    m_assembler.add_element_vector(e, me, m);
+    assembler.add_element_vector(e, me, m);
   }
   return m;
 }
 
+SparseMatrix ElasticBody::lumped_mass_matrix() const {
+  MYOFEM_PROFILE_SCOPE("assembly.lumped_mass");
+  return assembler().diagonal_matrix(lumped_mass());
+}
+
 Eigen::VectorXd ElasticBody::body_force(const Eigen::Vector3d& acceleration) const {
+  const SparseAssembler& assembler = this->assembler();
   Eigen::VectorXd f = Eigen::VectorXd::Zero(m_dofs.num_free());
   hex20::ElementVector fe;
   for (int e = 0; e < m_mesh.num_elements(); ++e) {
     element_body_force(m_shapes[e], m_material.density, acceleration, fe);
-    m_assembler.add_element_vector(e, fe, f);
+    assembler.add_element_vector(e, fe, f);
   }
   return f;
 }
 
 Eigen::VectorXd ElasticBody::stiffness_times(const Eigen::VectorXd& full_displacement) const {
+  const SparseAssembler& assembler = this->assembler();
   Eigen::VectorXd f = Eigen::VectorXd::Zero(m_dofs.num_free());
   hex20::ElementMatrix ke;
   hex20::ElementVector ue;
@@ -90,7 +105,7 @@ Eigen::VectorXd ElasticBody::stiffness_times(const Eigen::VectorXd& full_displac
       ue.segment<3>(3 * a) = full_displacement.segment<3>(3 * m_mesh.elements(e, a));
     if (ue.isZero(0.0)) continue;
     element_stiffness(m_shapes[e], m_elasticity, ke);
-    m_assembler.add_element_vector(e, ke * ue, f);
+    assembler.add_element_vector(e, ke * ue, f);
   }
   return f;
 }

@@ -2,10 +2,13 @@
 /// @file elastic_body.hpp
 /// The discretised elastic body: mesh, material, fixed DOFs, the reference
 /// shape data at every integration point (computed once), and the global
-/// matrices and vectors on the free DOFs. Immutable once built.
+/// matrices and vectors on the free DOFs. Immutable once built; the sparsity
+/// pattern is built on first use (`info` validates and counts without it).
 
 #include <Eigen/Core>
 
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "fem/dof_map.hpp"
@@ -36,7 +39,8 @@ class ElasticBody {
 
   const Mesh& mesh() const { return m_mesh; }
   const DofMap& dofs() const { return m_dofs; }
-  const SparseAssembler& assembler() const { return m_assembler; }
+  /// The free-DOF sparsity pattern and scatter, built on the first call (thread-safe).
+  const SparseAssembler& assembler() const;
   const MaterialConstants& material() const { return m_material; }
   /// Reference shape data of element e at its integration points.
   const std::vector<PointShape>& shapes(int element) const { return m_shapes[element]; }
@@ -47,6 +51,8 @@ class ElasticBody {
   SparseMatrix consistent_mass() const;
   /// HRZ-lumped mass diagonal on the free DOFs, g.
   Eigen::VectorXd lumped_mass() const;
+  /// The same as a matrix in the pattern of stiffness() (zeros off the diagonal), g.
+  SparseMatrix lumped_mass_matrix() const;
   /// Consistent body force of a uniform acceleration on the free DOFs, dyne.
   Eigen::VectorXd body_force(const Eigen::Vector3d& acceleration) const;
   /// K u for a full-length displacement u (fixed entries may be non-zero),
@@ -60,8 +66,9 @@ class ElasticBody {
   MaterialConstants m_material;
   ElasticityMatrix m_elasticity;
   DofMap m_dofs;
-  SparseAssembler m_assembler;
   std::vector<std::vector<PointShape>> m_shapes;
+  mutable std::once_flag m_assembler_built;
+  mutable std::unique_ptr<const SparseAssembler> m_assembler;
 };
 
 }  // namespace myofem::fem

@@ -20,12 +20,16 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
 class SparseAssembler {
  public:
-  /// Builds the pattern: both triangles, every DOF pair sharing an element.
-  /// Keeps a reference to neither argument.
+  /// Builds the pattern: both triangles, every DOF pair sharing an element,
+  /// rows sorted in each column. Keeps a reference to neither argument.
   SparseAssembler(const Mesh& mesh, const DofMap& dofs);
 
   /// A compressed matrix with the pattern and all values zero.
   SparseMatrix zero_matrix() const;
+
+  /// A matrix with the pattern, `diagonal` on the diagonal and zeros elsewhere.
+  /// @param[in] diagonal #free values
+  SparseMatrix diagonal_matrix(const Eigen::VectorXd& diagonal) const;
 
   /// target += element matrix of element `element`, skipping fixed DOFs.
   /// @param[in,out] target a matrix made by zero_matrix()
@@ -41,7 +45,9 @@ class SparseAssembler {
   }
 
  private:
-  SparseMatrix m_pattern;
+  int m_size = 0;                    // free DOFs
+  std::vector<int> m_outer;          // compressed column starts, m_size + 1
+  std::vector<int> m_inner;          // row of each value slot
   std::vector<int> m_element_dofs;   // #elements x 60 free DOF indices
   std::vector<int> m_element_slots;  // #elements x 60 x 60 value indices or -1
 };

@@ -105,13 +105,17 @@ std::shared_ptr<const contact::ContactSet> make_contact(const Scene& scene) {
 
 }  // namespace
 
-Model build_model(const Scene& scene, double end_time) {
+Model build_model(const Scene& scene, double end_time, ModelParts parts) {
   MYOFEM_PROFILE_SCOPE("scene.build_model");
   Model model;
   model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
-  model.operators = std::make_unique<solve::ElasticOperators>(solve::make_elastic_operators(
-      *model.body, scene.gravity, scene.nodal_force(), scene.damping.mass, scene.damping.stiffness,
-      scene.simulation.lumped_mass, nonlinear_model(scene.material_model)));
+  if (parts == ModelParts::full) {
+    // new from the prvalue, not make_unique: that would move, and moving
+    // Eigen 3.4's SparseMatrix copies it
+    model.operators.reset(new solve::ElasticOperators(solve::make_elastic_operators(
+        *model.body, scene.gravity, scene.nodal_force(), scene.damping.mass, scene.damping.stiffness,
+        scene.simulation.lumped_mass, nonlinear_model(scene.material_model))));
+  }
 
   if (scene.muscle) {
     const MuscleSpec& m = *scene.muscle;
@@ -139,7 +143,10 @@ Model build_model(const Scene& scene, double end_time) {
     model.joint = make_joint(scene, *scene.joint);
     model.joint_spec = scene.joint;
   }
-  model.contact = make_contact(scene);
+  {
+    MYOFEM_PROFILE_SCOPE("scene.contact");
+    model.contact = make_contact(scene);
+  }
   return model;
 }
 

@@ -32,7 +32,7 @@ struct JointModel {
 
 struct Model {
   std::unique_ptr<fem::ElasticBody> body;            ///< owned; stable address for the system
-  std::unique_ptr<solve::ElasticOperators> operators;
+  std::unique_ptr<solve::ElasticOperators> operators;  ///< null when built for a summary
   std::optional<muscle::FiberBundle> fibers;
   muscle::TendonSet tendons;
   std::optional<muscle::Activation> activation;
@@ -53,8 +53,16 @@ struct Model {
 /// CVODE's options from a scene's [simulation] table.
 solve::IntegratorOptions integrator_options(const SimulationSettings& simulation);
 
-/// Throws InputError for a model that cannot be built (inverted element...).
+/// What build_model makes.
+enum class ModelParts {
+  full,     ///< everything the solvers need
+  summary,  ///< what `info` prints, checked as for `full`, without the
+            ///< sparsity pattern and the operators (K, M, C, loads)
+};
+
+/// Throws InputError for a model that cannot be built (inverted element...),
+/// the same for either ModelParts.
 /// @param[in] end_time the last time activation dynamics are needed for, s
-Model build_model(const Scene& scene, double end_time);
+Model build_model(const Scene& scene, double end_time, ModelParts parts = ModelParts::full);
 
 }  // namespace myofem::scene

@@ -10,18 +10,34 @@ ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eige
                                         const Eigen::VectorXd& nodal_force, double mass_damping,
                                         double stiffness_damping, bool lumped_mass,
                                         std::optional<fem::NonlinearModel> nonlinear) {
+  // Eigen 3.4's SparseMatrix has no move assignment: swap the assembled
+  // matrices in rather than copy them
   ElasticOperators ops;
-  ops.stiffness = body.stiffness();
-  ops.mass = body.consistent_mass();
-  if (lumped_mass) {
-    const Eigen::VectorXd diagonal = body.lumped_mass();
-    for (int col = 0; col < ops.mass.outerSize(); ++col)
-      for (SparseMatrix::InnerIterator it(ops.mass, col); it; ++it) it.valueRef() = it.row() == col ? diagonal[col] : 0.0;
+  {
+    SparseMatrix stiffness = body.stiffness();
+    SparseMatrix mass = lumped_mass ? body.lumped_mass_matrix() : body.consistent_mass();
+    ops.stiffness.swap(stiffness);
+    ops.mass.swap(mass);
   }
-  ops.damping = mass_damping * ops.mass + stiffness_damping * ops.stiffness;
-  ops.external_force = body.body_force(gravity) + body.dofs().restrict(nodal_force);
+  {
+    MYOFEM_PROFILE_SCOPE("assembly.damping");
+    // K and M share the assembler's pattern: C = alpha M + beta K value by
+    // value, as Eigen's sparse sum computes it, without merging two patterns
+    ops.damping = ops.mass;
+    const double* m = ops.mass.valuePtr();
+    const double* k = ops.stiffness.valuePtr();
+    double* c = ops.damping.valuePtr();
+    for (Eigen::Index i = 0; i < ops.damping.nonZeros(); ++i) c[i] = mass_damping * m[i] + stiffness_damping * k[i];
+  }
+  {
+    MYOFEM_PROFILE_SCOPE("assembly.loads");
+    ops.external_force = body.body_force(gravity) + body.dofs().restrict(nodal_force);
+  }
   ops.stiffness_damping = stiffness_damping;
-  if (nonlinear) ops.nonlinear = std::make_shared<fem::NonlinearElasticity>(body, *nonlinear);
+  if (nonlinear) {
+    MYOFEM_PROFILE_SCOPE("assembly.nonlinear");
+    ops.nonlinear = std::make_shared<fem::NonlinearElasticity>(body, *nonlinear);
+  }
   return ops;
 }
 

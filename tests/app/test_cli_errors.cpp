@@ -147,6 +147,34 @@ TEST_F(CliErrors, InvertedElement) {
   expect_input_error(write("scene.toml", scene_text("cube.inp")), inp, 0, "element 1 is inverted");
 }
 
+// `info` builds only what it prints (no matrices) but rejects what building
+// the whole model rejects, with the same line as a command that solves
+TEST_F(CliErrors, InfoRejectsWhatTheModelBuildRejects) {
+  const std::string inverted_inp = write("inverted.inp", cube_deck(true));
+  const std::string inverted = write("inverted.toml", scene_text("inverted.inp"));
+  write("cube.inp", cube_deck());
+  // a collider's surface must lie in the mesh (embedded when the model is built)
+  const std::string far_obj = write("far.obj", "v 5 5 5\nv 6 5 5\nv 5 6 5\nv 5 5 6\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  const std::string far = write("far.toml", scene_text("cube.inp") +
+                                                "[[surface]]\nname = \"skin\"\nfile = \"far.obj\"\n"
+                                                "[[collider]]\nshape = \"plane\"\npoint = [0.0, 0.0, -1.0]\n"
+                                                "normal = [0.0, 0.0, 1.0]\nstiffness = 1e5\nsurfaces = [\"skin\"]\n");
+  struct Bad {
+    std::string scene, file, words;
+  };
+  for (const Bad& bad : {Bad{inverted, inverted_inp, "element 1 is inverted"}, Bad{far, far, "outside the mesh"}}) {
+    const auto info = run_myofem("info '" + bad.scene + "'", m_dir.string());
+    const auto statics = run_myofem("static '" + bad.scene + "' --csv '" + (m_dir / "out.csv").string() + "'", m_dir.string());
+    EXPECT_EQ(info.exit_code, 2) << info.err;
+    EXPECT_EQ(info.out, "") << info.out;
+    EXPECT_EQ(info.err.rfind("error: " + bad.file + ":", 0), 0u) << info.err;
+    EXPECT_NE(info.err.find(bad.words), std::string::npos) << info.err;
+    EXPECT_EQ(std::count(info.err.begin(), info.err.end(), '\n'), 1) << info.err;
+    EXPECT_EQ(statics.exit_code, 2) << statics.err;
+    EXPECT_EQ(info.err, statics.err);
+  }
+}
+
 TEST_F(CliErrors, UsageErrorExitsTwo) {
   const auto r = run_myofem("frobnicate", m_dir.string());
   EXPECT_EQ(r.exit_code, 2);

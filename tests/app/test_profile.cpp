@@ -82,9 +82,12 @@ TEST(Profile, SimulateDrawsNothingAssemblesOnceAndReusesFactorisations) {
                               "render.png_encode"})
     EXPECT_EQ(count_of(counts, section), 0) << section << "\n" << r.err;
   EXPECT_EQ(count_of(counts, "solve.integrate"), 1) << r.err;
-  // linear material: K and M assembled once, never per Jacobian
+  // linear material: the pattern built once, K and M (consistent) and C assembled once, never per Jacobian
+  EXPECT_EQ(count_of(counts, "assembly.pattern"), 1) << r.err;
   EXPECT_EQ(count_of(counts, "assembly.stiffness"), 1) << r.err;
   EXPECT_EQ(count_of(counts, "assembly.mass"), 1) << r.err;
+  EXPECT_EQ(count_of(counts, "assembly.lumped_mass"), 0) << r.err;
+  EXPECT_EQ(count_of(counts, "assembly.damping"), 1) << r.err;
   // one factorisation per CVODE setup, kept over many steps and Jacobians over setups
   const long steps = count_of(counts, "cvode.steps");
   EXPECT_GT(steps, 50) << r.err;
@@ -93,6 +96,32 @@ TEST(Profile, SimulateDrawsNothingAssemblesOnceAndReusesFactorisations) {
   EXPECT_LT(4 * count_of(counts, "cvode.factorizations"), steps) << r.err;
   EXPECT_LT(count_of(counts, "solve.jacobian"), count_of(counts, "cvode.factorizations")) << r.err;
   EXPECT_EQ(count_of(counts, "solve.force"), count_of(counts, "cvode.rhs_evals")) << r.err;
+}
+
+TEST(Profile, InfoChecksTheElementsButAssemblesNothing) {
+  const std::string scene = frog_sag("profile_info.toml", {});
+  const auto r = run_myofem("info '" + scene + "' --profile", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"free_dofs\": 168"), std::string::npos) << r.out;
+  const auto counts = profile_counts(r.err);
+  EXPECT_EQ(count_of(counts, "scene.build_model"), 1) << r.err;
+  // every element's Jacobian is checked (what rejects an inverted element) ...
+  EXPECT_EQ(count_of(counts, "assembly.shapes"), 1) << r.err;
+  // ... but no matrix is built: info prints counts and the mass, not K or M
+  for (const char* section : {"assembly.pattern", "assembly.stiffness", "assembly.mass", "assembly.lumped_mass",
+                              "assembly.damping", "assembly.loads"})
+    EXPECT_EQ(count_of(counts, section), 0) << section << "\n" << r.err;
+}
+
+TEST(Profile, LumpedMassSkipsTheConsistentMass) {
+  const std::string scene =
+      frog_sag("profile_lumped.toml", {{"duration = 3.0", "duration = 0.01"}, {"[simulation]", "[simulation]\nmass_matrix = \"lumped\""}});
+  const auto r = run_myofem("simulate '" + scene + "' --csv '" + scratch + "/profile_lumped.csv' --profile", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto counts = profile_counts(r.err);
+  EXPECT_EQ(count_of(counts, "assembly.lumped_mass"), 1) << r.err;
+  EXPECT_EQ(count_of(counts, "assembly.mass"), 0) << r.err;
+  EXPECT_EQ(count_of(counts, "assembly.stiffness"), 1) << r.err;
 }
 
 TEST(Profile, OutputsComeFromDenseOutputNotFromSteps) {
