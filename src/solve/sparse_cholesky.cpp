@@ -3,9 +3,13 @@
 #include <cholmod.h>
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <numeric>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "util/errors.hpp"
 
@@ -54,11 +58,17 @@ void limit_numeric_threads() {
 struct SparseCholesky::Impl {
   cholmod_common common;
   cholmod_factor* factor = nullptr;
+  // the permuted matrix the numeric factorisation reads (supernodal:
+  // tril(PAP'), simplicial: triu(PAP')), with the position in a's values of
+  // each of its entries: cholmod_factorize would build it anew (two
+  // transposes, supernodal) at every call
+  cholmod_sparse* permuted = nullptr;
+  std::vector<int> permuted_source;
   mutable cholmod_dense* solution = nullptr;
   mutable cholmod_dense* workspace_y = nullptr;
   mutable cholmod_dense* workspace_e = nullptr;
-  Eigen::Index rows = -1;
-  Eigen::Index nonzeros = -1;
+  // the analysed pattern
+  std::vector<int> outer, inner;
 
   Impl() {
     limit_numeric_threads();
@@ -80,11 +90,21 @@ struct SparseCholesky::Impl {
     cholmod_free_dense(&solution, &common);
     cholmod_free_dense(&workspace_y, &common);
     cholmod_free_dense(&workspace_e, &common);
+    cholmod_free_sparse(&permuted, &common);
     cholmod_free_factor(&factor, &common);
     cholmod_finish(&common);
   }
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
+
+  bool analysed(const SparseMatrix& a) const {
+    return factor && static_cast<Eigen::Index>(outer.size()) == a.outerSize() + 1 &&
+           static_cast<Eigen::Index>(inner.size()) == a.nonZeros() &&
+           std::equal(outer.begin(), outer.end(), a.outerIndexPtr()) &&
+           std::equal(inner.begin(), inner.end(), a.innerIndexPtr());
+  }
+  void analyse(const SparseMatrix& a);
+  void factorize_numeric(const SparseMatrix& a);
 };
 
 namespace {
@@ -115,28 +135,73 @@ SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
+void SparseCholesky::Impl::analyse(const SparseMatrix& a) {
+  cholmod_free_sparse(&permuted, &common);
+  cholmod_free_factor(&factor, &common);
+  outer.clear();
+  inner.clear();
+  cholmod_sparse view = lower_view(a);
+  common.nmethods = a.rows() >= all_orderings_from_rows ? 9 : 0;
+  factor = cholmod_analyze(&view, &common);
+  if (!factor) throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
+  // CHOLMOD's own transposes, as cholmod_factorize does them, of a matrix
+  // whose values are the positions of a's: the same permuted matrix entry for
+  // entry, and where each entry comes from
+  std::vector<double> positions(static_cast<std::size_t>(a.nonZeros()));
+  std::iota(positions.begin(), positions.end(), 0.0);
+  view.x = positions.data();
+  permuted = cholmod_ptranspose(&view, 2, static_cast<int*>(factor->Perm), nullptr, 0, &common);  // triu(PAP')
+  if (permuted && factor->is_super) {
+    cholmod_sparse* upper = permuted;
+    permuted = cholmod_ptranspose(upper, 2, nullptr, nullptr, 0, &common);  // tril(PAP')
+    cholmod_free_sparse(&upper, &common);
+  }
+  if (!permuted) throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
+  const double* source = static_cast<const double*>(permuted->x);
+  const auto num_permuted = static_cast<const int*>(permuted->p)[permuted->ncol];
+  permuted_source.assign(source, source + num_permuted);
+  outer.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1);
+  inner.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
+}
+
+// what cholmod_factorize_p does for a symmetric matrix with a permutation,
+// given the permuted matrix (the common's final_asis is left true: no
+// conversion afterwards)
+void SparseCholesky::Impl::factorize_numeric(const SparseMatrix& a) {
+  const double* values = a.valuePtr();
+  auto* x = static_cast<double*>(permuted->x);
+  const std::size_t size = permuted_source.size();
+  for (std::size_t k = 0; k < size; ++k) x[k] = values[permuted_source[k]];
+  double beta[2] = {0.0, 0.0};
+  if (factor->is_super) {
+    cholmod_super_numeric(permuted, nullptr, beta, factor, &common);
+  } else {
+    common.status = CHOLMOD_OK;
+    const int grow2 = common.grow2;
+    factor->is_ll = common.final_ll ? 1 : 0;
+    if (factor->xtype == CHOLMOD_PATTERN && common.final_pack) common.grow2 = 0;  // exactly the space needed
+    cholmod_rowfac(permuted, nullptr, beta, 0, factor->n, factor, &common);
+    common.grow2 = grow2;
+  }
+}
+
 void SparseCholesky::factorize(const SparseMatrix& a) {
   if (!a.isCompressed() || a.rows() != a.cols()) throw std::invalid_argument("SparseCholesky: a square compressed matrix");
   Impl& impl = *m_impl;
-  cholmod_sparse view = lower_view(a);
-  if (a.rows() != impl.rows || a.nonZeros() != impl.nonzeros || !impl.factor) {
-    cholmod_free_factor(&impl.factor, &impl.common);
-    impl.common.nmethods = a.rows() >= all_orderings_from_rows ? 9 : 0;
-    impl.factor = cholmod_analyze(&view, &impl.common);
-    if (!impl.factor) throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(impl.common.status) + ")");
-    impl.rows = a.rows();
-    impl.nonzeros = a.nonZeros();
-  }
+  if (!impl.analysed(a)) impl.analyse(a);
   ++m_num_factorizations;
-  const int ok = cholmod_factorize(&view, impl.factor, &impl.common);
-  if (!ok || impl.common.status == CHOLMOD_NOT_POSDEF || impl.factor->minor < impl.factor->n)
+  impl.factorize_numeric(a);
+  if (impl.common.status < CHOLMOD_OK)
+    throw SolverError("sparse Cholesky factorisation failed (CHOLMOD status " + std::to_string(impl.common.status) + ")");
+  if (impl.common.status == CHOLMOD_NOT_POSDEF || impl.factor->minor < impl.factor->n)
     throw SolverError("sparse Cholesky factorisation failed: the matrix is not positive definite"
                       " (is the body held by a [[fixed]] node set?)");
 }
 
 void SparseCholesky::solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) const {
   Impl& impl = *m_impl;
-  if (!impl.factor || b.size() != impl.rows) throw std::logic_error("SparseCholesky: solve without a matching factorisation");
+  if (!impl.factor || b.size() != static_cast<Eigen::Index>(impl.factor->n))
+    throw std::logic_error("SparseCholesky: solve without a matching factorisation");
   cholmod_dense rhs;
   std::memset(&rhs, 0, sizeof rhs);
   rhs.nrow = rhs.nzmax = rhs.d = static_cast<size_t>(b.size());
@@ -150,6 +215,8 @@ void SparseCholesky::solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, 
   if (x.size() != b.size()) x.resize(b.size());
   std::memcpy(x.data(), impl.solution->x, sizeof(double) * static_cast<std::size_t>(b.size()));
 }
+
+bool SparseCholesky::supernodal() const { return m_impl->factor && m_impl->factor->is_super; }
 
 Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
   Eigen::VectorXd x(b.size());

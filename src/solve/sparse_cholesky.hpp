@@ -2,8 +2,10 @@
 /// @file sparse_cholesky.hpp
 /// Sparse Cholesky factorisation of symmetric positive definite matrices with
 /// CHOLMOD's supernodal LL^T (fastest here from a few thousand DOF up). The
-/// symbolic analysis is kept while the sparsity pattern does not change, and
-/// solves reuse CHOLMOD's workspace (cholmod_solve2): no allocation per solve.
+/// symbolic analysis and the permuted matrix CHOLMOD factorises are kept
+/// while the sparsity pattern does not change (a refactorisation only gathers
+/// the new values), and solves reuse CHOLMOD's workspace (cholmod_solve2): no
+/// allocation per solve.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -24,8 +26,8 @@ class SparseCholesky {
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
   /// Factorises a (compressed, both triangles stored, only the lower one
-  /// read); analyses the pattern on the first call and whenever the size or
-  /// nonzero count changes. Throws SolverError when a is not positive definite.
+  /// read); analyses the pattern on the first call and whenever it changes.
+  /// Throws SolverError when a is not positive definite.
   void factorize(const SparseMatrix& a);
   /// x = a^-1 b for the last factorised a.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
@@ -33,6 +35,9 @@ class SparseCholesky {
   void solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) const;
   /// Number of numeric factorisations so far.
   long num_factorizations() const { return m_num_factorizations; }
+  /// Whether CHOLMOD chose its supernodal factorisation for the analysed
+  /// pattern (simplicial otherwise); false before the first factorisation.
+  bool supernodal() const;
 
  private:
   struct Impl;

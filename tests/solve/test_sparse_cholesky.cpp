@@ -1,0 +1,133 @@
+// SparseCholesky against Eigen's own simplicial Cholesky: refactorisations
+// with new values in the analysed pattern, a new pattern of the same size and
+// nonzero count, and a matrix that is not positive definite, on both of
+// CHOLMOD's factorisations (simplicial for the small grid, supernodal for the
+// large one) where they differ.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/SparseCholesky>
+
+#include <utility>
+#include <vector>
+
+#include "solve/sparse_cholesky.hpp"
+#include "util/errors.hpp"
+
+using namespace myofem;
+using solve::SparseMatrix;
+
+namespace {
+
+// A symmetric, diagonally dominant matrix on an n^3 grid: every node coupled
+// to its 26 neighbours (dropped where skip(i, j) says so) and i to j for each
+// (i, j) of extra, with values that vary with seed, both triangles stored.
+template <class Skip>
+SparseMatrix grid_matrix(int n, double seed, Skip skip, const std::vector<std::pair<int, int>>& extra = {}) {
+  std::vector<Eigen::Triplet<double, int>> entries;
+  const int size = n * n * n;
+  std::vector<double> diagonal(static_cast<std::size_t>(size), 1.0);
+  for (const auto& [i, j] : extra) {
+    entries.emplace_back(i, j, -1.0);
+    entries.emplace_back(j, i, -1.0);
+    diagonal[i] += 1.0;
+    diagonal[j] += 1.0;
+  }
+  auto index = [n](int x, int y, int z) { return (z * n + y) * n + x; };
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const int a = x + dx, b = y + dy, c = z + dz;
+              if (a < 0 || b < 0 || c < 0 || a >= n || b >= n || c >= n) continue;
+              const int i = index(x, y, z), j = index(a, b, c);
+              if (i >= j || skip(i, j)) continue;
+              const double value = -1.0 - 0.5 * std::sin(seed * (i + 3 * j));
+              entries.emplace_back(i, j, value);
+              entries.emplace_back(j, i, value);
+              diagonal[i] += -value;
+              diagonal[j] += -value;
+            }
+  for (int i = 0; i < size; ++i) entries.emplace_back(i, i, diagonal[i] * (1.0 + 0.1 * std::cos(seed * i)));
+  SparseMatrix a(size, size);
+  a.setFromTriplets(entries.begin(), entries.end());
+  a.makeCompressed();
+  return a;
+}
+
+SparseMatrix grid_matrix(int n, double seed) {
+  return grid_matrix(n, seed, [](int, int) { return false; });
+}
+
+Eigen::VectorXd right_hand_side(Eigen::Index size) {
+  Eigen::VectorXd b(size);
+  for (Eigen::Index i = 0; i < size; ++i) b[i] = std::cos(0.7 * i) + 0.1 * i;
+  return b;
+}
+
+// |x - A^-1 b|_inf / |A^-1 b|_inf with Eigen's simplicial LL^T as reference
+double relative_error(const SparseMatrix& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x) {
+  const Eigen::SimplicialLLT<SparseMatrix> reference(a);
+  EXPECT_EQ(reference.info(), Eigen::Success);
+  const Eigen::VectorXd expected = reference.solve(b);
+  return (x - expected).lpNorm<Eigen::Infinity>() / expected.lpNorm<Eigen::Infinity>();
+}
+
+class SparseCholeskyTest : public ::testing::TestWithParam<int> {};
+
+}  // namespace
+
+// grid sides: 4 (64 rows, simplicial) and 12 (1728 rows, supernodal)
+INSTANTIATE_TEST_SUITE_P(Grids, SparseCholeskyTest, ::testing::Values(4, 12));
+
+TEST_P(SparseCholeskyTest, TakesTheFactorisationItsSizeCalls) {
+  solve::SparseCholesky cholesky;
+  cholesky.factorize(grid_matrix(GetParam(), 0.3));
+  EXPECT_EQ(cholesky.supernodal(), GetParam() == 12);
+}
+
+TEST_P(SparseCholeskyTest, RefactorisesNewValuesInTheSamePattern) {
+  solve::SparseCholesky cholesky;
+  const Eigen::VectorXd b = right_hand_side(GetParam() * GetParam() * GetParam());
+  for (double seed : {0.3, 1.7, 2.9}) {
+    const SparseMatrix a = grid_matrix(GetParam(), seed);
+    cholesky.factorize(a);
+    EXPECT_LT(relative_error(a, b, cholesky.solve(b)), 1e-12) << "seed " << seed;
+    Eigen::VectorXd x;
+    cholesky.solve_in_place(b, x);
+    EXPECT_LT(relative_error(a, b, x), 1e-12) << "seed " << seed;
+  }
+  EXPECT_EQ(cholesky.num_factorizations(), 3);
+}
+
+TEST_P(SparseCholeskyTest, ReanalysesANewPatternOfTheSameNonzeroCount) {
+  const int n = GetParam();
+  // one neighbour coupling traded for one between opposite corners, which
+  // the first matrix's factor does not hold: same size and count
+  const int last = n * n * n - 1;
+  const SparseMatrix first = grid_matrix(n, 0.3, [](int, int) { return false; });
+  const SparseMatrix second = grid_matrix(n, 0.3, [](int i, int j) { return i == 0 && j == 1; }, {{0, last}});
+  ASSERT_EQ(first.nonZeros(), second.nonZeros());
+  solve::SparseCholesky cholesky;
+  const Eigen::VectorXd b = right_hand_side(first.rows());
+  cholesky.factorize(first);
+  EXPECT_LT(relative_error(first, b, cholesky.solve(b)), 1e-12);
+  cholesky.factorize(second);
+  EXPECT_LT(relative_error(second, b, cholesky.solve(b)), 1e-12);
+}
+
+// supernodal only: the simplicial factorisation is LDL^T, which takes an
+// indefinite matrix without complaint
+TEST(SparseCholesky, RefusesAnIndefiniteMatrixAndRecovers) {
+  const SparseMatrix a = grid_matrix(12, 0.3);
+  SparseMatrix indefinite = a;
+  indefinite.coeffRef(a.rows() / 2, a.rows() / 2) = -1.0;
+  solve::SparseCholesky cholesky;
+  cholesky.factorize(a);
+  EXPECT_THROW(cholesky.factorize(indefinite), SolverError);
+  cholesky.factorize(a);
+  const Eigen::VectorXd b = right_hand_side(a.rows());
+  EXPECT_LT(relative_error(a, b, cholesky.solve(b)), 1e-12);
+}
