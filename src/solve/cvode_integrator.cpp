@@ -69,7 +69,10 @@ const char* describe_cvode_flag(int flag) {
 // the reduced Newton solver: (I - gamma J) x = b on [u; v] through one n x n system
 class ReducedNewtonSolver {
  public:
-  ReducedNewtonSolver(const SecondOrderSystem& system, const SparseMatrix& mass, const IntegratorOptions& options)
+  /// @param mass_cholesky mass factorised: the Newton matrix has its pattern
+  /// and takes its analysis
+  ReducedNewtonSolver(const SecondOrderSystem& system, const SparseMatrix& mass, const SparseCholesky& mass_cholesky,
+                      const IntegratorOptions& options)
       : m_system(system), m_mass(mass), m_size(system.size()), m_stiffness(mass), m_damping(mass),
         m_newton_matrix(mass), m_symmetrize(!system.symmetric_tangents() && options.symmetric_newton_matrix),
         m_use_lu(!system.symmetric_tangents() && !m_symmetrize), m_u(m_size), m_v(m_size),
@@ -81,6 +84,7 @@ class ReducedNewtonSolver {
                                                                        : default_steps_between_tangents;
     m_gamma_change = options.max_gamma_change > 0.0 ? options.max_gamma_change : default_gamma_change;
     if (m_symmetrize) m_transposed = transpose_positions(mass);
+    if (!m_use_lu) m_cholesky.take_analysis(mass_cholesky);
   }
 
   /// Forgets the factorisation and the counters' reference points: CVODE
@@ -284,7 +288,7 @@ struct CvodeIntegrator::Impl {
       first_order_matrix.emplace(system.mass());
     else if (options.method == IntegratorOptions::Method::bdf &&
              options.linear_solver != IntegratorOptions::LinearSolver::dense)
-      newton.emplace(system, system.mass(), options);
+      newton.emplace(system, system.mass(), mass_solver, options);
   }
 
   bool uses_reduced_solver() const { return newton.has_value(); }

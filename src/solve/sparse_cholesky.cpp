@@ -58,6 +58,7 @@ void limit_numeric_threads() {
 struct SparseCholesky::Impl {
   cholmod_common common;
   cholmod_factor* factor = nullptr;
+  cholmod_factor* symbolic = nullptr;  // factor as the analysis left it, for take_analysis
   // the permuted matrix the numeric factorisation reads (supernodal:
   // tril(PAP'), simplicial: triu(PAP')), with the position in a's values of
   // each of its entries: cholmod_factorize would build it anew (two
@@ -67,7 +68,7 @@ struct SparseCholesky::Impl {
   mutable cholmod_dense* solution = nullptr;
   mutable cholmod_dense* workspace_y = nullptr;
   mutable cholmod_dense* workspace_e = nullptr;
-  // the analysed pattern
+  // the analysed pattern (empty until an analysis succeeded)
   std::vector<int> outer, inner;
 
   Impl() {
@@ -92,6 +93,7 @@ struct SparseCholesky::Impl {
     cholmod_free_dense(&workspace_e, &common);
     cholmod_free_sparse(&permuted, &common);
     cholmod_free_factor(&factor, &common);
+    cholmod_free_factor(&symbolic, &common);
     cholmod_finish(&common);
   }
   Impl(const Impl&) = delete;
@@ -103,6 +105,7 @@ struct SparseCholesky::Impl {
            std::equal(outer.begin(), outer.end(), a.outerIndexPtr()) &&
            std::equal(inner.begin(), inner.end(), a.innerIndexPtr());
   }
+  void forget_analysis();
   void analyse(const SparseMatrix& a);
   void factorize_numeric(const SparseMatrix& a);
 };
@@ -135,15 +138,22 @@ SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
-void SparseCholesky::Impl::analyse(const SparseMatrix& a) {
+void SparseCholesky::Impl::forget_analysis() {
   cholmod_free_sparse(&permuted, &common);
   cholmod_free_factor(&factor, &common);
+  cholmod_free_factor(&symbolic, &common);
   outer.clear();
   inner.clear();
+}
+
+void SparseCholesky::Impl::analyse(const SparseMatrix& a) {
+  forget_analysis();
   cholmod_sparse view = lower_view(a);
   common.nmethods = a.rows() >= all_orderings_from_rows ? 9 : 0;
   factor = cholmod_analyze(&view, &common);
-  if (!factor) throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
+  if (factor) symbolic = cholmod_copy_factor(factor, &common);
+  if (!factor || !symbolic)
+    throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
   // CHOLMOD's own transposes, as cholmod_factorize does them, of a matrix
   // whose values are the positions of a's: the same permuted matrix entry for
   // entry, and where each entry comes from
@@ -183,6 +193,24 @@ void SparseCholesky::Impl::factorize_numeric(const SparseMatrix& a) {
     cholmod_rowfac(permuted, nullptr, beta, 0, factor->n, factor, &common);
     common.grow2 = grow2;
   }
+}
+
+void SparseCholesky::take_analysis(const SparseCholesky& analysed) {
+  const Impl& other = *analysed.m_impl;
+  if (other.outer.empty()) throw std::logic_error("SparseCholesky: take_analysis from one without an analysis");
+  Impl& impl = *m_impl;
+  impl.forget_analysis();
+  impl.factor = cholmod_copy_factor(other.symbolic, &impl.common);
+  impl.symbolic = cholmod_copy_factor(other.symbolic, &impl.common);
+  impl.permuted = cholmod_copy_sparse(other.permuted, &impl.common);
+  if (!impl.factor || !impl.symbolic || !impl.permuted) {
+    impl.forget_analysis();
+    throw SolverError("sparse Cholesky: copying an analysis failed (CHOLMOD status " +
+                      std::to_string(impl.common.status) + ")");
+  }
+  impl.permuted_source = other.permuted_source;
+  impl.outer = other.outer;
+  impl.inner = other.inner;
 }
 
 void SparseCholesky::factorize(const SparseMatrix& a) {

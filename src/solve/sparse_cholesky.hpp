@@ -29,6 +29,10 @@ class SparseCholesky {
   /// read); analyses the pattern on the first call and whenever it changes.
   /// Throws SolverError when a is not positive definite.
   void factorize(const SparseMatrix& a);
+  /// Takes the analysis of analysed (which has analysed a pattern)
+  /// instead of computing the same one again: a matrix of its pattern is then
+  /// factorised without an analysis (from 2000 rows one tries all orderings).
+  void take_analysis(const SparseCholesky& analysed);
   /// x = a^-1 b for the last factorised a.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   /// x = a^-1 b into x (resized only when its size differs); b and x must not alias.

@@ -8,6 +8,7 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -130,4 +131,25 @@ TEST(SparseCholesky, RefusesAnIndefiniteMatrixAndRecovers) {
   cholesky.factorize(a);
   const Eigen::VectorXd b = right_hand_side(a.rows());
   EXPECT_LT(relative_error(a, b, cholesky.solve(b)), 1e-12);
+}
+
+TEST_P(SparseCholeskyTest, FactorisesWithATakenAnalysis) {
+  const SparseMatrix a = grid_matrix(GetParam(), 0.3), b_matrix = grid_matrix(GetParam(), 1.7);
+  const Eigen::VectorXd b = right_hand_side(a.rows());
+  solve::SparseCholesky analysed;
+  analysed.factorize(a);
+  solve::SparseCholesky taker;
+  taker.take_analysis(analysed);
+  EXPECT_EQ(taker.supernodal(), analysed.supernodal());
+  taker.factorize(b_matrix);
+  EXPECT_LT(relative_error(b_matrix, b, taker.solve(b)), 1e-12);
+  // the same factorisation as an analysis of its own: the same solution, bit for bit
+  solve::SparseCholesky own;
+  own.factorize(b_matrix);
+  const Eigen::VectorXd x = taker.solve(b), x_own = own.solve(b);
+  EXPECT_EQ(std::memcmp(x.data(), x_own.data(), sizeof(double) * static_cast<std::size_t>(x.size())), 0);
+  // the two factors are independent
+  EXPECT_LT(relative_error(a, b, analysed.solve(b)), 1e-12);
+  analysed.factorize(grid_matrix(GetParam(), 2.9));
+  EXPECT_LT(relative_error(b_matrix, b, taker.solve(b)), 1e-12);
 }
