@@ -1,7 +1,10 @@
-# Benchmarks: built on request (make myofem_bench_frame), never run by ctest.
+# Benchmarks: built on request (make myofem_bench_frame myofem_bench_cholesky),
+# never run by ctest.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(myofem_bench_frame EXCLUDE_FROM_ALL bench_frame.cpp)
   target_link_libraries(myofem_bench_frame PRIVATE myofem_app benchmark::benchmark myofem::warnings)
   target_compile_definitions(myofem_bench_frame PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(myofem_bench_cholesky EXCLUDE_FROM_ALL bench_cholesky.cpp)
+  target_link_libraries(myofem_bench_cholesky PRIVATE myofem::solve myofem::fem benchmark::benchmark myofem::warnings)
 endif()
