@@ -74,6 +74,10 @@ struct SparseCholesky::Impl {
   Impl() {
     limit_numeric_threads();
     cholmod_start(&common);
+    // CHOLMOD would print its warnings ("not positive definite") on stdout,
+    // where `modes` and `static` write their results; its status codes come
+    // back to factorize(), which reports them
+    common.print = 0;
     // Simplicial below 100 flops per factor entry, supernodal above (CHOLMOD
     // picks at analysis, from the pattern only, so the choice is
     // deterministic). Reduced Newton matrices measured on one core:
