@@ -166,6 +166,7 @@ void run_info(const std::string& scene_path, std::ostream& out) {
   out << "{\n"
       << "  \"scene\": " << json_string(scene_path) << ",\n"
       << "  \"nodes\": " << scene.mesh.num_nodes() << ",\n"
+      << "  \"unused_nodes\": " << scene.mesh.unused_node_ids.size() << ",\n"
       << "  \"elements\": " << scene.mesh.num_elements() << ",\n"
       << "  \"dofs\": " << scene.mesh.num_dofs() << ",\n"
       << "  \"free_dofs\": " << body.dofs().num_free() << ",\n"

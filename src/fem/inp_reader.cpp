@@ -503,13 +503,38 @@ Mesh InpReader::build() {
   }
   if (error) fail(error->first, error->second);
 
+  // Nodes no C3D20 element uses (a mesher's geometry points, the nodes of
+  // skipped shells) would carry neither mass nor stiffness: the system would
+  // be singular. They are dropped, from the node sets too.
+  std::vector<int> kept_index(num_nodes, -1);
+  for (int i = 0; i < mesh.elements.size(); ++i) kept_index[mesh.elements.data()[i]] = 0;
+  int num_kept = 0;
+  for (int n = 0; n < num_nodes; ++n) {
+    if (kept_index[n] < 0) {
+      mesh.unused_node_ids.push_back(m_node_ids[n]);
+      continue;
+    }
+    kept_index[n] = num_kept;
+    mesh.nodes.row(num_kept) = mesh.nodes.row(n);
+    m_node_ids[num_kept] = m_node_ids[n];
+    ++num_kept;
+  }
+  if (num_kept < num_nodes) {
+    mesh.nodes.conservativeResize(num_kept, 3);
+    m_node_ids.resize(num_kept);
+    for (int i = 0; i < mesh.elements.size(); ++i) mesh.elements.data()[i] = kept_index[mesh.elements.data()[i]];
+  }
+
   for (const auto& [name, entries] : m_nsets) {
     std::vector<int> indices;
+    auto add = [&](int old_index) {
+      if (kept_index[old_index] >= 0) indices.push_back(kept_index[old_index]);
+    };
     for (const SetEntry& e : entries) {
       if (e.generated) {
-        for_each_in_range(nodes_sorted, e, [&](int i) { indices.push_back(i); });
+        for_each_in_range(nodes_sorted, e, add);
       } else {
-        indices.push_back(m_node_index.at(e.first));
+        add(m_node_index.at(e.first));
       }
     }
     mesh.node_sets[name] = sorted_unique(std::move(indices));

@@ -31,6 +31,8 @@ struct Mesh {
   std::map<std::string, std::vector<int>> node_sets;
   /// Named element sets (upper case), as sorted unique element indices.
   std::map<std::string, std::vector<int>> element_sets;
+  /// Ids of the input file's nodes that no element uses, which were dropped.
+  std::vector<long> unused_node_ids;
   /// The file the mesh came from (empty when generated), for messages.
   std::string source_file;
 

@@ -54,6 +54,8 @@ std::vector<int> node_set(const fem::Mesh& mesh, TableReader& table) {
   const std::string name = table.required_string("nset");
   const std::vector<int>* set = mesh.find_node_set(name);
   if (!set) table.fail("nset", "unknown node set '" + name + "'");
+  // a set of only dropped nodes (no element uses them) ends up here too
+  if (set->empty()) table.fail("nset", "node set '" + name + "' has no node of an element");
   return *set;
 }
 
@@ -180,7 +182,6 @@ JointSpec read_joint(TableReader& table, const fem::Mesh& mesh, const MuscleSpec
   if ((arm - j.axis.dot(arm) * j.axis).norm() < 1e-6) table.fail("insertion", "must not lie on the hinge axis");
   j.nset = table.required_string("nset");
   j.nodes = node_set(mesh, table);
-  if (j.nodes.empty()) table.fail("nset", "node set '" + j.nset + "' is empty (the muscle's end needs a node)");
   j.rest_angle = radians(table.number("rest_angle_deg", 0.0));
   if (table.has("limits_deg")) {
     const std::vector<double> limits = table.number_array("limits_deg");

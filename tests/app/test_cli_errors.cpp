@@ -112,6 +112,25 @@ TEST_F(CliErrors, UnknownNodeSet) {
   expect_input_error(scene, scene, 11, "TOP");
 }
 
+TEST_F(CliErrors, NodeSetOfOnlyNodesNoElementUses) {
+  // node 21 is in no element: it is dropped, and BASE has nothing left to hold
+  const std::string deck = replace(replace(cube_deck(), "*ELEMENT", "21, 5.0, 5.0, 5.0\n*ELEMENT"),
+                                   "*NSET, NSET=BASE\n1, 2, 3, 4, 9, 10, 11, 12\n", "*NSET, NSET=BASE\n21\n");
+  write("cube.inp", deck);
+  const std::string scene = write("scene.toml", scene_text("cube.inp"));
+  expect_input_error(scene, scene, 11, "node set 'BASE' has no node of an element");
+}
+
+TEST_F(CliErrors, NodeThatNoElementUsesIsDropped) {
+  write("cube.inp", replace(cube_deck(), "*ELEMENT", "21, 5.0, 5.0, 5.0\n*ELEMENT"));
+  const std::string scene = write("scene.toml", scene_text("cube.inp"));
+  const auto info = run_myofem("info '" + scene + "'", m_dir.string());
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("\"nodes\": 20,\n  \"unused_nodes\": 1,"), std::string::npos) << info.out;
+  const auto r = run_myofem("static '" + scene + "' --csv '" + (m_dir / "ok.csv").string() + "'", m_dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 TEST_F(CliErrors, NonPositiveDensity) {
   write("cube.inp", cube_deck());
   const std::string scene = write("scene.toml", replace(scene_text("cube.inp"), "density = 1.04", "density = 0.0"));

@@ -240,12 +240,12 @@ TEST(InpReader, ReadsSetsWithGenerateNamesAndAppends) {
                            "FIRST\n"
                            "*ELSET, ELSET=EMPTY\n";
   const Mesh mesh = read_inp(write_deck(deck));
-  ASSERT_EQ(mesh.num_nodes(), 33);
-  EXPECT_EQ(mesh.node_ids.back(), 1000);  // kept though no element uses it
-  EXPECT_EQ(mesh.node_sets.at("EXTRA"), (std::vector<int>{32}));
+  ASSERT_EQ(mesh.num_nodes(), 32);
+  EXPECT_EQ(mesh.unused_node_ids, (std::vector<long>{1000}));  // no element uses it
+  EXPECT_TRUE(mesh.node_sets.at("EXTRA").empty());
   EXPECT_EQ(mesh.node_sets.at("BOTTOM"), (std::vector<int>{0, 1, 2, 3, 8}));
   EXPECT_EQ(mesh.node_sets.at("TOP"), (std::vector<int>{29, 30, 31}));
-  EXPECT_EQ(mesh.node_sets.at("ENDS"), (std::vector<int>{0, 1, 2, 3, 29, 30, 31, 32}));  // BOTTOM before the append
+  EXPECT_EQ(mesh.node_sets.at("ENDS"), (std::vector<int>{0, 1, 2, 3, 29, 30, 31}));  // BOTTOM before the append
   EXPECT_EQ(mesh.node_sets.at("STEP"), (std::vector<int>{0, 10, 20, 30}));
   EXPECT_EQ(mesh.element_sets.at("FIRST"), (std::vector<int>{0}));
   EXPECT_EQ(mesh.element_sets.at("ALL"), (std::vector<int>{0, 1}));
@@ -283,6 +283,33 @@ TEST(InpReader, SkipsLowerDimensionalBlocksAsGmshWritesThem) {
   EXPECT_TRUE(mesh.element_sets.at("RANGE").empty());
 }
 
+TEST(InpReader, DropsNodesThatNoElementUses) {
+  // a geometry point (5) and a shell's extra node (7) before, between and
+  // after the brick's nodes; without mass or stiffness they would make the
+  // system singular
+  const Column column = make_column(1);
+  const std::string nodes = node_lines(column);
+  const std::size_t third_line = nodes.find('\n', nodes.find('\n') + 1) + 1;
+  const std::string deck = "*NODE\n5, 9.0, 9.0, 9.0\n" + nodes.substr(0, third_line) + "7, -3.0, 0.0, 0.0\n" +
+                           nodes.substr(third_line) + "999, 1.0, 2.0, 3.0\n" +
+                           "*ELEMENT, type=CPS3, ELSET=Shell\n50, 7, 10, 20\n"
+                           "*ELEMENT, type=C3D20, ELSET=Volume\n" +
+                           element_lines(1, column.elements[0]) +
+                           "*NSET, NSET=Mixed\n5, 10, 7, 30\n"
+                           "*NSET, NSET=Orphans\n5, 7, 999\n"
+                           "*NSET, NSET=All, GENERATE\n1, 1000\n";
+  const Mesh mesh = read_inp(write_deck(deck));
+  ASSERT_EQ(mesh.num_nodes(), 20);
+  EXPECT_EQ(mesh.node_ids, column.node_ids);
+  EXPECT_EQ(mesh.unused_node_ids, (std::vector<long>{5, 7, 999}));
+  for (int n = 0; n < mesh.num_nodes(); ++n)
+    for (int d = 0; d < 3; ++d) EXPECT_DOUBLE_EQ(mesh.nodes(n, d), column.coords[n][d]) << "node " << n;
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(mesh.node_ids[mesh.elements(0, i)], column.elements[0][i]);
+  EXPECT_EQ(mesh.node_sets.at("MIXED"), (std::vector<int>{0, 2}));
+  EXPECT_TRUE(mesh.node_sets.at("ORPHANS").empty());
+  EXPECT_EQ(mesh.node_sets.at("ALL"), iota(20));
+}
+
 TEST(InpReader, ReadsIncludedFiles) {
   const std::string mesh_path = write_deck(one_brick_deck(), "_mesh");
   const std::string name = mesh_path.substr(mesh_path.find_last_of('/') + 1);
@@ -305,13 +332,14 @@ TEST(InpReader, ReadsALargeDeckQuickly) {
         deck += line;
       }
   deck += "*ELEMENT, TYPE=C3D20, ELSET=EALL\n" + element_lines(1, make_column(1).elements[0]);
-  deck += "*NSET, NSET=MANY, GENERATE\n1000, 90000, 3\n";
+  deck += "*NSET, NSET=MANY, GENERATE\n10, 90000, 3\n";
   const std::string path = write_deck(deck);
   const auto start = std::chrono::steady_clock::now();
   const Mesh mesh = read_inp(path);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_EQ(mesh.num_nodes(), 20 + 20 * 71 * 71);
-  EXPECT_EQ(mesh.node_sets.at("MANY").size(), (90000u - 1000u) / 3u + 1u);
+  EXPECT_EQ(mesh.num_nodes(), 20);  // the rest, which no element uses, are dropped
+  EXPECT_EQ(mesh.unused_node_ids.size(), 20u * 71u * 71u);
+  EXPECT_EQ(mesh.node_sets.at("MANY"), (std::vector<int>{0, 3, 6, 9, 12, 15, 18}));  // ids 10, 40, ..., 190
   RecordProperty("read_seconds", std::to_string(seconds));
   EXPECT_LT(seconds, 5.0);  // loose: catches quadratic behaviour, not a benchmark
 }
