@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <new>
 
 #include "app/commands.hpp"
 #include "app/export_command.hpp"
@@ -143,6 +144,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const myofem::SolverError& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory (the model or the clip is too large for this machine)\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -44,6 +44,12 @@ fem::Mesh read_mesh(TableReader& table, const fs::path& scene_dir) {
   for (int d = 0; d < 3; ++d)
     if (divisions[d] < 1 || divisions[d] != std::floor(divisions[d]) || divisions[d] > 1000)
       table.fail("divisions", "must be three whole numbers from 1 to 1000");
+  // about 2.5 million DOF, whose matrices and factor take several GB: a
+  // larger box would fail (or be killed) for want of memory
+  constexpr double max_bricks = 2e5;
+  if (divisions.prod() > max_bricks)
+    table.fail("divisions", std::to_string(static_cast<long long>(divisions.prod())) +
+                                " bricks in all; at most 200000");
   const Eigen::Vector3d origin = table.vector3("origin", Eigen::Vector3d::Zero());
   fem::Mesh mesh = fem::generate_box(size, divisions.cast<int>(), origin);
   mesh.source_file = table.file();

@@ -99,6 +99,10 @@ TEST(Scene, ValuesAreChecked) {
   EXPECT_EQ(error_line(replace(box_scene, "[0.0, 0.0, -980.0]", "[0.0, -980.0]"), "3 numbers"), 11);
   EXPECT_EQ(error_line(replace(box_scene, "\"linear\"", "\"rubber\""), "rubber"), 6);
   EXPECT_EQ(error_line(replace(box_scene, "divisions = [1, 2, 4]", "divisions = [1, 2.5, 4]"), "divisions"), 4);
+  // each count allowed, but a billion bricks in all could not be allocated
+  EXPECT_EQ(error_line(replace(box_scene, "divisions = [1, 2, 4]", "divisions = [1000, 1000, 1000]"),
+                       "1000000000 bricks in all; at most 200000"),
+            4);
 }
 
 TEST(Scene, SyntaxErrorsCarryTheirLine) {
