@@ -184,6 +184,7 @@ void run_info(const std::string& scene_path, std::ostream& out) {
 }
 
 void run_static(const std::string& scene_path, const std::string& csv_path, std::ostream& log) {
+  if (!csv_path.empty()) check_writable(csv_path);
   const scene::Scene scene = scene::load_scene(scene_path);
   const scene::Model model = scene::build_model(scene, 0.0);
   const fem::ElasticBody& body = *model.body;
@@ -259,6 +260,7 @@ LinearisationPoint simulated_state(const scene::Scene& scene, const scene::Model
 }  // namespace
 
 void run_modes(const ModesRequest& request, std::ostream& out) {
+  if (!request.csv_path.empty()) check_writable(request.csv_path);
   const std::string& scene_path = request.scene_path;
   const scene::Scene scene = scene::load_scene(scene_path);
   const scene::Model model = scene::build_model(scene, request.time.value_or(0.0));
@@ -341,6 +343,8 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
 
 void run_tension_length(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
                         int num_lengths, std::ostream& log) {
+  for (const std::string* path : {&csv_path, &plot_path})
+    if (!path->empty()) check_writable(*path);
   const scene::Scene scene = scene::load_scene(scene_path);
   if (!scene.muscle) throw InputError(scene_path, 0, "tension-length needs a [muscle] table");
   if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "tension-length needs two [[tendon]] groups (bone and clamp)");
@@ -427,6 +431,8 @@ void write_csv(const scene::Scene& scene, const scene::Model& model, const scene
 void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
                   const std::string& cache_path, bool print_stats, std::ostream& log,
                   const std::string& displacements_path) {
+  for (const std::string* path : {&csv_path, &displacements_path, &cache_path})
+    if (!path->empty()) check_writable(*path);
   const scene::Scene scene = scene::load_scene(scene_path);
   std::vector<int> set_nodes;
   if (!nset.empty()) {
@@ -443,6 +449,8 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
 
 void run_quick_release(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
                        bool print_stats, std::ostream& log) {
+  for (const std::string* path : {&csv_path, &plot_path})
+    if (!path->empty()) check_writable(*path);
   const scene::Scene scene = scene::load_scene(scene_path);
   if (!scene.muscle) throw InputError(scene_path, 0, "quick-release needs a [muscle] table");
   if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "quick-release needs two [[tendon]] groups (bone and clamp)");

@@ -22,6 +22,7 @@
 #include "scene/scene.hpp"
 #include "solve/trajectory.hpp"
 #include "solve/trajectory_sample.hpp"
+#include "util/atomic_file.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
@@ -158,6 +159,7 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   std::error_code ec;
   fs::create_directories(request.output_dir, ec);
   if (!fs::is_directory(request.output_dir)) throw InputError(request.output_dir, 0, "cannot create the output directory");
+  if (!request.movie.empty()) check_writable(request.movie);
 
   // the simulation starts first: the model's build and the first steps overlap the renderer's start-up
   std::optional<SimulationThread> simulation;

@@ -33,4 +33,16 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   }
 }
 
+void check_writable(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (fs::is_directory(target, ec)) throw InputError(path, 0, "cannot write file: it is a directory");
+  if (!fs::is_directory(directory, ec))
+    throw InputError(path, 0, "cannot write file: no directory " + directory.string());
+  if (::access(directory.c_str(), W_OK | X_OK) != 0)
+    throw InputError(path, 0, "cannot write file: directory " + directory.string() + " is not writable");
+}
+
 }  // namespace myofem

@@ -16,4 +16,10 @@ namespace myofem {
 /// when the file cannot be written.
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
+/// Throws InputError naming `path` unless a file can be written there: its
+/// directory exists and takes new files, and `path` is not a directory.
+/// Commands check their outputs before they simulate, so that a long run
+/// does not end in "cannot write".
+void check_writable(const std::string& path);
+
 }  // namespace myofem

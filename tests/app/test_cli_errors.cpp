@@ -194,6 +194,26 @@ TEST_F(CliErrors, InfoRejectsWhatTheModelBuildRejects) {
   }
 }
 
+// An output that cannot be written is refused before the work (the scene is
+// not even loaded: a broken scene would otherwise be reported first)
+TEST_F(CliErrors, UnwritableOutputIsRefusedBeforeTheWork) {
+  const std::string scene = write("scene.toml", "not a scene");
+  const std::string lost = (m_dir / "no_such_dir" / "out.csv").string();
+  const std::string dir = m_dir.string();
+  for (const std::string& command :
+       {"static '" + scene + "' --csv '" + lost + "'", "simulate '" + scene + "' --csv '" + lost + "'",
+        "simulate '" + scene + "' --csv '" + (m_dir / "ok.csv").string() + "' --displacements '" + lost + "'",
+        "simulate '" + scene + "' --cache '" + dir + "'", "modes '" + scene + "' --csv '" + lost + "'",
+        "experiment tension-length '" + scene + "' --csv '" + lost + "'",
+        "experiment quick-release '" + scene + "' --csv '" + lost + "'"}) {
+    const auto r = run_myofem(command, dir);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("cannot write file: "), std::string::npos) << command << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
 TEST_F(CliErrors, UsageErrorExitsTwo) {
   const auto r = run_myofem("frobnicate", m_dir.string());
   EXPECT_EQ(r.exit_code, 2);
