@@ -23,6 +23,7 @@ myofem_add_test_binary(test_fem
     fem/test_inp_reader.cpp
     fem/test_nonlinear_elasticity.cpp
     fem/test_sparse_assembler.cpp
+    fem/test_boundary_faces.cpp
   LIBS myofem::fem)
 
 myofem_add_test_binary(test_muscle
@@ -85,7 +86,8 @@ myofem_add_test_binary(test_app
     app/test_modes_command.cpp
     app/test_static_continuation.cpp
     app/test_osmesa_loading.cpp
-  LIBS myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
+    app/test_camera_framing.cpp
+  LIBS myofem_app myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 # a library by libOSMesa's SONAME that lacks its entry points, alone in its
 # directory, for LD_LIBRARY_PATH in test_osmesa_loading.cpp

@@ -2,7 +2,10 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+
 #include "embed/vertex_normals.hpp"
+#include "fem/boundary_faces.hpp"
 #include "fem/hex20.hpp"
 #include "scene/dynamics.hpp"
 #include "util/errors.hpp"
@@ -24,7 +27,7 @@ Eigen::Matrix3d rotation_to_z_up(const Eigen::Vector3d& up) {
 FrameAssembly::FrameAssembly(const scene::Scene& scene)
     : m_scene(scene),
       m_reference(Eigen::Map<const Eigen::VectorXd>(scene.mesh.nodes.data(), scene.mesh.nodes.size())),
-      m_to_render(rotation_to_z_up(scene.camera.up)) {
+      m_to_render(rotation_to_z_up(view_up(scene))) {
   MYOFEM_PROFILE_SCOPE("render.embedding");
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
     const auto& spec = scene.surfaces[i];
@@ -44,6 +47,50 @@ FrameAssembly::FrameAssembly(const scene::Scene& scene)
     if (!spec.embedded) surface.rest = draw(surface, surface.mesh.vertices);
     m_surfaces.push_back(std::move(surface));
   }
+
+  const bool any_embedded = std::any_of(m_surfaces.begin(), m_surfaces.end(), [](const Surface& s) { return s.embedded; });
+  if (scene.render.mesh_surface.value_or(!any_embedded)) {
+    const std::vector<int> triangles = fem::boundary_triangles(fem::boundary_faces(scene.mesh));
+    std::vector<int> local(scene.mesh.num_nodes(), -1);
+    for (int node : triangles) local[node] = 0;
+    for (int n = 0; n < scene.mesh.num_nodes(); ++n)
+      if (local[n] == 0) {
+        local[n] = static_cast<int>(m_skin_nodes.size());
+        m_skin_nodes.push_back(n);
+      }
+    m_skin_triangles.resize(static_cast<Eigen::Index>(triangles.size() / 3), 3);
+    for (std::size_t k = 0; k < triangles.size(); ++k) m_skin_triangles.data()[k] = local[triangles[k]];
+    m_skin_indices.assign(m_skin_triangles.data(), m_skin_triangles.data() + m_skin_triangles.size());
+  }
+
+  // the rest geometry frames what the [camera] leaves out
+  Eigen::Index num_points = scene.mesh.num_nodes();
+  for (const Surface& surface : m_surfaces) num_points += surface.mesh.vertices.rows();
+  embed::SurfaceVertices points(num_points, 3);
+  points.topRows(scene.mesh.num_nodes()) = scene.mesh.nodes;
+  Eigen::Index row = scene.mesh.num_nodes();
+  for (const Surface& surface : m_surfaces) {
+    points.middleRows(row, surface.mesh.vertices.rows()) = surface.mesh.vertices;
+    row += surface.mesh.vertices.rows();
+  }
+  m_view = frame_view(scene, points, static_cast<double>(scene.render.width) / scene.render.height);
+}
+
+render::SurfaceMesh FrameAssembly::draw_mesh_surface(const embed::SurfaceVertices& nodes) const {
+  embed::SurfaceVertices vertices(static_cast<Eigen::Index>(m_skin_nodes.size()), 3);
+  for (std::size_t i = 0; i < m_skin_nodes.size(); ++i) vertices.row(static_cast<Eigen::Index>(i)) = nodes.row(m_skin_nodes[i]);
+  const auto normals = embed::vertex_normals(vertices, m_skin_triangles);
+  render::SurfaceMesh out;
+  out.positions.resize(vertices.rows());
+  out.normals.resize(vertices.rows());
+  for (Eigen::Index i = 0; i < vertices.rows(); ++i) {
+    out.positions[i] = to_float(m_to_render * vertices.row(i).transpose());
+    out.normals[i] = to_float(m_to_render * normals.row(i).transpose());
+  }
+  out.triangles = m_skin_indices;
+  out.color = m_scene.render.mesh_color.cast<float>();
+  out.specular = 0.3f;
+  return out;
 }
 
 render::SurfaceMesh FrameAssembly::draw(const Surface& surface, const embed::SurfaceVertices& vertices) const {
@@ -87,11 +134,10 @@ render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const 
   MYOFEM_PROFILE_SCOPE("render.frame_assembly");
   const auto& r = m_scene.render;
   render::Frame frame;
-  const auto& camera = m_scene.camera;
-  frame.camera.eye = m_to_render * camera.eye;
-  frame.camera.target = m_to_render * camera.target;
+  frame.camera.eye = m_to_render * m_view.eye;
+  frame.camera.target = m_to_render * m_view.target;
   frame.camera.up = Eigen::Vector3d::UnitZ();
-  frame.camera.fov_y_deg = camera.fov_deg;
+  frame.camera.fov_y_deg = m_view.fov_deg;
   if (!m_scene.lights.empty()) {
     frame.lights.clear();
     for (const auto& light : m_scene.lights)
@@ -99,7 +145,7 @@ render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const 
   }
   frame.background = r.background.cast<float>();
   frame.ground = r.ground;
-  frame.ground_height = static_cast<float>(r.ground_height);
+  frame.ground_height = static_cast<float>(m_view.ground_height);
   frame.ground_color = r.ground_color.cast<float>();
 
   const embed::SurfaceVertices nodes = node_positions(sample);
@@ -113,6 +159,7 @@ render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const 
       frame.meshes.push_back(surface.embedded || surface.on_joint ? draw(surface, surface_vertices(i, nodes, joint))
                                                                   : surface.rest);
     }
+    if (draws_mesh_surface()) frame.meshes.push_back(draw_mesh_surface(nodes));
   }
 
   // the paper's arrows: direction of the applied nodal force, fixed length or scaled

@@ -2,7 +2,9 @@
 /// @file frame_assembly.hpp
 /// Turns a scene and a simulated state into what the renderer draws: the
 /// embedded surfaces deformed by the FEM mesh (normals recomputed), the
-/// props, the paper's force arrows at the nodes and an optional FEM wireframe.
+/// props, the paper's force arrows at the nodes, the mesh's outer faces when
+/// no surface shows the muscle, and an optional FEM wireframe, seen from the
+/// scene's camera (what it leaves out framed from the rest geometry).
 /// Only `render` builds one: no other command loads or embeds surfaces.
 
 #include <Eigen/Core>
@@ -10,6 +12,7 @@
 
 #include <vector>
 
+#include "app/camera_framing.hpp"
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
 #include "render/frame.hpp"
@@ -46,6 +49,10 @@ class FrameAssembly {
 
   /// The scene's world (up = camera up) to the renderer's (up = +z).
   const Eigen::Matrix3d& to_render() const { return m_to_render; }
+  /// The camera and ground, in scene coordinates.
+  const View& view() const { return m_view; }
+  /// Whether the mesh's outer faces are drawn (the last of the frame's meshes).
+  bool draws_mesh_surface() const { return !m_skin_nodes.empty(); }
 
  private:
   struct Surface {
@@ -59,10 +66,16 @@ class FrameAssembly {
   };
   render::SurfaceMesh draw(const Surface& surface, const embed::SurfaceVertices& vertices) const;
 
+  render::SurfaceMesh draw_mesh_surface(const embed::SurfaceVertices& nodes) const;
+
   const scene::Scene& m_scene;
   Eigen::VectorXd m_reference;  // full 3n rest positions, cm
   Eigen::Matrix3d m_to_render;
   std::vector<Surface> m_surfaces;
+  View m_view;
+  std::vector<int> m_skin_nodes;                // the nodes on outer faces (empty: none drawn)
+  embed::SurfaceTriangles m_skin_triangles;     // into m_skin_nodes
+  std::vector<std::uint32_t> m_skin_indices;    // the same, as drawn
 };
 
 }  // namespace myofem::app

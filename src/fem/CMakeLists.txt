@@ -1,4 +1,5 @@
 add_library(myofem_fem STATIC
+  boundary_faces.cpp
   box_mesh.cpp
   dof_map.cpp
   elastic_body.cpp

@@ -549,13 +549,15 @@ Scene load_scene(const std::string& path) {
   if (const auto* camera_table = top.subtable("camera")) {
     TableReader table(*camera_table, path, "[camera]");
     auto& c = scene.camera;
-    c.eye = table.vector3("eye", c.eye);
-    c.target = table.vector3("target", c.target);
-    c.up = table.vector3("up", c.up);
+    c.line = table.line_of("");
+    for (auto [key, value] : {std::pair{"eye", &c.eye}, std::pair{"target", &c.target}, std::pair{"up", &c.up}})
+      if (table.has(key)) *value = table.required_vector3(key);
     c.fov_deg = table.positive_number("fov_deg", c.fov_deg);
     if (c.fov_deg >= 170.0) table.fail("fov_deg", "must be below 170");
-    if ((c.eye - c.target).norm() < 1e-9) table.fail("eye", "must differ from target");
-    if (c.up.cross(c.eye - c.target).norm() < 1e-9) table.fail("up", "must not be parallel to the view direction");
+    if (c.up && c.up->norm() < 1e-12) table.fail("up", "must not be zero");
+    if (c.eye && c.target && (*c.eye - *c.target).norm() < 1e-9) table.fail("eye", "must differ from target");
+    if (c.eye && c.target && c.up && c.up->cross(*c.eye - *c.target).norm() < 1e-9 * c.up->norm())
+      table.fail("up", "must not be parallel to the view direction");
     table.finish();
   }
 
@@ -591,9 +593,11 @@ Scene load_scene(const std::string& path) {
     r.arrow_color = table.vector3("arrow_color", r.arrow_color);
     r.wireframe = table.boolean("wireframe", r.wireframe);
     r.wireframe_color = table.vector3("wireframe_color", r.wireframe_color);
+    if (table.has("mesh_surface")) r.mesh_surface = table.boolean("mesh_surface", false);
+    r.mesh_color = table.vector3("mesh_color", r.mesh_color);
     r.background = table.vector3("background", r.background);
     r.ground = table.boolean("ground", r.ground);
-    r.ground_height = table.number("ground_height", r.ground_height);
+    if (table.has("ground_height")) r.ground_height = table.required_number("ground_height");
     r.ground_color = table.vector3("ground_color", r.ground_color);
     table.finish();
   }

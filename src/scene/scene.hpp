@@ -169,11 +169,14 @@ struct ColliderSpec {
 };
 
 /// [camera]
+/// [camera]. What is not given is chosen by render to frame the rest mesh and
+/// surfaces (app/camera_framing.hpp).
 struct CameraSpec {
-  Eigen::Vector3d eye{0.0, 2.0, 12.0};
-  Eigen::Vector3d target{0.0, 0.0, 3.0};
-  Eigen::Vector3d up{0.0, 1.0, 0.0};
+  std::optional<Eigen::Vector3d> eye;
+  std::optional<Eigen::Vector3d> target;
+  std::optional<Eigen::Vector3d> up;  ///< default: against gravity, else +y
   double fov_deg = 35.0;
+  int line = 0;  ///< of [camera] in the scene (0: no table)
 };
 
 /// [[light]]: a directional light.
@@ -197,9 +200,14 @@ struct RenderSpec {
   Eigen::Vector3d arrow_color{0.95, 0.85, 0.2};
   bool wireframe = false;
   Eigen::Vector3d wireframe_color{0.1, 0.1, 0.1};
+  /// Draw the FEM mesh's outer faces, shaded; default: when no [[surface]]
+  /// is embedded (else nothing would show the muscle).
+  std::optional<bool> mesh_surface;
+  Eigen::Vector3d mesh_color{0.78, 0.30, 0.26};
   Eigen::Vector3d background{0.62, 0.70, 0.80};
   bool ground = true;
-  double ground_height = -2.0;   ///< cm, along the up axis
+  /// cm, along the up axis; default: below the rest mesh and surfaces
+  std::optional<double> ground_height;
   Eigen::Vector3d ground_color{0.55, 0.55, 0.52};
 };
 
