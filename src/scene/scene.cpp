@@ -446,6 +446,7 @@ Scene load_scene(const std::string& path) {
     sim.duration = table.positive_number("duration", sim.duration);
     sim.output_interval = table.positive_number("output_interval", sim.output_interval);
     sim.rtol = table.positive_number("rtol", sim.rtol);
+    if (sim.rtol >= 1.0) table.fail("rtol", "must be below 1 (a relative error)");
     sim.atol = table.positive_number("atol", sim.atol);
     sim.max_step = table.number("max_step", sim.max_step);
     if (sim.max_step < 0.0) table.fail("max_step", "must be >= 0");
@@ -525,7 +526,7 @@ Scene load_scene(const std::string& path) {
     const fs::path file = fs::path(name).is_absolute() ? fs::path(name) : scene_dir / name;
     if (!fs::exists(file)) table.fail("file", "surface file '" + file.string() + "' does not exist");
     surface.file = file.string();
-    surface.color = table.vector3("color", surface.color);
+    surface.color = table.color("color", surface.color);
     surface.specular = table.number("specular", surface.specular);
     surface.embedded = table.boolean("embedded", surface.embedded);
     surface.tolerance = table.positive_number("tolerance", surface.tolerance);
@@ -567,7 +568,9 @@ Scene load_scene(const std::string& path) {
     light.direction = table.vector3("direction", light.direction);
     if (light.direction.norm() < 1e-12) table.fail("direction", "must not be zero");
     light.color = table.vector3("color", light.color);
+    if ((light.color.array() < 0.0).any()) table.fail("color", "must not be negative");
     light.intensity = table.number("intensity", light.intensity);
+    if (light.intensity < 0.0) table.fail("intensity", "must be >= 0");
     light.shadow = table.boolean("shadow", light.shadow);
     table.finish();
     scene.lights.push_back(light);
@@ -590,15 +593,15 @@ Scene load_scene(const std::string& path) {
     r.arrow_scale = table.number("arrow_scale", r.arrow_scale);
     if (r.arrow_scale < 0.0) table.fail("arrow_scale", "must be >= 0");
     r.arrow_radius = table.positive_number("arrow_radius", r.arrow_radius);
-    r.arrow_color = table.vector3("arrow_color", r.arrow_color);
+    r.arrow_color = table.color("arrow_color", r.arrow_color);
     r.wireframe = table.boolean("wireframe", r.wireframe);
-    r.wireframe_color = table.vector3("wireframe_color", r.wireframe_color);
+    r.wireframe_color = table.color("wireframe_color", r.wireframe_color);
     if (table.has("mesh_surface")) r.mesh_surface = table.boolean("mesh_surface", false);
-    r.mesh_color = table.vector3("mesh_color", r.mesh_color);
-    r.background = table.vector3("background", r.background);
+    r.mesh_color = table.color("mesh_color", r.mesh_color);
+    r.background = table.color("background", r.background);
     r.ground = table.boolean("ground", r.ground);
     if (table.has("ground_height")) r.ground_height = table.required_number("ground_height");
-    r.ground_color = table.vector3("ground_color", r.ground_color);
+    r.ground_color = table.color("ground_color", r.ground_color);
     table.finish();
   }
 

@@ -109,6 +109,13 @@ Eigen::Vector3d TableReader::vector3(const std::string& key, const Eigen::Vector
   return has(key) ? required_vector3(key) : (m_used.insert(key), fallback);
 }
 
+Eigen::Vector3d TableReader::color(const std::string& key, const Eigen::Vector3d& fallback) {
+  const Eigen::Vector3d value = vector3(key, fallback);
+  if ((value.array() < 0.0).any() || (value.array() > 1.0).any())
+    fail(key, "must be three numbers in [0, 1] (RGB)");
+  return value;
+}
+
 std::vector<double> TableReader::number_array(const std::string& key) {
   const auto* node = get(key);
   if (!node) fail(key, "missing (an array of numbers is required)");

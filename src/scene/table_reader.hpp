@@ -36,6 +36,9 @@ class TableReader {
   std::string string(const std::string& key, const std::string& fallback);
   Eigen::Vector3d required_vector3(const std::string& key);
   Eigen::Vector3d vector3(const std::string& key, const Eigen::Vector3d& fallback);
+  /// A display colour: three numbers in [0, 1] (a 0-255 colour is refused,
+  /// not drawn white).
+  Eigen::Vector3d color(const std::string& key, const Eigen::Vector3d& fallback);
   /// An array of numbers of any length (>= 1).
   std::vector<double> number_array(const std::string& key);
   /// A sub-table, marked used.

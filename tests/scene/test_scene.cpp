@@ -99,6 +99,12 @@ TEST(Scene, ValuesAreChecked) {
   EXPECT_EQ(error_line(replace(box_scene, "[0.0, 0.0, -980.0]", "[0.0, -980.0]"), "3 numbers"), 11);
   EXPECT_EQ(error_line(replace(box_scene, "\"linear\"", "\"rubber\""), "rubber"), 6);
   EXPECT_EQ(error_line(replace(box_scene, "divisions = [1, 2, 4]", "divisions = [1, 2.5, 4]"), "divisions"), 4);
+  EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 2.0"), "rtol: must be below 1"), 23);
+  // a 0-255 colour would draw white
+  EXPECT_EQ(error_line(std::string(box_scene) + "[render]\nfps = 30.0\nground_color = [200, 180, 160]\n",
+                       "[render] ground_color: must be three numbers in [0, 1]"),
+            27);
+  EXPECT_EQ(error_line(std::string(box_scene) + "[[light]]\nintensity = -1.0\n", "intensity: must be >= 0"), 26);
   // each count allowed, but a billion bricks in all could not be allocated
   EXPECT_EQ(error_line(replace(box_scene, "divisions = [1, 2, 4]", "divisions = [1000, 1000, 1000]"),
                        "1000000000 bricks in all; at most 200000"),
