@@ -244,11 +244,13 @@ class InpReader {
 
 void InpReader::read_file(const std::string& path, int depth, const Where* included_from) {
   std::error_code ec;
+  const bool directory = std::filesystem::is_directory(path, ec);
   std::ifstream in;
-  if (!std::filesystem::is_directory(path, ec)) in.open(path, std::ios::binary);
-  if (!in) {
-    if (included_from) fail(*included_from, "cannot open included file " + quote_token(path));
-    throw InputError(path, 0, "cannot open file");
+  if (!directory) in.open(path, std::ios::binary);
+  if (!in.is_open()) {  // (an ifstream never opened does not test false)
+    const std::string why = directory ? "is a directory" : "cannot be opened";
+    if (included_from) fail(*included_from, "included file " + quote_token(path) + " " + why);
+    throw InputError(path, 0, directory ? "is a directory, not a mesh deck" : "cannot open file");
   }
   const int file = static_cast<int>(m_files.size());
   m_files.push_back(path);
@@ -453,7 +455,10 @@ void InpReader::set_line(const Where& where) {
 }
 
 Mesh InpReader::build() {
-  if (m_element_ids.empty()) throw InputError(m_files[0], 0, "no C3D20 elements in the file");
+  if (m_element_ids.empty())
+    throw InputError(m_files[0], 0,
+                     m_node_ids.empty() ? "no *NODE and no C3D20 *ELEMENT: not an Abaqus/CalculiX .inp deck"
+                                        : "no C3D20 elements in the file");
 
   Mesh mesh;
   const int num_nodes = static_cast<int>(m_node_ids.size());

@@ -378,6 +378,7 @@ Eigen::VectorXd Scene::nodal_force() const {
 Scene load_scene(const std::string& path) {
   MYOFEM_PROFILE_SCOPE("scene.load");
   if (!fs::exists(path)) throw InputError(path, 0, "cannot open scene file");
+  if (fs::is_directory(path)) throw InputError(path, 0, "is a directory, not a scene file");
   toml::table root;
   try {
     root = toml::parse_file(path);

@@ -537,7 +537,18 @@ TEST(InpReader, ErrorInIncludedFileNamesThatFile) {
   f = read_failure(main);
   EXPECT_EQ(f.file, main);
   EXPECT_EQ(f.line, 2);
-  EXPECT_NE(f.reason.find("cannot open included file"), std::string::npos) << f.reason;
+  EXPECT_NE(f.reason.find("no_such_file.inp' cannot be opened"), std::string::npos) << f.reason;
+}
+
+TEST(InpReader, ErrorDirectoryOrNotADeck) {
+  // an ifstream never opened does not test false: a directory once read as an empty deck
+  const std::string dir = ::testing::TempDir();
+  Failure f = read_failure(dir);
+  EXPECT_EQ(f.file, dir);
+  EXPECT_EQ(f.reason, "is a directory, not a mesh deck");
+
+  f = read_failure(write_deck("# an OBJ surface\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_EQ(f.reason, "no *NODE and no C3D20 *ELEMENT: not an Abaqus/CalculiX .inp deck");
 }
 
 }  // namespace
