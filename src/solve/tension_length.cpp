@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
+#include "solve/continuation_equilibrium.hpp"
 #include "solve/newton_equilibrium.hpp"
 #include "util/errors.hpp"
 
@@ -24,18 +27,30 @@ MuscleSystem configured(const MuscleSystem& base, int clamp_group, const Eigen::
                       muscle::Activation(muscle::PiecewiseLinear::constant(activation)));
 }
 
-/// Newton from each guess in turn until one converges.
+/// Newton from each guess in turn until one converges, then pseudo-transient
+/// continuation from the first (a relaxed muscle on a finer mesh falls
+/// under gravity until its tendons catch it: Newton cannot start there).
 Eigen::VectorXd solve_from_any(const MuscleSystem& system, std::initializer_list<Eigen::VectorXd> guesses,
                                const NewtonOptions& options) {
-  std::string last_error;
   for (const auto& guess : guesses) {
     try {
       return solve_equilibrium(system, 0.0, guess, options).displacement;
-    } catch (const SolverError& e) {
-      last_error = e.what();
+    } catch (const SolverError&) {
     }
   }
-  throw SolverError(last_error);
+  return solve_equilibrium_by_continuation(system, 0.0, *guesses.begin(), options).displacement;
+}
+
+/// `solve` with the experiment's point named in its error.
+template <typename Solve>
+Eigen::VectorXd at_point(double length_norm, const char* state, Solve solve) {
+  try {
+    return solve();
+  } catch (const SolverError& e) {
+    char where[96];
+    std::snprintf(where, sizeof where, "tension-length at length %.4g (%s): ", length_norm, state);
+    throw SolverError(where + std::string(e.what()));
+  }
 }
 
 }  // namespace
@@ -99,7 +114,8 @@ std::vector<TensionLengthPoint> run_tension_length(const MuscleSystem& system, i
     previous_lambda = lambda;
 
     const MuscleSystem passive = configured(system, clamp_group, shift, 0.0);
-    const Eigen::VectorXd u_passive = solve_from_any(passive, {passive_guess, rest}, newton);
+    const Eigen::VectorXd u_passive =
+        at_point(lambda, "passive", [&] { return solve_from_any(passive, {passive_guess, rest}, newton); });
 
     // fully active: from the neighbour's active state, else ramp up from passive
     const MuscleSystem active = configured(system, clamp_group, shift, 1.0);
@@ -116,9 +132,11 @@ std::vector<TensionLengthPoint> run_tension_length(const MuscleSystem& system, i
         u_active = solve_equilibrium(configured(system, clamp_group, mid_shift, 1.0), 0.0, u_active, newton).displacement;
       }
     } catch (const SolverError&) {
-      u_active = u_passive;
-      for (double a : {0.25, 0.5, 0.75, 1.0})
-        u_active = solve_equilibrium(configured(system, clamp_group, shift, a), 0.0, u_active, newton).displacement;
+      u_active = at_point(lambda, "active", [&] {
+        Eigen::VectorXd u = u_passive;
+        for (double a : {0.25, 0.5, 0.75, 1.0}) u = solve_from_any(configured(system, clamp_group, shift, a), {u}, newton);
+        return u;
+      });
     }
 
     TensionLengthPoint& p = points[i];

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
 
 #include "muscle/zajac_curves.hpp"
@@ -20,13 +21,10 @@ namespace {
 constexpr double f0 = 2.77e5;  // dyne, the scene's F0
 
 
-}  // namespace
-
-TEST(TensionLength, FrogFollowsTheLumpedZajacModel) {
-  const std::string csv = ::testing::TempDir() + "/tension_length_" + std::to_string(::getpid()) + ".csv";
-  const auto r = run_myofem(std::string("experiment tension-length '") + MYOFEM_SOURCE_DIR +
-                                "/scenes/frog_tension_length.toml' --csv '" + csv + "'",
-                            ::testing::TempDir());
+/// Runs the experiment on `scene` and checks every length against the model.
+void expect_follows_the_lumped_model(const std::string& scene, const std::string& name) {
+  const std::string csv = ::testing::TempDir() + "/tension_length_" + name + "_" + std::to_string(::getpid()) + ".csv";
+  const auto r = run_myofem("experiment tension-length '" + scene + "' --csv '" + csv + "'", ::testing::TempDir());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::string header;
   const auto rows = myofem::testing::read_numeric_csv(csv, header);
@@ -55,4 +53,25 @@ TEST(TensionLength, FrogFollowsTheLumpedZajacModel) {
     }
   }
   EXPECT_NEAR(peak_length, 1.0, 0.051);
+}
+
+}  // namespace
+
+TEST(TensionLength, FrogFollowsTheLumpedZajacModel) {
+  expect_follows_the_lumped_model(std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_tension_length.toml", "frog");
+}
+
+// Eight bricks, gravity on (the sag clip's scene): relaxed, the muscle falls
+// until its tendons catch it, where Newton cannot start from rest; the
+// experiment then reaches each equilibrium by pseudo-transient continuation.
+TEST(TensionLength, FinerFrogHangingUnderGravityFollowsItToo) {
+  std::string text = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_sag.toml");
+  const auto at = text.find("divisions = [1, 1, 4]");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 21, "divisions = [1, 1, 8]");
+  for (auto asset = text.find("\"../assets/"); asset != std::string::npos; asset = text.find("\"../assets/"))
+    text.replace(asset + 1, 2, MYOFEM_SOURCE_DIR);
+  const std::string scene = ::testing::TempDir() + "/tension_length_hanging_" + std::to_string(::getpid()) + ".toml";
+  std::ofstream(scene) << text;
+  expect_follows_the_lumped_model(scene, "hanging");
 }
