@@ -17,6 +17,8 @@ namespace {
 
 Eigen::Vector3f to_float(const Eigen::Vector3d& v) { return v.cast<float>(); }
 
+constexpr double mesh_surface_specular = 0.3;
+
 /// A rotation taking `up` to +z (the renderer's up; its ground is z = const).
 Eigen::Matrix3d rotation_to_z_up(const Eigen::Vector3d& up) {
   return Eigen::Quaterniond::FromTwoVectors(up.normalized(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -76,10 +78,10 @@ FrameAssembly::FrameAssembly(const scene::Scene& scene)
   m_view = frame_view(scene, points, static_cast<double>(scene.render.width) / scene.render.height);
 }
 
-render::SurfaceMesh FrameAssembly::draw_mesh_surface(const embed::SurfaceVertices& nodes) const {
-  embed::SurfaceVertices vertices(static_cast<Eigen::Index>(m_skin_nodes.size()), 3);
-  for (std::size_t i = 0; i < m_skin_nodes.size(); ++i) vertices.row(static_cast<Eigen::Index>(i)) = nodes.row(m_skin_nodes[i]);
-  const auto normals = embed::vertex_normals(vertices, m_skin_triangles);
+render::SurfaceMesh FrameAssembly::shaded(const embed::SurfaceVertices& vertices, const embed::SurfaceTriangles& triangles,
+                                          const std::vector<std::uint32_t>& indices, const Eigen::Vector3d& color,
+                                          double specular) const {
+  const auto normals = embed::vertex_normals(vertices, triangles);
   render::SurfaceMesh out;
   out.positions.resize(vertices.rows());
   out.normals.resize(vertices.rows());
@@ -87,26 +89,21 @@ render::SurfaceMesh FrameAssembly::draw_mesh_surface(const embed::SurfaceVertice
     out.positions[i] = to_float(m_to_render * vertices.row(i).transpose());
     out.normals[i] = to_float(m_to_render * normals.row(i).transpose());
   }
-  out.triangles = m_skin_indices;
-  out.color = m_scene.render.mesh_color.cast<float>();
-  out.specular = 0.3f;
+  out.triangles = indices;
+  out.color = color.cast<float>();
+  out.specular = static_cast<float>(specular);
   return out;
+}
+
+render::SurfaceMesh FrameAssembly::draw_mesh_surface(const embed::SurfaceVertices& nodes) const {
+  embed::SurfaceVertices vertices(static_cast<Eigen::Index>(m_skin_nodes.size()), 3);
+  for (std::size_t i = 0; i < m_skin_nodes.size(); ++i) vertices.row(static_cast<Eigen::Index>(i)) = nodes.row(m_skin_nodes[i]);
+  return shaded(vertices, m_skin_triangles, m_skin_indices, m_scene.render.mesh_color, mesh_surface_specular);
 }
 
 render::SurfaceMesh FrameAssembly::draw(const Surface& surface, const embed::SurfaceVertices& vertices) const {
   const auto& spec = m_scene.surfaces[surface.spec_index];
-  const auto normals = embed::vertex_normals(vertices, surface.mesh.triangles);
-  render::SurfaceMesh out;
-  out.positions.resize(vertices.rows());
-  out.normals.resize(vertices.rows());
-  for (Eigen::Index i = 0; i < vertices.rows(); ++i) {
-    out.positions[i] = to_float(m_to_render * vertices.row(i).transpose());
-    out.normals[i] = to_float(m_to_render * normals.row(i).transpose());
-  }
-  out.triangles = surface.triangles;
-  out.color = spec.color.cast<float>();
-  out.specular = static_cast<float>(spec.specular);
-  return out;
+  return shaded(vertices, surface.mesh.triangles, surface.triangles, spec.color, spec.specular);
 }
 
 embed::SurfaceVertices FrameAssembly::node_positions(const solve::TrajectorySample& sample) const {

@@ -67,6 +67,10 @@ class FrameAssembly {
   render::SurfaceMesh draw(const Surface& surface, const embed::SurfaceVertices& vertices) const;
 
   render::SurfaceMesh draw_mesh_surface(const embed::SurfaceVertices& nodes) const;
+  /// Vertices (scene coordinates) with their normals, in the renderer's frame.
+  render::SurfaceMesh shaded(const embed::SurfaceVertices& vertices, const embed::SurfaceTriangles& triangles,
+                             const std::vector<std::uint32_t>& indices, const Eigen::Vector3d& color,
+                             double specular) const;
 
   const scene::Scene& m_scene;
   Eigen::VectorXd m_reference;  // full 3n rest positions, cm
