@@ -64,6 +64,7 @@ View frame_view(const scene::Scene& scene, const embed::SurfaceVertices& points,
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   const double radius = std::max(0.5 * (hi - lo).norm(), 1e-3);
 
+  view.radius = radius;
   view.target = camera.target.value_or(centre);
   if (camera.eye) {
     view.eye = *camera.eye;

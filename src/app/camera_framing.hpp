@@ -19,6 +19,7 @@ struct View {
   Eigen::Vector3d up;  ///< unit
   double fov_deg = 35.0;
   double ground_height = 0.0;  ///< cm along up
+  double radius = 1.0;         ///< of the framed points' bounding sphere, cm (sizes default arrows)
 };
 
 /// The camera's up: as given, else against gravity, else +y. Unit.

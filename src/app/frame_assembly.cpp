@@ -18,6 +18,9 @@ namespace {
 Eigen::Vector3f to_float(const Eigen::Vector3d& v) { return v.cast<float>(); }
 
 constexpr double mesh_surface_specular = 0.3;
+// default arrows: the frog's 0.5 cm (by 0.03 cm) on its 3.1 cm bounding radius
+constexpr double arrow_length_per_radius = 0.15;
+constexpr double arrow_radius_per_length = 0.06;
 
 /// A rotation taking `up` to +z (the renderer's up; its ground is z = const).
 Eigen::Matrix3d rotation_to_z_up(const Eigen::Vector3d& up) {
@@ -162,17 +165,18 @@ render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const 
   // the paper's arrows: direction of the applied nodal force, fixed length or scaled
   if (r.arrows) {
     MYOFEM_PROFILE_SCOPE("render.arrows");
+    const double arrow_length = r.arrow_length.value_or(arrow_length_per_radius * m_view.radius);
     const Eigen::VectorXd& forces = sample.force;
     double largest = 0.0;
     for (int n = 0; n < num_nodes; ++n) largest = std::max(largest, forces.segment<3>(3 * n).norm());
     for (int n = 0; n < num_nodes; ++n) {
       const Eigen::Vector3d f = forces.segment<3>(3 * n);
       if (f.norm() <= 1e-9 * largest || f.norm() == 0.0) continue;
-      const Eigen::Vector3d arrow = r.arrow_scale > 0.0 ? Eigen::Vector3d(r.arrow_scale * f) : Eigen::Vector3d(r.arrow_length * f.normalized());
+      const Eigen::Vector3d arrow = r.arrow_scale > 0.0 ? Eigen::Vector3d(r.arrow_scale * f) : Eigen::Vector3d(arrow_length * f.normalized());
       frame.arrows.push_back({to_float(m_to_render * nodes.row(n).transpose()), to_float(m_to_render * arrow)});
     }
     frame.arrow_color = r.arrow_color.cast<float>();
-    frame.arrow_radius = static_cast<float>(r.arrow_radius);
+    frame.arrow_radius = static_cast<float>(r.arrow_radius.value_or(arrow_radius_per_length * arrow_length));
   }
 
   // FEM wireframe: every element edge as its two halves through the mid node

@@ -590,10 +590,10 @@ Scene load_scene(const std::string& path) {
     if (msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8) table.fail("msaa", "must be 1, 2, 4 or 8");
     r.msaa = static_cast<int>(msaa);
     r.arrows = table.boolean("arrows", r.arrows);
-    r.arrow_length = table.positive_number("arrow_length", r.arrow_length);
+    if (table.has("arrow_length")) r.arrow_length = table.positive_number("arrow_length");
     r.arrow_scale = table.number("arrow_scale", r.arrow_scale);
     if (r.arrow_scale < 0.0) table.fail("arrow_scale", "must be >= 0");
-    r.arrow_radius = table.positive_number("arrow_radius", r.arrow_radius);
+    if (table.has("arrow_radius")) r.arrow_radius = table.positive_number("arrow_radius");
     r.arrow_color = table.color("arrow_color", r.arrow_color);
     r.wireframe = table.boolean("wireframe", r.wireframe);
     r.wireframe_color = table.color("wireframe_color", r.wireframe_color);

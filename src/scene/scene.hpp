@@ -194,9 +194,10 @@ struct RenderSpec {
   int height = 720;
   int msaa = 4;
   bool arrows = true;
-  double arrow_length = 0.6;     ///< cm, when arrow_scale is 0
+  /// cm, when arrow_scale is 0; default: 0.15 of the rest geometry's bounding radius
+  std::optional<double> arrow_length;
   double arrow_scale = 0.0;      ///< cm per dyne; > 0 scales arrows by force
-  double arrow_radius = 0.03;    ///< cm
+  std::optional<double> arrow_radius;  ///< cm; default: 0.06 of the arrow length
   Eigen::Vector3d arrow_color{0.95, 0.85, 0.2};
   bool wireframe = false;
   Eigen::Vector3d wireframe_color{0.1, 0.1, 0.1};

@@ -99,6 +99,7 @@ TEST(CameraFraming, LeftOutTheMeshIsFramedFromTheSideOfItsLongAxis) {
       }
       expect_all_in_image(view, corners, width, height);
       EXPECT_LT(view.ground_height, (corners * view.up).minCoeff());
+      EXPECT_NEAR(view.radius, 0.5 * (c.hi - c.lo).norm(), 1e-12);  // the default arrows' scale
     }
   }
 }
