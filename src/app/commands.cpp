@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/cache_match.hpp"
@@ -190,7 +191,18 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   const fem::ElasticBody& body = *model.body;
   // muscle forces or large deformation: Newton, ramping the loads and the t = 0 activation
   const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
-  const Eigen::VectorXd u = body.dofs().expand(scene::static_equilibrium(model, activation));
+  // a dynamic [joint]'s body hangs on the muscle; a kinematic one follows its end
+  std::optional<double> joint_angle;
+  Eigen::VectorXd free_u;
+  if (model.joint && model.joint->dynamic) {
+    scene::JointedEquilibrium equilibrium = scene::jointed_static_equilibrium(model, activation);
+    free_u = std::move(equilibrium.displacement);
+    joint_angle = equilibrium.angle;
+  } else {
+    free_u = scene::static_equilibrium(model, activation);
+  }
+  const Eigen::VectorXd u = body.dofs().expand(free_u);
+  if (model.joint && !joint_angle) joint_angle = scene::follow_angle(*model.joint_spec, scene.mesh.nodes, u);
 
   const auto& mesh = scene.mesh;
   int largest = 0;
@@ -199,6 +211,9 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   log << "static: " << mesh.num_nodes() << " nodes, " << body.dofs().num_free()
       << " free dofs; largest displacement " << format_number(u.segment<3>(3 * largest).norm())
       << " cm at node " << mesh.node_ids[largest] << "\n";
+  if (joint_angle)
+    log << "static: [joint] '" << model.joint->name << "' at " << format_number(*joint_angle * 180.0 / M_PI)
+        << " deg (" << (model.joint->dynamic ? "held by the muscle" : "following the muscle's end") << ")\n";
   if (model.contact) {
     const auto& nodes = mesh.nodes;
     report_contact(*model.contact, Eigen::Map<const Eigen::VectorXd>(nodes.data(), nodes.size()) + u, log);
@@ -230,7 +245,9 @@ std::string linearisation_summary(const scene::Scene& scene, const scene::Model&
     if (model.tendons.num_tendons() > 0) what += ", " + std::to_string(model.tendons.num_tendons()) + " tendons";
     if (model.contact) what += ", contact";
     if (model.operators->nonlinear) what += ", " + scene.material_model + " elasticity";
-    if (model.joint) what += " (the [joint] is left out)";
+    if (model.joint)
+      what += model.joint->dynamic ? ", with the [joint]'s body on its hinge (its angle one more DOF)"
+                                   : " (the kinematic [joint] only follows the muscle: left out)";
   }
   return what;
 }
@@ -244,15 +261,16 @@ struct LinearisationPoint {
   std::string at_rest_because;  ///< why the rest state stands in for the equilibrium, if it does
 };
 
-/// The state `simulate` reaches at `time` (its dense output there).
-LinearisationPoint simulated_state(const scene::Scene& scene, const scene::Model& model, double time) {
+/// The state `simulate` reaches at `time` (its dense output there): the
+/// muscle's, or with `with_joint` the whole state, the joint's angle last.
+LinearisationPoint simulated_state(const scene::Scene& scene, const scene::Model& model, double time, bool with_joint) {
   const scene::Dynamics dynamics(model);
   LinearisationPoint point;
   dynamics.integrate(scene::integrator_options(scene.simulation), time, time,
                      [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) {
                        point.time = t;
-                       point.displacement = dynamics.muscle_part(state);
-                       point.velocity = dynamics.muscle_part(velocity);
+                       point.displacement = with_joint ? state : dynamics.muscle_part(state);
+                       point.velocity = with_joint ? velocity : dynamics.muscle_part(velocity);
                      });
   return point;
 }
@@ -265,7 +283,9 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
   const scene::Scene scene = scene::load_scene(scene_path);
   const scene::Model model = scene::build_model(scene, request.time.value_or(0.0));
   const fem::ElasticBody& body = *model.body;
-  const int n = body.dofs().num_free();
+  // a dynamic [joint]'s body is part of the motion: its angle is one more DOF
+  const bool with_joint = model.joint && model.joint->dynamic && !request.elastic_only;
+  const int n = body.dofs().num_free() + (with_joint ? 1 : 0);
   if (request.count >= n)
     throw InputError(scene_path, 0, "--count " + std::to_string(request.count) + ": the model has only " +
                                         std::to_string(n) + " free DOFs");
@@ -285,20 +305,31 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
                                                : 0.0;
 
   // the elastic body alone: its Rayleigh damping, no fibers, tendons, contact or loads
-  const solve::MuscleSystem system =
+  solve::MuscleSystem muscle_system =
       request.elastic_only ? solve::MuscleSystem(body, *model.operators, std::nullopt, {},
                                                  muscle::Activation(muscle::PiecewiseLinear::constant(0.0)))
       : request.time ? model.system()
                      : model.system_with_activation(activation);
+  std::optional<solve::JointedMuscleSystem> jointed;
+  if (with_joint)
+    jointed.emplace(std::move(muscle_system), model.joint->body, model.joint->tendons, model.joint->gravity,
+                    model.joint->initial_angle);
+  const solve::SecondOrderSystem& system =
+      jointed ? static_cast<const solve::SecondOrderSystem&>(*jointed) : muscle_system;
   LinearisationPoint point;
   if (request.time) {
-    point = simulated_state(scene, model, *request.time);
+    point = simulated_state(scene, model, *request.time, with_joint);
   } else {
     point.displacement = Eigen::VectorXd::Zero(n);
     point.velocity = Eigen::VectorXd::Zero(n);
     if (!request.elastic_only && !scene::is_linear_elastic(model)) {
       try {
-        point.displacement = scene::static_equilibrium(model, activation);
+        if (jointed) {
+          const scene::JointedEquilibrium equilibrium = scene::jointed_static_equilibrium(model, activation);
+          point.displacement << equilibrium.displacement, equilibrium.angle - model.joint->initial_angle;
+        } else {
+          point.displacement = scene::static_equilibrium(model, activation);
+        }
       } catch (const SolverError& e) {
         // a body nothing holds against its loads (free, under gravity) has no
         // equilibrium: its modes about the rest state are still meaningful

@@ -57,4 +57,29 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
   return free;
 }
 
+JointedEquilibrium jointed_static_equilibrium(const Model& model, double activation) {
+  const JointModel& joint = *model.joint;
+  const solve::JointedMuscleSystem system(model.system_with_activation(activation), joint.body, joint.tendons,
+                                          joint.gravity, joint.initial_angle);
+  solve::NewtonOptions newton;
+  newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
+  Eigen::VectorXd guess = Eigen::VectorXd::Zero(system.size());
+  try {
+    guess.head(system.num_muscle_dofs()) = static_equilibrium(model, activation);
+  } catch (const SolverError&) {
+    // the muscle alone may have no equilibrium (its end hangs free): start at rest
+  }
+  Eigen::VectorXd state;
+  try {
+    state = solve::solve_equilibrium(system, 0.0, guess, newton).displacement;
+  } catch (const SolverError&) {
+    try {
+      state = solve::solve_equilibrium_by_continuation(system, 0.0, guess, newton).displacement;
+    } catch (const SolverError& e) {
+      throw SolverError(std::string("static: no equilibrium of the muscle and the [joint]: ") + e.what());
+    }
+  }
+  return {state.head(system.num_muscle_dofs()), system.angle(state)};
+}
+
 }  // namespace myofem::scene

@@ -21,4 +21,17 @@ bool is_linear_elastic(const Model& model);
 /// SolverError when no equilibrium is found.
 Eigen::VectorXd static_equilibrium(const Model& model, double activation);
 
+/// The equilibrium of the muscle and a dynamic [joint]'s body together.
+struct JointedEquilibrium {
+  Eigen::VectorXd displacement;  ///< the muscle's free DOFs, cm
+  double angle = 0.0;            ///< the joint's, rad
+};
+
+/// The muscle and the hinged body it holds (coupling = "dynamic"), with the
+/// body's gravity and hand load and the joint's limits: Newton from the
+/// muscle's own equilibrium at the initial angle, else pseudo-transient
+/// continuation (the body swings until the muscle or a limit holds it).
+/// Throws SolverError when no equilibrium is found.
+JointedEquilibrium jointed_static_equilibrium(const Model& model, double activation);
+
 }  // namespace myofem::scene

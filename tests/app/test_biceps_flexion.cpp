@@ -170,6 +170,43 @@ TEST(BicepsFlexion, DynamicFlexesAgainstTheHandLoadAndAHeavierLoadFlexesLess) {
   EXPECT_LT(light.convergence_failures, light.steps / 20);
 }
 
+/// The angle `static` reports for the [joint], degrees (NaN when it says none).
+double static_joint_angle(const std::string& scene, const std::string& name) {
+  const auto r = run_myofem("static '" + scene + "' --csv '" + temp(name + ".csv") + "'", ::testing::TempDir());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::smatch m;
+  if (!std::regex_search(r.err, m, std::regex("\\[joint\\] 'forearm' at (\\S+) deg"))) {
+    ADD_FAILURE() << "no joint angle in: " << r.err;
+    return std::nan("");
+  }
+  return std::stod(m[1]);
+}
+
+// Statics of the muscle and the forearm together, against the dynamics run
+// to rest (CVODE's integration and the static Newton/continuation solve
+// share only the force model): held at activation 0.3 the forearm settles
+// where `static` puts it; relaxed it hangs straight down on its limit (0 deg).
+TEST(BicepsFlexion, DynamicJointStaticsMatchTheDynamicsAtRest) {
+  const double held = static_joint_angle(
+      scene_copy("biceps_flexion_dynamic.toml",
+                 "activation = [[0.0, 0.0], [0.3, 0.0], [1.3, 0.3], [2.0, 0.3]]", "activation = [[0.0, 0.3]]", "held"),
+      "held");
+  const std::string settling = scene_copy(
+      "biceps_flexion_dynamic.toml",
+      {{"activation = [[0.0, 0.0], [0.3, 0.0], [1.3, 0.3], [2.0, 0.3]]", "activation = [[0.0, 0.0], [0.3, 0.0], [0.6, 0.3]]"},
+       {"duration = 2.0", "duration = 4.0"}},
+      "settling");
+  const DynamicRun rest = run_dynamic(settling, "settling");
+  std::printf("activation 0.3: static %.4f deg, dynamics at 4 s %.4f deg\n", held, rest.final_angle);
+  EXPECT_GT(held, 45.0);
+  EXPECT_NEAR(held, rest.final_angle, 0.02);
+
+  const double relaxed = static_joint_angle(scenes + "biceps_flexion_dynamic.toml", "relaxed");
+  EXPECT_NEAR(relaxed, 0.0, 0.5);
+  // the kinematic joint follows the muscle's end: at rest, the rest angle
+  EXPECT_NEAR(static_joint_angle(scenes + "biceps_flexion.toml", "kinematic"), 0.0, 1e-6);
+}
+
 TEST(BicepsFlexion, BadJointInputIsReportedWithItsLine) {
   struct Case {
     std::string from, to, message;
