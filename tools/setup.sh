@@ -14,6 +14,7 @@ packages=(
   calculix-ccx python3 python3-numpy python3-matplotlib
   python3-vtk9 blender   # the export tests read our .vtu with VTK and play our PC2/MDD in Blender
   slurm-wlm munge        # the farm test starts a throwaway one-node Slurm (tests/farm)
+  ffmpeg                 # render --movie (optional for users; the movie test encodes one)
 )
 
 missing=()

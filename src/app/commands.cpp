@@ -25,6 +25,7 @@
 #include "solve/spectrum_summary.hpp"
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
+#include "util/shell_quote.hpp"
 
 namespace myofem::app {
 
@@ -51,12 +52,6 @@ std::string format_number(double value) {
 }
 
 /// Draws a plot with tools/plot_experiment.py (matplotlib); the CSV stays the source of truth.
-std::string shell_quote(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 void plot(const std::string& kind, const std::vector<std::string>& csv_paths, const std::string& plot_path,
           std::ostream& log) {
   if (plot_path.empty()) return;

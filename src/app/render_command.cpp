@@ -24,6 +24,7 @@
 #include "solve/trajectory_sample.hpp"
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
+#include "util/shell_quote.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::app {
@@ -83,11 +84,16 @@ void encode_movie(const RenderRequest& request, const scene::RenderSpec& spec, c
   const fs::path temporary = movie.parent_path() / ("." + movie.filename().string() + ".tmp.mp4");
   char fps[32];
   std::snprintf(fps, sizeof fps, "%.9g", spec.fps);
+  // ffmpeg reads % in the input as its pattern: a literal one is %%
+  std::string frames_dir = request.output_dir;
+  for (std::size_t at = frames_dir.find('%'); at != std::string::npos; at = frames_dir.find('%', at + 2))
+    frames_dir.insert(at, 1, '%');
   const std::string command = "ffmpeg -y -loglevel error -framerate " + std::string(fps) + " -start_number " +
-                              std::to_string(range.first) + " -i '" + (fs::path(request.output_dir) / "frame_%04d.png").string() +
-                              "' -frames:v " + std::to_string(range.end - range.first) +
-                              " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt yuv420p '" +
-                              temporary.string() + "'";
+                              std::to_string(range.first) + " -i " +
+                              shell_quote((fs::path(frames_dir) / "frame_%04d.png").string()) + " -frames:v " +
+                              std::to_string(range.end - range.first) +
+                              " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt yuv420p " +
+                              shell_quote(temporary.string());
   if (std::system(command.c_str()) != 0) {
     std::error_code ignored;
     fs::remove(temporary, ignored);

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "run_command.hpp"
+#include "util/shell_quote.hpp"
 #include "short_clip.hpp"
 
 namespace fs = std::filesystem;
@@ -131,10 +132,13 @@ TEST(RenderCommand, BadArgumentsExitTwo) {
 }
 
 TEST(RenderCommand, MovieThroughFfmpegOrAClearMessage) {
-  const fs::path dir = fresh_dir("render_movie");
-  const std::string movie = (dir / "clip.mp4").string();
+  // a quote, a space and ffmpeg's pattern character in the paths
+  const fs::path dir = fresh_dir("render_movie") / "it's 100%";
+  fs::create_directories(dir);
+  const std::string movie = (dir / "clip 1.mp4").string();
   // an odd size: H.264 needs even ones, so the movie is padded
-  const auto r = run_myofem("render '" + scene + "' --frames 0:4 --size 161x91 -o '" + dir.string() + "' --movie '" + movie + "'",
+  const auto r = run_myofem("render '" + scene + "' --frames 0:4 --size 161x91 -o " + myofem::shell_quote(dir.string()) +
+                                " --movie " + myofem::shell_quote(movie),
                             ::testing::TempDir());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
@@ -147,7 +151,7 @@ TEST(RenderCommand, MovieThroughFfmpegOrAClearMessage) {
   if (std::system("command -v ffprobe >/dev/null 2>&1") == 0) {
     const std::string probe = (dir / "probe.txt").string();
     std::system(("ffprobe -v error -select_streams v:0 -show_entries stream=codec_name,pix_fmt,width,height,nb_frames "
-                 "-of default=nw=1 '" + movie + "' > '" + probe + "'").c_str());
+                 "-of default=nw=1 " + myofem::shell_quote(movie) + " > " + myofem::shell_quote(probe)).c_str());
     const std::string info = read_text(probe);
     EXPECT_NE(info.find("codec_name=h264"), std::string::npos) << info;
     EXPECT_NE(info.find("pix_fmt=yuv420p"), std::string::npos) << info;
