@@ -30,15 +30,21 @@ std::string safe_stem(const std::string& path) {
 
 void export_surfaces(const ExportRequest& request, const scene::Scene& scene, const io::TrajectoryCache& cache,
                      std::ostream& log) {
-  if (scene.surfaces.empty())
-    throw InputError(request.scene_path, 0, "export --obj/--pc2/--mdd: the scene has no [[surface]]");
   const FrameAssembly assembly(scene);
+  // what render draws: the surfaces, then the mesh's outer faces where they are drawn
+  if (assembly.num_surfaces() == 0 && !assembly.draws_mesh_surface())
+    throw InputError(request.scene_path, 0,
+                     "export --obj/--pc2/--mdd: the scene has no [[surface]] and [render] mesh_surface is off");
+  const embed::SurfaceVertices rest_nodes = scene.mesh.nodes;
   if (!request.obj.empty()) {
     std::vector<io::ObjPart> parts;
     for (std::size_t i = 0; i < assembly.num_surfaces(); ++i) {
       const auto& mesh = assembly.surface_mesh(i);
       parts.push_back({fs::path(scene.surfaces[i].file).stem().string(), mesh.vertices.cast<float>(), mesh.triangles});
     }
+    if (assembly.draws_mesh_surface())
+      parts.push_back({"mesh_surface", assembly.mesh_surface_vertices(rest_nodes).cast<float>(),
+                       assembly.mesh_surface_triangles()});
     io::write_obj(request.obj, safe_stem(request.scene_path), parts);
     log << "wrote " << request.obj << "\n";
   }
@@ -50,6 +56,10 @@ void export_surfaces(const ExportRequest& request, const scene::Scene& scene, co
     Eigen::Index total = 0;
     for (std::size_t i = 0; i < assembly.num_surfaces(); ++i) {
       surfaces.push_back(assembly.surface_vertices(i, nodes, assembly.joint_transform(sample)));
+      total += surfaces.back().rows();
+    }
+    if (assembly.draws_mesh_surface()) {
+      surfaces.push_back(assembly.mesh_surface_vertices(nodes));
       total += surfaces.back().rows();
     }
     io::FloatVertices all(total, 3);

@@ -98,10 +98,15 @@ render::SurfaceMesh FrameAssembly::shaded(const embed::SurfaceVertices& vertices
   return out;
 }
 
-render::SurfaceMesh FrameAssembly::draw_mesh_surface(const embed::SurfaceVertices& nodes) const {
+embed::SurfaceVertices FrameAssembly::mesh_surface_vertices(const embed::SurfaceVertices& nodes) const {
   embed::SurfaceVertices vertices(static_cast<Eigen::Index>(m_skin_nodes.size()), 3);
   for (std::size_t i = 0; i < m_skin_nodes.size(); ++i) vertices.row(static_cast<Eigen::Index>(i)) = nodes.row(m_skin_nodes[i]);
-  return shaded(vertices, m_skin_triangles, m_skin_indices, m_scene.render.mesh_color, mesh_surface_specular);
+  return vertices;
+}
+
+render::SurfaceMesh FrameAssembly::draw_mesh_surface(const embed::SurfaceVertices& nodes) const {
+  return shaded(mesh_surface_vertices(nodes), m_skin_triangles, m_skin_indices, m_scene.render.mesh_color,
+                mesh_surface_specular);
 }
 
 render::SurfaceMesh FrameAssembly::draw(const Surface& surface, const embed::SurfaceVertices& vertices) const {

@@ -53,6 +53,10 @@ class FrameAssembly {
   const View& view() const { return m_view; }
   /// Whether the mesh's outer faces are drawn (the last of the frame's meshes).
   bool draws_mesh_surface() const { return !m_skin_nodes.empty(); }
+  /// The outer faces' vertices (the nodes on them) with the mesh's nodes at
+  /// `nodes`, and their triangles: what is drawn, for export.
+  embed::SurfaceVertices mesh_surface_vertices(const embed::SurfaceVertices& nodes) const;
+  const embed::SurfaceTriangles& mesh_surface_triangles() const { return m_skin_triangles; }
 
  private:
   struct Surface {

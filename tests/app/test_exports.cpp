@@ -9,6 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -275,4 +278,79 @@ TEST(Exports, NeedsAnOutputAndAMatchingCache) {
   EXPECT_EQ(mismatch.exit_code, 2) << mismatch.err;
   EXPECT_EQ(mismatch.err.rfind("error: " + x.cache.string() + ": ", 0), 0u) << mismatch.err;
   EXPECT_FALSE(fs::exists(x.dir / "other.obj"));
+}
+
+// Without a [[surface]], what render draws is exported: the mesh's outer
+// faces, whose vertices in every frame are the nodes on them, where
+// `simulate --displacements` (a separate run) puts them.
+TEST(Exports, ASceneWithoutSurfacesExportsTheMeshsOuterFaces) {
+  const myofem::testing::ScratchDir dir("exports_mesh_surface");
+  // 2 x 2 x 2 bricks: 81 nodes, 7 inside (the centre and the 6 mid-edge
+  // nodes around it), 24 outer faces of 6 triangles
+  const std::string text =
+      "[mesh]\ngenerator = \"box\"\nsize = [2.0, 2.0, 2.0]\ndivisions = [2, 2, 2]\n"
+      "[material]\nyoungs_modulus = 1e5\npoisson_ratio = 0.3\ndensity = 1.0\n"
+      "[gravity]\nacceleration = [0.0, -980.0, 0.0]\n[[fixed]]\nnset = \"ZMIN\"\n[damping]\nmass = 5.0\n"
+      "[simulation]\nduration = 0.1\noutput_interval = 0.05\n[render]\nfps = 20.0\n";
+  const fs::path scene = dir.path() / "box.toml", bare = dir.path() / "bare.toml";
+  std::ofstream(scene) << text;
+  std::ofstream(bare) << text << "mesh_surface = false\n";
+  const fs::path cache = dir.path() / "box.cache", obj = dir.path() / "box.obj", pc2 = dir.path() / "box.pc2",
+                 csv = dir.path() / "box.csv", nodal = dir.path() / "nodal.csv";
+  ASSERT_EQ(run_myofem("simulate " + quoted(scene) + " --cache " + quoted(cache), dir.path().string()).exit_code, 0);
+  const auto r = run_myofem("export " + quoted(scene) + " --from-cache " + quoted(cache) + " --obj " + quoted(obj) +
+                                " --pc2 " + quoted(pc2),
+                            dir.path().string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string obj_text = read_text(obj.string());
+  long vertices = 0, faces = 0;
+  std::istringstream lines(obj_text);
+  for (std::string line; std::getline(lines, line);) {
+    vertices += line.rfind("v ", 0) == 0;
+    faces += line.rfind("f ", 0) == 0;
+  }
+  EXPECT_EQ(vertices, 74);
+  EXPECT_EQ(faces, 144);
+  EXPECT_NE(obj_text.find("mesh_surface"), std::string::npos);
+
+  // the PC2's last frame against the nodes' positions at t = 0.1 s
+  ASSERT_EQ(run_myofem("simulate " + quoted(scene) + " --csv " + quoted(csv) + " --displacements " + quoted(nodal),
+                       dir.path().string())
+                .exit_code,
+            0);
+  std::string header;
+  const auto rows = myofem::testing::read_numeric_csv(nodal.string(), header);
+  ASSERT_FALSE(rows.empty());
+  ASSERT_NEAR(rows.back()[0], 0.1, 1e-12);
+  const fs::path statics = dir.path() / "rest.csv";  // node,x,y,z: the rest positions by node
+  ASSERT_EQ(run_myofem("static " + quoted(scene) + " --csv " + quoted(statics), dir.path().string()).exit_code, 0);
+  std::string rest_header;
+  const auto rest = myofem::testing::read_numeric_csv(statics.string(), rest_header);
+  ASSERT_EQ(rest.size(), 81u);
+  std::vector<Eigen::Vector3d> deformed;
+  for (std::size_t n = 0; n < rest.size(); ++n)  // displacement columns in node order, 3 per node after time_s
+    deformed.emplace_back(Eigen::Vector3d(rest[n][1], rest[n][2], rest[n][3]) +
+                          Eigen::Vector3d(rows.back()[1 + 3 * n], rows.back()[2 + 3 * n], rows.back()[3 + 3 * n]));
+  const std::string pc2_bytes = read_text(pc2.string());
+  ASSERT_GE(pc2_bytes.size(), 32u);
+  std::int32_t points = 0, samples = 0;
+  std::memcpy(&points, pc2_bytes.data() + 16, 4);
+  std::memcpy(&samples, pc2_bytes.data() + 28, 4);
+  ASSERT_EQ(points, 74);
+  ASSERT_EQ(samples, 3);  // t = 0, 0.05, 0.1
+  ASSERT_EQ(pc2_bytes.size(), 32u + 12u * points * samples);
+  for (int i = 0; i < points; ++i) {
+    float p[3];
+    std::memcpy(p, pc2_bytes.data() + 32 + 12 * (2 * points + i), 12);
+    const Eigen::Vector3d vertex(p[0], p[1], p[2]);
+    double nearest = 1e300;
+    for (const auto& x : deformed) nearest = std::min(nearest, (x - vertex).norm());
+    EXPECT_LT(nearest, 1e-5) << "vertex " << i << " is at no node";
+  }
+
+  const auto off = run_myofem("export " + quoted(bare) + " --from-cache " + quoted(cache) + " --obj " +
+                                  quoted(dir.path() / "bare.obj"),
+                              dir.path().string());
+  EXPECT_EQ(off.exit_code, 2);
+  EXPECT_NE(off.err.find("no [[surface]] and [render] mesh_surface is off"), std::string::npos) << off.err;
 }
