@@ -56,13 +56,14 @@ struct Segment {
 
 /// The segments along natural direction `direction` of the elements, in
 /// order of first appearance, and the elements' total volume.
-std::vector<Segment> collect_segments(const fem::Mesh& mesh, const std::vector<int>& elements, int direction,
-                                      double& total_volume) {
+std::vector<Segment> collect_segments(const fem::Mesh& mesh, const std::vector<int>& elements,
+                                      const std::vector<int>& directions, double& total_volume) {
   const auto rule = fem::gauss_hex(3);
   std::vector<Segment> segments;
   std::map<std::pair<int, int>, int> index;  // (lower node, higher node) -> segment: either orientation is one edge
   total_volume = 0.0;
-  for (int e : elements) {
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const int e = elements[i], direction = directions[i];
     const double volume = fem::element_volume(fem::reference_shapes(mesh.element_coords(e), rule));
     total_volume += volume;
     for (int edge_index : fem::hex20::edges_along[direction]) {
@@ -173,11 +174,45 @@ std::vector<double> series_split(const fem::Mesh& mesh, const std::vector<Segmen
 
 }  // namespace
 
+std::vector<int> natural_directions_along(const fem::Mesh& mesh, const std::vector<int>& elements,
+                                          const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d unit = axis.normalized();
+  std::vector<int> directions;
+  for (int e : elements) {
+    int best = 0;
+    double best_alignment = -1.0;
+    for (int d = 0; d < 3; ++d) {
+      double alignment = 0.0;
+      for (int edge_index : fem::hex20::edges_along[d]) {
+        const auto& edge = fem::hex20::edges[edge_index];
+        const Eigen::Vector3d along = mesh.nodes.row(mesh.elements(e, edge.second)) - mesh.nodes.row(mesh.elements(e, edge.first));
+        if (along.norm() > 0.0) alignment += std::abs(along.normalized().dot(unit));
+      }
+      if (alignment > best_alignment + 1e-12) {
+        best = d;
+        best_alignment = alignment;
+      }
+    }
+    directions.push_back(best);
+  }
+  return directions;
+}
+
 std::vector<Fiber> make_edge_fibers(const fem::Mesh& mesh, const std::vector<int>& elements, int direction,
                                     double max_isometric_force, ForceSplit split, double fiber_length) {
   if (direction < 0 || direction > 2) throw std::invalid_argument("fiber direction must be 0, 1 or 2");
+  return make_edge_fibers(mesh, elements, std::vector<int>(elements.size(), direction), max_isometric_force, split,
+                          fiber_length);
+}
+
+std::vector<Fiber> make_edge_fibers(const fem::Mesh& mesh, const std::vector<int>& elements,
+                                    const std::vector<int>& directions, double max_isometric_force, ForceSplit split,
+                                    double fiber_length) {
+  if (directions.size() != elements.size()) throw std::invalid_argument("one fiber direction per element is needed");
+  for (int d : directions)
+    if (d < 0 || d > 2) throw std::invalid_argument("fiber direction must be 0, 1 or 2");
   double total_volume = 0.0;
-  const std::vector<Segment> segments = collect_segments(mesh, elements, direction, total_volume);
+  const std::vector<Segment> segments = collect_segments(mesh, elements, directions, total_volume);
   if (segments.empty()) return {};
 
   const Eigen::Vector3d axis = line_of_action(mesh, segments);

@@ -72,6 +72,18 @@ struct FiberProperties {
 /// @throws std::invalid_argument for a segment of no length or no volume
 std::vector<Fiber> make_edge_fibers(const fem::Mesh& mesh, const std::vector<int>& elements, int direction,
                                     double max_isometric_force, ForceSplit split, double fiber_length);
+/// The same with each element's own natural direction (`directions[i]` for
+/// `elements[i]`), as natural_directions_along chooses them.
+std::vector<Fiber> make_edge_fibers(const fem::Mesh& mesh, const std::vector<int>& elements,
+                                    const std::vector<int>& directions, double max_isometric_force, ForceSplit split,
+                                    double fiber_length);
+
+/// For each element, the natural direction (0 xi, 1 eta, 2 zeta) whose four
+/// edges run closest to the world direction `axis` (the largest mean
+/// |cos|; ties to the lower index): fibers along one line of action on a
+/// mesh whose elements are numbered in any orientation.
+std::vector<int> natural_directions_along(const fem::Mesh& mesh, const std::vector<int>& elements,
+                                          const Eigen::Vector3d& axis);
 
 /// The state of one fiber.
 struct FiberState {

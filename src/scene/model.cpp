@@ -120,8 +120,11 @@ Model build_model(const Scene& scene, double end_time, ModelParts parts) {
   if (scene.muscle) {
     const MuscleSpec& m = *scene.muscle;
     model.max_isometric_force = m.max_isometric_force;
-    auto fibers = muscle::make_edge_fibers(scene.mesh, m.elements, m.fiber_direction, m.max_isometric_force,
-                                           m.force_split, m.fiber_length);
+    const std::vector<int> directions = m.fiber_axis
+                                            ? muscle::natural_directions_along(scene.mesh, m.elements, *m.fiber_axis)
+                                            : std::vector<int>(m.elements.size(), m.fiber_direction);
+    auto fibers = muscle::make_edge_fibers(scene.mesh, m.elements, directions, m.max_isometric_force, m.force_split,
+                                           m.fiber_length);
     muscle::FiberProperties properties;
     properties.max_shortening_velocity = m.max_shortening_velocity;
     properties.pennation = m.pennation;

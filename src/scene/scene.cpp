@@ -114,11 +114,18 @@ MuscleSpec read_muscle(TableReader& table, const toml::table& raw, const fem::Me
   MuscleSpec m;
   m.max_isometric_force = table.positive_number("max_isometric_force");
   m.elements = element_set(mesh, table, "elements");
-  const std::string direction = table.string("fiber_direction", "zeta");
-  if (direction == "xi") m.fiber_direction = 0;
-  else if (direction == "eta") m.fiber_direction = 1;
-  else if (direction == "zeta") m.fiber_direction = 2;
-  else table.fail("fiber_direction", "must be \"xi\", \"eta\" or \"zeta\" (the elements' natural direction)");
+  if (table.is_array("fiber_direction")) {
+    m.fiber_axis = table.required_vector3("fiber_direction");
+    if (m.fiber_axis->norm() < 1e-12) table.fail("fiber_direction", "must not be zero");
+  } else {
+    const std::string direction = table.string("fiber_direction", "zeta");
+    if (direction == "xi") m.fiber_direction = 0;
+    else if (direction == "eta") m.fiber_direction = 1;
+    else if (direction == "zeta") m.fiber_direction = 2;
+    else
+      table.fail("fiber_direction", "must be \"xi\", \"eta\" or \"zeta\" (the elements' natural direction) or a "
+                                    "world direction [x, y, z]");
+  }
   if (table.has("fiber_length")) m.fiber_length = table.positive_number("fiber_length");
   const std::string split = table.string("fiber_force_split", "series");
   if (split == "series") m.force_split = muscle::ForceSplit::series;

@@ -70,6 +70,9 @@ struct MuscleSpec {
   double max_isometric_force = 0.0;     ///< F0, dyne
   std::vector<int> elements;            ///< element indices carrying fibers
   int fiber_direction = 2;              ///< natural direction: 0 xi, 1 eta, 2 zeta
+  /// fiber_direction as a world vector: each element's natural direction
+  /// closest to it (muscle::natural_directions_along) instead
+  std::optional<Eigen::Vector3d> fiber_axis;
   double fiber_length = 0.0;            ///< cm; 0 = the mesh's extent along the fibers
   /// fiber_force_split: "series" (default), "cross_section" or "paper"
   muscle::ForceSplit force_split = muscle::ForceSplit::series;

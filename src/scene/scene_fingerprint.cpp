@@ -32,6 +32,7 @@ void add_muscle(Fnv1a64& hash, const MuscleSpec& m) {
   hash.add(m.max_isometric_force);
   add_all(hash, m.elements);
   hash.add(m.fiber_direction);
+  if (m.fiber_axis) add_vector(hash, *m.fiber_axis);  // (nothing without: older caches still match)
   hash.add(m.fiber_length);
   hash.add(static_cast<int>(m.force_split));
   hash.add(m.max_shortening_velocity);

@@ -22,6 +22,11 @@ TableReader::TableReader(const toml::table& table, std::string file, std::string
 
 bool TableReader::has(const std::string& key) const { return m_table.contains(key); }
 
+bool TableReader::is_array(const std::string& key) const {
+  const toml::node* node = m_table.get(key);
+  return node && node->is_array();
+}
+
 const toml::node* TableReader::get(const std::string& key) {
   m_used.insert(key);
   return m_table.get(key);

@@ -24,6 +24,8 @@ class TableReader {
   TableReader(const toml::table& table, std::string file, std::string name);
 
   bool has(const std::string& key) const;
+  /// Whether `key` is present and an array (not marked used).
+  bool is_array(const std::string& key) const;
 
   double required_number(const std::string& key);
   double number(const std::string& key, double fallback);
