@@ -62,7 +62,7 @@ void solve_once(benchmark::State& state) {
   }
 }
 
-// the first factorisation of a new solver: with its own analysis (all
+// the first factorisation of a new solver: with its own analysis (two
 // orderings tried from 2000 rows), or with the mass solver's taken
 void first_factorization(benchmark::State& state) {
   auto& f = fixture();

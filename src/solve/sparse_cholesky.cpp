@@ -9,6 +9,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "util/errors.hpp"
@@ -19,14 +20,22 @@ namespace {
 
 constexpr double simplicial_below_flops_per_entry = 100.0;
 
-// From this size on the analysis tries all of CHOLMOD's orderings (AMD,
-// METIS, its nested dissection...) and keeps the least fill; below it, its
-// default (AMD, METIS only when AMD fills badly), whose analysis is cheaper.
-// The reduced Newton matrix of the 4515-DOF frog: AMD 5.8e8 flops, 32 ms a
-// factorisation; the nested dissection picked from all 2.8e8 flops, 19 ms
-// (the first 0.05 s of the refined frog: 6.8-7.8 s wall against 5.5-5.8 s).
-// At 168-783 DOF the choice made no measurable difference.
-constexpr Eigen::Index all_orderings_from_rows = 2000;
+// From this size on the analysis tries AMD and CHOLMOD's nested dissection
+// cut down to leaves of 4 nodes with no constrained minimum degree after it
+// (methods 1 and 6 of the nine it can try) and keeps the one with the smaller
+// nnz(L); below it, its default (AMD, METIS only when AMD fills badly), whose
+// analysis is cheaper. The reduced Newton matrix of the 4515-DOF frog: AMD
+// 5.8e8 flops, 32 ms a factorisation; the nested dissection 2.8e8 flops,
+// 19 ms (the first 0.05 s of the refined frog: 6.8-7.8 s wall against
+// 5.5-5.8 s). Of all nine, that nested dissection filled least on every
+// matrix measured from 3870 to 30051 rows (bars, the refined frog, a tube
+// with holes and shuffled node numbers, a 30k-DOF box), so trying all nine
+// found the same permutation in 3.4-4.4x the time (the frog: 99 ms against
+// 29 ms). Orderings of the graph with each node's DOFs merged into one vertex
+// were cheaper but filled 3-10% more: that graph loses the vertex weights
+// CHOLMOD's nested dissection keeps when it merges them itself. At 168-783
+// DOF the choice made no measurable difference.
+constexpr Eigen::Index candidate_orderings_from_rows = 2000;
 
 // The supernodes of these meshes are small: OpenBLAS's threads cost more than
 // they give (4515 DOF on 2 busy cores: 2x the CPU time, 3.6x the wall time of
@@ -70,10 +79,13 @@ struct SparseCholesky::Impl {
   mutable cholmod_dense* workspace_e = nullptr;
   // the analysed pattern (empty until an analysis succeeded)
   std::vector<int> outer, inner;
+  // CHOLMOD's ordering methods as cholmod_start sets them
+  std::remove_reference_t<decltype(common.method[0])> default_methods[CHOLMOD_MAXMETHODS + 1];
 
   Impl() {
     limit_numeric_threads();
     cholmod_start(&common);
+    std::copy(std::begin(common.method), std::end(common.method), std::begin(default_methods));
     // CHOLMOD would print its warnings ("not positive definite") on stdout,
     // where `modes` and `static` write their results; its status codes come
     // back to factorize(), which reports them
@@ -153,7 +165,14 @@ void SparseCholesky::Impl::forget_analysis() {
 void SparseCholesky::Impl::analyse(const SparseMatrix& a) {
   forget_analysis();
   cholmod_sparse view = lower_view(a);
-  common.nmethods = a.rows() >= all_orderings_from_rows ? 9 : 0;
+  std::copy(std::begin(default_methods), std::end(default_methods), std::begin(common.method));
+  if (a.rows() >= candidate_orderings_from_rows) {
+    common.nmethods = 2;
+    common.method[0] = default_methods[1];  // AMD
+    common.method[1] = default_methods[6];  // nested dissection, leaves of 4, no CAMD
+  } else {
+    common.nmethods = 0;
+  }
   factor = cholmod_analyze(&view, &common);
   if (factor) symbolic = cholmod_copy_factor(factor, &common);
   if (!factor || !symbolic)

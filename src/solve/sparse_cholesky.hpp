@@ -31,7 +31,7 @@ class SparseCholesky {
   void factorize(const SparseMatrix& a);
   /// Takes the analysis of analysed (which has analysed a pattern)
   /// instead of computing the same one again: a matrix of its pattern is then
-  /// factorised without an analysis (from 2000 rows one tries all orderings).
+  /// factorised without an analysis (from 2000 rows one tries two orderings).
   void take_analysis(const SparseCholesky& analysed);
   /// x = a^-1 b for the last factorised a.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;

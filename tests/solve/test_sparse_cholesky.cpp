@@ -2,7 +2,8 @@
 // with new values in the analysed pattern, a new pattern of the same size and
 // nonzero count, and a matrix that is not positive definite, on both of
 // CHOLMOD's factorisations (simplicial for the small grid, supernodal for the
-// large one) where they differ.
+// large ones) where they differ, and on both of its analyses (its default
+// below 2000 rows, a choice of two orderings above).
 
 #include <gtest/gtest.h>
 
@@ -80,13 +81,14 @@ class SparseCholeskyTest : public ::testing::TestWithParam<int> {};
 
 }  // namespace
 
-// grid sides: 4 (64 rows, simplicial) and 12 (1728 rows, supernodal)
-INSTANTIATE_TEST_SUITE_P(Grids, SparseCholeskyTest, ::testing::Values(4, 12));
+// grid sides: 4 (64 rows, simplicial), 12 (1728 rows, supernodal) and 13
+// (2197 rows: supernodal, with the orderings tried from 2000 rows)
+INSTANTIATE_TEST_SUITE_P(Grids, SparseCholeskyTest, ::testing::Values(4, 12, 13));
 
 TEST_P(SparseCholeskyTest, TakesTheFactorisationItsSizeCalls) {
   solve::SparseCholesky cholesky;
   cholesky.factorize(grid_matrix(GetParam(), 0.3));
-  EXPECT_EQ(cholesky.supernodal(), GetParam() == 12);
+  EXPECT_EQ(cholesky.supernodal(), GetParam() >= 12);
 }
 
 TEST_P(SparseCholeskyTest, RefactorisesNewValuesInTheSamePattern) {
