@@ -74,7 +74,7 @@ class ReducedNewtonSolver {
   ReducedNewtonSolver(const SecondOrderSystem& system, const SparseMatrix& mass, const SparseCholesky& mass_cholesky,
                       const IntegratorOptions& options)
       : m_system(system), m_mass(mass), m_size(system.size()), m_stiffness(mass), m_damping(mass),
-        m_newton_matrix(mass), m_symmetrize(!system.symmetric_tangents() && options.symmetric_newton_matrix),
+        m_symmetrize(!system.symmetric_tangents() && options.symmetric_newton_matrix),
         m_use_lu(!system.symmetric_tangents() && !m_symmetrize), m_u(m_size), m_v(m_size),
         m_rhs(m_size), m_x_v(m_size) {
     if (!mass.isCompressed()) throw std::invalid_argument("CvodeIntegrator: the mass matrix must be compressed");
@@ -83,7 +83,7 @@ class ReducedNewtonSolver {
     m_steps_between_tangents = options.max_steps_between_jacobians > 0 ? options.max_steps_between_jacobians
                                                                        : default_steps_between_tangents;
     m_gamma_change = options.max_gamma_change > 0.0 ? options.max_gamma_change : default_gamma_change;
-    if (m_symmetrize) m_transposed = transpose_positions(mass);
+    if (m_symmetrize) check_symmetric_pattern(mass);
     if (!m_use_lu) m_cholesky.take_analysis(mass_cholesky);
   }
 
@@ -171,26 +171,19 @@ class ReducedNewtonSolver {
     m_have_tangents = true;
   }
 
-  /// Assembles and factorises M + gamma D + gamma^2 K with the last tangents.
+  /// Factorises M + gamma D + gamma^2 K with the last tangents: Cholesky
+  /// sums it where it gathers the entries it reads, LU assembles it.
   /// Throws SolverError when the matrix is singular.
   void factorize(double gamma) {
     MYOFEM_PROFILE_SCOPE("solve.factorization");
     m_have_factorization = false;
-    // A = M + g D + g^2 K, entry by entry in the shared pattern
-    const Eigen::Index num_values = m_mass.nonZeros();
-    const double* mass = m_mass.valuePtr();
-    const double* damping = m_damping.valuePtr();
-    const double* stiffness = m_stiffness.valuePtr();
-    double* newton = m_newton_matrix.valuePtr();
     const double gamma2 = gamma * gamma;
-    for (Eigen::Index i = 0; i < num_values; ++i) newton[i] = mass[i] + gamma * damping[i] + gamma2 * stiffness[i];
-    if (m_symmetrize && !m_use_lu) symmetrize_lower();
     ++m_num_setups;
 
     if (!m_use_lu) {
       try {
         ++m_num_factorizations;
-        m_cholesky.factorize(m_newton_matrix);
+        m_cholesky.factorize_sum({{1.0, m_mass}, {gamma, m_damping}, {gamma2, m_stiffness}}, m_symmetrize);
         m_gamma = gamma;
         m_have_factorization = true;
         return;
@@ -198,10 +191,16 @@ class ReducedNewtonSolver {
         // not positive definite (e.g. buckling, tangents flagged symmetric but
         // indefinite): sparse LU from now on, on the exact matrix
         m_use_lu = true;
-        for (Eigen::Index i = 0; i < num_values; ++i)
-          newton[i] = mass[i] + gamma * damping[i] + gamma2 * stiffness[i];
       }
     }
+    // A = M + g D + g^2 K, entry by entry in the shared pattern
+    if (m_newton_matrix.nonZeros() != m_mass.nonZeros()) m_newton_matrix = m_mass;
+    const Eigen::Index num_values = m_mass.nonZeros();
+    const double* mass = m_mass.valuePtr();
+    const double* damping = m_damping.valuePtr();
+    const double* stiffness = m_stiffness.valuePtr();
+    double* newton = m_newton_matrix.valuePtr();
+    for (Eigen::Index i = 0; i < num_values; ++i) newton[i] = mass[i] + gamma * damping[i] + gamma2 * stiffness[i];
     if (!m_lu_analysed) {
       m_lu.analyzePattern(m_newton_matrix);
       m_lu_analysed = true;
@@ -216,33 +215,16 @@ class ReducedNewtonSolver {
   }
 
  private:
-  // for each stored entry (i, j) of a structurally symmetric compressed
-  // matrix, the position of its (j, i)
-  static std::vector<Eigen::Index> transpose_positions(const SparseMatrix& a) {
-    std::vector<Eigen::Index> result(static_cast<std::size_t>(a.nonZeros()));
+  // the symmetric part is taken entry by entry with its transpose
+  static void check_symmetric_pattern(const SparseMatrix& a) {
     for (int col = 0; col < a.outerSize(); ++col)
       for (Eigen::Index k = a.outerIndexPtr()[col]; k < a.outerIndexPtr()[col + 1]; ++k) {
         const int row = a.innerIndexPtr()[k];
         const int* begin = a.innerIndexPtr() + a.outerIndexPtr()[row];
         const int* end = a.innerIndexPtr() + a.outerIndexPtr()[row + 1];
-        const int* found = std::lower_bound(begin, end, col);
-        if (found == end || *found != col)
+        if (!std::binary_search(begin, end, col))
           throw std::invalid_argument("CvodeIntegrator: the mass matrix pattern is not symmetric");
-        result[static_cast<std::size_t>(k)] = found - a.innerIndexPtr();
       }
-    return result;
-  }
-
-  // the lower triangle (all Cholesky reads) becomes (A + A^T) / 2
-  void symmetrize_lower() {
-    double* values = m_newton_matrix.valuePtr();
-    const int* rows = m_newton_matrix.innerIndexPtr();
-    for (int col = 0; col < m_newton_matrix.outerSize(); ++col)
-      for (Eigen::Index k = m_newton_matrix.outerIndexPtr()[col]; k < m_newton_matrix.outerIndexPtr()[col + 1]; ++k)
-        if (rows[k] > col) {
-          const Eigen::Index t = m_transposed[static_cast<std::size_t>(k)];
-          values[k] = values[t] = 0.5 * (values[k] + values[t]);
-        }
   }
 
   const SecondOrderSystem& m_system;
@@ -250,11 +232,10 @@ class ReducedNewtonSolver {
   int m_size;
   SparseMatrix m_stiffness;      // K = -df/du at the last tangent evaluation, mass()'s pattern
   SparseMatrix m_damping;        // D = -df/dv, likewise
-  SparseMatrix m_newton_matrix;  // M + gamma D + gamma^2 K, likewise
+  SparseMatrix m_newton_matrix;  // M + gamma D + gamma^2 K, likewise, for LU only (empty until then)
   SparseCholesky m_cholesky;
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> m_lu;
-  bool m_symmetrize;                       // Cholesky of the symmetric part of a non-symmetric matrix
-  std::vector<Eigen::Index> m_transposed;  // for m_symmetrize
+  bool m_symmetrize;  // Cholesky of the symmetric part of a non-symmetric matrix
   bool m_use_lu;
   long m_steps_between_setups;
   long m_steps_between_tangents;

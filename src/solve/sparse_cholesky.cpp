@@ -74,6 +74,9 @@ struct SparseCholesky::Impl {
   // transposes, supernodal) at every call
   cholmod_sparse* permuted = nullptr;
   std::vector<int> permuted_source;
+  // for factorize_sum's symmetric part: the position in a's values of the
+  // transpose of each permuted_source entry (empty until first needed)
+  std::vector<int> permuted_transpose;
   mutable cholmod_dense* solution = nullptr;
   mutable cholmod_dense* workspace_y = nullptr;
   mutable cholmod_dense* workspace_e = nullptr;
@@ -123,7 +126,11 @@ struct SparseCholesky::Impl {
   }
   void forget_analysis();
   void analyse(const SparseMatrix& a);
-  void factorize_numeric(const SparseMatrix& a);
+  void find_transposes();
+  void gather(const SparseMatrix& a);
+  void gather_sum(std::initializer_list<SparseCholesky::Term> terms, bool symmetric_part);
+  void factorize_numeric();
+  void check_factorization() const;
 };
 
 namespace {
@@ -158,6 +165,7 @@ void SparseCholesky::Impl::forget_analysis() {
   cholmod_free_sparse(&permuted, &common);
   cholmod_free_factor(&factor, &common);
   cholmod_free_factor(&symbolic, &common);
+  permuted_transpose.clear();
   outer.clear();
   inner.clear();
 }
@@ -197,14 +205,62 @@ void SparseCholesky::Impl::analyse(const SparseMatrix& a) {
   inner.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
 }
 
-// what cholmod_factorize_p does for a symmetric matrix with a permutation,
-// given the permuted matrix (the common's final_asis is left true: no
-// conversion afterwards)
-void SparseCholesky::Impl::factorize_numeric(const SparseMatrix& a) {
+void SparseCholesky::Impl::find_transposes() {
+  permuted_transpose.resize(permuted_source.size());
+  for (std::size_t k = 0; k < permuted_source.size(); ++k) {
+    const int position = permuted_source[k];
+    const int col = static_cast<int>(std::upper_bound(outer.begin(), outer.end(), position) - outer.begin()) - 1;
+    const int row = inner[static_cast<std::size_t>(position)];
+    const auto begin = inner.begin() + outer[static_cast<std::size_t>(row)];
+    const auto end = inner.begin() + outer[static_cast<std::size_t>(row) + 1];
+    const auto found = std::lower_bound(begin, end, col);
+    if (found == end || *found != col) {
+      permuted_transpose.clear();
+      throw std::invalid_argument("SparseCholesky: the symmetric part of a matrix whose pattern is not symmetric");
+    }
+    permuted_transpose[k] = static_cast<int>(found - inner.begin());
+  }
+}
+
+void SparseCholesky::Impl::gather(const SparseMatrix& a) {
   const double* values = a.valuePtr();
   auto* x = static_cast<double*>(permuted->x);
   const std::size_t size = permuted_source.size();
   for (std::size_t k = 0; k < size; ++k) x[k] = values[permuted_source[k]];
+}
+
+void SparseCholesky::Impl::gather_sum(std::initializer_list<SparseCholesky::Term> terms, bool symmetric_part) {
+  constexpr std::size_t max_terms = 4;
+  if (terms.size() > max_terms) throw std::invalid_argument("SparseCholesky: factorize_sum takes at most 4 terms");
+  double weights[max_terms];
+  const double* values[max_terms];
+  std::size_t num_terms = 0;
+  for (const auto& term : terms) {
+    weights[num_terms] = term.weight;
+    values[num_terms++] = term.matrix.valuePtr();
+  }
+  // the sum at one position as a caller summing the matrices would: w0 a0 + w1 a1 + ...
+  auto sum_at = [&](int position) {
+    double sum = weights[0] * values[0][position];
+    for (std::size_t j = 1; j < num_terms; ++j) sum += weights[j] * values[j][position];
+    return sum;
+  };
+  auto* x = static_cast<double*>(permuted->x);
+  const std::size_t size = permuted_source.size();
+  if (symmetric_part) {
+    for (std::size_t k = 0; k < size; ++k) {
+      const int position = permuted_source[k], transpose = permuted_transpose[k];
+      x[k] = position == transpose ? sum_at(position) : 0.5 * (sum_at(position) + sum_at(transpose));
+    }
+  } else {
+    for (std::size_t k = 0; k < size; ++k) x[k] = sum_at(permuted_source[k]);
+  }
+}
+
+// what cholmod_factorize_p does for a symmetric matrix with a permutation,
+// given the permuted matrix gathered (the common's final_asis is left true:
+// no conversion afterwards)
+void SparseCholesky::Impl::factorize_numeric() {
   double beta[2] = {0.0, 0.0};
   if (factor->is_super) {
     cholmod_super_numeric(permuted, nullptr, beta, factor, &common);
@@ -216,6 +272,14 @@ void SparseCholesky::Impl::factorize_numeric(const SparseMatrix& a) {
     cholmod_rowfac(permuted, nullptr, beta, 0, factor->n, factor, &common);
     common.grow2 = grow2;
   }
+}
+
+void SparseCholesky::Impl::check_factorization() const {
+  if (common.status < CHOLMOD_OK)
+    throw SolverError("sparse Cholesky factorisation failed (CHOLMOD status " + std::to_string(common.status) + ")");
+  if (common.status == CHOLMOD_NOT_POSDEF || factor->minor < factor->n)
+    throw SolverError("sparse Cholesky factorisation failed: the matrix is not positive definite"
+                      " (is the body held by a [[fixed]] node set?)");
 }
 
 void SparseCholesky::take_analysis(const SparseCholesky& analysed) {
@@ -232,6 +296,7 @@ void SparseCholesky::take_analysis(const SparseCholesky& analysed) {
                       std::to_string(impl.common.status) + ")");
   }
   impl.permuted_source = other.permuted_source;
+  impl.permuted_transpose = other.permuted_transpose;
   impl.outer = other.outer;
   impl.inner = other.inner;
 }
@@ -241,12 +306,26 @@ void SparseCholesky::factorize(const SparseMatrix& a) {
   Impl& impl = *m_impl;
   if (!impl.analysed(a)) impl.analyse(a);
   ++m_num_factorizations;
-  impl.factorize_numeric(a);
-  if (impl.common.status < CHOLMOD_OK)
-    throw SolverError("sparse Cholesky factorisation failed (CHOLMOD status " + std::to_string(impl.common.status) + ")");
-  if (impl.common.status == CHOLMOD_NOT_POSDEF || impl.factor->minor < impl.factor->n)
-    throw SolverError("sparse Cholesky factorisation failed: the matrix is not positive definite"
-                      " (is the body held by a [[fixed]] node set?)");
+  impl.gather(a);
+  impl.factorize_numeric();
+  impl.check_factorization();
+}
+
+void SparseCholesky::factorize_sum(std::initializer_list<Term> terms, bool symmetric_part) {
+  if (terms.size() == 0) throw std::invalid_argument("SparseCholesky: factorize_sum of no terms");
+  const SparseMatrix& a = terms.begin()->matrix;
+  if (!a.isCompressed() || a.rows() != a.cols()) throw std::invalid_argument("SparseCholesky: a square compressed matrix");
+  for (const auto& term : terms)
+    if (!term.matrix.isCompressed() || term.matrix.rows() != a.rows() || term.matrix.cols() != a.cols() ||
+        term.matrix.nonZeros() != a.nonZeros())
+      throw std::invalid_argument("SparseCholesky: factorize_sum of matrices of different patterns");
+  Impl& impl = *m_impl;
+  if (!impl.analysed(a)) impl.analyse(a);
+  if (symmetric_part && impl.permuted_transpose.empty()) impl.find_transposes();
+  ++m_num_factorizations;
+  impl.gather_sum(terms, symmetric_part);
+  impl.factorize_numeric();
+  impl.check_factorization();
 }
 
 void SparseCholesky::solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) const {

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <initializer_list>
 #include <memory>
 
 namespace myofem::solve {
@@ -29,6 +30,18 @@ class SparseCholesky {
   /// read); analyses the pattern on the first call and whenever it changes.
   /// Throws SolverError when a is not positive definite.
   void factorize(const SparseMatrix& a);
+  /// One term of factorize_sum: weight * matrix.
+  struct Term {
+    double weight;
+    const SparseMatrix& matrix;
+  };
+  /// Factorises the sum of the terms (compressed, all of one pattern, both
+  /// triangles stored), or with symmetric_part its symmetric part
+  /// (A + A^T) / 2 (the pattern must then be symmetric), without forming it:
+  /// each entry the factorisation reads is summed, in the terms' order, where
+  /// it is gathered. The same factor, bit for bit, as factorize of the sum.
+  /// Analyses like factorize; throws SolverError likewise.
+  void factorize_sum(std::initializer_list<Term> terms, bool symmetric_part = false);
   /// Takes the analysis of analysed (which has analysed a pattern)
   /// instead of computing the same one again: a matrix of its pattern is then
   /// factorised without an analysis (from 2000 rows one tries two orderings).

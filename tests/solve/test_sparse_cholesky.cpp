@@ -9,7 +9,9 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -154,4 +156,56 @@ TEST_P(SparseCholeskyTest, FactorisesWithATakenAnalysis) {
   EXPECT_LT(relative_error(a, b, analysed.solve(b)), 1e-12);
   analysed.factorize(grid_matrix(GetParam(), 2.9));
   EXPECT_LT(relative_error(b_matrix, b, taker.solve(b)), 1e-12);
+}
+
+TEST_P(SparseCholeskyTest, FactorisesASumAsTheSumItself) {
+  const SparseMatrix a = grid_matrix(GetParam(), 0.3), b = grid_matrix(GetParam(), 1.7), c = grid_matrix(GetParam(), 2.9);
+  const double gamma = 0.37;
+  SparseMatrix sum = a;
+  for (Eigen::Index k = 0; k < sum.nonZeros(); ++k)
+    sum.valuePtr()[k] = a.valuePtr()[k] + gamma * b.valuePtr()[k] + gamma * gamma * c.valuePtr()[k];
+  const Eigen::VectorXd rhs = right_hand_side(a.rows());
+  solve::SparseCholesky summed, assembled;
+  summed.factorize_sum({{1.0, a}, {gamma, b}, {gamma * gamma, c}});
+  assembled.factorize(sum);
+  const Eigen::VectorXd x = summed.solve(rhs), x_assembled = assembled.solve(rhs);
+  EXPECT_EQ(std::memcmp(x.data(), x_assembled.data(), sizeof(double) * static_cast<std::size_t>(x.size())), 0);
+  EXPECT_LT(relative_error(sum, rhs, x), 1e-12);
+  EXPECT_EQ(summed.num_factorizations(), 1);
+}
+
+TEST_P(SparseCholeskyTest, FactorisesTheSymmetricPartOfASum) {
+  // the triangles scaled apart, the symmetric part kept: a matrix whose lower
+  // triangle alone would give 3/4 of its off-diagonal entries
+  SparseMatrix a = grid_matrix(GetParam(), 0.3), b = grid_matrix(GetParam(), 1.7);
+  for (SparseMatrix* m : {&a, &b})
+    for (int col = 0; col < m->outerSize(); ++col)
+      for (SparseMatrix::InnerIterator it(*m, col); it; ++it)
+        if (it.row() != col) it.valueRef() *= it.row() < col ? 1.25 : 0.75;
+  const double gamma = 0.5;
+  const SparseMatrix sum = a + gamma * b;
+  const SparseMatrix symmetric_part = 0.5 * (sum + SparseMatrix(sum.transpose()));
+  const Eigen::VectorXd rhs = right_hand_side(a.rows());
+  solve::SparseCholesky cholesky;
+  cholesky.factorize_sum({{1.0, a}, {gamma, b}}, true);
+  EXPECT_LT(relative_error(symmetric_part, rhs, cholesky.solve(rhs)), 1e-12);
+  // and again in the same pattern, the symmetric part's positions kept
+  cholesky.factorize_sum({{gamma, a}, {1.0, b}}, true);
+  const SparseMatrix other = gamma * a + b;
+  EXPECT_LT(relative_error(0.5 * (other + SparseMatrix(other.transpose())), rhs, cholesky.solve(rhs)), 1e-12);
+}
+
+TEST(SparseCholesky, RefusesTheSymmetricPartOfAPatternThatIsNotSymmetric) {
+  // one entry below the diagonal without its transpose
+  const SparseMatrix grid = grid_matrix(4, 0.3);
+  std::vector<Eigen::Triplet<double, int>> entries;
+  for (int col = 0; col < grid.outerSize(); ++col)
+    for (SparseMatrix::InnerIterator it(grid, col); it; ++it) entries.emplace_back(it.row(), col, it.value());
+  entries.emplace_back(static_cast<int>(grid.rows()) - 1, 0, -0.01);
+  SparseMatrix a(grid.rows(), grid.cols());
+  a.setFromTriplets(entries.begin(), entries.end());
+  a.makeCompressed();
+  solve::SparseCholesky cholesky;
+  EXPECT_THROW(cholesky.factorize_sum({{1.0, a}}, true), std::invalid_argument);
+  EXPECT_THROW(cholesky.factorize_sum({{1.0, a}, {1.0, grid}}), std::invalid_argument);  // patterns differ
 }
