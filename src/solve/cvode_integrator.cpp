@@ -261,6 +261,7 @@ struct CvodeIntegrator::Impl {
   Impl(const SecondOrderSystem& system, const IntegratorOptions& options)
       : system(system), options(options), size(system.size()), force(size), displacement(size),
         velocity(size), acceleration(size) {
+    MYOFEM_PROFILE_SCOPE("solve.setup");
     if (system.mass().rows() != size || system.mass().cols() != size)
       throw std::invalid_argument("CvodeIntegrator: mass() is not size() x size()");
     mass_solver.factorize(system.mass());
