@@ -6,10 +6,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
-#include <numeric>
+#include <memory>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "util/errors.hpp"
@@ -62,78 +61,28 @@ void limit_numeric_threads() {
 
 }  // namespace
 
-// CHOLMOD's own objects; the workspace of cholmod_solve2 (solution, Y, E)
-// lives as long as the factor and is reused by every solve
-struct SparseCholesky::Impl {
-  cholmod_common common;
-  cholmod_factor* factor = nullptr;
-  cholmod_factor* symbolic = nullptr;  // factor as the analysis left it, for take_analysis
-  // the permuted matrix the numeric factorisation reads (supernodal:
-  // tril(PAP'), simplicial: triu(PAP')), with the position in a's values of
-  // each of its entries: cholmod_factorize would build it anew (two
-  // transposes, supernodal) at every call
-  cholmod_sparse* permuted = nullptr;
-  std::vector<int> permuted_source;
-  // for factorize_sum's symmetric part: the position in a's values of the
-  // transpose of each permuted_source entry (empty until first needed)
-  std::vector<int> permuted_transpose;
-  mutable cholmod_dense* solution = nullptr;
-  mutable cholmod_dense* workspace_y = nullptr;
-  mutable cholmod_dense* workspace_e = nullptr;
-  // the analysed pattern (empty until an analysis succeeded)
-  std::vector<int> outer, inner;
-  // CHOLMOD's ordering methods as cholmod_start sets them
-  std::remove_reference_t<decltype(common.method[0])> default_methods[CHOLMOD_MAXMETHODS + 1];
-
-  Impl() {
-    limit_numeric_threads();
-    cholmod_start(&common);
-    std::copy(std::begin(common.method), std::end(common.method), std::begin(default_methods));
-    // CHOLMOD would print its warnings ("not positive definite") on stdout,
-    // where `modes` and `static` write their results; its status codes come
-    // back to factorize(), which reports them
-    common.print = 0;
-    // Simplicial below 100 flops per factor entry, supernodal above (CHOLMOD
-    // picks at analysis, from the pattern only, so the choice is
-    // deterministic). Reduced Newton matrices measured on one core:
-    //   n     flops/entry  supernodal   simplicial  (factorisation; solve)
-    //   168        44        330 us       175 us    (7.0 us; 4.3 us)
-    //   240        44        690 us       410 us    (13 us; 9.8 us)
-    //   423        85       1750 us      1460 us    (27 us; 20 us)
-    //   4515      420         64 ms       390 ms    (0.85 ms; 2.7 ms)
-    // CHOLMOD's own switch (40) keeps the small ones supernodal, where BLAS
-    // calls on tiny supernodes cost more than they save.
-    common.supernodal = CHOLMOD_AUTO;
-    common.supernodal_switch = simplicial_below_flops_per_entry;
-  }
-  ~Impl() {
-    cholmod_free_dense(&solution, &common);
-    cholmod_free_dense(&workspace_y, &common);
-    cholmod_free_dense(&workspace_e, &common);
-    cholmod_free_sparse(&permuted, &common);
-    cholmod_free_factor(&factor, &common);
-    cholmod_free_factor(&symbolic, &common);
-    cholmod_finish(&common);
-  }
-  Impl(const Impl&) = delete;
-  Impl& operator=(const Impl&) = delete;
-
-  bool analysed(const SparseMatrix& a) const {
-    return factor && static_cast<Eigen::Index>(outer.size()) == a.outerSize() + 1 &&
-           static_cast<Eigen::Index>(inner.size()) == a.nonZeros() &&
-           std::equal(outer.begin(), outer.end(), a.outerIndexPtr()) &&
-           std::equal(inner.begin(), inner.end(), a.innerIndexPtr());
-  }
-  void forget_analysis();
-  void analyse(const SparseMatrix& a);
-  void find_transposes();
-  void gather(const SparseMatrix& a);
-  void gather_sum(std::initializer_list<SparseCholesky::Term> terms, bool symmetric_part);
-  void factorize_numeric();
-  void check_factorization() const;
-};
-
 namespace {
+
+// a common as every analysis and factorisation here wants it
+void start_common(cholmod_common& common) {
+  cholmod_start(&common);
+  // CHOLMOD would print its warnings ("not positive definite") on stdout,
+  // where `modes` and `static` write their results; its status codes come
+  // back to factorize(), which reports them
+  common.print = 0;
+  // Simplicial below 100 flops per factor entry, supernodal above (CHOLMOD
+  // picks at analysis, from the pattern only, so the choice is
+  // deterministic). Reduced Newton matrices measured on one core:
+  //   n     flops/entry  supernodal   simplicial  (factorisation; solve)
+  //   168        44        330 us       175 us    (7.0 us; 4.3 us)
+  //   240        44        690 us       410 us    (13 us; 9.8 us)
+  //   423        85       1750 us      1460 us    (27 us; 20 us)
+  //   4515      420         64 ms       390 ms    (0.85 ms; 2.7 ms)
+  // CHOLMOD's own switch (40) keeps the small ones supernodal, where BLAS
+  // calls on tiny supernodes cost more than they save.
+  common.supernodal = CHOLMOD_AUTO;
+  common.supernodal_switch = simplicial_below_flops_per_entry;
+}
 
 // a non-owning CHOLMOD view of the lower triangle of a compressed matrix
 cholmod_sparse lower_view(const SparseMatrix& a) {
@@ -154,7 +103,154 @@ cholmod_sparse lower_view(const SparseMatrix& a) {
   return view;
 }
 
+// The analysis of a pattern, never changed once made: shared by every
+// factorisation that takes it (the mass solver's and the Newton solver's),
+// which copy only the symbolic factor they fill.
+struct Analysis {
+  cholmod_common common;  // the one its factor was allocated with
+  cholmod_factor* symbolic = nullptr;
+  // the permuted matrix the numeric factorisation reads (supernodal:
+  // tril(PAP'), simplicial: triu(PAP')), columns with sorted rows as
+  // cholmod_factorize's transposes would build it anew at every call, and
+  // the position in a's values of each of its entries
+  std::vector<int> permuted_p, permuted_i, source;
+  // the analysed pattern
+  std::vector<int> outer, inner;
+
+  Analysis() { start_common(common); }
+  ~Analysis() {
+    cholmod_free_factor(&symbolic, &common);
+    cholmod_finish(&common);
+  }
+  Analysis(const Analysis&) = delete;
+  Analysis& operator=(const Analysis&) = delete;
+
+  void analyse(const SparseMatrix& a);
+  void permute(const SparseMatrix& a);
+};
+
+void Analysis::analyse(const SparseMatrix& a) {
+  cholmod_sparse view = lower_view(a);
+  if (a.rows() >= candidate_orderings_from_rows) {
+    const auto amd = common.method[1];
+    const auto nested_dissection = common.method[6];  // leaves of 4, no CAMD
+    common.nmethods = 2;
+    common.method[0] = amd;
+    common.method[1] = nested_dissection;
+  }
+  symbolic = cholmod_analyze(&view, &common);
+  if (!symbolic)
+    throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
+  permute(a);
+  cholmod_free_work(&common);  // the analysis is done: its common keeps only the factor
+  outer.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1);
+  inner.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
+}
+
+// The pattern of the permuted matrix in the order CHOLMOD's transposes leave
+// it, so that the factorisation adds up in the same order: triu(PAP') is one
+// transpose, each column in the order of a's entries; tril(PAP') transposes
+// that again, each column's rows sorted. Each entry keeps the position in a
+// it came from.
+void Analysis::permute(const SparseMatrix& a) {
+  const int n = static_cast<int>(a.rows());
+  const int* perm = static_cast<const int*>(symbolic->Perm);
+  std::vector<int> inverse(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) inverse[static_cast<std::size_t>(perm[k])] = k;
+  const int* a_outer = a.outerIndexPtr();
+  const int* a_inner = a.innerIndexPtr();
+  // visit(min, max, position) for each entry of a's lower triangle (all
+  // CHOLMOD reads), in a's order, with its permuted row and column
+  auto for_each_entry = [&](auto visit) {
+    for (int j = 0; j < n; ++j)
+      for (int s = a_outer[j]; s < a_outer[j + 1]; ++s) {
+        const int i = a_inner[s];
+        if (i < j) continue;
+        const int pi = inverse[static_cast<std::size_t>(i)], pj = inverse[static_cast<std::size_t>(j)];
+        visit(std::min(pi, pj), std::max(pi, pj), s);
+      }
+  };
+  // triu(PAP'): column max, row min
+  std::vector<int> upper_p(static_cast<std::size_t>(n) + 1, 0);
+  for_each_entry([&](int, int high, int) { ++upper_p[static_cast<std::size_t>(high) + 1]; });
+  for (int k = 0; k < n; ++k) upper_p[static_cast<std::size_t>(k) + 1] += upper_p[static_cast<std::size_t>(k)];
+  const auto size = static_cast<std::size_t>(upper_p[static_cast<std::size_t>(n)]);
+  std::vector<int> upper_i(size), upper_source(size);
+  std::vector<int> next(upper_p.begin(), upper_p.end() - 1);
+  for_each_entry([&](int low, int high, int position) {
+    const auto k = static_cast<std::size_t>(next[static_cast<std::size_t>(high)]++);
+    upper_i[k] = low;
+    upper_source[k] = position;
+  });
+  if (!symbolic->is_super) {
+    permuted_p = std::move(upper_p);
+    permuted_i = std::move(upper_i);
+    source = std::move(upper_source);
+    return;
+  }
+  // tril(PAP'): its transpose, column by column of triu
+  permuted_p.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (std::size_t k = 0; k < size; ++k) ++permuted_p[static_cast<std::size_t>(upper_i[k]) + 1];
+  for (int k = 0; k < n; ++k) permuted_p[static_cast<std::size_t>(k) + 1] += permuted_p[static_cast<std::size_t>(k)];
+  permuted_i.resize(size);
+  source.resize(size);
+  next.assign(permuted_p.begin(), permuted_p.end() - 1);
+  for (int col = 0; col < n; ++col)
+    for (int k = upper_p[static_cast<std::size_t>(col)]; k < upper_p[static_cast<std::size_t>(col) + 1]; ++k) {
+      const auto to = static_cast<std::size_t>(next[static_cast<std::size_t>(upper_i[static_cast<std::size_t>(k)])]++);
+      permuted_i[to] = col;
+      source[to] = upper_source[static_cast<std::size_t>(k)];
+    }
+}
+
 }  // namespace
+
+// the factor of this instance, from a shared analysis; the workspace of
+// cholmod_solve2 (solution, Y, E) lives as long as the factor and is reused
+// by every solve
+struct SparseCholesky::Impl {
+  cholmod_common common;
+  std::shared_ptr<const Analysis> analysis;  // null until an analysis succeeded
+  cholmod_factor* factor = nullptr;
+  // the analysis' permuted matrix with values of this factorisation
+  cholmod_sparse permuted;
+  std::vector<double> permuted_values;
+  // for factorize_sum's symmetric part: the position in a's values of the
+  // transpose of each analysis->source entry (empty until first needed)
+  std::vector<int> permuted_transpose;
+  mutable cholmod_dense* solution = nullptr;
+  mutable cholmod_dense* workspace_y = nullptr;
+  mutable cholmod_dense* workspace_e = nullptr;
+
+  Impl() {
+    limit_numeric_threads();
+    start_common(common);
+  }
+  ~Impl() {
+    cholmod_free_dense(&solution, &common);
+    cholmod_free_dense(&workspace_y, &common);
+    cholmod_free_dense(&workspace_e, &common);
+    cholmod_free_factor(&factor, &common);
+    cholmod_finish(&common);
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  bool analysed(const SparseMatrix& a) const {
+    return analysis && static_cast<Eigen::Index>(analysis->outer.size()) == a.outerSize() + 1 &&
+           static_cast<Eigen::Index>(analysis->inner.size()) == a.nonZeros() &&
+           std::equal(analysis->outer.begin(), analysis->outer.end(), a.outerIndexPtr()) &&
+           std::equal(analysis->inner.begin(), analysis->inner.end(), a.innerIndexPtr());
+  }
+  void forget_analysis();
+  void analyse(const SparseMatrix& a);
+  void adopt(std::shared_ptr<const Analysis> analysed);
+  void find_transposes();
+  void gather(const SparseMatrix& a);
+  void gather_sum(std::initializer_list<SparseCholesky::Term> terms, bool symmetric_part);
+  void factorize_numeric();
+  void check_factorization() const;
+};
 
 SparseCholesky::SparseCholesky() : m_impl(std::make_unique<Impl>()) {}
 SparseCholesky::~SparseCholesky() = default;
@@ -162,53 +258,47 @@ SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
 void SparseCholesky::Impl::forget_analysis() {
-  cholmod_free_sparse(&permuted, &common);
   cholmod_free_factor(&factor, &common);
-  cholmod_free_factor(&symbolic, &common);
+  analysis.reset();
+  permuted_values.clear();
   permuted_transpose.clear();
-  outer.clear();
-  inner.clear();
 }
 
 void SparseCholesky::Impl::analyse(const SparseMatrix& a) {
   forget_analysis();
-  cholmod_sparse view = lower_view(a);
-  std::copy(std::begin(default_methods), std::end(default_methods), std::begin(common.method));
-  if (a.rows() >= candidate_orderings_from_rows) {
-    common.nmethods = 2;
-    common.method[0] = default_methods[1];  // AMD
-    common.method[1] = default_methods[6];  // nested dissection, leaves of 4, no CAMD
-  } else {
-    common.nmethods = 0;
-  }
-  factor = cholmod_analyze(&view, &common);
-  if (factor) symbolic = cholmod_copy_factor(factor, &common);
-  if (!factor || !symbolic)
-    throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
-  // CHOLMOD's own transposes, as cholmod_factorize does them, of a matrix
-  // whose values are the positions of a's: the same permuted matrix entry for
-  // entry, and where each entry comes from
-  std::vector<double> positions(static_cast<std::size_t>(a.nonZeros()));
-  std::iota(positions.begin(), positions.end(), 0.0);
-  view.x = positions.data();
-  permuted = cholmod_ptranspose(&view, 2, static_cast<int*>(factor->Perm), nullptr, 0, &common);  // triu(PAP')
-  if (permuted && factor->is_super) {
-    cholmod_sparse* upper = permuted;
-    permuted = cholmod_ptranspose(upper, 2, nullptr, nullptr, 0, &common);  // tril(PAP')
-    cholmod_free_sparse(&upper, &common);
-  }
-  if (!permuted) throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
-  const double* source = static_cast<const double*>(permuted->x);
-  const auto num_permuted = static_cast<const int*>(permuted->p)[permuted->ncol];
-  permuted_source.assign(source, source + num_permuted);
-  outer.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1);
-  inner.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
+  auto fresh = std::make_shared<Analysis>();
+  fresh->analyse(a);
+  adopt(std::move(fresh));
+}
+
+// a factor of the analysis' pattern to fill, and the permuted matrix's view
+void SparseCholesky::Impl::adopt(std::shared_ptr<const Analysis> analysed) {
+  factor = cholmod_copy_factor(analysed->symbolic, &common);
+  if (!factor)
+    throw SolverError("sparse Cholesky: copying an analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
+  analysis = std::move(analysed);
+  permuted_values.resize(analysis->source.size());
+  std::memset(&permuted, 0, sizeof permuted);
+  permuted.nrow = permuted.ncol = analysis->symbolic->n;
+  permuted.nzmax = analysis->source.size();
+  permuted.p = const_cast<int*>(analysis->permuted_p.data());
+  permuted.i = const_cast<int*>(analysis->permuted_i.data());
+  permuted.x = permuted_values.data();
+  permuted.stype = factor->is_super ? -1 : 1;  // tril(PAP') or triu(PAP'), as CHOLMOD's transposes leave them
+  permuted.itype = CHOLMOD_INT;
+  permuted.xtype = CHOLMOD_REAL;
+  permuted.dtype = CHOLMOD_DOUBLE;
+  permuted.sorted = factor->is_super ? 1 : 0;
+  permuted.packed = 1;
 }
 
 void SparseCholesky::Impl::find_transposes() {
-  permuted_transpose.resize(permuted_source.size());
-  for (std::size_t k = 0; k < permuted_source.size(); ++k) {
-    const int position = permuted_source[k];
+  const std::vector<int>& source = analysis->source;
+  const std::vector<int>& outer = analysis->outer;
+  const std::vector<int>& inner = analysis->inner;
+  permuted_transpose.resize(source.size());
+  for (std::size_t k = 0; k < source.size(); ++k) {
+    const int position = source[k];
     const int col = static_cast<int>(std::upper_bound(outer.begin(), outer.end(), position) - outer.begin()) - 1;
     const int row = inner[static_cast<std::size_t>(position)];
     const auto begin = inner.begin() + outer[static_cast<std::size_t>(row)];
@@ -224,9 +314,10 @@ void SparseCholesky::Impl::find_transposes() {
 
 void SparseCholesky::Impl::gather(const SparseMatrix& a) {
   const double* values = a.valuePtr();
-  auto* x = static_cast<double*>(permuted->x);
-  const std::size_t size = permuted_source.size();
-  for (std::size_t k = 0; k < size; ++k) x[k] = values[permuted_source[k]];
+  const int* source = analysis->source.data();
+  double* x = permuted_values.data();
+  const std::size_t size = permuted_values.size();
+  for (std::size_t k = 0; k < size; ++k) x[k] = values[source[k]];
 }
 
 void SparseCholesky::Impl::gather_sum(std::initializer_list<SparseCholesky::Term> terms, bool symmetric_part) {
@@ -245,15 +336,16 @@ void SparseCholesky::Impl::gather_sum(std::initializer_list<SparseCholesky::Term
     for (std::size_t j = 1; j < num_terms; ++j) sum += weights[j] * values[j][position];
     return sum;
   };
-  auto* x = static_cast<double*>(permuted->x);
-  const std::size_t size = permuted_source.size();
+  const int* source = analysis->source.data();
+  double* x = permuted_values.data();
+  const std::size_t size = permuted_values.size();
   if (symmetric_part) {
     for (std::size_t k = 0; k < size; ++k) {
-      const int position = permuted_source[k], transpose = permuted_transpose[k];
+      const int position = source[k], transpose = permuted_transpose[k];
       x[k] = position == transpose ? sum_at(position) : 0.5 * (sum_at(position) + sum_at(transpose));
     }
   } else {
-    for (std::size_t k = 0; k < size; ++k) x[k] = sum_at(permuted_source[k]);
+    for (std::size_t k = 0; k < size; ++k) x[k] = sum_at(source[k]);
   }
 }
 
@@ -263,13 +355,13 @@ void SparseCholesky::Impl::gather_sum(std::initializer_list<SparseCholesky::Term
 void SparseCholesky::Impl::factorize_numeric() {
   double beta[2] = {0.0, 0.0};
   if (factor->is_super) {
-    cholmod_super_numeric(permuted, nullptr, beta, factor, &common);
+    cholmod_super_numeric(&permuted, nullptr, beta, factor, &common);
   } else {
     common.status = CHOLMOD_OK;
     const int grow2 = common.grow2;
     factor->is_ll = common.final_ll ? 1 : 0;
     if (factor->xtype == CHOLMOD_PATTERN && common.final_pack) common.grow2 = 0;  // exactly the space needed
-    cholmod_rowfac(permuted, nullptr, beta, 0, factor->n, factor, &common);
+    cholmod_rowfac(&permuted, nullptr, beta, 0, factor->n, factor, &common);
     common.grow2 = grow2;
   }
 }
@@ -284,21 +376,11 @@ void SparseCholesky::Impl::check_factorization() const {
 
 void SparseCholesky::take_analysis(const SparseCholesky& analysed) {
   const Impl& other = *analysed.m_impl;
-  if (other.outer.empty()) throw std::logic_error("SparseCholesky: take_analysis from one without an analysis");
+  if (!other.analysis) throw std::logic_error("SparseCholesky: take_analysis from one without an analysis");
   Impl& impl = *m_impl;
   impl.forget_analysis();
-  impl.factor = cholmod_copy_factor(other.symbolic, &impl.common);
-  impl.symbolic = cholmod_copy_factor(other.symbolic, &impl.common);
-  impl.permuted = cholmod_copy_sparse(other.permuted, &impl.common);
-  if (!impl.factor || !impl.symbolic || !impl.permuted) {
-    impl.forget_analysis();
-    throw SolverError("sparse Cholesky: copying an analysis failed (CHOLMOD status " +
-                      std::to_string(impl.common.status) + ")");
-  }
-  impl.permuted_source = other.permuted_source;
+  impl.adopt(other.analysis);
   impl.permuted_transpose = other.permuted_transpose;
-  impl.outer = other.outer;
-  impl.inner = other.inner;
 }
 
 void SparseCholesky::factorize(const SparseMatrix& a) {

@@ -45,6 +45,7 @@ class SparseCholesky {
   /// Takes the analysis of analysed (which has analysed a pattern)
   /// instead of computing the same one again: a matrix of its pattern is then
   /// factorised without an analysis (from 2000 rows one tries two orderings).
+  /// The analysis is shared, not copied, and outlives analysed if need be.
   void take_analysis(const SparseCholesky& analysed);
   /// x = a^-1 b for the last factorised a.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;

@@ -209,3 +209,21 @@ TEST(SparseCholesky, RefusesTheSymmetricPartOfAPatternThatIsNotSymmetric) {
   EXPECT_THROW(cholesky.factorize_sum({{1.0, a}}, true), std::invalid_argument);
   EXPECT_THROW(cholesky.factorize_sum({{1.0, a}, {1.0, grid}}), std::invalid_argument);  // patterns differ
 }
+
+TEST_P(SparseCholeskyTest, KeepsATakenAnalysisWhenTheSourceAnalysesAnotherPattern) {
+  const int n = GetParam();
+  const SparseMatrix a = grid_matrix(n, 0.3), a_later = grid_matrix(n, 1.7);
+  const SparseMatrix other = grid_matrix(n, 0.3, [](int i, int j) { return i == 0 && j == 1; }, {{0, n * n * n - 1}});
+  const Eigen::VectorXd b = right_hand_side(a.rows());
+  solve::SparseCholesky taker;
+  {
+    solve::SparseCholesky source;
+    source.factorize(a);
+    taker.take_analysis(source);
+    source.factorize(other);  // a new analysis for the source
+    EXPECT_LT(relative_error(other, b, source.solve(b)), 1e-12);
+  }  // and the source gone
+  taker.factorize(a_later);
+  EXPECT_LT(relative_error(a_later, b, taker.solve(b)), 1e-12);
+  EXPECT_EQ(taker.num_factorizations(), 1);
+}
