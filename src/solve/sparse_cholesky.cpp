@@ -29,9 +29,9 @@ constexpr double simplicial_below_flops_per_entry = 100.0;
 // 5.5-5.8 s). Of all nine, that nested dissection filled least on every
 // matrix measured from 3870 to 30051 rows (bars, the refined frog, a tube
 // with holes and shuffled node numbers, a 30k-DOF box), so trying all nine
-// found the same permutation in 3.4-4.4x the time (the frog: 99 ms against
+// found the same permutation in 3.4-4.7x the time (the frog: 99 ms against
 // 29 ms). Orderings of the graph with each node's DOFs merged into one vertex
-// were cheaper but filled 3-10% more: that graph loses the vertex weights
+// were cheaper but filled up to 10% more: that graph loses the vertex weights
 // CHOLMOD's nested dissection keeps when it merges them itself. At 168-783
 // DOF the choice made no measurable difference.
 constexpr Eigen::Index candidate_orderings_from_rows = 2000;
@@ -58,10 +58,6 @@ void limit_numeric_threads() {
   }();
   (void)done;
 }
-
-}  // namespace
-
-namespace {
 
 // a common as every analysis and factorisation here wants it
 void start_common(cholmod_common& common) {
@@ -109,10 +105,10 @@ cholmod_sparse lower_view(const SparseMatrix& a) {
 struct Analysis {
   cholmod_common common;  // the one its factor was allocated with
   cholmod_factor* symbolic = nullptr;
-  // the permuted matrix the numeric factorisation reads (supernodal:
-  // tril(PAP'), simplicial: triu(PAP')), columns with sorted rows as
-  // cholmod_factorize's transposes would build it anew at every call, and
-  // the position in a's values of each of its entries
+  // the pattern of the permuted matrix the numeric factorisation reads
+  // (supernodal: tril(PAP'), simplicial: triu(PAP')), as cholmod_factorize's
+  // transposes would build it anew at every call, and the position in a's
+  // values of each of its entries
   std::vector<int> permuted_p, permuted_i, source;
   // the analysed pattern
   std::vector<int> outer, inner;
