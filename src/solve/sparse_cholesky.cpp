@@ -193,9 +193,8 @@ void Analysis::analyse(const SparseMatrix& a) {
 
 // The pattern of the permuted matrix in the order CHOLMOD's transposes leave
 // it, so that the factorisation adds up in the same order: triu(PAP') is one
-// transpose, each column in the order of a's entries; tril(PAP') transposes
-// that again, each column's rows sorted. Each entry keeps the position in a
-// it came from.
+// transpose (each column's rows unsorted); tril(PAP') transposes that again
+// (rows sorted). Each entry keeps the position in a it came from.
 void Analysis::permute(const SparseMatrix& a) {
   const int n = static_cast<int>(a.rows());
   const int* perm = static_cast<const int*>(symbolic->Perm);
@@ -204,15 +203,18 @@ void Analysis::permute(const SparseMatrix& a) {
   const int* a_outer = a.outerIndexPtr();
   const int* a_inner = a.innerIndexPtr();
   // visit(min, max, position) for each entry of a's lower triangle (all
-  // CHOLMOD reads), in a's order, with its permuted row and column
+  // CHOLMOD reads) with its permuted row and column, a's columns in their
+  // permuted order, as CHOLMOD's transpose takes them
   auto for_each_entry = [&](auto visit) {
-    for (int j = 0; j < n; ++j)
+    for (int new_j = 0; new_j < n; ++new_j) {
+      const int j = perm[new_j];
       for (int s = a_outer[j]; s < a_outer[j + 1]; ++s) {
         const int i = a_inner[s];
         if (i < j) continue;
         const int pi = inverse[static_cast<std::size_t>(i)], pj = inverse[static_cast<std::size_t>(j)];
         visit(std::min(pi, pj), std::max(pi, pj), s);
       }
+    }
   };
   // triu(PAP'): column max, row min
   std::vector<int> upper_p(static_cast<std::size_t>(n) + 1, 0);
