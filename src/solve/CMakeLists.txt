@@ -1,5 +1,6 @@
 add_library(myofem_solve STATIC
   continuation_equilibrium.cpp
+  compressed_pattern.cpp
   cvode_integrator.cpp
   jointed_muscle_system.cpp
   first_order_newton_matrix.cpp

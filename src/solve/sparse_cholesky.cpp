@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "solve/compressed_pattern.hpp"
 #include "util/errors.hpp"
 
 namespace myofem::solve {
@@ -25,18 +26,21 @@ constexpr double simplicial_below_flops_per_entry = 100.0;
 // From this size on the analysis tries AMD and CHOLMOD's nested dissection
 // cut down to leaves of 4 nodes with no constrained minimum degree after it
 // (methods 1 and 6 of the nine it can try) and keeps the one with the smaller
-// nnz(L); below it, its default (AMD, METIS only when AMD fills badly), whose
-// analysis is cheaper. The reduced Newton matrix of the 4515-DOF frog: AMD
-// 5.8e8 flops, 32 ms a factorisation; the nested dissection 2.8e8 flops,
-// 19 ms (the first 0.05 s of the refined frog: 6.8-7.8 s wall against
-// 5.5-5.8 s). Of all nine, that nested dissection filled least on every
-// matrix measured from 3870 to 30051 rows (bars, the refined frog, a tube
-// with holes and shuffled node numbers, a 30k-DOF box), so trying all nine
-// found the same permutation in 3.4-4.7x the time (the frog: 99 ms against
-// 29 ms). Orderings of the graph with each node's DOFs merged into one vertex
-// were cheaper but filled up to 10% more: that graph loses the vertex weights
-// CHOLMOD's nested dissection keeps when it merges them itself. At 168-783
-// DOF the choice made no measurable difference.
+// nnz(L). The reduced Newton matrix of the 4515-DOF frog: AMD 5.8e8 flops,
+// 32 ms a factorisation; the nested dissection 2.8e8 flops, 19 ms (the first
+// 0.05 s of the refined frog: 6.8-7.8 s wall against 5.5-5.8 s). Of all
+// nine, that nested dissection filled least on every matrix measured from
+// 3870 to 30051 rows (bars, the refined frog, a tube with holes and shuffled
+// node numbers, a 30k-DOF box), so trying all nine found the same
+// permutation in 3.4-4.7x the time (the frog: 99 ms against 29 ms).
+// Below this size the analysis tries AMD and AMD of the graph with each
+// node's DOFs merged into one vertex (compressed_pattern.hpp), which filled
+// 10% less at 423 and 720 rows (the human gastrocnemius, the 783-DOF ccx
+// bar: 15-18% less time a factorisation) and tied at 168. On the large
+// matrices the compressed graph's orderings, CHOLMOD's nested dissections
+// included, filled up to 10% more than the nested dissection above: the
+// graph loses the vertex weights that CHOLMOD's nested dissection keeps
+// when it merges the DOFs itself.
 constexpr Eigen::Index candidate_orderings_from_rows = 2000;
 
 // The supernodes of these meshes are small: OpenBLAS's threads cost more than
@@ -173,16 +177,48 @@ struct Analysis {
   void permute(const SparseMatrix& a);
 };
 
+// AMD's ordering of a's compressed graph, expanded (empty when no columns
+// merge, or when AMD fails: AMD of a itself is tried anyway); method[0] of
+// the common holds AMD's parameters
+std::vector<int> compressed_amd_ordering(const SparseMatrix& a, cholmod_common& common) {
+  const CompressedPattern pattern = compress_pattern(a);
+  if (pattern.size() == a.rows()) return {};
+  cholmod_sparse graph;
+  std::memset(&graph, 0, sizeof graph);
+  graph.nrow = graph.ncol = static_cast<size_t>(pattern.size());
+  graph.nzmax = pattern.lower_inner.size();
+  graph.p = const_cast<int*>(pattern.lower_outer.data());
+  graph.i = const_cast<int*>(pattern.lower_inner.data());
+  graph.stype = -1;
+  graph.itype = CHOLMOD_INT;
+  graph.xtype = CHOLMOD_PATTERN;
+  graph.dtype = CHOLMOD_DOUBLE;
+  graph.sorted = 1;
+  graph.packed = 1;
+  std::vector<int> order(static_cast<std::size_t>(pattern.size()));
+  common.current = 0;
+  if (!cholmod_amd(&graph, nullptr, 0, order.data(), &common)) {
+    common.status = CHOLMOD_OK;
+    return {};
+  }
+  return expand_ordering(pattern, order);
+}
+
 void Analysis::analyse(const SparseMatrix& a) {
   cholmod_sparse view = lower_view(a);
+  const auto amd = common.method[1];
+  std::vector<int> given;
+  common.method[0] = amd;
   if (a.rows() >= candidate_orderings_from_rows) {
-    const auto amd = common.method[1];
     const auto nested_dissection = common.method[6];  // leaves of 4, no CAMD
     common.nmethods = 2;
-    common.method[0] = amd;
     common.method[1] = nested_dissection;
+  } else {
+    given = compressed_amd_ordering(a, common);
+    common.nmethods = given.empty() ? 1 : 2;
+    common.method[1].ordering = CHOLMOD_GIVEN;
   }
-  symbolic = cholmod_analyze(&view, &common);
+  symbolic = cholmod_analyze_p(&view, given.empty() ? nullptr : given.data(), nullptr, 0, &common);
   if (!symbolic)
     throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
   permute(a);
