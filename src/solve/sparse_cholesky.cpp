@@ -2,15 +2,19 @@
 
 #include <cholmod.h>
 #include <dlfcn.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <numeric>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "solve/compressed_pattern.hpp"
 #include "util/errors.hpp"
 
 namespace myofem::solve {
@@ -19,14 +23,25 @@ namespace {
 
 constexpr double simplicial_below_flops_per_entry = 100.0;
 
-// From this size on the analysis tries all of CHOLMOD's orderings (AMD,
-// METIS, its nested dissection...) and keeps the least fill; below it, its
-// default (AMD, METIS only when AMD fills badly), whose analysis is cheaper.
-// The reduced Newton matrix of the 4515-DOF frog: AMD 5.8e8 flops, 32 ms a
-// factorisation; the nested dissection picked from all 2.8e8 flops, 19 ms
-// (the first 0.05 s of the refined frog: 6.8-7.8 s wall against 5.5-5.8 s).
-// At 168-783 DOF the choice made no measurable difference.
-constexpr Eigen::Index all_orderings_from_rows = 2000;
+// From this size on the analysis tries AMD and CHOLMOD's nested dissection
+// cut down to leaves of 4 nodes with no constrained minimum degree after it
+// (methods 1 and 6 of the nine it can try) and keeps the one with the smaller
+// nnz(L). The reduced Newton matrix of the 4515-DOF frog: AMD 5.8e8 flops,
+// 32 ms a factorisation; the nested dissection 2.8e8 flops, 19 ms (the first
+// 0.05 s of the refined frog: 6.8-7.8 s wall against 5.5-5.8 s). Of all
+// nine, that nested dissection filled least on every matrix measured from
+// 3870 to 30051 rows (bars, the refined frog, a tube with holes and shuffled
+// node numbers, a 30k-DOF box), so trying all nine found the same
+// permutation in 3.4-4.7x the time (the frog: 99 ms against 29 ms).
+// Below this size the analysis tries AMD and AMD of the graph with each
+// node's DOFs merged into one vertex (compressed_pattern.hpp), which filled
+// 10% less at 423 and 720 rows (the human gastrocnemius, the 783-DOF ccx
+// bar: 15-18% less time a factorisation) and tied at 168. On the large
+// matrices the compressed graph's orderings, CHOLMOD's nested dissections
+// included, filled up to 10% more than the nested dissection above: the
+// graph loses the vertex weights that CHOLMOD's nested dissection keeps
+// when it merges the DOFs itself.
+constexpr Eigen::Index candidate_orderings_from_rows = 2000;
 
 // The supernodes of these meshes are small: OpenBLAS's threads cost more than
 // they give (4515 DOF on 2 busy cores: 2x the CPU time, 3.6x the wall time of
@@ -51,70 +66,71 @@ void limit_numeric_threads() {
   (void)done;
 }
 
-}  // namespace
+// CHOLMOD's blocks from 2 MB (its factors, its copies of a matrix while it
+// orders) are advised to transparent huge pages before their first touch: a
+// page fault costs 10-50 us on this VM, and most of the setup's time was
+// faults. The 4,515-DOF ccx bar at rtol 0.3: 23,412 -> 18,948 page faults,
+// CPU 0.96 -> 0.88 s (medians of 9 alternating runs); a 30,051-DOF box:
+// 211k -> 109k faults, solve.setup 2.0 -> 1.7-2.0 s. The blocks stay
+// malloc's, so free and mixed use are unchanged; the advice is only a hint.
+constexpr std::size_t huge_pages_from_bytes = std::size_t{1} << 21;
 
-// CHOLMOD's own objects; the workspace of cholmod_solve2 (solution, Y, E)
-// lives as long as the factor and is reused by every solve
-struct SparseCholesky::Impl {
-  cholmod_common common;
-  cholmod_factor* factor = nullptr;
-  cholmod_factor* symbolic = nullptr;  // factor as the analysis left it, for take_analysis
-  // the permuted matrix the numeric factorisation reads (supernodal:
-  // tril(PAP'), simplicial: triu(PAP')), with the position in a's values of
-  // each of its entries: cholmod_factorize would build it anew (two
-  // transposes, supernodal) at every call
-  cholmod_sparse* permuted = nullptr;
-  std::vector<int> permuted_source;
-  mutable cholmod_dense* solution = nullptr;
-  mutable cholmod_dense* workspace_y = nullptr;
-  mutable cholmod_dense* workspace_e = nullptr;
-  // the analysed pattern (empty until an analysis succeeded)
-  std::vector<int> outer, inner;
+void advise_huge_pages(void* block, std::size_t size) {
+  if (!block || size < huge_pages_from_bytes) return;
+  const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const auto begin = (reinterpret_cast<std::uintptr_t>(block) + page - 1) & ~(page - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(block) + size) & ~(page - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
 
-  Impl() {
-    limit_numeric_threads();
-    cholmod_start(&common);
-    // CHOLMOD would print its warnings ("not positive definite") on stdout,
-    // where `modes` and `static` write their results; its status codes come
-    // back to factorize(), which reports them
-    common.print = 0;
-    // Simplicial below 100 flops per factor entry, supernodal above (CHOLMOD
-    // picks at analysis, from the pattern only, so the choice is
-    // deterministic). Reduced Newton matrices measured on one core:
-    //   n     flops/entry  supernodal   simplicial  (factorisation; solve)
-    //   168        44        330 us       175 us    (7.0 us; 4.3 us)
-    //   240        44        690 us       410 us    (13 us; 9.8 us)
-    //   423        85       1750 us      1460 us    (27 us; 20 us)
-    //   4515      420         64 ms       390 ms    (0.85 ms; 2.7 ms)
-    // CHOLMOD's own switch (40) keeps the small ones supernodal, where BLAS
-    // calls on tiny supernodes cost more than they save.
-    common.supernodal = CHOLMOD_AUTO;
-    common.supernodal_switch = simplicial_below_flops_per_entry;
-  }
-  ~Impl() {
-    cholmod_free_dense(&solution, &common);
-    cholmod_free_dense(&workspace_y, &common);
-    cholmod_free_dense(&workspace_e, &common);
-    cholmod_free_sparse(&permuted, &common);
-    cholmod_free_factor(&factor, &common);
-    cholmod_free_factor(&symbolic, &common);
-    cholmod_finish(&common);
-  }
-  Impl(const Impl&) = delete;
-  Impl& operator=(const Impl&) = delete;
+extern "C" void* malloc_advising_huge_pages(std::size_t size) {
+  void* block = std::malloc(size);
+  advise_huge_pages(block, size);
+  return block;
+}
+extern "C" void* calloc_advising_huge_pages(std::size_t count, std::size_t size) {
+  void* block = std::calloc(count, size);
+  advise_huge_pages(block, count * size);
+  return block;
+}
+extern "C" void* realloc_advising_huge_pages(void* block, std::size_t size) {
+  void* moved = std::realloc(block, size);
+  advise_huge_pages(moved, size);
+  return moved;
+}
 
-  bool analysed(const SparseMatrix& a) const {
-    return factor && static_cast<Eigen::Index>(outer.size()) == a.outerSize() + 1 &&
-           static_cast<Eigen::Index>(inner.size()) == a.nonZeros() &&
-           std::equal(outer.begin(), outer.end(), a.outerIndexPtr()) &&
-           std::equal(inner.begin(), inner.end(), a.innerIndexPtr());
-  }
-  void forget_analysis();
-  void analyse(const SparseMatrix& a);
-  void factorize_numeric(const SparseMatrix& a);
-};
+// once, before CHOLMOD's first allocation here
+void use_huge_pages_for_large_blocks() {
+  static const bool done = [] {
+    SuiteSparse_config.malloc_func = malloc_advising_huge_pages;
+    SuiteSparse_config.calloc_func = calloc_advising_huge_pages;
+    SuiteSparse_config.realloc_func = realloc_advising_huge_pages;
+    return true;
+  }();
+  (void)done;
+}
 
-namespace {
+// a common as every analysis and factorisation here wants it
+void start_common(cholmod_common& common) {
+  use_huge_pages_for_large_blocks();
+  cholmod_start(&common);
+  // CHOLMOD would print its warnings ("not positive definite") on stdout,
+  // where `modes` and `static` write their results; its status codes come
+  // back to factorize(), which reports them
+  common.print = 0;
+  // Simplicial below 100 flops per factor entry, supernodal above (CHOLMOD
+  // picks at analysis, from the pattern only, so the choice is
+  // deterministic). Reduced Newton matrices measured on one core:
+  //   n     flops/entry  supernodal   simplicial  (factorisation; solve)
+  //   168        44        330 us       175 us    (7.0 us; 4.3 us)
+  //   240        44        690 us       410 us    (13 us; 9.8 us)
+  //   423        85       1750 us      1460 us    (27 us; 20 us)
+  //   4515      420         64 ms       390 ms    (0.85 ms; 2.7 ms)
+  // CHOLMOD's own switch (40) keeps the small ones supernodal, where BLAS
+  // calls on tiny supernodes cost more than they save.
+  common.supernodal = CHOLMOD_AUTO;
+  common.supernodal_switch = simplicial_below_flops_per_entry;
+}
 
 // a non-owning CHOLMOD view of the lower triangle of a compressed matrix
 cholmod_sparse lower_view(const SparseMatrix& a) {
@@ -135,7 +151,188 @@ cholmod_sparse lower_view(const SparseMatrix& a) {
   return view;
 }
 
+// The analysis of a pattern, never changed once made: shared by every
+// factorisation that takes it (the mass solver's and the Newton solver's),
+// which copy only the symbolic factor they fill.
+struct Analysis {
+  cholmod_common common;  // the one its factor was allocated with
+  cholmod_factor* symbolic = nullptr;
+  // the pattern of the permuted matrix the numeric factorisation reads
+  // (supernodal: tril(PAP'), simplicial: triu(PAP')), as cholmod_factorize's
+  // transposes would build it anew at every call, and the position in a's
+  // values of each of its entries
+  std::vector<int> permuted_p, permuted_i, source;
+  // the analysed pattern
+  std::vector<int> outer, inner;
+
+  Analysis() { start_common(common); }
+  ~Analysis() {
+    cholmod_free_factor(&symbolic, &common);
+    cholmod_finish(&common);
+  }
+  Analysis(const Analysis&) = delete;
+  Analysis& operator=(const Analysis&) = delete;
+
+  void analyse(const SparseMatrix& a);
+  void permute(const SparseMatrix& a);
+};
+
+// AMD's ordering of a's compressed graph, expanded (empty when no columns
+// merge, or when AMD fails: AMD of a itself is tried anyway); method[0] of
+// the common holds AMD's parameters
+std::vector<int> compressed_amd_ordering(const SparseMatrix& a, cholmod_common& common) {
+  const CompressedPattern pattern = compress_pattern(a);
+  if (pattern.size() == a.rows()) return {};
+  cholmod_sparse graph;
+  std::memset(&graph, 0, sizeof graph);
+  graph.nrow = graph.ncol = static_cast<size_t>(pattern.size());
+  graph.nzmax = pattern.lower_inner.size();
+  graph.p = const_cast<int*>(pattern.lower_outer.data());
+  graph.i = const_cast<int*>(pattern.lower_inner.data());
+  graph.stype = -1;
+  graph.itype = CHOLMOD_INT;
+  graph.xtype = CHOLMOD_PATTERN;
+  graph.dtype = CHOLMOD_DOUBLE;
+  graph.sorted = 1;
+  graph.packed = 1;
+  std::vector<int> order(static_cast<std::size_t>(pattern.size()));
+  common.current = 0;
+  if (!cholmod_amd(&graph, nullptr, 0, order.data(), &common)) {
+    common.status = CHOLMOD_OK;
+    return {};
+  }
+  return expand_ordering(pattern, order);
+}
+
+void Analysis::analyse(const SparseMatrix& a) {
+  cholmod_sparse view = lower_view(a);
+  const auto amd = common.method[1];
+  std::vector<int> given;
+  common.method[0] = amd;
+  if (a.rows() >= candidate_orderings_from_rows) {
+    const auto nested_dissection = common.method[6];  // leaves of 4, no CAMD
+    common.nmethods = 2;
+    common.method[1] = nested_dissection;
+  } else {
+    given = compressed_amd_ordering(a, common);
+    common.nmethods = given.empty() ? 1 : 2;
+    common.method[1].ordering = CHOLMOD_GIVEN;
+  }
+  symbolic = cholmod_analyze_p(&view, given.empty() ? nullptr : given.data(), nullptr, 0, &common);
+  if (!symbolic)
+    throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
+  permute(a);
+  cholmod_free_work(&common);  // the analysis is done: its common keeps only the factor
+  outer.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1);
+  inner.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
+}
+
+// The pattern of the permuted matrix in the order CHOLMOD's transposes leave
+// it, so that the factorisation adds up in the same order: triu(PAP') is one
+// transpose (each column's rows unsorted); tril(PAP') transposes that again
+// (rows sorted). Each entry keeps the position in a it came from.
+void Analysis::permute(const SparseMatrix& a) {
+  const int n = static_cast<int>(a.rows());
+  const int* perm = static_cast<const int*>(symbolic->Perm);
+  std::vector<int> inverse(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) inverse[static_cast<std::size_t>(perm[k])] = k;
+  const int* a_outer = a.outerIndexPtr();
+  const int* a_inner = a.innerIndexPtr();
+  // visit(min, max, position) for each entry of a's lower triangle (all
+  // CHOLMOD reads) with its permuted row and column, a's columns in their
+  // permuted order, as CHOLMOD's transpose takes them
+  auto for_each_entry = [&](auto visit) {
+    for (int new_j = 0; new_j < n; ++new_j) {
+      const int j = perm[new_j];
+      for (int s = a_outer[j]; s < a_outer[j + 1]; ++s) {
+        const int i = a_inner[s];
+        if (i < j) continue;
+        const int pi = inverse[static_cast<std::size_t>(i)], pj = inverse[static_cast<std::size_t>(j)];
+        visit(std::min(pi, pj), std::max(pi, pj), s);
+      }
+    }
+  };
+  // triu(PAP'): column max, row min
+  std::vector<int> upper_p(static_cast<std::size_t>(n) + 1, 0);
+  for_each_entry([&](int, int high, int) { ++upper_p[static_cast<std::size_t>(high) + 1]; });
+  for (int k = 0; k < n; ++k) upper_p[static_cast<std::size_t>(k) + 1] += upper_p[static_cast<std::size_t>(k)];
+  const auto size = static_cast<std::size_t>(upper_p[static_cast<std::size_t>(n)]);
+  std::vector<int> upper_i(size), upper_source(size);
+  std::vector<int> next(upper_p.begin(), upper_p.end() - 1);
+  for_each_entry([&](int low, int high, int position) {
+    const auto k = static_cast<std::size_t>(next[static_cast<std::size_t>(high)]++);
+    upper_i[k] = low;
+    upper_source[k] = position;
+  });
+  if (!symbolic->is_super) {
+    permuted_p = std::move(upper_p);
+    permuted_i = std::move(upper_i);
+    source = std::move(upper_source);
+    return;
+  }
+  // tril(PAP'): its transpose, column by column of triu
+  permuted_p.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (std::size_t k = 0; k < size; ++k) ++permuted_p[static_cast<std::size_t>(upper_i[k]) + 1];
+  for (int k = 0; k < n; ++k) permuted_p[static_cast<std::size_t>(k) + 1] += permuted_p[static_cast<std::size_t>(k)];
+  permuted_i.resize(size);
+  source.resize(size);
+  next.assign(permuted_p.begin(), permuted_p.end() - 1);
+  for (int col = 0; col < n; ++col)
+    for (int k = upper_p[static_cast<std::size_t>(col)]; k < upper_p[static_cast<std::size_t>(col) + 1]; ++k) {
+      const auto to = static_cast<std::size_t>(next[static_cast<std::size_t>(upper_i[static_cast<std::size_t>(k)])]++);
+      permuted_i[to] = col;
+      source[to] = upper_source[static_cast<std::size_t>(k)];
+    }
+}
+
 }  // namespace
+
+// the factor of this instance, from a shared analysis; the workspace of
+// cholmod_solve2 (solution, Y, E) lives as long as the factor and is reused
+// by every solve
+struct SparseCholesky::Impl {
+  cholmod_common common;
+  std::shared_ptr<const Analysis> analysis;  // null until an analysis succeeded
+  cholmod_factor* factor = nullptr;
+  // the analysis' permuted matrix with values of this factorisation
+  cholmod_sparse permuted;
+  std::vector<double> permuted_values;
+  // for factorize_sum's symmetric part: the position in a's values of the
+  // transpose of each analysis->source entry (empty until first needed)
+  std::vector<int> permuted_transpose;
+  mutable cholmod_dense* solution = nullptr;
+  mutable cholmod_dense* workspace_y = nullptr;
+  mutable cholmod_dense* workspace_e = nullptr;
+
+  Impl() {
+    limit_numeric_threads();
+    start_common(common);
+  }
+  ~Impl() {
+    cholmod_free_dense(&solution, &common);
+    cholmod_free_dense(&workspace_y, &common);
+    cholmod_free_dense(&workspace_e, &common);
+    cholmod_free_factor(&factor, &common);
+    cholmod_finish(&common);
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  bool analysed(const SparseMatrix& a) const {
+    return analysis && static_cast<Eigen::Index>(analysis->outer.size()) == a.outerSize() + 1 &&
+           static_cast<Eigen::Index>(analysis->inner.size()) == a.nonZeros() &&
+           std::equal(analysis->outer.begin(), analysis->outer.end(), a.outerIndexPtr()) &&
+           std::equal(analysis->inner.begin(), analysis->inner.end(), a.innerIndexPtr());
+  }
+  void forget_analysis();
+  void analyse(const SparseMatrix& a);
+  void adopt(std::shared_ptr<const Analysis> analysed);
+  void find_transposes();
+  void gather(const SparseMatrix& a);
+  void gather_sum(std::initializer_list<SparseCholesky::Term> terms, bool symmetric_part);
+  void factorize_numeric();
+  void check_factorization() const;
+};
 
 SparseCholesky::SparseCholesky() : m_impl(std::make_unique<Impl>()) {}
 SparseCholesky::~SparseCholesky() = default;
@@ -143,78 +340,129 @@ SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
 void SparseCholesky::Impl::forget_analysis() {
-  cholmod_free_sparse(&permuted, &common);
   cholmod_free_factor(&factor, &common);
-  cholmod_free_factor(&symbolic, &common);
-  outer.clear();
-  inner.clear();
+  analysis.reset();
+  permuted_values.clear();
+  permuted_transpose.clear();
 }
 
 void SparseCholesky::Impl::analyse(const SparseMatrix& a) {
   forget_analysis();
-  cholmod_sparse view = lower_view(a);
-  common.nmethods = a.rows() >= all_orderings_from_rows ? 9 : 0;
-  factor = cholmod_analyze(&view, &common);
-  if (factor) symbolic = cholmod_copy_factor(factor, &common);
-  if (!factor || !symbolic)
-    throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
-  // CHOLMOD's own transposes, as cholmod_factorize does them, of a matrix
-  // whose values are the positions of a's: the same permuted matrix entry for
-  // entry, and where each entry comes from
-  std::vector<double> positions(static_cast<std::size_t>(a.nonZeros()));
-  std::iota(positions.begin(), positions.end(), 0.0);
-  view.x = positions.data();
-  permuted = cholmod_ptranspose(&view, 2, static_cast<int*>(factor->Perm), nullptr, 0, &common);  // triu(PAP')
-  if (permuted && factor->is_super) {
-    cholmod_sparse* upper = permuted;
-    permuted = cholmod_ptranspose(upper, 2, nullptr, nullptr, 0, &common);  // tril(PAP')
-    cholmod_free_sparse(&upper, &common);
+  auto fresh = std::make_shared<Analysis>();
+  fresh->analyse(a);
+  adopt(std::move(fresh));
+}
+
+// a factor of the analysis' pattern to fill, and the permuted matrix's view
+void SparseCholesky::Impl::adopt(std::shared_ptr<const Analysis> analysed) {
+  factor = cholmod_copy_factor(analysed->symbolic, &common);
+  if (!factor)
+    throw SolverError("sparse Cholesky: copying an analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
+  analysis = std::move(analysed);
+  permuted_values.resize(analysis->source.size());
+  std::memset(&permuted, 0, sizeof permuted);
+  permuted.nrow = permuted.ncol = analysis->symbolic->n;
+  permuted.nzmax = analysis->source.size();
+  permuted.p = const_cast<int*>(analysis->permuted_p.data());
+  permuted.i = const_cast<int*>(analysis->permuted_i.data());
+  permuted.x = permuted_values.data();
+  permuted.stype = factor->is_super ? -1 : 1;  // tril(PAP') or triu(PAP'), as CHOLMOD's transposes leave them
+  permuted.itype = CHOLMOD_INT;
+  permuted.xtype = CHOLMOD_REAL;
+  permuted.dtype = CHOLMOD_DOUBLE;
+  permuted.sorted = factor->is_super ? 1 : 0;
+  permuted.packed = 1;
+}
+
+void SparseCholesky::Impl::find_transposes() {
+  const std::vector<int>& source = analysis->source;
+  const std::vector<int>& outer = analysis->outer;
+  const std::vector<int>& inner = analysis->inner;
+  permuted_transpose.resize(source.size());
+  for (std::size_t k = 0; k < source.size(); ++k) {
+    const int position = source[k];
+    const int col = static_cast<int>(std::upper_bound(outer.begin(), outer.end(), position) - outer.begin()) - 1;
+    const int row = inner[static_cast<std::size_t>(position)];
+    const auto begin = inner.begin() + outer[static_cast<std::size_t>(row)];
+    const auto end = inner.begin() + outer[static_cast<std::size_t>(row) + 1];
+    const auto found = std::lower_bound(begin, end, col);
+    if (found == end || *found != col) {
+      permuted_transpose.clear();
+      throw std::invalid_argument("SparseCholesky: the symmetric part of a matrix whose pattern is not symmetric");
+    }
+    permuted_transpose[k] = static_cast<int>(found - inner.begin());
   }
-  if (!permuted) throw SolverError("sparse Cholesky analysis failed (CHOLMOD status " + std::to_string(common.status) + ")");
-  const double* source = static_cast<const double*>(permuted->x);
-  const auto num_permuted = static_cast<const int*>(permuted->p)[permuted->ncol];
-  permuted_source.assign(source, source + num_permuted);
-  outer.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1);
-  inner.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
+}
+
+void SparseCholesky::Impl::gather(const SparseMatrix& a) {
+  const double* values = a.valuePtr();
+  const int* source = analysis->source.data();
+  double* x = permuted_values.data();
+  const std::size_t size = permuted_values.size();
+  for (std::size_t k = 0; k < size; ++k) x[k] = values[source[k]];
+}
+
+void SparseCholesky::Impl::gather_sum(std::initializer_list<SparseCholesky::Term> terms, bool symmetric_part) {
+  constexpr std::size_t max_terms = 4;
+  if (terms.size() > max_terms) throw std::invalid_argument("SparseCholesky: factorize_sum takes at most 4 terms");
+  double weights[max_terms];
+  const double* values[max_terms];
+  std::size_t num_terms = 0;
+  for (const auto& term : terms) {
+    weights[num_terms] = term.weight;
+    values[num_terms++] = term.matrix.valuePtr();
+  }
+  // the sum at one position as a caller summing the matrices would: w0 a0 + w1 a1 + ...
+  auto sum_at = [&](int position) {
+    double sum = weights[0] * values[0][position];
+    for (std::size_t j = 1; j < num_terms; ++j) sum += weights[j] * values[j][position];
+    return sum;
+  };
+  const int* source = analysis->source.data();
+  double* x = permuted_values.data();
+  const std::size_t size = permuted_values.size();
+  if (symmetric_part) {
+    for (std::size_t k = 0; k < size; ++k) {
+      const int position = source[k], transpose = permuted_transpose[k];
+      x[k] = position == transpose ? sum_at(position) : 0.5 * (sum_at(position) + sum_at(transpose));
+    }
+  } else {
+    for (std::size_t k = 0; k < size; ++k) x[k] = sum_at(source[k]);
+  }
 }
 
 // what cholmod_factorize_p does for a symmetric matrix with a permutation,
-// given the permuted matrix (the common's final_asis is left true: no
-// conversion afterwards)
-void SparseCholesky::Impl::factorize_numeric(const SparseMatrix& a) {
-  const double* values = a.valuePtr();
-  auto* x = static_cast<double*>(permuted->x);
-  const std::size_t size = permuted_source.size();
-  for (std::size_t k = 0; k < size; ++k) x[k] = values[permuted_source[k]];
+// given the permuted matrix gathered (the common's final_asis is left true:
+// no conversion afterwards)
+void SparseCholesky::Impl::factorize_numeric() {
   double beta[2] = {0.0, 0.0};
   if (factor->is_super) {
-    cholmod_super_numeric(permuted, nullptr, beta, factor, &common);
+    cholmod_super_numeric(&permuted, nullptr, beta, factor, &common);
   } else {
     common.status = CHOLMOD_OK;
     const int grow2 = common.grow2;
     factor->is_ll = common.final_ll ? 1 : 0;
     if (factor->xtype == CHOLMOD_PATTERN && common.final_pack) common.grow2 = 0;  // exactly the space needed
-    cholmod_rowfac(permuted, nullptr, beta, 0, factor->n, factor, &common);
+    cholmod_rowfac(&permuted, nullptr, beta, 0, factor->n, factor, &common);
     common.grow2 = grow2;
   }
 }
 
+void SparseCholesky::Impl::check_factorization() const {
+  if (common.status < CHOLMOD_OK)
+    throw SolverError("sparse Cholesky factorisation failed (CHOLMOD status " + std::to_string(common.status) + ")");
+  if (common.status == CHOLMOD_NOT_POSDEF || factor->minor < factor->n)
+    throw SolverError("sparse Cholesky factorisation failed: the matrix is not positive definite"
+                      " (is the body held by a [[fixed]] node set?)");
+}
+
 void SparseCholesky::take_analysis(const SparseCholesky& analysed) {
   const Impl& other = *analysed.m_impl;
-  if (other.outer.empty()) throw std::logic_error("SparseCholesky: take_analysis from one without an analysis");
+  if (!other.analysis) throw std::logic_error("SparseCholesky: take_analysis from one without an analysis");
   Impl& impl = *m_impl;
   impl.forget_analysis();
-  impl.factor = cholmod_copy_factor(other.symbolic, &impl.common);
-  impl.symbolic = cholmod_copy_factor(other.symbolic, &impl.common);
-  impl.permuted = cholmod_copy_sparse(other.permuted, &impl.common);
-  if (!impl.factor || !impl.symbolic || !impl.permuted) {
-    impl.forget_analysis();
-    throw SolverError("sparse Cholesky: copying an analysis failed (CHOLMOD status " +
-                      std::to_string(impl.common.status) + ")");
-  }
-  impl.permuted_source = other.permuted_source;
-  impl.outer = other.outer;
-  impl.inner = other.inner;
+  impl.adopt(other.analysis);
+  impl.permuted_transpose = other.permuted_transpose;
 }
 
 void SparseCholesky::factorize(const SparseMatrix& a) {
@@ -222,12 +470,26 @@ void SparseCholesky::factorize(const SparseMatrix& a) {
   Impl& impl = *m_impl;
   if (!impl.analysed(a)) impl.analyse(a);
   ++m_num_factorizations;
-  impl.factorize_numeric(a);
-  if (impl.common.status < CHOLMOD_OK)
-    throw SolverError("sparse Cholesky factorisation failed (CHOLMOD status " + std::to_string(impl.common.status) + ")");
-  if (impl.common.status == CHOLMOD_NOT_POSDEF || impl.factor->minor < impl.factor->n)
-    throw SolverError("sparse Cholesky factorisation failed: the matrix is not positive definite"
-                      " (is the body held by a [[fixed]] node set?)");
+  impl.gather(a);
+  impl.factorize_numeric();
+  impl.check_factorization();
+}
+
+void SparseCholesky::factorize_sum(std::initializer_list<Term> terms, bool symmetric_part) {
+  if (terms.size() == 0) throw std::invalid_argument("SparseCholesky: factorize_sum of no terms");
+  const SparseMatrix& a = terms.begin()->matrix;
+  if (!a.isCompressed() || a.rows() != a.cols()) throw std::invalid_argument("SparseCholesky: a square compressed matrix");
+  for (const auto& term : terms)
+    if (!term.matrix.isCompressed() || term.matrix.rows() != a.rows() || term.matrix.cols() != a.cols() ||
+        term.matrix.nonZeros() != a.nonZeros())
+      throw std::invalid_argument("SparseCholesky: factorize_sum of matrices of different patterns");
+  Impl& impl = *m_impl;
+  if (!impl.analysed(a)) impl.analyse(a);
+  if (symmetric_part && impl.permuted_transpose.empty()) impl.find_transposes();
+  ++m_num_factorizations;
+  impl.gather_sum(terms, symmetric_part);
+  impl.factorize_numeric();
+  impl.check_factorization();
 }
 
 void SparseCholesky::solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) const {

@@ -2,13 +2,16 @@
 // with new values in the analysed pattern, a new pattern of the same size and
 // nonzero count, and a matrix that is not positive definite, on both of
 // CHOLMOD's factorisations (simplicial for the small grid, supernodal for the
-// large one) where they differ.
+// large ones) where they differ, and on both of its analyses (its default
+// below 2000 rows, a choice of two orderings above).
 
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
 
+#include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -80,13 +83,14 @@ class SparseCholeskyTest : public ::testing::TestWithParam<int> {};
 
 }  // namespace
 
-// grid sides: 4 (64 rows, simplicial) and 12 (1728 rows, supernodal)
-INSTANTIATE_TEST_SUITE_P(Grids, SparseCholeskyTest, ::testing::Values(4, 12));
+// grid sides: 4 (64 rows, simplicial), 12 (1728 rows, supernodal) and 13
+// (2197 rows: supernodal, with the orderings tried from 2000 rows)
+INSTANTIATE_TEST_SUITE_P(Grids, SparseCholeskyTest, ::testing::Values(4, 12, 13));
 
 TEST_P(SparseCholeskyTest, TakesTheFactorisationItsSizeCalls) {
   solve::SparseCholesky cholesky;
   cholesky.factorize(grid_matrix(GetParam(), 0.3));
-  EXPECT_EQ(cholesky.supernodal(), GetParam() == 12);
+  EXPECT_EQ(cholesky.supernodal(), GetParam() >= 12);
 }
 
 TEST_P(SparseCholeskyTest, RefactorisesNewValuesInTheSamePattern) {
@@ -152,4 +156,74 @@ TEST_P(SparseCholeskyTest, FactorisesWithATakenAnalysis) {
   EXPECT_LT(relative_error(a, b, analysed.solve(b)), 1e-12);
   analysed.factorize(grid_matrix(GetParam(), 2.9));
   EXPECT_LT(relative_error(b_matrix, b, taker.solve(b)), 1e-12);
+}
+
+TEST_P(SparseCholeskyTest, FactorisesASumAsTheSumItself) {
+  const SparseMatrix a = grid_matrix(GetParam(), 0.3), b = grid_matrix(GetParam(), 1.7), c = grid_matrix(GetParam(), 2.9);
+  const double gamma = 0.37;
+  SparseMatrix sum = a;
+  for (Eigen::Index k = 0; k < sum.nonZeros(); ++k)
+    sum.valuePtr()[k] = a.valuePtr()[k] + gamma * b.valuePtr()[k] + gamma * gamma * c.valuePtr()[k];
+  const Eigen::VectorXd rhs = right_hand_side(a.rows());
+  solve::SparseCholesky summed, assembled;
+  summed.factorize_sum({{1.0, a}, {gamma, b}, {gamma * gamma, c}});
+  assembled.factorize(sum);
+  const Eigen::VectorXd x = summed.solve(rhs), x_assembled = assembled.solve(rhs);
+  EXPECT_EQ(std::memcmp(x.data(), x_assembled.data(), sizeof(double) * static_cast<std::size_t>(x.size())), 0);
+  EXPECT_LT(relative_error(sum, rhs, x), 1e-12);
+  EXPECT_EQ(summed.num_factorizations(), 1);
+}
+
+TEST_P(SparseCholeskyTest, FactorisesTheSymmetricPartOfASum) {
+  // the triangles scaled apart, the symmetric part kept: a matrix whose lower
+  // triangle alone would give 3/4 of its off-diagonal entries
+  SparseMatrix a = grid_matrix(GetParam(), 0.3), b = grid_matrix(GetParam(), 1.7);
+  for (SparseMatrix* m : {&a, &b})
+    for (int col = 0; col < m->outerSize(); ++col)
+      for (SparseMatrix::InnerIterator it(*m, col); it; ++it)
+        if (it.row() != col) it.valueRef() *= it.row() < col ? 1.25 : 0.75;
+  const double gamma = 0.5;
+  const SparseMatrix sum = a + gamma * b;
+  const SparseMatrix symmetric_part = 0.5 * (sum + SparseMatrix(sum.transpose()));
+  const Eigen::VectorXd rhs = right_hand_side(a.rows());
+  solve::SparseCholesky cholesky;
+  cholesky.factorize_sum({{1.0, a}, {gamma, b}}, true);
+  EXPECT_LT(relative_error(symmetric_part, rhs, cholesky.solve(rhs)), 1e-12);
+  // and again in the same pattern, the symmetric part's positions kept
+  cholesky.factorize_sum({{gamma, a}, {1.0, b}}, true);
+  const SparseMatrix other = gamma * a + b;
+  EXPECT_LT(relative_error(0.5 * (other + SparseMatrix(other.transpose())), rhs, cholesky.solve(rhs)), 1e-12);
+}
+
+TEST(SparseCholesky, RefusesTheSymmetricPartOfAPatternThatIsNotSymmetric) {
+  // one entry below the diagonal without its transpose
+  const SparseMatrix grid = grid_matrix(4, 0.3);
+  std::vector<Eigen::Triplet<double, int>> entries;
+  for (int col = 0; col < grid.outerSize(); ++col)
+    for (SparseMatrix::InnerIterator it(grid, col); it; ++it) entries.emplace_back(it.row(), col, it.value());
+  entries.emplace_back(static_cast<int>(grid.rows()) - 1, 0, -0.01);
+  SparseMatrix a(grid.rows(), grid.cols());
+  a.setFromTriplets(entries.begin(), entries.end());
+  a.makeCompressed();
+  solve::SparseCholesky cholesky;
+  EXPECT_THROW(cholesky.factorize_sum({{1.0, a}}, true), std::invalid_argument);
+  EXPECT_THROW(cholesky.factorize_sum({{1.0, a}, {1.0, grid}}), std::invalid_argument);  // patterns differ
+}
+
+TEST_P(SparseCholeskyTest, KeepsATakenAnalysisWhenTheSourceAnalysesAnotherPattern) {
+  const int n = GetParam();
+  const SparseMatrix a = grid_matrix(n, 0.3), a_later = grid_matrix(n, 1.7);
+  const SparseMatrix other = grid_matrix(n, 0.3, [](int i, int j) { return i == 0 && j == 1; }, {{0, n * n * n - 1}});
+  const Eigen::VectorXd b = right_hand_side(a.rows());
+  solve::SparseCholesky taker;
+  {
+    solve::SparseCholesky source;
+    source.factorize(a);
+    taker.take_analysis(source);
+    source.factorize(other);  // a new analysis for the source
+    EXPECT_LT(relative_error(other, b, source.solve(b)), 1e-12);
+  }  // and the source gone
+  taker.factorize(a_later);
+  EXPECT_LT(relative_error(a_later, b, taker.solve(b)), 1e-12);
+  EXPECT_EQ(taker.num_factorizations(), 1);
 }
