@@ -535,6 +535,16 @@ def interpolate_time(points, error):
     return float(np.exp(np.interp(math.log(error), [math.log(p[0]) for p in pts], [math.log(p[1]) for p in pts])))
 
 
+def cheapest_time(points, error):
+    """The least time of the runs at least as accurate as `error` (no
+    interpolation), or None when none is. myofem's error is not monotone in
+    rtol at loose tolerances (on the 783-DOF bar rtol 3e-2 lands at 7e-2 and
+    rtol 1e-2 at 1.5e-3): a user after an error takes the cheapest run that
+    reaches it."""
+    times = [w for e, w in points if 0 < e <= error]
+    return min(times) if times else None
+
+
 def run_ccx_comparison(args, workdir):
     rows, ratio_rows = [], []
     if not shutil.which(args.ccx):
@@ -607,6 +617,11 @@ def run_ccx_comparison(args, workdir):
                 row[f"ccx_{kind}_s"] = w_ccx if w_ccx else ""
                 row[f"myofem_{kind}_s"] = w_my if w_my else ""
                 row[f"{kind}_ratio"] = (w_ccx / w_my) if (w_ccx and w_my) else ""
+            c_ccx = cheapest_time([(p[0], p[1]) for p in points["ccx"]], level)
+            c_my = cheapest_time([(p[0], p[1]) for p in points["myofem"]], level)
+            row["ccx_cheapest_wall_s"] = c_ccx if c_ccx else ""
+            row["myofem_cheapest_wall_s"] = c_my if c_my else ""
+            row["cheapest_wall_ratio"] = (c_ccx / c_my) if (c_ccx and c_my) else ""
             ratio_rows.append(row)
         plot_ccx(args, mesh, points)
     return rows, ratio_rows
@@ -704,16 +719,19 @@ def main():
             write_csv(Path(args.out) / "ccx_comparison.csv", ccx_rows)
             write_csv(Path(args.out) / "ccx_equal_error.csv", ratio_rows)
             if ratio_rows:
-                print("\n   time at equal error (log-log interpolation), ccx / myofem")
+                print("\n   time at equal error (log-log interpolation), ccx / myofem;"
+                      " cheapest: the least wall time of a run at least that accurate")
                 print(f"   {'mesh':<12} {'dofs':>6} {'error':>8} {'ccx_wall':>10} {'my_wall':>10} {'ratio':>7} "
-                      f"{'ccx_cpu':>10} {'my_cpu':>10} {'ratio':>7}")
+                      f"{'ccx_cpu':>10} {'my_cpu':>10} {'ratio':>7} {'cheapest: ccx':>14} {'myofem':>8} {'ratio':>7}")
                 for r in ratio_rows:
+                    cheapest = (f" {r['ccx_cheapest_wall_s']:>13.3f}s {r['myofem_cheapest_wall_s']:>7.3f}s "
+                                f"{r['cheapest_wall_ratio']:>7.1f}" if r["cheapest_wall_ratio"] != "" else "")
                     if r["wall_ratio"] == "":
                         print(f"   {r['mesh']:<12} {r['dofs']:>6} {r['error']:>8.0e}   (outside a measured range)")
                     else:
                         print(f"   {r['mesh']:<12} {r['dofs']:>6} {r['error']:>8.0e} {r['ccx_wall_s']:>9.3f}s "
                               f"{r['myofem_wall_s']:>9.3f}s {r['wall_ratio']:>7.1f} {r['ccx_cpu_s']:>9.3f}s "
-                              f"{r['myofem_cpu_s']:>9.3f}s {r['cpu_ratio']:>7.1f}")
+                              f"{r['myofem_cpu_s']:>9.3f}s {r['cpu_ratio']:>7.1f}" + cheapest)
 
 
 if __name__ == "__main__":
