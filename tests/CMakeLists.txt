@@ -61,6 +61,11 @@ myofem_add_test_binary(test_render
           render/test_transforms.cpp render/test_arrow_mesh.cpp render/test_ground_plane.cpp
   LIBS myofem::render PNG::PNG)
 
+find_package(Threads REQUIRED)
+myofem_add_test_binary(test_util
+  SOURCES util/test_atomic_file.cpp
+  LIBS myofem::util Threads::Threads)
+
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp
   LIBS myofem::scene)

@@ -80,8 +80,7 @@ void encode_movie(const RenderRequest& request, const scene::RenderSpec& spec, c
     return;
   }
   // H.264 needs even sizes: pad by one pixel where odd; write, then rename
-  const fs::path movie(request.movie);
-  const fs::path temporary = movie.parent_path() / ("." + movie.filename().string() + ".tmp.mp4");
+  const fs::path temporary = temporary_for(request.movie, ".mp4");
   char fps[32];
   std::snprintf(fps, sizeof fps, "%.9g", spec.fps);
   // ffmpeg reads % in the input as its pattern: a literal one is %%
@@ -99,7 +98,7 @@ void encode_movie(const RenderRequest& request, const scene::RenderSpec& spec, c
     fs::remove(temporary, ignored);
     throw InputError(request.movie, 0, "ffmpeg failed to encode the movie");
   }
-  fs::rename(temporary, movie);
+  install_file(temporary.string(), request.movie);
   log << "wrote " << request.movie << "\n";
 }
 
