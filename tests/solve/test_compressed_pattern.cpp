@@ -13,6 +13,7 @@
 #include <set>
 #include <vector>
 
+#include "grid_neighbours.hpp"
 #include "solve/compressed_pattern.hpp"
 #include "solve/sparse_cholesky.hpp"
 
@@ -40,27 +41,17 @@ SparseMatrix node_block_matrix(int n, Held held, std::vector<std::vector<int>>* 
     for (int& d : list) d = shuffle[static_cast<std::size_t>(d)];
   std::vector<Eigen::Triplet<double, int>> entries;
   std::vector<double> diagonal(static_cast<std::size_t>(count), 1.0);
-  auto index = [n](int x, int y, int z) { return (z * n + y) * n + x; };
-  for (int z = 0; z < n; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x)
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-              const int a = x + dx, b = y + dy, c = z + dz;
-              if (a < 0 || b < 0 || c < 0 || a >= n || b >= n || c >= n) continue;
-              const int p = index(x, y, z), q = index(a, b, c);
-              if (p > q) continue;
-              for (int i : dofs[static_cast<std::size_t>(p)])
-                for (int j : dofs[static_cast<std::size_t>(q)]) {
-                  if (p == q && i >= j) continue;
-                  const double value = -0.1 - 0.05 * std::sin(0.3 * (i + 3 * j));
-                  entries.emplace_back(i, j, value);
-                  entries.emplace_back(j, i, value);
-                  diagonal[static_cast<std::size_t>(i)] -= value;
-                  diagonal[static_cast<std::size_t>(j)] -= value;
-                }
-            }
+  myofem::testing::for_each_grid_neighbour(n, [&](int p, int q) {
+    for (int i : dofs[static_cast<std::size_t>(p)])
+      for (int j : dofs[static_cast<std::size_t>(q)]) {
+        if (p == q && i >= j) continue;
+        const double value = -0.1 - 0.05 * std::sin(0.3 * (i + 3 * j));
+        entries.emplace_back(i, j, value);
+        entries.emplace_back(j, i, value);
+        diagonal[static_cast<std::size_t>(i)] -= value;
+        diagonal[static_cast<std::size_t>(j)] -= value;
+      }
+  });
   for (int i = 0; i < count; ++i) entries.emplace_back(i, i, diagonal[static_cast<std::size_t>(i)]);
   SparseMatrix m(count, count);
   m.setFromTriplets(entries.begin(), entries.end());

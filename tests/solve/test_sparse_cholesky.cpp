@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "grid_neighbours.hpp"
 #include "solve/sparse_cholesky.hpp"
 #include "util/errors.hpp"
 
@@ -37,23 +38,14 @@ SparseMatrix grid_matrix(int n, double seed, Skip skip, const std::vector<std::p
     diagonal[i] += 1.0;
     diagonal[j] += 1.0;
   }
-  auto index = [n](int x, int y, int z) { return (z * n + y) * n + x; };
-  for (int z = 0; z < n; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x)
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-              const int a = x + dx, b = y + dy, c = z + dz;
-              if (a < 0 || b < 0 || c < 0 || a >= n || b >= n || c >= n) continue;
-              const int i = index(x, y, z), j = index(a, b, c);
-              if (i >= j || skip(i, j)) continue;
-              const double value = -1.0 - 0.5 * std::sin(seed * (i + 3 * j));
-              entries.emplace_back(i, j, value);
-              entries.emplace_back(j, i, value);
-              diagonal[i] += -value;
-              diagonal[j] += -value;
-            }
+  myofem::testing::for_each_grid_neighbour(n, [&](int i, int j) {
+    if (i == j || skip(i, j)) return;
+    const double value = -1.0 - 0.5 * std::sin(seed * (i + 3 * j));
+    entries.emplace_back(i, j, value);
+    entries.emplace_back(j, i, value);
+    diagonal[i] += -value;
+    diagonal[j] += -value;
+  });
   for (int i = 0; i < size; ++i) entries.emplace_back(i, i, diagonal[i] * (1.0 + 0.1 * std::cos(seed * i)));
   SparseMatrix a(size, size);
   a.setFromTriplets(entries.begin(), entries.end());
