@@ -306,9 +306,7 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
       : request.time ? model.system()
                      : model.system_with_activation(activation);
   std::optional<solve::JointedMuscleSystem> jointed;
-  if (with_joint)
-    jointed.emplace(std::move(muscle_system), model.joint->body, model.joint->tendons, model.joint->gravity,
-                    model.joint->initial_angle);
+  if (with_joint) jointed.emplace(model.jointed(std::move(muscle_system)));
   const solve::SecondOrderSystem& system =
       jointed ? static_cast<const solve::SecondOrderSystem&>(*jointed) : muscle_system;
   LinearisationPoint point;

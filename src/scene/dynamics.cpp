@@ -18,8 +18,7 @@ double follow_angle(const JointSpec& spec, const Eigen::MatrixXd& rest_nodes, co
 Dynamics::Dynamics(const Model& model)
     : m_model(model), m_muscle(std::make_unique<solve::MuscleSystem>(model.system())) {
   if (model.joint && model.joint->dynamic)
-    m_jointed = std::make_unique<solve::JointedMuscleSystem>(model.system(), model.joint->body, model.joint->tendons,
-                                                             model.joint->gravity, model.joint->initial_angle);
+    m_jointed = std::make_unique<solve::JointedMuscleSystem>(model.jointed(model.system()));
 }
 
 const solve::SecondOrderSystem& Dynamics::system() const {

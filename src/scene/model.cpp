@@ -180,6 +180,10 @@ solve::MuscleSystem Model::system() const {
   return system;
 }
 
+solve::JointedMuscleSystem Model::jointed(solve::MuscleSystem muscle) const {
+  return solve::JointedMuscleSystem(std::move(muscle), joint->body, joint->tendons, joint->gravity, joint->initial_angle);
+}
+
 solve::MuscleSystem Model::system_with_activation(double value) const {
   solve::MuscleSystem system(*body, *operators, fibers, tendons,
                              muscle::Activation(muscle::PiecewiseLinear::constant(value)));

@@ -48,6 +48,9 @@ struct Model {
   solve::MuscleSystem system() const;
   /// The same with the activation replaced by a constant (statics).
   solve::MuscleSystem system_with_activation(double activation) const;
+  /// `muscle` (one of the above) with a dynamic [joint]'s hinged body and
+  /// insertion tendons; needs joint->dynamic.
+  solve::JointedMuscleSystem jointed(solve::MuscleSystem muscle) const;
 };
 
 /// CVODE's options from a scene's [simulation] table.

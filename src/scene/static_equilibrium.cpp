@@ -58,9 +58,7 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
 }
 
 JointedEquilibrium jointed_static_equilibrium(const Model& model, double activation) {
-  const JointModel& joint = *model.joint;
-  const solve::JointedMuscleSystem system(model.system_with_activation(activation), joint.body, joint.tendons,
-                                          joint.gravity, joint.initial_angle);
+  const solve::JointedMuscleSystem system = model.jointed(model.system_with_activation(activation));
   solve::NewtonOptions newton;
   newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
   Eigen::VectorXd guess = Eigen::VectorXd::Zero(system.size());
