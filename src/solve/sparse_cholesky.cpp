@@ -53,18 +53,32 @@ constexpr Eigen::Index candidate_orderings_from_rows = 2000;
 // the kernel. max-active-levels 0 makes every parallel region a team of one.
 // OMP_NUM_THREADS=1 is honoured the same way: CHOLMOD's num_threads clause
 // would otherwise override it.
+//
+// OpenBLAS starts its worker threads when it loads, and each spins on
+// sched_yield for about 0.1 s waiting for work that never comes: 13% of the
+// frog clip's CPU, and a tenth of a second of a core in every test process.
+// With one thread wanted they are stopped (joined) as this library loads.
 void limit_numeric_threads() {
   static const bool done = [] {
     using SetCount = void (*)(int);
+    using Shutdown = int (*)();
     const char* omp_threads = std::getenv("OMP_NUM_THREADS");
-    if (!std::getenv("OPENBLAS_NUM_THREADS") && !omp_threads)
-      if (auto* set = reinterpret_cast<SetCount>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    const char* blas_threads = std::getenv("OPENBLAS_NUM_THREADS");
+    if ((!blas_threads && !omp_threads) || (blas_threads && std::strcmp(blas_threads, "1") == 0)) {
+      if (auto* set = reinterpret_cast<SetCount>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) {
+        set(1);
+        if (auto* stop = reinterpret_cast<Shutdown>(dlsym(RTLD_DEFAULT, "blas_thread_shutdown_"))) stop();
+      }
+    }
     if (!omp_threads || std::strcmp(omp_threads, "1") == 0)
       if (auto* set = reinterpret_cast<SetCount>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"))) set(0);
     return true;
   }();
   (void)done;
 }
+
+// At load, not at the first factorisation: the workers spin from the start.
+[[maybe_unused]] const bool numeric_threads_limited_at_load = (limit_numeric_threads(), true);
 
 // CHOLMOD's blocks from 2 MB (its factors, its copies of a matrix while it
 // orders) are advised to transparent huge pages before their first touch: a
