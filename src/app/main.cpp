@@ -19,22 +19,25 @@
 int main(int argc, char** argv) {
   CLI::App app{"myofem: finite element muscle simulation and rendering"};
   app.require_subcommand(1);
+  // an empty name is a mistake (an unset shell variable), not "no file"
+  const CLI::Validator non_empty(
+      [](std::string& text) { return text.empty() ? std::string("must not be empty") : std::string(); }, "");
 
   std::string scene_path;
   std::string csv_path;
 
   auto* info = app.add_subcommand("info", "JSON summary of a scene");
-  info->add_option("scene", scene_path, "scene file (.toml)")->required();
+  info->add_option("scene", scene_path, "scene file (.toml)")->required()->check(non_empty);
 
   auto* statics = app.add_subcommand("static", "equilibrium displacements as CSV");
-  statics->add_option("scene", scene_path, "scene file (.toml)")->required();
-  statics->add_option("--csv", csv_path, "output CSV: node,x,y,z,ux,uy,uz");
+  statics->add_option("scene", scene_path, "scene file (.toml)")->required()->check(non_empty);
+  statics->add_option("--csv", csv_path, "output CSV: node,x,y,z,ux,uy,uz")->check(non_empty);
 
   myofem::app::ModesRequest modes_request;
   auto* modes = app.add_subcommand("modes", "natural frequencies (and damping) of the model linearised about its static equilibrium");
-  modes->add_option("scene", modes_request.scene_path, "scene file (.toml)")->required();
+  modes->add_option("scene", modes_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
   modes->add_option("--count", modes_request.count, "number of modes (default 10)")->check(CLI::Range(1, 100000));
-  modes->add_option("--csv", modes_request.csv_path, "output CSV: mode,frequency_hz[,natural_hz,damped_hz,damping_ratio]");
+  modes->add_option("--csv", modes_request.csv_path, "output CSV: mode,frequency_hz[,natural_hz,damped_hz,damping_ratio]")->check(non_empty);
   double modes_activation = 0.0;
   auto* modes_activation_option = modes->add_option("--activation", modes_activation, "fiber activation of the equilibrium (default: the scene's at t = 0)")
       ->check(CLI::Range(0.0, 1.0));
@@ -50,51 +53,51 @@ int main(int argc, char** argv) {
   auto* experiment = app.add_subcommand("experiment", "the paper's validation experiments");
   experiment->require_subcommand(1);
   auto* tension_length = experiment->add_subcommand("tension-length", "isometric force against length (Fig. 13)");
-  tension_length->add_option("scene", scene_path, "scene file (.toml)")->required();
-  tension_length->add_option("--csv", csv_path, "output CSV")->required();
-  tension_length->add_option("--plot", plot_path, "output plot (PNG)");
+  tension_length->add_option("scene", scene_path, "scene file (.toml)")->required()->check(non_empty);
+  tension_length->add_option("--csv", csv_path, "output CSV")->required()->check(non_empty);
+  tension_length->add_option("--plot", plot_path, "output plot (PNG)")->check(non_empty);
   tension_length->add_option("--lengths", num_lengths, "number of lengths from 0.5 to 1.6")->check(CLI::Range(2, 1000));
 
   auto* quick_release = experiment->add_subcommand("quick-release", "force after a quick release (Fig. 14)");
-  quick_release->add_option("scene", scene_path, "scene file (.toml)")->required();
-  quick_release->add_option("--csv", csv_path, "output CSV")->required();
-  quick_release->add_option("--plot", plot_path, "output plot (PNG)");
+  quick_release->add_option("scene", scene_path, "scene file (.toml)")->required()->check(non_empty);
+  quick_release->add_option("--csv", csv_path, "output CSV")->required()->check(non_empty);
+  quick_release->add_option("--plot", plot_path, "output plot (PNG)")->check(non_empty);
   bool print_stats = false;
   quick_release->add_flag("--stats", print_stats, "print CVODE's counters");
 
   std::string nset, cache_path;
   auto* simulate = app.add_subcommand("simulate", "dynamics without rendering, as CSV and/or a trajectory cache");
-  simulate->add_option("scene", scene_path, "scene file (.toml)")->required();
-  auto* simulate_csv = simulate->add_option("--csv", csv_path, "output CSV: time_s,force_dyn,activation[,ux,uy,uz]");
-  auto* simulate_cache = simulate->add_option("--cache", cache_path, "output trajectory cache of the render clip's frames");
+  simulate->add_option("scene", scene_path, "scene file (.toml)")->required()->check(non_empty);
+  auto* simulate_csv = simulate->add_option("--csv", csv_path, "output CSV: time_s,force_dyn,activation[,ux,uy,uz]")->check(non_empty);
+  auto* simulate_cache = simulate->add_option("--cache", cache_path, "output trajectory cache of the render clip's frames")->check(non_empty);
   simulate->callback([simulate_csv, simulate_cache] {
     if (simulate_csv->count() == 0 && simulate_cache->count() == 0)
       throw CLI::ValidationError("simulate: needs --csv F or --cache F (or both)");
   });
-  simulate->add_option("--nset", nset, "node set whose mean displacement is written");
+  simulate->add_option("--nset", nset, "node set whose mean displacement is written")->check(non_empty);
   std::string displacements_path;
   simulate->add_option("--displacements", displacements_path,
-                       "also write every node's displacement per row: time_s,ux_<id>,uy_<id>,uz_<id>,... (cm)");
+                       "also write every node's displacement per row: time_s,ux_<id>,uy_<id>,uz_<id>,... (cm)")->check(non_empty);
   simulate->add_flag("--stats", print_stats, "print CVODE's counters");
 
   myofem::app::RenderRequest render_request;
   auto* render = app.add_subcommand("render", "render the clip to PNG frames (and a movie)");
-  render->add_option("scene", render_request.scene_path, "scene file (.toml)")->required();
-  render->add_option("-o,--output", render_request.output_dir, "output directory for frame_NNNN.png")->required();
-  render->add_option("--frames", render_request.frames, "frames A:B (B exclusive), default all");
-  render->add_option("--size", render_request.size, "image size WxH, default the scene's");
-  render->add_option("--movie", render_request.movie, "also encode an H.264 movie (needs ffmpeg)");
+  render->add_option("scene", render_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
+  render->add_option("-o,--output", render_request.output_dir, "output directory for frame_NNNN.png")->required()->check(non_empty);
+  render->add_option("--frames", render_request.frames, "frames A:B (B exclusive), default all")->check(non_empty);
+  render->add_option("--size", render_request.size, "image size WxH, default the scene's")->check(non_empty);
+  render->add_option("--movie", render_request.movie, "also encode an H.264 movie (needs ffmpeg)")->check(non_empty);
   render->add_flag("--stats", render_request.print_stats, "print CVODE's counters");
-  render->add_option("--from-cache", render_request.from_cache, "draw the states of this trajectory cache (no simulation)");
+  render->add_option("--from-cache", render_request.from_cache, "draw the states of this trajectory cache (no simulation)")->check(non_empty);
 
   myofem::app::ExportRequest export_request;
   auto* exporter = app.add_subcommand("export", "a cached clip as OBJ + PC2/MDD point caches and a ParaView series");
-  exporter->add_option("scene", export_request.scene_path, "scene file (.toml)")->required();
-  exporter->add_option("--from-cache", export_request.from_cache, "trajectory cache (myofem simulate --cache)")->required();
-  auto* export_obj = exporter->add_option("--obj", export_request.obj, "rest surfaces as OBJ (one object, a group per surface)");
-  auto* export_pc2 = exporter->add_option("--pc2", export_request.pc2, "surface vertices per frame, PC2 point cache");
-  auto* export_mdd = exporter->add_option("--mdd", export_request.mdd, "surface vertices per frame, MDD point cache");
-  auto* export_vtu = exporter->add_option("--vtu", export_request.vtu_dir, "directory for a ParaView .pvd of .vtu frames");
+  exporter->add_option("scene", export_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
+  exporter->add_option("--from-cache", export_request.from_cache, "trajectory cache (myofem simulate --cache)")->required()->check(non_empty);
+  auto* export_obj = exporter->add_option("--obj", export_request.obj, "rest surfaces as OBJ (one object, a group per surface)")->check(non_empty);
+  auto* export_pc2 = exporter->add_option("--pc2", export_request.pc2, "surface vertices per frame, PC2 point cache")->check(non_empty);
+  auto* export_mdd = exporter->add_option("--mdd", export_request.mdd, "surface vertices per frame, MDD point cache")->check(non_empty);
+  auto* export_vtu = exporter->add_option("--vtu", export_request.vtu_dir, "directory for a ParaView .pvd of .vtu frames")->check(non_empty);
   exporter->callback([=] {
     if (export_obj->count() + export_pc2->count() + export_mdd->count() + export_vtu->count() == 0)
       throw CLI::ValidationError("export: needs at least one of --obj, --pc2, --mdd, --vtu");

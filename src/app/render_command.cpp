@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <future>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <regex>
@@ -43,19 +45,33 @@ FrameRange parse_range(const std::string& text, long num_frames, const std::stri
   std::smatch m;
   if (!std::regex_match(text, m, std::regex("([0-9]+):([0-9]+)")))
     throw InputError("--frames", 0, "expected A:B (first frame, one past the last), got '" + text + "'");
-  const long first = std::stol(m[1]), end = std::stol(m[2]);
-  if (first >= end) throw InputError("--frames", 0, "the range " + text + " is empty");
+  // a number too long for a long is past the end of any clip
+  const auto frame_number = [](const std::string& digits) {
+    long value = std::numeric_limits<long>::max();
+    std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    return value;
+  };
+  const long first = frame_number(m[1]), end = frame_number(m[2]);
+  if (first >= end && end <= num_frames) throw InputError("--frames", 0, "the range " + text + " is empty");
   if (end > num_frames)
-    throw InputError(scene_path, 0, "--frames " + text + ": the clip has " + std::to_string(num_frames) + " frames");
+    throw InputError(scene_path, 0,
+                     "--frames " + text + ": the clip has " + std::to_string(num_frames) +
+                         (num_frames == 1 ? " frame" : " frames"));
   return {first, end};
 }
 
 void parse_size(const std::string& text, scene::RenderSpec& spec) {
   if (text.empty()) return;
   std::smatch m;
-  if (!std::regex_match(text, m, std::regex("([0-9]{1,5})x([0-9]{1,5})")))
+  if (!std::regex_match(text, m, std::regex("([0-9]+)x([0-9]+)")))
     throw InputError("--size", 0, "expected WxH, got '" + text + "'");
-  const int width = std::stoi(m[1]), height = std::stoi(m[2]);
+  // too many digits for an int is too large
+  const auto side = [](const std::string& digits) {
+    int value = std::numeric_limits<int>::max();
+    std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    return value;
+  };
+  const int width = side(m[1]), height = side(m[2]);
   if (width < 2 || height < 2 || width > 8192 || height > 8192)
     throw InputError("--size", 0, "width and height must lie in 2..8192");
   spec.width = width;

@@ -219,3 +219,39 @@ TEST_F(CliErrors, UsageErrorExitsTwo) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
 }
+
+// An empty name (an unset shell variable) is a usage error, never a silent
+// "no output": before, `simulate --csv ""` exited 0 and wrote nothing
+TEST_F(CliErrors, EmptyNamesAreRefused) {
+  write("cube.inp", cube_deck());
+  const std::string scene = write("scene.toml", scene_text("cube.inp"));
+  const std::string dir = m_dir.string();
+  for (const std::string& command :
+       {"simulate '" + scene + "' --csv ''", "simulate '" + scene + "' --csv a.csv --nset ''", std::string("static '' --csv a.csv"),
+        "static '" + scene + "' --csv ''", "render '" + scene + "' -o ''", "render '" + scene + "' -o f --movie ''",
+        "modes '" + scene + "' --csv ''", "export '" + scene + "' --from-cache c --pc2 ''"}) {
+    const auto r = run_myofem(command, dir);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("must not be empty"), std::string::npos) << command << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(m_dir / "a.csv"));
+}
+
+// Numbers too long for an integer are out of range, not an internal error
+// (before: `error: stol`, exit 1)
+TEST_F(CliErrors, HugeFrameRangeAndSizeAreOutOfRange) {
+  write("cube.inp", cube_deck());
+  const std::string scene = write("scene.toml", scene_text("cube.inp") +
+                                                    "[damping]\nmass = 1.0\n[simulation]\nduration = 0.05\n");
+  const std::string dir = m_dir.string();
+  const auto frames = run_myofem("render '" + scene + "' -o f --frames 99999999999999999999:999999999999999999999", dir);
+  EXPECT_EQ(frames.exit_code, 2) << frames.err;
+  EXPECT_EQ(frames.err.rfind("error: " + scene + ": --frames", 0), 0u) << frames.err;
+  EXPECT_NE(frames.err.find("the clip has 2 frames"), std::string::npos) << frames.err;
+  const auto size = run_myofem("render '" + scene + "' -o f --size 100000x100000", dir);
+  EXPECT_EQ(size.exit_code, 2) << size.err;
+  EXPECT_NE(size.err.find("width and height must lie in 2..8192"), std::string::npos) << size.err;
+  EXPECT_FALSE(fs::exists(m_dir / "f"));
+}
