@@ -202,9 +202,9 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   const auto& mesh = scene.mesh;
   int largest = 0;
   for (int n = 0; n < mesh.num_nodes(); ++n)
-    if (u.segment<3>(3 * n).norm() > u.segment<3>(3 * largest).norm()) largest = n;
+    if (u.segment<3>(3 * n).stableNorm() > u.segment<3>(3 * largest).stableNorm()) largest = n;
   log << "static: " << mesh.num_nodes() << " nodes, " << body.dofs().num_free()
-      << " free dofs; largest displacement " << format_number(u.segment<3>(3 * largest).norm())
+      << " free dofs; largest displacement " << format_number(u.segment<3>(3 * largest).stableNorm())
       << " cm at node " << mesh.node_ids[largest] << "\n";
   if (joint_angle)
     log << "static: [joint] '" << model.joint->name << "' at " << format_number(*joint_angle * 180.0 / M_PI)

@@ -1,6 +1,10 @@
 #include "solve/linear_static.hpp"
 
+#include <cstdio>
+#include <string>
+
 #include "solve/sparse_cholesky.hpp"
+#include "util/errors.hpp"
 
 namespace myofem::solve {
 
@@ -10,9 +14,18 @@ Eigen::VectorXd solve_linear_static(const fem::ElasticBody& body, const Eigen::V
   for (int dof = 0; dof < body.dofs().num_full(); ++dof)
     if (body.dofs().is_fixed(dof)) constrained[dof] = prescribed[dof];
   const Eigen::VectorXd rhs = external_force - body.stiffness_times(constrained);
+  // loads near the largest double overflow in the solve: a NaN must not reach the CSV
+  if (!rhs.allFinite()) throw SolverError("static: the loads are not finite in double precision (they overflow)");
   SparseCholesky cholesky;
   cholesky.factorize(body.stiffness());
-  return body.dofs().expand(cholesky.solve(rhs), constrained);
+  const Eigen::VectorXd free = cholesky.solve(rhs);
+  if (!free.allFinite()) {
+    char load[32];
+    std::snprintf(load, sizeof load, "%.3g", rhs.cwiseAbs().maxCoeff());
+    throw SolverError(std::string("static: the displacements overflow double precision (nodal loads up to ") + load +
+                      " dyne)");
+  }
+  return body.dofs().expand(free, constrained);
 }
 
 }  // namespace myofem::solve

@@ -255,3 +255,17 @@ TEST_F(CliErrors, HugeFrameRangeAndSizeAreOutOfRange) {
   EXPECT_NE(size.err.find("width and height must lie in 2..8192"), std::string::npos) << size.err;
   EXPECT_FALSE(fs::exists(m_dir / "f"));
 }
+
+// Finite loads whose solution overflows are a failed computation (exit 1, no
+// CSV), not a CSV of NaN with exit 0 as before
+TEST_F(CliErrors, StaticDisplacementsThatOverflowFailWithoutACsv) {
+  write("cube.inp", cube_deck() + "*NSET, NSET=TOP\n5, 6, 7, 8\n");
+  const std::string scene = write("scene.toml", scene_text("cube.inp") +
+                                                    "[[nodal_load]]\nnset = \"TOP\"\nforce = [1e308, 1e308, 0.0]\n");
+  const std::string csv = (m_dir / "out.csv").string();
+  const auto r = run_myofem("static '" + scene + "' --csv '" + csv + "'", m_dir.string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("error: static: the displacements overflow double precision", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(csv));
+}
