@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/cache_match.hpp"
+#include "app/huge_page_relaunch.hpp"
 #include "scene/dynamics.hpp"
 #include "io/trajectory_cache.hpp"
 #include "scene/frame_clip.hpp"
@@ -182,6 +183,7 @@ void run_info(const std::string& scene_path, std::ostream& out) {
 void run_static(const std::string& scene_path, const std::string& csv_path, std::ostream& log) {
   if (!csv_path.empty()) check_writable(csv_path);
   const scene::Scene scene = scene::load_scene(scene_path);
+  relaunch_if_large(scene.mesh.num_dofs());
   const scene::Model model = scene::build_model(scene, 0.0);
   const fem::ElasticBody& body = *model.body;
   // muscle forces or large deformation: Newton, ramping the loads and the t = 0 activation
@@ -276,6 +278,7 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
   if (!request.csv_path.empty()) check_writable(request.csv_path);
   const std::string& scene_path = request.scene_path;
   const scene::Scene scene = scene::load_scene(scene_path);
+  relaunch_if_large(scene.mesh.num_dofs());
   const scene::Model model = scene::build_model(scene, request.time.value_or(0.0));
   const fem::ElasticBody& body = *model.body;
   // a dynamic [joint]'s body is part of the motion: its angle is one more DOF
@@ -372,6 +375,7 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
   const scene::Scene scene = scene::load_scene(scene_path);
   if (!scene.muscle) throw InputError(scene_path, 0, "tension-length needs a [muscle] table");
   if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "tension-length needs two [[tendon]] groups (bone and clamp)");
+  relaunch_if_large(scene.mesh.num_dofs());
   const scene::Model model = scene::build_model(scene, 0.0);
   std::vector<double> lengths;
   for (int i = 0; i < num_lengths; ++i) lengths.push_back(0.5 + 1.1 * i / (num_lengths - 1));
@@ -464,6 +468,7 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
     if (!set) throw InputError(scene_path, 0, "--nset: unknown node set '" + nset + "'");
     set_nodes = *set;
   }
+  relaunch_if_large(scene.mesh.num_dofs());
   const scene::Model model = scene::build_model(scene, scene.simulation.duration);
   const scene::Dynamics dynamics(model);
   if (!csv_path.empty() || !displacements_path.empty())
@@ -478,6 +483,7 @@ void run_quick_release(const std::string& scene_path, const std::string& csv_pat
   const scene::Scene scene = scene::load_scene(scene_path);
   if (!scene.muscle) throw InputError(scene_path, 0, "quick-release needs a [muscle] table");
   if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "quick-release needs two [[tendon]] groups (bone and clamp)");
+  relaunch_if_large(scene.mesh.num_dofs());
   const scene::Model model = scene::build_model(scene, scene.simulation.duration);
   solve::QuickReleaseProtocol protocol;
   const scene::QuickReleaseSpec spec = scene.quick_release.value_or(scene::QuickReleaseSpec{});

@@ -12,11 +12,13 @@
 
 #include "app/commands.hpp"
 #include "app/export_command.hpp"
+#include "app/huge_page_relaunch.hpp"
 #include "app/render_command.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
 int main(int argc, char** argv) {
+  myofem::app::remember_command_line(argv);
   CLI::App app{"myofem: finite element muscle simulation and rendering"};
   app.require_subcommand(1);
   // an empty name is a mistake (an unset shell variable), not "no file"
@@ -120,6 +122,7 @@ int main(int argc, char** argv) {
   }
 
   myofem::profile::set_enabled(profile);
+  if (myofem::app::relaunched_with_huge_pages()) myofem::profile::add_count("process.relaunched_with_huge_pages", 1);
   // prints the profile however the command ends
   struct ProfileReport {
     bool on;

@@ -16,6 +16,7 @@
 
 #include "app/cache_match.hpp"
 #include "app/frame_assembly.hpp"
+#include "app/huge_page_relaunch.hpp"
 #include "app/simulation_thread.hpp"
 #include "io/trajectory_cache.hpp"
 #include "render/frame_writer.hpp"
@@ -176,6 +177,7 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   // a cache is checked against the scene before anything is written
   std::optional<io::TrajectoryCache> cache;
   if (!request.from_cache.empty()) cache = load_matching_cache(request.from_cache, scene);
+  if (!cache) relaunch_if_large(scene.mesh.num_dofs());
 
   std::error_code ec;
   fs::create_directories(request.output_dir, ec);
