@@ -70,7 +70,9 @@ void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) 
   log << "cvode: steps " << s.steps << ", rhs evaluations " << s.rhs_evals << ", linear setups " << s.linear_setups
       << ", factorizations " << s.factorizations << ", jacobian evaluations " << s.jacobian_evals
       << ", newton iterations " << s.newton_iters << ", convergence failures " << s.newton_conv_fails
-      << ", error test failures " << s.error_test_fails << "\n";
+      << ", error test failures " << s.error_test_fails;
+  if (s.stability_order_reductions > 0) log << ", stability order reductions " << s.stability_order_reductions;
+  log << "\n";
 }
 
 /// Simulates the render clip's frames and writes them as a trajectory cache

@@ -170,6 +170,8 @@ solve::IntegratorOptions integrator_options(const SimulationSettings& sim) {
   options.max_steps_between_setups = sim.max_steps_between_setups;
   options.max_steps_between_jacobians = sim.max_steps_between_jacobians;
   options.max_gamma_change = sim.max_gamma_change;
+  options.max_order = sim.max_order;
+  options.stability_limit_detection = sim.stability_limit_detection;
   return options;
 }
 

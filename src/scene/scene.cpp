@@ -483,6 +483,15 @@ Scene load_scene(const std::string& path) {
       if (sim.max_steps_between_jacobians < 1) table.fail("max_steps_between_jacobians", "must be >= 1");
     }
     if (table.has("max_gamma_change")) sim.max_gamma_change = table.positive_number("max_gamma_change");
+    if (table.has("max_order")) {
+      sim.max_order = static_cast<int>(table.integer("max_order", 0));
+      const int highest = sim.method == "adams" ? 12 : 5;
+      if (sim.max_order < 1 || sim.max_order > highest)
+        table.fail("max_order", "must be a whole number from 1 to " + std::to_string(highest) + " for " + sim.method);
+    }
+    sim.stability_limit_detection = table.boolean("stability_limit_detection", false);
+    if (sim.stability_limit_detection && sim.method != "bdf")
+      table.fail("stability_limit_detection", "applies to method = \"bdf\" only");
     table.finish();
   }
 

@@ -63,6 +63,8 @@ struct SimulationSettings {
   long max_steps_between_setups = 0;     ///< 0 = CVODE's 20
   long max_steps_between_jacobians = 0;  ///< 0 = CVODE's 51
   double max_gamma_change = 0.0;         ///< 0 = CVODE's 0.3
+  int max_order = 0;                     ///< highest BDF/Adams order, 0 = CVODE's 5 / 12
+  bool stability_limit_detection = false;  ///< CVODE's BDF stability limit detection
 };
 
 /// [muscle]: the contractile fibers and their activation.

@@ -102,6 +102,8 @@ void add_simulation(Fnv1a64& hash, const SimulationSettings& s) {
   hash.add(s.max_steps_between_setups);
   hash.add(s.max_steps_between_jacobians);
   hash.add(s.max_gamma_change);
+  hash.add(s.max_order);
+  hash.add(s.stability_limit_detection);
 }
 
 }  // namespace

@@ -486,6 +486,10 @@ struct CvodeIntegrator::Impl {
                      SundialsFlagTable::cvode_linear_solver);
       counters.jacobian_rhs_evals += value;
     }
+    if (options.method == IntegratorOptions::Method::bdf && options.stability_limit_detection) {
+      check_sundials(CVodeGetNumStabLimOrderReds(memory, &value), "CVodeGetNumStabLimOrderReds");
+      counters.stability_order_reductions += value;
+    }
     double last_step = 0.0;
     check_sundials(CVodeGetLastStep(memory, &last_step), "CVodeGetLastStep");
     counters.last_step = last_step;
@@ -818,6 +822,8 @@ void record_in_profile(const IntegratorStats& stats) {
   profile::add_count("cvode.newton_iters", stats.newton_iters);
   profile::add_count("cvode.newton_conv_fails", stats.newton_conv_fails);
   profile::add_count("cvode.error_test_fails", stats.error_test_fails);
+  if (stats.stability_order_reductions > 0)
+    profile::add_count("cvode.stability_order_reductions", stats.stability_order_reductions);
 }
 
 CvodeIntegrator::CvodeIntegrator(const SecondOrderSystem& system, const IntegratorOptions& options)

@@ -111,6 +111,7 @@ struct IntegratorStats {
   long jacobian_evals = 0;    ///< reduced: tangents() calls; dense: difference-quotient Jacobians
   long jacobian_rhs_evals = 0;///< dense only: RHS evaluations spent on difference quotients
   double last_step = 0.0;     ///< size of the last successful step, s
+  long stability_order_reductions = 0;  ///< BDF orders cut by stability limit detection (when on)
 };
 
 /// Adds the counters to the profile (cvode.steps, cvode.rhs_evals, ...), when profiling is on.

@@ -147,3 +147,55 @@ TEST(Simulate, DisplacementsWriteEveryNodePerRow) {
   std::printf("largest nodal displacement %.4g cm; reduced vs klu: %.3g cm\n", largest, klu_difference);
   EXPECT_LT(klu_difference, 1e-4 * largest);  // both at rtol 1e-6
 }
+
+namespace {
+long stat_count(const std::string& stats, const std::string& name) {
+  const auto at = stats.find(name + " ");
+  return at == std::string::npos ? -1 : std::stol(stats.substr(at + name.size() + 1));
+}
+}  // namespace
+
+// [simulation] max_order reaches CVODE: BDF2 needs several times BDF5's steps
+// for the same tolerance on the release, and lands on the same forces
+TEST(Simulate, MaxOrderCapsTheBdfOrder) {
+  std::vector<std::vector<double>> rows[2];
+  long steps[2];
+  const char* keys[2] = {"", "max_order = 2"};
+  for (int i = 0; i < 2; ++i) {
+    const std::string scene = write("order_" + std::to_string(i) + ".toml", frog_scene(keys[i], "0.35"));
+    const std::string csv = ::testing::TempDir() + "/order_" + std::to_string(i) + "_" + std::to_string(::getpid()) + ".csv";
+    const auto r = run_myofem("simulate '" + scene + "' --csv '" + csv + "' --stats", ::testing::TempDir());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    steps[i] = stat_count(r.err, "steps");
+    std::string header;
+    rows[i] = myofem::testing::read_numeric_csv(csv, header);
+  }
+  std::printf("steps: default order %ld, max_order 2 %ld\n", steps[0], steps[1]);
+  EXPECT_GT(steps[1], 2 * steps[0]);
+  ASSERT_EQ(rows[0].size(), rows[1].size());
+  for (std::size_t k = 0; k < rows[0].size(); ++k) EXPECT_NEAR(rows[0][k][1], rows[1][k][1], 2e-3 * f0) << k;
+}
+
+// stability_limit_detection reaches CVODE: the frog clip at loose tolerances,
+// where BDF's high orders meet its lightly damped modes, has orders cut (none
+// without it)
+TEST(Simulate, StabilityLimitDetectionCutsOrders) {
+  std::string text = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_sag.toml");
+  text.replace(text.find("rtol = 1e-5"), 11, "rtol = 1e-2");
+  text.replace(text.find("atol = 1e-6"), 11, "atol = 1e-3\natol_velocity = 0.1");
+  for (auto at = text.find("../assets"); at != std::string::npos; at = text.find("../assets"))
+    text.replace(at, 9, std::string(MYOFEM_SOURCE_DIR) + "/assets");
+  long reductions[2];
+  for (int on = 0; on < 2; ++on) {
+    std::string variant = text;
+    if (on) variant.replace(variant.find("rtol = 1e-2"), 11, "rtol = 1e-2\nstability_limit_detection = true");
+    const std::string scene = write("stald_" + std::to_string(on) + ".toml", variant);
+    const std::string csv = ::testing::TempDir() + "/stald_" + std::to_string(on) + "_" + std::to_string(::getpid()) + ".csv";
+    const auto r = run_myofem("simulate '" + scene + "' --csv '" + csv + "' --stats", ::testing::TempDir());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    reductions[on] = stat_count(r.err, "stability order reductions");
+    std::printf("%s", r.err.c_str());
+  }
+  EXPECT_EQ(reductions[0], -1) << "no counter without the detection";
+  EXPECT_GT(reductions[1], 0);
+}

@@ -111,6 +111,28 @@ TEST(Scene, ValuesAreChecked) {
             4);
 }
 
+// CVODE's order cap and BDF stability limit detection, for lightly damped
+// scenes at loose tolerances (the frog clip at rtol 3e-2 stalls at order 5
+// and completes with max_order = 2)
+TEST(Scene, OrderAndStabilityLimitDetection) {
+  const scene::Scene defaults = scene::load_scene(write_scene("defaults.toml", box_scene));
+  EXPECT_EQ(defaults.simulation.max_order, 0);
+  EXPECT_FALSE(defaults.simulation.stability_limit_detection);
+  const scene::Scene s = scene::load_scene(
+      write_scene("ok.toml", replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmax_order = 2\nstability_limit_detection = true")));
+  EXPECT_EQ(s.simulation.max_order, 2);
+  EXPECT_TRUE(s.simulation.stability_limit_detection);
+  const scene::Scene adams =
+      scene::load_scene(write_scene("adams.toml", replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmethod = \"adams\"\nmax_order = 12")));
+  EXPECT_EQ(adams.simulation.max_order, 12);
+  EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmax_order = 6"), "max_order: must be a whole number from 1 to 5 for bdf"), 24);
+  EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmax_order = 0"), "max_order"), 24);
+  EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmethod = \"adams\"\nstability_limit_detection = true"),
+                       "stability_limit_detection: applies to method = \"bdf\" only"),
+            25);
+  EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nstability_limit_detection = 1"), "stability_limit_detection"), 24);
+}
+
 TEST(Scene, SyntaxErrorsCarryTheirLine) {
   EXPECT_EQ(error_line(replace(box_scene, "youngs_modulus = 1000.0", "youngs_modulus = 1000.0x"), ""), 7);
 }
