@@ -11,6 +11,8 @@ What it measures
    rtols 100x or more above the reference's) and solver choices:
 
      bdf-reduced   BDF + our reduced n x n sparse Newton solver ("reduced")
+     bdf2-reduced  the same with the order capped at 2 (max_order = 2: A-stable, for
+                   the lightly damped clips at loose tolerances)
      bdf-klu       BDF + CVODE's SUNLinSol_KLU on the 2n first-order system ("klu")
      adams         Adams-Moulton with fixed-point iteration
      bdf-reduced at coarser / finer meshes (box-generated meshes only)
@@ -107,7 +109,7 @@ class Family:
     duration: float = 0.0        # s; 0 = the scene's own
     quick_duration: float = 0.0  # s with --quick; 0 = duration
     refinements: list = field(default_factory=list)   # extra box divisions, bdf-reduced only
-    solvers: tuple = ("bdf-reduced", "bdf-klu", "adams")
+    solvers: tuple = ("bdf-reduced", "bdf2-reduced", "bdf-klu", "adams")
     fallback: str = ""           # scene to derive it from when `scene` is missing
     fallback_divisions: tuple = ()
     quick_release: bool = False  # turn the scene's [quick_release] into clamp motion
@@ -134,12 +136,13 @@ FAMILIES = [
 
 SOLVERS = {
     "bdf-reduced": {"method": '"bdf"', "linear_solver": '"reduced"'},
+    "bdf2-reduced": {"method": '"bdf"', "linear_solver": '"reduced"', "max_order": "2"},
     "bdf-klu": {"method": '"bdf"', "linear_solver": '"klu"'},
     "adams": {"method": '"adams"'},
 }
 # steps allowed between two outputs: Adams on a stiff scene then fails at
 # once (CV_TOO_MUCH_WORK, recorded as "failed") instead of running to the timeout
-MAX_STEPS = {"bdf-reduced": "1000000", "bdf-klu": "1000000", "adams": "20000"}
+MAX_STEPS = {"bdf-reduced": "1000000", "bdf2-reduced": "1000000", "bdf-klu": "1000000", "adams": "20000"}
 
 
 # ---------------------------------------------------------------------------
