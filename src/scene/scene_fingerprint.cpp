@@ -102,8 +102,12 @@ void add_simulation(Fnv1a64& hash, const SimulationSettings& s) {
   hash.add(s.max_steps_between_setups);
   hash.add(s.max_steps_between_jacobians);
   hash.add(s.max_gamma_change);
-  hash.add(s.max_order);
-  hash.add(s.stability_limit_detection);
+  // added later: hashed only when set, so that the caches written before keep their fingerprints
+  if (s.max_order != 0) {
+    hash.add(std::string("max_order"));
+    hash.add(s.max_order);
+  }
+  if (s.stability_limit_detection) hash.add(std::string("stability_limit_detection"));
 }
 
 }  // namespace

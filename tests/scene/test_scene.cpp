@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "scene/model.hpp"
+#include "scene/scene_fingerprint.hpp"
 #include "scene/scene.hpp"
 #include "util/errors.hpp"
 
@@ -131,6 +132,23 @@ TEST(Scene, OrderAndStabilityLimitDetection) {
                        "stability_limit_detection: applies to method = \"bdf\" only"),
             25);
   EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nstability_limit_detection = 1"), "stability_limit_detection"), 24);
+}
+
+// The order settings change the trajectory, so a cache of one is not another's
+TEST(Scene, OrderSettingsEnterTheTrajectoryFingerprint) {
+  const auto fingerprint = [](const std::string& name, const std::string& text) {
+    return scene::trajectory_fingerprint(scene::load_scene(write_scene(name, text)));
+  };
+  const auto plain = fingerprint("plain.toml", box_scene);
+  const auto order2 = fingerprint("order2.toml", replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmax_order = 2"));
+  const auto order3 = fingerprint("order3.toml", replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmax_order = 3"));
+  const auto detection =
+      fingerprint("stald.toml", replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nstability_limit_detection = true"));
+  EXPECT_NE(plain, order2);
+  EXPECT_NE(order2, order3);
+  EXPECT_NE(plain, detection);
+  // the defaults written out are the scene without them
+  EXPECT_EQ(plain, fingerprint("off.toml", replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nstability_limit_detection = false")));
 }
 
 TEST(Scene, SyntaxErrorsCarryTheirLine) {
