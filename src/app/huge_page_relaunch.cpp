@@ -51,7 +51,8 @@ void remember_command_line(char** argv) {
 bool relaunched_with_huge_pages() { return g_relaunched; }
 
 void relaunch_if_large(long dofs) {
-  if (!g_argv || g_relaunched) return;
+  // small models (most commands) stop here, before the sysfs read
+  if (!g_argv || g_relaunched || dofs < huge_pages_from_dofs) return;
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (!relaunch_pays(dofs, tunables, std::getenv("MYOFEM_HUGE_PAGES"), kernel_thp_mode())) return;
   const std::string previous = tunables ? tunables : "";
