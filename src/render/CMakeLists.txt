@@ -25,15 +25,26 @@ endif()
 
 add_library(myofem_render STATIC
   arrow_mesh.cpp
+  arrow_pass.cpp
+  draw_list.cpp
   frame.cpp
+  frame_lights.cpp
+  frame_validation.cpp
   frame_writer.cpp
-  ground_plane.cpp
   gl_handles.cpp
+  gl_utils.cpp
+  ground_pass.cpp
+  ground_plane.cpp
+  line_pass.cpp
   osmesa_context.cpp
   osmesa_library.cpp
+  pixel_bounds.cpp
   png_writer.cpp
   renderer.cpp
+  resolve_pass.cpp
   shader_program.cpp
+  shadow_pass.cpp
+  surface_pass.cpp
   transforms.cpp
 )
 add_library(myofem::render ALIAS myofem_render)
