@@ -1,8 +1,9 @@
 // The ground plane: flat, matte, lit by the same lights as the surfaces. Its
 // normal is constant, so the renderer computes its lit and fully shadowed
 // colours once per frame; per pixel there is only the key light's shadow
-// (the same filter as surface.frag) and the fade into the background far
-// away, which hides the plane's edge and horizon.
+// (the same filter as surface.frag), the contact shadow (an occlusion map
+// of what is near the ground, contact_blur.frag) and the fade into the
+// background far away, which hides the plane's edge and horizon.
 //
 // The renderer #defines NUM_SHADOW_TAPS after the #version line: 4 for the
 // part of the plane that the key light's shadow can reach, 0 for the rest.
@@ -22,6 +23,9 @@ uniform vec3 u_lit_color;              // display RGB in full key light
 uniform vec3 u_shadowed_color;         // display RGB in the key light's shadow
 uniform vec4 u_fade;                   // xy centre (cm), radii z .. w over which the colour fades
 uniform vec3 u_background;             // display RGB the ground fades to
+uniform sampler2D u_contact;           // contact occlusion in [0, 1] (r)
+uniform vec4 u_contact_transform;      // world xy -> u_contact's coordinates: xy * scale (xy) + offset (zw)
+uniform float u_contact_strength;      // darkening at occlusion 1 (0: none)
 
 out vec4 o_color;
 
@@ -36,6 +40,8 @@ void main() {
 #else
   vec3 color = u_lit_color;
 #endif
+  float occlusion = texture(u_contact, v_position.xy * u_contact_transform.xy + u_contact_transform.zw).r;
+  color *= 1.0 - u_contact_strength * occlusion;
   float fade = smoothstep(u_fade.z, u_fade.w, distance(v_position.xy, u_fade.xy));
   o_color = vec4(mix(color, u_background, fade), 1.0);
 }

@@ -1,6 +1,9 @@
 // Blinn-Phong shading of a surface by directional lights; the first light,
 // when NUM_SHADOW_TAPS > 0, is the key light, shadowed through a depth map
-// with percentage-closer filtering.
+// with percentage-closer filtering. Where the surface rides on muscle fibers
+// (v_fiber non-zero), part of the highlight is anisotropic (Kajiya-Kay): it
+// runs across the fibers as on a bundle of threads, so that the sheen shows
+// which way the muscle pulls.
 //
 // Colours come in as display values, gamma 2 encoded (close to sRGB, and
 // decoded and encoded by a square and a square root, which cost llvmpipe far
@@ -24,6 +27,8 @@
 in vec3 v_position;
 in vec3 v_normal;
 in vec3 v_shadow_coord;
+in vec3 v_albedo;  // linear RGB
+in vec3 v_fiber;   // fiber direction, length = the anisotropic highlight's weight
 
 uniform vec3 u_camera_position;  // world, cm
 #if NUM_LIGHTS > 0
@@ -33,7 +38,6 @@ uniform vec3 u_light_radiance[NUM_LIGHTS];  // linear RGB
 uniform sampler2DShadow u_shadow_map;  // depth compare, bilinear
 uniform vec2 u_shadow_texel;           // 1 / shadow map size
 uniform vec3 u_ambient;                // linear RGB irradiance
-uniform vec3 u_albedo;                 // linear RGB
 uniform float u_specular;              // specular weight
 
 out vec4 o_color;
@@ -43,6 +47,17 @@ vec3 to_display(vec3 linear) { return sqrt(clamp(linear, 0.0, 1.0)); }
 // x^32, the Blinn-Phong highlight, by five squarings (pow is exp2(log2) per lane)
 float highlight_power(float x) {
   float power = x * x;
+  power *= power;
+  power *= power;
+  power *= power;
+  return power * power;
+}
+
+// sin^64 of the angle between the fiber and the halfway vector, from its
+// cosine: (1 - c^2)^32 by five squarings
+float fiber_highlight_power(float cosine) {
+  float power = max(1.0 - cosine * cosine, 0.0);
+  power *= power;
   power *= power;
   power *= power;
   power *= power;
@@ -69,13 +84,22 @@ void main() {
   float normal_length = length(v_normal);
   vec3 normal = normal_length > 0.0 ? v_normal / normal_length : view;
 
-  vec3 radiance = u_ambient * u_albedo;
+  // the fiber direction in the surface's tangent plane, and the weight of its highlight
+  float fiber_weight = length(v_fiber);
+  vec3 fiber = v_fiber - dot(v_fiber, normal) * normal;
+  float fiber_length = length(fiber);
+  fiber = fiber_length > 1e-6 ? fiber / fiber_length : vec3(0.0);
+  fiber_weight = fiber_length > 1e-6 ? min(fiber_weight, 1.0) : 0.0;
+
+  vec3 radiance = u_ambient * v_albedo;
 #if NUM_LIGHTS > 0
   for (int light = 0; light < NUM_LIGHTS; ++light) {
     float cosine = max(dot(normal, u_light_to[light]), 0.0);
     vec3 halfway = normalize(u_light_to[light] + view);
-    float highlight = cosine > 0.0 ? u_specular * highlight_power(max(dot(normal, halfway), 0.0)) : 0.0;
-    vec3 term = u_light_radiance[light] * (u_albedo * cosine + vec3(highlight));
+    float isotropic = highlight_power(max(dot(normal, halfway), 0.0));
+    float along_fibers = 0.6 * fiber_highlight_power(dot(fiber, halfway)) * sqrt(cosine);
+    float highlight = cosine > 0.0 ? u_specular * mix(isotropic, along_fibers, fiber_weight) : 0.0;
+    vec3 term = u_light_radiance[light] * (v_albedo * cosine + vec3(highlight));
     // light 0 is the key light when there is a shadow map
     if (NUM_SHADOW_TAPS > 0 && light == 0) term *= shadow_visibility();
     radiance += term;

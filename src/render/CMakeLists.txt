@@ -23,9 +23,24 @@ if(NOT TARGET PNG::PNG)
   set_target_properties(PNG::PNG PROPERTIES IMPORTED_GLOBAL TRUE)
 endif()
 
+# Text (the overlay, contact sheets) is rasterised by FreeType from an
+# outline font found here, at build time: DejaVu Sans of Debian's
+# fonts-dejavu-core (tools/setup.sh installs it), or -DMYOFEM_FONT_FILE=...
+find_package(Freetype REQUIRED)
+find_file(MYOFEM_FONT_FILE NAMES DejaVuSans.ttf
+  PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/TTF /usr/share/fonts/dejavu
+  DOC "the TrueType font the overlay's text is drawn in" REQUIRED)
+message(STATUS "Font: ${MYOFEM_FONT_FILE}")
+
 add_library(myofem_render STATIC
   arrow_mesh.cpp
   arrow_pass.cpp
+  canvas.cpp
+  color_bar_pass.cpp
+  color_map.cpp
+  color_map_tables.cpp
+  contact_sheet.cpp
+  contact_shadow_pass.cpp
   draw_list.cpp
   frame.cpp
   frame_lights.cpp
@@ -38,20 +53,25 @@ add_library(myofem_render STATIC
   line_pass.cpp
   osmesa_context.cpp
   osmesa_library.cpp
+  overlay_layout.cpp
   pixel_bounds.cpp
+  plot_pass.cpp
   png_writer.cpp
   renderer.cpp
   resolve_pass.cpp
   shader_program.cpp
   shadow_pass.cpp
   surface_pass.cpp
+  text_pass.cpp
+  text_rasterizer.cpp
   transforms.cpp
 )
 add_library(myofem::render ALIAS myofem_render)
 target_link_libraries(myofem_render
   PUBLIC Eigen3::Eigen myofem::util
-  PRIVATE PNG::PNG Threads::Threads ${CMAKE_DL_LIBS} myofem::warnings)
+  PRIVATE PNG::PNG Freetype::Freetype Threads::Threads ${CMAKE_DL_LIBS} myofem::warnings)
 # the OSMesa and GL headers only (gl_api.hpp), and the library to open
 target_include_directories(myofem_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_compile_options(myofem_render PRIVATE ${OSMESA_CFLAGS_OTHER})
-target_compile_definitions(myofem_render PRIVATE MYOFEM_OSMESA_SONAME="${MYOFEM_OSMESA_SONAME}")
+target_compile_definitions(myofem_render PRIVATE MYOFEM_OSMESA_SONAME="${MYOFEM_OSMESA_SONAME}"
+  MYOFEM_FONT_FILE="${MYOFEM_FONT_FILE}")

@@ -18,16 +18,23 @@ void DrawList::clear() {
 
 void DrawList::append_mesh(const SurfaceMesh& mesh) {
   const auto base = static_cast<std::uint32_t>(vertex_data.size() / floats_per_vertex);
+  const bool per_vertex_color = !mesh.colors.empty();
+  const bool fibers = !mesh.fiber_directions.empty() && mesh.fiber_highlight > 0.0f;
   for (std::size_t vertex = 0; vertex < mesh.positions.size(); ++vertex) {
     const Eigen::Vector3f& position = mesh.positions[vertex];
     const Eigen::Vector3f& normal = mesh.normals[vertex];
-    vertex_data.insert(vertex_data.end(),
-                       {position.x(), position.y(), position.z(), normal.x(), normal.y(), normal.z()});
+    const Eigen::Vector3f& color = per_vertex_color ? mesh.colors[vertex] : mesh.color;
+    Eigen::Vector3f fiber = Eigen::Vector3f::Zero();
+    if (fibers) {
+      const float length = mesh.fiber_directions[vertex].norm();
+      if (length > 0.0f) fiber = (mesh.fiber_highlight / length) * mesh.fiber_directions[vertex];
+    }
+    vertex_data.insert(vertex_data.end(), {position.x(), position.y(), position.z(), normal.x(), normal.y(),
+                                           normal.z(), color.x(), color.y(), color.z(), fiber.x(), fiber.y(), fiber.z()});
   }
   DrawItem item;
   item.first_index = index_data.size();
   item.num_indices = mesh.triangles.size();
-  item.color = mesh.color;
   item.specular = mesh.specular;
   // wind every triangle counter-clockwise seen from the side its vertex
   // normals point to, so back faces can be culled (llvmpipe's multisampled
@@ -42,6 +49,11 @@ void DrawList::append_mesh(const SurfaceMesh& mesh) {
     index_data.insert(index_data.end(), {base + a, base + b, base + c});
   }
   if (item.num_indices > 0) draws.push_back(item);
+}
+
+void DrawList::append_plain_vertex(const Eigen::Vector3f& position, const Eigen::Vector3f& normal) {
+  vertex_data.insert(vertex_data.end(), {position.x(), position.y(), position.z(), normal.x(), normal.y(), normal.z(),
+                                         0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f});
 }
 
 void DrawList::end_casters() {

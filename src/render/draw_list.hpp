@@ -18,8 +18,14 @@
 
 namespace myofem::render {
 
-/// Floats per interleaved vertex: position (3 floats, cm), normal (3 floats).
-inline constexpr int floats_per_vertex = 6;
+/// Floats per interleaved vertex: position (3 floats, cm), normal (3),
+/// display colour (3), fiber direction scaled by the highlight's weight (3;
+/// zero: no fiber highlight).
+inline constexpr int floats_per_vertex = 12;
+/// Offsets of the attributes in a vertex, floats.
+inline constexpr int normal_offset = 3;
+inline constexpr int color_offset = 6;
+inline constexpr int fiber_offset = 9;
 
 /// What one glDrawElements call of the colour pass draws.
 enum class DrawKind {
@@ -32,7 +38,6 @@ enum class DrawKind {
 struct DrawItem {
   std::size_t first_index = 0;
   std::size_t num_indices = 0;
-  Eigen::Vector3f color = Eigen::Vector3f::Zero();  ///< display RGB (surfaces)
   float specular = 0.0f;
   DrawKind kind = DrawKind::surface;
 };
@@ -59,6 +64,8 @@ struct DrawList {
   /// counter-clockwise seen from the side its vertex normals point to (so
   /// back faces can be culled). The mesh has been validated.
   void append_mesh(const SurfaceMesh& mesh);
+  /// Appends one vertex with no colour and no fiber direction (the ground's).
+  void append_plain_vertex(const Eigen::Vector3f& position, const Eigen::Vector3f& normal);
   /// Marks everything appended so far as the shadow casters.
   void end_casters();
 };

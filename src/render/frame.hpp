@@ -1,7 +1,7 @@
 #pragma once
 /// @file frame.hpp
 /// What one movie frame shows: the camera, the lights, the surfaces, the force
-/// arrows and the optional FEM wireframe. A Frame is plain data; the Renderer
+/// arrows, the optional FEM wireframe and what is drawn over the image. A Frame is plain data; the Renderer
 /// draws it and keeps nothing of it.
 ///
 /// Conventions: world units are cm; +z is up (the scenes' gravity points to
@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "render/overlay.hpp"
 #include "render/rgb_image.hpp"
 
 namespace myofem::render {
@@ -42,16 +43,24 @@ struct Light {
   bool casts_shadow = true;
 };
 
-/// A triangle surface with per-vertex normals, drawn in one colour. The
-/// renderer winds each triangle by its vertex normals and culls back faces:
-/// a surface shows from the side its normals point to (a closed surface with
-/// outward normals, from outside).
+/// A triangle surface with per-vertex normals, drawn in one colour or with a
+/// colour per vertex (a field). The renderer winds each triangle by its
+/// vertex normals and culls back faces: a surface shows from the side its
+/// normals point to (a closed surface with outward normals, from outside).
 struct SurfaceMesh {
   std::vector<Eigen::Vector3f> positions;  ///< #vertices, cm
   std::vector<Eigen::Vector3f> normals;    ///< #vertices, need not be unit (same size as positions)
   std::vector<std::uint32_t> triangles;    ///< 3 per triangle, indices into positions, any winding
   Eigen::Vector3f color{0.8f, 0.3f, 0.3f};  ///< display RGB in [0, 1]
   float specular = 0.2f;                    ///< Blinn-Phong specular weight, 0 = matte
+  /// #vertices display RGB in [0, 1], interpolated across the triangles; empty: `color` everywhere
+  std::vector<Eigen::Vector3f> colors;
+  /// #vertices directions of the fibers under the surface (any length; zero:
+  /// none there), for an anisotropic highlight along them; empty: none
+  std::vector<Eigen::Vector3f> fiber_directions;
+  /// Weight of the fiber highlight in [0, 1]: it replaces that much of the
+  /// Blinn-Phong highlight (its strength is `specular`'s).
+  float fiber_highlight = 0.0f;
 };
 
 /// A force arrow: a cylinder shaft and a cone head from `origin` along `vector`.
@@ -82,6 +91,11 @@ struct Frame {
   /// FEM wireframe segments (end points, cm), drawn as 1-pixel lines in front of coincident surfaces.
   std::vector<std::pair<Eigen::Vector3f, Eigen::Vector3f>> wireframe_lines;
   Eigen::Vector3f wireframe_color{0.1f, 0.1f, 0.12f};  ///< display RGB
+  /// A contact shadow on the ground: a soft darkening below the casters,
+  /// strongest where they touch it, gone at a tenth of the scene's radius above it.
+  bool contact_shadow = false;
+  /// Text, a plot and a colour bar drawn over the image (overlay.hpp).
+  Overlay overlay;
 };
 
 }  // namespace myofem::render

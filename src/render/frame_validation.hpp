@@ -11,7 +11,8 @@ namespace myofem::render {
 /// Throws std::invalid_argument for a malformed frame: normals and positions
 /// of different sizes, a triangle index out of range or a count not a
 /// multiple of 3, more than Renderer::max_lights lights, a zero light
-/// direction, arrows without a positive radius.
+/// direction, arrows without a positive radius, per-vertex colours or fiber
+/// directions not one per vertex, a plot or colour bar without a range.
 void validate_frame(const Frame& frame);
 
 }  // namespace myofem::render

@@ -20,6 +20,7 @@ namespace myofem::render {
 /// Texture units the passes bind their samplers to.
 inline constexpr GLint shadow_map_unit = 0;
 inline constexpr GLint samples_unit = 1;
+inline constexpr GLint contact_unit = 2;
 
 /// glUniformMatrix4fv of a double matrix, as float (column-major, as GL wants).
 void set_matrix(GLint location, const Eigen::Matrix4d& matrix);

@@ -22,16 +22,13 @@ constexpr float ground_fade_end = 12.0f;
 constexpr double shadow_reach_texels = 6.0;
 
 // appends the rectangle as two triangles of normal +z
-void append_ground_rect(const GroundRect& rect, float height, std::vector<float>& vertices,
-                        std::vector<std::uint32_t>& indices) {
+void append_ground_rect(const GroundRect& rect, float height, DrawList& list) {
   if (rect.is_empty()) return;
-  const auto base = static_cast<std::uint32_t>(vertices.size() / floats_per_vertex);
+  const auto base = static_cast<std::uint32_t>(list.vertex_data.size() / floats_per_vertex);
   const double corners[4][2] = {{rect.x0, rect.y0}, {rect.x1, rect.y0}, {rect.x1, rect.y1}, {rect.x0, rect.y1}};
-  for (const auto& corner : corners) {
-    vertices.insert(vertices.end(),
-                    {static_cast<float>(corner[0]), static_cast<float>(corner[1]), height, 0.0f, 0.0f, 1.0f});
-  }
-  indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+  for (const auto& corner : corners)
+    list.append_plain_vertex({static_cast<float>(corner[0]), static_cast<float>(corner[1]), height}, Eigen::Vector3f::UnitZ());
+  list.index_data.insert(list.index_data.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
 }
 
 }  // namespace
@@ -47,6 +44,9 @@ GroundPass::Variant::Variant(const ShaderSource& vertex, const ShaderSource& fra
   uniforms.shadowed_color = program.uniform_location("u_shadowed_color");
   uniforms.fade = program.uniform_location("u_fade");
   uniforms.background = program.uniform_location("u_background");
+  uniforms.contact = program.uniform_location("u_contact");
+  uniforms.contact_transform = program.uniform_location("u_contact_transform");
+  uniforms.contact_strength = program.uniform_location("u_contact_strength");
 }
 
 GroundPass::GroundPass(const ShaderSource& surface_vertex, const ShaderSource& ground_fragment)
@@ -80,7 +80,7 @@ void GroundPass::append(const Frame& frame, const SceneBounds& bounds, const Fra
   DrawItem shadowed;
   shadowed.kind = DrawKind::shadowed_ground;
   shadowed.first_index = list.index_data.size();
-  append_ground_rect(reach, height, list.vertex_data, list.index_data);
+  append_ground_rect(reach, height, list);
   shadowed.num_indices = list.index_data.size() - shadowed.first_index;
   if (shadowed.num_indices > 0) list.draws.push_back(shadowed);
 
@@ -88,14 +88,14 @@ void GroundPass::append(const Frame& frame, const SceneBounds& bounds, const Fra
   open.kind = DrawKind::open_ground;
   open.first_index = list.index_data.size();
   for (const GroundRect& strip : ground_around(whole, reach))
-    append_ground_rect(strip, height, list.vertex_data, list.index_data);
+    append_ground_rect(strip, height, list);
   open.num_indices = list.index_data.size() - open.first_index;
   if (open.num_indices > 0) list.draws.push_back(open);
 }
 
 void GroundPass::draw(const Frame& frame, const Eigen::Matrix4d& camera_matrix, const SceneBounds& bounds,
-                      const FrameLights& lights, const ShadowSetup& shadow, const DrawList& list,
-                      GLuint vertex_array) const {
+                      const FrameLights& lights, const ShadowSetup& shadow, const ContactShadowSetup& contact,
+                      const DrawList& list, GLuint vertex_array) const {
   constexpr int shadow_map_size = Renderer::shadow_map_size;
   // the ground's normal is +z: its lit and shadowed colours are the same everywhere
   const Eigen::Vector3f albedo = display_to_linear(frame.ground_color);
@@ -126,6 +126,10 @@ void GroundPass::draw(const Frame& frame, const Eigen::Matrix4d& camera_matrix, 
     glUniform4f(uniforms.fade, static_cast<float>(bounds.centre.x()), static_cast<float>(bounds.centre.y()),
                 ground_fade_start * radius, ground_fade_end * radius);
     set_vector(uniforms.background, frame.background);
+    glUniform1i(uniforms.contact, contact_unit);
+    const Eigen::Vector4f& transform = contact.transform;
+    glUniform4f(uniforms.contact_transform, transform.x(), transform.y(), transform.z(), transform.w());
+    glUniform1f(uniforms.contact_strength, contact.strength);
     draw_indexed(item);
   }
 }

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "render/contact_shadow_pass.hpp"
 #include "render/draw_list.hpp"
 #include "render/frame.hpp"
 #include "render/frame_lights.hpp"
@@ -31,8 +32,10 @@ class GroundPass {
   static void append(const Frame& frame, const SceneBounds& bounds, const FrameLights& lights, DrawList& list);
 
   /// Draws the ground's draw calls of `list` (the vertex array bound to its buffers).
+  /// The contact shadow's occlusion map is bound to contact_unit.
   void draw(const Frame& frame, const Eigen::Matrix4d& camera_matrix, const SceneBounds& bounds,
-            const FrameLights& lights, const ShadowSetup& shadow, const DrawList& list, GLuint vertex_array) const;
+            const FrameLights& lights, const ShadowSetup& shadow, const ContactShadowSetup& contact,
+            const DrawList& list, GLuint vertex_array) const;
 
  private:
   struct Uniforms {
@@ -45,6 +48,9 @@ class GroundPass {
     GLint shadowed_color = -1;
     GLint fade = -1;
     GLint background = -1;
+    GLint contact = -1;
+    GLint contact_transform = -1;
+    GLint contact_strength = -1;
   };
   /// A ground program, with or without shadow taps.
   struct Variant {

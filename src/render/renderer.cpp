@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "render/arrow_pass.hpp"
+#include "render/canvas.hpp"
+#include "render/color_bar_pass.hpp"
+#include "render/contact_shadow_pass.hpp"
 #include "render/draw_list.hpp"
 #include "render/frame_lights.hpp"
 #include "render/frame_validation.hpp"
@@ -16,11 +19,15 @@
 #include "render/gl_utils.hpp"
 #include "render/ground_pass.hpp"
 #include "render/line_pass.hpp"
+#include "render/overlay_layout.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/pixel_bounds.hpp"
+#include "render/plot_pass.hpp"
 #include "render/resolve_pass.hpp"
 #include "render/shadow_pass.hpp"
 #include "render/surface_pass.hpp"
+#include "render/text_pass.hpp"
+#include "render/text_rasterizer.hpp"
 #include "render/transforms.hpp"
 
 // How the frame is put together, and why (llvmpipe, 2 cores, 4x MSAA):
@@ -58,6 +65,7 @@ struct Renderer::Impl {
   GroundPass ground;
   ShadowPass shadows;
   LinePass lines;
+  ContactShadowPass contact_shadows;
   std::optional<ResolvePass> resolver;  // with multisampling only
 
   // the output: background and ground are drawn here single-sampled, then the
@@ -69,6 +77,7 @@ struct Renderer::Impl {
   GlTexture multisample_color;
   GlRenderbuffer multisample_depth;
   GlFramebuffer multisample_framebuffer;
+  GlVertexArray empty_vertex_array;  // the full-screen passes have no vertex attributes
 
   // triangles, re-filled every frame into buffers that only grow
   GlVertexArray surface_vertex_array;
@@ -80,6 +89,7 @@ struct Renderer::Impl {
   // CPU staging, kept to avoid reallocating every frame
   DrawList list;
   std::vector<std::uint8_t> readback;
+  std::unique_ptr<TextRasterizer> text;  // opened at the first frame with an overlay
 
   Impl(int width_, int height_, const std::string& shader_dir, int msaa_samples);
   Impl(const Impl&) = delete;
@@ -96,6 +106,8 @@ struct Renderer::Impl {
   void create_framebuffers();
   void create_vertex_arrays();
   void read_image(RgbImage& image);
+  void draw_scene(const Frame& frame, RgbImage& image);
+  void draw_overlay(const Overlay& overlay, RgbImage& image);
   void draw(const Frame& frame, RgbImage& image);
 };
 
@@ -107,7 +119,8 @@ Renderer::Impl::Impl(int width_, int height_, const std::string& shader_dir, int
       surfaces(shader_dir),
       ground(surfaces.vertex_source(), load_shader_source(shader_dir + "/ground.frag")),
       shadows(shader_dir),
-      lines(shader_dir) {
+      lines(shader_dir),
+      contact_shadows(shader_dir) {
   GLint max_size = 0;
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
@@ -126,6 +139,7 @@ Renderer::Impl::Impl(int width_, int height_, const std::string& shader_dir, int
   surfaces.prepare(2, true);
   create_framebuffers();
   shadows.create_map();
+  contact_shadows.create_maps();
   create_vertex_arrays();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl("setting up the renderer");
@@ -165,11 +179,13 @@ void Renderer::Impl::create_vertex_arrays() {
   const GLsizei stride = floats_per_vertex * sizeof(float);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(3 * sizeof(float)));
+  for (const auto& [attribute, offset] : {std::pair{1, normal_offset}, std::pair{2, color_offset}, std::pair{3, fiber_offset}}) {
+    glEnableVertexAttribArray(attribute);
+    glVertexAttribPointer(attribute, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset * sizeof(float)));
+  }
 
   lines.create_vertex_array();
-  if (resolver) resolver->create_vertex_array();
+  empty_vertex_array = make_gl_vertex_array();
   glBindVertexArray(0);
 }
 
@@ -198,6 +214,22 @@ void Renderer::Impl::read_image(RgbImage& image) {
 
 void Renderer::Impl::draw(const Frame& frame, RgbImage& image) {
   validate_frame(frame);
+  draw_scene(frame, image);
+  draw_overlay(frame.overlay, image);
+}
+
+void Renderer::Impl::draw_overlay(const Overlay& overlay, RgbImage& image) {
+  // 7. on the CPU, over the image read back: text, the plot and the colour bar
+  if (overlay.empty()) return;
+  if (!text) text = std::make_unique<TextRasterizer>();
+  const OverlayLayout layout = overlay_layout(width, height);
+  Canvas canvas(image);
+  draw_text_lines(overlay.lines, layout, *text, canvas);
+  if (overlay.plot) draw_plot(*overlay.plot, layout, *text, canvas);
+  if (overlay.color_bar) draw_color_bar(*overlay.color_bar, layout, *text, canvas);
+}
+
+void Renderer::Impl::draw_scene(const Frame& frame, RgbImage& image) {
   const Eigen::Matrix4d camera_matrix = view_projection(frame.camera, width, height);
   context.make_current();
 
@@ -229,6 +261,10 @@ void Renderer::Impl::draw(const Frame& frame, RgbImage& image) {
   glActiveTexture(GL_TEXTURE0 + shadow_map_unit);
   const ShadowSetup shadow = shadows.draw(bounds, lights, surface_vertex_array.get(), list.num_caster_indices);
   shadows.bind_map();
+  ContactShadowSetup contact;
+  if (frame.ground && frame.contact_shadow && bounds.has_casters)
+    contact = contact_shadows.draw(list, frame.ground_height, bounds.radius, surface_vertex_array.get(),
+                                   empty_vertex_array.get());
 
   // 4. background and the ground underneath everything, single-sampled
   glBindFramebuffer(GL_FRAMEBUFFER, output_framebuffer.get());
@@ -241,7 +277,7 @@ void Renderer::Impl::draw(const Frame& frame, RgbImage& image) {
   glFrontFace(GL_CCW);
   if (ground_underneath) {
     glDisable(GL_DEPTH_TEST);
-    ground.draw(frame, camera_matrix, bounds, lights, shadow, list, surface_vertex_array.get());
+    ground.draw(frame, camera_matrix, bounds, lights, shadow, contact, list, surface_vertex_array.get());
   }
 
   // 5. surfaces, arrows and wireframe with depth test: multisampled within
@@ -269,12 +305,13 @@ void Renderer::Impl::draw(const Frame& frame, RgbImage& image) {
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);
   surfaces.draw(frame, camera_matrix, lights, shadow, list, surface_vertex_array.get());
-  if (ground_in_depth_pass) ground.draw(frame, camera_matrix, bounds, lights, shadow, list, surface_vertex_array.get());
+  if (ground_in_depth_pass)
+    ground.draw(frame, camera_matrix, bounds, lights, shadow, contact, list, surface_vertex_array.get());
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDisable(GL_CULL_FACE);
   lines.draw(frame, camera_matrix);
   glBindVertexArray(0);
-  if (resolver) resolver->draw(rect, output_framebuffer.get(), multisample_color.get());
+  if (resolver) resolver->draw(rect, output_framebuffer.get(), multisample_color.get(), empty_vertex_array.get());
 
   // 6. read back
   read_image(image);

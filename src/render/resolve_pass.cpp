@@ -6,14 +6,11 @@ namespace myofem::render {
 
 ResolvePass::ResolvePass(const std::string& shader_dir, int samples)
     : m_program(load_shader_source(shader_dir + "/resolve.vert"), load_shader_source(shader_dir + "/resolve.frag"),
-                "#define NUM_SAMPLES " + std::to_string(samples) + "\n") {}
+                "#define NUM_SAMPLES " + std::to_string(samples) + "\n"),
+      m_samples(m_program.uniform_location("u_samples")) {}
 
-void ResolvePass::create_vertex_array() {
-  m_samples = m_program.uniform_location("u_samples");
-  m_empty_vertex_array = make_gl_vertex_array();
-}
-
-void ResolvePass::draw(const PixelRect& rect, GLuint output_framebuffer, GLuint multisample_color) const {
+void ResolvePass::draw(const PixelRect& rect, GLuint output_framebuffer, GLuint multisample_color,
+                       GLuint empty_vertex_array) const {
   // the mean of the samples, premultiplied, over the output: dst = src + (1 - src_alpha) dst
   glBindFramebuffer(GL_FRAMEBUFFER, output_framebuffer);
   glEnable(GL_SCISSOR_TEST);
@@ -27,7 +24,7 @@ void ResolvePass::draw(const PixelRect& rect, GLuint output_framebuffer, GLuint 
   glActiveTexture(GL_TEXTURE0 + samples_unit);
   glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, multisample_color);
   glUniform1i(m_samples, samples_unit);
-  glBindVertexArray(m_empty_vertex_array.get());
+  glBindVertexArray(empty_vertex_array);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);

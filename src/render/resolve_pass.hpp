@@ -20,16 +20,14 @@ class ResolvePass {
   /// Compiles shaders/resolve.vert and resolve.frag from `shader_dir` for `samples` samples per pixel.
   ResolvePass(const std::string& shader_dir, int samples);
 
-  /// Creates the attribute-less vertex array of the full-screen triangle.
-  void create_vertex_array();
-
   /// Composites the samples of `multisample_color` within `rect` over `output_framebuffer`.
-  void draw(const PixelRect& rect, GLuint output_framebuffer, GLuint multisample_color) const;
+  /// @param[in] empty_vertex_array a vertex array without attributes (the triangle comes from gl_VertexID)
+  void draw(const PixelRect& rect, GLuint output_framebuffer, GLuint multisample_color,
+            GLuint empty_vertex_array) const;
 
  private:
   ShaderProgram m_program;
   GLint m_samples = -1;
-  GlVertexArray m_empty_vertex_array;
 };
 
 }  // namespace myofem::render

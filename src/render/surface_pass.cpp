@@ -26,7 +26,6 @@ SurfacePass::Variant& SurfacePass::variant(int num_lights, bool shadowed) {
     uniforms.shadow_map = program.uniform_location("u_shadow_map");
     uniforms.shadow_texel = program.uniform_location("u_shadow_texel");
     uniforms.ambient = program.uniform_location("u_ambient");
-    uniforms.albedo = program.uniform_location("u_albedo");
     uniforms.specular = program.uniform_location("u_specular");
     variant = std::make_unique<Variant>(Variant{std::move(program), uniforms});
   }
@@ -53,7 +52,6 @@ void SurfacePass::draw(const Frame& frame, const Eigen::Matrix4d& camera_matrix,
   glBindVertexArray(vertex_array);
   for (const DrawItem& item : list.draws) {
     if (item.kind != DrawKind::surface) continue;
-    set_vector(uniforms.albedo, display_to_linear(item.color));
     glUniform1f(uniforms.specular, item.specular);
     draw_indexed(item);
   }

@@ -50,7 +50,6 @@ class SurfacePass {
     GLint shadow_map = -1;
     GLint shadow_texel = -1;
     GLint ambient = -1;
-    GLint albedo = -1;
     GLint specular = -1;
   };
   /// A program compiled for one light count and shadow setting.
