@@ -2,6 +2,7 @@ find_package(assimp REQUIRED)
 
 add_library(myofem_embed STATIC
   element_tree.cpp
+  fiber_tangents.cpp
   point_location.cpp
   surface_embedding.cpp
   surface_mesh.cpp

@@ -2,6 +2,7 @@ add_library(myofem_muscle STATIC
   activation.cpp
   cubic_spline.cpp
   fiber_bundle.cpp
+  nodal_fiber_field.cpp
   series_chains.cpp
   tendon.cpp
   zajac_curves.cpp
