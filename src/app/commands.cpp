@@ -26,6 +26,7 @@
 #include "solve/spectrum_summary.hpp"
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
+#include "util/progress.hpp"
 #include "util/shell_quote.hpp"
 
 namespace myofem::app {
@@ -83,6 +84,7 @@ void write_cache(const scene::Scene& scene, const scene::Model& model, const std
   io::TrajectoryCache cache;
   cache.header = clip_cache_header(scene, model.fibers ? model.fibers->num_fibers() : 0);
   const auto& times = cache.header.frame_times;
+  const progress::Task task("simulate --cache", times.back(), "s", log);
   const auto stats = dynamics.integrate(
       scene::integrator_options(scene.simulation), scene.simulation.duration, 1.0 / scene.render.fps,
       [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
@@ -193,6 +195,7 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   // a dynamic [joint]'s body hangs on the muscle; a kinematic one follows its end
   std::optional<double> joint_angle;
   Eigen::VectorXd free_u;
+  progress::Task task("static equilibrium", 1.0, "of the loads", log);
   if (model.joint && model.joint->dynamic) {
     scene::JointedEquilibrium equilibrium = scene::jointed_static_equilibrium(model, activation);
     free_u = std::move(equilibrium.displacement);
@@ -200,6 +203,7 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   } else {
     free_u = scene::static_equilibrium(model, activation);
   }
+  task.report(1.0);
   const Eigen::VectorXd u = body.dofs().expand(free_u);
   if (model.joint && !joint_angle) joint_angle = scene::follow_angle(*model.joint_spec, scene.mesh.nodes, u);
 
@@ -382,7 +386,10 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
   std::vector<double> lengths;
   for (int i = 0; i < num_lengths; ++i) lengths.push_back(0.5 + 1.1 * i / (num_lengths - 1));
   lengths.push_back(1.0);
-  const auto points = solve::run_tension_length(model.system(), model.measured_tendon, lengths, model.max_isometric_force);
+  const auto points = [&] {
+    const progress::Task task("tension-length", static_cast<double>(lengths.size()), "lengths", log);
+    return solve::run_tension_length(model.system(), model.measured_tendon, lengths, model.max_isometric_force);
+  }();
   log << "length_norm  fiber_passive  fiber_active  passive_dyn  total_dyn  active_dyn\n";
   for (const auto& p : points) {
     char line[200];
@@ -425,6 +432,7 @@ void write_csv(const scene::Scene& scene, const scene::Model& model, const scene
       write_file_atomically(displacements_path, [&](std::ostream& csv) { csv << nodal_rows.str(); });
   };
   try {
+    const progress::Task task("simulate", scene.simulation.duration, "s", log);
     const auto stats = dynamics.integrate(
         scene::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
         [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
@@ -497,8 +505,11 @@ void run_quick_release(const std::string& scene_path, const std::string& csv_pat
 
   auto run = [&](const solve::MuscleSystem& system, const std::string& path, const char* label) {
     solve::IntegratorStats stats;
-    const auto samples = solve::run_quick_release(system, model.measured_tendon, protocol,
-                                                  scene::integrator_options(scene.simulation), &stats);
+    const auto samples = [&] {
+      const progress::Task task(std::string("quick-release, ") + label, protocol.duration, "s", log);
+      return solve::run_quick_release(system, model.measured_tendon, protocol,
+                                      scene::integrator_options(scene.simulation), &stats);
+    }();
     if (print_stats) {
       log << label << ": ";
       print_integrator_stats(stats, log);

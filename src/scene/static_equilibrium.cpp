@@ -8,6 +8,7 @@
 #include "solve/linear_static.hpp"
 #include "solve/newton_equilibrium.hpp"
 #include "util/errors.hpp"
+#include "util/progress.hpp"
 
 namespace myofem::scene {
 
@@ -37,6 +38,7 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
     try {
       free = solve_at(next, free);
       load = next;
+      progress::report(load);
       increment = std::min(0.25, 1.5 * increment);
     } catch (const SolverError& e) {
       increment *= 0.5;

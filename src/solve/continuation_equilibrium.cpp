@@ -8,6 +8,7 @@
 
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
+#include "util/progress.hpp"
 
 namespace myofem::solve {
 
@@ -30,6 +31,7 @@ NewtonResult solve_equilibrium_by_continuation(const SecondOrderSystem& system, 
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu;
   bool analysed = false;
   for (int step = 0; step < max_steps; ++step) {
+    progress::add_steps(1);
     if (residual.norm() <= handover) return solve_equilibrium(system, time, u, options);
     if (!std::isfinite(residual.norm())) break;
     SparseMatrix shifted = stiffness + mu * mass;

@@ -7,6 +7,7 @@
 
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
+#include "util/progress.hpp"
 
 namespace myofem::solve {
 
@@ -31,6 +32,7 @@ NewtonResult solve_equilibrium(const SecondOrderSystem& system, double time, con
     if (!std::isfinite(result.residual_norm)) throw SolverError("Newton: the residual is not finite");
     if (result.residual_norm <= force_floor) return result;
 
+    progress::add_steps(1);
     system.tangents(time, result.displacement, zero_velocity, stiffness, damping);
     stiffness.makeCompressed();
     if (!analysed) {

@@ -8,6 +8,7 @@
 #include "solve/continuation_equilibrium.hpp"
 #include "solve/newton_equilibrium.hpp"
 #include "util/errors.hpp"
+#include "util/progress.hpp"
 
 namespace myofem::solve {
 
@@ -148,6 +149,7 @@ std::vector<TensionLengthPoint> run_tension_length(const MuscleSystem& system, i
     p.active_force = p.total_force - p.passive_force;
     passive_guess = u_passive;
     active_guess = u_active;
+    progress::report(static_cast<double>(k + 1));
   }
   return points;
 }

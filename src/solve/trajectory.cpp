@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "util/profiler.hpp"
+#include "util/progress.hpp"
 
 namespace myofem::solve {
 
@@ -59,6 +60,10 @@ IntegratorStats integrate_trajectory(const SecondOrderSystem& system, const std:
     }
     integrator.solution_at(t, u, v);
     output(t, u, v);
+    if (progress::active()) {
+      progress::set_steps(integrator.stats().steps);
+      progress::report(t);
+    }
   }
   record_in_profile(integrator.stats());
   return integrator.stats();
