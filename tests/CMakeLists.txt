@@ -94,6 +94,9 @@ myofem_add_test_binary(test_app
     app/test_osmesa_loading.cpp
     app/test_camera_framing.cpp
     app/test_huge_page_relaunch.cpp
+    app/test_movie_framing.cpp
+    app/test_movie_look.cpp
+    app/test_progress.cpp
   LIBS myofem_app myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 # a library by libOSMesa's SONAME that lacks its entry points, alone in its

@@ -1,6 +1,7 @@
 # the commands live in a library so tests can drive them; main is only the CLI
-add_library(myofem_app STATIC cache_match.cpp camera_framing.cpp commands.cpp export_command.cpp frame_assembly.cpp huge_page_relaunch.cpp render_command.cpp
-  simulation_thread.cpp)
+add_library(myofem_app STATIC cache_match.cpp camera_framing.cpp camera_path.cpp commands.cpp export_command.cpp
+  frame_assembly.cpp huge_page_relaunch.cpp movie_look.cpp overlay_content.cpp render_command.cpp simulation_thread.cpp
+  surface_fields.cpp)
 target_include_directories(myofem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(myofem_app
   PUBLIC myofem::io myofem::scene myofem::solve myofem::fem myofem::embed myofem::render myofem::util

@@ -7,6 +7,7 @@
 #include "embed/vertex_normals.hpp"
 #include "fem/boundary_faces.hpp"
 #include "fem/hex20.hpp"
+#include "muscle/fiber_bundle.hpp"
 #include "scene/dynamics.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
@@ -25,6 +26,38 @@ constexpr double arrow_radius_per_length = 0.06;
 /// A rotation taking `up` to +z (the renderer's up; its ground is z = const).
 Eigen::Matrix3d rotation_to_z_up(const Eigen::Vector3d& up) {
   return Eigen::Quaterniond::FromTwoVectors(up.normalized(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+/// The natural direction of each element's fibers (-1 where it has none).
+std::vector<int> fiber_directions_of_elements(const scene::Scene& scene) {
+  std::vector<int> directions(scene.mesh.num_elements(), -1);
+  if (!scene.muscle) return directions;
+  const scene::MuscleSpec& m = *scene.muscle;
+  const std::vector<int> chosen = m.fiber_axis ? muscle::natural_directions_along(scene.mesh, m.elements, *m.fiber_axis)
+                                               : std::vector<int>(m.elements.size(), m.fiber_direction);
+  for (std::size_t i = 0; i < m.elements.size(); ++i) directions[m.elements[i]] = chosen[i];
+  return directions;
+}
+
+/// Each node's element (a muscle element where one holds it) and natural coordinates there.
+void node_hosts(const fem::Mesh& mesh, const std::vector<int>& directions, const std::vector<int>& nodes,
+                std::vector<int>& elements, embed::SurfaceEmbedding::Positions& natural) {
+  std::vector<int> host(mesh.num_nodes(), -1), corner(mesh.num_nodes(), 0);
+  for (int e = 0; e < mesh.num_elements(); ++e)
+    for (int a = 0; a < fem::hex20::num_nodes; ++a) {
+      const int node = mesh.elements(e, a);
+      if (host[node] < 0 || (directions[host[node]] < 0 && directions[e] >= 0)) {
+        host[node] = e;
+        corner[node] = a;
+      }
+    }
+  elements.resize(nodes.size());
+  natural.resize(static_cast<Eigen::Index>(nodes.size()), 3);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    elements[i] = host[nodes[i]];
+    const auto& xi = fem::hex20::natural_coords[corner[nodes[i]]];
+    natural.row(static_cast<Eigen::Index>(i)) << xi[0], xi[1], xi[2];
+  }
 }
 
 }  // namespace
@@ -52,6 +85,12 @@ FrameAssembly::FrameAssembly(const scene::Scene& scene)
     if (!spec.embedded) surface.rest = draw(surface, surface.mesh.vertices);
     m_surfaces.push_back(std::move(surface));
   }
+  // the fibers' direction through the FFD, for the highlight along them
+  const bool fiber_highlight = scene.muscle && scene.render.shading.fiber_highlight > 0.0;
+  const std::vector<int> directions = fiber_highlight ? fiber_directions_of_elements(scene) : std::vector<int>{};
+  if (fiber_highlight)
+    for (Surface& surface : m_surfaces)
+      if (surface.embedded) surface.fibers = embed::FiberTangents(surface.embedding, scene.mesh, directions);
 
   const bool any_embedded = std::any_of(m_surfaces.begin(), m_surfaces.end(), [](const Surface& s) { return s.embedded; });
   if (scene.render.mesh_surface.value_or(!any_embedded)) {
@@ -66,6 +105,12 @@ FrameAssembly::FrameAssembly(const scene::Scene& scene)
     m_skin_triangles.resize(static_cast<Eigen::Index>(triangles.size() / 3), 3);
     for (std::size_t k = 0; k < triangles.size(); ++k) m_skin_triangles.data()[k] = local[triangles[k]];
     m_skin_indices.assign(m_skin_triangles.data(), m_skin_triangles.data() + m_skin_triangles.size());
+    if (fiber_highlight) {
+      std::vector<int> hosts;
+      embed::SurfaceEmbedding::Positions natural;
+      node_hosts(scene.mesh, directions, m_skin_nodes, hosts, natural);
+      m_skin_fibers = embed::FiberTangents(hosts, natural, scene.mesh, directions);
+    }
   }
 
   // the rest geometry frames what the [camera] leaves out
@@ -79,6 +124,55 @@ FrameAssembly::FrameAssembly(const scene::Scene& scene)
     row += surface.mesh.vertices.rows();
   }
   m_view = frame_view(scene, points, static_cast<double>(scene.render.width) / scene.render.height);
+  m_rest_points = std::move(points);
+}
+
+embed::SurfaceVertices FrameAssembly::muscle_points(const embed::SurfaceVertices& nodes) const {
+  Eigen::Index count = static_cast<Eigen::Index>(m_skin_nodes.size());
+  for (const Surface& surface : m_surfaces)
+    if (surface.embedded) count += surface.mesh.vertices.rows();
+  embed::SurfaceVertices points(count, 3);
+  Eigen::Index row = 0;
+  for (const Surface& surface : m_surfaces) {
+    if (!surface.embedded) continue;
+    points.middleRows(row, surface.mesh.vertices.rows()) = surface.embedding.deform(nodes);
+    row += surface.mesh.vertices.rows();
+  }
+  for (int node : m_skin_nodes) points.row(row++) = nodes.row(node);
+  return points;
+}
+
+embed::SurfaceVertices FrameAssembly::context_points(const Eigen::Isometry3d& joint,
+                                                     embed::SurfaceTriangles* triangles) const {
+  Eigen::Index count = 0, num_triangles = 0;
+  for (const Surface& surface : m_surfaces)
+    if (!surface.embedded) {
+      count += surface.mesh.vertices.rows();
+      num_triangles += surface.mesh.triangles.rows();
+    }
+  embed::SurfaceVertices points(count, 3);
+  if (triangles) triangles->resize(num_triangles, 3);
+  Eigen::Index row = 0, triangle = 0;
+  for (std::size_t i = 0; i < m_surfaces.size(); ++i) {
+    const Surface& surface = m_surfaces[i];
+    if (surface.embedded) continue;
+    points.middleRows(row, surface.mesh.vertices.rows()) = surface_vertices(i, {}, joint);
+    if (triangles) {
+      triangles->middleRows(triangle, surface.mesh.triangles.rows()) = surface.mesh.triangles.array() + static_cast<int>(row);
+      triangle += surface.mesh.triangles.rows();
+    }
+    row += surface.mesh.vertices.rows();
+  }
+  return points;
+}
+
+std::vector<Eigen::Vector3f> FrameAssembly::fiber_directions(const embed::FiberTangents& tangents,
+                                                             const embed::SurfaceVertices& nodes) const {
+  if (tangents.empty()) return {};
+  const embed::SurfaceVertices along = tangents.tangents(nodes);
+  std::vector<Eigen::Vector3f> out(static_cast<std::size_t>(along.rows()));
+  for (Eigen::Index i = 0; i < along.rows(); ++i) out[static_cast<std::size_t>(i)] = to_float(m_to_render * along.row(i).transpose());
+  return out;
 }
 
 render::SurfaceMesh FrameAssembly::shaded(const embed::SurfaceVertices& vertices, const embed::SurfaceTriangles& triangles,
@@ -136,13 +230,20 @@ Eigen::Isometry3d FrameAssembly::joint_transform(const solve::TrajectorySample& 
 }
 
 render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const {
+  FrameLook look;
+  look.view = m_view;
+  return frame(sample, look);
+}
+
+render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample, const FrameLook& look) const {
   MYOFEM_PROFILE_SCOPE("render.frame_assembly");
   const auto& r = m_scene.render;
+  const View& view = look.view;
   render::Frame frame;
-  frame.camera.eye = m_to_render * m_view.eye;
-  frame.camera.target = m_to_render * m_view.target;
-  frame.camera.up = Eigen::Vector3d::UnitZ();
-  frame.camera.fov_y_deg = m_view.fov_deg;
+  frame.camera.eye = m_to_render * view.eye;
+  frame.camera.target = m_to_render * view.target;
+  frame.camera.up = m_to_render * view.up;
+  frame.camera.fov_y_deg = view.fov_deg;
   if (!m_scene.lights.empty()) {
     frame.lights.clear();
     for (const auto& light : m_scene.lights)
@@ -150,8 +251,10 @@ render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const 
   }
   frame.background = r.background.cast<float>();
   frame.ground = r.ground;
-  frame.ground_height = static_cast<float>(m_view.ground_height);
+  frame.ground_height = static_cast<float>(view.ground_height);
   frame.ground_color = r.ground_color.cast<float>();
+  frame.contact_shadow = r.shading.contact_shadow;
+  frame.overlay = look.overlay;
 
   const embed::SurfaceVertices nodes = node_positions(sample);
   const int num_nodes = m_scene.mesh.num_nodes();
@@ -159,12 +262,26 @@ render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const 
   const Eigen::Isometry3d joint = joint_transform(sample);
   {
     MYOFEM_PROFILE_SCOPE("render.deform");
+    const auto highlight = static_cast<float>(r.shading.fiber_highlight);
     for (std::size_t i = 0; i < m_surfaces.size(); ++i) {
       const Surface& surface = m_surfaces[i];
       frame.meshes.push_back(surface.embedded || surface.on_joint ? draw(surface, surface_vertices(i, nodes, joint))
                                                                   : surface.rest);
+      if (i < look.surface_colors.size() && !look.surface_colors[i].empty())
+        frame.meshes.back().colors = look.surface_colors[i];
+      if (!surface.fibers.empty()) {
+        frame.meshes.back().fiber_directions = fiber_directions(surface.fibers, nodes);
+        frame.meshes.back().fiber_highlight = highlight;
+      }
     }
-    if (draws_mesh_surface()) frame.meshes.push_back(draw_mesh_surface(nodes));
+    if (draws_mesh_surface()) {
+      frame.meshes.push_back(draw_mesh_surface(nodes));
+      frame.meshes.back().colors = look.mesh_surface_colors;
+      if (!m_skin_fibers.empty()) {
+        frame.meshes.back().fiber_directions = fiber_directions(m_skin_fibers, nodes);
+        frame.meshes.back().fiber_highlight = highlight;
+      }
+    }
   }
 
   // the paper's arrows: direction of the applied nodal force, fixed length or scaled

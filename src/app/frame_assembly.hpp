@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/camera_framing.hpp"
+#include "embed/fiber_tangents.hpp"
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
 #include "render/frame.hpp"
@@ -21,6 +22,17 @@
 
 namespace myofem::app {
 
+/// What a frame shows beyond the state: where it is seen from, the field's
+/// colours on the surfaces, the overlay.
+struct FrameLook {
+  View view;  ///< eye, target, up, fov and ground, scene coordinates
+  /// Per [[surface]] (scene order): display colours per vertex; an empty
+  /// entry (or none) keeps the surface's own colour.
+  std::vector<std::vector<Eigen::Vector3f>> surface_colors;
+  std::vector<Eigen::Vector3f> mesh_surface_colors;  ///< the mesh's outer faces' (when drawn)
+  render::Overlay overlay;
+};
+
 class FrameAssembly {
  public:
   /// Loads every [[surface]] and embeds the embedded ones in the rest mesh
@@ -28,8 +40,11 @@ class FrameAssembly {
   /// model: a frame is drawn from a sample alone (simulated or cached).
   explicit FrameAssembly(const scene::Scene& scene);
 
-  /// The frame at one sample: nodes at X + displacement, arrows from its forces.
+  /// The frame at one sample: nodes at X + displacement, arrows from its
+  /// forces, seen from view() (the rest geometry's framing).
   render::Frame frame(const solve::TrajectorySample& sample) const;
+  /// The same with the look's camera, ground, colours and overlay.
+  render::Frame frame(const solve::TrajectorySample& sample, const FrameLook& look) const;
 
   /// Surface `index`'s vertices (scene order, scene coordinates, cm) with the
   /// mesh's nodes at `nodes` (#nodes x 3): deformed when embedded, moved by
@@ -44,6 +59,22 @@ class FrameAssembly {
   /// Surface `index` as loaded (rest vertices, triangles).
   const embed::TriangleMesh& surface_mesh(std::size_t index) const { return m_surfaces[index].mesh; }
   std::size_t num_surfaces() const { return m_surfaces.size(); }
+  /// Whether surface `index` rides on the mesh (the muscle), and its embedding.
+  bool is_embedded(std::size_t index) const { return m_surfaces.at(index).embedded; }
+  const embed::SurfaceEmbedding& embedding(std::size_t index) const { return m_surfaces.at(index).embedding; }
+  /// The nodes on the mesh's outer faces, in the order of mesh_surface_vertices (empty: not drawn).
+  const std::vector<int>& mesh_surface_nodes() const { return m_skin_nodes; }
+
+  /// The muscle's points with the mesh's nodes at `nodes`: every embedded
+  /// surface's vertices, and the mesh's outer faces' nodes when they are
+  /// drawn (scene coordinates, cm).
+  embed::SurfaceVertices muscle_points(const embed::SurfaceVertices& nodes) const;
+  /// The props' vertices (the surfaces that do not ride on the mesh), those
+  /// on the joint's body moved by `joint`; with `triangles`, also theirs (into the rows returned).
+  embed::SurfaceVertices context_points(const Eigen::Isometry3d& joint = Eigen::Isometry3d::Identity(),
+                                        embed::SurfaceTriangles* triangles = nullptr) const;
+  /// Every rest node and surface vertex (what the rest view frames).
+  const embed::SurfaceVertices& rest_points() const { return m_rest_points; }
   /// The nodes' current positions (#nodes x 3, cm) at a sample.
   embed::SurfaceVertices node_positions(const solve::TrajectorySample& sample) const;
 
@@ -67,10 +98,14 @@ class FrameAssembly {
     bool on_joint;  // a prop moved by the joint's transform
     std::vector<std::uint32_t> triangles;
     render::SurfaceMesh rest;  // props: drawn as they are
+    embed::FiberTangents fibers;  // embedded surfaces over fibers, with a fiber highlight
   };
   render::SurfaceMesh draw(const Surface& surface, const embed::SurfaceVertices& vertices) const;
 
   render::SurfaceMesh draw_mesh_surface(const embed::SurfaceVertices& nodes) const;
+  /// The fibers' direction at the vertices of `tangents`, in the renderer's frame.
+  std::vector<Eigen::Vector3f> fiber_directions(const embed::FiberTangents& tangents,
+                                                const embed::SurfaceVertices& nodes) const;
   /// Vertices (scene coordinates) with their normals, in the renderer's frame.
   render::SurfaceMesh shaded(const embed::SurfaceVertices& vertices, const embed::SurfaceTriangles& triangles,
                              const std::vector<std::uint32_t>& indices, const Eigen::Vector3d& color,
@@ -84,6 +119,8 @@ class FrameAssembly {
   std::vector<int> m_skin_nodes;                // the nodes on outer faces (empty: none drawn)
   embed::SurfaceTriangles m_skin_triangles;     // into m_skin_nodes
   std::vector<std::uint32_t> m_skin_indices;    // the same, as drawn
+  embed::FiberTangents m_skin_fibers;           // at the skin's nodes, with a fiber highlight
+  embed::SurfaceVertices m_rest_points;
 };
 
 }  // namespace myofem::app

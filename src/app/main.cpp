@@ -85,12 +85,18 @@ int main(int argc, char** argv) {
   myofem::app::RenderRequest render_request;
   auto* render = app.add_subcommand("render", "render the clip to PNG frames (and a movie)");
   render->add_option("scene", render_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
-  render->add_option("-o,--output", render_request.output_dir, "output directory for frame_NNNN.png")->required()->check(non_empty);
+  render->add_option("-o,--output", render_request.output_dir, "output directory for frame_NNNN.png")->check(non_empty);
   render->add_option("--frames", render_request.frames, "frames A:B (B exclusive), default all")->check(non_empty);
   render->add_option("--size", render_request.size, "image size WxH, default the scene's")->check(non_empty);
   render->add_option("--movie", render_request.movie, "also encode an H.264 movie (needs ffmpeg)")->check(non_empty);
   render->add_flag("--stats", render_request.print_stats, "print CVODE's counters");
   render->add_option("--from-cache", render_request.from_cache, "draw the states of this trajectory cache (no simulation)")->check(non_empty);
+  render->add_option("--color-by", render_request.color_by,
+                     "field on the muscle: none, activation, fiber_stretch, fiber_force, von_mises, displacement")
+      ->check(non_empty);
+  render->add_option("--contact-sheet", render_request.contact_sheet, "also (or only) one PNG of every Nth frame with its time")
+      ->check(non_empty);
+  render->add_option("--every", render_request.every, "the contact sheet's frame step N (default 1)");
 
   myofem::app::ExportRequest export_request;
   auto* exporter = app.add_subcommand("export", "a cached clip as OBJ + PC2/MDD point caches and a ParaView series");

@@ -17,9 +17,12 @@
 #include "app/cache_match.hpp"
 #include "app/frame_assembly.hpp"
 #include "app/huge_page_relaunch.hpp"
+#include "app/movie_look.hpp"
 #include "app/simulation_thread.hpp"
 #include "io/trajectory_cache.hpp"
+#include "render/contact_sheet.hpp"
 #include "render/frame_writer.hpp"
+#include "render/png_writer.hpp"
 #include "render/renderer.hpp"
 #include "scene/frame_clip.hpp"
 #include "scene/scene.hpp"
@@ -29,6 +32,7 @@
 #include "util/errors.hpp"
 #include "util/shell_quote.hpp"
 #include "util/profiler.hpp"
+#include "util/progress.hpp"
 
 namespace myofem::app {
 
@@ -166,68 +170,136 @@ class Progress {
   bool m_terminal;
 };
 
+/// Every sample of the clip from the simulation, in order; a failure is kept
+/// (the samples before it are the clip so far).
+std::vector<solve::TrajectorySample> whole_clip(SimulationThread& simulation, double duration, std::ostream& log,
+                                                std::exception_ptr& failure) {
+  MYOFEM_PROFILE_SCOPE("render.sim_wait");
+  const progress::Task task("simulate (the whole clip, before drawing)", duration, "s", log);
+  std::vector<solve::TrajectorySample> samples;
+  try {
+    while (std::optional<SimulationThread::Frame> next = simulation.next()) samples.push_back(std::move(next->sample));
+  } catch (const SolverError&) {
+    failure = std::current_exception();
+  }
+  return samples;
+}
+
+std::string sheet_label(long frame, double time) {
+  char label[64];
+  std::snprintf(label, sizeof label, "frame %ld   t = %.3f s", frame, time);
+  return label;
+}
+
 }  // namespace
 
 void run_render(const RenderRequest& request, std::ostream& log) {
   scene::Scene scene = scene::load_scene(request.scene_path);
+  if (!request.color_by.empty()) {
+    const std::optional<scene::SurfaceField> field = scene::parse_field(request.color_by);
+    if (!field)
+      throw InputError("--color-by", 0, "unknown field '" + request.color_by +
+                                            "' (known: none, activation, fiber_stretch, fiber_force, von_mises, displacement)");
+    scene.render.field.field = *field;
+  }
   parse_size(request.size, scene.render);
   const auto& spec = scene.render;
   const scene::FrameClip clip = scene::frame_clip(scene);
   const FrameRange range = parse_range(request.frames, clip.size(), request.scene_path);
+  if (request.every < 1) throw InputError("--every", 0, "must be at least 1");
+  if (request.output_dir.empty() && request.contact_sheet.empty())
+    throw InputError("render", 0, "give -o DIR for the frames, --contact-sheet F.png, or both");
+  if (request.output_dir.empty() && !request.movie.empty())
+    throw InputError("--movie", 0, "the movie is made from the frames: give -o DIR too");
   // a cache is checked against the scene before anything is written
   std::optional<io::TrajectoryCache> cache;
   if (!request.from_cache.empty()) cache = load_matching_cache(request.from_cache, scene);
   if (!cache) relaunch_if_large(scene.mesh.num_dofs());
 
-  std::error_code ec;
-  fs::create_directories(request.output_dir, ec);
-  if (!fs::is_directory(request.output_dir)) throw InputError(request.output_dir, 0, "cannot create the output directory");
+  if (!request.output_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(request.output_dir, ec);
+    if (!fs::is_directory(request.output_dir))
+      throw InputError(request.output_dir, 0, "cannot create the output directory");
+  }
   if (!request.movie.empty()) check_writable(request.movie);
+  if (!request.contact_sheet.empty()) check_writable(request.contact_sheet);
 
-  // the simulation starts first: the model's build and the first steps overlap the renderer's start-up
+  // the simulation starts first: the model's build and the first steps overlap the renderer's start-up;
+  // when a frame's look depends on the whole clip, the whole clip is simulated before the first is drawn
+  const bool whole = needs_whole_clip(scene);
   std::optional<SimulationThread> simulation;
-  if (!cache) simulation.emplace(scene, clip, range.first, range.end);
+  if (!cache) simulation.emplace(scene, clip, whole ? 0 : range.first, whole ? clip.size() : range.end);
   DrawingSetup setup = [&] {
     MYOFEM_PROFILE_SCOPE("render.startup");
     return start_drawing(scene);
   }();
   const FrameAssembly& assembly = *setup.assembly;
   render::Renderer& renderer = setup.renderer;
+
+  std::exception_ptr failure;
+  std::vector<solve::TrajectorySample> simulated;
+  if (simulation && whole) simulated = whole_clip(*simulation, clip.times.back(), log, failure);
+  const std::vector<solve::TrajectorySample>& samples = cache ? cache->frames : simulated;
+  const MovieLook look(scene, assembly, samples);
+
   render::FrameWriter writer;
-  Progress progress(range.end - range.first, log);
+  std::optional<render::ContactSheet> sheet;
+  std::optional<render::TextRasterizer> sheet_text;
+  if (!request.contact_sheet.empty()) {
+    sheet.emplace(static_cast<int>((range.end - range.first + request.every - 1) / request.every), spec.width, spec.height);
+    sheet_text.emplace();
+  }
+  const bool write_frames = !request.output_dir.empty();
+  const long num_drawn = write_frames ? range.end - range.first : (range.end - range.first + request.every - 1) / request.every;
+  Progress progress(num_drawn, log);
+  long drawn = 0;
   auto draw = [&](long frame, const solve::TrajectorySample& sample) {
-    const render::Frame drawn = assembly.frame(sample);
+    const bool on_sheet = sheet && (frame - range.first) % request.every == 0;
+    if (!write_frames && !on_sheet) return;
+    const render::Frame shown = assembly.frame(sample, look.at(frame, sample));
     render::RgbImage image = [&] {
       MYOFEM_PROFILE_SCOPE("render.draw");
-      return renderer.render(drawn);
+      return renderer.render(shown);
     }();
-    {
+    if (on_sheet)
+      sheet->add(static_cast<int>((frame - range.first) / request.every), image, sheet_label(frame, sample.time), *sheet_text);
+    if (write_frames) {
       MYOFEM_PROFILE_SCOPE("render.png_wait");  // blocked on a full queue
       writer.submit(std::move(image), (fs::path(request.output_dir) / frame_name(frame)).string());
     }
-    progress.frame_done(frame - range.first + 1, frame, sample.time);
+    progress.frame_done(++drawn, frame, sample.time);
   };
 
-  if (cache) {
-    for (long frame = range.first; frame < range.end; ++frame) draw(frame, cache->frames[frame]);
+  if (cache || whole) {
+    for (long frame = range.first; frame < range.end && frame < static_cast<long>(samples.size()); ++frame)
+      draw(frame, samples[static_cast<std::size_t>(frame)]);
   } else {
     try {
       while (std::optional<SimulationThread::Frame> next = simulation->next()) draw(next->index, next->sample);
     } catch (const SolverError&) {
-      writer.finish();  // the frames before the failure stay, whole
-      throw;
+      failure = std::current_exception();
     }
-    if (request.print_stats) {
-      const solve::IntegratorStats stats = simulation->stats();
-      log << "cvode: steps " << stats.steps << ", rhs evaluations " << stats.rhs_evals << ", factorizations "
-          << stats.factorizations << "\n";
-    }
+  }
+  if (failure) {
+    writer.finish();  // the frames before the failure stay, whole
+    std::rethrow_exception(failure);
+  }
+  if (simulation && request.print_stats) {
+    const solve::IntegratorStats stats = simulation->stats();
+    log << "cvode: steps " << stats.steps << ", rhs evaluations " << stats.rhs_evals << ", factorizations "
+        << stats.factorizations << "\n";
   }
   {
     MYOFEM_PROFILE_SCOPE("render.png_wait");
     writer.finish();
   }
-  log << "wrote " << (range.end - range.first) << " frames to " << request.output_dir << "\n";
+  if (write_frames) log << "wrote " << (range.end - range.first) << " frames to " << request.output_dir << "\n";
+  if (sheet) {
+    render::write_png(sheet->image(), request.contact_sheet);
+    log << "wrote " << request.contact_sheet << " (" << sheet->layout().columns << " x " << sheet->layout().rows
+        << " frames, every " << request.every << ")\n";
+  }
   if (!request.movie.empty()) encode_movie(request, spec, range, log);
 }
 

@@ -2,6 +2,7 @@ add_library(myofem_scene STATIC
   dynamics.cpp
   frame_clip.cpp
   model.cpp
+  movie_keys.cpp
   scene_fingerprint.cpp
   scene.cpp
   static_equilibrium.cpp

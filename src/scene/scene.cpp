@@ -16,6 +16,7 @@
 #include "embed/surface_mesh.hpp"
 #include "fem/box_mesh.hpp"
 #include "fem/inp_reader.hpp"
+#include "scene/movie_keys.hpp"
 #include "scene/table_reader.hpp"
 #include "util/fnv1a.hpp"
 #include "util/profiler.hpp"
@@ -576,8 +577,10 @@ Scene load_scene(const std::string& path) {
     if (c.eye && c.target && (*c.eye - *c.target).norm() < 1e-9) table.fail("eye", "must differ from target");
     if (c.eye && c.target && c.up && c.up->cross(*c.eye - *c.target).norm() < 1e-9 * c.up->norm())
       table.fail("up", "must not be parallel to the view direction");
+    c.motion = read_camera_motion(table);
     table.finish();
   }
+  scene.camera_keys = read_camera_keys(top, path);
 
   for (const auto* item : top.table_array("light")) {
     TableReader table(*item, path, "[[light]]");
@@ -619,6 +622,9 @@ Scene load_scene(const std::string& path) {
     r.ground = table.boolean("ground", r.ground);
     if (table.has("ground_height")) r.ground_height = table.required_number("ground_height");
     r.ground_color = table.color("ground_color", r.ground_color);
+    r.field = read_field(table);
+    r.overlay = read_overlay(table, scene.mesh);
+    r.shading = read_shading(table);
     table.finish();
   }
 

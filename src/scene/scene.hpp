@@ -17,6 +17,7 @@
 #include "fem/elastic_body.hpp"
 #include "fem/mesh.hpp"
 #include "muscle/fiber_bundle.hpp"
+#include "scene/movie_settings.hpp"
 
 namespace myofem::scene {
 
@@ -173,14 +174,14 @@ struct ColliderSpec {
   std::uint64_t geometry_fingerprint = 0;
 };
 
-/// [camera]
-/// [camera]. What is not given is chosen by render to frame the rest mesh and
-/// surfaces (app/camera_framing.hpp).
+/// [camera]. What is not given is chosen by render to frame the muscle over
+/// the clip (app/camera_framing.hpp).
 struct CameraSpec {
   std::optional<Eigen::Vector3d> eye;
   std::optional<Eigen::Vector3d> target;
   std::optional<Eigen::Vector3d> up;  ///< default: against gravity, else +y
   double fov_deg = 35.0;
+  CameraMotion motion;  ///< orbit and follow
   int line = 0;  ///< of [camera] in the scene (0: no table)
 };
 
@@ -212,9 +213,13 @@ struct RenderSpec {
   Eigen::Vector3d mesh_color{0.78, 0.30, 0.26};
   Eigen::Vector3d background{0.62, 0.70, 0.80};
   bool ground = true;
-  /// cm, along the up axis; default: below the rest mesh and surfaces
+  /// cm, along the up axis; default: at the lowest point of the surfaces
+  /// and of the muscle over the clip
   std::optional<double> ground_height;
   Eigen::Vector3d ground_color{0.55, 0.55, 0.52};
+  FieldSpec field;      ///< color_by and its colour bar
+  OverlaySpec overlay;  ///< time, activation and a live plot
+  ShadingSpec shading;  ///< fiber highlight, contact shadow
 };
 
 struct Scene {
@@ -234,6 +239,7 @@ struct Scene {
   std::vector<SurfaceSpec> surfaces;
   std::vector<ColliderSpec> colliders;
   CameraSpec camera;
+  std::vector<CameraKey> camera_keys;  ///< [[camera_key]], in time order
   std::vector<LightSpec> lights;  ///< defaults to a key and a fill light when empty
   RenderSpec render;
   /// Index into tendons of the group whose reaction is the muscle force (-1: none).

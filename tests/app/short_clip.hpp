@@ -44,6 +44,15 @@ class ScratchDir {
 
 inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
+/// Edits for short_scene that give the clip a [camera] and no overlay: then
+/// no frame's look depends on the whole clip, and `render` draws each frame
+/// as soon as it is simulated (tests of the simulation thread and of
+/// failures mid-clip).
+inline std::vector<std::pair<std::string, std::string>> streaming_edits() {
+  return {{"\\n\\[render\\]\\n", "\n[camera]\neye = [13.0, 2.5, 3.0]\ntarget = [0.0, -0.4, 3.0]\nfov_deg = 38.0\n\n[render]\n"},
+          {"\\noverlay = true", "\noverlay = false"}};
+}
+
 /// Writes the short clip to dir/name, with each regex `edits` replacement applied too.
 inline std::filesystem::path short_scene(const std::filesystem::path& dir, const std::string& name,
                                          const std::vector<std::pair<std::string, std::string>>& edits = {}) {

@@ -1,6 +1,7 @@
 // The view render draws from when the scene's [camera] leaves parts out: the
-// rest geometry framed whole, from the side of its long axis, above the
-// ground; what the scene gives is kept as given. Through the command: a scene
+// muscle's box over the clip filling the frame, three-quarter from the side
+// it bulges to and the props hide least of, above the ground; an orbit fits
+// at every angle; what the scene gives is kept as given. Through the command: a scene
 // with no surface and no camera shows its mesh, shaded, in the middle of the
 // frame.
 
@@ -9,7 +10,10 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
+#include <Eigen/Geometry>
+
 #include <array>
+#include <cmath>
 #include <fstream>
 #include <vector>
 
@@ -77,30 +81,115 @@ TEST(CameraFraming, WhatTheSceneGivesIsKept) {
   EXPECT_EQ(view.ground_height, -2.0);
 }
 
-TEST(CameraFraming, LeftOutTheMeshIsFramedFromTheSideOfItsLongAxis) {
+/// The points' extent in normalised device coordinates seen by the view: (x0, x1, y0, y1).
+std::array<double, 4> ndc_extent(const app::View& view, const embed::SurfaceVertices& points, double aspect) {
+  const Eigen::Vector3d forward = (view.target - view.eye).normalized();
+  const Eigen::Vector3d right = forward.cross(view.up).normalized(), up = right.cross(forward);
+  const double half_height = 0.5 * view.fov_deg * M_PI / 180.0, tan_w = std::tan(half_height) * aspect;
+  std::array<double, 4> e{1e9, -1e9, 1e9, -1e9};
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const Eigen::Vector3d q = points.row(i).transpose() - view.eye;
+    const double x = q.dot(right) / q.dot(forward) / tan_w, y = q.dot(up) / q.dot(forward) / std::tan(half_height);
+    e = {std::min(e[0], x), std::max(e[1], x), std::min(e[2], y), std::max(e[3], y)};
+  }
+  return e;
+}
+
+TEST(CameraFraming, LeftOutTheMuscleIsFramedThreeQuarterFromASideFillingTheFrame) {
   struct Case {
     Eigen::Vector3d gravity, lo, hi, long_axis;
   };
   for (const Case& c : {Case{{0.0, -980.0, 0.0}, {-0.5, -0.5, 0.0}, {0.5, 0.5, 6.0}, Eigen::Vector3d::UnitZ()},
-                        Case{{0.0, 0.0, -980.0}, {10.0, 3.0, -2.0}, {40.0, 7.0, 2.0}, Eigen::Vector3d::UnitX()},
-                        Case{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {2.0, 20.0, 3.0}, Eigen::Vector3d::UnitY()}}) {
+                        Case{{0.0, 0.0, -980.0}, {10.0, 3.0, -2.0}, {40.0, 7.0, 2.0}, Eigen::Vector3d::UnitX()}}) {
     scene::Scene scene;
     scene.gravity = c.gravity;
     const embed::SurfaceVertices corners = box_corners(c.lo, c.hi);
     for (auto [width, height] : {std::pair{1280, 720}, std::pair{480, 800}}) {
-      const app::View view = app::frame_view(scene, corners, static_cast<double>(width) / height);
-      const Eigen::Vector3d up = c.gravity.norm() > 0.0 ? Eigen::Vector3d(-c.gravity.normalized()) : Eigen::Vector3d::UnitY();
+      const double aspect = static_cast<double>(width) / height;
+      const app::View view = app::frame_view(scene, corners, aspect);
+      const Eigen::Vector3d up = -c.gravity.normalized();
       EXPECT_TRUE(view.up.isApprox(up)) << view.up.transpose();
-      EXPECT_TRUE(view.target.isApprox(0.5 * (c.lo + c.hi))) << view.target.transpose();
       const Eigen::Vector3d look = (view.eye - view.target).normalized();
-      if (c.gravity.norm() > 0.0) {
-        EXPECT_NEAR(look.dot(c.long_axis), 0.0, 1e-9) << "not seen from the side";
-        EXPECT_GT(look.dot(up), 0.1) << "not seen from above";
-      }
+      // elevated, and turned off the side view (perpendicular to the long axis) by the three-quarter angle
+      EXPECT_NEAR(std::asin(look.dot(up)) * 180.0 / M_PI, app::view_elevation_deg, 1e-9);
+      const Eigen::Vector3d horizontal = (look - look.dot(up) * up).normalized();
+      EXPECT_NEAR(std::asin(std::abs(horizontal.dot(c.long_axis))) * 180.0 / M_PI, app::view_three_quarter_deg, 1e-9);
+      // inside the image, the binding dimension filled to view_fill (a box spans enough of it in every frame)
       expect_all_in_image(view, corners, width, height);
+      const std::array<double, 4> e = ndc_extent(view, corners, aspect);
+      EXPECT_NEAR(std::max({-e[0], e[1], -e[2], e[3]}), app::view_fill, 1e-9);
+      EXPECT_NEAR(e[0] + e[1], 0.0, 1e-9) << "not centred across";
       EXPECT_LT(view.ground_height, (corners * view.up).minCoeff());
       EXPECT_NEAR(view.radius, 0.5 * (c.hi - c.lo).norm(), 1e-12);  // the default arrows' scale
     }
+  }
+}
+
+TEST(CameraFraming, TheCameraLooksFromTheSideTheMuscleBulgesTo) {
+  // a muscle along z (up y) whose belly grows toward -x over the clip, +x for the mirror
+  for (const double side : {-1.0, 1.0}) {
+    scene::Scene scene;
+    scene.gravity = {0.0, -980.0, 0.0};
+    app::FramingGeometry geometry;
+    geometry.muscle_rest = box_corners({-0.5, -0.5, 0.0}, {0.5, 0.5, 6.0});
+    geometry.rest = geometry.muscle_rest;
+    embed::SurfaceVertices bulged = geometry.muscle_rest;
+    for (Eigen::Index i = 0; i < bulged.rows(); ++i)
+      if (bulged(i, 0) * side > 0.0) bulged(i, 0) *= 2.0;
+    geometry.muscle.resize(16, 3);
+    geometry.muscle << geometry.muscle_rest, bulged;
+    geometry.points_per_frame = 8;
+    const app::View view = app::frame_view(scene, geometry, 16.0 / 9.0);
+    EXPECT_GT(side * (view.eye - view.target).x(), 0.0) << "eye at " << view.eye.transpose();
+  }
+}
+
+TEST(CameraFraming, TheCameraLooksFromWhereThePropsHideLeastOfTheMuscle) {
+  // a vertical muscle (along up) with a wall of a prop on its +x side: the camera goes round it
+  scene::Scene scene;
+  scene.gravity = {0.0, -980.0, 0.0};
+  app::FramingGeometry geometry;
+  geometry.muscle_rest = box_corners({-0.5, 0.0, -0.5}, {0.5, 10.0, 0.5});
+  geometry.rest = geometry.muscle_rest;
+  geometry.muscle = geometry.muscle_rest;
+  geometry.points_per_frame = 8;
+  geometry.context.resize(4, 3);
+  geometry.context << 1.5, -2.0, -6.0, 1.5, 12.0, -6.0, 1.5, 12.0, 6.0, 1.5, -2.0, 6.0;
+  geometry.context_triangles.resize(2, 3);
+  geometry.context_triangles << 0, 1, 2, 0, 2, 3;
+  const app::View view = app::frame_view(scene, geometry, 16.0 / 9.0);
+  EXPECT_LT((view.eye - view.target).x(), 0.0) << "eye at " << view.eye.transpose();
+}
+
+TEST(CameraFraming, AMuscleMovingFarForItsSizeIsFramedTighter) {
+  // a 6 cm muscle that travels 8 cm down during the clip: at view_fill of its box it would span
+  // less than view_least_span; the box fills more (up to view_most_fill)
+  scene::Scene scene;
+  scene.gravity = {0.0, -980.0, 0.0};
+  app::FramingGeometry geometry;
+  geometry.muscle_rest = box_corners({-0.5, -0.5, 0.0}, {0.5, 0.5, 6.0});
+  geometry.rest = geometry.muscle_rest;
+  geometry.muscle.resize(16, 3);
+  geometry.muscle << geometry.muscle_rest, box_corners({-0.5, -8.5, 0.0}, {0.5, -7.5, 6.0});
+  geometry.points_per_frame = 8;
+  const double aspect = 16.0 / 9.0;
+  const app::View view = app::frame_view(scene, geometry, aspect);
+  const std::array<double, 4> all = ndc_extent(view, geometry.muscle, aspect);
+  EXPECT_GT(std::max({-all[0], all[1], -all[2], all[3]}), app::view_fill + 0.01);
+  EXPECT_LE(std::max({-all[0], all[1], -all[2], all[3]}), app::view_most_fill + 1e-9);
+}
+
+TEST(CameraFraming, AnOrbitFitsTheMuscleAtEveryAngle) {
+  scene::Scene scene;
+  scene.gravity = {0.0, -980.0, 0.0};
+  scene.camera.motion.orbit_deg_per_s = 30.0;
+  const embed::SurfaceVertices corners = box_corners({-0.5, -0.5, 0.0}, {0.5, 0.5, 6.0});
+  const app::View view = app::frame_view(scene, corners, 16.0 / 9.0);
+  EXPECT_TRUE(view.target.isApprox(Eigen::Vector3d(0.0, 0.0, 3.0))) << "the orbit's centre: the muscle's";
+  for (int k = 0; k < 12; ++k) {
+    app::View turned = view;
+    turned.eye = view.target + Eigen::AngleAxisd(2.0 * M_PI * k / 12, view.up) * (view.eye - view.target);
+    expect_all_in_image(turned, corners, 1280, 720);
   }
 }
 

@@ -167,8 +167,11 @@ TEST(Profile, EquilibriaRunNoDynamicsAndNoRendering) {
 
 TEST(Profile, RenderEmbedsOnceAndComputesArrowsOnlyWhenShown) {
   for (const bool arrows : {true, false}) {
+    // a [camera] and no overlay: each frame is drawn as soon as it is simulated
     const std::string scene = frog_sag(arrows ? "profile_arrows.toml" : "profile_no_arrows.toml",
-                                       {{"arrows = true", arrows ? "arrows = true" : "arrows = false"}});
+                                       {{"arrows = true", arrows ? "arrows = true" : "arrows = false"},
+                                        {"overlay = true", "overlay = false"},
+                                        {"\n[render]\n", "\n[camera]\neye = [13.0, 2.5, 3.0]\ntarget = [0.0, -0.4, 3.0]\n[render]\n"}});
     const std::string dir = scratch + (arrows ? "/profile_arrows" : "/profile_no_arrows");
     const auto r = run_myofem("render '" + scene + "' -o '" + dir + "' --frames 0:3 --size 64x36 --profile", scratch);
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -185,4 +188,16 @@ TEST(Profile, RenderEmbedsOnceAndComputesArrowsOnlyWhenShown) {
     EXPECT_EQ(count_of(counts, "solve.output_wait"), 3) << r.err;
     EXPECT_EQ(count_of(counts, "solve.sample_state"), 3) << r.err;
   }
+}
+
+TEST(Profile, ARenderFramedFromTheClipSimulatesItWholeFirst) {
+  // no [camera]: the view frames the muscle over the whole clip, so all of it is simulated before frame 0
+  const std::string scene = frog_sag("profile_framed.toml", {{"duration = 3.0", "duration = 0.5"}});
+  const auto r = run_myofem("render '" + scene + "' -o '" + scratch + "/profile_framed' --frames 0:3 --size 64x36 --profile",
+                            scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto counts = profile_counts(r.err);
+  EXPECT_EQ(count_of(counts, "solve.sample_state"), 16) << r.err;  // 0 .. 0.5 s at 30 fps
+  EXPECT_EQ(count_of(counts, "render.draw"), 3) << r.err;
+  EXPECT_EQ(count_of(counts, "render.clip_look"), 1) << r.err;
 }

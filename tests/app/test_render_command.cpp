@@ -164,8 +164,11 @@ TEST(RenderCommand, MovieThroughFfmpegOrAClearMessage) {
 TEST(RenderCommand, SolverFailureMidClipWritesTheFramesBeforeItThenExitsOne) {
   const ScratchDir dir("render_solver_failure");
   // 100 steps between two frames suffice until the activation at 0.3 s, not after it
-  const fs::path failing = short_scene(dir, "failing.toml", {{"\natol = 1e-6", "\natol = 1e-6\nmax_num_steps = 100"}});
-  const fs::path healthy = short_scene(dir, "healthy.toml");
+  // a [camera]: each frame is drawn as soon as it is simulated (see below for the framed clip)
+  auto edits = myofem::testing::streaming_edits();
+  const fs::path healthy = short_scene(dir, "healthy.toml", edits);
+  edits.emplace_back("\natol = 1e-6", "\natol = 1e-6\nmax_num_steps = 100");
+  const fs::path failing = short_scene(dir, "failing.toml", edits);
   // the reference: simulate's report of the same failure and its rows, one per frame reached
   const auto simulated = run_myofem("simulate " + quoted(failing) + " --csv " + quoted(dir.path() / "rows.csv"), dir.path().string());
   ASSERT_EQ(simulated.exit_code, 1) << simulated.err;
@@ -192,11 +195,20 @@ TEST(RenderCommand, SolverFailureMidClipWritesTheFramesBeforeItThenExitsOne) {
     EXPECT_EQ(read_text(frame_path(out, f)), read_text(frame_path(reference, f))) << "frame " << f;
   }
   EXPECT_EQ(png_count(out), reached);
+
+  // framed from the clip (no [camera]), the clip so far is simulated first; its frames are written whole
+  const fs::path framed = short_scene(dir, "framed.toml", {{"\natol = 1e-6", "\natol = 1e-6\nmax_num_steps = 100"}});
+  const fs::path framed_out = dir.path() / "framed_frames";
+  const auto f = run_myofem("render " + quoted(framed) + " --size 160x90 -o " + quoted(framed_out), dir.path().string());
+  EXPECT_EQ(f.exit_code, 1) << f.err;
+  EXPECT_EQ(last_line(f.err), last_line(simulated.err));
+  EXPECT_EQ(png_count(framed_out), reached);
+  for (long frame = 0; frame < reached; ++frame) EXPECT_TRUE(is_whole_png(frame_path(framed_out, frame))) << frame;
 }
 
 TEST(RenderCommand, UnwritableFrameStopsTheSimulationAndExitsTwo) {
   const ScratchDir dir("render_write_failure");
-  const fs::path scene = short_scene(dir, "clip.toml");
+  const fs::path scene = short_scene(dir, "clip.toml", myofem::testing::streaming_edits());
   const fs::path out = dir.path() / "frames";
   // frame 3's name is taken by a folder that is not empty: its PNG cannot be put in place
   fs::create_directories(fs::path(frame_path(out, 3)) / "taken");
