@@ -12,6 +12,7 @@ layout(location = 3) in vec3 a_fiber;     // fiber direction, length = the highl
 uniform mat4 u_view_projection;        // world -> camera clip space
 uniform mat4 u_shadow_matrix;          // world -> shadow map texture coordinates in [0, 1]^3
 uniform float u_shadow_normal_offset;  // cm: the shadow lookup point moves this far along the normal
+uniform vec4 u_clip_plane;             // geometry where dot((x, 1), plane) < 0 is cut away (below the ground)
 
 out vec3 v_position;
 out vec3 v_normal;
@@ -30,4 +31,5 @@ void main() {
   // an orthographic light: w stays 1, no division needed
   v_shadow_coord = (u_shadow_matrix * vec4(a_position + u_shadow_normal_offset * unit_normal, 1.0)).xyz;
   gl_Position = u_view_projection * vec4(a_position, 1.0);
+  gl_ClipDistance[0] = dot(vec4(a_position, 1.0), u_clip_plane);
 }

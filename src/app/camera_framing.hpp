@@ -51,10 +51,10 @@ struct FramingGeometry {
 inline constexpr double view_elevation_deg = 22.0;      ///< above the horizontal
 inline constexpr double view_three_quarter_deg = 30.0;  ///< off the side view, about up
 /// The share of the frame's width or height the muscle's box over the clip fills ...
-inline constexpr double view_fill = 0.85;
+inline constexpr double view_fill = 0.75;
 /// ... or more, up to view_most_fill, where the muscle would span less than
 /// view_least_span of the frame's width or height in some frame (it moves far for its size).
-inline constexpr double view_least_span = 0.62;
+inline constexpr double view_least_span = 0.6;
 inline constexpr double view_most_fill = 0.97;
 
 /// The camera's up: as given, else against gravity, else +y. Unit.

@@ -41,6 +41,7 @@ add_library(myofem_render STATIC
   color_map_tables.cpp
   contact_sheet.cpp
   contact_shadow_pass.cpp
+  coverage_tiles.cpp
   draw_list.cpp
   frame.cpp
   frame_lights.cpp
@@ -54,7 +55,6 @@ add_library(myofem_render STATIC
   osmesa_context.cpp
   osmesa_library.cpp
   overlay_layout.cpp
-  pixel_bounds.cpp
   plot_pass.cpp
   png_writer.cpp
   renderer.cpp

@@ -71,11 +71,9 @@ SceneBounds caster_bounds(const DrawList& list, const Camera& camera) {
   if (bounds.has_casters) {
     bounds.centre = box.center();
     bounds.radius = std::max(0.5 * box.diagonal().norm(), 1e-3);
-    bounds.lowest = box.min().z();
   } else {
     bounds.centre = camera.target;
     bounds.radius = std::max(0.25 * (camera.eye - camera.target).norm(), 1e-3);
-    bounds.lowest = std::numeric_limits<double>::infinity();
   }
   return bounds;
 }

@@ -46,7 +46,6 @@ struct DrawItem {
 struct SceneBounds {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double radius = 1.0;
-  double lowest = 0.0;  ///< smallest z of any caster vertex (+infinity without casters)
   bool has_casters = false;
 };
 

@@ -16,6 +16,10 @@ void set_vector(GLint location, const Eigen::Vector3f& vector) {
   glUniform3f(location, vector.x(), vector.y(), vector.z());
 }
 
+void set_plane(GLint location, const Eigen::Vector4f& plane) {
+  glUniform4f(location, plane.x(), plane.y(), plane.z(), plane.w());
+}
+
 void draw_indexed(const DrawItem& item) {
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(item.num_indices), GL_UNSIGNED_INT,
                  reinterpret_cast<const void*>(item.first_index * sizeof(std::uint32_t)));

@@ -26,6 +26,8 @@ inline constexpr GLint contact_unit = 2;
 void set_matrix(GLint location, const Eigen::Matrix4d& matrix);
 /// glUniform3f of a vector.
 void set_vector(GLint location, const Eigen::Vector3f& vector);
+/// glUniform4f of a plane (a, b, c, d): a x + b y + c z + d >= 0 is kept (the shaders' u_clip_plane).
+void set_plane(GLint location, const Eigen::Vector4f& plane);
 /// glDrawElements of the item's run of triangles (the index buffer bound).
 void draw_indexed(const DrawItem& item);
 /// Throws RenderError naming `which` when the bound framebuffer is incomplete.

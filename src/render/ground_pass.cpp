@@ -47,6 +47,7 @@ GroundPass::Variant::Variant(const ShaderSource& vertex, const ShaderSource& fra
   uniforms.contact = program.uniform_location("u_contact");
   uniforms.contact_transform = program.uniform_location("u_contact_transform");
   uniforms.contact_strength = program.uniform_location("u_contact_strength");
+  uniforms.clip_plane = program.uniform_location("u_clip_plane");
 }
 
 GroundPass::GroundPass(const ShaderSource& surface_vertex, const ShaderSource& ground_fragment)
@@ -117,6 +118,7 @@ void GroundPass::draw(const Frame& frame, const Eigen::Matrix4d& camera_matrix, 
     const Uniforms& uniforms = variant.uniforms;
     variant.program.use();
     set_matrix(uniforms.view_projection, camera_matrix);
+    set_plane(uniforms.clip_plane, Eigen::Vector4f(0.0f, 0.0f, 0.0f, 1.0f));  // the ground itself is kept
     set_matrix(uniforms.shadow_matrix, shadow.matrix);
     glUniform1f(uniforms.shadow_normal_offset, shadow.normal_offset);
     glUniform1i(uniforms.shadow_map, shadow_map_unit);

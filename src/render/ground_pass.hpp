@@ -51,6 +51,7 @@ class GroundPass {
     GLint contact = -1;
     GLint contact_transform = -1;
     GLint contact_strength = -1;
+    GLint clip_plane = -1;
   };
   /// A ground program, with or without shadow taps.
   struct Variant {

@@ -27,19 +27,20 @@ class LinePass {
   void create_vertex_array();
 
   /// Stages the frame's segments (3 floats per end point).
-  /// @return the lowest z of any end point (+infinity without segments)
-  double stage(const Frame& frame);
+  void stage(const Frame& frame);
   /// The staged end points, 3 floats each.
   const std::vector<float>& points() const { return m_points; }
   /// Uploads the staged segments (when there are any).
   void upload();
   /// Draws the staged segments (when there are any).
-  void draw(const Frame& frame, const Eigen::Matrix4d& camera_matrix) const;
+  /// @param[in] clip_plane what is kept (the shaders' u_clip_plane): the lines above the ground
+  void draw(const Frame& frame, const Eigen::Matrix4d& camera_matrix, const Eigen::Vector4f& clip_plane) const;
 
  private:
   ShaderProgram m_program;
   GLint m_view_projection = -1;
   GLint m_color = -1;
+  GLint m_clip_plane = -1;
   GlVertexArray m_vertex_array;
   GlBuffer m_vertices;
   std::size_t m_vertices_capacity = 0;

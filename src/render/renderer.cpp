@@ -12,6 +12,7 @@
 #include "render/canvas.hpp"
 #include "render/color_bar_pass.hpp"
 #include "render/contact_shadow_pass.hpp"
+#include "render/coverage_tiles.hpp"
 #include "render/draw_list.hpp"
 #include "render/frame_lights.hpp"
 #include "render/frame_validation.hpp"
@@ -21,7 +22,6 @@
 #include "render/line_pass.hpp"
 #include "render/overlay_layout.hpp"
 #include "render/osmesa_context.hpp"
-#include "render/pixel_bounds.hpp"
 #include "render/plot_pass.hpp"
 #include "render/resolve_pass.hpp"
 #include "render/shadow_pass.hpp"
@@ -141,6 +141,7 @@ Renderer::Impl::Impl(int width_, int height_, const std::string& shader_dir, int
   shadows.create_map();
   contact_shadows.create_maps();
   create_vertex_arrays();
+  glEnable(GL_CLIP_DISTANCE0);  // u_clip_plane: what lies below the ground is cut away
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl("setting up the renderer");
 }
@@ -185,6 +186,7 @@ void Renderer::Impl::create_vertex_arrays() {
   }
 
   lines.create_vertex_array();
+  if (resolver) resolver->create_vertex_array();
   empty_vertex_array = make_gl_vertex_array();
   glBindVertexArray(0);
 }
@@ -242,12 +244,15 @@ void Renderer::Impl::draw_scene(const Frame& frame, RgbImage& image) {
   const SceneBounds bounds = caster_bounds(list, frame.camera);
   if (!bounds.has_casters) lights.key_light = -1;
   if (frame.ground) GroundPass::append(frame, bounds, lights, list);
-  const double lowest = std::min(bounds.lowest, lines.stage(frame));
-  // with everything and the eye above the ground, the ground hides nothing
-  // and can be drawn first, single-sampled, without depth test
-  const bool ground_underneath =
-      frame.ground && lowest >= frame.ground_height && frame.camera.eye.z() > frame.ground_height;
+  lines.stage(frame);
+  // with the eye above the ground, the ground is drawn first, single-sampled,
+  // without depth test, and whatever lies below it is cut away (a clip plane)
+  // rather than hidden by it: the multisampled pass then covers only the
+  // tiles the geometry does, not the whole ground
+  const bool ground_underneath = frame.ground && frame.camera.eye.z() > frame.ground_height;
   const bool ground_in_depth_pass = frame.ground && !ground_underneath;
+  const Eigen::Vector4f clip_plane = ground_underneath ? Eigen::Vector4f(0.0f, 0.0f, 1.0f, -frame.ground_height)
+                                                       : Eigen::Vector4f(0.0f, 0.0f, 0.0f, 1.0f);
 
   // 2. upload
   glBindVertexArray(surface_vertex_array.get());
@@ -259,7 +264,8 @@ void Renderer::Impl::draw_scene(const Frame& frame, RgbImage& image) {
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
   glActiveTexture(GL_TEXTURE0 + shadow_map_unit);
-  const ShadowSetup shadow = shadows.draw(bounds, lights, surface_vertex_array.get(), list.num_caster_indices);
+  const ShadowSetup shadow =
+      shadows.draw(bounds, lights, surface_vertex_array.get(), list.num_caster_indices, clip_plane);
   shadows.bind_map();
   ContactShadowSetup contact;
   if (frame.ground && frame.contact_shadow && bounds.has_casters)
@@ -280,38 +286,43 @@ void Renderer::Impl::draw_scene(const Frame& frame, RgbImage& image) {
     ground.draw(frame, camera_matrix, bounds, lights, shadow, contact, list, surface_vertex_array.get());
   }
 
-  // 5. surfaces, arrows and wireframe with depth test: multisampled within
-  // the pixels they can cover, then resolved over the output
-  PixelRect rect{0, 0, width, height};
+  // 5. surfaces, arrows and wireframe with depth test: multisampled on the
+  // tiles they can cover, then resolved over the output
+  std::vector<PixelRect> runs;
   if (samples > 1) {
-    PixelBounds pixels(camera_matrix, width, height);
-    pixels.add(list.vertex_data, list.num_caster_vertices, floats_per_vertex);
-    pixels.add(lines.points(), lines.points().size() / 3, 3);
-    if (ground_in_depth_pass) pixels.cover_everything();
-    rect = pixels.rect();
-    if (rect.is_empty()) {
+    CoverageTiles tiles(camera_matrix, width, height);
+    tiles.add_triangles(list.vertex_data, list.num_caster_vertices, floats_per_vertex, list.index_data,
+                        list.num_caster_indices);
+    tiles.add_segments(lines.points());
+    if (ground_in_depth_pass) tiles.cover_everything();
+    runs = tiles.runs();
+    if (runs.empty()) {
       read_image(image);
       return;
     }
     glBindFramebuffer(GL_FRAMEBUFFER, multisample_framebuffer.get());
     glEnable(GL_SCISSOR_TEST);
-    glScissor(rect.x, rect.y, rect.width, rect.height);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (const PixelRect& run : runs) {
+      glScissor(run.x, run.y, run.width, run.height);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    const PixelRect all = CoverageTiles::bounds(runs);
+    glScissor(all.x, all.y, all.width, all.height);
   }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   // surfaces sit a little behind their exact depth, so wireframe lines on them show
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);
-  surfaces.draw(frame, camera_matrix, lights, shadow, list, surface_vertex_array.get());
+  surfaces.draw(frame, camera_matrix, lights, shadow, list, surface_vertex_array.get(), clip_plane);
   if (ground_in_depth_pass)
     ground.draw(frame, camera_matrix, bounds, lights, shadow, contact, list, surface_vertex_array.get());
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDisable(GL_CULL_FACE);
-  lines.draw(frame, camera_matrix);
+  lines.draw(frame, camera_matrix, clip_plane);
   glBindVertexArray(0);
-  if (resolver) resolver->draw(rect, output_framebuffer.get(), multisample_color.get(), empty_vertex_array.get());
+  if (resolver) resolver->draw(runs, width, height, output_framebuffer.get(), multisample_color.get());
 
   // 6. read back
   read_image(image);

@@ -19,7 +19,8 @@ constexpr int shadow_map_size = Renderer::shadow_map_size;
 
 ShadowPass::ShadowPass(const std::string& shader_dir)
     : m_program(shader_dir + "/shadow.vert", shader_dir + "/shadow.frag"),
-      m_light_view_projection(m_program.uniform_location("u_light_view_projection")) {}
+      m_light_view_projection(m_program.uniform_location("u_light_view_projection")),
+      m_clip_plane(m_program.uniform_location("u_clip_plane")) {}
 
 void ShadowPass::create_map() {
   m_depth = make_gl_texture();
@@ -47,7 +48,7 @@ void ShadowPass::create_map() {
 }
 
 ShadowSetup ShadowPass::draw(const SceneBounds& bounds, const FrameLights& lights, GLuint vertex_array,
-                             std::size_t num_caster_indices) {
+                             std::size_t num_caster_indices, const Eigen::Vector4f& clip_plane) {
   ShadowSetup shadow;
   if (lights.key_light < 0) return shadow;
   const Eigen::Matrix4d light_matrix = shadow_view_projection(lights.key_direction, bounds.centre, bounds.radius);
@@ -70,6 +71,7 @@ ShadowSetup ShadowPass::draw(const SceneBounds& bounds, const FrameLights& light
   glPolygonOffset(shadow_offset_factor, shadow_offset_units);
   m_program.use();
   set_matrix(m_light_view_projection, light_matrix);
+  set_plane(m_clip_plane, clip_plane);
   glBindVertexArray(vertex_array);
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(num_caster_indices), GL_UNSIGNED_INT, nullptr);
   glDisable(GL_POLYGON_OFFSET_FILL);

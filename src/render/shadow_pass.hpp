@@ -41,8 +41,9 @@ class ShadowPass {
   /// vertex array's buffers) into the map, when the frame has a key light.
   /// Leaves the shadow framebuffer bound.
   /// @param[in] vertex_array the vertex array of the frame's triangles
+  /// @param[in] clip_plane what is kept (the shaders' u_clip_plane): the casters above the ground
   ShadowSetup draw(const SceneBounds& bounds, const FrameLights& lights, GLuint vertex_array,
-                   std::size_t num_caster_indices);
+                   std::size_t num_caster_indices, const Eigen::Vector4f& clip_plane);
 
   /// Binds the depth texture to GL_TEXTURE_2D of the active unit.
   void bind_map() const;
@@ -50,6 +51,7 @@ class ShadowPass {
  private:
   ShaderProgram m_program;
   GLint m_light_view_projection = -1;
+  GLint m_clip_plane = -1;
   GlTexture m_depth;
   GlFramebuffer m_framebuffer;
 };

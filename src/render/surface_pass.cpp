@@ -27,18 +27,21 @@ SurfacePass::Variant& SurfacePass::variant(int num_lights, bool shadowed) {
     uniforms.shadow_texel = program.uniform_location("u_shadow_texel");
     uniforms.ambient = program.uniform_location("u_ambient");
     uniforms.specular = program.uniform_location("u_specular");
+    uniforms.clip_plane = program.uniform_location("u_clip_plane");
     variant = std::make_unique<Variant>(Variant{std::move(program), uniforms});
   }
   return *variant;
 }
 
 void SurfacePass::draw(const Frame& frame, const Eigen::Matrix4d& camera_matrix, const FrameLights& lights,
-                       const ShadowSetup& shadow, const DrawList& list, GLuint vertex_array) {
+                       const ShadowSetup& shadow, const DrawList& list, GLuint vertex_array,
+                       const Eigen::Vector4f& clip_plane) {
   constexpr int shadow_map_size = Renderer::shadow_map_size;
   const Variant& selected = variant(lights.num_lights, shadow.num_taps > 0);
   const Uniforms& uniforms = selected.uniforms;
   selected.program.use();
   set_matrix(uniforms.view_projection, camera_matrix);
+  set_plane(uniforms.clip_plane, clip_plane);
   set_matrix(uniforms.shadow_matrix, shadow.matrix);
   glUniform1f(uniforms.shadow_normal_offset, shadow.normal_offset);
   set_vector(uniforms.camera_position, frame.camera.eye.cast<float>());

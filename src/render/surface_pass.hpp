@@ -36,8 +36,9 @@ class SurfacePass {
   void prepare(int num_lights, bool shadowed) { variant(num_lights, shadowed); }
 
   /// Draws the surface draw calls of `list` (the vertex array bound to its buffers).
+  /// @param[in] clip_plane what is kept (the shaders' u_clip_plane): the surfaces above the ground
   void draw(const Frame& frame, const Eigen::Matrix4d& camera_matrix, const FrameLights& lights,
-            const ShadowSetup& shadow, const DrawList& list, GLuint vertex_array);
+            const ShadowSetup& shadow, const DrawList& list, GLuint vertex_array, const Eigen::Vector4f& clip_plane);
 
  private:
   struct Uniforms {
@@ -51,6 +52,7 @@ class SurfacePass {
     GLint shadow_texel = -1;
     GLint ambient = -1;
     GLint specular = -1;
+    GLint clip_plane = -1;
   };
   /// A program compiled for one light count and shadow setting.
   struct Variant {

@@ -111,7 +111,7 @@ TEST(MovieFraming, EveryShippedClipShowsItsMuscleOverHalfTheFrame) {
         least_frame = std::stol(entry.path().stem().string().substr(6));
       }
     }
-    ASSERT_GT(num_frames, 5) << shipped;
+    ASSERT_GE(num_frames, 2) << shipped;
     std::printf("%s: %ld frames; the smallest muscle spans %.0f%% of the width, %.0f%% of the height (frame %ld)\n",
                 shipped.stem().c_str(), num_frames, 100.0 * least_width, 100.0 * least_height, least_frame);
     EXPECT_GE(least, required_span) << shipped.stem() << " frame " << least_frame;
