@@ -24,11 +24,12 @@ myofem_add_test_binary(test_fem
     fem/test_nonlinear_elasticity.cpp
     fem/test_sparse_assembler.cpp
     fem/test_boundary_faces.cpp
+    fem/test_nodal_stress.cpp
   LIBS myofem::fem)
 
 myofem_add_test_binary(test_muscle
   SOURCES muscle/test_zajac_curves.cpp muscle/test_fiber_bundle.cpp muscle/test_series_split.cpp
-          muscle/test_activation.cpp
+          muscle/test_activation.cpp muscle/test_nodal_fiber_field.cpp
   LIBS myofem::muscle myofem::fem)
 
 myofem_add_test_binary(test_rigid
@@ -49,7 +50,7 @@ myofem_add_test_binary(test_solve
   LIBS myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_embed
-  SOURCES embed/test_embedding.cpp embed/test_point_location.cpp embed/test_surface_loading.cpp
+  SOURCES embed/test_embedding.cpp embed/test_point_location.cpp embed/test_surface_loading.cpp embed/test_fiber_tangents.cpp
   LIBS myofem::embed myofem::fem)
 
 myofem_add_test_binary(test_contact
@@ -59,6 +60,7 @@ myofem_add_test_binary(test_contact
 myofem_add_test_binary(test_render
   SOURCES render/test_renderer.cpp render/test_png_writer.cpp render/test_frame_writer.cpp
           render/test_transforms.cpp render/test_arrow_mesh.cpp render/test_ground_plane.cpp
+          render/test_overlay.cpp render/test_shading.cpp
   LIBS myofem::render PNG::PNG)
 
 find_package(Threads REQUIRED)
@@ -67,7 +69,7 @@ myofem_add_test_binary(test_util
   LIBS myofem::util Threads::Threads)
 
 myofem_add_test_binary(test_scene
-  SOURCES scene/test_scene.cpp
+  SOURCES scene/test_scene.cpp scene/test_movie_keys.cpp
   LIBS myofem::scene)
 
 myofem_add_test_binary(test_app
@@ -95,6 +97,7 @@ myofem_add_test_binary(test_app
     app/test_camera_framing.cpp
     app/test_huge_page_relaunch.cpp
     app/test_movie_framing.cpp
+    app/test_camera_path.cpp
     app/test_movie_look.cpp
     app/test_progress.cpp
   LIBS myofem_app myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
