@@ -23,6 +23,10 @@ commands run as a user would run them (OpenBLAS and llvmpipe pick their own thre
     /usr/bin/python3 tools/speed_targets.py                    # all four, 5 repeats
     /usr/bin/python3 tools/speed_targets.py --only sag,cached --repeats 9
     /usr/bin/python3 tools/speed_targets.py --refined-duration 0.05 --baseline /tmp/old/myofem
+    /usr/bin/python3 tools/speed_targets.py --only cached --baseline /tmp/old/build/src/app/myofem --baseline-scenes /tmp/old/scenes
+
+--baseline-scenes: the scenes the baseline reads (its own checkout's, when the scene files have keys it
+does not know); by default both read this checkout's.
 
 Writes DIR/speed_targets.csv (default out/speed_targets) and prints the table.
 """
@@ -86,31 +90,31 @@ def frames_written(stderr):
     return int(m.group(1))
 
 
-def commands(target, binary, work, tag, refined_scene, cache):
+def commands(target, binary, work, tag, refined_scene, cache, sag_scene=SAG_SCENE):
     """The command of `target` for `binary`, and how a run's wall time becomes the figure."""
     out = work / f"{target}_{tag}"
     if target == "sag":
-        return [binary, "simulate", str(SAG_SCENE), "--csv", str(out) + ".csv"], lambda wall, err: wall
+        return [binary, "simulate", str(sag_scene), "--csv", str(out) + ".csv"], lambda wall, err: wall
     if target == "refined":
         duration = refined_scene[1]
         return ([binary, "simulate", str(refined_scene[0]), "--csv", str(out) + ".csv"],
                 lambda wall, err: wall / duration)
     if target == "cached":
-        return ([binary, "render", str(SAG_SCENE), "-o", str(out), "--from-cache", str(cache[tag])],
+        return ([binary, "render", str(sag_scene), "-o", str(out), "--from-cache", str(cache[tag])],
                 lambda wall, err: 1000.0 * wall / frames_written(err))
     if target == "render":
-        return [binary, "render", str(SAG_SCENE), "-o", str(out)], lambda wall, err: 1000.0 * wall / frames_written(err)
+        return [binary, "render", str(sag_scene), "-o", str(out)], lambda wall, err: 1000.0 * wall / frames_written(err)
     raise ValueError(target)
 
 
-def measure(target, binaries, work, repeats, refined_scene, cache):
+def measure(target, binaries, work, repeats, refined_scene, cache, sag_scenes):
     """{tag: ([figures], [cpu s])} over `repeats` alternating rounds."""
     results = {tag: ([], []) for tag in binaries}
     tags = list(binaries)
     for round_index in range(repeats):
         order = tags if round_index % 2 == 0 else list(reversed(tags))
         for tag in order:
-            cmd, figure = commands(target, binaries[tag], work, tag, refined_scene, cache)
+            cmd, figure = commands(target, binaries[tag], work, tag, refined_scene, cache, sag_scenes[tag])
             wall, cpu, err = run_once(cmd, work)
             results[tag][0].append(figure(wall, err))
             results[tag][1].append(cpu)
@@ -128,6 +132,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--myofem", default=str(ROOT / "build" / "src" / "app" / "myofem"))
     parser.add_argument("--baseline", help="a second myofem binary, run alternately with the first")
+    parser.add_argument("--baseline-scenes", help="the scenes folder the baseline reads (default: this checkout's)")
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--only", default="sag,refined,cached,render", help="comma-separated targets")
     parser.add_argument("--refined-duration", type=float, default=1.0, help="s of the refined frog to simulate")
@@ -149,6 +154,8 @@ def main():
         if not Path(binary).is_file():
             sys.exit(f"error: {binary} not found (build it: cmake --build build --target myofem)")
 
+    sag_scenes = {"myofem": SAG_SCENE,
+                  "baseline": Path(args.baseline_scenes).resolve() / SAG_SCENE.name if args.baseline_scenes else SAG_SCENE}
     out_dir = Path(args.out)
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = []
@@ -160,12 +167,12 @@ def main():
         if "cached" in wanted:
             for tag, binary in binaries.items():
                 cache[tag] = work / f"frog_sag_{tag}.cache"
-                run_once([binary, "simulate", str(SAG_SCENE), "--cache", str(cache[tag])], work)
+                run_once([binary, "simulate", str(sag_scenes[tag]), "--cache", str(cache[tag])], work)
         print(f"{'target':8s} {'binary':9s} {'median':>12s} {'min':>12s} {'max':>12s} {'cpu median':>11s} "
               f"{'goal':>12s}  met", flush=True)
         for name in wanted:
             target = TARGETS[name]
-            results = measure(name, binaries, work, args.repeats, (refined, args.refined_duration), cache)
+            results = measure(name, binaries, work, args.repeats, (refined, args.refined_duration), cache, sag_scenes)
             medians = {tag: statistics.median(figures) for tag, (figures, _) in results.items()}
             for tag, (figures, cpus) in results.items():
                 median = medians[tag]
