@@ -26,7 +26,9 @@ void draw_plot(const Plot& plot, const OverlayLayout& layout, TextRasterizer& te
 
   // title, axes and their end ticks
   const std::string title = plot.units.empty() ? plot.label : plot.label + " (" + plot.units + ")";
-  text.draw(canvas, area.x, panel.y + static_cast<int>(std::lround(1.35 * layout.font_px)), title, layout.font_px, ink);
+  // the title from the panel's left, so that it fits at small sizes
+  text.draw(canvas, panel.x + layout.small_font_px / 2, panel.y + static_cast<int>(std::lround(1.35 * layout.font_px)), title,
+            layout.font_px, ink);
   canvas.fill({area.x - 1, area.y, 1, area.height}, ink);
   canvas.fill({area.x - 1, area.bottom(), area.width + 1, 1}, ink);
   const int small = layout.small_font_px;
