@@ -5,12 +5,17 @@
 // of what is near the ground, contact_blur.frag) and the fade into the
 // background far away, which hides the plane's edge and horizon.
 //
-// The renderer #defines NUM_SHADOW_TAPS after the #version line: 4 for the
-// part of the plane that the key light's shadow can reach, 0 for the rest.
+// The renderer #defines NUM_SHADOW_TAPS after the #version line: 4 (or 1,
+// where the shadow map's texels are smaller than a couple of pixels) for the
+// part of the plane that the key light's shadow can reach, 0 for the rest;
+// CONTACT_SHADOW 1 where the contact shadow can fall (the same part), else 0.
 #version 330 core
 
 #ifndef NUM_SHADOW_TAPS
 #define NUM_SHADOW_TAPS 4
+#endif
+#ifndef CONTACT_SHADOW
+#define CONTACT_SHADOW 1
 #endif
 
 in vec3 v_position;
@@ -30,7 +35,9 @@ uniform float u_contact_strength;      // darkening at occlusion 1 (0: none)
 out vec4 o_color;
 
 void main() {
-#if NUM_SHADOW_TAPS > 0
+#if NUM_SHADOW_TAPS == 1
+  vec3 color = mix(u_shadowed_color, u_lit_color, texture(u_shadow_map, v_shadow_coord));
+#elif NUM_SHADOW_TAPS > 0
   vec2 step = 0.75 * u_shadow_texel;
   float lit = texture(u_shadow_map, vec3(v_shadow_coord.xy + vec2(-step.x, -step.y), v_shadow_coord.z));
   lit += texture(u_shadow_map, vec3(v_shadow_coord.xy + vec2(step.x, -step.y), v_shadow_coord.z));
@@ -40,8 +47,10 @@ void main() {
 #else
   vec3 color = u_lit_color;
 #endif
+#if CONTACT_SHADOW
   float occlusion = texture(u_contact, v_position.xy * u_contact_transform.xy + u_contact_transform.zw).r;
   color *= 1.0 - u_contact_strength * occlusion;
+#endif
   float fade = smoothstep(u_fade.z, u_fade.w, distance(v_position.xy, u_fade.xy));
   o_color = vec4(mix(color, u_background, fade), 1.0);
 }

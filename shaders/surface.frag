@@ -11,7 +11,7 @@
 // decodes u_albedo) and the result encoded back, so a surface lit head-on by
 // a light of radiance 1 shows its own colour.
 //
-// The renderer #defines NUM_LIGHTS (0 .. 4) and NUM_SHADOW_TAPS (0 or 4) after
+// The renderer #defines NUM_LIGHTS (0 .. 4) and NUM_SHADOW_TAPS (0, 1 or 4) after
 // the #version line and compiles a program per combination: llvmpipe runs
 // loops with constant bounds unrolled, while a loop over a uniform count, or
 // an array indexed by its counter, costs several times more per pixel.
@@ -65,9 +65,12 @@ float fiber_highlight_power(float cosine) {
 }
 
 // fraction of the key light that reaches this point: the mean of four
-// bilinear depth-compare taps, i.e. a smooth 3 x 3 texel filter
+// bilinear depth-compare taps, i.e. a smooth 3 x 3 texel filter, or one
+// bilinear tap where the map's texels are smaller than a couple of pixels
 float shadow_visibility() {
-#if NUM_SHADOW_TAPS > 0
+#if NUM_SHADOW_TAPS == 1
+  return texture(u_shadow_map, v_shadow_coord);
+#elif NUM_SHADOW_TAPS > 0
   vec2 step = 0.75 * u_shadow_texel;
   float lit = texture(u_shadow_map, vec3(v_shadow_coord.xy + vec2(-step.x, -step.y), v_shadow_coord.z));
   lit += texture(u_shadow_map, vec3(v_shadow_coord.xy + vec2(step.x, -step.y), v_shadow_coord.z));

@@ -44,6 +44,22 @@ GlFramebuffer make_target(GLenum attachment, const GlTexture& texture, const cha
 
 }  // namespace
 
+GroundRect contact_footprint(const DrawList& list, float ground_height, double scene_radius) {
+  const double reach = contact_reach_per_radius * scene_radius;
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (std::size_t vertex = 0; vertex < list.num_caster_vertices; ++vertex) {
+    const float* position = list.vertex_data.data() + floats_per_vertex * vertex;
+    if (!(position[2] <= ground_height + reach)) continue;
+    x0 = std::min(x0, static_cast<double>(position[0]));
+    x1 = std::max(x1, static_cast<double>(position[0]));
+    y0 = std::min(y0, static_cast<double>(position[1]));
+    y1 = std::max(y1, static_cast<double>(position[1]));
+  }
+  if (!(x1 >= x0 && y1 >= y0)) return {};
+  const double blur = 1.5 * blur_per_reach * reach;
+  return {x0 - blur, y0 - blur, x1 + blur, y1 + blur};
+}
+
 ContactShadowPass::ContactShadowPass(const std::string& shader_dir)
     : m_height_program(shader_dir + "/shadow.vert", shader_dir + "/shadow.frag"),
       m_height_matrix(m_height_program.uniform_location("u_light_view_projection")),
@@ -67,24 +83,12 @@ void ContactShadowPass::create_maps() {
 ContactShadowSetup ContactShadowPass::draw(const DrawList& list, float ground_height, double scene_radius,
                                            GLuint vertex_array, GLuint empty_vertex_array) {
   ContactShadowSetup setup;
-  const double reach = reach_per_radius * scene_radius;
-  // the footprint of the casters' vertices within reach of the ground, widened by the blur
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (std::size_t vertex = 0; vertex < list.num_caster_vertices; ++vertex) {
-    const float* position = list.vertex_data.data() + floats_per_vertex * vertex;
-    if (!(position[2] <= ground_height + reach)) continue;
-    x0 = std::min(x0, static_cast<double>(position[0]));
-    x1 = std::max(x1, static_cast<double>(position[0]));
-    y0 = std::min(y0, static_cast<double>(position[1]));
-    y1 = std::max(y1, static_cast<double>(position[1]));
-  }
-  if (!(x1 >= x0 && y1 >= y0)) return setup;
+  const double reach = contact_reach_per_radius * scene_radius;
   const double blur = blur_per_reach * reach;
-  x0 -= 1.5 * blur;
-  y0 -= 1.5 * blur;
-  x1 += 1.5 * blur;
-  y1 += 1.5 * blur;
-  const double width = x1 - x0, depth = y1 - y0;
+  const GroundRect footprint = contact_footprint(list, ground_height, scene_radius);
+  if (footprint.is_empty()) return setup;
+  const double x0 = footprint.x0, y0 = footprint.y0;
+  const double width = footprint.x1 - footprint.x0, depth = footprint.y1 - footprint.y0;
 
   // seen from the ground looking up: depth 0 at the ground, 1 at the reach
   Eigen::Matrix4d matrix = Eigen::Matrix4d::Zero();

@@ -15,6 +15,7 @@
 
 #include "render/draw_list.hpp"
 #include "render/gl_handles.hpp"
+#include "render/ground_plane.hpp"
 #include "render/shader_program.hpp"
 
 namespace myofem::render {
@@ -26,12 +27,18 @@ struct ContactShadowSetup {
   float strength = 0.0f;  ///< darkening where the occlusion is 1; 0: no contact shadow this frame
 };
 
+/// Casters within this fraction of the scene's radius above the ground shade it.
+inline constexpr double contact_reach_per_radius = 0.1;
+
+/// Where on the ground the contact shadow can fall: the xy box of the caster
+/// vertices within the reach of the ground, widened by the blur (empty: none
+/// comes that near).
+GroundRect contact_footprint(const DrawList& list, float ground_height, double scene_radius);
+
 class ContactShadowPass {
  public:
   /// Edge of the square height and occlusion maps, texels.
-  static constexpr int map_size = 256;
-  /// Casters within this fraction of the scene's radius above the ground shade it.
-  static constexpr double reach_per_radius = 0.1;
+  static constexpr int map_size = 128;
 
   /// Compiles the blur passes (resolve.vert's full-screen triangle with
   /// contact_blur.frag) and the height map's depth-only program (shadow.*).

@@ -33,8 +33,10 @@ void append_ground_rect(const GroundRect& rect, float height, DrawList& list) {
 
 }  // namespace
 
-GroundPass::Variant::Variant(const ShaderSource& vertex, const ShaderSource& fragment, int num_taps)
-    : program(vertex, fragment, "#define NUM_SHADOW_TAPS " + std::to_string(num_taps) + "\n") {
+GroundPass::Variant::Variant(const ShaderSource& vertex, const ShaderSource& fragment, int num_taps, bool contact)
+    : program(vertex, fragment,
+              "#define NUM_SHADOW_TAPS " + std::to_string(num_taps) + "\n#define CONTACT_SHADOW " + (contact ? "1" : "0") +
+                  "\n") {
   uniforms.view_projection = program.uniform_location("u_view_projection");
   uniforms.shadow_matrix = program.uniform_location("u_shadow_matrix");
   uniforms.shadow_normal_offset = program.uniform_location("u_shadow_normal_offset");
@@ -51,7 +53,10 @@ GroundPass::Variant::Variant(const ShaderSource& vertex, const ShaderSource& fra
 }
 
 GroundPass::GroundPass(const ShaderSource& surface_vertex, const ShaderSource& ground_fragment)
-    : m_open(surface_vertex, ground_fragment, 0), m_shadowed(surface_vertex, ground_fragment, num_shadow_taps) {}
+    : m_open(surface_vertex, ground_fragment, 0, false),
+      m_reach_untapped(surface_vertex, ground_fragment, 0, true),
+      m_reach_single(surface_vertex, ground_fragment, 1, true),
+      m_reach(surface_vertex, ground_fragment, num_shadow_taps, true) {}
 
 void GroundPass::append(const Frame& frame, const SceneBounds& bounds, const FrameLights& lights, DrawList& list) {
   // the plane within the far plane of the eye and within the fade radius of
@@ -76,6 +81,8 @@ void GroundPass::append(const Frame& frame, const SceneBounds& bounds, const Fra
         Eigen::OuterStride<>(floats_per_vertex));
     reach = intersection(shadow_reach(direction, casters, frame.ground_height, margin), whole);
   }
+  if (frame.contact_shadow)
+    reach = bounding(reach, intersection(contact_footprint(list, frame.ground_height, bounds.radius), whole));
   const float height = frame.ground_height;
 
   DrawItem shadowed;
@@ -113,8 +120,10 @@ void GroundPass::draw(const Frame& frame, const Eigen::Matrix4d& camera_matrix, 
   glBindVertexArray(vertex_array);
   for (const DrawItem& item : list.draws) {
     if (item.kind == DrawKind::surface) continue;
-    const bool with_taps = item.kind == DrawKind::shadowed_ground && shadow.num_taps > 0;
-    const Variant& variant = with_taps ? m_shadowed : m_open;
+    const Variant& variant = item.kind == DrawKind::open_ground ? m_open
+                             : shadow.num_taps == 0            ? m_reach_untapped
+                             : shadow.num_taps == 1            ? m_reach_single
+                                                               : m_reach;
     const Uniforms& uniforms = variant.uniforms;
     variant.program.use();
     set_matrix(uniforms.view_projection, camera_matrix);

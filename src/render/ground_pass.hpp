@@ -27,8 +27,8 @@ class GroundPass {
 
   /// Appends the ground's rectangles after the casters: the plane within the
   /// eye's far plane and the fade radius of the scene, split into the part
-  /// the key light's shadow may reach (a shadowed_ground draw) and the rest
-  /// (open_ground draws).
+  /// the key light's shadow and the contact shadow may reach (a
+  /// shadowed_ground draw) and the rest (open_ground draws).
   static void append(const Frame& frame, const SceneBounds& bounds, const FrameLights& lights, DrawList& list);
 
   /// Draws the ground's draw calls of `list` (the vertex array bound to its buffers).
@@ -53,14 +53,16 @@ class GroundPass {
     GLint contact_strength = -1;
     GLint clip_plane = -1;
   };
-  /// A ground program, with or without shadow taps.
+  /// A ground program, with shadow taps (0, 1 or num_shadow_taps) and the contact shadow or not.
   struct Variant {
-    Variant(const ShaderSource& vertex, const ShaderSource& fragment, int num_taps);
+    Variant(const ShaderSource& vertex, const ShaderSource& fragment, int num_taps, bool contact);
     ShaderProgram program;
     Uniforms uniforms;
   };
-  Variant m_open;
-  Variant m_shadowed;
+  Variant m_open;          // no shadow of either kind reaches it
+  Variant m_reach_untapped;  // the reach without a key light: the contact shadow alone
+  Variant m_reach_single;  // one tap
+  Variant m_reach;         // num_shadow_taps
 };
 
 }  // namespace myofem::render

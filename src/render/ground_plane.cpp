@@ -5,6 +5,13 @@
 
 namespace myofem::render {
 
+GroundRect bounding(const GroundRect& first, const GroundRect& second) {
+  if (first.is_empty()) return second;
+  if (second.is_empty()) return first;
+  return {std::min(first.x0, second.x0), std::min(first.y0, second.y0), std::max(first.x1, second.x1),
+          std::max(first.y1, second.y1)};
+}
+
 GroundRect intersection(const GroundRect& first, const GroundRect& second) {
   return {std::max(first.x0, second.x0), std::max(first.y0, second.y0), std::min(first.x1, second.x1),
           std::min(first.y1, second.y1)};

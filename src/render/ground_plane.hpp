@@ -24,6 +24,8 @@ struct GroundRect {
 
 /// The overlap of two rectangles (empty when they do not overlap).
 GroundRect intersection(const GroundRect& first, const GroundRect& second);
+/// The smallest rectangle holding both (either may be empty).
+GroundRect bounding(const GroundRect& first, const GroundRect& second);
 
 /// Where on the plane z = height the shadows of `points` can fall, for a
 /// directional light travelling along `direction`: the bounding rectangle of

@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -136,7 +137,7 @@ Renderer::Impl::Impl(int width_, int height_, const std::string& shader_dir, int
   if (samples > 1) resolver.emplace(shader_dir, samples);
   // the surface program for the default lights now, so that a shader that
   // does not compile fails here rather than at the first frame
-  surfaces.prepare(2, true);
+  surfaces.prepare(2, num_shadow_taps);
   create_framebuffers();
   shadows.create_map();
   contact_shadows.create_maps();
@@ -264,8 +265,13 @@ void Renderer::Impl::draw_scene(const Frame& frame, RgbImage& image) {
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
   glActiveTexture(GL_TEXTURE0 + shadow_map_unit);
-  const ShadowSetup shadow =
-      shadows.draw(bounds, lights, surface_vertex_array.get(), list.num_caster_indices, clip_plane);
+  ShadowSetup shadow = shadows.draw(bounds, lights, surface_vertex_array.get(), list.num_caster_indices, clip_plane);
+  if (shadow.num_taps > 0) {
+    // one tap where the map's texels are smaller than a couple of pixels on screen
+    const double focal_pixels = 0.5 * height / std::tan(0.5 * frame.camera.fov_y_deg * 3.14159265358979323846 / 180.0);
+    shadow.num_taps = shadow_taps(2.0 * bounds.radius / shadow_map_size, (frame.camera.eye - bounds.centre).norm(),
+                                  focal_pixels);
+  }
   shadows.bind_map();
   ContactShadowSetup contact;
   if (frame.ground && frame.contact_shadow && bounds.has_casters)

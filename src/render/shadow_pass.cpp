@@ -1,5 +1,7 @@
 #include "render/shadow_pass.hpp"
 
+#include <algorithm>
+
 #include "render/gl_utils.hpp"
 #include "render/renderer.hpp"
 #include "render/transforms.hpp"
@@ -16,6 +18,11 @@ constexpr float shadow_normal_offset_texels = 1.5f;
 constexpr int shadow_map_size = Renderer::shadow_map_size;
 
 }  // namespace
+
+int shadow_taps(double texel_size, double distance, double focal_pixels) {
+  const double pixels = texel_size * focal_pixels / std::max(distance, 1e-9);
+  return pixels < single_tap_below_pixels ? 1 : num_shadow_taps;
+}
 
 ShadowPass::ShadowPass(const std::string& shader_dir)
     : m_program(shader_dir + "/shadow.vert", shader_dir + "/shadow.frag"),

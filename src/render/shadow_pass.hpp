@@ -19,14 +19,24 @@
 
 namespace myofem::render {
 
-/// Depth-compare taps per shadowed pixel (the shaders' NUM_SHADOW_TAPS when shadowed).
+/// Depth-compare taps per shadowed pixel (the shaders' NUM_SHADOW_TAPS when
+/// shadowed): four bilinear taps (a smooth 3 x 3 texel filter) where a
+/// shadow-map texel shows larger than single_tap_below_pixels on screen,
+/// else one (a 2 x 2 filter already softer than a pixel; llvmpipe pays for
+/// every tap of every shadowed pixel).
 inline constexpr int num_shadow_taps = 4;
+inline constexpr double single_tap_below_pixels = 2.0;
+
+/// The taps for a frame: 1 where a texel of a shadow map of edge
+/// `texel_size` (cm) seen from `distance` (cm) under `focal_pixels` spans
+/// less than single_tap_below_pixels pixels, else num_shadow_taps.
+int shadow_taps(double texel_size, double distance, double focal_pixels);
 
 /// What the colour pass needs of the shadow pass.
 struct ShadowSetup {
   Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();  ///< world -> shadow map texture coordinates
   float normal_offset = 0.0f;                            ///< cm
-  int num_taps = 0;                                      ///< 0: no shadow this frame
+  int num_taps = 0;                                      ///< 0: no shadow this frame, else 1 or num_shadow_taps
 };
 
 class ShadowPass {

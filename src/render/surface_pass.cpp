@@ -10,11 +10,11 @@ SurfacePass::SurfacePass(const std::string& shader_dir)
     : m_vertex(load_shader_source(shader_dir + "/surface.vert")),
       m_fragment(load_shader_source(shader_dir + "/surface.frag")) {}
 
-SurfacePass::Variant& SurfacePass::variant(int num_lights, bool shadowed) {
-  std::unique_ptr<Variant>& variant = m_variants[2 * num_lights + (shadowed ? 1 : 0)];
+SurfacePass::Variant& SurfacePass::variant(int num_lights, int shadow_taps) {
+  std::unique_ptr<Variant>& variant = m_variants[3 * num_lights + (shadow_taps == 0 ? 0 : shadow_taps == 1 ? 1 : 2)];
   if (!variant) {
     const std::string defines = "#define NUM_LIGHTS " + std::to_string(num_lights) + "\n#define NUM_SHADOW_TAPS " +
-                                std::to_string(shadowed ? num_shadow_taps : 0) + "\n";
+                                std::to_string(shadow_taps) + "\n";
     ShaderProgram program(m_vertex, m_fragment, defines);
     Uniforms uniforms;
     uniforms.view_projection = program.uniform_location("u_view_projection");
@@ -37,7 +37,7 @@ void SurfacePass::draw(const Frame& frame, const Eigen::Matrix4d& camera_matrix,
                        const ShadowSetup& shadow, const DrawList& list, GLuint vertex_array,
                        const Eigen::Vector4f& clip_plane) {
   constexpr int shadow_map_size = Renderer::shadow_map_size;
-  const Variant& selected = variant(lights.num_lights, shadow.num_taps > 0);
+  const Variant& selected = variant(lights.num_lights, shadow.num_taps);
   const Uniforms& uniforms = selected.uniforms;
   selected.program.use();
   set_matrix(uniforms.view_projection, camera_matrix);

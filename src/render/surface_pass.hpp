@@ -31,9 +31,10 @@ class SurfacePass {
   /// The vertex shader's source (the ground's programs share it).
   const ShaderSource& vertex_source() const { return m_vertex; }
 
-  /// Compiles the program for `num_lights` lights (0 .. Renderer::max_lights),
-  /// shadowed or not, unless it exists; throws ShaderError when it does not compile.
-  void prepare(int num_lights, bool shadowed) { variant(num_lights, shadowed); }
+  /// Compiles the program for `num_lights` lights (0 .. Renderer::max_lights)
+  /// and `shadow_taps` (0, 1 or num_shadow_taps), unless it exists; throws
+  /// ShaderError when it does not compile.
+  void prepare(int num_lights, int shadow_taps) { variant(num_lights, shadow_taps); }
 
   /// Draws the surface draw calls of `list` (the vertex array bound to its buffers).
   /// @param[in] clip_plane what is kept (the shaders' u_clip_plane): the surfaces above the ground
@@ -59,11 +60,11 @@ class SurfacePass {
     ShaderProgram program;
     Uniforms uniforms;
   };
-  Variant& variant(int num_lights, bool shadowed);
+  Variant& variant(int num_lights, int shadow_taps);
 
   ShaderSource m_vertex;
   ShaderSource m_fragment;
-  std::array<std::unique_ptr<Variant>, 2 * (Renderer::max_lights + 1)> m_variants;
+  std::array<std::unique_ptr<Variant>, 3 * (Renderer::max_lights + 1)> m_variants;  // no, one or all taps
 };
 
 }  // namespace myofem::render

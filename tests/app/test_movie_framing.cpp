@@ -97,7 +97,7 @@ TEST(MovieFraming, EveryShippedClipShowsItsMuscleOverHalfTheFrame) {
   for (const fs::path& shipped : clips) {
     const fs::path scene = user_view(shipped, dir);
     const fs::path frames = dir.path() / shipped.stem();
-    const auto r = run_myofem("render " + quoted(scene) + " --size 320x180 -o " + quoted(frames), dir.path().string());
+    const auto r = run_myofem("render " + quoted(scene) + " --size 192x108 -o " + quoted(frames), dir.path().string());
     ASSERT_EQ(r.exit_code, 0) << shipped << "\n" << r.err;
     double least = 1.0, least_width = 0.0, least_height = 0.0;
     long least_frame = -1, num_frames = 0;

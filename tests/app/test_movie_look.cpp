@@ -193,6 +193,36 @@ TEST(CameraKeys, AtTheirTimesTheFramesAreThoseOfAStaticCamera) {
   // between the keys the camera moves: the frames differ from the keys'
   EXPECT_FALSE(myofem::testing::read_text(frame_file(dir.path() / "keyed", 1)) ==
                myofem::testing::read_text(frame_file(dir.path() / "keyed", 0)));
+
+  // the keys work from a cache made without them: the same frames, no simulation
+  const fs::path plain = dir.path() / "plain.toml", cache = dir.path() / "clip.cache";
+  std::ofstream(plain) << text << "[camera]\neye = [3.0, -8.0, 4.0]\ntarget = [3.0, 0.5, -0.5]\n";
+  ASSERT_EQ(run_myofem("simulate " + quoted(plain) + " --cache " + quoted(cache), dir.path().string()).exit_code, 0);
+  const auto cached = run_myofem("render " + quoted(keyed_scene) + " --size 320x180 --from-cache " + quoted(cache) + " -o " +
+                                     quoted(dir.path() / "cached") + " --profile",
+                                 dir.path().string());
+  ASSERT_EQ(cached.exit_code, 0) << cached.err;
+  EXPECT_EQ(cached.err.find("profile: solve.integrate"), std::string::npos) << "simulated";
+  for (long frame = 0; frame <= 10; ++frame)
+    EXPECT_TRUE(myofem::testing::read_text(frame_file(dir.path() / "cached", frame)) ==
+                myofem::testing::read_text(frame_file(dir.path() / "keyed", frame)))
+        << "frame " << frame;
+}
+
+TEST(RenderArguments, AnUnknownFieldOrNoOutputExitsTwo) {
+  const ScratchDir dir("render_arguments");
+  const fs::path scene = myofem::testing::short_scene(dir, "clip.toml");
+  const auto field = run_myofem("render " + quoted(scene) + " -o " + quoted(dir.path() / "f") + " --color-by strain",
+                                dir.path().string());
+  EXPECT_EQ(field.exit_code, 2);
+  EXPECT_EQ(field.err.rfind("error: --color-by: unknown field 'strain'", 0), 0u) << field.err;
+  const auto nothing = run_myofem("render " + quoted(scene), dir.path().string());
+  EXPECT_EQ(nothing.exit_code, 2);
+  EXPECT_NE(nothing.err.find("-o DIR"), std::string::npos) << nothing.err;
+  const auto every = run_myofem("render " + quoted(scene) + " --contact-sheet " + quoted(dir.path() / "s.png") + " --every 0",
+                                dir.path().string());
+  EXPECT_EQ(every.exit_code, 2);
+  EXPECT_NE(every.err.find("--every"), std::string::npos) << every.err;
 }
 
 TEST(Overlay, ThePlotsCursorStandsAtTheFramesTimeColumn) {
