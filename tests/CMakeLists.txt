@@ -41,12 +41,16 @@ myofem_add_test_binary(test_solve
     solve/test_modes.cpp
     solve/test_linearised_modes.cpp
     solve/test_cantilever.cpp
-    solve/test_muscle_system.cpp
     solve/test_cvode_integrator.cpp
-    solve/test_jointed_muscle_system.cpp
     solve/test_sparse_cholesky.cpp
     solve/test_compressed_pattern.cpp
-  LIBS myofem::scene myofem::solve myofem::fem)
+  LIBS myofem::model myofem::solve myofem::fem)
+
+myofem_add_test_binary(test_model
+  SOURCES
+    model/test_muscle_system.cpp
+    model/test_jointed_muscle_system.cpp
+  LIBS myofem::model myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_embed
   SOURCES embed/test_embedding.cpp embed/test_point_location.cpp embed/test_surface_loading.cpp
@@ -68,7 +72,7 @@ myofem_add_test_binary(test_util
 
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp
-  LIBS myofem::scene)
+  LIBS myofem::model myofem::scene)
 
 myofem_add_test_binary(test_app
   SOURCES
@@ -94,7 +98,7 @@ myofem_add_test_binary(test_app
     app/test_osmesa_loading.cpp
     app/test_camera_framing.cpp
     app/test_huge_page_relaunch.cpp
-  LIBS myofem_app myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
+  LIBS myofem_app myofem::io myofem::model myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 # a library by libOSMesa's SONAME that lacks its entry points, alone in its
 # directory, for LD_LIBRARY_PATH in test_osmesa_loading.cpp
@@ -123,3 +127,4 @@ gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LAB
 add_test(NAME farm.slurm_clip
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_slurm_farm.sh $<TARGET_FILE:myofem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(farm.slurm_clip PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS "farm;slurm")
+

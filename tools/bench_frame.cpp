@@ -7,11 +7,11 @@
 #include <benchmark/benchmark.h>
 
 #include "app/frame_assembly.hpp"
+#include "model/model.hpp"
+#include "model/muscle_trajectory.hpp"
+#include "model/trajectory_sample.hpp"
 #include "render/png_writer.hpp"
 #include "render/renderer.hpp"
-#include "scene/model.hpp"
-#include "solve/trajectory.hpp"
-#include "solve/trajectory_sample.hpp"
 
 namespace {
 
@@ -19,13 +19,13 @@ using namespace myofem;
 
 struct Fixture {
   scene::Scene scene = scene::load_scene(std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_sag.toml");
-  scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  solve::TrajectorySample sample;
+  model::Model model = model::build_model(scene, scene.simulation.duration);
+  model::TrajectorySample sample;
   Fixture() {
-    const solve::MuscleSystem system = model.system();
-    solve::integrate_trajectory(system, scene::integrator_options(scene.simulation), 2.5, 2.5,
+    const model::MuscleSystem system = model.system();
+    model::integrate_trajectory(system, model::integrator_options(scene.simulation), 2.5, 2.5,
                                 [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
-                                  sample = solve::sample_state(system, t, u, v);
+                                  sample = model::sample_state(system, t, u, v);
                                 });
   }
 };

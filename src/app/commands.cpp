@@ -11,19 +11,19 @@
 
 #include "app/cache_match.hpp"
 #include "app/huge_page_relaunch.hpp"
-#include "scene/dynamics.hpp"
 #include "io/trajectory_cache.hpp"
-#include "scene/frame_clip.hpp"
-#include "scene/model.hpp"
+#include "model/dynamics.hpp"
+#include "model/frame_clip.hpp"
+#include "model/model.hpp"
+#include "model/quick_release.hpp"
+#include "model/static_equilibrium.hpp"
+#include "model/tension_length.hpp"
+#include "model/trajectory_sample.hpp"
 #include "scene/scene.hpp"
-#include "solve/quick_release.hpp"
-#include "solve/tension_length.hpp"
-#include "solve/trajectory.hpp"
-#include "solve/trajectory_sample.hpp"
-#include "scene/static_equilibrium.hpp"
 #include "solve/linearised_modes.hpp"
 #include "solve/modal_analysis.hpp"
 #include "solve/spectrum_summary.hpp"
+#include "solve/trajectory.hpp"
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
 #include "util/shell_quote.hpp"
@@ -42,7 +42,7 @@ std::string json_string(const std::string& text) {
   return out + "\"";
 }
 
-Eigen::VectorXd body_displacement(const solve::MuscleSystem& system, const Eigen::VectorXd& free) {
+Eigen::VectorXd body_displacement(const model::MuscleSystem& system, const Eigen::VectorXd& free) {
   return system.full(free);
 }
 
@@ -77,14 +77,14 @@ void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) 
 
 /// Simulates the render clip's frames and writes them as a trajectory cache
 /// (nothing on a failure: a cache holds the whole clip or does not exist).
-void write_cache(const scene::Scene& scene, const scene::Model& model, const std::string& path, bool print_stats,
+void write_cache(const scene::Scene& scene, const model::Model& model, const std::string& path, bool print_stats,
                  std::ostream& log) {
-  const scene::Dynamics dynamics(model);
+  const model::Dynamics dynamics(model);
   io::TrajectoryCache cache;
   cache.header = clip_cache_header(scene, model.fibers ? model.fibers->num_fibers() : 0);
   const auto& times = cache.header.frame_times;
   const auto stats = dynamics.integrate(
-      scene::integrator_options(scene.simulation), scene.simulation.duration, 1.0 / scene.render.fps,
+      model::integrator_options(scene.simulation), scene.simulation.duration, 1.0 / scene.render.fps,
       [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
         if (cache.frames.size() < times.size()) cache.frames.push_back(dynamics.sample(t, u, v));
       },
@@ -100,7 +100,7 @@ std::string json_vector(const Eigen::Vector3d& v) {
 
 double degrees(double radians) { return radians * 180.0 / M_PI; }
 
-std::string joint_json(const scene::JointModel& joint) {
+std::string joint_json(const model::JointModel& joint) {
   const auto& body = joint.body;
   std::ostringstream out;
   out << "{\"name\": " << json_string(joint.name) << ", \"coupling\": \"" << (joint.dynamic ? "dynamic" : "kinematic")
@@ -159,7 +159,7 @@ void report_contact(const contact::ContactSet& contact, const Eigen::VectorXd& p
 
 void run_info(const std::string& scene_path, std::ostream& out) {
   const scene::Scene scene = scene::load_scene(scene_path);
-  const scene::Model model = scene::build_model(scene, 0.0, scene::ModelParts::summary);
+  const model::Model model = model::build_model(scene, 0.0, model::ModelParts::summary);
   const fem::ElasticBody& body = *model.body;
   const int num_fibers = model.fibers ? model.fibers->num_fibers() : 0;
   out << "{\n"
@@ -176,7 +176,7 @@ void run_info(const std::string& scene_path, std::ostream& out) {
       << "  \"material\": " << json_string(scene.material_model) << ",\n"
       << "  \"mass_g\": " << format_number(body.total_mass()) << ",\n"
       // the clip `render` draws, so that a farm can split it without simulating
-      << "  \"frames\": " << scene::frame_clip(scene).size() << ",\n"
+      << "  \"frames\": " << model::frame_clip(scene).size() << ",\n"
       << "  \"fps\": " << format_number(scene.render.fps);
   if (model.joint) out << ",\n  \"joint\": " << joint_json(*model.joint);
   out << "\n}\n";
@@ -186,7 +186,7 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   if (!csv_path.empty()) check_writable(csv_path);
   const scene::Scene scene = scene::load_scene(scene_path);
   relaunch_if_large(scene.mesh.num_dofs());
-  const scene::Model model = scene::build_model(scene, 0.0);
+  const model::Model model = model::build_model(scene, 0.0);
   const fem::ElasticBody& body = *model.body;
   // muscle forces or large deformation: Newton, ramping the loads and the t = 0 activation
   const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
@@ -194,14 +194,14 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   std::optional<double> joint_angle;
   Eigen::VectorXd free_u;
   if (model.joint && model.joint->dynamic) {
-    scene::JointedEquilibrium equilibrium = scene::jointed_static_equilibrium(model, activation);
+    model::JointedEquilibrium equilibrium = model::jointed_static_equilibrium(model, activation);
     free_u = std::move(equilibrium.displacement);
     joint_angle = equilibrium.angle;
   } else {
-    free_u = scene::static_equilibrium(model, activation);
+    free_u = model::static_equilibrium(model, activation);
   }
   const Eigen::VectorXd u = body.dofs().expand(free_u);
-  if (model.joint && !joint_angle) joint_angle = scene::follow_angle(*model.joint_spec, scene.mesh.nodes, u);
+  if (model.joint && !joint_angle) joint_angle = model::follow_angle(*model.joint_spec, scene.mesh.nodes, u);
 
   const auto& mesh = scene.mesh;
   int largest = 0;
@@ -233,7 +233,7 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
 namespace {
 
 /// What `modes` linearises: a line for the header.
-std::string linearisation_summary(const scene::Scene& scene, const scene::Model& model, const ModesRequest& request,
+std::string linearisation_summary(const scene::Scene& scene, const model::Model& model, const ModesRequest& request,
                                   double activation) {
   std::string what = request.elastic_only ? "the elastic body alone (no fibers, tendons, contact, loads)"
                      : request.time       ? "the model `simulate` integrates, about its state at t = " +
@@ -262,10 +262,10 @@ struct LinearisationPoint {
 
 /// The state `simulate` reaches at `time` (its dense output there): the
 /// muscle's, or with `with_joint` the whole state, the joint's angle last.
-LinearisationPoint simulated_state(const scene::Scene& scene, const scene::Model& model, double time, bool with_joint) {
-  const scene::Dynamics dynamics(model);
+LinearisationPoint simulated_state(const scene::Scene& scene, const model::Model& model, double time, bool with_joint) {
+  const model::Dynamics dynamics(model);
   LinearisationPoint point;
-  dynamics.integrate(scene::integrator_options(scene.simulation), time, time,
+  dynamics.integrate(model::integrator_options(scene.simulation), time, time,
                      [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) {
                        point.time = t;
                        point.displacement = with_joint ? state : dynamics.muscle_part(state);
@@ -281,7 +281,7 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
   const std::string& scene_path = request.scene_path;
   const scene::Scene scene = scene::load_scene(scene_path);
   relaunch_if_large(scene.mesh.num_dofs());
-  const scene::Model model = scene::build_model(scene, request.time.value_or(0.0));
+  const model::Model model = model::build_model(scene, request.time.value_or(0.0));
   const fem::ElasticBody& body = *model.body;
   // a dynamic [joint]'s body is part of the motion: its angle is one more DOF
   const bool with_joint = model.joint && model.joint->dynamic && !request.elastic_only;
@@ -305,12 +305,12 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
                                                : 0.0;
 
   // the elastic body alone: its Rayleigh damping, no fibers, tendons, contact or loads
-  solve::MuscleSystem muscle_system =
-      request.elastic_only ? solve::MuscleSystem(body, *model.operators, std::nullopt, {},
+  model::MuscleSystem muscle_system =
+      request.elastic_only ? model::MuscleSystem(body, *model.operators, std::nullopt, {},
                                                  muscle::Activation(muscle::PiecewiseLinear::constant(0.0)))
       : request.time ? model.system()
                      : model.system_with_activation(activation);
-  std::optional<solve::JointedMuscleSystem> jointed;
+  std::optional<model::JointedMuscleSystem> jointed;
   if (with_joint) jointed.emplace(model.jointed(std::move(muscle_system)));
   const solve::SecondOrderSystem& system =
       jointed ? static_cast<const solve::SecondOrderSystem&>(*jointed) : muscle_system;
@@ -320,13 +320,13 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
   } else {
     point.displacement = Eigen::VectorXd::Zero(n);
     point.velocity = Eigen::VectorXd::Zero(n);
-    if (!request.elastic_only && !scene::is_linear_elastic(model)) {
+    if (!request.elastic_only && !model::is_linear_elastic(model)) {
       try {
         if (jointed) {
-          const scene::JointedEquilibrium equilibrium = scene::jointed_static_equilibrium(model, activation);
+          const model::JointedEquilibrium equilibrium = model::jointed_static_equilibrium(model, activation);
           point.displacement << equilibrium.displacement, equilibrium.angle - model.joint->initial_angle;
         } else {
-          point.displacement = scene::static_equilibrium(model, activation);
+          point.displacement = model::static_equilibrium(model, activation);
         }
       } catch (const SolverError& e) {
         // a body nothing holds against its loads (free, under gravity) has no
@@ -378,11 +378,11 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
   if (!scene.muscle) throw InputError(scene_path, 0, "tension-length needs a [muscle] table");
   if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "tension-length needs two [[tendon]] groups (bone and clamp)");
   relaunch_if_large(scene.mesh.num_dofs());
-  const scene::Model model = scene::build_model(scene, 0.0);
+  const model::Model model = model::build_model(scene, 0.0);
   std::vector<double> lengths;
   for (int i = 0; i < num_lengths; ++i) lengths.push_back(0.5 + 1.1 * i / (num_lengths - 1));
   lengths.push_back(1.0);
-  const auto points = solve::run_tension_length(model.system(), model.measured_tendon, lengths, model.max_isometric_force);
+  const auto points = model::run_tension_length(model.system(), model.measured_tendon, lengths, model.max_isometric_force);
   log << "length_norm  fiber_passive  fiber_active  passive_dyn  total_dyn  active_dyn\n";
   for (const auto& p : points) {
     char line[200];
@@ -402,10 +402,10 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
 
 namespace {
 
-void write_csv(const scene::Scene& scene, const scene::Model& model, const scene::Dynamics& dynamics,
+void write_csv(const scene::Scene& scene, const model::Model& model, const model::Dynamics& dynamics,
                const std::vector<int>& set_nodes, const std::string& csv_path, const std::string& displacements_path,
                bool print_stats, std::ostream& log) {
-  const solve::MuscleSystem& system = dynamics.muscle();
+  const model::MuscleSystem& system = dynamics.muscle();
   std::ostringstream rows;
   rows << "time_s,force_dyn,activation" << (dynamics.has_joint() ? ",elbow_angle_deg" : "")
        << (set_nodes.empty() ? "" : ",ux,uy,uz") << (model.contact ? ",penetration_cm" : "") << "\n";
@@ -426,7 +426,7 @@ void write_csv(const scene::Scene& scene, const scene::Model& model, const scene
   };
   try {
     const auto stats = dynamics.integrate(
-        scene::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
+        model::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
         [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
           const Eigen::VectorXd u = dynamics.muscle_part(state);
           const double force = model.measured_tendon >= 0 ? system.muscle_force(model.measured_tendon, t, u) : 0.0;
@@ -471,8 +471,8 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
     set_nodes = *set;
   }
   relaunch_if_large(scene.mesh.num_dofs());
-  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  const scene::Dynamics dynamics(model);
+  const model::Model model = model::build_model(scene, scene.simulation.duration);
+  const model::Dynamics dynamics(model);
   if (!csv_path.empty() || !displacements_path.empty())
     write_csv(scene, model, dynamics, set_nodes, csv_path, displacements_path, print_stats, log);
   if (!cache_path.empty()) write_cache(scene, model, cache_path, print_stats, log);
@@ -486,8 +486,8 @@ void run_quick_release(const std::string& scene_path, const std::string& csv_pat
   if (!scene.muscle) throw InputError(scene_path, 0, "quick-release needs a [muscle] table");
   if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "quick-release needs two [[tendon]] groups (bone and clamp)");
   relaunch_if_large(scene.mesh.num_dofs());
-  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  solve::QuickReleaseProtocol protocol;
+  const model::Model model = model::build_model(scene, scene.simulation.duration);
+  model::QuickReleaseProtocol protocol;
   const scene::QuickReleaseSpec spec = scene.quick_release.value_or(scene::QuickReleaseSpec{});
   protocol.release_time = spec.release_time;
   protocol.shortening = spec.shortening;
@@ -495,10 +495,10 @@ void run_quick_release(const std::string& scene_path, const std::string& csv_pat
   protocol.duration = scene.simulation.duration;
   protocol.output_interval = scene.simulation.output_interval;
 
-  auto run = [&](const solve::MuscleSystem& system, const std::string& path, const char* label) {
+  auto run = [&](const model::MuscleSystem& system, const std::string& path, const char* label) {
     solve::IntegratorStats stats;
-    const auto samples = solve::run_quick_release(system, model.measured_tendon, protocol,
-                                                  scene::integrator_options(scene.simulation), &stats);
+    const auto samples = model::run_quick_release(system, model.measured_tendon, protocol,
+                                                  model::integrator_options(scene.simulation), &stats);
     if (print_stats) {
       log << label << ": ";
       print_integrator_stats(stats, log);
@@ -518,7 +518,7 @@ void run_quick_release(const std::string& scene_path, const std::string& csv_pat
   const std::string no_fv_path = stem + "_no_force_velocity.csv";
   muscle::FiberProperties properties = model.fibers->properties();
   properties.force_velocity = false;
-  const solve::MuscleSystem no_fv(*model.body, *model.operators, muscle::FiberBundle(model.fibers->fibers(), properties),
+  const model::MuscleSystem no_fv(*model.body, *model.operators, muscle::FiberBundle(model.fibers->fibers(), properties),
                                   model.tendons, *model.activation);
   run(no_fv, no_fv_path, "without force-velocity");
   plot("quick-release", {csv_path, no_fv_path}, plot_path, log);

@@ -10,7 +10,7 @@
 #include "io/point_cache.hpp"
 #include "io/trajectory_cache.hpp"
 #include "io/vtk_series.hpp"
-#include "scene/model.hpp"
+#include "model/model.hpp"
 #include "scene/scene.hpp"
 #include "util/errors.hpp"
 
@@ -89,7 +89,7 @@ std::string vtu_name(const std::string& stem, std::size_t frame) {
 void export_vtu(const ExportRequest& request, const scene::Scene& scene, const io::TrajectoryCache& cache,
                 std::ostream& log) {
   // the fibers only: the operators (K, M, C) are not needed to write a cached clip
-  const scene::Model model = scene::build_model(scene, scene.simulation.duration, scene::ModelParts::summary);
+  const model::Model model = model::build_model(scene, scene.simulation.duration, model::ModelParts::summary);
   const int num_fibers = model.fibers ? model.fibers->num_fibers() : 0;
   if (static_cast<std::uint32_t>(num_fibers) != cache.header.num_fibers)
     throw InputError(request.from_cache, 0, "the cache has " + std::to_string(cache.header.num_fibers) + " fibers, the scene " +

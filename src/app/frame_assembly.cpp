@@ -7,7 +7,7 @@
 #include "embed/vertex_normals.hpp"
 #include "fem/boundary_faces.hpp"
 #include "fem/hex20.hpp"
-#include "scene/dynamics.hpp"
+#include "model/dynamics.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
@@ -114,7 +114,7 @@ render::SurfaceMesh FrameAssembly::draw(const Surface& surface, const embed::Sur
   return shaded(vertices, surface.mesh.triangles, surface.triangles, spec.color, spec.specular);
 }
 
-embed::SurfaceVertices FrameAssembly::node_positions(const solve::TrajectorySample& sample) const {
+embed::SurfaceVertices FrameAssembly::node_positions(const model::TrajectorySample& sample) const {
   const Eigen::VectorXd x = m_reference + sample.displacement;
   return Eigen::Map<const embed::SurfaceVertices>(x.data(), m_scene.mesh.num_nodes(), 3);
 }
@@ -128,14 +128,14 @@ embed::SurfaceVertices FrameAssembly::surface_vertices(std::size_t index, const 
   return surface.mesh.vertices;
 }
 
-Eigen::Isometry3d FrameAssembly::joint_transform(const solve::TrajectorySample& sample) const {
+Eigen::Isometry3d FrameAssembly::joint_transform(const model::TrajectorySample& sample) const {
   if (!m_scene.joint) return Eigen::Isometry3d::Identity();
   const scene::JointSpec& joint = *m_scene.joint;
-  const double angle = joint.dynamic ? sample.joint_angle : scene::follow_angle(joint, m_scene.mesh.nodes, sample.displacement);
-  return scene::hinge_joint(joint).transform(angle);
+  const double angle = joint.dynamic ? sample.joint_angle : model::follow_angle(joint, m_scene.mesh.nodes, sample.displacement);
+  return model::hinge_joint(joint).transform(angle);
 }
 
-render::Frame FrameAssembly::frame(const solve::TrajectorySample& sample) const {
+render::Frame FrameAssembly::frame(const model::TrajectorySample& sample) const {
   MYOFEM_PROFILE_SCOPE("render.frame_assembly");
   const auto& r = m_scene.render;
   render::Frame frame;

@@ -15,9 +15,9 @@
 #include "app/camera_framing.hpp"
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
+#include "model/trajectory_sample.hpp"
 #include "render/frame.hpp"
 #include "scene/scene.hpp"
-#include "solve/trajectory_sample.hpp"
 
 namespace myofem::app {
 
@@ -29,7 +29,7 @@ class FrameAssembly {
   explicit FrameAssembly(const scene::Scene& scene);
 
   /// The frame at one sample: nodes at X + displacement, arrows from its forces.
-  render::Frame frame(const solve::TrajectorySample& sample) const;
+  render::Frame frame(const model::TrajectorySample& sample) const;
 
   /// Surface `index`'s vertices (scene order, scene coordinates, cm) with the
   /// mesh's nodes at `nodes` (#nodes x 3): deformed when embedded, moved by
@@ -40,12 +40,12 @@ class FrameAssembly {
   /// The [joint]'s body transform at a sample (identity without a joint): a
   /// dynamic joint's angle is the sample's, a kinematic one's follows the
   /// muscle's end by inverse kinematics.
-  Eigen::Isometry3d joint_transform(const solve::TrajectorySample& sample) const;
+  Eigen::Isometry3d joint_transform(const model::TrajectorySample& sample) const;
   /// Surface `index` as loaded (rest vertices, triangles).
   const embed::TriangleMesh& surface_mesh(std::size_t index) const { return m_surfaces[index].mesh; }
   std::size_t num_surfaces() const { return m_surfaces.size(); }
   /// The nodes' current positions (#nodes x 3, cm) at a sample.
-  embed::SurfaceVertices node_positions(const solve::TrajectorySample& sample) const;
+  embed::SurfaceVertices node_positions(const model::TrajectorySample& sample) const;
 
   /// The scene's world (up = camera up) to the renderer's (up = +z).
   const Eigen::Matrix3d& to_render() const { return m_to_render; }

@@ -19,16 +19,16 @@
 #include "app/huge_page_relaunch.hpp"
 #include "app/simulation_thread.hpp"
 #include "io/trajectory_cache.hpp"
+#include "model/frame_clip.hpp"
+#include "model/trajectory_sample.hpp"
 #include "render/frame_writer.hpp"
 #include "render/renderer.hpp"
-#include "scene/frame_clip.hpp"
 #include "scene/scene.hpp"
 #include "solve/trajectory.hpp"
-#include "solve/trajectory_sample.hpp"
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
-#include "util/shell_quote.hpp"
 #include "util/profiler.hpp"
+#include "util/shell_quote.hpp"
 
 namespace myofem::app {
 
@@ -172,7 +172,7 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   scene::Scene scene = scene::load_scene(request.scene_path);
   parse_size(request.size, scene.render);
   const auto& spec = scene.render;
-  const scene::FrameClip clip = scene::frame_clip(scene);
+  const model::FrameClip clip = model::frame_clip(scene);
   const FrameRange range = parse_range(request.frames, clip.size(), request.scene_path);
   // a cache is checked against the scene before anything is written
   std::optional<io::TrajectoryCache> cache;
@@ -195,7 +195,7 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   render::Renderer& renderer = setup.renderer;
   render::FrameWriter writer;
   Progress progress(range.end - range.first, log);
-  auto draw = [&](long frame, const solve::TrajectorySample& sample) {
+  auto draw = [&](long frame, const model::TrajectorySample& sample) {
     const render::Frame drawn = assembly.frame(sample);
     render::RgbImage image = [&] {
       MYOFEM_PROFILE_SCOPE("render.draw");

@@ -3,13 +3,13 @@
 #include <stdexcept>
 #include <utility>
 
-#include "scene/dynamics.hpp"
-#include "scene/model.hpp"
+#include "model/dynamics.hpp"
+#include "model/model.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::app {
 
-SimulationThread::SimulationThread(const scene::Scene& scene, const scene::FrameClip& clip, long first, long end,
+SimulationThread::SimulationThread(const scene::Scene& scene, const model::FrameClip& clip, long first, long end,
                                    std::size_t max_queued)
     : m_scene(scene), m_clip(clip), m_first(first), m_end(end), m_max_queued(max_queued) {
   if (max_queued == 0) throw std::invalid_argument("SimulationThread: max_queued must be at least 1");
@@ -72,11 +72,11 @@ void SimulationThread::run() {
   std::exception_ptr error;
   solve::IntegratorStats stats;
   try {
-    const scene::Model model = scene::build_model(m_scene, m_scene.simulation.duration);
-    const scene::Dynamics dynamics(model);
+    const model::Model model = model::build_model(m_scene, m_scene.simulation.duration);
+    const model::Dynamics dynamics(model);
     long index = 0;
     stats = dynamics.integrate(
-        scene::integrator_options(m_scene.simulation), m_scene.simulation.duration, m_clip.interval,
+        model::integrator_options(m_scene.simulation), m_scene.simulation.duration, m_clip.interval,
         [&](double time, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
           const long frame = index++;
           if (frame >= m_first && frame < m_end)

@@ -13,10 +13,10 @@
 #include <optional>
 #include <thread>
 
-#include "scene/frame_clip.hpp"
+#include "model/frame_clip.hpp"
+#include "model/trajectory_sample.hpp"
 #include "scene/scene.hpp"
 #include "solve/cvode_integrator.hpp"
-#include "solve/trajectory_sample.hpp"
 
 namespace myofem::app {
 
@@ -28,13 +28,13 @@ class SimulationThread {
  public:
   struct Frame {
     long index;  ///< clip frame
-    solve::TrajectorySample sample;
+    model::TrajectorySample sample;
   };
 
   /// Starts the thread. Keeps references to `scene` and `clip` (they must outlive this).
   /// @param[in] first, end the frames wanted, [first, end) with 0 <= first < end <= clip.size()
   /// @param[in] max_queued samples that may wait before the integration waits, >= 1
-  SimulationThread(const scene::Scene& scene, const scene::FrameClip& clip, long first, long end,
+  SimulationThread(const scene::Scene& scene, const model::FrameClip& clip, long first, long end,
                    std::size_t max_queued = 8);
   /// Stops the integration at its next output, wanted or not (the model's
   /// build at its end), and joins the thread; a failure not yet reported is dropped.
@@ -58,7 +58,7 @@ class SimulationThread {
   void stop_if_cancelled() const;
 
   const scene::Scene& m_scene;
-  const scene::FrameClip& m_clip;
+  const model::FrameClip& m_clip;
   const long m_first;
   const long m_end;
   const std::size_t m_max_queued;

@@ -7,5 +7,5 @@ add_library(myofem_io STATIC
 )
 add_library(myofem::io ALIAS myofem_io)
 target_link_libraries(myofem_io
-  PUBLIC myofem::solve myofem::fem myofem::util Eigen3::Eigen
+  PUBLIC myofem::model myofem::fem myofem::util Eigen3::Eigen
   PRIVATE myofem::warnings)

@@ -82,7 +82,7 @@ std::uint64_t checksum(const std::string& bytes) {
   return hash.value();
 }
 
-void check_sample(const solve::TrajectorySample& s, const TrajectoryCacheHeader& h, const std::string& path) {
+void check_sample(const model::TrajectorySample& s, const TrajectoryCacheHeader& h, const std::string& path) {
   const Eigen::Index dofs = 3 * static_cast<Eigen::Index>(h.num_nodes);
   if (s.displacement.size() != dofs || s.velocity.size() != dofs || s.force.size() != dofs ||
       s.fiber_force.size() != static_cast<Eigen::Index>(h.num_fibers))

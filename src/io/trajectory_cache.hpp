@@ -46,7 +46,7 @@
 #include <string>
 #include <vector>
 
-#include "solve/trajectory_sample.hpp"
+#include "model/trajectory_sample.hpp"
 
 namespace myofem::io {
 
@@ -66,7 +66,7 @@ struct TrajectoryCacheHeader {
 
 struct TrajectoryCache {
   TrajectoryCacheHeader header;
-  std::vector<solve::TrajectorySample> frames;  ///< frames[k].time = header.frame_times[k]
+  std::vector<model::TrajectorySample> frames;  ///< frames[k].time = header.frame_times[k]
 };
 
 /// Writes the cache atomically (whole or not at all). Every sample must have

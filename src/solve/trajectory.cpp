@@ -7,18 +7,6 @@
 
 namespace myofem::solve {
 
-std::vector<double> loading_kinks(const MuscleSystem& system, double duration) {
-  std::vector<double> kinks = system.activation().kinks();
-  for (const auto& group : system.tendons().groups())
-    for (const auto* curve : {&group.motion.dx, &group.motion.dy, &group.motion.dz})
-      kinks.insert(kinks.end(), curve->times().begin(), curve->times().end());
-  std::sort(kinks.begin(), kinks.end());
-  kinks.erase(std::unique(kinks.begin(), kinks.end()), kinks.end());
-  kinks.erase(std::remove_if(kinks.begin(), kinks.end(), [&](double t) { return t <= 0.0 || t >= duration; }),
-              kinks.end());
-  return kinks;
-}
-
 std::vector<double> output_times(double duration, double interval) {
   // a fixed grid, so the same scene gives the same rows
   const long num_outputs = static_cast<long>(std::floor(duration / interval * (1.0 + 1e-12)));
@@ -26,12 +14,6 @@ std::vector<double> output_times(double duration, double interval) {
   for (long k = 1; k <= num_outputs; ++k) times.push_back(std::min(k * interval, duration));
   if (times.empty() || times.back() < duration * (1.0 - 1e-12)) times.push_back(duration);
   return times;
-}
-
-IntegratorStats integrate_trajectory(const MuscleSystem& system, const IntegratorOptions& options,
-                                     double duration, double interval, const OutputCallback& output,
-                                     double until) {
-  return integrate_trajectory(system, loading_kinks(system, duration), options, duration, interval, output, until);
 }
 
 IntegratorStats integrate_trajectory(const SecondOrderSystem& system, const std::vector<double>& kinks,

@@ -21,8 +21,8 @@
 #include "embed/surface_mesh.hpp"
 #include "fem/hex20.hpp"
 #include "io/trajectory_cache.hpp"
+#include "model/model.hpp"
 #include "run_command.hpp"
-#include "scene/model.hpp"
 #include "scene/scene.hpp"
 #include "short_clip.hpp"
 
@@ -167,7 +167,7 @@ TEST(Exports, VtkReadsEveryFrameOfTheParaViewSeries) {
       << read_text((x.dir / "vtk.log").string());
 
   const scene::Scene scene = scene::load_scene(x.scene.string());
-  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+  const model::Model model = model::build_model(scene, scene.simulation.duration);
   const io::TrajectoryCache cache = io::read_trajectory_cache(x.cache.string());
   const auto& fibers = model.fibers->fibers();
   const int num_nodes = scene.mesh.num_nodes(), num_elements = scene.mesh.num_elements();

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "scene/model.hpp"
-#include "scene/scene_fingerprint.hpp"
+#include "model/model.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_fingerprint.hpp"
 #include "util/errors.hpp"
 
 using namespace myofem;
@@ -171,7 +171,7 @@ TEST(Scene, TendonSlackMovesTheAnchorCloser) {
   const std::string tendon = "[[tendon]]\nnset = \"ZMAX\"\ndirection = [0.0, 0.0, 2.0]\nrest_length = 2.0\nmax_force = 100.0\n";
   auto tension_after = [&](const std::string& slack, double dz) {
     const scene::Scene s = scene::load_scene(write_scene("slack.toml", std::string(box_scene) + tendon + slack));
-    const scene::Model model = scene::build_model(s, 0.0);
+    const model::Model model = model::build_model(s, 0.0);
     const auto& group = model.tendons.groups().at(0);
     const int node = group.nodes.at(0);
     Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(s.mesh.nodes.transpose().eval().data(), s.mesh.num_dofs());

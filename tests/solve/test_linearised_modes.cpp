@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "fem/box_mesh.hpp"
+#include "model/muscle_system.hpp"
 #include "muscle/zajac_curves.hpp"
 #include "solve/linearised_modes.hpp"
-#include "solve/muscle_system.hpp"
 #include "solve/newton_equilibrium.hpp"
 
 using namespace myofem;
@@ -31,8 +31,8 @@ constexpr double strain = 0.05;          // beyond the toe region: f_T is linear
 
 struct TendonBlock {
   std::unique_ptr<fem::ElasticBody> body;
-  std::unique_ptr<solve::ElasticOperators> operators;
-  std::unique_ptr<solve::MuscleSystem> system;
+  std::unique_ptr<model::ElasticOperators> operators;
+  std::unique_ptr<model::MuscleSystem> system;
   int num_tendons = 0;
 };
 
@@ -43,7 +43,7 @@ TendonBlock tendon_block(double mass_damping) {
   const fem::Mesh mesh = fem::generate_box({1.0, 1.0, 1.0}, {1, 1, 1}, {-0.5, -0.5, 0.0});
   b.body = std::make_unique<fem::ElasticBody>(mesh, fem::MaterialConstants{youngs_modulus, 0.3, density},
                                               std::vector<int>{});
-  b.operators = std::make_unique<solve::ElasticOperators>(solve::make_elastic_operators(
+  b.operators = std::make_unique<model::ElasticOperators>(model::make_elastic_operators(
       *b.body, Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(mesh.num_dofs()), mass_damping, 0.0));
   std::vector<muscle::TendonGroup> groups;
   for (auto [set, dz] : {std::pair{"ZMIN_CORNERS", -1.0}, std::pair{"ZMAX_CORNERS", 1.0}}) {
@@ -58,7 +58,7 @@ TendonBlock tendon_block(double mass_damping) {
     }
     groups.push_back(g);
   }
-  b.system = std::make_unique<solve::MuscleSystem>(*b.body, *b.operators, std::nullopt, muscle::TendonSet(groups),
+  b.system = std::make_unique<model::MuscleSystem>(*b.body, *b.operators, std::nullopt, muscle::TendonSet(groups),
                                                    muscle::Activation(muscle::PiecewiseLinear::constant(0.0)));
   return b;
 }

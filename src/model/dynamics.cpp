@@ -1,14 +1,15 @@
-#include "scene/dynamics.hpp"
+#include "model/dynamics.hpp"
 
+#include "model/muscle_trajectory.hpp"
 #include "rigid/hinge_inverse_kinematics.hpp"
 
-namespace myofem::scene {
+namespace myofem::model {
 
-rigid::HingeJoint hinge_joint(const JointSpec& spec) {
+rigid::HingeJoint hinge_joint(const scene::JointSpec& spec) {
   return {spec.hinge, spec.axis, spec.rest_angle, spec.min_angle, spec.max_angle};
 }
 
-double follow_angle(const JointSpec& spec, const Eigen::MatrixXd& rest_nodes, const Eigen::VectorXd& displacement) {
+double follow_angle(const scene::JointSpec& spec, const Eigen::MatrixXd& rest_nodes, const Eigen::VectorXd& displacement) {
   Eigen::Vector3d end = Eigen::Vector3d::Zero();
   for (int node : spec.nodes) end += rest_nodes.row(node).transpose() + displacement.segment<3>(3 * node);
   end /= static_cast<double>(spec.nodes.size());
@@ -16,9 +17,9 @@ double follow_angle(const JointSpec& spec, const Eigen::MatrixXd& rest_nodes, co
 }
 
 Dynamics::Dynamics(const Model& model)
-    : m_model(model), m_muscle(std::make_unique<solve::MuscleSystem>(model.system())) {
+    : m_model(model), m_muscle(std::make_unique<MuscleSystem>(model.system())) {
   if (model.joint && model.joint->dynamic)
-    m_jointed = std::make_unique<solve::JointedMuscleSystem>(model.jointed(model.system()));
+    m_jointed = std::make_unique<JointedMuscleSystem>(model.jointed(model.system()));
 }
 
 const solve::SecondOrderSystem& Dynamics::system() const {
@@ -38,9 +39,9 @@ double Dynamics::joint_angle(const Eigen::VectorXd& state) const {
   return follow_angle(*m_model.joint_spec, m_muscle->body().mesh().nodes, m_muscle->full(muscle_part(state)));
 }
 
-solve::TrajectorySample Dynamics::sample(double time, const Eigen::VectorXd& state,
+TrajectorySample Dynamics::sample(double time, const Eigen::VectorXd& state,
                                          const Eigen::VectorXd& velocity) const {
-  solve::TrajectorySample s = solve::sample_state(*m_muscle, time, muscle_part(state), muscle_part(velocity));
+  TrajectorySample s = sample_state(*m_muscle, time, muscle_part(state), muscle_part(velocity));
   if (m_jointed) {
     s.force = m_jointed->applied_forces(time, state, velocity);
     s.joint_angle = m_jointed->angle(state);
@@ -66,8 +67,8 @@ Eigen::VectorXd Dynamics::applied_forces(double time, const Eigen::VectorXd& sta
 
 solve::IntegratorStats Dynamics::integrate(const solve::IntegratorOptions& options, double duration, double interval,
                                            const solve::OutputCallback& output, double until) const {
-  return solve::integrate_trajectory(system(), solve::loading_kinks(*m_muscle, duration), options, duration, interval,
+  return solve::integrate_trajectory(system(), loading_kinks(*m_muscle, duration), options, duration, interval,
                                      output, until);
 }
 
-}  // namespace myofem::scene
+}  // namespace myofem::model

@@ -1,10 +1,10 @@
-#include "solve/muscle_system.hpp"
+#include "model/muscle_system.hpp"
 
 #include "fem/nodal_block_writer.hpp"
 #include "solve/shared_pattern_product.hpp"
 #include "util/profiler.hpp"
 
-namespace myofem::solve {
+namespace myofem::model {
 
 ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eigen::Vector3d& gravity,
                                         const Eigen::VectorXd& nodal_force, double mass_damping,
@@ -14,8 +14,8 @@ ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eige
   // matrices in rather than copy them
   ElasticOperators ops;
   {
-    SparseMatrix stiffness = body.stiffness();
-    SparseMatrix mass = lumped_mass ? body.lumped_mass_matrix() : body.consistent_mass();
+    solve::SparseMatrix stiffness = body.stiffness();
+    solve::SparseMatrix mass = lumped_mass ? body.lumped_mass_matrix() : body.consistent_mass();
     ops.stiffness.swap(stiffness);
     ops.mass.swap(mass);
   }
@@ -54,7 +54,7 @@ MuscleSystem::MuscleSystem(const fem::ElasticBody& body, const ElasticOperators&
   m_x.resize(m_reference.size());
   m_v.resize(m_reference.size());
   m_nodal.resize(m_reference.size());
-  m_fused_elastic_damping = same_pattern(operators.stiffness, operators.damping);
+  m_fused_elastic_damping = solve::same_pattern(operators.stiffness, operators.damping);
 }
 
 void MuscleSystem::load_nodal_state(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) const {
@@ -82,7 +82,7 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
     force -= m_elastic;
     force.noalias() -= m_operators.damping * velocity;
   } else if (m_fused_elastic_damping) {
-    add_shared_pattern_product(m_operators.stiffness, displacement, -1.0, m_operators.damping, velocity, -1.0, force);
+    solve::add_shared_pattern_product(m_operators.stiffness, displacement, -1.0, m_operators.damping, velocity, -1.0, force);
   } else {
     force.noalias() -= m_operators.stiffness * displacement;
     force.noalias() -= m_operators.damping * velocity;
@@ -107,7 +107,7 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
 }
 
 void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
-                            SparseMatrix& stiffness, SparseMatrix& damping) const {
+                            solve::SparseMatrix& stiffness, solve::SparseMatrix& damping) const {
   if (m_operators.nonlinear) {
     stiffness = m_operators.stiffness;
     for (int k = 0; k < stiffness.nonZeros(); ++k) stiffness.valuePtr()[k] = 0.0;
@@ -151,4 +151,4 @@ double MuscleSystem::muscle_force(int group, double time, const Eigen::VectorXd&
   return m_tendons.reaction(group, positions(displacement), time).norm();
 }
 
-}  // namespace myofem::solve
+}  // namespace myofem::model

@@ -1,10 +1,10 @@
-#include "solve/jointed_muscle_system.hpp"
+#include "model/jointed_muscle_system.hpp"
 
 #include <stdexcept>
 
 #include "muscle/zajac_curves.hpp"
 
-namespace myofem::solve {
+namespace myofem::model {
 
 namespace {
 
@@ -27,11 +27,11 @@ JointedMuscleSystem::JointedMuscleSystem(MuscleSystem muscle, rigid::HingedBody 
 
   // M with the inertia appended, and explicit zeros where the tendons couple
   const int n = m_num_muscle;
-  const SparseMatrix& muscle_mass = m_muscle.mass();
+  const solve::SparseMatrix& muscle_mass = m_muscle.mass();
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(muscle_mass.nonZeros() + 6 * m_tendon_dofs.size() + 1);
   for (int col = 0; col < muscle_mass.outerSize(); ++col)
-    for (SparseMatrix::InnerIterator it(muscle_mass, col); it; ++it) entries.emplace_back(it.row(), col, it.value());
+    for (solve::SparseMatrix::InnerIterator it(muscle_mass, col); it; ++it) entries.emplace_back(it.row(), col, it.value());
   for (const auto& node_dofs : m_tendon_dofs)
     for (int dof : node_dofs)
       if (dof >= 0) {
@@ -77,7 +77,7 @@ Eigen::Matrix4d JointedMuscleSystem::tendon_tangent(const TendonState& s, const 
   return k;
 }
 
-void JointedMuscleSystem::embed_muscle_matrix(const SparseMatrix& muscle, SparseMatrix& target) const {
+void JointedMuscleSystem::embed_muscle_matrix(const solve::SparseMatrix& muscle, solve::SparseMatrix& target) const {
   // column c < n of the augmented pattern is column c of the muscle's plus,
   // possibly, row n at its end (the largest row): copy by offset
   target = m_mass;
@@ -91,7 +91,7 @@ void JointedMuscleSystem::embed_muscle_matrix(const SparseMatrix& muscle, Sparse
 }
 
 void JointedMuscleSystem::add_tendon_tangents(const Eigen::VectorXd& x, double angle, double scale,
-                                              SparseMatrix& target) const {
+                                              solve::SparseMatrix& target) const {
   const int n = m_num_muscle;
   const Eigen::Vector3d insertion = m_body.joint.point(m_body.insertion, angle);
   const Eigen::Vector3d rate = m_body.joint.point_rate(m_body.insertion, angle);
@@ -144,7 +144,7 @@ void JointedMuscleSystem::force(double time, const Eigen::VectorXd& displacement
 }
 
 void JointedMuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
-                                   SparseMatrix& stiffness, SparseMatrix& damping) const {
+                                   solve::SparseMatrix& stiffness, solve::SparseMatrix& damping) const {
   const int n = m_num_muscle;
   m_head = displacement.head(n);
   m_head_velocity = velocity.head(n);
@@ -185,4 +185,4 @@ Eigen::VectorXd JointedMuscleSystem::applied_forces(double time, const Eigen::Ve
   return forces;
 }
 
-}  // namespace myofem::solve
+}  // namespace myofem::model

@@ -12,22 +12,22 @@
 #include <optional>
 #include <vector>
 
-#include "scene/model.hpp"
+#include "model/jointed_muscle_system.hpp"
+#include "model/model.hpp"
+#include "model/trajectory_sample.hpp"
 #include "solve/cvode_integrator.hpp"
-#include "solve/jointed_muscle_system.hpp"
 #include "solve/trajectory.hpp"
-#include "solve/trajectory_sample.hpp"
 
-namespace myofem::scene {
+namespace myofem::model {
 
 /// The [joint]'s hinge: geometry and limits.
-rigid::HingeJoint hinge_joint(const JointSpec& spec);
+rigid::HingeJoint hinge_joint(const scene::JointSpec& spec);
 
 /// A kinematic joint's angle, rad: the inverse kinematics' angle putting the
 /// insertion nearest the mean of the joint's nodes at X + displacement.
 /// @param[in] rest_nodes the mesh's nodes, #nodes x 3, cm
 /// @param[in] displacement full 3n, cm
-double follow_angle(const JointSpec& spec, const Eigen::MatrixXd& rest_nodes, const Eigen::VectorXd& displacement);
+double follow_angle(const scene::JointSpec& spec, const Eigen::MatrixXd& rest_nodes, const Eigen::VectorXd& displacement);
 
 class Dynamics {
  public:
@@ -35,9 +35,9 @@ class Dynamics {
   explicit Dynamics(const Model& model);
 
   const solve::SecondOrderSystem& system() const;
-  const solve::MuscleSystem& muscle() const { return *m_muscle; }
+  const MuscleSystem& muscle() const { return *m_muscle; }
   /// Null unless the joint is dynamic.
-  const solve::JointedMuscleSystem* jointed() const { return m_jointed.get(); }
+  const JointedMuscleSystem* jointed() const { return m_jointed.get(); }
 
   /// The muscle's free displacements (or velocities) out of a system state.
   Eigen::VectorXd muscle_part(const Eigen::VectorXd& state) const { return state.head(m_muscle->size()); }
@@ -57,7 +57,7 @@ class Dynamics {
 
   /// The sample (all nodes) at a state: the muscle's, with the insertion
   /// tendons' pull in the forces and the joint's angle.
-  solve::TrajectorySample sample(double time, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) const;
+  TrajectorySample sample(double time, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) const;
 
   /// Integrates from rest, restarting at the loading's kinks (integrate_trajectory).
   solve::IntegratorStats integrate(const solve::IntegratorOptions& options, double duration, double interval,
@@ -67,8 +67,8 @@ class Dynamics {
   Eigen::Vector3d muscle_end(const Eigen::VectorXd& state) const;
 
   const Model& m_model;
-  std::unique_ptr<solve::MuscleSystem> m_muscle;
-  std::unique_ptr<solve::JointedMuscleSystem> m_jointed;
+  std::unique_ptr<MuscleSystem> m_muscle;
+  std::unique_ptr<JointedMuscleSystem> m_jointed;
 };
 
-}  // namespace myofem::scene
+}  // namespace myofem::model

@@ -6,9 +6,9 @@
 
 #include <Eigen/Core>
 
-#include "scene/model.hpp"
+#include "model/model.hpp"
 
-namespace myofem::scene {
+namespace myofem::model {
 
 /// Whether the model is linear elastic with constant loads only (no fibers,
 /// tendons, contact or large-deformation elasticity): one linear solve.
@@ -34,4 +34,4 @@ struct JointedEquilibrium {
 /// Throws SolverError when no equilibrium is found.
 JointedEquilibrium jointed_static_equilibrium(const Model& model, double activation);
 
-}  // namespace myofem::scene
+}  // namespace myofem::model

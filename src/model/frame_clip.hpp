@@ -9,7 +9,7 @@
 
 #include "scene/scene.hpp"
 
-namespace myofem::scene {
+namespace myofem::model {
 
 struct FrameClip {
   double interval = 0.0;      ///< 1 / fps, s
@@ -17,6 +17,6 @@ struct FrameClip {
   long size() const { return static_cast<long>(times.size()); }
 };
 
-FrameClip frame_clip(const Scene& scene);
+FrameClip frame_clip(const scene::Scene& scene);
 
-}  // namespace myofem::scene
+}  // namespace myofem::model

@@ -6,9 +6,9 @@
 
 #include <Eigen/Core>
 
-#include "solve/muscle_system.hpp"
+#include "model/muscle_system.hpp"
 
-namespace myofem::solve {
+namespace myofem::model {
 
 struct TrajectorySample {
   double time = 0.0;            ///< s
@@ -27,4 +27,4 @@ struct TrajectorySample {
 TrajectorySample sample_state(const MuscleSystem& system, double time, const Eigen::VectorXd& displacement,
                               const Eigen::VectorXd& velocity);
 
-}  // namespace myofem::solve
+}  // namespace myofem::model

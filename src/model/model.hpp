@@ -8,16 +8,16 @@
 
 #include "contact/contact_set.hpp"
 #include "fem/elastic_body.hpp"
+#include "model/jointed_muscle_system.hpp"
+#include "model/muscle_system.hpp"
 #include "muscle/activation.hpp"
 #include "muscle/fiber_bundle.hpp"
 #include "muscle/tendon.hpp"
 #include "rigid/hinged_body.hpp"
 #include "scene/scene.hpp"
 #include "solve/cvode_integrator.hpp"
-#include "solve/jointed_muscle_system.hpp"
-#include "solve/muscle_system.hpp"
 
-namespace myofem::scene {
+namespace myofem::model {
 
 /// The [joint]: the hinged body and how the muscle drives it.
 struct JointModel {
@@ -25,36 +25,36 @@ struct JointModel {
   bool dynamic = false;
   rigid::HingedBody body;           ///< hinge, limits, insertion; mass and loads (dynamic)
   std::vector<int> nodes;           ///< the muscle's end (node indices)
-  solve::InsertionTendons tendons;  ///< dynamic: from each node to the insertion
+  InsertionTendons tendons;  ///< dynamic: from each node to the insertion
   double initial_angle = 0.0;       ///< rad, dynamic
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< cm/s^2
 };
 
 struct Model {
   std::unique_ptr<fem::ElasticBody> body;            ///< owned; stable address for the system
-  std::unique_ptr<solve::ElasticOperators> operators;  ///< null when built for a summary
+  std::unique_ptr<ElasticOperators> operators;  ///< null when built for a summary
   std::optional<muscle::FiberBundle> fibers;
   muscle::TendonSet tendons;
   std::optional<muscle::Activation> activation;
   int measured_tendon = -1;   ///< tendon group whose reaction is the muscle force
   double max_isometric_force = 0.0;  ///< F0, dyne (0 without a muscle)
   std::optional<JointModel> joint;
-  std::optional<JointSpec> joint_spec;  ///< the scene's [joint], as read
+  std::optional<scene::JointSpec> joint_spec;  ///< the scene's [joint], as read
   /// The [[collider]]s with their colliding nodes and embedded surface
   /// vertices (only the surfaces they name are embedded); null without colliders.
   std::shared_ptr<const contact::ContactSet> contact;
 
   /// The equations of motion (refers to body and operators), with contact.
-  solve::MuscleSystem system() const;
+  MuscleSystem system() const;
   /// The same with the activation replaced by a constant (statics).
-  solve::MuscleSystem system_with_activation(double activation) const;
+  MuscleSystem system_with_activation(double activation) const;
   /// `muscle` (one of the above) with a dynamic [joint]'s hinged body and
   /// insertion tendons; needs joint->dynamic.
-  solve::JointedMuscleSystem jointed(solve::MuscleSystem muscle) const;
+  JointedMuscleSystem jointed(MuscleSystem muscle) const;
 };
 
 /// CVODE's options from a scene's [simulation] table.
-solve::IntegratorOptions integrator_options(const SimulationSettings& simulation);
+solve::IntegratorOptions integrator_options(const scene::SimulationSettings& simulation);
 
 /// What build_model makes.
 enum class ModelParts {
@@ -66,6 +66,6 @@ enum class ModelParts {
 /// Throws InputError for a model that cannot be built (inverted element...),
 /// the same for either ModelParts.
 /// @param[in] end_time the last time activation dynamics are needed for, s
-Model build_model(const Scene& scene, double end_time, ModelParts parts = ModelParts::full);
+Model build_model(const scene::Scene& scene, double end_time, ModelParts parts = ModelParts::full);
 
-}  // namespace myofem::scene
+}  // namespace myofem::model

@@ -1,4 +1,4 @@
-#include "scene/model.hpp"
+#include "model/model.hpp"
 
 #include <algorithm>
 #include <map>
@@ -8,11 +8,11 @@
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
-namespace myofem::scene {
+namespace myofem::model {
 
 namespace {
 
-muscle::TendonGroup make_tendon_group(const Scene& scene, const TendonSpec& spec) {
+muscle::TendonGroup make_tendon_group(const scene::Scene& scene, const scene::TendonSpec& spec) {
   muscle::TendonGroup group;
   group.name = spec.name;
   group.nodes = spec.nodes;
@@ -40,7 +40,7 @@ std::optional<fem::NonlinearModel> nonlinear_model(const std::string& name) {
   return std::nullopt;
 }
 
-JointModel make_joint(const Scene& scene, const JointSpec& spec) {
+JointModel make_joint(const scene::Scene& scene, const scene::JointSpec& spec) {
   JointModel joint;
   joint.name = spec.name;
   joint.dynamic = spec.dynamic;
@@ -72,7 +72,7 @@ JointModel make_joint(const Scene& scene, const JointSpec& spec) {
 
 /// The contact set of the scene's colliders; each surface a collider names is
 /// loaded and embedded once, shared by every collider that names it.
-std::shared_ptr<const contact::ContactSet> make_contact(const Scene& scene) {
+std::shared_ptr<const contact::ContactSet> make_contact(const scene::Scene& scene) {
   if (scene.colliders.empty()) return nullptr;
   std::map<int, std::shared_ptr<const contact::EmbeddedPoints>> embedded;
   std::vector<contact::Collider> colliders;
@@ -86,7 +86,7 @@ std::shared_ptr<const contact::ContactSet> make_contact(const Scene& scene) {
     for (int index : spec.surfaces) {
       auto& points = embedded[index];
       if (!points) {
-        const SurfaceSpec& surface = scene.surfaces[index];
+        const scene::SurfaceSpec& surface = scene.surfaces[index];
         try {
           const auto mesh = embed::load_surface(surface.file, surface.scale);
           points = std::make_shared<const contact::EmbeddedPoints>(contact::EmbeddedPoints::from_interpolation(
@@ -105,20 +105,20 @@ std::shared_ptr<const contact::ContactSet> make_contact(const Scene& scene) {
 
 }  // namespace
 
-Model build_model(const Scene& scene, double end_time, ModelParts parts) {
+Model build_model(const scene::Scene& scene, double end_time, ModelParts parts) {
   MYOFEM_PROFILE_SCOPE("scene.build_model");
   Model model;
   model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
   if (parts == ModelParts::full) {
     // new from the prvalue, not make_unique: that would move, and moving
     // Eigen 3.4's SparseMatrix copies it
-    model.operators.reset(new solve::ElasticOperators(solve::make_elastic_operators(
+    model.operators.reset(new ElasticOperators(make_elastic_operators(
         *model.body, scene.gravity, scene.nodal_force(), scene.damping.mass, scene.damping.stiffness,
         scene.simulation.lumped_mass, nonlinear_model(scene.material_model))));
   }
 
   if (scene.muscle) {
-    const MuscleSpec& m = *scene.muscle;
+    const scene::MuscleSpec& m = *scene.muscle;
     model.max_isometric_force = m.max_isometric_force;
     const std::vector<int> directions = m.fiber_axis
                                             ? muscle::natural_directions_along(scene.mesh, m.elements, *m.fiber_axis)
@@ -153,7 +153,7 @@ Model build_model(const Scene& scene, double end_time, ModelParts parts) {
   return model;
 }
 
-solve::IntegratorOptions integrator_options(const SimulationSettings& sim) {
+solve::IntegratorOptions integrator_options(const scene::SimulationSettings& sim) {
   using Options = solve::IntegratorOptions;
   Options options;
   options.method = sim.method == "adams" ? Options::Method::adams : Options::Method::bdf;
@@ -175,22 +175,22 @@ solve::IntegratorOptions integrator_options(const SimulationSettings& sim) {
   return options;
 }
 
-solve::MuscleSystem Model::system() const {
-  solve::MuscleSystem system(*body, *operators, fibers, tendons,
+MuscleSystem Model::system() const {
+  MuscleSystem system(*body, *operators, fibers, tendons,
                              activation ? *activation : muscle::Activation(muscle::PiecewiseLinear::constant(0.0)));
   system.set_contact(contact);
   return system;
 }
 
-solve::JointedMuscleSystem Model::jointed(solve::MuscleSystem muscle) const {
-  return solve::JointedMuscleSystem(std::move(muscle), joint->body, joint->tendons, joint->gravity, joint->initial_angle);
+JointedMuscleSystem Model::jointed(MuscleSystem muscle) const {
+  return JointedMuscleSystem(std::move(muscle), joint->body, joint->tendons, joint->gravity, joint->initial_angle);
 }
 
-solve::MuscleSystem Model::system_with_activation(double value) const {
-  solve::MuscleSystem system(*body, *operators, fibers, tendons,
+MuscleSystem Model::system_with_activation(double value) const {
+  MuscleSystem system(*body, *operators, fibers, tendons,
                              muscle::Activation(muscle::PiecewiseLinear::constant(value)));
   system.set_contact(contact);
   return system;
 }
 
-}  // namespace myofem::scene
+}  // namespace myofem::model

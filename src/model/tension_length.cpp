@@ -1,4 +1,4 @@
-#include "solve/tension_length.hpp"
+#include "model/tension_length.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "solve/newton_equilibrium.hpp"
 #include "util/errors.hpp"
 
-namespace myofem::solve {
+namespace myofem::model {
 
 namespace {
 
@@ -31,14 +31,14 @@ MuscleSystem configured(const MuscleSystem& base, int clamp_group, const Eigen::
 /// continuation from the first (a relaxed muscle on a finer mesh falls
 /// under gravity until its tendons catch it: Newton cannot start there).
 Eigen::VectorXd solve_from_any(const MuscleSystem& system, std::initializer_list<Eigen::VectorXd> guesses,
-                               const NewtonOptions& options) {
+                               const solve::NewtonOptions& options) {
   for (const auto& guess : guesses) {
     try {
-      return solve_equilibrium(system, 0.0, guess, options).displacement;
+      return solve::solve_equilibrium(system, 0.0, guess, options).displacement;
     } catch (const SolverError&) {
     }
   }
-  return solve_equilibrium_by_continuation(system, 0.0, *guesses.begin(), options).displacement;
+  return solve::solve_equilibrium_by_continuation(system, 0.0, *guesses.begin(), options).displacement;
 }
 
 /// `solve` with the experiment's point named in its error.
@@ -76,7 +76,7 @@ std::vector<TensionLengthPoint> run_tension_length(const MuscleSystem& system, i
   if (!system.fibers()) throw SolverError("tension-length needs a [muscle]");
   const MuscleAxis axis = muscle_axis(system, clamp_group);
   std::sort(length_norms.begin(), length_norms.end());
-  NewtonOptions newton;
+  solve::NewtonOptions newton;
   newton.force_scale = max_isometric_force;
   newton.stall_tolerance = 1e-3;  // equilibrium to 0.1% of F0 where the tangent is singular
 
@@ -129,7 +129,7 @@ std::vector<TensionLengthPoint> run_tension_length(const MuscleSystem& system, i
         const double mid = from + (lambda - from) * s / substeps;
         u_active += (lambda - from) / substeps * unit_stretch;
         const Eigen::Vector3d mid_shift = (mid - 1.0) * axis.rest_length * axis.direction;
-        u_active = solve_equilibrium(configured(system, clamp_group, mid_shift, 1.0), 0.0, u_active, newton).displacement;
+        u_active = solve::solve_equilibrium(configured(system, clamp_group, mid_shift, 1.0), 0.0, u_active, newton).displacement;
       }
     } catch (const SolverError&) {
       u_active = at_point(lambda, "active", [&] {
@@ -152,4 +152,4 @@ std::vector<TensionLengthPoint> run_tension_length(const MuscleSystem& system, i
   return points;
 }
 
-}  // namespace myofem::solve
+}  // namespace myofem::model

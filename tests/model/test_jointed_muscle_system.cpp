@@ -12,8 +12,8 @@
 #include <random>
 #include <string>
 
-#include "scene/dynamics.hpp"
-#include "scene/model.hpp"
+#include "model/dynamics.hpp"
+#include "model/model.hpp"
 #include "scene/scene.hpp"
 
 using namespace myofem;
@@ -85,8 +85,8 @@ TEST_P(CoupledTangents, MatchFiniteDifferences) {
   const auto [force_velocity, angle_deg] = GetParam();
   const auto path = write_scene("tangents", with(coupled_scene, "FV", force_velocity ? "true" : "false"));
   const scene::Scene scene = scene::load_scene(path);
-  const scene::Model model = scene::build_model(scene, 1.0);
-  const scene::Dynamics dynamics(model);
+  const model::Model model = model::build_model(scene, 1.0);
+  const model::Dynamics dynamics(model);
   ASSERT_NE(dynamics.jointed(), nullptr);
   const auto& system = *dynamics.jointed();
   const int n = system.size();
@@ -198,11 +198,11 @@ constexpr double inertia = m * L * L / 3.0 + m_hand * L * L;
 
 std::vector<std::pair<double, double>> run(const std::string& scene_text, const std::string& name) {
   const scene::Scene scene = scene::load_scene(write_scene(name, scene_text));
-  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  const scene::Dynamics dynamics(model);
+  const model::Model model = model::build_model(scene, scene.simulation.duration);
+  const model::Dynamics dynamics(model);
   EXPECT_NEAR(model.joint->body.inertia, inertia, 1e-9 * inertia);
   std::vector<std::pair<double, double>> angles;
-  dynamics.integrate(scene::integrator_options(scene.simulation), scene.simulation.duration,
+  dynamics.integrate(model::integrator_options(scene.simulation), scene.simulation.duration,
                      scene.simulation.output_interval, [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
                        angles.emplace_back(t, dynamics.joint_angle(state));
                      });

@@ -1,4 +1,4 @@
-#include "scene/static_equilibrium.hpp"
+#include "model/static_equilibrium.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include "solve/newton_equilibrium.hpp"
 #include "util/errors.hpp"
 
-namespace myofem::scene {
+namespace myofem::model {
 
 bool is_linear_elastic(const Model& model) {
   return !model.fibers && model.tendons.num_tendons() == 0 && !model.operators->nonlinear && !model.contact;
@@ -24,9 +24,9 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
   solve::NewtonOptions newton;
   newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
   auto solve_at = [&](double load, const Eigen::VectorXd& guess) {
-    solve::ElasticOperators scaled = *model.operators;
+    ElasticOperators scaled = *model.operators;
     scaled.external_force *= load;
-    solve::MuscleSystem system(body, scaled, model.fibers, model.tendons,
+    MuscleSystem system(body, scaled, model.fibers, model.tendons,
                                muscle::Activation(muscle::PiecewiseLinear::constant(load * activation)));
     system.set_contact(model.contact);
     return solve::solve_equilibrium(system, 0.0, guess, newton).displacement;
@@ -44,7 +44,7 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
         // e.g. slack tendons holding a free body: a singular tangent at the
         // start; continuation from the last equilibrium to the full loads
         try {
-          const solve::MuscleSystem system = model.system_with_activation(activation);
+          const MuscleSystem system = model.system_with_activation(activation);
           return solve::solve_equilibrium_by_continuation(system, 0.0, free, newton).displacement;
         } catch (const SolverError&) {
         }
@@ -58,7 +58,7 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
 }
 
 JointedEquilibrium jointed_static_equilibrium(const Model& model, double activation) {
-  const solve::JointedMuscleSystem system = model.jointed(model.system_with_activation(activation));
+  const JointedMuscleSystem system = model.jointed(model.system_with_activation(activation));
   solve::NewtonOptions newton;
   newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
   Eigen::VectorXd guess = Eigen::VectorXd::Zero(system.size());
@@ -80,4 +80,4 @@ JointedEquilibrium jointed_static_equilibrium(const Model& model, double activat
   return {state.head(system.num_muscle_dofs()), system.angle(state)};
 }
 
-}  // namespace myofem::scene
+}  // namespace myofem::model

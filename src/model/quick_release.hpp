@@ -9,10 +9,10 @@
 
 #include <vector>
 
+#include "model/muscle_system.hpp"
 #include "solve/cvode_integrator.hpp"
-#include "solve/muscle_system.hpp"
 
-namespace myofem::solve {
+namespace myofem::model {
 
 struct QuickReleaseProtocol {
   double release_time = 0.3;        ///< s
@@ -32,6 +32,6 @@ struct QuickReleaseSample {
 /// @param[out] stats CVODE's counters (may be null)
 std::vector<QuickReleaseSample> run_quick_release(const MuscleSystem& system, int clamp_group,
                                                   const QuickReleaseProtocol& protocol,
-                                                  const IntegratorOptions& options, IntegratorStats* stats);
+                                                  const solve::IntegratorOptions& options, solve::IntegratorStats* stats);
 
-}  // namespace myofem::solve
+}  // namespace myofem::model

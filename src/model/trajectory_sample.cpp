@@ -1,8 +1,8 @@
-#include "solve/trajectory_sample.hpp"
+#include "model/trajectory_sample.hpp"
 
 #include "util/profiler.hpp"
 
-namespace myofem::solve {
+namespace myofem::model {
 
 TrajectorySample sample_state(const MuscleSystem& system, double time, const Eigen::VectorXd& displacement,
                               const Eigen::VectorXd& velocity) {
@@ -21,4 +21,4 @@ TrajectorySample sample_state(const MuscleSystem& system, double time, const Eig
   return s;
 }
 
-}  // namespace myofem::solve
+}  // namespace myofem::model

@@ -1,10 +1,10 @@
-#include "solve/quick_release.hpp"
+#include "model/quick_release.hpp"
 
-#include "solve/tension_length.hpp"
-#include "solve/trajectory.hpp"
+#include "model/muscle_trajectory.hpp"
+#include "model/tension_length.hpp"
 #include "solve/cvode_integrator.hpp"
 
-namespace myofem::solve {
+namespace myofem::model {
 
 namespace {
 
@@ -18,7 +18,7 @@ Eigen::Vector3d centroid(const Eigen::VectorXd& x, const std::vector<int>& nodes
 
 std::vector<QuickReleaseSample> run_quick_release(const MuscleSystem& system, int clamp_group,
                                                   const QuickReleaseProtocol& protocol,
-                                                  const IntegratorOptions& options, IntegratorStats* stats) {
+                                                  const solve::IntegratorOptions& options, solve::IntegratorStats* stats) {
   const MuscleAxis axis = muscle_axis(system, clamp_group);
 
   // the stop: clamp anchors jump by `shortening` toward the bone at release
@@ -36,7 +36,7 @@ std::vector<QuickReleaseSample> run_quick_release(const MuscleSystem& system, in
     for (int n : tendons.groups()[g].nodes) (static_cast<int>(g) == clamp_group ? clamp_nodes : other_nodes).push_back(n);
 
   std::vector<QuickReleaseSample> samples;
-  const IntegratorStats counters = integrate_trajectory(
+  const solve::IntegratorStats counters = integrate_trajectory(
       released, options, protocol.duration, protocol.output_interval,
       [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd&) {
         const Eigen::VectorXd x = released.positions(u);
@@ -44,8 +44,8 @@ std::vector<QuickReleaseSample> run_quick_release(const MuscleSystem& system, in
         samples.push_back({t, released.muscle_force(clamp_group, t, u), length / axis.rest_length});
       });
   if (stats) *stats = counters;
-  record_in_profile(counters);
+  solve::record_in_profile(counters);
   return samples;
 }
 
-}  // namespace myofem::solve
+}  // namespace myofem::model

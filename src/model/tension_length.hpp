@@ -7,9 +7,9 @@
 
 #include <vector>
 
-#include "solve/muscle_system.hpp"
+#include "model/muscle_system.hpp"
 
-namespace myofem::solve {
+namespace myofem::model {
 
 struct TensionLengthPoint {
   double length_norm;                ///< set length / rest length
@@ -35,4 +35,4 @@ struct MuscleAxis {
 };
 MuscleAxis muscle_axis(const MuscleSystem& system, int clamp_group);
 
-}  // namespace myofem::solve
+}  // namespace myofem::model

@@ -1,12 +1,12 @@
-#include "scene/frame_clip.hpp"
+#include "model/frame_clip.hpp"
 
 #include <cmath>
 
 #include "solve/trajectory.hpp"
 
-namespace myofem::scene {
+namespace myofem::model {
 
-FrameClip frame_clip(const Scene& scene) {
+FrameClip frame_clip(const scene::Scene& scene) {
   FrameClip clip;
   clip.interval = 1.0 / scene.render.fps;
   const double duration = scene.simulation.duration;
@@ -20,4 +20,4 @@ FrameClip frame_clip(const Scene& scene) {
   return clip;
 }
 
-}  // namespace myofem::scene
+}  // namespace myofem::model

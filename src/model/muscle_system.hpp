@@ -18,13 +18,13 @@
 #include "muscle/tendon.hpp"
 #include "solve/second_order_system.hpp"
 
-namespace myofem::solve {
+namespace myofem::model {
 
 /// The constant parts of the model, assembled once.
 struct ElasticOperators {
-  SparseMatrix stiffness;           ///< K, dyne/cm
-  SparseMatrix mass;                ///< M, g
-  SparseMatrix damping;             ///< C = alpha M + beta K, dyne s/cm
+  solve::SparseMatrix stiffness;           ///< K, dyne/cm
+  solve::SparseMatrix mass;                ///< M, g
+  solve::SparseMatrix damping;             ///< C = alpha M + beta K, dyne s/cm
   Eigen::VectorXd external_force;   ///< gravity + nodal loads, dyne
   /// beta, s: Rayleigh stiffness damping, applied to the elastic K in
   /// `damping` and to the current tangent stiffness of fibers and tendons
@@ -49,7 +49,7 @@ ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eige
 /// Tangents are exact except for the change of the fibers' and tendons'
 /// stiffness-proportional damping with position (a term of order beta |v|,
 /// left out as is usual for Rayleigh damping of nonlinear forces).
-class MuscleSystem : public SecondOrderSystem {
+class MuscleSystem : public solve::SecondOrderSystem {
  public:
   /// Keeps references to body and operators (they must outlive the system);
   /// owns its copies of fibers, tendons and activation.
@@ -58,11 +58,11 @@ class MuscleSystem : public SecondOrderSystem {
                muscle::Activation activation);
 
   int size() const override { return m_body.dofs().num_free(); }
-  const SparseMatrix& mass() const override { return m_operators.mass; }
+  const solve::SparseMatrix& mass() const override { return m_operators.mass; }
   void force(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
              Eigen::VectorXd& force) const override;
   void tangents(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
-                SparseMatrix& stiffness, SparseMatrix& damping) const override;
+                solve::SparseMatrix& stiffness, solve::SparseMatrix& damping) const override;
   bool symmetric_tangents() const override;
 
   const fem::ElasticBody& body() const { return m_body; }
@@ -110,4 +110,4 @@ class MuscleSystem : public SecondOrderSystem {
   bool m_fused_elastic_damping = false;       // K and C share a pattern: K u + C v in one pass
 };
 
-}  // namespace myofem::solve
+}  // namespace myofem::model

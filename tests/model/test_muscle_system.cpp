@@ -7,8 +7,8 @@
 #include <random>
 
 #include "fem/box_mesh.hpp"
-#include "scene/model.hpp"
-#include "solve/muscle_system.hpp"
+#include "model/model.hpp"
+#include "model/muscle_system.hpp"
 
 using namespace myofem;
 
@@ -16,16 +16,16 @@ namespace {
 
 struct Fixture {
   std::unique_ptr<fem::ElasticBody> body;
-  std::unique_ptr<solve::ElasticOperators> operators;
-  std::unique_ptr<solve::MuscleSystem> system;
+  std::unique_ptr<model::ElasticOperators> operators;
+  std::unique_ptr<model::MuscleSystem> system;
 };
 
 Fixture frog(bool force_velocity, double activation, double stiffness_damping) {
   Fixture f;
   fem::Mesh mesh = fem::generate_box({1.0, 1.0, 6.0}, {1, 1, 4}, {-0.5, -0.5, 0.0});
   f.body = std::make_unique<fem::ElasticBody>(mesh, fem::MaterialConstants{1000.0, 0.49, 1.04}, std::vector<int>{});
-  f.operators = std::make_unique<solve::ElasticOperators>(
-      solve::make_elastic_operators(*f.body, {0.0, -980.0, 0.0}, Eigen::VectorXd::Zero(mesh.num_dofs()), 0.5,
+  f.operators = std::make_unique<model::ElasticOperators>(
+      model::make_elastic_operators(*f.body, {0.0, -980.0, 0.0}, Eigen::VectorXd::Zero(mesh.num_dofs()), 0.5,
                                     stiffness_damping));
   std::vector<int> all(mesh.num_elements());
   for (int e = 0; e < mesh.num_elements(); ++e) all[e] = e;
@@ -44,7 +44,7 @@ Fixture frog(bool force_velocity, double activation, double stiffness_damping) {
     }
     groups.push_back(g);
   }
-  f.system = std::make_unique<solve::MuscleSystem>(*f.body, *f.operators, fibers, muscle::TendonSet(groups),
+  f.system = std::make_unique<model::MuscleSystem>(*f.body, *f.operators, fibers, muscle::TendonSet(groups),
                                                    muscle::Activation(muscle::PiecewiseLinear::constant(activation)));
   return f;
 }

@@ -23,10 +23,10 @@
 #include <array>
 #include <vector>
 
+#include "model/muscle_system.hpp"
 #include "rigid/hinged_body.hpp"
-#include "solve/muscle_system.hpp"
 
-namespace myofem::solve {
+namespace myofem::model {
 
 /// Tendons from muscle nodes to the hinged body's insertion point.
 struct InsertionTendons {
@@ -35,7 +35,7 @@ struct InsertionTendons {
   std::vector<double> max_forces;    ///< F0_t of each, dyne
 };
 
-class JointedMuscleSystem : public SecondOrderSystem {
+class JointedMuscleSystem : public solve::SecondOrderSystem {
  public:
   /// @param[in] muscle the muscle's equations (moved in; it refers to the
   ///            model's body and operators, which must outlive this)
@@ -46,11 +46,11 @@ class JointedMuscleSystem : public SecondOrderSystem {
                       const Eigen::Vector3d& gravity, double initial_angle);
 
   int size() const override { return m_num_muscle + 1; }
-  const SparseMatrix& mass() const override { return m_mass; }
+  const solve::SparseMatrix& mass() const override { return m_mass; }
   void force(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
              Eigen::VectorXd& force) const override;
   void tangents(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
-                SparseMatrix& stiffness, SparseMatrix& damping) const override;
+                solve::SparseMatrix& stiffness, solve::SparseMatrix& damping) const override;
   bool symmetric_tangents() const override { return m_muscle.symmetric_tangents(); }
 
   const MuscleSystem& muscle() const { return m_muscle; }
@@ -76,9 +76,9 @@ class JointedMuscleSystem : public SecondOrderSystem {
   Eigen::Matrix4d tendon_tangent(const TendonState& s, const Eigen::Vector3d& rate,
                                  const Eigen::Vector3d& curvature) const;
   /// target += scale * (tendon tangents) in the augmented pattern.
-  void add_tendon_tangents(const Eigen::VectorXd& x, double angle, double scale, SparseMatrix& target) const;
+  void add_tendon_tangents(const Eigen::VectorXd& x, double angle, double scale, solve::SparseMatrix& target) const;
   /// Copies a muscle-pattern matrix into the augmented pattern (row and column n zero).
-  void embed_muscle_matrix(const SparseMatrix& muscle, SparseMatrix& target) const;
+  void embed_muscle_matrix(const solve::SparseMatrix& muscle, solve::SparseMatrix& target) const;
   /// Nodal positions X + u (full 3n) from the augmented state.
   Eigen::VectorXd node_positions(const Eigen::VectorXd& displacement) const;
 
@@ -89,9 +89,9 @@ class JointedMuscleSystem : public SecondOrderSystem {
   double m_initial_angle;
   int m_num_muscle;
   std::vector<std::array<int, 3>> m_tendon_dofs;  // free DOF of each tendon node's components, -1 when fixed
-  SparseMatrix m_mass;
-  mutable SparseMatrix m_muscle_stiffness, m_muscle_damping;  // scratch, muscle pattern
+  solve::SparseMatrix m_mass;
+  mutable solve::SparseMatrix m_muscle_stiffness, m_muscle_damping;  // scratch, muscle pattern
   mutable Eigen::VectorXd m_head, m_head_velocity, m_head_force;  // scratch, n
 };
 
-}  // namespace myofem::solve
+}  // namespace myofem::model

@@ -1,0 +1,20 @@
+# how a scene becomes the system that statics, modes, dynamics and the
+# experiments solve: the model builder, the muscle's equations of motion (with
+# and without a joint), the equilibrium strategy and the paper's experiments
+add_library(myofem_model STATIC
+  dynamics.cpp
+  frame_clip.cpp
+  jointed_muscle_system.cpp
+  model.cpp
+  muscle_system.cpp
+  muscle_trajectory.cpp
+  quick_release.cpp
+  static_equilibrium.cpp
+  tension_length.cpp
+  trajectory_sample.cpp
+)
+add_library(myofem::model ALIAS myofem_model)
+target_link_libraries(myofem_model
+  PUBLIC myofem::scene myofem::solve myofem::contact myofem::embed myofem::muscle myofem::rigid myofem::fem
+    myofem::util Eigen3::Eigen
+  PRIVATE myofem::warnings)
