@@ -21,6 +21,7 @@ myofem_add_test_binary(test_fem
     fem/test_element_matrices.cpp
     fem/test_box_mesh.cpp
     fem/test_inp_reader.cpp
+    fem/test_inp_syntax.cpp
     fem/test_nonlinear_elasticity.cpp
     fem/test_sparse_assembler.cpp
     fem/test_boundary_faces.cpp
@@ -128,3 +129,12 @@ add_test(NAME farm.slurm_clip
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_slurm_farm.sh $<TARGET_FILE:myofem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(farm.slurm_clip PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS "farm;slurm")
 
+# the source tree's structure (issue #15): what each src/ folder may include,
+# and no source file over 600 lines; --self-test: both checks catch a breach
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(check layering length)
+  add_test(NAME structure.${check}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/structure/check_structure.py ${PROJECT_SOURCE_DIR} ${check})
+endforeach()
+add_test(NAME structure.self_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/structure/check_structure.py --self-test)

@@ -8,6 +8,7 @@ add_library(myofem_fem STATIC
   hex20.cpp
   hyperelastic.cpp
   inp_reader.cpp
+  inp_syntax.cpp
   linear_elastic.cpp
   mesh.cpp
   nonlinear_elasticity.cpp
