@@ -68,11 +68,11 @@ myofem_add_test_binary(test_render
 
 find_package(Threads REQUIRED)
 myofem_add_test_binary(test_util
-  SOURCES util/test_atomic_file.cpp
-  LIBS myofem::util Threads::Threads)
+  SOURCES util/test_atomic_file.cpp util/test_settings_fields.cpp
+  LIBS myofem::util Threads::Threads Eigen3::Eigen)
 
 myofem_add_test_binary(test_scene
-  SOURCES scene/test_scene.cpp
+  SOURCES scene/test_scene.cpp scene/test_scene_fingerprint.cpp
   LIBS myofem::model myofem::scene)
 
 myofem_add_test_binary(test_app

@@ -23,7 +23,7 @@ struct Fixture {
   model::TrajectorySample sample;
   Fixture() {
     const model::MuscleSystem system = model.system();
-    model::integrate_trajectory(system, model::integrator_options(scene.simulation), 2.5, 2.5,
+    model::integrate_trajectory(system, scene.simulation.integrator, 2.5, 2.5,
                                 [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
                                   sample = model::sample_state(system, t, u, v);
                                 });

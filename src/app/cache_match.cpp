@@ -32,7 +32,7 @@ io::TrajectoryCacheHeader clip_cache_header(const scene::Scene& scene, int num_f
   h.num_nodes = static_cast<std::uint32_t>(scene.mesh.num_nodes());
   h.num_free_dofs = static_cast<std::uint32_t>(scene.mesh.num_dofs() - static_cast<int>(scene.fixed_dofs().size()));
   h.num_fibers = static_cast<std::uint32_t>(num_fibers);
-  h.has_joint = scene.joint && scene.joint->dynamic;  // a kinematic angle follows from the displacement
+  h.has_joint = scene.joint && scene.joint->coupling == scene::Coupling::dynamic;  // a kinematic angle follows from the displacement
   h.frame_times = model::frame_clip(scene).times;
   return h;
 }

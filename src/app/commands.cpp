@@ -84,7 +84,7 @@ void write_cache(const scene::Scene& scene, const model::Model& model, const std
   cache.header = clip_cache_header(scene, model.fibers ? model.fibers->num_fibers() : 0);
   const auto& times = cache.header.frame_times;
   const auto stats = dynamics.integrate(
-      model::integrator_options(scene.simulation), scene.simulation.duration, 1.0 / scene.render.fps,
+      scene.simulation.integrator, scene.simulation.duration, 1.0 / scene.render.fps,
       [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
         if (cache.frames.size() < times.size()) cache.frames.push_back(dynamics.sample(t, u, v));
       },
@@ -173,7 +173,7 @@ void run_info(const std::string& scene_path, std::ostream& out) {
       << "  \"tendons\": " << model.tendons.num_tendons() << ",\n"
       << "  \"surfaces\": " << scene.surfaces.size() << ",\n"
       << "  \"colliders\": " << colliders_json(scene) << ",\n"
-      << "  \"material\": " << json_string(scene.material_model) << ",\n"
+      << "  \"material\": " << json_string(std::string(choice_name(scene.material_model))) << ",\n"
       << "  \"mass_g\": " << format_number(body.total_mass()) << ",\n"
       // the clip `render` draws, so that a farm can split it without simulating
       << "  \"frames\": " << model::frame_clip(scene).size() << ",\n"
@@ -243,7 +243,7 @@ std::string linearisation_summary(const scene::Scene& scene, const model::Model&
     if (model.fibers) what += ", fibers at activation " + format_number(activation);
     if (model.tendons.num_tendons() > 0) what += ", " + std::to_string(model.tendons.num_tendons()) + " tendons";
     if (model.contact) what += ", contact";
-    if (model.operators->nonlinear) what += ", " + scene.material_model + " elasticity";
+    if (model.operators->nonlinear) what += ", " + std::string(choice_name(scene.material_model)) + " elasticity";
     if (model.joint)
       what += model.joint->dynamic ? ", with the [joint]'s body on its hinge (its angle one more DOF)"
                                    : " (the kinematic [joint] only follows the muscle: left out)";
@@ -265,7 +265,7 @@ struct LinearisationPoint {
 LinearisationPoint simulated_state(const scene::Scene& scene, const model::Model& model, double time, bool with_joint) {
   const model::Dynamics dynamics(model);
   LinearisationPoint point;
-  dynamics.integrate(model::integrator_options(scene.simulation), time, time,
+  dynamics.integrate(scene.simulation.integrator, time, time,
                      [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) {
                        point.time = t;
                        point.displacement = with_joint ? state : dynamics.muscle_part(state);
@@ -426,7 +426,7 @@ void write_csv(const scene::Scene& scene, const model::Model& model, const model
   };
   try {
     const auto stats = dynamics.integrate(
-        model::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
+        scene.simulation.integrator, scene.simulation.duration, scene.simulation.output_interval,
         [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
           const Eigen::VectorXd u = dynamics.muscle_part(state);
           const double force = model.measured_tendon >= 0 ? system.muscle_force(model.measured_tendon, t, u) : 0.0;
@@ -498,7 +498,7 @@ void run_quick_release(const std::string& scene_path, const std::string& csv_pat
   auto run = [&](const model::MuscleSystem& system, const std::string& path, const char* label) {
     solve::IntegratorStats stats;
     const auto samples = model::run_quick_release(system, model.measured_tendon, protocol,
-                                                  model::integrator_options(scene.simulation), &stats);
+                                                  scene.simulation.integrator, &stats);
     if (print_stats) {
       log << label << ": ";
       print_integrator_stats(stats, log);

@@ -131,7 +131,7 @@ embed::SurfaceVertices FrameAssembly::surface_vertices(std::size_t index, const 
 Eigen::Isometry3d FrameAssembly::joint_transform(const model::TrajectorySample& sample) const {
   if (!m_scene.joint) return Eigen::Isometry3d::Identity();
   const scene::JointSpec& joint = *m_scene.joint;
-  const double angle = joint.dynamic ? sample.joint_angle : model::follow_angle(joint, m_scene.mesh.nodes, sample.displacement);
+  const double angle = joint.coupling == scene::Coupling::dynamic ? sample.joint_angle : model::follow_angle(joint, m_scene.mesh.nodes, sample.displacement);
   return model::hinge_joint(joint).transform(angle);
 }
 

@@ -76,7 +76,7 @@ void SimulationThread::run() {
     const model::Dynamics dynamics(model);
     long index = 0;
     stats = dynamics.integrate(
-        model::integrator_options(m_scene.simulation), m_scene.simulation.duration, m_clip.interval,
+        m_scene.simulation.integrator, m_scene.simulation.duration, m_clip.interval,
         [&](double time, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
           const long frame = index++;
           if (frame >= m_first && frame < m_end)

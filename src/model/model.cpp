@@ -34,16 +34,28 @@ muscle::TendonGroup make_tendon_group(const scene::Scene& scene, const scene::Te
   return group;
 }
 
-std::optional<fem::NonlinearModel> nonlinear_model(const std::string& name) {
-  if (name == "corotational") return fem::NonlinearModel::corotational;
-  if (name == "neo_hookean") return fem::NonlinearModel::neo_hookean;
+std::optional<fem::NonlinearModel> nonlinear_model(scene::MaterialModel model) {
+  switch (model) {
+    case scene::MaterialModel::linear: return std::nullopt;
+    case scene::MaterialModel::corotational: return fem::NonlinearModel::corotational;
+    case scene::MaterialModel::neo_hookean: return fem::NonlinearModel::neo_hookean;
+  }
   return std::nullopt;
+}
+
+muscle::ForceSplit force_split(scene::FiberForceSplit split) {
+  switch (split) {
+    case scene::FiberForceSplit::series: return muscle::ForceSplit::series;
+    case scene::FiberForceSplit::cross_section: return muscle::ForceSplit::cross_section;
+    case scene::FiberForceSplit::paper: return muscle::ForceSplit::paper;
+  }
+  return muscle::ForceSplit::series;
 }
 
 JointModel make_joint(const scene::Scene& scene, const scene::JointSpec& spec) {
   JointModel joint;
   joint.name = spec.name;
-  joint.dynamic = spec.dynamic;
+  joint.dynamic = spec.coupling == scene::Coupling::dynamic;
   joint.nodes = spec.nodes;
   joint.initial_angle = spec.initial_angle;
   joint.gravity = scene.gravity;
@@ -58,7 +70,7 @@ JointModel make_joint(const scene::Scene& scene, const scene::JointSpec& spec) {
   body.damping = spec.damping;
   body.limit_stiffness = spec.limit_stiffness;
   body.inertia = spec.inertia > 0.0 ? spec.inertia : body.rod_inertia();
-  if (spec.dynamic && spec.tendon_max_force > 0.0) {
+  if (joint.dynamic && spec.tendon_max_force > 0.0) {
     const double per_tendon = spec.tendon_max_force / static_cast<double>(std::max<std::size_t>(1, spec.nodes.size()));
     for (int node : spec.nodes) {
       const double distance = (scene.mesh.nodes.row(node).transpose() - spec.insertion).norm();
@@ -114,7 +126,7 @@ Model build_model(const scene::Scene& scene, double end_time, ModelParts parts) 
     // Eigen 3.4's SparseMatrix copies it
     model.operators.reset(new ElasticOperators(make_elastic_operators(
         *model.body, scene.gravity, scene.nodal_force(), scene.damping.mass, scene.damping.stiffness,
-        scene.simulation.lumped_mass, nonlinear_model(scene.material_model))));
+        scene.simulation.mass_matrix == scene::MassMatrix::lumped, nonlinear_model(scene.material_model))));
   }
 
   if (scene.muscle) {
@@ -122,14 +134,15 @@ Model build_model(const scene::Scene& scene, double end_time, ModelParts parts) 
     model.max_isometric_force = m.max_isometric_force;
     const std::vector<int> directions = m.fiber_axis
                                             ? muscle::natural_directions_along(scene.mesh, m.elements, *m.fiber_axis)
-                                            : std::vector<int>(m.elements.size(), m.fiber_direction);
-    auto fibers = muscle::make_edge_fibers(scene.mesh, m.elements, directions, m.max_isometric_force, m.force_split,
+                                            : std::vector<int>(m.elements.size(), static_cast<int>(m.fiber_direction));
+    const muscle::ForceSplit split = force_split(m.fiber_force_split);
+    auto fibers = muscle::make_edge_fibers(scene.mesh, m.elements, directions, m.max_isometric_force, split,
                                            m.fiber_length);
     muscle::FiberProperties properties;
     properties.max_shortening_velocity = m.max_shortening_velocity;
     properties.pennation = m.pennation;
     properties.force_velocity = m.force_velocity;
-    properties.applied_fraction = m.force_split == muscle::ForceSplit::paper ? 0.5 : 1.0;
+    properties.applied_fraction = split == muscle::ForceSplit::paper ? 0.5 : 1.0;
     model.fibers.emplace(std::move(fibers), properties);
     muscle::PiecewiseLinear schedule(m.activation_times, m.activation_values);
     if (m.activation_dynamics)
@@ -151,28 +164,6 @@ Model build_model(const scene::Scene& scene, double end_time, ModelParts parts) 
     model.contact = make_contact(scene);
   }
   return model;
-}
-
-solve::IntegratorOptions integrator_options(const scene::SimulationSettings& sim) {
-  using Options = solve::IntegratorOptions;
-  Options options;
-  options.method = sim.method == "adams" ? Options::Method::adams : Options::Method::bdf;
-  options.linear_solver = sim.linear_solver == "dense"              ? Options::LinearSolver::dense
-                          : sim.linear_solver == "klu"              ? Options::LinearSolver::klu
-                          : sim.linear_solver == "reduced_embedded" ? Options::LinearSolver::reduced
-                                                                    : Options::LinearSolver::reduced_direct;
-  options.rtol = sim.rtol;
-  options.atol = sim.atol;
-  options.max_step = sim.max_step;
-  options.max_num_steps = sim.max_num_steps;
-  options.atol_velocity = sim.atol_velocity;
-  options.symmetric_newton_matrix = sim.newton_matrix == "symmetric";
-  options.max_steps_between_setups = sim.max_steps_between_setups;
-  options.max_steps_between_jacobians = sim.max_steps_between_jacobians;
-  options.max_gamma_change = sim.max_gamma_change;
-  options.max_order = sim.max_order;
-  options.stability_limit_detection = sim.stability_limit_detection;
-  return options;
 }
 
 MuscleSystem Model::system() const {

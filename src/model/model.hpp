@@ -53,9 +53,6 @@ struct Model {
   JointedMuscleSystem jointed(MuscleSystem muscle) const;
 };
 
-/// CVODE's options from a scene's [simulation] table.
-solve::IntegratorOptions integrator_options(const scene::SimulationSettings& simulation);
-
 /// What build_model makes.
 enum class ModelParts {
   full,     ///< everything the solvers need

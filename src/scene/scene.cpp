@@ -66,9 +66,12 @@ std::vector<int> node_set(const fem::Mesh& mesh, TableReader& table) {
 }
 
 void read_material(TableReader& table, Scene& scene) {
-  scene.material_model = table.string("model", "linear");
-  if (scene.material_model != "linear" && scene.material_model != "corotational" && scene.material_model != "neo_hookean")
-    table.fail("model", "unknown material model '" + scene.material_model + "' (known: linear, corotational, neo_hookean)");
+  const auto models = choices_of(scene.material_model);
+  const std::string model = table.string("model", std::string(models.name(scene.material_model)));
+  if (const auto known = models.parse(model))
+    scene.material_model = *known;
+  else
+    table.fail("model", "unknown material model '" + model + "' (known: linear, corotational, neo_hookean)");
   scene.material.youngs_modulus = table.positive_number("youngs_modulus");
   scene.material.poisson_ratio = table.required_number("poisson_ratio");
   if (!(scene.material.poisson_ratio < 0.5) || !(scene.material.poisson_ratio > -1.0))
@@ -118,20 +121,16 @@ MuscleSpec read_muscle(TableReader& table, const toml::table& raw, const fem::Me
     m.fiber_axis = table.required_vector3("fiber_direction");
     if (m.fiber_axis->norm() < 1e-12) table.fail("fiber_direction", "must not be zero");
   } else {
-    const std::string direction = table.string("fiber_direction", "zeta");
-    if (direction == "xi") m.fiber_direction = 0;
-    else if (direction == "eta") m.fiber_direction = 1;
-    else if (direction == "zeta") m.fiber_direction = 2;
+    const auto directions = choices_of(m.fiber_direction);
+    const auto direction = directions.parse(table.string("fiber_direction", std::string(directions.name(m.fiber_direction))));
+    if (direction)
+      m.fiber_direction = *direction;
     else
       table.fail("fiber_direction", "must be \"xi\", \"eta\" or \"zeta\" (the elements' natural direction) or a "
                                     "world direction [x, y, z]");
   }
   if (table.has("fiber_length")) m.fiber_length = table.positive_number("fiber_length");
-  const std::string split = table.string("fiber_force_split", "series");
-  if (split == "series") m.force_split = muscle::ForceSplit::series;
-  else if (split == "cross_section") m.force_split = muscle::ForceSplit::cross_section;
-  else if (split == "paper") m.force_split = muscle::ForceSplit::paper;
-  else table.fail("fiber_force_split", "must be \"series\", \"cross_section\" or \"paper\"");
+  m.fiber_force_split = table.choice("fiber_force_split", m.fiber_force_split);
   m.max_shortening_velocity = table.positive_number("max_shortening_velocity", m.max_shortening_velocity);
   const double pennation_deg = table.number("pennation_deg", 0.0);
   if (pennation_deg < 0.0 || pennation_deg >= 90.0) table.fail("pennation_deg", "must lie in [0, 90)");
@@ -183,9 +182,8 @@ JointSpec read_joint(TableReader& table, const fem::Mesh& mesh, const MuscleSpec
   JointSpec j;
   j.name = table.string("name", j.name);
   if (j.name.empty()) table.fail("name", "must not be empty");
-  const std::string coupling = table.string("coupling", "kinematic");
-  if (coupling != "kinematic" && coupling != "dynamic") table.fail("coupling", "must be \"kinematic\" or \"dynamic\"");
-  j.dynamic = coupling == "dynamic";
+  j.coupling = table.choice("coupling", j.coupling);
+  const bool dynamic = j.coupling == Coupling::dynamic;
   j.hinge = table.required_vector3("hinge");
   j.axis = table.required_vector3("axis");
   if (j.axis.norm() < 1e-12) table.fail("axis", "must not be zero");
@@ -225,7 +223,7 @@ JointSpec read_joint(TableReader& table, const fem::Mesh& mesh, const MuscleSpec
   j.tendon_max_force = table.number("tendon_max_force", muscle ? muscle->max_isometric_force : 0.0);
   if (j.tendon_max_force < 0.0) table.fail("tendon_max_force", "must be >= 0");
   j.applied_force = table.vector3("applied_force", j.applied_force);
-  if (j.dynamic) {
+  if (dynamic) {
     if (!table.has("mass") || !(j.mass > 0.0)) table.fail("mass", "coupling = \"dynamic\" needs the body's mass > 0, g");
     if (!table.has("hand")) table.fail("hand", "coupling = \"dynamic\" needs the hand point [x, y, z], cm");
     // tendon_max_force = 0 given on purpose: no tendons (the body moves alone, e.g. under applied_force)
@@ -335,7 +333,7 @@ ColliderSpec read_collider(TableReader& table, const toml::table& raw, const Sce
   c.distance = read_shape(table, scene_dir, c.num_triangles, geometry);
   c.geometry_fingerprint = geometry.value();
   c.law.stiffness = table.positive_number("stiffness");
-  c.law.margin = table.number("margin", 0.05);
+  c.law.margin = table.number("margin", c.law.margin);
   if (c.law.margin < 0.0) table.fail("margin", "must be >= 0");
   c.damping = table.number("damping", 0.0);
   if (c.damping < 0.0) table.fail("damping", "must be >= 0");
@@ -365,9 +363,11 @@ ColliderSpec read_collider(TableReader& table, const toml::table& raw, const Sce
 
 }  // namespace
 
-std::vector<int> Scene::fixed_dofs() const {
+std::vector<int> Scene::fixed_dofs() const { return scene::fixed_dofs(fixed); }
+
+std::vector<int> fixed_dofs(const std::vector<FixedSet>& sets) {
   std::vector<int> dofs;
-  for (const auto& set : fixed)
+  for (const auto& set : sets)
     for (int node : set.nodes)
       for (int d = 0; d < 3; ++d) dofs.push_back(3 * node + d);
   std::sort(dofs.begin(), dofs.end());
@@ -451,46 +451,40 @@ Scene load_scene(const std::string& path) {
   if (const auto* simulation_table = top.subtable("simulation")) {
     TableReader table(*simulation_table, path, "[simulation]");
     auto& sim = scene.simulation;
+    auto& cvode = sim.integrator;
     sim.duration = table.positive_number("duration", sim.duration);
     sim.output_interval = table.positive_number("output_interval", sim.output_interval);
-    sim.rtol = table.positive_number("rtol", sim.rtol);
-    if (sim.rtol >= 1.0) table.fail("rtol", "must be below 1 (a relative error)");
-    sim.atol = table.positive_number("atol", sim.atol);
-    sim.max_step = table.number("max_step", sim.max_step);
-    if (sim.max_step < 0.0) table.fail("max_step", "must be >= 0");
-    sim.max_num_steps = table.integer("max_num_steps", sim.max_num_steps);
-    if (sim.max_num_steps < 1) table.fail("max_num_steps", "must be >= 1");
-    sim.method = table.string("method", sim.method);
-    if (sim.method != "bdf" && sim.method != "adams") table.fail("method", "must be \"bdf\" or \"adams\"");
-    sim.linear_solver = table.string("linear_solver", sim.linear_solver);
-    if (sim.linear_solver != "reduced" && sim.linear_solver != "reduced_embedded" && sim.linear_solver != "dense" &&
-        sim.linear_solver != "klu")
-      table.fail("linear_solver", "must be \"reduced\", \"reduced_embedded\", \"klu\" or \"dense\"");
-    const std::string mass_matrix = table.string("mass_matrix", "consistent");
-    if (mass_matrix != "consistent" && mass_matrix != "lumped")
-      table.fail("mass_matrix", "must be \"consistent\" or \"lumped\"");
-    sim.lumped_mass = mass_matrix == "lumped";
-    if (table.has("atol_velocity")) sim.atol_velocity = table.positive_number("atol_velocity");
-    sim.newton_matrix = table.string("newton_matrix", sim.newton_matrix);
-    if (sim.newton_matrix != "exact" && sim.newton_matrix != "symmetric")
-      table.fail("newton_matrix", "must be \"exact\" or \"symmetric\"");
+    cvode.rtol = table.positive_number("rtol", cvode.rtol);
+    if (cvode.rtol >= 1.0) table.fail("rtol", "must be below 1 (a relative error)");
+    cvode.atol = table.positive_number("atol", cvode.atol);
+    cvode.max_step = table.number("max_step", cvode.max_step);
+    if (cvode.max_step < 0.0) table.fail("max_step", "must be >= 0");
+    cvode.max_num_steps = table.integer("max_num_steps", cvode.max_num_steps);
+    if (cvode.max_num_steps < 1) table.fail("max_num_steps", "must be >= 1");
+    cvode.method = table.choice("method", cvode.method);
+    cvode.linear_solver = table.choice("linear_solver", cvode.linear_solver);
+    sim.mass_matrix = table.choice("mass_matrix", sim.mass_matrix);
+    if (table.has("atol_velocity")) cvode.atol_velocity = table.positive_number("atol_velocity");
+    cvode.newton_matrix = table.choice("newton_matrix", cvode.newton_matrix);
     if (table.has("max_steps_between_setups")) {
-      sim.max_steps_between_setups = table.integer("max_steps_between_setups", 0);
-      if (sim.max_steps_between_setups < 1) table.fail("max_steps_between_setups", "must be >= 1");
+      cvode.max_steps_between_setups = table.integer("max_steps_between_setups", 0);
+      if (cvode.max_steps_between_setups < 1) table.fail("max_steps_between_setups", "must be >= 1");
     }
     if (table.has("max_steps_between_jacobians")) {
-      sim.max_steps_between_jacobians = table.integer("max_steps_between_jacobians", 0);
-      if (sim.max_steps_between_jacobians < 1) table.fail("max_steps_between_jacobians", "must be >= 1");
+      cvode.max_steps_between_jacobians = table.integer("max_steps_between_jacobians", 0);
+      if (cvode.max_steps_between_jacobians < 1) table.fail("max_steps_between_jacobians", "must be >= 1");
     }
-    if (table.has("max_gamma_change")) sim.max_gamma_change = table.positive_number("max_gamma_change");
+    if (table.has("max_gamma_change")) cvode.max_gamma_change = table.positive_number("max_gamma_change");
+    const bool bdf = cvode.method == IntegratorOptions::Method::bdf;
     if (table.has("max_order")) {
-      sim.max_order = static_cast<int>(table.integer("max_order", 0));
-      const int highest = sim.method == "adams" ? 12 : 5;
-      if (sim.max_order < 1 || sim.max_order > highest)
-        table.fail("max_order", "must be a whole number from 1 to " + std::to_string(highest) + " for " + sim.method);
+      cvode.max_order = static_cast<int>(table.integer("max_order", 0));
+      const int highest = bdf ? 5 : 12;
+      if (cvode.max_order < 1 || cvode.max_order > highest)
+        table.fail("max_order", "must be a whole number from 1 to " + std::to_string(highest) + " for " +
+                                    std::string(choice_name(cvode.method)));
     }
-    sim.stability_limit_detection = table.boolean("stability_limit_detection", false);
-    if (sim.stability_limit_detection && sim.method != "bdf")
+    cvode.stability_limit_detection = table.boolean("stability_limit_detection", cvode.stability_limit_detection);
+    if (cvode.stability_limit_detection && !bdf)
       table.fail("stability_limit_detection", "applies to method = \"bdf\" only");
     table.finish();
   }

@@ -1,8 +1,11 @@
 #pragma once
 /// @file scene.hpp
 /// A scene as read from its TOML file: the mesh and everything the solvers
-/// need to build the model. Plain data; loading validates every value and
-/// reports problems with the scene file and line.
+/// need to build the model, as typed settings. Plain data; loading validates
+/// every value and reports problems with the scene file and line. Every
+/// choice is an enum named after its scene key, with its words in
+/// choices_of (util/choices.hpp); every setting has its one default here;
+/// every struct lists its fields in visit_fields (util/settings_fields.hpp).
 
 #include <Eigen/Core>
 
@@ -10,74 +13,127 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "contact/penalty_law.hpp"
 #include "contact/signed_distance.hpp"
 #include "fem/elastic_body.hpp"
 #include "fem/mesh.hpp"
-#include "muscle/fiber_bundle.hpp"
+#include "util/choices.hpp"
+#include "util/integrator_options.hpp"
+#include "util/settings_fields.hpp"
 
 namespace myofem::scene {
+
+/// [material] model
+enum class MaterialModel {
+  linear,        ///< the paper's small-strain elasticity
+  corotational,  ///< linear elasticity in each element's rotated frame
+  neo_hookean,   ///< CalculiX's NEO HOOKE, total Lagrangian
+};
+constexpr auto choices_of(MaterialModel) {
+  using M = MaterialModel;
+  return Choices<M, 3>{{{{M::linear, "linear"}, {M::corotational, "corotational"}, {M::neo_hookean, "neo_hookean"}}}};
+}
 
 /// A [[fixed]] node set: all three displacement components held at zero.
 struct FixedSet {
   std::string nset;
   std::vector<int> nodes;  ///< node indices
 };
+template <class S, class Visitor, if_settings<S, FixedSet> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  visit("nset", s.nset, FieldRole::presentation);
+  visit("nodes", s.nodes, FieldRole::trajectory);
+}
+
+/// Full DOF indices of every fixed node's three components, sorted, unique.
+std::vector<int> fixed_dofs(const std::vector<FixedSet>& sets);
 
 /// A [[nodal_load]]: the same force on each node of a set.
 struct NodalLoad {
   std::string nset;
   std::vector<int> nodes;  ///< node indices
-  Eigen::Vector3d force;   ///< dyne per node
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< dyne per node
 };
+template <class S, class Visitor, if_settings<S, NodalLoad> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  visit("nset", s.nset, FieldRole::presentation);
+  visit("nodes", s.nodes, FieldRole::trajectory);
+  visit("force", s.force, FieldRole::trajectory);
+}
 
 /// [damping]: Rayleigh damping C = mass * M + stiffness * K.
 struct RayleighDamping {
   double mass = 0.0;       ///< 1/s
   double stiffness = 0.0;  ///< s
 };
+template <class S, class Visitor, if_settings<S, RayleighDamping> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  visit("mass", s.mass, FieldRole::trajectory);
+  visit("stiffness", s.stiffness, FieldRole::trajectory);
+}
 
-/// [simulation]: time span, output spacing and integrator tolerances.
-struct SimulationSettings {
-  double duration = 1.0;         ///< s
-  double output_interval = 0.01; ///< s between CSV rows
-  double rtol = 1e-6;
-  double atol = 1e-8;            ///< cm and cm/s
-  double max_step = 0.0;         ///< s, 0 = no limit
-  long max_num_steps = 100000;   ///< internal steps allowed between two outputs
-  std::string method = "bdf";    ///< "bdf" (stiff, Newton) or "adams" (non-stiff, fixed point)
-  /// "reduced": our sparse n x n Newton solver through CVODE's linear-system
-  /// interface; "reduced_embedded": the same as a matrix-embedded solver that
-  /// decides its own refactorisations; "klu": CVODE's KLU sparse LU on the
-  /// 2n first-order system; "dense": CVODE's own (small meshes)
-  std::string linear_solver = "reduced";
-  bool lumped_mass = false;      ///< mass_matrix = "lumped" (HRZ) instead of "consistent"
-  double atol_velocity = 0.0;    ///< cm/s, 0 = atol (see IntegratorOptions)
-  /// "symmetric" (default): Cholesky of the symmetric part when the tangents
-  /// are not symmetric (force-velocity), or "exact": sparse LU of the exact
-  /// matrix; see IntegratorOptions. Measured: the same steps and error,
-  /// 23% less CPU at 4515 DOF.
-  std::string newton_matrix = "symmetric";
-  long max_steps_between_setups = 0;     ///< 0 = CVODE's 20
-  long max_steps_between_jacobians = 0;  ///< 0 = CVODE's 51
-  double max_gamma_change = 0.0;         ///< 0 = CVODE's 0.3
-  int max_order = 0;                     ///< highest BDF/Adams order, 0 = CVODE's 5 / 12
-  bool stability_limit_detection = false;  ///< CVODE's BDF stability limit detection
+/// [simulation] mass_matrix
+enum class MassMatrix {
+  consistent,  ///< the elements' consistent mass
+  lumped,      ///< HRZ-lumped, diagonal
 };
+constexpr auto choices_of(MassMatrix) {
+  return Choices<MassMatrix, 2>{{{{MassMatrix::consistent, "consistent"}, {MassMatrix::lumped, "lumped"}}}};
+}
+
+/// [simulation]: the clip's time span and output spacing, the mass matrix,
+/// and CVODE's options (method, linear_solver, tolerances, ...: the
+/// integrator's own struct, handed to it as it is).
+struct SimulationSettings {
+  double duration = 1.0;          ///< s
+  double output_interval = 0.01;  ///< s between CSV rows
+  MassMatrix mass_matrix = MassMatrix::consistent;
+  IntegratorOptions integrator;
+};
+/// The integrator's fields in place of `integrator`, mass_matrix after its
+/// linear_solver: the order layout 3 of the fingerprint hashed them in.
+template <class S, class Visitor, if_settings<S, SimulationSettings> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  visit("duration", s.duration, FieldRole::trajectory);
+  visit("output_interval", s.output_interval, FieldRole::presentation);
+  visit_fields(s.integrator, [&](const char* name, auto& field, FieldRole role) {
+    visit(name, field, role);
+    if (std::string_view(name) == "linear_solver") visit("mass_matrix", s.mass_matrix, FieldRole::trajectory);
+  });
+}
+
+/// [muscle] fiber_direction, as one of the elements' natural directions
+enum class FiberDirection { xi = 0, eta = 1, zeta = 2 };
+constexpr auto choices_of(FiberDirection) {
+  using F = FiberDirection;
+  return Choices<F, 3>{{{{F::xi, "xi"}, {F::eta, "eta"}, {F::zeta, "zeta"}}}};
+}
+
+/// [muscle] fiber_force_split: how F0 is divided among the fibers
+/// (muscle::ForceSplit, in the same order).
+enum class FiberForceSplit {
+  series,         ///< one F0 per chain of fiber segments in series
+  cross_section,  ///< each segment by the cross-section it serves
+  paper,          ///< the paper's: F0 / #fibers each, half of it applied at each node
+};
+constexpr auto choices_of(FiberForceSplit) {
+  using F = FiberForceSplit;
+  return Choices<F, 3>{{{{F::series, "series"}, {F::cross_section, "cross_section"}, {F::paper, "paper"}}}};
+}
 
 /// [muscle]: the contractile fibers and their activation.
 struct MuscleSpec {
   double max_isometric_force = 0.0;     ///< F0, dyne
   std::vector<int> elements;            ///< element indices carrying fibers
-  int fiber_direction = 2;              ///< natural direction: 0 xi, 1 eta, 2 zeta
+  FiberDirection fiber_direction = FiberDirection::zeta;
   /// fiber_direction as a world vector: each element's natural direction
   /// closest to it (muscle::natural_directions_along) instead
   std::optional<Eigen::Vector3d> fiber_axis;
   double fiber_length = 0.0;            ///< cm; 0 = the mesh's extent along the fibers
-  /// fiber_force_split: "series" (default), "cross_section" or "paper"
-  muscle::ForceSplit force_split = muscle::ForceSplit::series;
+  FiberForceSplit fiber_force_split = FiberForceSplit::series;
   double max_shortening_velocity = 10.0;  ///< l0/s
   double pennation = 0.0;               ///< rad
   bool force_velocity = true;
@@ -87,12 +143,30 @@ struct MuscleSpec {
   double activation_time = 0.01;        ///< s
   double deactivation_time = 0.04;      ///< s
 };
+template <class S, class Visitor, if_settings<S, MuscleSpec> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  using R = FieldRole;
+  visit("max_isometric_force", s.max_isometric_force, R::trajectory);
+  visit("elements", s.elements, R::trajectory);
+  visit("fiber_direction", s.fiber_direction, R::trajectory);
+  visit("fiber_axis", s.fiber_axis, R::trajectory_if_present);
+  visit("fiber_length", s.fiber_length, R::trajectory);
+  visit("fiber_force_split", s.fiber_force_split, R::trajectory);
+  visit("max_shortening_velocity", s.max_shortening_velocity, R::trajectory);
+  visit("pennation", s.pennation, R::trajectory);
+  visit("force_velocity", s.force_velocity, R::trajectory);
+  visit("activation_times", s.activation_times, R::trajectory);
+  visit("activation_values", s.activation_values, R::trajectory);
+  visit("activation_dynamics", s.activation_dynamics, R::trajectory);
+  visit("activation_time", s.activation_time, R::trajectory);
+  visit("deactivation_time", s.deactivation_time, R::trajectory);
+}
 
 /// A [[tendon]] group: one tendon from each node of a set to a world point.
 struct TendonSpec {
   std::string name;
   std::vector<int> nodes;
-  Eigen::Vector3d direction;            ///< unit vector from a node toward its anchor
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  ///< unit vector from a node toward its anchor
   double rest_length = 0.0;             ///< cm
   /// cm the node may move away from its anchor before the tendon pulls: the
   /// anchor lies rest_length - slack from the node at rest (fascia ties); a
@@ -103,6 +177,19 @@ struct TendonSpec {
   std::vector<Eigen::Vector3d> motion_offsets{Eigen::Vector3d::Zero()};  ///< cm
   bool measure = false;                 ///< its reaction is the whole-muscle force
 };
+template <class S, class Visitor, if_settings<S, TendonSpec> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  using R = FieldRole;
+  visit("name", s.name, R::presentation);
+  visit("nodes", s.nodes, R::trajectory);
+  visit("direction", s.direction, R::trajectory);
+  visit("rest_length", s.rest_length, R::trajectory);
+  visit("slack", s.slack, R::presentation);  // (not in layout 3's fingerprint)
+  visit("max_force", s.max_force, R::trajectory);
+  visit("motion_times", s.motion_times, R::trajectory);
+  visit("motion_offsets", s.motion_offsets, R::trajectory);
+  visit("measure", s.measure, R::trajectory);
+}
 
 /// [quick_release]: the protocol of the quick-release experiment.
 struct QuickReleaseSpec {
@@ -110,6 +197,13 @@ struct QuickReleaseSpec {
   double shortening = 1.3;         ///< cm
   double release_duration = 1e-3;  ///< s
 };
+/// The experiment's protocol, not the clip's trajectory.
+template <class S, class Visitor, if_settings<S, QuickReleaseSpec> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  visit("release_time", s.release_time, FieldRole::presentation);
+  visit("shortening", s.shortening, FieldRole::presentation);
+  visit("release_duration", s.release_duration, FieldRole::presentation);
+}
 
 /// A [[surface]]: a polygon mesh drawn in the frames. Embedded surfaces ride
 /// on the FEM mesh (free-form deformation); the others are fixed props.
@@ -124,6 +218,30 @@ struct SurfaceSpec {
   double scale = 1.0;                  ///< file units to cm
   std::string body;                    ///< props only: rides on the [joint] of this name
 };
+/// Not in the fingerprint (a known gap: the vertices of a surface a
+/// [[collider]] names do meet the colliders).
+template <class S, class Visitor, if_settings<S, SurfaceSpec> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  using R = FieldRole;
+  visit("name", s.name, R::presentation);
+  visit("file", s.file, R::presentation);
+  visit("line", s.line, R::presentation);
+  visit("color", s.color, R::presentation);
+  visit("specular", s.specular, R::presentation);
+  visit("embedded", s.embedded, R::presentation);
+  visit("tolerance", s.tolerance, R::presentation);
+  visit("scale", s.scale, R::presentation);
+  visit("body", s.body, R::presentation);
+}
+
+/// [joint] coupling
+enum class Coupling {
+  kinematic,  ///< the angle follows the muscle's end (inverse kinematics); the paper's Fig. 17
+  dynamic,    ///< the angle is a state of the dynamics, the body tied to the muscle by tendons
+};
+constexpr auto choices_of(Coupling) {
+  return Choices<Coupling, 2>{{{{Coupling::kinematic, "kinematic"}, {Coupling::dynamic, "dynamic"}}}};
+}
 
 /// [joint]: a rigid body (the forearm) on a hinge that the muscle's end
 /// moves. Points are given at the rest angle (the pose of the body's
@@ -134,7 +252,7 @@ struct SurfaceSpec {
 /// dynamics, with the body's mass, inertia and hand load.
 struct JointSpec {
   std::string name = "forearm";                 ///< what [[surface]] body = ... refers to
-  bool dynamic = false;                         ///< coupling = "dynamic"
+  Coupling coupling = Coupling::kinematic;
   Eigen::Vector3d hinge = Eigen::Vector3d::Zero();  ///< cm
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit; positive rotation = flexion
   Eigen::Vector3d insertion = Eigen::Vector3d::Zero();  ///< tendon insertion on the body, cm
@@ -155,6 +273,31 @@ struct JointSpec {
   double tendon_max_force = 0.0;                ///< dyne, whole group (default the muscle's F0); 0 = no tendons
   Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();  ///< constant world force at the insertion, dyne
 };
+template <class S, class Visitor, if_settings<S, JointSpec> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  using R = FieldRole;
+  visit("name", s.name, R::presentation);
+  visit("coupling", s.coupling, R::trajectory);
+  visit("hinge", s.hinge, R::trajectory);
+  visit("axis", s.axis, R::trajectory);
+  visit("insertion", s.insertion, R::trajectory);
+  visit("nodes", s.nodes, R::trajectory);
+  visit("nset", s.nset, R::presentation);
+  visit("rest_angle", s.rest_angle, R::trajectory);
+  visit("initial_angle", s.initial_angle, R::trajectory);
+  visit("min_angle", s.min_angle, R::trajectory);
+  visit("max_angle", s.max_angle, R::trajectory);
+  visit("mass", s.mass, R::trajectory);
+  visit("hand", s.hand, R::trajectory);
+  visit("center_of_mass", s.center_of_mass, R::trajectory);
+  visit("inertia", s.inertia, R::trajectory);
+  visit("hand_mass", s.hand_mass, R::trajectory);
+  visit("damping", s.damping, R::trajectory);
+  visit("limit_stiffness", s.limit_stiffness, R::trajectory);
+  visit("tendon_rest_length", s.tendon_rest_length, R::trajectory);
+  visit("tendon_max_force", s.tendon_max_force, R::trajectory);
+  visit("applied_force", s.applied_force, R::trajectory);
+}
 
 /// A [[collider]]: a rigid shape that nodes and embedded surface vertices
 /// must not enter (penalty contact, see contact/penalty_law.hpp).
@@ -163,7 +306,7 @@ struct ColliderSpec {
   int line = 0;                        ///< where it was declared
   /// The placed shape's signed distance, built (and checked) when the scene loads.
   std::shared_ptr<const contact::SignedDistance> distance;
-  contact::PenaltyLaw law;             ///< stiffness (dyne/cm per cm), margin (cm)
+  contact::PenaltyLaw law{0.0, 0.05};  ///< stiffness (dyne/cm per cm, required), margin (cm)
   double damping = 0.0;                ///< dyne s/cm, along the normal
   std::vector<int> nodes;              ///< node indices that collide
   std::vector<int> surfaces;           ///< indices into Scene::surfaces whose vertices collide
@@ -172,8 +315,20 @@ struct ColliderSpec {
   /// trajectory cache must match (the distance object itself is opaque).
   std::uint64_t geometry_fingerprint = 0;
 };
+template <class S, class Visitor, if_settings<S, ColliderSpec> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  using R = FieldRole;
+  visit("geometry_fingerprint", s.geometry_fingerprint, R::trajectory);
+  visit("name", s.name, R::presentation);
+  visit("line", s.line, R::presentation);
+  visit("distance", s.distance, R::derived);
+  visit("law", s.law, R::trajectory);
+  visit("damping", s.damping, R::trajectory);
+  visit("nodes", s.nodes, R::trajectory);
+  visit("surfaces", s.surfaces, R::trajectory);
+  visit("num_triangles", s.num_triangles, R::derived);
+}
 
-/// [camera]
 /// [camera]. What is not given is chosen by render to frame the rest mesh and
 /// surfaces (app/camera_framing.hpp).
 struct CameraSpec {
@@ -183,6 +338,14 @@ struct CameraSpec {
   double fov_deg = 35.0;
   int line = 0;  ///< of [camera] in the scene (0: no table)
 };
+template <class S, class Visitor, if_settings<S, CameraSpec> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  visit("eye", s.eye, FieldRole::presentation);
+  visit("target", s.target, FieldRole::presentation);
+  visit("up", s.up, FieldRole::presentation);
+  visit("fov_deg", s.fov_deg, FieldRole::presentation);
+  visit("line", s.line, FieldRole::presentation);
+}
 
 /// [[light]]: a directional light.
 struct LightSpec {
@@ -191,6 +354,13 @@ struct LightSpec {
   double intensity = 1.0;
   bool shadow = true;
 };
+template <class S, class Visitor, if_settings<S, LightSpec> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  visit("direction", s.direction, FieldRole::presentation);
+  visit("color", s.color, FieldRole::presentation);
+  visit("intensity", s.intensity, FieldRole::presentation);
+  visit("shadow", s.shadow, FieldRole::presentation);
+}
 
 /// [render]: frames.
 struct RenderSpec {
@@ -216,12 +386,34 @@ struct RenderSpec {
   std::optional<double> ground_height;
   Eigen::Vector3d ground_color{0.55, 0.55, 0.52};
 };
+/// fps alone decides the trajectory (the frames' times); the rest is the look.
+template <class S, class Visitor, if_settings<S, RenderSpec> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  using R = FieldRole;
+  visit("fps", s.fps, R::trajectory);
+  visit("width", s.width, R::presentation);
+  visit("height", s.height, R::presentation);
+  visit("msaa", s.msaa, R::presentation);
+  visit("arrows", s.arrows, R::presentation);
+  visit("arrow_length", s.arrow_length, R::presentation);
+  visit("arrow_scale", s.arrow_scale, R::presentation);
+  visit("arrow_radius", s.arrow_radius, R::presentation);
+  visit("arrow_color", s.arrow_color, R::presentation);
+  visit("wireframe", s.wireframe, R::presentation);
+  visit("wireframe_color", s.wireframe_color, R::presentation);
+  visit("mesh_surface", s.mesh_surface, R::presentation);
+  visit("mesh_color", s.mesh_color, R::presentation);
+  visit("background", s.background, R::presentation);
+  visit("ground", s.ground, R::presentation);
+  visit("ground_height", s.ground_height, R::presentation);
+  visit("ground_color", s.ground_color, R::presentation);
+}
 
 struct Scene {
   std::string file;  ///< the scene file as given
   fem::Mesh mesh;
-  std::string material_model;  ///< "linear", "corotational" or "neo_hookean"
-  fem::MaterialConstants material;
+  MaterialModel material_model = MaterialModel::linear;
+  fem::MaterialConstants material{};
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< cm/s^2
   std::vector<FixedSet> fixed;
   std::vector<NodalLoad> nodal_loads;
@@ -244,6 +436,31 @@ struct Scene {
   /// Full-length vector of the nodal loads, dyne.
   Eigen::VectorXd nodal_force() const;
 };
+
+/// The fields in the order of the fingerprint (layout 3), the rest after.
+template <class S, class Visitor, if_settings<S, Scene> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  using R = FieldRole;
+  visit("file", s.file, R::presentation);
+  visit("mesh", s.mesh, R::trajectory);
+  visit("material_model", s.material_model, R::trajectory);
+  visit("material", s.material, R::trajectory);
+  visit("gravity", s.gravity, R::trajectory);
+  visit("fixed", s.fixed, R::trajectory);
+  visit("nodal_loads", s.nodal_loads, R::trajectory);
+  visit("damping", s.damping, R::trajectory);
+  visit("muscle", s.muscle, R::trajectory);
+  visit("tendons", s.tendons, R::trajectory);
+  visit("joint", s.joint, R::trajectory);
+  visit("colliders", s.colliders, R::trajectory);
+  visit("simulation", s.simulation, R::trajectory);
+  visit("render", s.render, R::trajectory);
+  visit("quick_release", s.quick_release, R::presentation);
+  visit("surfaces", s.surfaces, R::presentation);
+  visit("camera", s.camera, R::presentation);
+  visit("lights", s.lights, R::presentation);
+  visit("measured_tendon", s.measured_tendon, R::derived);
+}
 
 /// Reads and validates a scene. Throws InputError naming the file and line.
 Scene load_scene(const std::string& path);

@@ -1,144 +1,141 @@
 #include "scene/scene_fingerprint.hpp"
 
+#include <stdexcept>
+#include <string_view>
+#include <type_traits>
+
 #include "util/fnv1a.hpp"
 
 namespace myofem::scene {
 
 namespace {
 
-/// Bumped whenever the list of hashed values changes.
+/// Bumped whenever a field's hashed form changes (not when a field is
+/// added later: FieldRole::added_later keeps the caches written before).
 constexpr int fingerprint_layout = 3;  // 2: the [joint]; 3: the [[collider]]s
 
-template <class Container>
-void add_all(Fnv1a64& hash, const Container& values) {
-  hash.add(values.size());
-  for (const auto& v : values) hash.add(v);
-}
+template <class T>
+struct is_optional : std::false_type {};
+template <class T>
+struct is_optional<std::optional<T>> : std::true_type {};
+template <class T>
+struct is_vector : std::false_type {};
+template <class T>
+struct is_vector<std::vector<T>> : std::true_type {};
 
-void add_vector(Fnv1a64& hash, const Eigen::Vector3d& v) {
-  for (int d = 0; d < 3; ++d) hash.add(v[d]);
-}
+struct NoVisit {
+  template <class T>
+  void operator()(const char*, const T&, FieldRole) const {}
+};
+/// Whether T lists its fields (visit_fields, found by argument-dependent lookup).
+template <class T, class = void>
+struct has_fields : std::false_type {};
+template <class T>
+struct has_fields<T, std::void_t<decltype(visit_fields(std::declval<const T&>(), NoVisit{}))>> : std::true_type {};
 
-void add_mesh(Fnv1a64& hash, const fem::Mesh& mesh) {
-  hash.add(mesh.num_nodes());
-  for (int n = 0; n < mesh.num_nodes(); ++n)
-    for (int d = 0; d < 3; ++d) hash.add(mesh.nodes(n, d));
-  hash.add(mesh.num_elements());
-  for (int e = 0; e < mesh.num_elements(); ++e)
-    for (int k = 0; k < fem::hex20::num_nodes; ++k) hash.add(mesh.elements(e, k));
-}
+/// Hashes the fields a settings struct lists, in its order, by their roles.
+class FingerprintVisitor {
+ public:
+  explicit FingerprintVisitor(Fnv1a64& hash) : m_hash(hash) {}
 
-void add_muscle(Fnv1a64& hash, const MuscleSpec& m) {
-  hash.add(m.max_isometric_force);
-  add_all(hash, m.elements);
-  hash.add(m.fiber_direction);
-  if (m.fiber_axis) add_vector(hash, *m.fiber_axis);  // (nothing without: older caches still match)
-  hash.add(m.fiber_length);
-  hash.add(static_cast<int>(m.force_split));
-  hash.add(m.max_shortening_velocity);
-  hash.add(m.pennation);
-  hash.add(m.force_velocity);
-  add_all(hash, m.activation_times);
-  add_all(hash, m.activation_values);
-  hash.add(m.activation_dynamics);
-  hash.add(m.activation_time);
-  hash.add(m.deactivation_time);
-}
-
-void add_tendon(Fnv1a64& hash, const TendonSpec& t) {
-  add_all(hash, t.nodes);
-  add_vector(hash, t.direction);
-  hash.add(t.rest_length);
-  hash.add(t.max_force);
-  add_all(hash, t.motion_times);
-  hash.add(t.motion_offsets.size());
-  for (const auto& offset : t.motion_offsets) add_vector(hash, offset);
-  hash.add(t.measure);
-}
-
-void add_joint(Fnv1a64& hash, const JointSpec& j) {
-  hash.add(j.dynamic);
-  add_vector(hash, j.hinge);
-  add_vector(hash, j.axis);
-  add_vector(hash, j.insertion);
-  add_all(hash, j.nodes);
-  hash.add(j.rest_angle);
-  hash.add(j.initial_angle);
-  hash.add(j.min_angle);
-  hash.add(j.max_angle);
-  hash.add(j.mass);
-  add_vector(hash, j.hand);
-  add_vector(hash, j.center_of_mass);
-  hash.add(j.inertia);
-  hash.add(j.hand_mass);
-  hash.add(j.damping);
-  hash.add(j.limit_stiffness);
-  hash.add(j.tendon_rest_length);
-  hash.add(j.tendon_max_force);
-  add_vector(hash, j.applied_force);
-}
-
-void add_collider(Fnv1a64& hash, const ColliderSpec& c) {
-  hash.add(c.geometry_fingerprint);
-  hash.add(c.law.stiffness);
-  hash.add(c.law.margin);
-  hash.add(c.damping);
-  add_all(hash, c.nodes);
-  add_all(hash, c.surfaces);
-}
-
-void add_simulation(Fnv1a64& hash, const SimulationSettings& s) {
-  hash.add(s.duration);
-  hash.add(s.rtol);
-  hash.add(s.atol);
-  hash.add(s.max_step);
-  hash.add(s.max_num_steps);
-  hash.add(s.method);
-  hash.add(s.linear_solver);
-  hash.add(s.lumped_mass);
-  // the solver's tuning changes the steps, so the trajectory (at the tolerance)
-  hash.add(s.atol_velocity);
-  hash.add(s.newton_matrix);
-  hash.add(s.max_steps_between_setups);
-  hash.add(s.max_steps_between_jacobians);
-  hash.add(s.max_gamma_change);
-  // added later: hashed only when set, so that the caches written before keep their fingerprints
-  if (s.max_order != 0) {
-    hash.add(std::string("max_order"));
-    hash.add(s.max_order);
+  template <class T>
+  void operator()(const char* name, const T& field, FieldRole role) const {
+    switch (role) {
+      case FieldRole::trajectory:
+        add(field);
+        break;
+      case FieldRole::trajectory_if_present:
+        if constexpr (is_optional<T>::value) {
+          if (field) add(*field);
+        } else {
+          throw std::logic_error(std::string("fingerprint: ") + name + " is not optional");
+        }
+        break;
+      case FieldRole::added_later:
+        // its zero value is its default: where it differs, its name and its
+        // value (a flag's name alone) enter after what layout 3 hashed
+        if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
+          if (field != T{}) {
+            m_hash.add(std::string(name));
+            if constexpr (!std::is_same_v<T, bool>) add(field);
+          }
+        } else {
+          throw std::logic_error(std::string("fingerprint: ") + name + " is added later but not a number or choice");
+        }
+        break;
+      case FieldRole::derived:
+      case FieldRole::presentation:
+        break;
+    }
   }
-  if (s.stability_limit_detection) hash.add(std::string("stability_limit_detection"));
-}
+
+ private:
+  template <class T>
+  void add(const T& value) const {
+    if constexpr (std::is_enum_v<T>) {
+      m_hash.add(std::string(choice_name(value)));  // the scene's word, as the settings were strings
+    } else if constexpr (std::is_arithmetic_v<T>) {
+      m_hash.add(value);
+    } else if constexpr (is_optional<T>::value) {
+      m_hash.add(value.has_value());
+      if (value) add(*value);
+    } else if constexpr (is_vector<T>::value) {
+      m_hash.add(value.size());
+      for (const auto& item : value) add(item);
+    } else if constexpr (has_fields<T>::value) {
+      visit_fields(value, *this);
+    } else {
+      add_other(value);
+    }
+  }
+
+  // what layout 3 hashed otherwise than by its fields or its word
+  void add(const MassMatrix& value) const { m_hash.add(value == MassMatrix::lumped); }
+  void add(const Coupling& value) const { m_hash.add(value == Coupling::dynamic); }
+  void add(const FiberDirection& value) const { m_hash.add(static_cast<int>(value)); }
+  void add(const FiberForceSplit& value) const { m_hash.add(static_cast<int>(value)); }
+  /// The fixed DOFs, whatever sets name them.
+  void add(const std::vector<FixedSet>& sets) const { add(fixed_dofs(sets)); }
+
+  /// A type with no hashed form (the role says it is never hashed).
+  template <class T>
+  void add_other(const T&) const {
+    throw std::logic_error("fingerprint: a field of a type that has no hashed form is marked as hashed");
+  }
+  void add_other(const std::string& text) const { m_hash.add(text); }
+  void add_other(const Eigen::Vector3d& v) const {
+    for (int d = 0; d < 3; ++d) m_hash.add(v[d]);
+  }
+  void add_other(const fem::Mesh& mesh) const {
+    m_hash.add(mesh.num_nodes());
+    for (int n = 0; n < mesh.num_nodes(); ++n)
+      for (int d = 0; d < 3; ++d) m_hash.add(mesh.nodes(n, d));
+    m_hash.add(mesh.num_elements());
+    for (int e = 0; e < mesh.num_elements(); ++e)
+      for (int k = 0; k < fem::hex20::num_nodes; ++k) m_hash.add(mesh.elements(e, k));
+  }
+  // structs of other libraries, field by field
+  void add_other(const fem::MaterialConstants& m) const {
+    static_assert(field_count<fem::MaterialConstants>() == 3, "a new material constant: hash it here");
+    m_hash.add(m.youngs_modulus);
+    m_hash.add(m.poisson_ratio);
+    m_hash.add(m.density);
+  }
+  void add_other(const contact::PenaltyLaw& law) const {
+    static_assert(field_count<contact::PenaltyLaw>() == 2, "a new penalty law field: hash it here");
+    m_hash.add(law.stiffness);
+    m_hash.add(law.margin);
+  }
+
+  Fnv1a64& m_hash;
+};
 
 }  // namespace
 
 std::uint64_t trajectory_fingerprint(const Scene& scene) {
   Fnv1a64 hash;
   hash.add(fingerprint_layout);
-  add_mesh(hash, scene.mesh);
-  hash.add(scene.material_model);
-  hash.add(scene.material.youngs_modulus);
-  hash.add(scene.material.poisson_ratio);
-  hash.add(scene.material.density);
-  add_vector(hash, scene.gravity);
-  add_all(hash, scene.fixed_dofs());
-  hash.add(scene.nodal_loads.size());
-  for (const auto& load : scene.nodal_loads) {
-    add_all(hash, load.nodes);
-    add_vector(hash, load.force);
-  }
-  hash.add(scene.damping.mass);
-  hash.add(scene.damping.stiffness);
-  hash.add(scene.muscle.has_value());
-  if (scene.muscle) add_muscle(hash, *scene.muscle);
-  hash.add(scene.tendons.size());
-  for (const auto& tendon : scene.tendons) add_tendon(hash, tendon);
-  hash.add(scene.joint.has_value());
-  if (scene.joint) add_joint(hash, *scene.joint);
-  hash.add(scene.colliders.size());
-  for (const auto& collider : scene.colliders) add_collider(hash, collider);
-  add_simulation(hash, scene.simulation);
-  hash.add(scene.render.fps);
+  visit_fields(scene, FingerprintVisitor(hash));
   return hash.value();
 }
 

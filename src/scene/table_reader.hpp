@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "util/choices.hpp"
 #include "util/errors.hpp"
 
 namespace myofem::scene {
@@ -41,6 +42,15 @@ class TableReader {
   /// A display colour: three numbers in [0, 1] (a 0-255 colour is refused,
   /// not drawn white).
   Eigen::Vector3d color(const std::string& key, const Eigen::Vector3d& fallback);
+  /// One of an enum's words (util/choices.hpp): `fallback` when absent; a
+  /// word not among them fails with "must be \"a\", \"b\" or \"c\"".
+  template <class Enum>
+  Enum choice(const std::string& key, Enum fallback) {
+    const auto choices = choices_of(fallback);
+    const std::string word = string(key, std::string(choices.name(fallback)));
+    if (const auto value = choices.parse(word)) return *value;
+    fail(key, "must be " + choices.listing());
+  }
   /// An array of numbers of any length (>= 1).
   std::vector<double> number_array(const std::string& key);
   /// A sub-table, marked used.

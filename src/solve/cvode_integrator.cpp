@@ -74,7 +74,8 @@ class ReducedNewtonSolver {
   ReducedNewtonSolver(const SecondOrderSystem& system, const SparseMatrix& mass, const SparseCholesky& mass_cholesky,
                       const IntegratorOptions& options)
       : m_system(system), m_mass(mass), m_size(system.size()), m_stiffness(mass), m_damping(mass),
-        m_symmetrize(!system.symmetric_tangents() && options.symmetric_newton_matrix),
+        m_symmetrize(!system.symmetric_tangents() &&
+                     options.newton_matrix == IntegratorOptions::NewtonMatrix::symmetric),
         m_use_lu(!system.symmetric_tangents() && !m_symmetrize), m_u(m_size), m_v(m_size),
         m_rhs(m_size), m_x_v(m_size) {
     if (!mass.isCompressed()) throw std::invalid_argument("CvodeIntegrator: the mass matrix must be compressed");
@@ -275,7 +276,7 @@ struct CvodeIntegrator::Impl {
 
   bool uses_reduced_solver() const { return newton.has_value(); }
   bool uses_direct_reduced_solver() const {
-    return newton && options.linear_solver == IntegratorOptions::LinearSolver::reduced_direct;
+    return newton && options.linear_solver == IntegratorOptions::LinearSolver::reduced;
   }
   bool uses_dense_solver() const {
     return options.method == IntegratorOptions::Method::bdf &&
@@ -804,7 +805,7 @@ struct CvodeIntegrator::Impl {
   SunVector state;   // initial state handed to CVodeInit / CVodeReInit
   SunVector output;  // dense output
   SunMatrix dense_matrix;
-  SunMatrix placeholder_matrix;  // reduced_direct: no data, only its identity
+  SunMatrix placeholder_matrix;  // reduced: no data, only its identity
   SunMatrix sparse_matrix;       // klu: the 2n x 2n CSC Newton matrix
   SunVector klu_rhs;             // klu: the scaled right-hand side
   SunLinearSolver klu_solver;    // klu: SUNLinSol_KLU, wrapped by linear_solver

@@ -26,78 +26,13 @@
 #include <memory>
 
 #include "solve/second_order_system.hpp"
+#include "util/integrator_options.hpp"
 
 namespace myofem::solve {
 
-struct IntegratorOptions {
-  enum class Method {
-    bdf,    ///< variable-order BDF (1..5) with Newton: stiff problems
-    adams,  ///< Adams-Moulton (1..12) with fixed-point iteration: non-stiff problems
-  };
-  Method method = Method::bdf;
-
-  enum class LinearSolver {
-    /// our n x n reduced Newton solver (sparse) as a matrix-embedded
-    /// SUNLinearSolver. CVODE 6.4 never sets such a solver up: it refreshes
-    /// tangents and factorisation itself by CVODE's rules (every 20 steps,
-    /// gamma change > 30%, after a failure). CVODE also resets its Newton
-    /// rate estimate every step then: ~1.5-1.7 Newton iterations a step where
-    /// reduced_direct needs ~1.2 (linear elastic columns, rtol 1e-6).
-    reduced,
-    /// the same reduced solver as a "direct" SUNLinearSolver over a data-less
-    /// SUNMatrix, set up through CVodeSetLinSysFn: CVODE decides the setups,
-    /// keeps its Newton rate estimate (~1.1-1.2 iterations a step), retries a
-    /// stale-Jacobian failure without cutting the step, scales for gamma.
-    reduced_direct,
-    /// CVODE's SUNDenseMatrix + SUNLinSol_Dense on the 2n system with CVODE's
-    /// difference-quotient Jacobian (small systems, cross-checks)
-    dense,
-    /// CVODE's SUNLinSol_KLU (sparse LU) on the 2n first-order system in a
-    /// SUNSparseMatrix, filled with the exact tangents through
-    /// CVodeSetLinSysFn; the second block row is multiplied by M to keep it
-    /// sparse (FirstOrderNewtonMatrix). CVODE decides the setups, as for
-    /// reduced_direct; a baseline for the reduced solver's speed.
-    klu,
-  };
-  /// Used by bdf only (adams needs no linear solver).
-  LinearSolver linear_solver = LinearSolver::reduced;
-
-  double rtol = 1e-6;  ///< relative tolerance
-  double atol = 1e-8;  ///< absolute tolerance, cm (u) and cm/s (v) alike
-  double max_step = 0.0;      ///< s, 0 = no limit
-  double initial_step = 0.0;  ///< s, 0 = CVODE's estimate
-  /// Most internal steps within one solution_at call.
-  long max_num_steps = 100000;
-  /// Highest order, 0 = CVODE's default (5 for bdf, 12 for adams). BDF of
-  /// order 3..5 is unstable for weakly damped modes near the imaginary axis;
-  /// max_order = 2 (A-stable BDF2) or stability_limit_detection help there.
-  int max_order = 0;
-  /// CVODE's BDF stability limit detection (CVodeSetStabLimDet), bdf only.
-  bool stability_limit_detection = false;
-
-  /// Absolute tolerance of the velocities, cm/s; 0 = atol. An error of
-  /// atol / T in a velocity moves a node by atol in a time T, so
-  /// atol_velocity = atol / T weighs both alike on the time scale T of the
-  /// motion (CVodeSVtolerances).
-  double atol_velocity = 0.0;
-
-  // When the Newton matrix is rebuilt (bdf; 0 = CVODE's defaults). Fewer
-  // setups trade factorisations for Newton iterations on a stale matrix;
-  // accuracy is unaffected (Newton still converges to the same test).
-  long max_steps_between_setups = 0;     ///< CVodeSetLSetupFrequency (20)
-  long max_steps_between_jacobians = 0;  ///< CVodeSetJacEvalFrequency (51)
-  double max_gamma_change = 0.0;         ///< CVodeSetDeltaGammaMaxLSetup (0.3): relative change of gamma forcing a setup
-  double nonlinear_convergence_coefficient = 0.0;  ///< CVodeSetNonlinConvCoef (0.1)
-  int max_nonlinear_iterations = 0;      ///< CVodeSetMaxNonlinIters (3)
-
-  /// Non-symmetric tangents (force-velocity: the fiber velocity depends on
-  /// the fiber direction): factorise the symmetric part of the Newton
-  /// matrix by Cholesky (an approximate Jacobian: Newton takes a few more
-  /// iterations, the solution and its error test are the same) instead of
-  /// the exact matrix by sparse LU. Falls back to LU if it is not positive
-  /// definite.
-  bool symmetric_newton_matrix = false;
-};
+/// CVODE's options, the [simulation] table's (plain data in util/, so that
+/// the scene holds them without depending on the solvers).
+using myofem::IntegratorOptions;
 
 /// Cumulative counters since initialize(), summed over reinitialize() restarts.
 struct IntegratorStats {

@@ -202,7 +202,7 @@ std::vector<std::pair<double, double>> run(const std::string& scene_text, const 
   const model::Dynamics dynamics(model);
   EXPECT_NEAR(model.joint->body.inertia, inertia, 1e-9 * inertia);
   std::vector<std::pair<double, double>> angles;
-  dynamics.integrate(model::integrator_options(scene.simulation), scene.simulation.duration,
+  dynamics.integrate(scene.simulation.integrator, scene.simulation.duration,
                      scene.simulation.output_interval, [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
                        angles.emplace_back(t, dynamics.joint_angle(state));
                      });

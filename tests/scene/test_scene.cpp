@@ -83,7 +83,7 @@ TEST(Scene, ReadsEveryDesignKey) {
   EXPECT_DOUBLE_EQ(s.nodal_force().sum(), -10.0 * s.mesh.node_sets.at("ZMAX").size());
   EXPECT_DOUBLE_EQ(s.damping.mass, 0.5);
   EXPECT_DOUBLE_EQ(s.simulation.duration, 2.0);
-  EXPECT_DOUBLE_EQ(s.simulation.atol, 1e-8);
+  EXPECT_DOUBLE_EQ(s.simulation.integrator.atol, 1e-8);
 }
 
 TEST(Scene, UnknownKeyNamesKeyAndLine) {
@@ -117,15 +117,15 @@ TEST(Scene, ValuesAreChecked) {
 // and completes with max_order = 2)
 TEST(Scene, OrderAndStabilityLimitDetection) {
   const scene::Scene defaults = scene::load_scene(write_scene("defaults.toml", box_scene));
-  EXPECT_EQ(defaults.simulation.max_order, 0);
-  EXPECT_FALSE(defaults.simulation.stability_limit_detection);
+  EXPECT_EQ(defaults.simulation.integrator.max_order, 0);
+  EXPECT_FALSE(defaults.simulation.integrator.stability_limit_detection);
   const scene::Scene s = scene::load_scene(
       write_scene("ok.toml", replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmax_order = 2\nstability_limit_detection = true")));
-  EXPECT_EQ(s.simulation.max_order, 2);
-  EXPECT_TRUE(s.simulation.stability_limit_detection);
+  EXPECT_EQ(s.simulation.integrator.max_order, 2);
+  EXPECT_TRUE(s.simulation.integrator.stability_limit_detection);
   const scene::Scene adams =
       scene::load_scene(write_scene("adams.toml", replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmethod = \"adams\"\nmax_order = 12")));
-  EXPECT_EQ(adams.simulation.max_order, 12);
+  EXPECT_EQ(adams.simulation.integrator.max_order, 12);
   EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmax_order = 6"), "max_order: must be a whole number from 1 to 5 for bdf"), 24);
   EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmax_order = 0"), "max_order"), 24);
   EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmethod = \"adams\"\nstability_limit_detection = true"),
@@ -193,13 +193,13 @@ TEST(Scene, TendonSlackMovesTheAnchorCloser) {
 
 TEST(Scene, FiberForceSplitKey) {
   const std::string muscle = std::string(box_scene) + "[muscle]\nmax_isometric_force = 2.77e5\n";
-  EXPECT_EQ(scene::load_scene(write_scene("default.toml", muscle)).muscle->force_split, muscle::ForceSplit::series);
-  const std::pair<const char*, muscle::ForceSplit> known[] = {{"series", muscle::ForceSplit::series},
-                                                             {"cross_section", muscle::ForceSplit::cross_section},
-                                                             {"paper", muscle::ForceSplit::paper}};
+  EXPECT_EQ(scene::load_scene(write_scene("default.toml", muscle)).muscle->fiber_force_split, scene::FiberForceSplit::series);
+  const std::pair<const char*, scene::FiberForceSplit> known[] = {{"series", scene::FiberForceSplit::series},
+                                                             {"cross_section", scene::FiberForceSplit::cross_section},
+                                                             {"paper", scene::FiberForceSplit::paper}};
   for (const auto& [name, split] : known) {
     const auto s = scene::load_scene(write_scene("split.toml", muscle + "fiber_force_split = \"" + name + "\"\n"));
-    EXPECT_EQ(s.muscle->force_split, split) << name;
+    EXPECT_EQ(s.muscle->fiber_force_split, split) << name;
   }
   // line 27: after the 24 lines of box_scene and the two [muscle] lines
   EXPECT_EQ(error_line(muscle + "fiber_force_split = \"local\"\n", "\"series\", \"cross_section\" or \"paper\""), 27);

@@ -322,30 +322,30 @@ class SolverComparison : public ::testing::Test {
 }  // namespace
 
 TEST_F(SolverComparison, ReducedSolverMatchesCvodeDenseSolver) {
+  const SolverRun embedded = run(IntegratorOptions::LinearSolver::reduced_embedded, "bdf red.embedded");
   const SolverRun reduced = run(IntegratorOptions::LinearSolver::reduced, "bdf reduced");
-  const SolverRun direct = run(IntegratorOptions::LinearSolver::reduced_direct, "bdf red.direct");
   const SolverRun dense = run(IntegratorOptions::LinearSolver::dense, "bdf dense");
   const double difference = relative_error(reduced.trajectory, dense.trajectory);
-  const double direct_difference = relative_error(direct.trajectory, dense.trajectory);
-  std::printf("[ compare  ] %d DOF: relative difference to dense: reduced %.3e, reduced_direct %.3e; "
-              "dense / reduced wall time %.1fx, dense / reduced_direct %.1fx\n",
-              system.size(), difference, direct_difference, dense.wall / reduced.wall, dense.wall / direct.wall);
+  const double embedded_difference = relative_error(embedded.trajectory, dense.trajectory);
+  std::printf("[ compare  ] %d DOF: relative difference to dense: reduced %.3e, reduced_embedded %.3e; "
+              "dense / reduced wall time %.1fx, dense / reduced_embedded %.1fx\n",
+              system.size(), difference, embedded_difference, dense.wall / reduced.wall, dense.wall / embedded.wall);
   EXPECT_LT(difference, 100.0 * rtol);
-  EXPECT_LT(direct_difference, 100.0 * rtol);
+  EXPECT_LT(embedded_difference, 100.0 * rtol);
 }
 
 TEST_F(SolverComparison, KluSolverMatchesDenseAndReducedSolvers) {
   const SolverRun klu = run(IntegratorOptions::LinearSolver::klu, "bdf klu");
-  const SolverRun direct = run(IntegratorOptions::LinearSolver::reduced_direct, "bdf red.direct");
+  const SolverRun reduced = run(IntegratorOptions::LinearSolver::reduced, "bdf reduced");
   const SolverRun dense = run(IntegratorOptions::LinearSolver::dense, "bdf dense");
   const double to_dense = relative_error(klu.trajectory, dense.trajectory);
-  const double to_reduced = relative_error(klu.trajectory, direct.trajectory);
-  std::printf("[ compare  ] %d DOF: klu relative difference to dense %.3e, to reduced_direct %.3e\n", system.size(),
+  const double to_reduced = relative_error(klu.trajectory, reduced.trajectory);
+  std::printf("[ compare  ] %d DOF: klu relative difference to dense %.3e, to reduced %.3e\n", system.size(),
               to_dense, to_reduced);
   EXPECT_LT(to_dense, 100.0 * rtol);
   EXPECT_LT(to_reduced, 100.0 * rtol);
-  // exact tangents, CVODE's setup heuristics: about the same step sequence as reduced_direct
-  EXPECT_NEAR(static_cast<double>(klu.stats.steps), static_cast<double>(direct.stats.steps), 0.2 * direct.stats.steps);
+  // exact tangents, CVODE's setup heuristics: about the same step sequence as reduced
+  EXPECT_NEAR(static_cast<double>(klu.stats.steps), static_cast<double>(reduced.stats.steps), 0.2 * reduced.stats.steps);
   EXPECT_GT(klu.stats.factorizations, 0);
   EXPECT_LE(klu.stats.jacobian_evals, klu.stats.factorizations);
 }
@@ -431,8 +431,8 @@ TEST(CvodeIntegrator, NotANumberInForceEndsCleanly) {
   FailingSystem system(body, 0.3, FailingSystem::Failure::not_a_number);
   system.set_load(tip_load(body, 1.0));
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.size());
-  for (const auto solver : {IntegratorOptions::LinearSolver::reduced, IntegratorOptions::LinearSolver::dense,
-                            IntegratorOptions::LinearSolver::klu}) {
+  for (const auto solver : {IntegratorOptions::LinearSolver::reduced, IntegratorOptions::LinearSolver::reduced_embedded,
+                            IntegratorOptions::LinearSolver::dense, IntegratorOptions::LinearSolver::klu}) {
     IntegratorOptions options;
     options.linear_solver = solver;
     CvodeIntegrator integrator(system, options);
