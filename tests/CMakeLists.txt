@@ -49,6 +49,7 @@ myofem_add_test_binary(test_solve
 
 myofem_add_test_binary(test_model
   SOURCES
+    model/test_build_model.cpp
     model/test_muscle_system.cpp
     model/test_jointed_muscle_system.cpp
   LIBS myofem::model myofem::scene myofem::solve myofem::fem)
@@ -72,8 +73,10 @@ myofem_add_test_binary(test_util
   LIBS myofem::util Threads::Threads Eigen3::Eigen)
 
 myofem_add_test_binary(test_scene
-  SOURCES scene/test_scene.cpp scene/test_scene_fingerprint.cpp
-  LIBS myofem::model myofem::scene)
+  SOURCES scene/test_scene.cpp scene/test_scene_fingerprint.cpp scene/test_read_mesh.cpp scene/test_read_material.cpp
+          scene/test_read_simulation.cpp scene/test_read_muscle.cpp scene/test_read_joint.cpp
+          scene/test_read_collider.cpp scene/test_read_view.cpp
+  LIBS myofem::scene tomlplusplus::tomlplusplus)
 
 myofem_add_test_binary(test_app
   SOURCES

@@ -1,7 +1,18 @@
 # a scene's TOML file read into typed settings, and nothing else
 add_library(myofem_scene STATIC
-  scene_fingerprint.cpp
+  mesh_sets.cpp
+  read_collider.cpp
+  read_joint.cpp
+  read_loads.cpp
+  read_material.cpp
+  read_mesh.cpp
+  read_muscle.cpp
+  read_simulation.cpp
+  read_surface.cpp
+  read_tendon.cpp
+  read_view.cpp
   scene.cpp
+  scene_fingerprint.cpp
   table_reader.cpp
 )
 add_library(myofem::scene ALIAS myofem_scene)

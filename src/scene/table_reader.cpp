@@ -1,6 +1,7 @@
 #include "scene/table_reader.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace myofem::scene {
 
@@ -133,6 +134,54 @@ std::vector<double> TableReader::number_array(const std::string& key) {
     out.push_back(*value);
   }
   return out;
+}
+
+std::vector<std::vector<double>> TableReader::knots(const std::string& key, std::size_t width) {
+  const auto* node = get(key);
+  const auto* array = node ? node->as_array() : nullptr;
+  if (!array || array->empty()) fail(key, "must be an array of [time, ...] knots");
+  std::vector<std::vector<double>> rows;
+  for (const auto& item : *array) {
+    const auto* row = item.as_array();
+    if (!row || row->size() != width + 1) fail(key, "each knot must be [time_s, " + std::to_string(width) + " value(s)]");
+    std::vector<double> values;
+    for (const auto& v : *row) {
+      const auto number = v.value<double>();
+      if (!number || !std::isfinite(*number)) fail(key, "knots must hold numbers");
+      values.push_back(*number);
+    }
+    if (!rows.empty() && !(values[0] > rows.back()[0])) fail(key, "knot times must increase");
+    rows.push_back(values);
+  }
+  return rows;
+}
+
+std::vector<std::string> TableReader::string_array(const std::string& key, const std::string& what) {
+  const auto* node = get(key);
+  const auto* array = node ? node->as_array() : nullptr;
+  if (!array) fail(key, what);
+  std::vector<std::string> out;
+  for (const auto& item : *array) {
+    const auto* text = item.as_string();
+    if (!text) fail(key, what);
+    out.push_back(text->get());
+  }
+  return out;
+}
+
+std::filesystem::path TableReader::existing_file(const std::string& key, const std::filesystem::path& scene_dir,
+                                                 const std::string& kind) {
+  namespace fs = std::filesystem;
+  const std::string name = required_string(key);
+  const fs::path path = fs::path(name).is_absolute() ? fs::path(name) : scene_dir / name;
+  if (!fs::exists(path)) fail(key, kind + " '" + path.string() + "' does not exist");
+  return path;
+}
+
+std::string TableReader::text() const {
+  std::ostringstream out;
+  out << m_table;
+  return out.str();
 }
 
 const toml::table* TableReader::subtable(const std::string& key) {

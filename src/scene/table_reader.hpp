@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <toml++/toml.h>
 
+#include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <set>
 #include <string>
@@ -53,13 +55,23 @@ class TableReader {
   }
   /// An array of numbers of any length (>= 1).
   std::vector<double> number_array(const std::string& key);
+  /// [[t, v1, v2, ...], ...] knots with increasing t and `width` values
+  /// each (an activation or motion schedule).
+  std::vector<std::vector<double>> knots(const std::string& key, std::size_t width);
+  /// An array of strings; otherwise fails with `what` ("must be an array of ...").
+  std::vector<std::string> string_array(const std::string& key, const std::string& what);
+  /// A file named by a string, relative to `scene_dir` unless absolute;
+  /// fails "<kind> '<path>' does not exist" when it does not.
+  std::filesystem::path existing_file(const std::string& key, const std::filesystem::path& scene_dir,
+                                      const std::string& kind);
   /// A sub-table, marked used.
   const toml::table* subtable(const std::string& key);
   /// An array of tables ([[name]]), marked used; empty when absent.
   std::vector<const toml::table*> table_array(const std::string& key);
 
-  /// Marks a key as read by the caller (who parsed it from the raw table).
-  void number_array_used(const std::string& key) { m_used.insert(key); }
+  /// The whole table as toml++ prints it (keys sorted, so stable): what a
+  /// fingerprint of everything the table says hashes.
+  std::string text() const;
 
   /// Throws for the first key that was never read.
   void finish() const;

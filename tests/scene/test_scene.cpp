@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model/model.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_fingerprint.hpp"
 #include "util/errors.hpp"
@@ -165,30 +164,6 @@ TEST(Scene, MeshFileIsRelativeToTheScene) {
     EXPECT_NE(std::string(e.what()).find("no_such_mesh.inp"), std::string::npos);
     EXPECT_EQ(e.where().line, 2);
   }
-}
-
-TEST(Scene, TendonSlackMovesTheAnchorCloser) {
-  const std::string tendon = "[[tendon]]\nnset = \"ZMAX\"\ndirection = [0.0, 0.0, 2.0]\nrest_length = 2.0\nmax_force = 100.0\n";
-  auto tension_after = [&](const std::string& slack, double dz) {
-    const scene::Scene s = scene::load_scene(write_scene("slack.toml", std::string(box_scene) + tendon + slack));
-    const model::Model model = model::build_model(s, 0.0);
-    const auto& group = model.tendons.groups().at(0);
-    const int node = group.nodes.at(0);
-    Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(s.mesh.nodes.transpose().eval().data(), s.mesh.num_dofs());
-    const double distance = (group.anchor(0, 0.0) - x.segment<3>(3 * node)).norm();
-    // away from the anchor (it lies along +z) by dz
-    for (int n : group.nodes) x[3 * n + 2] -= dz;
-    return std::pair{distance, model.tendons.tension(0, 0, x, 0.0)};
-  };
-  EXPECT_DOUBLE_EQ(tension_after("", 0.0).first, 2.0);  // no slack: taut at rest
-  EXPECT_GT(tension_after("", 0.01).second, 0.0);
-  EXPECT_DOUBLE_EQ(tension_after("slack = 0.5\n", 0.0).first, 1.5);
-  EXPECT_EQ(tension_after("slack = 0.5\n", 0.49).second, 0.0);  // slack until the node has moved 0.5 cm
-  EXPECT_GT(tension_after("slack = 0.5\n", 0.51).second, 0.0);
-  EXPECT_GT(tension_after("slack = -0.1\n", 0.0).second, 0.0);  // pre-stretched: pulls at rest
-  const std::string base = std::string(box_scene) + tendon;
-  EXPECT_EQ(error_line(base + "slack = 2.0\n", "slack"), 30);
-  EXPECT_EQ(error_line(base + "slack = -2.5\n", "slack"), 30);
 }
 
 TEST(Scene, FiberForceSplitKey) {

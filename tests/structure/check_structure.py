@@ -45,7 +45,6 @@ MAX_LINES = 600
 LONG_EXCEPTIONS = {
     "src/solve/cvode_integrator.cpp": "#15 phase 2: the reduced Newton solver and the SUNDIALS operation tables",
     "src/render/renderer.cpp": "#20: the renderer's passes, each in its own file",
-    "src/scene/scene.cpp": "#15 phase 1: load_scene into one reader per table",
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.MULTILINE)

@@ -1,0 +1,57 @@
+#pragma once
+/// @file table_readers.hpp
+/// One reader per scene table: each reads its table's keys into the table's
+/// typed settings (scene.hpp), checking every value and failing at the key's
+/// line. A key a reader does not take is left unread, for the caller's
+/// TableReader::finish() to reject. load_scene calls them in the order a
+/// table may refer to another (the mesh before its node sets, the joint
+/// before the surfaces riding on it, the surfaces before the colliders).
+
+#include <filesystem>
+
+#include "scene/scene.hpp"
+#include "scene/table_reader.hpp"
+
+namespace myofem::scene {
+
+/// [mesh]: an .inp deck (file, relative to the scene) or generator = "box".
+fem::Mesh read_mesh(TableReader& table, const std::filesystem::path& scene_dir);
+
+/// [material]: the model and its constants.
+void read_material(TableReader& table, MaterialModel& model, fem::MaterialConstants& constants);
+
+/// [gravity]: the acceleration, cm/s^2.
+Eigen::Vector3d read_gravity(TableReader& table);
+/// A [[fixed]] node set.
+FixedSet read_fixed(TableReader& table, const fem::Mesh& mesh);
+/// A [[nodal_load]].
+NodalLoad read_nodal_load(TableReader& table, const fem::Mesh& mesh);
+/// [damping]: Rayleigh damping.
+RayleighDamping read_damping(TableReader& table);
+
+/// [simulation]: the span, the output spacing, the mass matrix and CVODE's options.
+SimulationSettings read_simulation(TableReader& table);
+
+/// [muscle]: the fibers and their activation.
+MuscleSpec read_muscle(TableReader& table, const fem::Mesh& mesh);
+/// A [[tendon]] group.
+/// @param[in] default_max_force the muscle's F0 (0 without a [muscle]), dyne
+TendonSpec read_tendon(TableReader& table, const fem::Mesh& mesh, double default_max_force);
+/// [quick_release]: the experiment's protocol, which must end within `duration`, s.
+QuickReleaseSpec read_quick_release(TableReader& table, double duration);
+
+/// [joint]: the hinged body the muscle moves.
+/// @param[in] muscle the scene's [muscle] (its F0 is the tendons' default), or null
+JointSpec read_joint(TableReader& table, const fem::Mesh& mesh, const MuscleSpec* muscle);
+
+/// A [[surface]]; `scene` holds the surfaces read before it and the [joint].
+SurfaceSpec read_surface(TableReader& table, const std::filesystem::path& scene_dir, const Scene& scene);
+/// A [[collider]], its shape placed and checked; `scene` holds the mesh and the surfaces.
+ColliderSpec read_collider(TableReader& table, const Scene& scene, const std::filesystem::path& scene_dir);
+
+/// [camera], [[light]] and [render]: the look of the frames.
+CameraSpec read_camera(TableReader& table);
+LightSpec read_light(TableReader& table);
+RenderSpec read_render(TableReader& table);
+
+}  // namespace myofem::scene
