@@ -63,7 +63,8 @@ io::TrajectoryCache load_matching_cache(const std::string& path, const scene::Sc
              number(want.frame_times[k]) + " s in the clip");
   if (got.fingerprint != want.fingerprint)
     refuse("scene fingerprint " + hex(got.fingerprint) + " in the cache, " + hex(want.fingerprint) +
-           " for the scene (its mesh, material, loads, muscle, tendons, joint or integrator settings differ)");
+           " for the scene (its mesh, material, loads, muscle, tendons, joint, colliders or integrator settings differ "
+           "from those the cache was simulated with, or a myofem that fingerprinted fewer of them wrote it)");
   return cache;
 }
 

@@ -184,7 +184,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("nodes", s.nodes, R::trajectory);
   visit("direction", s.direction, R::trajectory);
   visit("rest_length", s.rest_length, R::trajectory);
-  visit("slack", s.slack, R::presentation);  // (not in layout 3's fingerprint)
+  visit("slack", s.slack, R::added_later);
   visit("max_force", s.max_force, R::trajectory);
   visit("motion_times", s.motion_times, R::trajectory);
   visit("motion_offsets", s.motion_offsets, R::trajectory);

@@ -95,6 +95,8 @@ TEST(TrajectoryCache, ACacheOfAnotherSceneOrDamagedIsRefused) {
   expect_refused(short_scene(dir, "no_fv.toml", {{"force_velocity = true", "force_velocity = false"}}), cache,
                  "muscle", out);
   expect_refused(short_scene(dir, "fps.toml", {{"\nfps = 100\\.0", "\nfps = 50.0"}}), cache, "frame times", out);
+  expect_refused(short_scene(dir, "slack.toml", {{"measure = true", "measure = true\nslack = 0.1"}}), cache,
+                 "a tendon's slack", out);
   expect_refused(source_scene, cache, "the full frog_sag scene", out);
 
   // colliders decide the motion too: a cache made with one sphere fits neither another sphere nor none

@@ -167,6 +167,17 @@ TEST(TrajectoryFingerprint, IsLayoutThreesSoThatOldCachesStillMatch) {
   }
 }
 
+// a tendon's slack decides when it pulls; in the fingerprint only where set,
+// as the fingerprint of layout 3 left it out
+TEST(TrajectoryFingerprint, ATendonsSlackChangesIt) {
+  const std::string taut = with(rich_scene, "measure = true\n", "measure = true\nslack = 0.0\n");
+  EXPECT_EQ(fingerprint_of("taut", taut), 0x1f512c0c9af0523eULL);  // the rich scene's, as before
+  const auto slack = fingerprint_of("slack", with(rich_scene, "measure = true\n", "measure = true\nslack = 0.1\n"));
+  const auto stretched = fingerprint_of("stretched", with(rich_scene, "measure = true\n", "measure = true\nslack = -0.1\n"));
+  EXPECT_NE(slack, 0x1f512c0c9af0523eULL);
+  EXPECT_NE(stretched, slack);
+}
+
 /// Counts the fields a list names, checks each list against its struct.
 struct CompleteLists {
   std::set<std::string> checked;
