@@ -31,6 +31,10 @@ SimulationSettings read_simulation(TableReader& table) {
     if (cvode.max_steps_between_jacobians < 1) table.fail("max_steps_between_jacobians", "must be >= 1");
   }
   if (table.has("max_gamma_change")) cvode.max_gamma_change = table.positive_number("max_gamma_change");
+  if (table.has("max_newton_iterations")) {
+    cvode.max_newton_iterations = static_cast<int>(table.integer("max_newton_iterations", 0));
+    if (cvode.max_newton_iterations < 1) table.fail("max_newton_iterations", "must be >= 1");
+  }
   const bool bdf = cvode.method == IntegratorOptions::Method::bdf;
   if (table.has("max_order")) {
     cvode.max_order = static_cast<int>(table.integer("max_order", 0));

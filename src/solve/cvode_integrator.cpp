@@ -349,8 +349,8 @@ struct CvodeIntegrator::Impl {
     if (options.nonlinear_convergence_coefficient > 0.0)
       check_sundials(CVodeSetNonlinConvCoef(memory, options.nonlinear_convergence_coefficient),
                      "CVodeSetNonlinConvCoef");
-    if (options.max_nonlinear_iterations > 0)
-      check_sundials(CVodeSetMaxNonlinIters(memory, options.max_nonlinear_iterations), "CVodeSetMaxNonlinIters");
+    if (options.max_newton_iterations > 0)
+      check_sundials(CVodeSetMaxNonlinIters(memory, options.max_newton_iterations), "CVodeSetMaxNonlinIters");
     if (options.max_step > 0.0) check_sundials(CVodeSetMaxStep(memory, options.max_step), "CVodeSetMaxStep");
     if (options.max_order > 0) check_sundials(CVodeSetMaxOrd(memory, options.max_order), "CVodeSetMaxOrd");
     if (bdf && options.stability_limit_detection)

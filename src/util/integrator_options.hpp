@@ -72,7 +72,11 @@ struct IntegratorOptions {
   long max_steps_between_jacobians = 0;  ///< CVodeSetJacEvalFrequency (51)
   double max_gamma_change = 0.0;         ///< CVodeSetDeltaGammaMaxLSetup (0.3): relative change of gamma forcing a setup
   double nonlinear_convergence_coefficient = 0.0;  ///< CVodeSetNonlinConvCoef (0.1)
-  int max_nonlinear_iterations = 0;      ///< CVodeSetMaxNonlinIters (3)
+  /// [simulation] max_newton_iterations: most Newton iterations (adams:
+  /// fixed-point iterations) per step before CVODE calls it a convergence
+  /// failure and retries with a fresh matrix or a smaller step;
+  /// CVodeSetMaxNonlinIters, 0 = CVODE's 3.
+  int max_newton_iterations = 0;
 
   /// [simulation] newton_matrix: what the reduced solver factorises when
   /// the tangents are not symmetric (force-velocity: the fiber velocity
@@ -124,7 +128,7 @@ void visit_fields(Options& o, Visitor&& visit) {
   visit("stability_limit_detection", o.stability_limit_detection, R::added_later);
   visit("initial_step", o.initial_step, R::added_later);
   visit("nonlinear_convergence_coefficient", o.nonlinear_convergence_coefficient, R::added_later);
-  visit("max_nonlinear_iterations", o.max_nonlinear_iterations, R::added_later);
+  visit("max_newton_iterations", o.max_newton_iterations, R::added_later);
 }
 
 }  // namespace myofem

@@ -39,6 +39,36 @@ std::string write(const std::string& name, const std::string& text) {
 
 }  // namespace
 
+// [simulation] max_newton_iterations reaches CVODE (CVodeSetMaxNonlinIters):
+// allowed two Newton iterations a step instead of CVODE's three, the same
+// clip's steps fail to converge more often, and allowed five, less often
+// (measured 10, 7 and 3 failures)
+TEST(Simulate, MaxNewtonIterationsReachesCvode) {
+  const auto counters = [](const std::string& name, const std::string& keys) {
+    const std::string scene = write(name + ".toml", frog_scene(keys, "0.35"));
+    const std::string csv = ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_" + name + ".csv";
+    const auto r = run_myofem("simulate '" + scene + "' --csv '" + csv + "' --stats", ::testing::TempDir());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const auto number_after = [&](const std::string& words) {
+      const auto at = r.err.find(words);
+      EXPECT_NE(at, std::string::npos) << r.err;
+      return at == std::string::npos ? -1L : std::stol(r.err.substr(at + words.size()));
+    };
+    std::printf("[ newton   ] %s: %s", name.c_str(), r.err.c_str());
+    return std::pair{number_after("newton iterations "), number_after("convergence failures ")};
+  };
+  const long failures_3 = counters("newton_default", "").second;
+  const long failures_2 = counters("newton_2", "max_newton_iterations = 2\n").second;
+  const long failures_5 = counters("newton_5", "max_newton_iterations = 5\n").second;
+  EXPECT_GT(failures_2, failures_3);
+  EXPECT_GT(failures_3, failures_5);
+  const std::string bad = write("newton_0.toml", frog_scene("max_newton_iterations = 0\n", "0.35"));
+  const auto r = run_myofem("simulate '" + bad + "' --csv '" + ::testing::TempDir() + "/newton_0.csv'", ::testing::TempDir());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(bad + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[simulation] max_newton_iterations: must be >= 1"), std::string::npos) << r.err;
+}
+
 TEST(Simulate, WritesForceActivationAndNodeSetDisplacement) {
   const std::string scene = write("simulate.toml", frog_scene("", "0.35"));
   const std::string csv = ::testing::TempDir() + "/simulate_" + std::to_string(::getpid()) + ".csv";
