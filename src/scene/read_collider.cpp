@@ -113,7 +113,7 @@ ColliderSpec read_collider(TableReader& table, const Scene& scene, const std::fi
   c.law.stiffness = table.positive_number("stiffness");
   c.law.margin = table.number("margin", c.law.margin);
   if (c.law.margin < 0.0) table.fail("margin", "must be >= 0");
-  c.damping = table.number("damping", 0.0);
+  c.damping = table.number("damping", c.damping);
   if (c.damping < 0.0) table.fail("damping", "must be >= 0");
   if (table.has("nset")) {
     c.nodes = node_set(scene.mesh, table);

@@ -7,14 +7,14 @@
 /// \f[ \dot u = v, \qquad \dot v = M^{-1} f(t, u, v), \f]
 /// with M constant and consistent (not diagonal), factorised once.
 ///
-/// Stiff scenes: BDF with Newton. The Newton systems \f$ (I - \gamma J) x = b \f$,
+/// Stiff problems: BDF with Newton. The Newton systems \f$ (I - \gamma J) x = b \f$,
 /// \f$ J = [[0, I], [-M^{-1} K, -M^{-1} D]] \f$ with K = -df/du, D = -df/dv,
 /// reduce to one n x n sparse system
 /// \f[ (M + \gamma D + \gamma^2 K) x_v = M b_v - \gamma K b_u, \qquad x_u = b_u + \gamma x_v, \f]
 /// factorised by CHOLMOD (symmetric tangents) or sparse LU, and reused over
 /// steps. A dense path (CVODE's own dense LU on the 2n system with its
 /// difference-quotient Jacobian) exists to cross-check small systems.
-/// Non-stiff scenes: Adams with fixed-point iteration, no linear solver.
+/// Non-stiff problems: Adams with fixed-point iteration, no linear solver.
 ///
 /// Output comes from CVODE's dense output (interpolation) at the requested
 /// times; steps are never forced to land on them. Known discontinuities (an
