@@ -21,6 +21,7 @@ myofem_add_test_binary(test_fem
     fem/test_element_matrices.cpp
     fem/test_box_mesh.cpp
     fem/test_inp_reader.cpp
+    fem/test_inp_syntax.cpp
     fem/test_nonlinear_elasticity.cpp
     fem/test_sparse_assembler.cpp
     fem/test_boundary_faces.cpp
@@ -42,12 +43,17 @@ myofem_add_test_binary(test_solve
     solve/test_modes.cpp
     solve/test_linearised_modes.cpp
     solve/test_cantilever.cpp
-    solve/test_muscle_system.cpp
     solve/test_cvode_integrator.cpp
-    solve/test_jointed_muscle_system.cpp
     solve/test_sparse_cholesky.cpp
     solve/test_compressed_pattern.cpp
-  LIBS myofem::scene myofem::solve myofem::fem)
+  LIBS myofem::model myofem::solve myofem::fem)
+
+myofem_add_test_binary(test_model
+  SOURCES
+    model/test_build_model.cpp
+    model/test_muscle_system.cpp
+    model/test_jointed_muscle_system.cpp
+  LIBS myofem::model myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_embed
   SOURCES embed/test_embedding.cpp embed/test_point_location.cpp embed/test_surface_loading.cpp embed/test_fiber_tangents.cpp
@@ -65,12 +71,14 @@ myofem_add_test_binary(test_render
 
 find_package(Threads REQUIRED)
 myofem_add_test_binary(test_util
-  SOURCES util/test_atomic_file.cpp
-  LIBS myofem::util Threads::Threads)
+  SOURCES util/test_atomic_file.cpp util/test_settings_fields.cpp
+  LIBS myofem::util Threads::Threads Eigen3::Eigen)
 
 myofem_add_test_binary(test_scene
-  SOURCES scene/test_scene.cpp scene/test_movie_keys.cpp
-  LIBS myofem::scene)
+  SOURCES scene/test_scene.cpp scene/test_scene_fingerprint.cpp scene/test_read_mesh.cpp scene/test_read_material.cpp
+          scene/test_read_simulation.cpp scene/test_read_muscle.cpp scene/test_read_joint.cpp
+          scene/test_read_collider.cpp scene/test_read_view.cpp scene/test_movie_keys.cpp
+  LIBS myofem::scene tomlplusplus::tomlplusplus)
 
 myofem_add_test_binary(test_app
   SOURCES
@@ -100,7 +108,7 @@ myofem_add_test_binary(test_app
     app/test_camera_path.cpp
     app/test_movie_look.cpp
     app/test_progress.cpp
-  LIBS myofem_app myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
+  LIBS myofem_app myofem::io myofem::model myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 # a library by libOSMesa's SONAME that lacks its entry points, alone in its
 # directory, for LD_LIBRARY_PATH in test_osmesa_loading.cpp
@@ -129,3 +137,13 @@ gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LAB
 add_test(NAME farm.slurm_clip
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_slurm_farm.sh $<TARGET_FILE:myofem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(farm.slurm_clip PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS "farm;slurm")
+
+# the source tree's structure (issue #15): what each src/ folder may include,
+# and no source file over 600 lines; --self-test: both checks catch a breach
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(check layering length)
+  add_test(NAME structure.${check}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/structure/check_structure.py ${PROJECT_SOURCE_DIR} ${check})
+endforeach()
+add_test(NAME structure.self_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/structure/check_structure.py --self-test)

@@ -16,9 +16,9 @@
 #include "embed/fiber_tangents.hpp"
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
+#include "model/trajectory_sample.hpp"
 #include "render/frame.hpp"
 #include "scene/scene.hpp"
-#include "solve/trajectory_sample.hpp"
 
 namespace myofem::app {
 
@@ -42,9 +42,9 @@ class FrameAssembly {
 
   /// The frame at one sample: nodes at X + displacement, arrows from its
   /// forces, seen from view() (the rest geometry's framing).
-  render::Frame frame(const solve::TrajectorySample& sample) const;
+  render::Frame frame(const model::TrajectorySample& sample) const;
   /// The same with the look's camera, ground, colours and overlay.
-  render::Frame frame(const solve::TrajectorySample& sample, const FrameLook& look) const;
+  render::Frame frame(const model::TrajectorySample& sample, const FrameLook& look) const;
 
   /// Surface `index`'s vertices (scene order, scene coordinates, cm) with the
   /// mesh's nodes at `nodes` (#nodes x 3): deformed when embedded, moved by
@@ -55,7 +55,7 @@ class FrameAssembly {
   /// The [joint]'s body transform at a sample (identity without a joint): a
   /// dynamic joint's angle is the sample's, a kinematic one's follows the
   /// muscle's end by inverse kinematics.
-  Eigen::Isometry3d joint_transform(const solve::TrajectorySample& sample) const;
+  Eigen::Isometry3d joint_transform(const model::TrajectorySample& sample) const;
   /// Surface `index` as loaded (rest vertices, triangles).
   const embed::TriangleMesh& surface_mesh(std::size_t index) const { return m_surfaces[index].mesh; }
   std::size_t num_surfaces() const { return m_surfaces.size(); }
@@ -76,7 +76,7 @@ class FrameAssembly {
   /// Every rest node and surface vertex (what the rest view frames).
   const embed::SurfaceVertices& rest_points() const { return m_rest_points; }
   /// The nodes' current positions (#nodes x 3, cm) at a sample.
-  embed::SurfaceVertices node_positions(const solve::TrajectorySample& sample) const;
+  embed::SurfaceVertices node_positions(const model::TrajectorySample& sample) const;
 
   /// The scene's world (up = camera up) to the renderer's (up = +z).
   const Eigen::Matrix3d& to_render() const { return m_to_render; }

@@ -15,7 +15,7 @@ constexpr Eigen::Index max_framing_points = 400000;
 /// What the default view frames: the muscle at every frame (and as a
 /// following camera sees it), the props at every frame.
 FramingGeometry clip_geometry(const scene::Scene& scene, const FrameAssembly& assembly,
-                              const std::vector<solve::TrajectorySample>& clip, std::vector<Eigen::Vector3d>& centres,
+                              const std::vector<model::TrajectorySample>& clip, std::vector<Eigen::Vector3d>& centres,
                               std::vector<Eigen::Vector3d>& offsets) {
   FramingGeometry geometry;
   geometry.rest = assembly.rest_points();
@@ -29,7 +29,7 @@ FramingGeometry clip_geometry(const scene::Scene& scene, const FrameAssembly& as
 
   std::vector<embed::SurfaceVertices> frames;
   std::vector<double> times;
-  for (const solve::TrajectorySample& sample : clip) {
+  for (const model::TrajectorySample& sample : clip) {
     frames.push_back(assembly.muscle_points(assembly.node_positions(sample)));
     const embed::SurfaceVertices& points = frames.back();
     centres.push_back(points.rows() > 0 ? Eigen::Vector3d(0.5 * (points.colwise().minCoeff() + points.colwise().maxCoeff()).transpose())
@@ -57,7 +57,7 @@ FramingGeometry clip_geometry(const scene::Scene& scene, const FrameAssembly& as
   if (scene.joint) {
     constexpr std::size_t num_poses = 8;
     for (std::size_t k = 1; k <= num_poses; ++k) {
-      const solve::TrajectorySample& sample = clip[(clip.size() - 1) * k / num_poses];
+      const model::TrajectorySample& sample = clip[(clip.size() - 1) * k / num_poses];
       triangles.emplace_back();
       context.push_back(assembly.context_points(assembly.joint_transform(sample), &triangles.back()));
     }
@@ -80,12 +80,6 @@ FramingGeometry clip_geometry(const scene::Scene& scene, const FrameAssembly& as
   return geometry;
 }
 
-std::string plotted_column(const scene::Scene& scene) {
-  const std::string& plot = scene.render.overlay.plot;
-  if (!plot.empty()) return plot;
-  return scene.measured_tendon >= 0 ? "force_dyn" : scene.muscle ? "activation" : "none";
-}
-
 }  // namespace
 
 bool needs_whole_clip(const scene::Scene& scene) {
@@ -95,22 +89,22 @@ bool needs_whole_clip(const scene::Scene& scene) {
       !keys.empty() && std::all_of(keys.begin(), keys.end(), [](const scene::CameraKey& k) { return k.eye && k.target; });
   const bool framed = !(camera.eye && camera.target) && !keys_place_camera;
   const scene::FieldSpec& field = scene.render.field;
-  const bool field_range = field.field != scene::SurfaceField::none && field.field != scene::SurfaceField::activation &&
+  const bool field_range = field.field != scene::ColorBy::none && field.field != scene::ColorBy::activation &&
                            !field.range;
-  const bool plot = scene.render.overlay.enabled && plotted_column(scene) != "none";
+  const bool plot = scene.render.overlay.enabled && overlay_column(scene) != scene::OverlayPlot::none;
   return framed || !scene.render.ground_height || camera.motion.follow || field_range || plot;
 }
 
 MovieLook::MovieLook(const scene::Scene& scene, const FrameAssembly& assembly,
-                     const std::vector<solve::TrajectorySample>& clip)
+                     const std::vector<model::TrajectorySample>& clip)
     : m_scene(scene), m_assembly(assembly) {
   MYOFEM_PROFILE_SCOPE("render.clip_look");
   const bool whole_clip = needs_whole_clip(scene);
-  const std::vector<solve::TrajectorySample> none;
-  const std::vector<solve::TrajectorySample>& samples = whole_clip ? clip : none;
-  if (scene.render.field.field != scene::SurfaceField::none || scene.render.overlay.enabled)
-    m_model.emplace(scene::build_model(scene, scene.simulation.duration, scene::ModelParts::summary));
-  if (scene.render.field.field != scene::SurfaceField::none) {
+  const std::vector<model::TrajectorySample> none;
+  const std::vector<model::TrajectorySample>& samples = whole_clip ? clip : none;
+  if (scene.render.field.field != scene::ColorBy::none || scene.render.overlay.enabled)
+    m_model.emplace(model::build_model(scene, scene.simulation.duration, model::ModelParts::summary));
+  if (scene.render.field.field != scene::ColorBy::none) {
     m_fields.emplace(scene, assembly, *m_model);
     m_fields->fit_range(samples);
   }
@@ -124,7 +118,7 @@ MovieLook::MovieLook(const scene::Scene& scene, const FrameAssembly& assembly,
   m_camera.emplace(scene, m_view, std::move(offsets));
 }
 
-FrameLook MovieLook::at(long frame, const solve::TrajectorySample& sample) const {
+FrameLook MovieLook::at(long frame, const model::TrajectorySample& sample) const {
   FrameLook look;
   look.view = m_camera->at(frame, sample.time);
   if (m_overlay) look.overlay = m_overlay->at(sample);

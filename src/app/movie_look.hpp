@@ -14,9 +14,9 @@
 #include "app/frame_assembly.hpp"
 #include "app/overlay_content.hpp"
 #include "app/surface_fields.hpp"
-#include "scene/model.hpp"
+#include "model/model.hpp"
 #include "scene/scene.hpp"
-#include "solve/trajectory_sample.hpp"
+#include "model/trajectory_sample.hpp"
 
 namespace myofem::app {
 
@@ -35,10 +35,10 @@ class MovieLook {
   ///   them when needs_whole_clip (fewer after a failure: the clip so far),
   ///   else ignored (may be empty)
   /// Throws InputError for settings the scene cannot show (see SurfaceFields, OverlayContent).
-  MovieLook(const scene::Scene& scene, const FrameAssembly& assembly, const std::vector<solve::TrajectorySample>& clip);
+  MovieLook(const scene::Scene& scene, const FrameAssembly& assembly, const std::vector<model::TrajectorySample>& clip);
 
   /// The look of clip frame `frame`, whose sample is `sample`.
-  FrameLook at(long frame, const solve::TrajectorySample& sample) const;
+  FrameLook at(long frame, const model::TrajectorySample& sample) const;
 
   /// The default view (before keys, follow and orbit).
   const View& base_view() const { return m_view; }
@@ -46,7 +46,7 @@ class MovieLook {
  private:
   const scene::Scene& m_scene;
   const FrameAssembly& m_assembly;
-  std::optional<scene::Model> m_model;  // a summary model, for fields and the plot
+  std::optional<model::Model> m_model;  // a summary model, for fields and the plot
   std::optional<SurfaceFields> m_fields;
   std::optional<OverlayContent> m_overlay;
   View m_view;

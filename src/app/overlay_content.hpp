@@ -10,11 +10,15 @@
 #include <vector>
 
 #include "render/overlay.hpp"
-#include "scene/model.hpp"
+#include "model/model.hpp"
 #include "scene/scene.hpp"
-#include "solve/trajectory_sample.hpp"
+#include "model/trajectory_sample.hpp"
 
 namespace myofem::app {
+
+/// The column the overlay plots: the scene's overlay_plot, else force_dyn
+/// where a tendon measures the muscle force, activation with a [muscle], none.
+scene::OverlayPlot overlay_column(const scene::Scene& scene);
 
 class OverlayContent {
  public:
@@ -23,26 +27,26 @@ class OverlayContent {
   /// without a measured tendon, elbow_angle_deg without a [joint],
   /// penetration_cm without a [[collider]]).
   /// @param[in] model a model of the scene (a summary one suffices): its tendons and colliders
-  OverlayContent(const scene::Scene& scene, const scene::Model& model);
+  OverlayContent(const scene::Scene& scene, const model::Model& model);
 
   bool active() const { return m_enabled; }
   /// Whether a plot is drawn (it needs the whole clip).
-  bool plots() const { return m_enabled && m_column != "none"; }
-  /// The column plotted ("force_dyn"; "none" for no plot).
-  const std::string& column() const { return m_column; }
+  bool plots() const { return m_enabled && m_column != scene::OverlayPlot::none; }
+  /// The column plotted.
+  scene::OverlayPlot column() const { return m_column; }
 
   /// The plotted column's value at a sample, in its units.
-  double value(const solve::TrajectorySample& sample) const;
+  double value(const model::TrajectorySample& sample) const;
   /// Takes the clip's samples for the plot (its curve and its axes).
-  void set_clip(const std::vector<solve::TrajectorySample>& samples);
+  void set_clip(const std::vector<model::TrajectorySample>& samples);
   /// The overlay at a sample (empty when not active).
-  render::Overlay at(const solve::TrajectorySample& sample) const;
+  render::Overlay at(const model::TrajectorySample& sample) const;
 
  private:
   const scene::Scene& m_scene;
-  const scene::Model& m_model;
+  const model::Model& m_model;
   bool m_enabled = false;
-  std::string m_column;
+  scene::OverlayPlot m_column;
   std::vector<int> m_nset;  // ux, uy, uz: the mean over these nodes
   render::Plot m_plot;      // the curve and axes, the cursor set per frame
 };

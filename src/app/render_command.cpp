@@ -20,19 +20,19 @@
 #include "app/movie_look.hpp"
 #include "app/simulation_thread.hpp"
 #include "io/trajectory_cache.hpp"
+#include "model/frame_clip.hpp"
+#include "model/trajectory_sample.hpp"
 #include "render/contact_sheet.hpp"
 #include "render/frame_writer.hpp"
 #include "render/png_writer.hpp"
 #include "render/renderer.hpp"
-#include "scene/frame_clip.hpp"
 #include "scene/scene.hpp"
 #include "solve/trajectory.hpp"
-#include "solve/trajectory_sample.hpp"
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
-#include "util/shell_quote.hpp"
 #include "util/profiler.hpp"
 #include "util/progress.hpp"
+#include "util/shell_quote.hpp"
 
 namespace myofem::app {
 
@@ -172,11 +172,11 @@ class Progress {
 
 /// Every sample of the clip from the simulation, in order; a failure is kept
 /// (the samples before it are the clip so far).
-std::vector<solve::TrajectorySample> whole_clip(SimulationThread& simulation, double duration, std::ostream& log,
+std::vector<model::TrajectorySample> whole_clip(SimulationThread& simulation, double duration, std::ostream& log,
                                                 std::exception_ptr& failure) {
   MYOFEM_PROFILE_SCOPE("render.sim_wait");
   const progress::Task task("simulate (the whole clip, before drawing)", duration, "s", log);
-  std::vector<solve::TrajectorySample> samples;
+  std::vector<model::TrajectorySample> samples;
   try {
     while (std::optional<SimulationThread::Frame> next = simulation.next()) samples.push_back(std::move(next->sample));
   } catch (const SolverError&) {
@@ -196,15 +196,15 @@ std::string sheet_label(long frame, double time) {
 void run_render(const RenderRequest& request, std::ostream& log) {
   scene::Scene scene = scene::load_scene(request.scene_path);
   if (!request.color_by.empty()) {
-    const std::optional<scene::SurfaceField> field = scene::parse_field(request.color_by);
+    const auto fields = choices_of(scene::ColorBy{});
+    const std::optional<scene::ColorBy> field = fields.parse(request.color_by);
     if (!field)
-      throw InputError("--color-by", 0, "unknown field '" + request.color_by +
-                                            "' (known: none, activation, fiber_stretch, fiber_force, von_mises, displacement)");
+      throw InputError("--color-by", 0, "unknown field '" + request.color_by + "' (known: " + fields.listing() + ")");
     scene.render.field.field = *field;
   }
   parse_size(request.size, scene.render);
   const auto& spec = scene.render;
-  const scene::FrameClip clip = scene::frame_clip(scene);
+  const model::FrameClip clip = model::frame_clip(scene);
   const FrameRange range = parse_range(request.frames, clip.size(), request.scene_path);
   if (request.every < 1) throw InputError("--every", 0, "must be at least 1");
   if (request.output_dir.empty() && request.contact_sheet.empty())
@@ -238,9 +238,9 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   render::Renderer& renderer = setup.renderer;
 
   std::exception_ptr failure;
-  std::vector<solve::TrajectorySample> simulated;
+  std::vector<model::TrajectorySample> simulated;
   if (simulation && whole) simulated = whole_clip(*simulation, clip.times.back(), log, failure);
-  const std::vector<solve::TrajectorySample>& samples = cache ? cache->frames : simulated;
+  const std::vector<model::TrajectorySample>& samples = cache ? cache->frames : simulated;
   const MovieLook look(scene, assembly, samples);
 
   render::FrameWriter writer;
@@ -254,7 +254,7 @@ void run_render(const RenderRequest& request, std::ostream& log) {
   const long num_drawn = write_frames ? range.end - range.first : (range.end - range.first + request.every - 1) / request.every;
   Progress progress(num_drawn, log);
   long drawn = 0;
-  auto draw = [&](long frame, const solve::TrajectorySample& sample) {
+  auto draw = [&](long frame, const model::TrajectorySample& sample) {
     const bool on_sheet = sheet && (frame - range.first) % request.every == 0;
     if (!write_frames && !on_sheet) return;
     const render::Frame shown = assembly.frame(sample, look.at(frame, sample));

@@ -12,33 +12,36 @@ namespace myofem::app {
 
 namespace {
 
-std::optional<fem::NonlinearModel> material_model(const std::string& name) {
-  if (name == "corotational") return fem::NonlinearModel::corotational;
-  if (name == "neo_hookean") return fem::NonlinearModel::neo_hookean;
+std::optional<fem::NonlinearModel> material_model(scene::MaterialModel model) {
+  switch (model) {
+    case scene::MaterialModel::corotational: return fem::NonlinearModel::corotational;
+    case scene::MaterialModel::neo_hookean: return fem::NonlinearModel::neo_hookean;
+    case scene::MaterialModel::linear: break;
+  }
   return std::nullopt;
 }
 
-render::ColorMapKind to_render(scene::ColorMapName map) {
+render::ColorMapKind to_render(scene::ColorMap map) {
   switch (map) {
-    case scene::ColorMapName::magma: return render::ColorMapKind::magma;
-    case scene::ColorMapName::coolwarm: return render::ColorMapKind::coolwarm;
-    case scene::ColorMapName::viridis: break;
+    case scene::ColorMap::magma: return render::ColorMapKind::magma;
+    case scene::ColorMap::coolwarm: return render::ColorMapKind::coolwarm;
+    case scene::ColorMap::viridis: break;
   }
   return render::ColorMapKind::viridis;
 }
 
 }  // namespace
 
-SurfaceFields::SurfaceFields(const scene::Scene& scene, const FrameAssembly& assembly, const scene::Model& model)
+SurfaceFields::SurfaceFields(const scene::Scene& scene, const FrameAssembly& assembly, const model::Model& model)
     : m_scene(scene), m_assembly(assembly), m_model(model), m_spec(scene.render.field) {
-  using scene::SurfaceField;
-  const bool fiber_field = m_spec.field == SurfaceField::fiber_stretch || m_spec.field == SurfaceField::fiber_force ||
-                           m_spec.field == SurfaceField::activation;
+  using scene::ColorBy;
+  const bool fiber_field = m_spec.field == ColorBy::fiber_stretch || m_spec.field == ColorBy::fiber_force ||
+                           m_spec.field == ColorBy::activation;
   if (fiber_field && (!model.fibers || !scene.muscle))
     throw InputError(scene.file, m_spec.line,
-                     std::string("[render] color_by: '") + scene::field_name(m_spec.field) + "' needs a [muscle]");
+                     std::string("[render] color_by: '") + std::string(choice_name(m_spec.field)) + "' needs a [muscle]");
   if (m_spec.range) m_range = *m_spec.range;
-  if (m_spec.field == SurfaceField::fiber_stretch && !m_spec.range) m_range = {0.9, 1.1};
+  if (m_spec.field == ColorBy::fiber_stretch && !m_spec.range) m_range = {0.9, 1.1};
   if (scene.muscle) {
     std::vector<char> in_muscle(scene.mesh.num_nodes(), 0);
     for (int e : scene.muscle->elements)
@@ -48,29 +51,29 @@ SurfaceFields::SurfaceFields(const scene::Scene& scene, const FrameAssembly& ass
   }
 }
 
-Eigen::VectorXd SurfaceFields::nodal(const solve::TrajectorySample& sample) const {
-  using scene::SurfaceField;
+Eigen::VectorXd SurfaceFields::nodal(const model::TrajectorySample& sample) const {
+  using scene::ColorBy;
   const fem::Mesh& mesh = m_scene.mesh;
   Eigen::VectorXd values = Eigen::VectorXd::Zero(mesh.num_nodes());
   switch (m_spec.field) {
-    case SurfaceField::none: break;
-    case SurfaceField::activation:
+    case ColorBy::none: break;
+    case ColorBy::activation:
       for (int n : m_muscle_nodes) values[n] = sample.activation;
       break;
-    case SurfaceField::displacement:
+    case ColorBy::displacement:
       for (int n = 0; n < mesh.num_nodes(); ++n) values[n] = sample.displacement.segment<3>(3 * n).norm();
       break;
-    case SurfaceField::von_mises:
+    case ColorBy::von_mises:
       values = fem::nodal_von_mises(mesh, m_scene.material, material_model(m_scene.material_model), sample.displacement);
       break;
-    case SurfaceField::fiber_stretch:
-    case SurfaceField::fiber_force: {
+    case ColorBy::fiber_stretch:
+    case ColorBy::fiber_force: {
       const std::vector<muscle::Fiber>& fibers = m_model.fibers->fibers();
       Eigen::VectorXd per_fiber(static_cast<Eigen::Index>(fibers.size()));
       for (std::size_t i = 0; i < fibers.size(); ++i) {
         const auto k = static_cast<Eigen::Index>(i);
         const muscle::Fiber& fiber = fibers[i];
-        if (m_spec.field == SurfaceField::fiber_force) {
+        if (m_spec.field == ColorBy::fiber_force) {
           per_fiber[k] = k < sample.fiber_force.size() ? sample.fiber_force[k] / fiber.max_force : 0.0;
         } else {
           const Eigen::Vector3d a = mesh.nodes.row(fiber.node_a).transpose() + sample.displacement.segment<3>(3 * fiber.node_a);
@@ -95,10 +98,10 @@ Eigen::VectorXd SurfaceFields::surface_values(long index, const Eigen::VectorXd&
   return m_assembly.embedding(static_cast<std::size_t>(index)).interpolation() * nodal;
 }
 
-void SurfaceFields::fit_range(const std::vector<solve::TrajectorySample>& samples) {
+void SurfaceFields::fit_range(const std::vector<model::TrajectorySample>& samples) {
   if (!needs_clip() || samples.empty()) return;
   double high = 0.0, farthest_from_one = 0.0;
-  for (const solve::TrajectorySample& sample : samples) {
+  for (const model::TrajectorySample& sample : samples) {
     const Eigen::VectorXd values = nodal(sample);
     for (long index = -1; index < static_cast<long>(m_assembly.num_surfaces()); ++index) {
       if (index >= 0 && !m_assembly.is_embedded(static_cast<std::size_t>(index))) continue;
@@ -108,7 +111,7 @@ void SurfaceFields::fit_range(const std::vector<solve::TrajectorySample>& sample
       farthest_from_one = std::max(farthest_from_one, (shown.array() - 1.0).abs().maxCoeff());
     }
   }
-  if (m_spec.field == scene::SurfaceField::fiber_stretch) {
+  if (m_spec.field == scene::ColorBy::fiber_stretch) {
     const double d = std::max(farthest_from_one, 1e-4);
     m_range = {1.0 - d, 1.0 + d};
   } else {
@@ -116,7 +119,7 @@ void SurfaceFields::fit_range(const std::vector<solve::TrajectorySample>& sample
   }
 }
 
-void SurfaceFields::paint(const solve::TrajectorySample& sample, FrameLook& look) const {
+void SurfaceFields::paint(const model::TrajectorySample& sample, FrameLook& look) const {
   if (!active()) return;
   const Eigen::VectorXd values = nodal(sample);
   const render::ColorMapKind map = color_bar().map;
@@ -135,21 +138,21 @@ void SurfaceFields::paint(const solve::TrajectorySample& sample, FrameLook& look
 }
 
 render::ColorBar SurfaceFields::color_bar() const {
-  using scene::SurfaceField;
+  using scene::ColorBy;
   render::ColorBar bar;
-  const scene::ColorMapName map =
-      m_spec.map.value_or(m_spec.field == SurfaceField::fiber_stretch ? scene::ColorMapName::coolwarm
-                                                                      : scene::ColorMapName::viridis);
+  const scene::ColorMap map =
+      m_spec.map.value_or(m_spec.field == ColorBy::fiber_stretch ? scene::ColorMap::coolwarm
+                                                                      : scene::ColorMap::viridis);
   bar.map = to_render(map);
   bar.low = m_range[0];
   bar.high = m_range[1];
   switch (m_spec.field) {
-    case SurfaceField::none: break;
-    case SurfaceField::activation: bar.label = "activation"; break;
-    case SurfaceField::fiber_stretch: bar.label = "fiber stretch", bar.units = "l/l0"; break;
-    case SurfaceField::fiber_force: bar.label = "fiber force", bar.units = "F/F0"; break;
-    case SurfaceField::von_mises: bar.label = "von Mises stress", bar.units = "dyne/cm^2"; break;
-    case SurfaceField::displacement: bar.label = "displacement", bar.units = "cm"; break;
+    case ColorBy::none: break;
+    case ColorBy::activation: bar.label = "activation"; break;
+    case ColorBy::fiber_stretch: bar.label = "fiber stretch", bar.units = "l/l0"; break;
+    case ColorBy::fiber_force: bar.label = "fiber force", bar.units = "F/F0"; break;
+    case ColorBy::von_mises: bar.label = "von Mises stress", bar.units = "dyne/cm^2"; break;
+    case ColorBy::displacement: bar.label = "displacement", bar.units = "cm"; break;
   }
   return bar;
 }

@@ -16,9 +16,9 @@
 
 #include "app/frame_assembly.hpp"
 #include "render/overlay.hpp"
-#include "scene/model.hpp"
+#include "model/model.hpp"
 #include "scene/scene.hpp"
-#include "solve/trajectory_sample.hpp"
+#include "model/trajectory_sample.hpp"
 
 namespace myofem::app {
 
@@ -28,21 +28,21 @@ class SurfaceFields {
   /// @param[in] model a model of the scene (a summary one suffices): its
   ///   fibers for the fiber fields
   /// Throws InputError at the color_by line for a fiber field without a [muscle].
-  SurfaceFields(const scene::Scene& scene, const FrameAssembly& assembly, const scene::Model& model);
+  SurfaceFields(const scene::Scene& scene, const FrameAssembly& assembly, const model::Model& model);
 
   /// Whether a field is drawn.
-  bool active() const { return m_spec.field != scene::SurfaceField::none; }
+  bool active() const { return m_spec.field != scene::ColorBy::none; }
   /// Whether the range comes from the clip (the scene gives none).
-  bool needs_clip() const { return active() && !m_spec.range && m_spec.field != scene::SurfaceField::activation; }
+  bool needs_clip() const { return active() && !m_spec.range && m_spec.field != scene::ColorBy::activation; }
 
   /// #nodes values of the field at a sample (its units: colour_bar's).
-  Eigen::VectorXd nodal(const solve::TrajectorySample& sample) const;
+  Eigen::VectorXd nodal(const model::TrajectorySample& sample) const;
   /// Sets the range from the field's values on the drawn surfaces over `samples`
   /// (no-op when the scene gives the range): [1 - d, 1 + d] for fiber_stretch
   /// (d its largest |l/l0 - 1|), [0, max] for the others (none is negative).
-  void fit_range(const std::vector<solve::TrajectorySample>& samples);
+  void fit_range(const std::vector<model::TrajectorySample>& samples);
   /// The colours of every embedded surface and of the mesh's outer faces at a sample.
-  void paint(const solve::TrajectorySample& sample, FrameLook& look) const;
+  void paint(const model::TrajectorySample& sample, FrameLook& look) const;
   /// The key: map, range, label and units.
   render::ColorBar color_bar() const;
 
@@ -52,7 +52,7 @@ class SurfaceFields {
 
   const scene::Scene& m_scene;
   const FrameAssembly& m_assembly;
-  const scene::Model& m_model;
+  const model::Model& m_model;
   scene::FieldSpec m_spec;
   std::array<double, 2> m_range{0.0, 1.0};
   std::vector<int> m_muscle_nodes;  // nodes of the muscle's elements

@@ -4,39 +4,6 @@
 
 namespace myofem::scene {
 
-namespace {
-
-constexpr const char* plot_columns[] = {"force_dyn", "activation", "elbow_angle_deg", "penetration_cm",
-                                        "ux",        "uy",         "uz",              "none"};
-
-}  // namespace
-
-const char* field_name(SurfaceField field) {
-  switch (field) {
-    case SurfaceField::none: return "none";
-    case SurfaceField::activation: return "activation";
-    case SurfaceField::fiber_stretch: return "fiber_stretch";
-    case SurfaceField::fiber_force: return "fiber_force";
-    case SurfaceField::von_mises: return "von_mises";
-    case SurfaceField::displacement: return "displacement";
-  }
-  return "none";
-}
-
-std::optional<SurfaceField> parse_field(const std::string& name) {
-  for (SurfaceField field : {SurfaceField::none, SurfaceField::activation, SurfaceField::fiber_stretch,
-                             SurfaceField::fiber_force, SurfaceField::von_mises, SurfaceField::displacement})
-    if (name == field_name(field)) return field;
-  return std::nullopt;
-}
-
-std::optional<ColorMapName> parse_color_map(const std::string& name) {
-  if (name == "viridis") return ColorMapName::viridis;
-  if (name == "magma") return ColorMapName::magma;
-  if (name == "coolwarm") return ColorMapName::coolwarm;
-  return std::nullopt;
-}
-
 CameraMotion read_camera_motion(TableReader& camera) {
   CameraMotion motion;
   motion.orbit_deg_per_s = camera.number("orbit_deg_per_s", motion.orbit_deg_per_s);
@@ -74,15 +41,15 @@ FieldSpec read_field(TableReader& render) {
   FieldSpec spec;
   spec.line = render.line_of("color_by");
   const std::string name = render.string("color_by", "none");
-  const std::optional<SurfaceField> field = parse_field(name);
-  if (!field)
-    render.fail("color_by", "unknown field '" + name +
-                                "' (known: none, activation, fiber_stretch, fiber_force, von_mises, displacement)");
+  const auto fields = choices_of(ColorBy{});
+  const std::optional<ColorBy> field = fields.parse(name);
+  if (!field) render.fail("color_by", "unknown field '" + name + "' (known: " + fields.listing() + ")");
   spec.field = *field;
   if (render.has("color_map")) {
     const std::string map = render.required_string("color_map");
-    spec.map = parse_color_map(map);
-    if (!spec.map) render.fail("color_map", "unknown map '" + map + "' (known: viridis, magma, coolwarm)");
+    const auto maps = choices_of(ColorMap{});
+    spec.map = maps.parse(map);
+    if (!spec.map) render.fail("color_map", "unknown map '" + map + "' (known: " + maps.listing() + ")");
   }
   if (render.has("color_range")) {
     const std::vector<double> range = render.number_array("color_range");
@@ -98,18 +65,17 @@ OverlaySpec read_overlay(TableReader& render, const fem::Mesh& mesh) {
   OverlaySpec spec;
   spec.line = render.line_of("overlay_plot");
   spec.enabled = render.boolean("overlay", spec.enabled);
-  spec.plot = render.string("overlay_plot", "");
-  if (!spec.plot.empty()) {
-    bool known = false;
-    for (const char* column : plot_columns) known = known || spec.plot == column;
-    if (!known)
-      render.fail("overlay_plot", "unknown column '" + spec.plot +
-                                      "' (known: force_dyn, activation, elbow_angle_deg, penetration_cm, ux, uy, uz, none)");
+  if (render.has("overlay_plot")) {
+    const std::string column = render.required_string("overlay_plot");
+    const auto columns = choices_of(OverlayPlot{});
+    spec.plot = columns.parse(column);
+    if (!spec.plot) render.fail("overlay_plot", "unknown column '" + column + "' (known: " + columns.listing() + ")");
   }
   spec.nset = render.string("overlay_nset", "");
-  const bool mean_displacement = spec.plot == "ux" || spec.plot == "uy" || spec.plot == "uz";
+  using P = OverlayPlot;
+  const bool mean_displacement = spec.plot == P::ux || spec.plot == P::uy || spec.plot == P::uz;
   if (mean_displacement && spec.nset.empty())
-    render.fail("overlay_plot", "'" + spec.plot + "' is the mean over a node set: give overlay_nset");
+    render.fail("overlay_plot", "'" + std::string(choice_name(*spec.plot)) + "' is the mean over a node set: give overlay_nset");
   if (!spec.nset.empty()) {
     if (!mean_displacement) render.fail("overlay_nset", "only for overlay_plot = \"ux\", \"uy\" or \"uz\"");
     const std::vector<int>* set = mesh.find_node_set(spec.nset);

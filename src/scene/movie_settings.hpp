@@ -13,6 +13,8 @@
 #include <optional>
 #include <string>
 
+#include "util/choices.hpp"
+
 namespace myofem::scene {
 
 /// [camera] moves on top of its pose (or of the [[camera_key]] path).
@@ -38,7 +40,7 @@ struct CameraKey {
 };
 
 /// [render] color_by: the field drawn on the muscle's surface.
-enum class SurfaceField {
+enum class ColorBy {
   none,           ///< the surface's own colour
   activation,     ///< a(t) on the muscle's elements, 0 elsewhere
   fiber_stretch,  ///< l / l0 of the fibers
@@ -46,15 +48,49 @@ enum class SurfaceField {
   von_mises,      ///< von Mises equivalent of the Cauchy stress, dyne/cm^2
   displacement,   ///< |u|, cm
 };
+constexpr auto choices_of(ColorBy) {
+  using C = ColorBy;
+  return Choices<C, 6>{{{{C::none, "none"},
+                         {C::activation, "activation"},
+                         {C::fiber_stretch, "fiber_stretch"},
+                         {C::fiber_force, "fiber_force"},
+                         {C::von_mises, "von_mises"},
+                         {C::displacement, "displacement"}}}};
+}
 
 /// [render] color_map.
-enum class ColorMapName { viridis, magma, coolwarm };
+enum class ColorMap { viridis, magma, coolwarm };
+constexpr auto choices_of(ColorMap) {
+  using M = ColorMap;
+  return Choices<M, 3>{{{{M::viridis, "viridis"}, {M::magma, "magma"}, {M::coolwarm, "coolwarm"}}}};
+}
+
+/// [render] overlay_plot: the column of `simulate` the overlay plots.
+enum class OverlayPlot {
+  force_dyn,        ///< the measured tendon group's force, dyne
+  activation,       ///< a(t)
+  elbow_angle_deg,  ///< the [joint]'s angle
+  penetration_cm,   ///< the deepest penetration into a collider
+  ux, uy, uz,       ///< the mean displacement over overlay_nset, cm
+  none,             ///< no plot
+};
+constexpr auto choices_of(OverlayPlot) {
+  using P = OverlayPlot;
+  return Choices<P, 8>{{{{P::force_dyn, "force_dyn"},
+                         {P::activation, "activation"},
+                         {P::elbow_angle_deg, "elbow_angle_deg"},
+                         {P::penetration_cm, "penetration_cm"},
+                         {P::ux, "ux"},
+                         {P::uy, "uy"},
+                         {P::uz, "uz"},
+                         {P::none, "none"}}}};
+}
 
 /// [render] keys of the field and its colour bar.
 struct FieldSpec {
-  SurfaceField field = SurfaceField::none;
+  ColorBy field = ColorBy::none;
   /// default: coolwarm (diverging, about 1) for fiber_stretch, viridis for the others
-  std::optional<ColorMapName> map;
+  std::optional<ColorMap> map;
   /// the values at the map's two ends; default: the field's range over the clip
   std::optional<std::array<double, 2>> range;
   bool color_bar = true;  ///< drawn whenever a field is
@@ -64,11 +100,9 @@ struct FieldSpec {
 /// [render] overlay keys: the time, the activation and a live plot.
 struct OverlaySpec {
   bool enabled = false;
-  /// the CSV column of `simulate` plotted against time: "force_dyn",
-  /// "activation", "elbow_angle_deg", "penetration_cm", "ux", "uy", "uz"
-  /// (the last three: the mean over overlay_nset), or "none"; default
-  /// force_dyn where a tendon measures the muscle force, else activation
-  std::string plot;
+  /// the CSV column of `simulate` plotted against time; default force_dyn
+  /// where a tendon measures the muscle force, else activation (else none)
+  std::optional<OverlayPlot> plot;
   std::string nset;  ///< for ux, uy, uz
   int line = 0;      ///< of overlay_plot (or [render]), for messages
 };
@@ -80,12 +114,5 @@ struct ShadingSpec {
   double fiber_highlight = 0.35;
   bool contact_shadow = true;  ///< a soft dark patch where things come near the ground
 };
-
-/// The name of a field as written in a scene ("fiber_stretch").
-const char* field_name(SurfaceField field);
-/// The field of that name, or nullopt.
-std::optional<SurfaceField> parse_field(const std::string& name);
-/// The map of that name, or nullopt.
-std::optional<ColorMapName> parse_color_map(const std::string& name);
 
 }  // namespace myofem::scene

@@ -58,7 +58,7 @@ TEST(MovieKeys, DefaultsWhenLeftOut) {
   EXPECT_EQ(s.camera.motion.orbit_deg_per_s, 0.0);
   EXPECT_FALSE(s.camera.motion.follow);
   EXPECT_TRUE(s.camera_keys.empty());
-  EXPECT_EQ(s.render.field.field, scene::SurfaceField::none);
+  EXPECT_EQ(s.render.field.field, scene::ColorBy::none);
   EXPECT_FALSE(s.render.field.range);
   EXPECT_FALSE(s.render.overlay.enabled);
   EXPECT_GT(s.render.shading.fiber_highlight, 0.0);
@@ -98,12 +98,12 @@ contact_shadow = false
   EXPECT_FALSE(s.camera_keys[0].target);
   EXPECT_EQ(s.camera_keys[1].time, 1.5);
   EXPECT_EQ(*s.camera_keys[1].fov_deg, 30.0);
-  EXPECT_EQ(s.render.field.field, scene::SurfaceField::fiber_stretch);
-  EXPECT_EQ(*s.render.field.map, scene::ColorMapName::magma);
+  EXPECT_EQ(s.render.field.field, scene::ColorBy::fiber_stretch);
+  EXPECT_EQ(*s.render.field.map, scene::ColorMap::magma);
   EXPECT_EQ((*s.render.field.range)[1], 1.2);
   EXPECT_FALSE(s.render.field.color_bar);
   EXPECT_TRUE(s.render.overlay.enabled);
-  EXPECT_EQ(s.render.overlay.plot, "uy");
+  EXPECT_EQ(s.render.overlay.plot, scene::OverlayPlot::uy);
   EXPECT_EQ(s.render.overlay.nset, "ZMAX");
   EXPECT_EQ(s.render.shading.fiber_highlight, 0.0);
   EXPECT_FALSE(s.render.shading.contact_shadow);

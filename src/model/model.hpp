@@ -1,0 +1,68 @@
+#pragma once
+/// @file model.hpp
+/// Builds the simulation model from a scene: the elastic body, its constant
+/// operators, the fibers, tendons and activation. Built once; immutable.
+
+#include <memory>
+#include <optional>
+
+#include "contact/contact_set.hpp"
+#include "fem/elastic_body.hpp"
+#include "model/jointed_muscle_system.hpp"
+#include "model/muscle_system.hpp"
+#include "muscle/activation.hpp"
+#include "muscle/fiber_bundle.hpp"
+#include "muscle/tendon.hpp"
+#include "rigid/hinged_body.hpp"
+#include "scene/scene.hpp"
+#include "solve/cvode_integrator.hpp"
+
+namespace myofem::model {
+
+/// The [joint]: the hinged body and how the muscle drives it.
+struct JointModel {
+  std::string name;
+  bool dynamic = false;
+  rigid::HingedBody body;           ///< hinge, limits, insertion; mass and loads (dynamic)
+  std::vector<int> nodes;           ///< the muscle's end (node indices)
+  InsertionTendons tendons;  ///< dynamic: from each node to the insertion
+  double initial_angle = 0.0;       ///< rad, dynamic
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< cm/s^2
+};
+
+struct Model {
+  std::unique_ptr<fem::ElasticBody> body;            ///< owned; stable address for the system
+  std::unique_ptr<ElasticOperators> operators;  ///< null when built for a summary
+  std::optional<muscle::FiberBundle> fibers;
+  muscle::TendonSet tendons;
+  std::optional<muscle::Activation> activation;
+  int measured_tendon = -1;   ///< tendon group whose reaction is the muscle force
+  double max_isometric_force = 0.0;  ///< F0, dyne (0 without a muscle)
+  std::optional<JointModel> joint;
+  std::optional<scene::JointSpec> joint_spec;  ///< the scene's [joint], as read
+  /// The [[collider]]s with their colliding nodes and embedded surface
+  /// vertices (only the surfaces they name are embedded); null without colliders.
+  std::shared_ptr<const contact::ContactSet> contact;
+
+  /// The equations of motion (refers to body and operators), with contact.
+  MuscleSystem system() const;
+  /// The same with the activation replaced by a constant (statics).
+  MuscleSystem system_with_activation(double activation) const;
+  /// `muscle` (one of the above) with a dynamic [joint]'s hinged body and
+  /// insertion tendons; needs joint->dynamic.
+  JointedMuscleSystem jointed(MuscleSystem muscle) const;
+};
+
+/// What build_model makes.
+enum class ModelParts {
+  full,     ///< everything the solvers need
+  summary,  ///< what `info` prints, checked as for `full`, without the
+            ///< sparsity pattern and the operators (K, M, C, loads)
+};
+
+/// Throws InputError for a model that cannot be built (inverted element...),
+/// the same for either ModelParts.
+/// @param[in] end_time the last time activation dynamics are needed for, s
+Model build_model(const scene::Scene& scene, double end_time, ModelParts parts = ModelParts::full);
+
+}  // namespace myofem::model
