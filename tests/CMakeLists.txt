@@ -123,3 +123,15 @@ gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LAB
 add_test(NAME farm.slurm_clip
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_slurm_farm.sh $<TARGET_FILE:myofem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(farm.slurm_clip PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS "farm;slurm")
+
+myofem_add_test_binary(test_cage
+  SOURCES
+    cage/test_cage_builder.cpp
+    cage/test_winding_number.cpp
+    cage/test_surface_repair.cpp
+    cage/test_curve_geometry.cpp
+    cage/test_sections.cpp
+    cage/test_lattice.cpp
+    cage/test_cage_outputs.cpp
+  LIBS myofem::cage myofem::scene myofem::embed myofem::fem)
+target_include_directories(test_cage PRIVATE ${PROJECT_SOURCE_DIR})

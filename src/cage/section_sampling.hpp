@@ -1,0 +1,58 @@
+#pragma once
+/// @file section_sampling.hpp
+/// A cross-section of the solid a surface encloses, sampled on a grid of
+/// points in a plane: each point is inside where the generalised winding
+/// number exceeds 1/2. From the inside cells come the section's area,
+/// centroid and second moments, which give the centreline (centroids) and
+/// the twist (the principal direction of the second moments).
+
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "cage/winding_number.hpp"
+
+namespace myofem::cage {
+
+/// A grid of square cells in a plane: cell (i, j) has its centre at
+/// origin + (u0 + (i + 1/2) cell) u + (v0 + (j + 1/2) cell) v.
+struct PlaneGrid {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< cm
+  Eigen::Vector3d u = Eigen::Vector3d::UnitX();      ///< unit, in the plane
+  Eigen::Vector3d v = Eigen::Vector3d::UnitY();      ///< unit, in the plane, normal to u
+  double u0 = 0.0, v0 = 0.0;                         ///< cm, the grid's lower corner in plane coordinates
+  double cell = 1.0;                                 ///< cm
+  int num_u = 0, num_v = 0;
+
+  /// Plane coordinates of cell (i, j)'s centre, cm.
+  Eigen::Vector2d centre(int i, int j) const { return {u0 + (i + 0.5) * cell, v0 + (j + 0.5) * cell}; }
+  Eigen::Vector3d point(int i, int j) const {
+    const Eigen::Vector2d c = centre(i, j);
+    return origin + c[0] * u + c[1] * v;
+  }
+};
+
+/// The grid covering the rectangle [lower, upper] (plane coordinates, cm)
+/// with about `cells_across` cells along its longer side.
+PlaneGrid grid_over(const Eigen::Vector3d& origin, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                    const Eigen::Vector2d& lower, const Eigen::Vector2d& upper, int cells_across);
+
+/// #cells flags, index i + num_u * j: whether each cell's centre is inside.
+std::vector<char> inside_cells(const WindingNumber& winding, const PlaneGrid& grid);
+
+/// The inside cells 8-connected to the inside cell nearest `seed` (plane
+/// coordinates): one section where the plane also cuts other parts of the
+/// solid (a strongly bent muscle). Empty when no cell is inside.
+std::vector<char> connected_part(const std::vector<char>& inside, const PlaneGrid& grid, const Eigen::Vector2d& seed);
+
+/// Area moments of the inside cells.
+struct SectionMoments {
+  double area = 0.0;                                     ///< cm^2
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();    ///< plane coordinates, cm
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();  ///< about the centroid, cm^2 (cells as squares)
+  double radius = 0.0;  ///< largest distance from the centroid to an inside cell's far corner, cm
+  int num_cells = 0;
+};
+SectionMoments section_moments(const std::vector<char>& inside, const PlaneGrid& grid);
+
+}  // namespace myofem::cage
