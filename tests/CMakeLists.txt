@@ -94,6 +94,7 @@ myofem_add_test_binary(test_app
     app/test_osmesa_loading.cpp
     app/test_camera_framing.cpp
     app/test_huge_page_relaunch.cpp
+    app/test_cage_command.cpp
   LIBS myofem_app myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 # a library by libOSMesa's SONAME that lacks its entry points, alone in its
@@ -101,6 +102,10 @@ myofem_add_test_binary(test_app
 add_library(myofem_fake_osmesa SHARED app/fake_osmesa.cpp)
 set_target_properties(myofem_fake_osmesa PROPERTIES PREFIX "" OUTPUT_NAME "${MYOFEM_OSMESA_SONAME}" SUFFIX ""
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/fake_osmesa")
+# the cage tests write surfaces in every format assimp exports, and share tests/cage's shapes
+find_package(assimp REQUIRED)
+target_link_libraries(test_app PRIVATE assimp::assimp)
+target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests"
   MYOFEM_OSMESA_SONAME="${MYOFEM_OSMESA_SONAME}"
   MYOFEM_FAKE_OSMESA_DIR="$<TARGET_FILE_DIR:myofem_fake_osmesa>")

@@ -1,9 +1,9 @@
 # the commands live in a library so tests can drive them; main is only the CLI
-add_library(myofem_app STATIC cache_match.cpp camera_framing.cpp commands.cpp export_command.cpp frame_assembly.cpp huge_page_relaunch.cpp render_command.cpp
+add_library(myofem_app STATIC cache_match.cpp cage_command.cpp camera_framing.cpp commands.cpp export_command.cpp frame_assembly.cpp huge_page_relaunch.cpp render_command.cpp
   simulation_thread.cpp)
 target_include_directories(myofem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(myofem_app
-  PUBLIC myofem::io myofem::scene myofem::solve myofem::fem myofem::embed myofem::render myofem::util
+  PUBLIC myofem::cage myofem::io myofem::scene myofem::solve myofem::fem myofem::embed myofem::render myofem::util
   PRIVATE myofem::warnings)
 # the plotting script and the shaders live in the source tree
 target_compile_definitions(myofem_app PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <new>
 
+#include "app/cage_command.hpp"
 #include "app/commands.hpp"
 #include "app/export_command.hpp"
 #include "app/huge_page_relaunch.hpp"
@@ -105,9 +106,18 @@ int main(int argc, char** argv) {
       throw CLI::ValidationError("export: needs at least one of --obj, --pc2, --mdd, --vtu");
   });
 
+  myofem::app::CageRequest cage_request;
+  auto* cage = app.add_subcommand("cage", "a C3D20 cage around a muscle surface: DIR/cage.inp, DIR/scene.toml, a JSON report");
+  cage->add_option("surface", cage_request.surface, "the muscle's surface (OBJ, STL, PLY, glTF/GLB, FBX, ...)")->required()->check(non_empty);
+  cage->add_option("-o,--output", cage_request.output_dir, "output directory for cage.inp and scene.toml")->required()->check(non_empty);
+  cage->add_option("--unit", cage_request.unit, "the surface's length unit: mm, cm (default) or m")->check(CLI::IsMember({"mm", "cm", "m"}));
+  cage->add_option("--bricks", cage_request.bricks, "bricks AxBxC: across the width, across the thickness, along (default: from the shape)")->check(non_empty);
+  cage->add_option("--fiber-direction", cage_request.fiber_direction, "x,y,z: fibers along this world direction (a pennate muscle)")->check(non_empty);
+  cage->add_option("--attach", cage_request.attach, "BONE[:DIST]: a node set of the nodes within DIST cm of this bone, tied to it in the scene (repeatable)")->check(non_empty);
+
   // --profile on every command: where the time went, on stderr after the run
   bool profile = false;
-  for (auto* command : {info, statics, modes, tension_length, quick_release, simulate, render})
+  for (auto* command : {info, statics, modes, tension_length, quick_release, simulate, render, cage})
     command->add_flag("--profile", profile, "print where the time went (sections, counts, seconds) on stderr");
 
   try {
@@ -145,6 +155,7 @@ int main(int argc, char** argv) {
                                              displacements_path);
     if (*render) myofem::app::run_render(render_request, std::cerr);
     if (*exporter) myofem::app::run_export(export_request, std::cerr);
+    if (*cage) myofem::app::run_cage(cage_request, std::cout, std::cerr);
   } catch (const myofem::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

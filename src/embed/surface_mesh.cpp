@@ -47,6 +47,9 @@ TriangleMesh load_surface(const std::string& path, double scale) {
     std::string message = importer.GetErrorString();
     while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
       message.pop_back();
+    // what assimp says of a file of points or lines only
+    if (message.find("No output meshes") != std::string::npos)
+      throw InputError(path, 0, "the surface has no triangles (assimp: " + message + ")");
     throw InputError(path, 0, "assimp cannot import the surface: " + message);
   }
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0)
