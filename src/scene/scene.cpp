@@ -16,6 +16,7 @@
 #include "embed/surface_mesh.hpp"
 #include "fem/box_mesh.hpp"
 #include "fem/inp_reader.hpp"
+#include "scene/cage_mesh_table.hpp"
 #include "scene/table_reader.hpp"
 #include "util/fnv1a.hpp"
 #include "util/profiler.hpp"
@@ -26,7 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fem::Mesh read_mesh(TableReader& table, const fs::path& scene_dir) {
+fem::Mesh read_mesh(TableReader& table, const toml::table& raw, const fs::path& scene_dir) {
   if (table.has("file")) {
     const std::string name = table.required_string("file");
     const fs::path path = fs::path(name).is_absolute() ? fs::path(name) : scene_dir / name;
@@ -36,8 +37,9 @@ fem::Mesh read_mesh(TableReader& table, const fs::path& scene_dir) {
     return mesh;
   }
   const std::string generator = table.string("generator", "");
-  if (generator.empty()) table.fail("file", "missing: give a mesh file or generator = \"box\"");
-  if (generator != "box") table.fail("generator", "unknown generator '" + generator + "' (known: box)");
+  if (generator.empty()) table.fail("file", "missing: give a mesh file or generator = \"box\" or \"cage\"");
+  if (generator == "cage") return read_cage_mesh(table, raw, scene_dir.string());
+  if (generator != "box") table.fail("generator", "unknown generator '" + generator + "' (known: box, cage)");
   const Eigen::Vector3d size = table.required_vector3("size");
   if ((size.array() <= 0.0).any()) table.fail("size", "every edge length must be > 0");
   const Eigen::Vector3d divisions = table.required_vector3("divisions");
@@ -402,7 +404,7 @@ Scene load_scene(const std::string& path) {
   if (!mesh_table) throw InputError(path, 0, "missing table [mesh]");
   {
     TableReader table(*mesh_table, path, "[mesh]");
-    scene.mesh = read_mesh(table, scene_dir);
+    scene.mesh = read_mesh(table, *mesh_table, scene_dir);
     table.finish();
   }
 

@@ -1,7 +1,7 @@
 // `myofem cage` as a user runs it: surfaces in every format assimp reads, in
 // any unit and pose, the refusals, the options, the deck checked by CalculiX,
-// the scene that runs, and the real BodyParts3D muscles (when
-// ../shared/anatomy is there).
+// the scene that runs, [mesh] generator = "cage", and the real BodyParts3D
+// muscles (when ../shared/anatomy is there).
 
 #include <gtest/gtest.h>
 
@@ -382,6 +382,57 @@ TEST(RealMuscle, TheBrachialisHoldsOnToTheHumerus) {
   const testing::CommandResult info = run_myofem("info " + quote(scratch.path("out/scene.toml")), scratch.dir.string());
   ASSERT_EQ(info.exit_code, 0) << info.err;
   EXPECT_NE(info.out.find("\"tendons\": "), std::string::npos);
+}
+
+TEST(CageGenerator, ASceneCagesItsSurfaceOnceAndRebuildsWhenTheSurfaceChanges) {
+  const Scratch scratch("generator");
+  testing::write_obj(testing::banana(5.0, 1.0, 0.9, 30, 24), scratch.path("muscle.obj"));
+  testing::write_obj(testing::icosphere(2, 0.8, Eigen::Vector3d(5.0, -0.9, 0.0)), scratch.path("bone.obj"));
+  std::ofstream(scratch.path("scene.toml")) << "[mesh]\ngenerator = \"cage\"\nsurface = \"muscle.obj\"\nunit = \"cm\"\n"
+                                               "bricks = [2, 1, 5]\nattach = [{ file = \"bone.obj\", distance = 0.4 }]\n"
+                                               "[material]\nyoungs_modulus = 1e4\npoisson_ratio = 0.45\ndensity = 1.0\n"
+                                               "[[fixed]]\nnset = \"BONE\"\n";
+  const auto info = [&] { return run_myofem("info --profile " + quote(scratch.path("scene.toml")), scratch.dir.string()); };
+  const testing::CommandResult first = info();
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.err.find("profile: cage.build"), std::string::npos);
+  EXPECT_NE(first.out.find("\"elements\": 10"), std::string::npos) << first.out;
+  ASSERT_TRUE(fs::exists(scratch.path("scene.cage.inp")));
+  EXPECT_EQ(read_text(scratch.path("scene.cage.inp")).rfind("** myofem cage key ", 0), 0u);
+  const testing::CommandResult second = info();
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_EQ(second.err.find("profile: cage.build"), std::string::npos) << "the cache was not used";
+  EXPECT_EQ(second.out, first.out);
+  testing::write_obj(testing::banana(5.2, 1.0, 0.9, 30, 24), scratch.path("muscle.obj"));
+  const testing::CommandResult third = info();
+  ASSERT_EQ(third.exit_code, 0) << third.err;
+  EXPECT_NE(third.err.find("profile: cage.build"), std::string::npos) << "a changed surface kept the old cage";
+}
+
+TEST(CageGenerator, BadKeysAndRefusedSurfacesNameTheScenesLine) {
+  const Scratch scratch("generator_errors");
+  testing::write_obj(testing::sheet(), scratch.path("sheet.obj"));
+  testing::write_obj(testing::spindle(), scratch.path("good.obj"));
+  struct Case {
+    std::string mesh, says;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"surface = \"missing.obj\"", ":3: [mesh] surface: surface file"},
+           {"surface = \"sheet.obj\"", ":3: [mesh] surface: sheet.obj: the surface is open"},
+           {"surface = \"good.obj\"\nunit = \"inch\"", ":4: [mesh] unit: unknown unit 'inch'"},
+           {"surface = \"good.obj\"\nbricks = [2, 2]", ":4: [mesh] bricks: must be [across, across, along]"},
+           {"surface = \"good.obj\"\nbricks = [2, 2, 0]", ":4: [mesh] bricks: bricks along"},
+           {"surface = \"good.obj\"\nattach = [{ file = \"good.obj\", distanse = 1.0 }]", ":4: [mesh] attach: unknown key 'distanse'"},
+           {"surface = \"good.obj\"\nattach = [{ file = \"nope.obj\" }]", ":4: [mesh] attach: bone file"},
+           {"surface = \"good.obj\"\ndivisions = [1, 1, 1]", ":4: unknown key 'divisions' in [mesh]"},
+       }) {
+    std::ofstream(scratch.path("scene.toml")) << "[mesh]\ngenerator = \"cage\"\n" << c.mesh
+                                              << "\n[material]\nyoungs_modulus = 1e4\npoisson_ratio = 0.45\ndensity = 1.0\n";
+    const testing::CommandResult r = run_myofem("info " + quote(scratch.path("scene.toml")), scratch.dir.string());
+    EXPECT_EQ(r.exit_code, 2) << c.mesh;
+    EXPECT_NE(r.err.find("scene.toml" + c.says), std::string::npos) << c.mesh << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
 }
 
 }  // namespace
