@@ -4,6 +4,7 @@ add_library(myofem_cage STATIC
   bone_attachment.cpp
   cage_builder.cpp
   cage_cache.cpp
+  cage_containment.cpp
   cage_job.cpp
   cage_lattice.cpp
   cage_locator.cpp
@@ -15,6 +16,7 @@ add_library(myofem_cage STATIC
   deck_writer.cpp
   element_quality.cpp
   lattice_push.cpp
+  level_points.cpp
   muscle_sizing.cpp
   polynomial_fit.cpp
   principal_axes.cpp

@@ -6,9 +6,10 @@
 ///  2. fit_sweep: the centreline and the sections' twist;
 ///  3. every vertex (and, on coarse surfaces, points inside its larger
 ///     triangles) in tube coordinates (s, a, b);
-///  4. 2C + 1 levels along s, each section fitted around the points near it;
-///  5. the mesh, every vertex located in it; the levels near a vertex that
-///     fell outside are refitted to hold it, until none does.
+///  4. 2C + 1 levels along s, each section fitted around the surface's
+///     section there (level_points.hpp), turned with the sections' twist;
+///  5. the mesh, every vertex located in it; where one fell outside, the
+///     outline is pushed out (cage_containment.hpp), until none does.
 
 #include <Eigen/Core>
 
@@ -62,8 +63,8 @@ struct Cage {
   int num_vertices = 0;             ///< of the surface as loaded
   int num_triangles = 0;
   int num_holes = 0;
-  int num_outside = 0;              ///< vertices not inside an element (0 unless the refits ran out)
-  int num_refits = 0;               ///< rounds of refitting that were needed
+  int num_outside = 0;              ///< held points not inside an element (0 unless the pushes ran out)
+  int num_pushes = 0;               ///< rounds of letting the outline out that were needed (lattice_push.hpp)
   /// The muscle's line of action, the chord of its centreline from
   /// INSERTION's end to ORIGIN's (unit), and its opposite: the directions
   /// out of the cage at ORIGIN and at INSERTION.

@@ -42,7 +42,7 @@ std::string cage_report(const CagedMuscle& muscle, const CageJob& job) {
       << ", \"volume_ratio\": " << number(c.cage_volume / c.surface_volume)
       << ", \"worst_scaled_jacobian\": " << number(c.worst_scaled_jacobian)
       << ", \"min_jacobian_cm3\": " << number(c.min_jacobian) << ", \"vertices_outside\": " << c.num_outside
-      << ", \"refits\": " << c.num_refits << ", \"node_sets\": {";
+      << ", \"pushes\": " << c.num_pushes << ", \"node_sets\": {";
   bool first = true;
   for (const auto& [name, members] : c.mesh.node_sets) {
     out << (first ? "" : ", ") << json_string(name) << ": " << members.size();

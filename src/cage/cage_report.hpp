@@ -13,7 +13,7 @@ namespace myofem::cage {
 /// surface, unit, vertices, triangles, holes, bricks [A, B, C], nodes,
 /// elements, dofs, length_cm, surface_volume_cm3, cage_volume_cm3,
 /// volume_ratio, worst_scaled_jacobian, min_jacobian_cm3,
-/// vertices_outside, refits, node_sets {name: count}, fiber_angle_deg
+/// vertices_outside, pushes, node_sets {name: count}, fiber_angle_deg
 /// (with a fiber direction), max_isometric_force_dyn, build_seconds, and
 /// warnings [...].
 std::string cage_report(const CagedMuscle& muscle, const CageJob& job);

@@ -14,11 +14,10 @@ namespace myofem::cage {
 namespace {
 
 constexpr int num_slices = 20;        // sections per pass along the muscle
-constexpr int cells_across = 16;      // winding-number samples across a section
 constexpr int num_curve_points = 65;  // polyline points of each centreline
 constexpr int num_refinements = 2;    // passes normal to the curve after the first
 constexpr int max_vertices_for_range = 6000;
-constexpr double window_growth = 1.3;  // a curve-normal window's half-size over the largest section radius
+constexpr double window_growth = 1.3;  // a curve-normal window's half-size over the previous section's extent
 constexpr double max_bend = 0.4;        // the largest curvature x section radius a centreline may have
 
 struct Sample {
@@ -28,6 +27,8 @@ struct Sample {
   Eigen::Vector3d major_axis;
   double lambda_max, lambda_min;
   double radius;
+  double major_extent, minor_extent;  ///< cm, from the centroid
+  int num_cells, covered_cells;
 };
 
 Sample sample_from(const SectionMoments& m, const PlaneGrid& grid, double s) {
@@ -36,11 +37,14 @@ Sample sample_from(const SectionMoments& m, const PlaneGrid& grid, double s) {
   out.centroid = grid.origin + m.centroid[0] * grid.u + m.centroid[1] * grid.v;
   out.area = m.area;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(m.covariance);
-  const Eigen::Vector2d major = solver.eigenvectors().col(1);
-  out.major_axis = (major[0] * grid.u + major[1] * grid.v).normalized();
+  out.major_axis = (m.major_axis[0] * grid.u + m.major_axis[1] * grid.v).normalized();
   out.lambda_max = std::max(solver.eigenvalues()[1], 0.0);
   out.lambda_min = std::max(solver.eigenvalues()[0], 0.0);
   out.radius = m.radius;
+  out.major_extent = m.major_extent;
+  out.minor_extent = m.minor_extent;
+  out.num_cells = m.num_cells;
+  out.covered_cells = m.covered_cells;
   return out;
 }
 
@@ -61,49 +65,96 @@ Centreline curve_of(const std::function<Eigen::Vector3d(double)>& at, double lo,
   return Centreline(points);
 }
 
-/// Pass 1: slices normal to the principal axis.
+/// The cell of a pass's grids: six across the thinner sections, sixteen
+/// across the widest (so a flat muscle is sampled across its thickness), at
+/// most 160 across the widest. One size per pass, so that a station's grid
+/// does not jump with its neighbours' extents.
+double cell_for(double widest, double thinnest) {
+  return std::clamp(thinnest / 6.0, widest / 160.0, widest / 16.0);
+}
+
+/// Pass 1: slices normal to the principal axis, each grid anchored on the axis.
 std::vector<Sample> axial_samples(const ClosedSurface& surface, const std::vector<Eigen::Vector3d>& vertices) {
   const Eigen::Vector3d centre = surface.axes.centre;
   const Eigen::Vector3d e1 = surface.axes.axes.col(0), e2 = surface.axes.axes.col(1), e3 = surface.axes.axes.col(2);
   double lo = INFINITY, hi = -INFINITY;
+  Eigen::Vector2d lower = Eigen::Vector2d::Constant(INFINITY), upper = -lower;
   for (const auto& v : vertices) {
-    const double t = (v - centre).dot(e1);
-    lo = std::min(lo, t);
-    hi = std::max(hi, t);
+    const Eigen::Vector3d d = v - centre;
+    lo = std::min(lo, d.dot(e1));
+    hi = std::max(hi, d.dot(e1));
+    lower = lower.cwiseMin(Eigen::Vector2d(d.dot(e2), d.dot(e3)));
+    upper = upper.cwiseMax(Eigen::Vector2d(d.dot(e2), d.dot(e3)));
   }
+  // e3 is the surface's thinnest direction: its sections are about that thick
+  const double cell = cell_for((upper - lower)[0], 0.5 * (upper - lower)[1]);
   const double spacing = (hi - lo) / num_slices;
   std::vector<Sample> samples;
   for (int k = 0; k < num_slices; ++k) {
     const double t = lo + (k + 0.5) * spacing;
-    // the slice's extent: the vertices within a spacing of its plane
-    Eigen::Vector2d lower = Eigen::Vector2d::Constant(INFINITY), upper = -lower;
+    // the window: what the vertices within a spacing of the plane span, about the axis
+    Eigen::Vector2d half = Eigen::Vector2d::Zero();
+    bool any = false;
     for (const auto& v : vertices) {
       const Eigen::Vector3d d = v - centre;
       if (std::abs(d.dot(e1) - t) > spacing) continue;
-      const Eigen::Vector2d p(d.dot(e2), d.dot(e3));
-      lower = lower.cwiseMin(p);
-      upper = upper.cwiseMax(p);
+      half = half.cwiseMax(Eigen::Vector2d(std::abs(d.dot(e2)), std::abs(d.dot(e3))));
+      any = true;
     }
-    if (!(upper[0] >= lower[0])) continue;
-    const Eigen::Vector2d pad = Eigen::Vector2d::Constant(0.05 * (upper - lower).maxCoeff() + 1e-12);
-    const PlaneGrid grid = grid_over(centre + t * e1, e2, e3, lower - pad, upper + pad, cells_across);
+    if (!any) continue;
+    const PlaneGrid grid = anchored_grid(centre + t * e1, e2, e3, 1.05 * half + Eigen::Vector2d::Constant(cell), cell);
     const SectionMoments m = section_moments(inside_cells(*surface.winding, grid), grid);
     if (m.num_cells > 0) samples.push_back(sample_from(m, grid, t));
   }
   return samples;
 }
 
-/// Passes 2..: slices normal to `frame`'s centreline at stations over [lo, hi].
+/// Passes 2..: slices normal to `frame`'s centreline at stations over
+/// [lo, hi], each window a rectangle about the curve along the previous
+/// pass's sections' principal direction there, as large as their extents
+/// there, both interpolated along the curve (so a flat section gets cells
+/// fine enough for its thickness, and neighbouring stations' windows differ
+/// as little as their sections do).
 std::vector<Sample> normal_samples(const ClosedSurface& surface, const SweepFrame& frame, double lo, double hi,
-                                   double window) {
+                                   const std::vector<Sample>& previous) {
   const double spacing = (hi - lo) / num_slices;
+  std::vector<double> previous_s, previous_offset;
+  double widest = 0.0;
+  std::vector<double> thickness;
+  for (const Sample& p : previous) {
+    previous_s.push_back(frame.centreline().project(p.centroid).s);
+    previous_offset.push_back((p.centroid - frame.centreline().position(previous_s.back())).norm());
+    widest = std::max(widest, 2.0 * (p.major_extent + previous_offset.back()));
+    thickness.push_back(2.0 * p.minor_extent);
+  }
+  std::nth_element(thickness.begin(), thickness.begin() + thickness.size() / 2, thickness.end());
+  const double cell = cell_for(widest, thickness[thickness.size() / 2]);
   std::vector<Sample> samples;
   for (int k = 0; k < num_slices; ++k) {
     const double s = lo + (k + 0.5) * spacing;
-    Eigen::Vector3d n1, n2;
-    frame.normals(s, n1, n2);
-    const PlaneGrid grid = grid_over(frame.centreline().position(s), n1, n2, Eigen::Vector2d::Constant(-window),
-                                     Eigen::Vector2d::Constant(window), cells_across);
+    const Eigen::Vector3d origin = frame.centreline().position(s), tangent = frame.centreline().tangent(s);
+    // the previous sections' direction and extents here: weighted by their
+    // nearness along the curve, directions aligned (a direction has no sign)
+    Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+    double major = 0.0, minor = 0.0, total = 0.0;
+    for (std::size_t i = 0; i < previous.size(); ++i) {
+      const double x = (previous_s[i] - s) / spacing, w = std::exp(-x * x);
+      Eigen::Vector3d a = previous[i].major_axis - previous[i].major_axis.dot(tangent) * tangent;
+      if (axis.dot(a) < 0.0) a = -a;
+      axis += w * a;
+      major += w * (previous[i].major_extent + previous_offset[i]);
+      minor += w * (previous[i].minor_extent + previous_offset[i]);
+      total += w;
+    }
+    if (!(total > 1e-12)) continue;
+    major /= total;
+    minor /= total;
+    Eigen::Vector3d u = axis, unused;
+    if (!(u.norm() > 1e-9 * total)) frame.normals(s, u, unused);
+    u.normalize();
+    const Eigen::Vector3d v = tangent.cross(u);
+    const Eigen::Vector2d half(window_growth * major + 0.1 * widest, window_growth * minor + 0.1 * widest);
+    const PlaneGrid grid = anchored_grid(origin, u, v, half, cell);
     const std::vector<char> part = connected_part(inside_cells(*surface.winding, grid), grid, Eigen::Vector2d::Zero());
     const SectionMoments m = section_moments(part, grid);
     if (m.num_cells > 0) samples.push_back(sample_from(m, grid, s));
@@ -148,6 +199,9 @@ void range_along(const Centreline& curve, const std::vector<Eigen::Vector3d>& ve
 
 SweepFit fit_sweep(const ClosedSurface& surface, const std::string& file, int max_degree) {
   const std::vector<Eigen::Vector3d> vertices = some_vertices(surface);
+  // the range along each curve from every vertex (a subsample might miss a tip)
+  std::vector<Eigen::Vector3d> every;
+  for (Eigen::Index v = 0; v + surface.num_holes < surface.vertices.rows(); ++v) every.push_back(surface.vertices.row(v).transpose());
   const Eigen::Vector3d centre = surface.axes.centre;
   const Eigen::Vector3d e1 = surface.axes.axes.col(0), e2 = surface.axes.axes.col(1), e3 = surface.axes.axes.col(2);
 
@@ -185,8 +239,8 @@ SweepFit fit_sweep(const ClosedSurface& surface, const std::string& file, int ma
   for (int pass = 0; pass < num_refinements; ++pass) {
     const SweepFrame frame(curve, first_normal(curve, e2, e3));
     double lo, hi;
-    range_along(curve, vertices, lo, hi);
-    std::vector<Sample> next = normal_samples(surface, frame, lo, hi, window_growth * largest_radius);
+    range_along(curve, every, lo, hi);
+    std::vector<Sample> next = normal_samples(surface, frame, lo, hi, samples);
     if (next.size() < 2) break;  // keep the axial curve
     samples = std::move(next);
     std::vector<double> x, w;
@@ -208,6 +262,12 @@ SweepFit fit_sweep(const ClosedSurface& surface, const std::string& file, int ma
   }
 
   SweepFit out;
+  double cells = 0.0, covered = 0.0;
+  for (const Sample& sample : samples) {
+    cells += sample.num_cells;
+    covered += sample.covered_cells;
+  }
+  out.union_fraction = covered > 0.0 ? cells / covered : 1.0;
   for (const Sample& sample : samples)
     out.sections.push_back({curve.project(sample.centroid).s, sample.centroid, sample.area, sample.major_axis,
                             std::sqrt(12.0 * sample.lambda_max), std::sqrt(12.0 * sample.lambda_min)});

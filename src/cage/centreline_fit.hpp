@@ -35,6 +35,11 @@ struct SweepFit {
   SweepFrame frame;  ///< rotation-minimising, untwisted
   std::vector<StationSection> sections;  ///< the last pass's stations that cut the solid
   double largest_section_radius = 0.0;   ///< cm, over the stations
+  /// The stations' inside area over their area counted by winding number:
+  /// 1 for a surface of one shell, below 1 where shells overlap (two heads
+  /// drawn as two closed surfaces), whose volumes the divergence theorem
+  /// then counts twice; times it, that volume is the union's.
+  double union_fraction = 1.0;
 };
 
 /// @param[in] surface the prepared surface

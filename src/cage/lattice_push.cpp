@@ -120,18 +120,25 @@ void push_lattice_out(CageLattice& lattice, const std::vector<OutsidePoint>& out
 
   for (int j = 0; j < num_levels; ++j) {
     SectionLattice& section = lattice.levels[static_cast<std::size_t>(j)];
+    const int step = j % 2 == 0 ? 1 : 2;  // this level's nodes on the outline
+    // each outline node moves along the outline's outward normal there (the
+    // outline runs counter-clockwise), from its neighbours' chord
+    std::vector<Eigen::Vector2d> moved(static_cast<std::size_t>(num_positions), Eigen::Vector2d::Zero());
     bool changed = false;
-    for (int p = 0; p < num_positions; ++p) {
+    for (int p = 0; p < num_positions; p += step) {
       const double amount = total[static_cast<std::size_t>(p + num_positions * j)];
-      if (!(amount > 0.0) || !is_node(p, j)) continue;
-      Eigen::Vector2d& node = section.at(outline[p][0], outline[p][1]);
-      const Eigen::Vector2d offset = node - section.centre;
-      const double r = offset.norm();
-      if (!(r > 0.0)) continue;
+      if (!(amount > 0.0)) continue;
+      const auto& prev = outline[static_cast<std::size_t>((p - step + num_positions) % num_positions)];
+      const auto& next = outline[static_cast<std::size_t>((p + step) % num_positions)];
+      const Eigen::Vector2d chord = section.at(next[0], next[1]) - section.at(prev[0], prev[1]);
+      const Eigen::Vector2d& node = section.at(outline[p][0], outline[p][1]);
+      if (!(chord.norm() > 0.0)) continue;
+      const Eigen::Vector2d normal = Eigen::Vector2d(chord[1], -chord[0]).normalized();
       // and a little more, so that a point just outside needs one round
-      node += (amount / r + relative_floor) * offset;
+      moved[static_cast<std::size_t>(p)] = (amount + relative_floor * (node - section.centre).norm()) * normal;
       changed = true;
     }
+    for (int p = 0; p < num_positions; p += step) section.at(outline[p][0], outline[p][1]) += moved[static_cast<std::size_t>(p)];
     if (!changed) continue;
     // at a level of longitudinal mid-edge nodes only the corner positions are
     // nodes: the unused mid positions of its outline follow their corners

@@ -2,10 +2,11 @@
 /// @file lattice_push.hpp
 /// Lets a cage out where surface points fell outside it. Each point outside
 /// a brick pulls the nodes of that brick's outer faces that carry it (those
-/// with positive shape functions at its nearest point of the brick) away
-/// from their sections' centres, in proportion to their shape functions and
-/// by enough that the face passes the point: the least such move of the
-/// nodes. Nodes only move out, so the points already inside stay inside.
+/// with positive shape functions at its nearest point of the brick) out
+/// along the section outline's normal, in proportion to their shape
+/// functions and by enough that the face passes the point: the least such
+/// move of the nodes, spread a little to their neighbours so the face bulges
+/// smoothly. Nodes only move out, so the points already inside stay inside.
 
 #include <Eigen/Core>
 

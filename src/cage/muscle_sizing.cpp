@@ -20,7 +20,7 @@ void scaled_damping(double length, double& mass, double& stiffness) {
   if (!(length > 0.0)) throw std::invalid_argument("scaled_damping: length must be > 0");
   const double frequency_ratio = std::sqrt(frog_length / length);  // omega / omega_frog
   mass = frog_mass_damping * frequency_ratio;
-  stiffness = frog_stiffness_damping / frequency_ratio;
+  stiffness = clip_stiffness_damping / frequency_ratio;
 }
 
 }  // namespace myofem::cage

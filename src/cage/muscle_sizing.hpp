@@ -14,9 +14,14 @@
 ///   the muscle as it strains the frog (the strain of a hanging body is
 ///   rho g L / E);
 /// - Rayleigh damping follows the natural frequencies, which then go as
-///   sqrt(E / rho) / L, i.e. as (L / 6 cm)^(-1/2): the frog's mass factor
-///   2 / s times that, its stiffness factor 3e-4 s divided by it, so each
-///   mode keeps its damping ratio.
+///   sqrt(E / rho) / L, i.e. as (L / 6 cm)^(-1/2): the frog clip's mass
+///   factor 2 / s times that, and ten times its stiffness factor, 3e-3 s,
+///   divided by it, so each mode keeps its damping ratio. The tenfold
+///   stiffness damping: a cage has many more bricks than the frog's four,
+///   and their lightly damped high modes (README, "Why the two simulation
+///   targets are out of reach") set CVODE's steps; at 3e-4 s the shipped
+///   own_muscle clip took 18,600 steps, at 3e-3 s 5,200, and the sag still
+///   rings (the lowest mode's damping ratio stays below 0.1).
 
 namespace myofem::cage {
 
@@ -29,6 +34,7 @@ inline constexpr double frog_poisson_ratio = 0.49;
 inline constexpr double frog_density = 1.04;                ///< g/cm^3
 inline constexpr double frog_mass_damping = 2.0;            ///< 1/s (scenes/frog_sag.toml)
 inline constexpr double frog_stiffness_damping = 3e-4;      ///< s
+inline constexpr double clip_stiffness_damping = 10.0 * frog_stiffness_damping;  ///< s, for a frog-sized cage
 
 /// F0 = sigma PCSA, PCSA = volume / fiber_length; dyne.
 /// @param[in] volume the muscle's, cm^3, > 0

@@ -149,7 +149,8 @@ std::string cage_scene(const CagedMuscle& muscle, const CageJob& job, const Scen
 
   w.text("[damping]");
   w.key("mass", number(n.mass_damping), "1/s: Rayleigh; the frog clip's 2 / s, scaled to this size's natural frequencies");
-  w.key("stiffness", number(n.stiffness_damping), "s: the frog clip's 3e-4 s scaled likewise (each mode keeps its damping ratio)");
+  w.key("stiffness", number(n.stiffness_damping),
+        "s: ten times the frog clip's 3e-4 s, scaled likewise: damps the bricks' high modes, which set the steps");
   w.text("");
 
   w.text("[muscle]");

@@ -37,12 +37,30 @@ struct PlaneGrid {
 PlaneGrid grid_over(const Eigen::Vector3d& origin, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
                     const Eigen::Vector2d& lower, const Eigen::Vector2d& upper, int cells_across);
 
-/// #cells flags, index i + num_u * j: whether each cell's centre is inside.
+/// The grid over [lower, upper] fine enough for a flat section too: 16
+/// cells along the longer side, or more to put 6 across the shorter one,
+/// but at most 160 along the longer.
+PlaneGrid adaptive_grid(const Eigen::Vector3d& origin, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                        const Eigen::Vector2d& lower, const Eigen::Vector2d& upper);
+
+/// The grid of square cells of side `cell` whose lattice is anchored at
+/// `origin` (cell corners at whole multiples of `cell` along u and v), wide
+/// enough to cover [-half, half]: as the window grows or shrinks, the cells
+/// already in it stay where they are, so what it samples changes only
+/// where the section itself does.
+PlaneGrid anchored_grid(const Eigen::Vector3d& origin, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                        const Eigen::Vector2d& half, double cell);
+
+/// #cells values, index i + num_u * j: the winding number at each cell's
+/// centre rounded to a whole number (0 outside, 1 inside, 2 where two
+/// shells overlap, ...), at most 100.
 std::vector<char> inside_cells(const WindingNumber& winding, const PlaneGrid& grid);
 
 /// The inside cells 8-connected to the inside cell nearest `seed` (plane
-/// coordinates): one section where the plane also cuts other parts of the
-/// solid (a strongly bent muscle). Empty when no cell is inside.
+/// coordinates), and the other connected parts close to them (a gap at most
+/// the seed part's diameter: a muscle's second head, a split belly), but
+/// not those farther away (where the plane cuts a strongly bent muscle a
+/// second time). Empty when no cell is inside.
 std::vector<char> connected_part(const std::vector<char>& inside, const PlaneGrid& grid, const Eigen::Vector2d& seed);
 
 /// Area moments of the inside cells.
@@ -51,7 +69,11 @@ struct SectionMoments {
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();    ///< plane coordinates, cm
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();  ///< about the centroid, cm^2 (cells as squares)
   double radius = 0.0;  ///< largest distance from the centroid to an inside cell's far corner, cm
+  Eigen::Vector2d major_axis = Eigen::Vector2d::UnitX();  ///< unit, the covariance's principal direction
+  double major_extent = 0.0;  ///< cm: the farthest cell edge from the centroid along major_axis
+  double minor_extent = 0.0;  ///< cm: likewise normal to it
   int num_cells = 0;
+  int covered_cells = 0;  ///< the cells counted by their winding number (an overlap twice)
 };
 SectionMoments section_moments(const std::vector<char>& inside, const PlaneGrid& grid);
 

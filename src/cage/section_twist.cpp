@@ -10,8 +10,13 @@ namespace myofem::cage {
 
 namespace {
 
-constexpr double min_anisotropy = 0.1;
-constexpr double pinning = 1e-6;  // a little first-difference stiffness: a single elongated section fixes a constant
+constexpr double pinning = 0.02;  // first-difference stiffness: a turn needs elongated sections along it
+
+/// 0 below a, 1 above b, a smooth square between.
+double ramp(double x, double a, double b) {
+  const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
+  return t * t;
+}
 
 double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
@@ -67,20 +72,24 @@ SectionOrientation section_orientation(const std::vector<Eigen::Vector2d>& point
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(moments);
   const Eigen::Vector2d major = solver.eigenvectors().col(1);
   out.angle = std::atan2(major[1], major[0]);
+  out.area = area;
   const double largest = solver.eigenvalues()[1];
   out.anisotropy = largest > 0.0 ? std::clamp(1.0 - solver.eigenvalues()[0] / largest, 0.0, 1.0) : 0.0;
   return out;
 }
 
-std::vector<double> smooth_twist(const std::vector<SectionOrientation>& levels, double stiffness) {
+std::vector<double> smooth_twist(const std::vector<SectionOrientation>& levels, double stiffness, double prior) {
   const int n = static_cast<int>(levels.size());
   std::vector<double> out(n, 0.0);
+  double largest = 0.0;
+  for (const auto& l : levels) largest = std::max(largest, l.area);
   // unwrap: a direction, so mod pi, each nearest the last elongated one
   std::vector<double> angle(n, 0.0), weight(n, 0.0);
   double previous = 0.0;
   bool started = false;
   for (int j = 0; j < n; ++j) {
-    weight[j] = std::max(0.0, levels[j].anisotropy - min_anisotropy);
+    const double size = largest > 0.0 ? levels[j].area / largest : 0.0;
+    weight[j] = ramp(levels[j].anisotropy, 0.1, 0.3) * ramp(size, 0.2, 0.5);
     double a = levels[j].angle;
     if (started) a += M_PI * std::round((previous - a) / M_PI);
     else a -= M_PI * std::round(a / M_PI);
@@ -92,8 +101,8 @@ std::vector<double> smooth_twist(const std::vector<SectionOrientation>& levels, 
   }
   if (!started) return out;
 
-  // (W + stiffness D2^T D2 + pinning D1^T D1) x = W angle
-  Eigen::MatrixXd system = Eigen::MatrixXd::Zero(n, n);
+  // (W + stiffness D2^T D2 + pinning D1^T D1 + prior 1 1^T / n^2) x = W angle
+  Eigen::MatrixXd system = Eigen::MatrixXd::Constant(n, n, prior / (double(n) * n));
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
   for (int j = 0; j < n; ++j) {
     system(j, j) += weight[j];
@@ -114,6 +123,21 @@ std::vector<double> smooth_twist(const std::vector<SectionOrientation>& levels, 
   const Eigen::VectorXd x = system.ldlt().solve(rhs);
   for (int j = 0; j < n; ++j) out[j] = x[j];
   return out;
+}
+
+std::function<double(double)> twist_between_levels(std::vector<double> level_s, std::vector<double> angles) {
+  return [level_s = std::move(level_s), angles = std::move(angles)](double s) {
+    if (s <= level_s.front()) return angles.front();
+    if (s >= level_s.back()) return angles.back();
+    const auto j = static_cast<std::size_t>(std::upper_bound(level_s.begin(), level_s.end(), s) - level_s.begin()) - 1;
+    const double f = (s - level_s[j]) / (level_s[j + 1] - level_s[j]);
+    return (1.0 - f) * angles[j] + f * angles[j + 1];
+  };
+}
+
+Eigen::Vector2d in_turned_frame(const Eigen::Vector2d& ab, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * ab[0] + s * ab[1], -s * ab[0] + c * ab[1]};
 }
 
 }  // namespace myofem::cage

@@ -49,6 +49,12 @@ SweepFrame SweepFrame::twisted(const std::function<double(double)>& twist) const
   return out;
 }
 
+SweepFrame SweepFrame::translated(const Eigen::Vector3d& offset) const {
+  SweepFrame out = *this;
+  out.m_centreline = Centreline(m_centreline.points().rowwise() + offset.transpose());
+  return out;
+}
+
 void SweepFrame::untwisted_normals(double s, Eigen::Vector3d& r1, Eigen::Vector3d& r2) const {
   int segment;
   double fraction;

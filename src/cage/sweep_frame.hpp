@@ -31,6 +31,8 @@ class SweepFrame {
   const Centreline& centreline() const { return m_centreline; }
   /// The same centreline and rotation-minimising frame with another twist.
   SweepFrame twisted(const std::function<double(double)>& twist) const;
+  /// The same frame moved by `offset` (cm): the normals, arc lengths and twist unchanged.
+  SweepFrame translated(const Eigen::Vector3d& offset) const;
 
   /// The twist at s, rad (0 without one).
   double twist(double s) const { return m_twist ? m_twist(s) : 0.0; }

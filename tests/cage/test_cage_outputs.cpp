@@ -45,11 +45,11 @@ TEST(MuscleSizing, TheFrogGetsThePapersNumbersBack) {
   double mass, stiffness;
   scaled_damping(6.0, mass, stiffness);
   EXPECT_DOUBLE_EQ(mass, 2.0);
-  EXPECT_DOUBLE_EQ(stiffness, 3e-4);
+  EXPECT_DOUBLE_EQ(stiffness, 3e-3);  // ten times the frog clip's
   // four times as long: twice the period, the damping ratio of every mode kept
   scaled_damping(24.0, mass, stiffness);
   EXPECT_DOUBLE_EQ(mass, 1.0);
-  EXPECT_DOUBLE_EQ(stiffness, 6e-4);
+  EXPECT_DOUBLE_EQ(stiffness, 6e-3);
   EXPECT_DOUBLE_EQ(max_isometric_force(24.0 * 14.0, 24.0), 14.0 * 2.77e5);  // F0 = sigma A
 }
 

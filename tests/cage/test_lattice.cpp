@@ -1,5 +1,5 @@
 // The cage's lattice: its C3D20 mesh, the quality measures, the deck, the
-// locator and the push that lets it out.
+// locator, the push that lets it out, the levels' points and the containment.
 
 #include <gtest/gtest.h>
 
@@ -10,11 +10,14 @@
 #include <random>
 #include <sstream>
 
+#include "cage/cage_containment.hpp"
 #include "cage/cage_lattice.hpp"
 #include "cage/cage_locator.hpp"
 #include "cage/deck_writer.hpp"
 #include "cage/element_quality.hpp"
 #include "cage/lattice_push.hpp"
+#include "cage/level_points.hpp"
+#include "cage/section_twist.hpp"
 #include "embed/point_location.hpp"
 #include "fem/box_mesh.hpp"
 #include "fem/inp_reader.hpp"
@@ -187,6 +190,73 @@ TEST(LatticePush, APointOutsideIsInsideAfterThePushAndTheOutlineOnlyMovesOut) {
           EXPECT_GE(now.at(i, k).norm(), was.at(i, k).norm() - 1e-12);
   }
   EXPECT_GT(mesh_quality(cage).min_scaled_jacobian, 0.4);
+}
+
+}  // namespace
+}  // namespace myofem::cage
+
+namespace myofem::cage {
+namespace {
+
+TEST(LevelPoints, EachLevelGetsTheSurfacesSectionThereWhateverItsVertexSpacing) {
+  // a coarse cylinder of radius 1 along z: rings 2 cm apart, levels 0.5 cm apart
+  std::vector<Eigen::Vector3d> tube;
+  embed::SurfaceTriangles triangles(2 * 12 * 4, 3);
+  for (int r = 0; r < 5; ++r)
+    for (int k = 0; k < 12; ++k) tube.emplace_back(2.0 * r, std::cos(2 * M_PI * k / 12), std::sin(2 * M_PI * k / 12));
+  int row = 0;
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 12; ++k) {
+      const int a = 12 * r + k, b = 12 * r + (k + 1) % 12;
+      triangles.row(row++) << a, b, b + 12;
+      triangles.row(row++) << a, b + 12, a + 12;
+    }
+  const LevelPoints levels = level_points(tube, triangles, 0.0, 8.0, 17, 0.3);
+  ASSERT_EQ(levels.level_s.size(), 17u);
+  for (std::size_t j = 0; j < 17; ++j) {
+    ASSERT_GE(levels.points[j].size(), 12u) << j;  // every level cuts the ring of edges (or holds a ring)
+    for (const auto& p : levels.points[j]) EXPECT_LE(p.norm(), 1.0 + 1e-12);
+  }
+  const std::vector<Eigen::Vector2d> least = least_half_extents(levels, 0.2, 1.0);
+  EXPECT_NEAR(least[0][0], 1.0, 0.05);  // every level as wide as the others: the slope keeps it so
+}
+
+TEST(LevelPoints, TheLeastSectionsKeepTheOutlinesSlopeGentle) {
+  LevelPoints levels;
+  levels.level_s = {0.0, 0.5, 1.0, 1.5, 2.0};
+  levels.points = {{}, {{-0.1, -0.1}, {0.1, 0.1}}, {{-2.0, -1.0}, {2.0, 1.0}}, {{-1.0, -0.5}, {1.0, 0.5}}, {}};
+  const std::vector<Eigen::Vector2d> least = least_half_extents(levels, 0.1, 1.0);
+  EXPECT_NEAR(least[1][0], 1.5, 1e-12);  // 2 less 1 x 0.5
+  EXPECT_NEAR(least[0][0], 1.0, 1e-12);
+  EXPECT_NEAR(least[4][1], 0.1, 1e-12);  // the fraction of the widest (1 - 2 x 1 is less)
+  EXPECT_NEAR(least[2][0], 2.0, 1e-12);
+}
+
+TEST(SectionTwist, BetweenLevelsTheTwistIsLinearAndBeyondThemConstant) {
+  const std::function<double(double)> twist = twist_between_levels({0.0, 1.0, 3.0}, {0.0, 0.5, -0.5});
+  EXPECT_DOUBLE_EQ(twist(-1.0), 0.0);
+  EXPECT_DOUBLE_EQ(twist(0.5), 0.25);
+  EXPECT_DOUBLE_EQ(twist(2.0), 0.0);
+  EXPECT_DOUBLE_EQ(twist(9.0), -0.5);
+  EXPECT_LT((in_turned_frame(Eigen::Vector2d(1.0, 0.0), M_PI / 2.0) - Eigen::Vector2d(0.0, -1.0)).norm(), 1e-15);
+}
+
+TEST(CageContainment, PointsOutsideATooSmallCageEndInside) {
+  CageLattice lattice = rectangles(2, 2, 3, 6.0, 0.6, 0.6);
+  const SweepFrame frame = straight(6.0);
+  // points on a cylinder of radius 0.8 around the 1.2 x 1.2 cage's axis
+  std::vector<Eigen::Vector3d> points, tube;
+  for (int i = 0; i < 200; ++i) {
+    const double a = 0.37 * i, z = 0.2 + 5.6 * (i % 23) / 22.0;
+    points.emplace_back(0.8 * std::cos(a), 0.8 * std::sin(a), z);
+    tube.push_back(frame.to_tube(points.back()));
+  }
+  const Containment held = hold_points(lattice, frame, points, tube, 8);
+  EXPECT_EQ(held.num_outside, 0);
+  EXPECT_GT(held.num_pushes, 0);
+  const embed::PointLocator locator(held.mesh);
+  for (const auto& p : points) EXPECT_TRUE(locator.locate(p, 0.0).inside) << p.transpose();
+  EXPECT_GT(mesh_quality(held.mesh).min_scaled_jacobian, 0.3);
 }
 
 }  // namespace

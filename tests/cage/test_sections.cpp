@@ -42,14 +42,42 @@ TEST(SectionSampling, ASliceOfACylinderHasItsAreaCentroidAndMoments) {
   EXPECT_NEAR(m.covariance(0, 1), 0.0, 1e-3);
 }
 
-TEST(SectionSampling, TheConnectedPartKeepsOnlyTheSectionAtTheSeed) {
+TEST(SectionSampling, TheConnectedPartKeepsTheSectionAtTheSeedAndItsNearNeighbours) {
   PlaneGrid grid = grid_over(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                             Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 1), 10);
+                             Eigen::Vector2d(0, 0), Eigen::Vector2d(30, 1), 30);
   std::vector<char> inside(static_cast<std::size_t>(grid.num_u * grid.num_v), 0);
-  for (int i : {1, 2, 6, 7, 8}) inside[i] = 1;  // two runs of cells
-  const std::vector<char> part = connected_part(inside, grid, Eigen::Vector2d(7.2, 0.5));
-  EXPECT_EQ(section_moments(part, grid).num_cells, 3);
-  EXPECT_NEAR(section_moments(part, grid).centroid[0], 7.5, 1e-12);
+  // runs of cells: a far one (the other arm of a bent muscle), the seed's, a near one (a second head)
+  for (int i : {0, 1, 14, 15, 16, 19, 20, 21}) inside[i] = 1;
+  const std::vector<char> part = connected_part(inside, grid, Eigen::Vector2d(15.2, 0.5));
+  const SectionMoments m = section_moments(part, grid);
+  EXPECT_EQ(m.num_cells, 6);
+  EXPECT_NEAR(m.centroid[0], 18.0, 1e-12);
+}
+
+TEST(SectionSampling, OverlappingShellsCountTwiceWhereTheyOverlap) {
+  embed::TriangleMesh a = testing::tube_surface([](double t) { return Eigen::Vector3d(-0.5, 0.0, 10.0 * t); },
+                                                [](double) { return testing::TubeSection{1.0, 1.0}; }, 10, 64,
+                                                Eigen::Vector3d::UnitX());
+  embed::TriangleMesh both = a;
+  both.vertices.resize(2 * a.num_vertices(), 3);
+  both.vertices << a.vertices, (a.vertices.rowwise() + Eigen::RowVector3d(1.0, 0.0, 0.0));
+  both.triangles.resize(2 * a.num_triangles(), 3);
+  both.triangles << a.triangles, (a.triangles.array() + a.num_vertices()).matrix();
+  const WindingNumber w(both.vertices, both.triangles);
+  const PlaneGrid grid = grid_over(Eigen::Vector3d(0, 0, 5), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                   Eigen::Vector2d(-2, -1.2), Eigen::Vector2d(2, 1.2), 200);
+  const SectionMoments m = section_moments(inside_cells(w, grid), grid);
+  // two unit discs 1 apart: union 2 pi - lens, lens = 2 acos(1/2) - sqrt(3)/2
+  const double lens = 2.0 * std::acos(0.5) - std::sqrt(3.0) / 2.0;
+  EXPECT_NEAR(m.area, 2.0 * M_PI - lens, 0.03);
+  EXPECT_NEAR(m.covered_cells * grid.cell * grid.cell, 2.0 * M_PI, 0.03);
+}
+
+TEST(SectionSampling, AFlatSectionGetsCellsAcrossItsThickness) {
+  const PlaneGrid grid = adaptive_grid(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                       Eigen::Vector2d(-3, -0.05), Eigen::Vector2d(3, 0.05));
+  EXPECT_GE(grid.num_v, 3);
+  EXPECT_LE(grid.num_u, 160);
 }
 
 TEST(SectionFit, EveryPointEndsInsideAndTheQuadrilateralsStayGood) {
@@ -117,12 +145,16 @@ TEST(SectionTwist, ALinearTurnPassesAndDirectionsUnwrapModPi) {
   std::vector<SectionOrientation> levels;
   for (int j = 0; j < 9; ++j) {
     const double angle = 0.3 * j;  // 2.4 rad in all: beyond pi / 2, so the unwrapping matters
-    levels.push_back({std::remainder(angle, M_PI), 0.8});
+    levels.push_back({std::remainder(angle, M_PI), 0.8, 1.0});
   }
   levels[4].anisotropy = 0.0;  // a round one in the middle: interpolated
   const std::vector<double> twist = smooth_twist(levels);
-  for (int j = 0; j < 9; ++j) EXPECT_NEAR(twist[j] - twist[0], 0.3 * j, 1e-4) << j;
-  EXPECT_NEAR(std::remainder(twist[0], M_PI), 0.0, 1e-4);
+  for (int j = 0; j < 9; ++j) EXPECT_NEAR(twist[j], 0.3 * j, 0.05) << j;  // the prior's pull is small
+  EXPECT_NEAR(smooth_twist(levels, 1.0, 0.0)[8], 2.4, 0.01);            // and without it, nearly none
+  // a single, small, barely elongated tip does not turn a round muscle's frame
+  std::vector<SectionOrientation> round(9, SectionOrientation{0.0, 0.02, 1.0});
+  round[0] = {1.4, 0.2, 0.02};
+  for (double t : smooth_twist(round)) EXPECT_LT(std::abs(t), 0.3);
   // round sections everywhere: no twist
   for (auto& l : levels) l.anisotropy = 0.05;
   for (double t : smooth_twist(levels)) EXPECT_EQ(t, 0.0);
