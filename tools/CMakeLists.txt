@@ -1,4 +1,4 @@
-# Benchmarks: built on request (make myofem_bench_frame myofem_bench_cholesky),
+# Benchmarks: built on request (make myofem_bench_frame myofem_bench_cholesky myofem_bench_cage),
 # never run by ctest.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
@@ -7,4 +7,10 @@ if(benchmark_FOUND)
   target_compile_definitions(myofem_bench_frame PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(myofem_bench_cholesky EXCLUDE_FROM_ALL bench_cholesky.cpp)
   target_link_libraries(myofem_bench_cholesky PRIVATE myofem::solve myofem::fem benchmark::benchmark myofem::warnings)
+  find_package(assimp REQUIRED)
+  add_executable(myofem_bench_cage EXCLUDE_FROM_ALL bench_cage.cpp)
+  target_link_libraries(myofem_bench_cage PRIVATE myofem::cage assimp::assimp benchmark::benchmark myofem::warnings)
+  # the procedural muscle is tests/cage/test_surfaces.hpp's
+  target_include_directories(myofem_bench_cage PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(myofem_bench_cage PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
