@@ -421,6 +421,36 @@ TEST(CageGenerator, ASceneCagesItsSurfaceOnceAndRebuildsWhenTheSurfaceChanges) {
   EXPECT_NE(third.err.find("profile: cage.build"), std::string::npos) << "a changed surface kept the old cage";
 }
 
+TEST(CageGenerator, TheShippedOwnMuscleSceneCagesItsSurfaceAndContracts) {
+  // a copy, so that its cache is written there, not beside the source's scene
+  const Scratch scratch("own_muscle");
+  const fs::path source(MYOFEM_SOURCE_DIR);
+  fs::create_directories(scratch.dir / "scenes");
+  fs::create_directories(scratch.dir / "assets");
+  fs::copy_file(source / "scenes/own_muscle.toml", scratch.dir / "scenes/own_muscle.toml");
+  for (const char* asset : {"own_muscle.obj", "own_bone.obj"}) fs::copy_file(source / "assets" / asset, scratch.dir / "assets" / asset);
+  const std::string scene = scratch.path("scenes/own_muscle.toml");
+  const testing::CommandResult r =
+      run_myofem("simulate " + quote(scene) + " --csv " + quote(scratch.path("clip.csv")), scratch.dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // the same cage as the command makes from the same surface and bone
+  const Caged c = cage(quote(scratch.path("assets/own_muscle.obj")) + " --attach " + quote(scratch.path("assets/own_bone.obj") + ":0.5"),
+                       scratch);
+  ASSERT_EQ(c.result.exit_code, 0) << c.result.err;
+  const fem::Mesh cached = fem::read_inp(scratch.path("scenes/own_muscle.cage.inp"));
+  EXPECT_EQ(cached.nodes, c.mesh.nodes);
+  EXPECT_EQ(cached.node_sets, c.mesh.node_sets);
+  // relaxed it hangs on its tendons; activated it pulls with about F0 (the fibers at about rest length)
+  std::string header;
+  const auto rows = testing::read_numeric_csv(scratch.path("clip.csv"), header);
+  ASSERT_EQ(header.rfind("time_s,force_dyn,activation", 0), 0u) << header;
+  ASSERT_GT(rows.size(), 290u);
+  const double f0 = json_number(c.result.out, "max_isometric_force_dyn");
+  EXPECT_LT(rows[140][1], 0.2 * f0) << "relaxed at t = 1.4 s";
+  EXPECT_GT(rows.back()[1], 0.5 * f0) << "active at t = 3 s";
+  EXPECT_LT(rows.back()[1], 1.5 * f0);
+}
+
 TEST(CageGenerator, BadKeysAndRefusedSurfacesNameTheScenesLine) {
   const Scratch scratch("generator_errors");
   testing::write_obj(testing::sheet(), scratch.path("sheet.obj"));
