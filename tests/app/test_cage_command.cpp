@@ -156,6 +156,31 @@ TEST(CageCommand, EveryFormatAssimpReadsGivesTheSameCage) {
   }
 }
 
+TEST(CageCommand, FlippedTrianglesAndDuplicatedVerticesDoNotChangeTheCage) {
+  const Scratch scratch("messy");
+  const embed::TriangleMesh muscle = testing::twisted_ellipse(0.8, 8.0, 40, 32);
+  testing::write_obj(muscle, scratch.path("clean.obj"));
+  // a soup: every triangle its own three vertices (as an STL stores them), every third turned over
+  embed::TriangleMesh messy;
+  messy.vertices.resize(3 * muscle.num_triangles(), 3);
+  messy.triangles.resize(muscle.num_triangles(), 3);
+  for (int t = 0; t < muscle.num_triangles(); ++t) {
+    for (int k = 0; k < 3; ++k) messy.vertices.row(3 * t + k) = muscle.vertices.row(muscle.triangles(t, k));
+    messy.triangles.row(t) << 3 * t, 3 * t + (t % 3 == 0 ? 2 : 1), 3 * t + (t % 3 == 0 ? 1 : 2);
+  }
+  testing::write_obj(messy, scratch.path("messy.obj"));
+  const Caged a = cage(quote(scratch.path("clean.obj")), scratch, "clean");
+  const Caged b = cage(quote(scratch.path("messy.obj")), scratch, "messy");
+  ASSERT_EQ(a.result.exit_code, 0) << a.result.err;
+  ASSERT_EQ(b.result.exit_code, 0) << b.result.err;
+  ASSERT_EQ(a.mesh.num_nodes(), b.mesh.num_nodes());
+  // the same cage, to the winding-number tree's sampling noise (it is built in another order)
+  EXPECT_LT(node_set_distance(a.mesh, b.mesh, [](const Eigen::Vector3d& x) { return x; }),
+            1e-3 * json_number(a.result.out, "length_cm"));
+  EXPECT_EQ(json_number(b.result.out, "holes"), 0);
+  EXPECT_NEAR(json_number(b.result.out, "surface_volume_cm3"), json_number(a.result.out, "surface_volume_cm3"), 1e-9);
+}
+
 TEST(CageCommand, ABinaryFbxFromBlenderIsCaged) {
   // assimp 5.2's own binary FBX writer makes files its reader refuses, so the
   // binary FBX comes from Blender (which turns it to its axes and units)
