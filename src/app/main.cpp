@@ -113,7 +113,11 @@ int main(int argc, char** argv) {
   cage->add_option("--unit", cage_request.unit, "the surface's length unit: mm, cm (default) or m")->check(CLI::IsMember({"mm", "cm", "m"}));
   cage->add_option("--bricks", cage_request.bricks, "bricks AxBxC: across the width, across the thickness, along (default: from the shape)")->check(non_empty);
   cage->add_option("--fiber-direction", cage_request.fiber_direction, "x,y,z: fibers along this world direction (a pennate muscle)")->check(non_empty);
-  cage->add_option("--attach", cage_request.attach, "BONE[:DIST]: a node set of the nodes within DIST cm of this bone, tied to it in the scene (repeatable)")->check(non_empty);
+  cage->add_option("--attach", cage_request.attach, "BONE[:DIST]: a node set of the nodes within DIST cm of this bone, tied to it in the scene (repeatable)")
+      ->check(non_empty)
+      ->expected(1)
+      ->allow_extra_args(false)  // one bone per --attach: a surface after it stays the surface
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 
   // --profile on every command: where the time went, on stderr after the run
   bool profile = false;

@@ -299,6 +299,11 @@ TEST(CageCommand, BricksFiberDirectionAndBonesReachTheDeckAndTheScene) {
   EXPECT_NEAR(json_number(c.result.out, "fiber_angle_deg"), std::atan(0.5) * 180.0 / M_PI, 3.0);
   const testing::CommandResult info = run_myofem("info " + quote(scratch.path("out/scene.toml")), scratch.dir.string());
   ASSERT_EQ(info.exit_code, 0) << info.err;
+  // one bone per --attach: a surface named after it is still the surface
+  const Caged before = cage("--attach " + quote(scratch.path("femur.obj") + ":0.5") + " " + quote(scratch.path("muscle.obj")), scratch,
+                            "before");
+  ASSERT_EQ(before.result.exit_code, 0) << before.result.err;
+  EXPECT_NE(before.mesh.find_node_set("FEMUR"), nullptr);
 }
 
 }  // namespace
