@@ -18,7 +18,7 @@ std::string resolve(const std::string& name, const std::string& scene_dir) {
 
 }  // namespace
 
-fem::Mesh read_cage_mesh(TableReader& table, const toml::table& raw, const std::string& scene_dir) {
+fem::Mesh read_cage_mesh(TableReader& table, const std::string& scene_dir) {
   cage::CageJob job;
   job.surface = resolve(table.required_string("surface"), scene_dir);
   if (!fs::exists(job.surface)) table.fail("surface", "surface file '" + job.surface + "' does not exist");
@@ -42,29 +42,14 @@ fem::Mesh read_cage_mesh(TableReader& table, const toml::table& raw, const std::
     }
     job.options.bricks = bricks;
   }
-  if (table.has("attach")) {
-    const toml::array* list = raw.get("attach")->as_array();
-    if (!list) table.fail("attach", "must be an array of { file = \"bone.obj\", distance = cm } tables");
-    for (const auto& item : *list) {
-      const toml::table* bone = item.as_table();
-      if (!bone) table.fail("attach", "must be an array of { file = \"bone.obj\", distance = cm } tables");
-      cage::AttachmentSpec spec;
-      for (const auto& [key, value] : *bone) {
-        if (key.str() == "file" && value.is_string()) {
-          spec.file = resolve(value.as_string()->get(), scene_dir);
-        } else if (key.str() == "distance" && value.is_number()) {
-          const double d = value.value<double>().value_or(0.0);
-          if (!(d > 0.0) || !std::isfinite(d)) table.fail("attach", "distance must be > 0 (cm)");
-          spec.distance = d;
-        } else {
-          table.fail("attach", "unknown key '" + std::string(key.str()) + "' in an attachment (known: file, distance)");
-        }
-      }
-      if (spec.file.empty()) table.fail("attach", "an attachment needs file = \"bone.obj\"");
-      if (!fs::exists(spec.file)) table.fail("attach", "bone file '" + spec.file + "' does not exist");
-      job.attachments.push_back(spec);
-    }
-    table.number_array_used("attach");
+  for (const toml::table* item : table.table_array("attach")) {
+    TableReader bone(*item, table.file(), "[mesh] attach");
+    cage::AttachmentSpec spec;
+    spec.file = resolve(bone.required_string("file"), scene_dir);
+    if (!fs::exists(spec.file)) bone.fail("file", "bone file '" + spec.file + "' does not exist");
+    if (bone.has("distance")) spec.distance = bone.positive_number("distance");
+    bone.finish();
+    job.attachments.push_back(spec);
   }
 
   const fs::path scene(table.file());

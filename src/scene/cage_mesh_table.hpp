@@ -10,8 +10,6 @@
 ///     bricks = [2, 2, 6]          # across the width, the thickness, along; default from the shape
 ///     attach = [{ file = "humerus.stl", distance = 0.5 }]   # node sets per bone; distance in cm, optional
 
-#include <toml++/toml.h>
-
 #include <string>
 
 #include "fem/mesh.hpp"
@@ -23,6 +21,6 @@ namespace myofem::scene {
 /// the caging go to stderr as `warning: <scene>:<line>: ...`.
 /// @throws InputError at the key's line for a bad value, a missing file or a
 ///   refused surface
-fem::Mesh read_cage_mesh(TableReader& table, const toml::table& raw, const std::string& scene_dir);
+fem::Mesh read_cage_mesh(TableReader& table, const std::string& scene_dir);
 
 }  // namespace myofem::scene

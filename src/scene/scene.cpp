@@ -27,7 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fem::Mesh read_mesh(TableReader& table, const toml::table& raw, const fs::path& scene_dir) {
+fem::Mesh read_mesh(TableReader& table, const fs::path& scene_dir) {
   if (table.has("file")) {
     const std::string name = table.required_string("file");
     const fs::path path = fs::path(name).is_absolute() ? fs::path(name) : scene_dir / name;
@@ -38,7 +38,7 @@ fem::Mesh read_mesh(TableReader& table, const toml::table& raw, const fs::path& 
   }
   const std::string generator = table.string("generator", "");
   if (generator.empty()) table.fail("file", "missing: give a mesh file or generator = \"box\" or \"cage\"");
-  if (generator == "cage") return read_cage_mesh(table, raw, scene_dir.string());
+  if (generator == "cage") return read_cage_mesh(table, scene_dir.string());
   if (generator != "box") table.fail("generator", "unknown generator '" + generator + "' (known: box, cage)");
   const Eigen::Vector3d size = table.required_vector3("size");
   if ((size.array() <= 0.0).any()) table.fail("size", "every edge length must be > 0");
@@ -404,7 +404,7 @@ Scene load_scene(const std::string& path) {
   if (!mesh_table) throw InputError(path, 0, "missing table [mesh]");
   {
     TableReader table(*mesh_table, path, "[mesh]");
-    scene.mesh = read_mesh(table, *mesh_table, scene_dir);
+    scene.mesh = read_mesh(table, scene_dir);
     table.finish();
   }
 

@@ -494,8 +494,8 @@ TEST(CageGenerator, BadKeysAndRefusedSurfacesNameTheScenesLine) {
            {"surface = \"good.obj\"\nunit = \"inch\"", ":4: [mesh] unit: unknown unit 'inch'"},
            {"surface = \"good.obj\"\nbricks = [2, 2]", ":4: [mesh] bricks: must be [across, across, along]"},
            {"surface = \"good.obj\"\nbricks = [2, 2, 0]", ":4: [mesh] bricks: bricks along"},
-           {"surface = \"good.obj\"\nattach = [{ file = \"good.obj\", distanse = 1.0 }]", ":4: [mesh] attach: unknown key 'distanse'"},
-           {"surface = \"good.obj\"\nattach = [{ file = \"nope.obj\" }]", ":4: [mesh] attach: bone file"},
+           {"surface = \"good.obj\"\nattach = [{ file = \"good.obj\", distanse = 1.0 }]", ":4: unknown key 'distanse' in [mesh] attach"},
+           {"surface = \"good.obj\"\nattach = [{ file = \"nope.obj\" }]", ":4: [mesh] attach file: bone file"},
            {"surface = \"good.obj\"\ndivisions = [1, 1, 1]", ":4: unknown key 'divisions' in [mesh]"},
        }) {
     std::ofstream(scratch.path("scene.toml")) << "[mesh]\ngenerator = \"cage\"\n" << c.mesh
