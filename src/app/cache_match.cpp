@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "scene/frame_clip.hpp"
+#include "model/frame_clip.hpp"
 #include "scene/scene_fingerprint.hpp"
 #include "util/errors.hpp"
 
@@ -32,8 +32,8 @@ io::TrajectoryCacheHeader clip_cache_header(const scene::Scene& scene, int num_f
   h.num_nodes = static_cast<std::uint32_t>(scene.mesh.num_nodes());
   h.num_free_dofs = static_cast<std::uint32_t>(scene.mesh.num_dofs() - static_cast<int>(scene.fixed_dofs().size()));
   h.num_fibers = static_cast<std::uint32_t>(num_fibers);
-  h.has_joint = scene.joint && scene.joint->dynamic;  // a kinematic angle follows from the displacement
-  h.frame_times = scene::frame_clip(scene).times;
+  h.has_joint = scene.joint && scene.joint->coupling == scene::Coupling::dynamic;  // a kinematic angle follows from the displacement
+  h.frame_times = model::frame_clip(scene).times;
   return h;
 }
 
@@ -63,7 +63,8 @@ io::TrajectoryCache load_matching_cache(const std::string& path, const scene::Sc
              number(want.frame_times[k]) + " s in the clip");
   if (got.fingerprint != want.fingerprint)
     refuse("scene fingerprint " + hex(got.fingerprint) + " in the cache, " + hex(want.fingerprint) +
-           " for the scene (its mesh, material, loads, muscle, tendons, joint or integrator settings differ)");
+           " for the scene (its mesh, material, loads, muscle, tendons, joint, colliders or integrator settings differ "
+           "from those the cache was simulated with, or a myofem that fingerprinted fewer of them wrote it)");
   return cache;
 }
 

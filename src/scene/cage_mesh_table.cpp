@@ -1,5 +1,6 @@
 #include "scene/cage_mesh_table.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -8,20 +9,11 @@
 
 namespace myofem::scene {
 
-namespace {
-
 namespace fs = std::filesystem;
 
-std::string resolve(const std::string& name, const std::string& scene_dir) {
-  return fs::path(name).is_absolute() ? name : (fs::path(scene_dir) / name).string();
-}
-
-}  // namespace
-
-fem::Mesh read_cage_mesh(TableReader& table, const std::string& scene_dir) {
+fem::Mesh read_cage_mesh(TableReader& table, const fs::path& scene_dir) {
   cage::CageJob job;
-  job.surface = resolve(table.required_string("surface"), scene_dir);
-  if (!fs::exists(job.surface)) table.fail("surface", "surface file '" + job.surface + "' does not exist");
+  job.surface = table.existing_file("surface", scene_dir, "surface file").string();
   try {
     job.unit = cage::length_unit(table.string("unit", "cm"), "");
   } catch (const InputError& e) {
@@ -45,8 +37,7 @@ fem::Mesh read_cage_mesh(TableReader& table, const std::string& scene_dir) {
   for (const toml::table* item : table.table_array("attach")) {
     TableReader bone(*item, table.file(), "[mesh] attach");
     cage::AttachmentSpec spec;
-    spec.file = resolve(bone.required_string("file"), scene_dir);
-    if (!fs::exists(spec.file)) bone.fail("file", "bone file '" + spec.file + "' does not exist");
+    spec.file = bone.existing_file("file", scene_dir, "bone file").string();
     if (bone.has("distance")) spec.distance = bone.positive_number("distance");
     bone.finish();
     job.attachments.push_back(spec);

@@ -10,7 +10,7 @@
 ///     bricks = [2, 2, 6]          # across the width, the thickness, along; default from the shape
 ///     attach = [{ file = "humerus.stl", distance = 0.5 }]   # node sets per bone; distance in cm, optional
 
-#include <string>
+#include <filesystem>
 
 #include "fem/mesh.hpp"
 #include "scene/table_reader.hpp"
@@ -21,6 +21,6 @@ namespace myofem::scene {
 /// the caging go to stderr as `warning: <scene>:<line>: ...`.
 /// @throws InputError at the key's line for a bad value, a missing file or a
 ///   refused surface
-fem::Mesh read_cage_mesh(TableReader& table, const std::string& scene_dir);
+fem::Mesh read_cage_mesh(TableReader& table, const std::filesystem::path& scene_dir);
 
 }  // namespace myofem::scene

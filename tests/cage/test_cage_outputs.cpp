@@ -130,7 +130,7 @@ TEST(SceneWriter, TheSceneLoadsRunsWhatItSaysAndCommentsEveryValue) {
   const scene::Scene scene = scene::load_scene(scratch.path("scene.toml"));
   const SceneNumbers n = scene_numbers(muscle);
   EXPECT_EQ(scene.mesh.num_nodes(), muscle.cage.mesh.num_nodes());
-  EXPECT_EQ(scene.material_model, "linear");
+  EXPECT_EQ(scene.material_model, scene::MaterialModel::linear);
   EXPECT_NEAR(scene.material.youngs_modulus, 1000.0 * n.fiber_length / 6.0, 1e-5 * scene.material.youngs_modulus);  // 6 digits
   EXPECT_NEAR(n.fiber_length, 8.0, 0.02);
   ASSERT_TRUE(scene.muscle);

@@ -1,0 +1,187 @@
+#include "model/model.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "embed/surface_embedding.hpp"
+#include "embed/surface_mesh.hpp"
+#include "util/errors.hpp"
+#include "util/profiler.hpp"
+
+namespace myofem::model {
+
+namespace {
+
+muscle::TendonGroup make_tendon_group(const scene::Scene& scene, const scene::TendonSpec& spec) {
+  muscle::TendonGroup group;
+  group.name = spec.name;
+  group.nodes = spec.nodes;
+  const double per_tendon = spec.max_force / static_cast<double>(spec.nodes.size());
+  for (int node : spec.nodes) {
+    const Eigen::Vector3d rest = scene.mesh.nodes.row(node).transpose();
+    group.anchors.push_back(rest + (spec.rest_length - spec.slack) * spec.direction);
+    group.rest_lengths.push_back(spec.rest_length);
+    group.max_forces.push_back(per_tendon);
+  }
+  std::vector<double> dx, dy, dz;
+  for (const auto& offset : spec.motion_offsets) {
+    dx.push_back(offset.x());
+    dy.push_back(offset.y());
+    dz.push_back(offset.z());
+  }
+  group.motion = {muscle::PiecewiseLinear(spec.motion_times, dx), muscle::PiecewiseLinear(spec.motion_times, dy),
+                  muscle::PiecewiseLinear(spec.motion_times, dz)};
+  return group;
+}
+
+std::optional<fem::NonlinearModel> nonlinear_model(scene::MaterialModel model) {
+  switch (model) {
+    case scene::MaterialModel::linear: return std::nullopt;
+    case scene::MaterialModel::corotational: return fem::NonlinearModel::corotational;
+    case scene::MaterialModel::neo_hookean: return fem::NonlinearModel::neo_hookean;
+  }
+  return std::nullopt;
+}
+
+muscle::ForceSplit force_split(scene::FiberForceSplit split) {
+  switch (split) {
+    case scene::FiberForceSplit::series: return muscle::ForceSplit::series;
+    case scene::FiberForceSplit::cross_section: return muscle::ForceSplit::cross_section;
+    case scene::FiberForceSplit::paper: return muscle::ForceSplit::paper;
+  }
+  return muscle::ForceSplit::series;
+}
+
+JointModel make_joint(const scene::Scene& scene, const scene::JointSpec& spec) {
+  JointModel joint;
+  joint.name = spec.name;
+  joint.dynamic = spec.coupling == scene::Coupling::dynamic;
+  joint.nodes = spec.nodes;
+  joint.initial_angle = spec.initial_angle;
+  joint.gravity = scene.gravity;
+  rigid::HingedBody& body = joint.body;
+  body.joint = rigid::HingeJoint{spec.hinge, spec.axis, spec.rest_angle, spec.min_angle, spec.max_angle};
+  body.mass = spec.mass;
+  body.center_of_mass = spec.center_of_mass;
+  body.hand = spec.hand;
+  body.hand_mass = spec.hand_mass;
+  body.insertion = spec.insertion;
+  body.applied_force = spec.applied_force;
+  body.damping = spec.damping;
+  body.limit_stiffness = spec.limit_stiffness;
+  body.inertia = spec.inertia > 0.0 ? spec.inertia : body.rod_inertia();
+  if (joint.dynamic && spec.tendon_max_force > 0.0) {
+    const double per_tendon = spec.tendon_max_force / static_cast<double>(std::max<std::size_t>(1, spec.nodes.size()));
+    for (int node : spec.nodes) {
+      const double distance = (scene.mesh.nodes.row(node).transpose() - spec.insertion).norm();
+      joint.tendons.nodes.push_back(node);
+      joint.tendons.rest_lengths.push_back(spec.tendon_rest_length > 0.0 ? spec.tendon_rest_length : distance);
+      joint.tendons.max_forces.push_back(per_tendon);
+    }
+  }
+  return joint;
+}
+
+/// The contact set of the scene's colliders; each surface a collider names is
+/// loaded and embedded once, shared by every collider that names it.
+std::shared_ptr<const contact::ContactSet> make_contact(const scene::Scene& scene) {
+  if (scene.colliders.empty()) return nullptr;
+  std::map<int, std::shared_ptr<const contact::EmbeddedPoints>> embedded;
+  std::vector<contact::Collider> colliders;
+  for (const auto& spec : scene.colliders) {
+    contact::Collider collider;
+    collider.name = spec.name;
+    collider.distance = spec.distance;
+    collider.law = spec.law;
+    collider.damping = spec.damping;
+    collider.nodes = spec.nodes;
+    for (int index : spec.surfaces) {
+      auto& points = embedded[index];
+      if (!points) {
+        const scene::SurfaceSpec& surface = scene.surfaces[index];
+        try {
+          const auto mesh = embed::load_surface(surface.file, surface.scale);
+          points = std::make_shared<const contact::EmbeddedPoints>(contact::EmbeddedPoints::from_interpolation(
+              surface.name,
+              embed::SurfaceEmbedding::embed(scene.mesh, mesh, surface.tolerance, surface.file).interpolation()));
+        } catch (const InputError& e) {
+          throw InputError(scene.file, surface.line, e.reason());
+        }
+      }
+      collider.surfaces.push_back(points);
+    }
+    colliders.push_back(std::move(collider));
+  }
+  return std::make_shared<const contact::ContactSet>(std::move(colliders));
+}
+
+}  // namespace
+
+Model build_model(const scene::Scene& scene, double end_time, ModelParts parts) {
+  MYOFEM_PROFILE_SCOPE("scene.build_model");
+  Model model;
+  model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
+  if (parts == ModelParts::full) {
+    // new from the prvalue, not make_unique: that would move, and moving
+    // Eigen 3.4's SparseMatrix copies it
+    model.operators.reset(new ElasticOperators(make_elastic_operators(
+        *model.body, scene.gravity, scene.nodal_force(), scene.damping.mass, scene.damping.stiffness,
+        scene.simulation.mass_matrix == scene::MassMatrix::lumped, nonlinear_model(scene.material_model))));
+  }
+
+  if (scene.muscle) {
+    const scene::MuscleSpec& m = *scene.muscle;
+    model.max_isometric_force = m.max_isometric_force;
+    const std::vector<int> directions = m.fiber_axis
+                                            ? muscle::natural_directions_along(scene.mesh, m.elements, *m.fiber_axis)
+                                            : std::vector<int>(m.elements.size(), static_cast<int>(m.fiber_direction));
+    const muscle::ForceSplit split = force_split(m.fiber_force_split);
+    auto fibers = muscle::make_edge_fibers(scene.mesh, m.elements, directions, m.max_isometric_force, split,
+                                           m.fiber_length);
+    muscle::FiberProperties properties;
+    properties.max_shortening_velocity = m.max_shortening_velocity;
+    properties.pennation = m.pennation;
+    properties.force_velocity = m.force_velocity;
+    properties.applied_fraction = split == muscle::ForceSplit::paper ? 0.5 : 1.0;
+    model.fibers.emplace(std::move(fibers), properties);
+    muscle::PiecewiseLinear schedule(m.activation_times, m.activation_values);
+    if (m.activation_dynamics)
+      model.activation.emplace(schedule, muscle::ActivationDynamics{m.activation_time, m.deactivation_time}, end_time);
+    else
+      model.activation.emplace(schedule);
+  }
+
+  std::vector<muscle::TendonGroup> groups;
+  for (const auto& spec : scene.tendons) groups.push_back(make_tendon_group(scene, spec));
+  model.tendons = muscle::TendonSet(std::move(groups));
+  model.measured_tendon = scene.measured_tendon;
+  if (scene.joint) {
+    model.joint = make_joint(scene, *scene.joint);
+    model.joint_spec = scene.joint;
+  }
+  {
+    MYOFEM_PROFILE_SCOPE("scene.contact");
+    model.contact = make_contact(scene);
+  }
+  return model;
+}
+
+MuscleSystem Model::system() const {
+  MuscleSystem system(*body, *operators, fibers, tendons,
+                             activation ? *activation : muscle::Activation(muscle::PiecewiseLinear::constant(0.0)));
+  system.set_contact(contact);
+  return system;
+}
+
+JointedMuscleSystem Model::jointed(MuscleSystem muscle) const {
+  return JointedMuscleSystem(std::move(muscle), joint->body, joint->tendons, joint->gravity, joint->initial_angle);
+}
+
+MuscleSystem Model::system_with_activation(double value) const {
+  MuscleSystem system(*body, *operators, fibers, tendons,
+                             muscle::Activation(muscle::PiecewiseLinear::constant(value)));
+  system.set_contact(contact);
+  return system;
+}
+
+}  // namespace myofem::model
