@@ -20,8 +20,9 @@
 ///   stiffness damping: a cage has many more bricks than the frog's four,
 ///   and their lightly damped high modes (README, "Why the two simulation
 ///   targets are out of reach") set CVODE's steps; at 3e-4 s the shipped
-///   own_muscle clip took 18,600 steps, at 3e-3 s 5,200, and the sag still
-///   rings (the lowest mode's damping ratio stays below 0.1).
+///   own_muscle clip took 32,200 steps (9.3 s of CPU), at 3e-3 s 6,800
+///   (2.9 s), and the sag still rings (the lowest mode's damping ratio stays
+///   below 0.1).
 
 namespace myofem::cage {
 
