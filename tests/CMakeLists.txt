@@ -108,6 +108,7 @@ myofem_add_test_binary(test_app
     app/test_camera_path.cpp
     app/test_movie_look.cpp
     app/test_progress.cpp
+    app/test_cage_command.cpp
   LIBS myofem_app myofem::io myofem::model myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 # a library by libOSMesa's SONAME that lacks its entry points, alone in its
@@ -115,6 +116,10 @@ myofem_add_test_binary(test_app
 add_library(myofem_fake_osmesa SHARED app/fake_osmesa.cpp)
 set_target_properties(myofem_fake_osmesa PROPERTIES PREFIX "" OUTPUT_NAME "${MYOFEM_OSMESA_SONAME}" SUFFIX ""
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/fake_osmesa")
+# the cage tests write surfaces in every format assimp exports, and share tests/cage's shapes
+find_package(assimp REQUIRED)
+target_link_libraries(test_app PRIVATE assimp::assimp)
+target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_app PRIVATE MYOFEM_BINARY_DIR="${PROJECT_BINARY_DIR}/tests"
   MYOFEM_OSMESA_SONAME="${MYOFEM_OSMESA_SONAME}"
   MYOFEM_FAKE_OSMESA_DIR="$<TARGET_FILE_DIR:myofem_fake_osmesa>")
@@ -137,6 +142,18 @@ gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LAB
 add_test(NAME farm.slurm_clip
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_slurm_farm.sh $<TARGET_FILE:myofem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(farm.slurm_clip PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS "farm;slurm")
+
+myofem_add_test_binary(test_cage
+  SOURCES
+    cage/test_cage_builder.cpp
+    cage/test_winding_number.cpp
+    cage/test_surface_repair.cpp
+    cage/test_curve_geometry.cpp
+    cage/test_sections.cpp
+    cage/test_lattice.cpp
+    cage/test_cage_outputs.cpp
+  LIBS myofem::cage myofem::scene myofem::embed myofem::fem)
+target_include_directories(test_cage PRIVATE ${PROJECT_SOURCE_DIR})
 
 # the source tree's structure (issue #15): what each src/ folder may include,
 # and no source file over 600 lines; --self-test: both checks catch a breach

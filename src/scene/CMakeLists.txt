@@ -1,5 +1,6 @@
 # a scene's TOML file read into typed settings, and nothing else
 add_library(myofem_scene STATIC
+  cage_mesh_table.cpp
   mesh_sets.cpp
   movie_keys.cpp
   read_collider.cpp
@@ -18,5 +19,5 @@ add_library(myofem_scene STATIC
 )
 add_library(myofem::scene ALIAS myofem_scene)
 target_link_libraries(myofem_scene
-  PUBLIC myofem::contact myofem::embed myofem::muscle myofem::fem myofem::util tomlplusplus::tomlplusplus Eigen3::Eigen
+  PUBLIC myofem::cage myofem::contact myofem::embed myofem::muscle myofem::fem myofem::util tomlplusplus::tomlplusplus Eigen3::Eigen
   PRIVATE myofem::warnings)

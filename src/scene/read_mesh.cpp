@@ -3,6 +3,7 @@
 
 #include "fem/box_mesh.hpp"
 #include "fem/inp_reader.hpp"
+#include "scene/cage_mesh_table.hpp"
 #include "scene/table_readers.hpp"
 
 namespace myofem::scene {
@@ -15,8 +16,9 @@ fem::Mesh read_mesh(TableReader& table, const std::filesystem::path& scene_dir) 
     return mesh;
   }
   const std::string generator = table.string("generator", "");
-  if (generator.empty()) table.fail("file", "missing: give a mesh file or generator = \"box\"");
-  if (generator != "box") table.fail("generator", "unknown generator '" + generator + "' (known: box)");
+  if (generator.empty()) table.fail("file", "missing: give a mesh file or generator = \"box\" or \"cage\"");
+  if (generator == "cage") return read_cage_mesh(table, scene_dir);
+  if (generator != "box") table.fail("generator", "unknown generator '" + generator + "' (known: box, cage)");
   const Eigen::Vector3d size = table.required_vector3("size");
   if ((size.array() <= 0.0).any()) table.fail("size", "every edge length must be > 0");
   const Eigen::Vector3d divisions = table.required_vector3("divisions");
