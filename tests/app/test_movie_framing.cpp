@@ -29,9 +29,9 @@ namespace {
 constexpr double required_span = 0.55;
 
 /// Paths in the scene made absolute (the copy lives elsewhere).
-void absolute_file(toml::table& table, const fs::path& scene_dir) {
-  if (const auto file = table["file"].value<std::string>())
-    if (!fs::path(*file).is_absolute()) table.insert_or_assign("file", (scene_dir / *file).lexically_normal().string());
+void absolute_file(toml::table& table, const fs::path& scene_dir, const std::string& key = "file") {
+  if (const auto file = table[key].value<std::string>())
+    if (!fs::path(*file).is_absolute()) table.insert_or_assign(key, (scene_dir / *file).lexically_normal().string());
 }
 
 /// The shipped scene as a new user renders it, its muscle green and nothing in front of it.
@@ -40,7 +40,13 @@ fs::path user_view(const fs::path& shipped, const fs::path& dir) {
   const fs::path scene_dir = shipped.parent_path();
   scene.erase("camera");
   scene.erase("camera_key");
-  if (auto* mesh = scene["mesh"].as_table()) absolute_file(*mesh, scene_dir);
+  if (auto* mesh = scene["mesh"].as_table()) {
+    absolute_file(*mesh, scene_dir);
+    absolute_file(*mesh, scene_dir, "surface");  // a cage generated as the scene loads, and its bones
+    if (auto* bones = (*mesh)["attach"].as_array())
+      for (auto& bone : *bones)
+        if (auto* table = bone.as_table()) absolute_file(*table, scene_dir);
+  }
   bool any_embedded = false;
   if (auto* surfaces = scene["surface"].as_array())
     for (auto& item : *surfaces) {
