@@ -9,6 +9,7 @@
 #include "cage/scene_writer.hpp"
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
+#include "util/progress.hpp"
 
 namespace myofem::app {
 
@@ -37,7 +38,11 @@ void run_cage(const CageRequest& request, std::ostream& out, std::ostream& log) 
   if (fs::exists(dir) && !fs::is_directory(dir))
     throw InputError(request.output_dir, 0, "exists and is not a directory");
 
-  const cage::CagedMuscle muscle = cage::run_cage_job(job);
+  const cage::CagedMuscle muscle = [&] {
+    // the surface loaded, caged, then each bone attached
+    const progress::Task task("cage", 2.0 + static_cast<double>(job.attachments.size()), "stages", log);
+    return cage::run_cage_job(job);
+  }();
   for (const std::string& warning : muscle.cage.warnings) log << "warning: " << warning << "\n";
 
   // both files made in memory first: a refusal above leaves DIR untouched

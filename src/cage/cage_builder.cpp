@@ -11,6 +11,7 @@
 #include "cage/section_twist.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
+#include "util/progress.hpp"
 
 namespace myofem::cage {
 
@@ -76,12 +77,14 @@ Cage build_cage(const embed::TriangleMesh& placed, const std::string& file, cons
   cage.surface_area = closed.area;
   cage.num_holes = closed.num_holes;
   cage.warnings = closed.warnings;
+  progress::add_steps(1);  // `cage`'s progress counts four steps: closed, centreline, sections, mesh
 
   // 2. the centreline and its rotation-minimising frame
   const SweepFit sweep = [&] {
     MYOFEM_PROFILE_SCOPE("cage.centreline");
     return fit_sweep(closed, file);
   }();
+  progress::add_steps(1);
   // overlapping shells: the volume of their union, not the sum
   cage.surface_volume *= sweep.union_fraction;
   double area = 0.0, major = 0.0, minor = 0.0;  // the mean section widths
@@ -142,12 +145,14 @@ Cage build_cage(const embed::TriangleMesh& placed, const std::string& file, cons
       cage.lattice.levels.push_back(fit_section(levels.points[j], fit));
     }
   }
+  progress::add_steps(1);
 
   // 5. the mesh, holding every point
   Containment held = hold_points(cage.lattice, cage.frame, points, tube, max_pushes);
   cage.mesh = std::move(held.mesh);
   cage.num_outside = held.num_outside;
   cage.num_pushes = held.num_pushes;
+  progress::add_steps(1);
 
   const MeshQuality quality = mesh_quality(cage.mesh);
   cage.cage_volume = quality.volume;

@@ -9,6 +9,7 @@
 #include "cage/section_fit.hpp"
 #include "muscle/fiber_bundle.hpp"
 #include "util/errors.hpp"
+#include "util/progress.hpp"
 
 namespace myofem::cage {
 
@@ -112,7 +113,9 @@ CagedMuscle run_cage_job(const CageJob& job) {
   const auto start = std::chrono::steady_clock::now();
   CagedMuscle out;
   out.surface = embed::load_surface(job.surface, job.unit.to_cm);
+  progress::report(1.0);
   out.cage = build_cage(out.surface, job.surface, job.options);
+  progress::report(2.0);
 
   std::vector<std::string> taken;
   for (const auto& [name, members] : out.cage.mesh.node_sets) taken.push_back(name);
@@ -132,6 +135,7 @@ CagedMuscle run_cage_job(const CageJob& job) {
     out.cage.mesh.node_sets[nset] = attachment.nodes;
     out.bones.push_back(std::move(attachment));
     out.bone_surfaces.push_back(std::move(bone));
+    progress::report(2.0 + static_cast<double>(out.bones.size()));
   }
 
   if (job.fiber_direction) {

@@ -3,8 +3,9 @@
 // place with the simulated time over the duration, the steps and an ETA,
 // its line ended at the finish; in a log (stderr a file, as here) a plain
 // line every MYOFEM_PROGRESS_INTERVAL seconds, none for a run shorter than
-// the default interval. simulate, static (load steps), both experiments and
-// a render that simulates its whole clip first.
+// the default interval. simulate, static (load steps), both experiments,
+// cage (its stages: the surface loaded, caged, each bone attached) and a
+// render that simulates its whole clip first.
 
 #include <gtest/gtest.h>
 
@@ -31,6 +32,7 @@ std::vector<std::string> lines_starting(const std::string& text, const std::stri
 }
 
 const std::string scenes = std::string(MYOFEM_SOURCE_DIR) + "/scenes/";
+const std::string assets = std::string(MYOFEM_SOURCE_DIR) + "/assets/";
 
 }  // namespace
 
@@ -76,7 +78,7 @@ TEST(Progress, PlainLinesInALogAtTheInterval) {
   EXPECT_TRUE(lines_starting(quiet.err, "simulate: ").empty()) << quiet.err;
 }
 
-TEST(Progress, StaticExperimentsAndAFramedRenderReportToo) {
+TEST(Progress, StaticExperimentsCageAndAFramedRenderReportToo) {
   const ScratchDir dir("progress_commands");
   const std::string env = "MYOFEM_PROGRESS=log MYOFEM_PROGRESS_INTERVAL=0";
   struct Case {
@@ -90,6 +92,8 @@ TEST(Progress, StaticExperimentsAndAFramedRenderReportToo) {
              "tension-length: "},
         Case{"experiment quick-release '" + scenes + "frog_quick_release.toml' --csv " + quoted(dir.path() / "qr.csv"),
              "quick-release, with force-velocity: "},
+        Case{"cage '" + assets + "own_muscle.obj' --attach '" + assets + "own_bone.obj:0.5' -o " + quoted(dir.path() / "cage"),
+             "cage: 3/3 stages, 4 steps, "},
         Case{"render " + quoted(clip) + " --frames 0:1 --size 64x36 -o " + quoted(dir.path() / "frames"),
              "simulate (the whole clip, before drawing): "}}) {
     const auto r = run_myofem(c.command, dir.path().string(), env);
