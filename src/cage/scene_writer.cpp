@@ -231,6 +231,7 @@ std::string cage_scene(const CagedMuscle& muscle, const CageJob& job, const Scen
   w.key("width", "1280", "pixels");
   w.key("height", "720", "pixels");
   w.key("arrows", "true", "the paper's force arrows at the nodes");
+  w.key("overlay", "true", "the time, the activation and the muscle force against time");
   w.text("# The camera frames the muscle by itself, up against gravity; a [camera] table");
   w.text("# with eye, target and up (cm) chooses another view.");
   return w.str();

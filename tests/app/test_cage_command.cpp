@@ -132,6 +132,8 @@ TEST(CageCommand, WritesTheDeckTheSceneAndOneJsonLine) {
   ASSERT_EQ(info.exit_code, 0) << info.err;
   EXPECT_NE(info.out.find("\"tendons\": "), std::string::npos);
   EXPECT_NE(read_text(scratch.path("out/scene.toml")).find("file = \"../banana.obj\""), std::string::npos);
+  // its movie has the overlay (the time, the activation, the force against time), as the shipped clips do
+  EXPECT_NE(read_text(scratch.path("out/scene.toml")).find("\noverlay = true"), std::string::npos);
 }
 
 TEST(CageCommand, EveryFormatAssimpReadsGivesTheSameCage) {
