@@ -12,7 +12,8 @@
 // ground: a 10% change of the muscle's red fails it.
 // On failure the actual frame and a diff image are written next to the test
 // output (build/tests/golden_failures/). Regenerate the goldens on purpose,
-// never automatically, with tools/update_goldens.sh.
+// never automatically, with tools/update_goldens.sh. The README's contact
+// sheet of the frog clip is held to the same metric.
 
 #include <gtest/gtest.h>
 #include <png.h>
@@ -50,6 +51,40 @@ RgbImage read_png(const std::string& path) {
   out.pixels.resize(PNG_IMAGE_SIZE(image));
   if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) return {};
   return out;
+}
+
+/// Compares an image with its golden by the metric above; on failure writes
+/// the actual image and the diff to build/tests/golden_failures/<prefix>_actual_<suffix>, <prefix>_diff_<suffix>.
+void expect_like_golden(const RgbImage& actual, const RgbImage& golden, const std::string& prefix, const std::string& suffix,
+                        const std::string& what) {
+  ASSERT_EQ(actual.width, golden.width) << what;
+  ASSERT_EQ(actual.height, golden.height) << what;
+  RgbImage diff = actual;
+  long over = 0;
+  double total = 0.0;
+  const std::size_t num_pixels = static_cast<std::size_t>(actual.width) * actual.height;
+  for (std::size_t p = 0; p < num_pixels; ++p) {
+    int largest = 0;
+    for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(actual.pixels[3 * p + c] - golden.pixels[3 * p + c]));
+    total += largest;
+    if (largest > channel_threshold) ++over;
+    const auto shade = static_cast<std::uint8_t>(std::min(255, 4 * largest));
+    diff.pixels[3 * p] = shade;
+    diff.pixels[3 * p + 1] = diff.pixels[3 * p + 2] = static_cast<std::uint8_t>(largest > channel_threshold ? 0 : shade);
+  }
+  const double fraction = static_cast<double>(over) / static_cast<double>(num_pixels);
+  const double mean = total / static_cast<double>(num_pixels);
+  std::printf("%s: %.4f%% of pixels differ by more than %d, mean difference %.4f\n", what.c_str(), 100 * fraction,
+              channel_threshold, mean);
+  if (!(fraction < max_fraction_over && mean < max_mean_difference)) {
+    const fs::path failures = fs::path(MYOFEM_BINARY_DIR) / "golden_failures";
+    fs::create_directories(failures);
+    myofem::render::write_png(actual, (failures / (prefix + "_actual_" + suffix)).string());
+    myofem::render::write_png(diff, (failures / (prefix + "_diff_" + suffix)).string());
+    std::printf("wrote the actual image and the diff to %s\n", failures.c_str());
+  }
+  EXPECT_LT(fraction, max_fraction_over) << what;
+  EXPECT_LT(mean, max_mean_difference) << what;
 }
 
 struct GoldenCase {
@@ -99,36 +134,7 @@ TEST_P(GoldenFrames, MatchesGolden) {
   const RgbImage golden = read_png(golden_path);
   ASSERT_TRUE(actual.is_valid()) << "no frame rendered";
   ASSERT_TRUE(golden.is_valid()) << "missing golden " << golden_path << " (tools/update_goldens.sh makes them)";
-  ASSERT_EQ(actual.width, golden.width);
-  ASSERT_EQ(actual.height, golden.height);
-
-  RgbImage diff = actual;
-  long over = 0;
-  double total = 0.0;
-  const std::size_t num_pixels = static_cast<std::size_t>(actual.width) * actual.height;
-  for (std::size_t p = 0; p < num_pixels; ++p) {
-    int largest = 0;
-    for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(actual.pixels[3 * p + c] - golden.pixels[3 * p + c]));
-    total += largest;
-    if (largest > channel_threshold) ++over;
-    const auto shade = static_cast<std::uint8_t>(std::min(255, 4 * largest));
-    diff.pixels[3 * p] = shade;
-    diff.pixels[3 * p + 1] = diff.pixels[3 * p + 2] = static_cast<std::uint8_t>(largest > channel_threshold ? 0 : shade);
-  }
-  const double fraction = static_cast<double>(over) / static_cast<double>(num_pixels);
-  const double mean = total / static_cast<double>(num_pixels);
-  std::printf("%s frame %d: %.4f%% of pixels differ by more than %d, mean difference %.4f\n", scene.c_str(), frame, 100 * fraction,
-              channel_threshold, mean);
-  const bool pass = fraction < max_fraction_over && mean < max_mean_difference;
-  if (!pass) {
-    const fs::path failures = fs::path(MYOFEM_BINARY_DIR) / "golden_failures";
-    fs::create_directories(failures);
-    myofem::render::write_png(actual, (failures / (scene + "_actual_" + std::string(name).substr(6))).string());
-    myofem::render::write_png(diff, (failures / (scene + "_diff_" + std::string(name).substr(6))).string());
-    std::printf("wrote the actual frame and the diff to %s\n", failures.c_str());
-  }
-  EXPECT_LT(fraction, max_fraction_over);
-  EXPECT_LT(mean, max_mean_difference);
+  expect_like_golden(actual, golden, scene, std::string(name).substr(6), scene + " frame " + std::to_string(frame));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, GoldenFrames, ::testing::ValuesIn(golden_cases()), case_name);
@@ -140,4 +146,20 @@ TEST(GoldenList, NamesScenesAndFrames) {
     EXPECT_TRUE(fs::exists(std::string(MYOFEM_SOURCE_DIR) + "/scenes/" + c.scene + ".toml")) << c.scene;
     EXPECT_GE(c.frame, 0) << c.scene;
   }
+}
+
+// The README's contact sheet of the frog clip is what the tool writes, by
+// the command the README gives (tools/update_goldens.sh remakes it with the goldens).
+TEST(ReadmeContactSheet, IsWhatRenderWritesForTheFrogClip) {
+  const fs::path sheet = fs::path(::testing::TempDir()) / ("readme_sheet_" + std::to_string(::getpid()) + ".png");
+  const auto r = run_myofem(std::string("render '") + MYOFEM_SOURCE_DIR + "/scenes/frog_sag.toml' --size 320x180 --contact-sheet '" +
+                                sheet.string() + "' --every 15",
+                            ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const RgbImage actual = read_png(sheet.string());
+  const RgbImage readme = read_png(std::string(MYOFEM_SOURCE_DIR) + "/assets/doc/frog_sag_contact_sheet.png");
+  fs::remove(sheet);
+  ASSERT_TRUE(actual.is_valid()) << "no sheet written";
+  ASSERT_TRUE(readme.is_valid()) << "the README's contact sheet is missing";
+  expect_like_golden(actual, readme, "readme", "frog_sag_contact_sheet.png", "the README's contact sheet");
 }
