@@ -69,7 +69,7 @@ myofem_add_test_binary(test_render
 
 find_package(Threads REQUIRED)
 myofem_add_test_binary(test_util
-  SOURCES util/test_atomic_file.cpp util/test_settings_fields.cpp
+  SOURCES util/test_atomic_file.cpp util/test_settings_fields.cpp util/test_number_format.cpp
   LIBS myofem::util Threads::Threads Eigen3::Eigen)
 
 myofem_add_test_binary(test_scene

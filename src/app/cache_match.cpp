@@ -1,26 +1,15 @@
 #include "app/cache_match.hpp"
 
-#include <cstdio>
-
 #include "model/frame_clip.hpp"
 #include "scene/scene_fingerprint.hpp"
 #include "util/errors.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::app {
 
 namespace {
 
-std::string number(double value) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-
-std::string hex(std::uint64_t value) {
-  char text[24];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
-  return text;
-}
+std::string number(double value) { return format_number(value, round_trip_digits); }
 
 }  // namespace
 
@@ -62,7 +51,7 @@ io::TrajectoryCache load_matching_cache(const std::string& path, const scene::Sc
       refuse("frame " + std::to_string(k) + " is at " + number(got.frame_times[k]) + " s in the cache, " +
              number(want.frame_times[k]) + " s in the clip");
   if (got.fingerprint != want.fingerprint)
-    refuse("scene fingerprint " + hex(got.fingerprint) + " in the cache, " + hex(want.fingerprint) +
+    refuse("scene fingerprint " + format_hex(got.fingerprint) + " in the cache, " + format_hex(want.fingerprint) +
            " for the scene (its mesh, material, loads, muscle, tendons, joint, colliders or integrator settings differ "
            "from those the cache was simulated with, or a myofem that fingerprinted fewer of them wrote it)");
   return cache;

@@ -1,12 +1,13 @@
 #include "io/obj_writer.hpp"
 
-#include <cstdio>
-
 #include "util/atomic_file.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::io {
 
 namespace {
+
+constexpr int float_digits = 9;
 
 std::string sanitized(std::string name) {
   for (char& c : name)
@@ -21,19 +22,16 @@ void write_obj(const std::string& path, const std::string& object_name, const st
     out << "# myofem: rest surfaces; vertex order is the point caches' order\n";
     out << "o " << sanitized(object_name) << "\n";
     long offset = 1;
-    char line[128];
     for (const auto& part : parts) {
       out << "g " << sanitized(part.name) << "\n";
-      // %.9g: a float prints back to the same float
-      for (Eigen::Index i = 0; i < part.vertices.rows(); ++i) {
-        std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", part.vertices(i, 0), part.vertices(i, 1), part.vertices(i, 2));
-        out << line;
-      }
-      for (Eigen::Index t = 0; t < part.triangles.rows(); ++t) {
-        std::snprintf(line, sizeof line, "f %ld %ld %ld\n", offset + part.triangles(t, 0), offset + part.triangles(t, 1),
-                      offset + part.triangles(t, 2));
-        out << line;
-      }
+      // 9 significant digits: a float prints back to the same float
+      for (Eigen::Index i = 0; i < part.vertices.rows(); ++i)
+        out << "v " << format_number(part.vertices(i, 0), float_digits) << ' '
+            << format_number(part.vertices(i, 1), float_digits) << ' '
+            << format_number(part.vertices(i, 2), float_digits) << '\n';
+      for (Eigen::Index t = 0; t < part.triangles.rows(); ++t)
+        out << "f " << offset + part.triangles(t, 0) << ' ' << offset + part.triangles(t, 1) << ' '
+            << offset + part.triangles(t, 2) << '\n';
       offset += static_cast<long>(part.vertices.rows());
     }
   });

@@ -1,9 +1,9 @@
 #include "io/vtk_series.hpp"
 
-#include <cstdio>
 #include <stdexcept>
 
 #include "util/atomic_file.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::io {
 
@@ -31,11 +31,8 @@ std::array<int, 20> derive_order() {
   return order;
 }
 
-std::string real(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
+// doubles that read back as the same bits
+std::string real(double value) { return format_number(value, round_trip_digits); }
 
 void write_vectors(std::ostream& out, const std::string& name, const Eigen::VectorXd& values) {
   out << "        <DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";

@@ -1,13 +1,13 @@
 #include "model/static_equilibrium.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 
 #include "solve/continuation_equilibrium.hpp"
 #include "solve/linear_static.hpp"
 #include "solve/newton_equilibrium.hpp"
 #include "util/errors.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::model {
 
@@ -48,9 +48,7 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
           return solve::solve_equilibrium_by_continuation(system, 0.0, free, newton).displacement;
         } catch (const SolverError&) {
         }
-        char factor[40];
-        std::snprintf(factor, sizeof factor, "%.12g", load);
-        throw SolverError(std::string("static: no equilibrium beyond load factor ") + factor + ": " + e.what());
+        throw SolverError("static: no equilibrium beyond load factor " + format_number(load) + ": " + e.what());
       }
     }
   }
