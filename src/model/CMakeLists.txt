@@ -2,14 +2,19 @@
 # experiments solve: the model builder, the muscle's equations of motion (with
 # and without a joint), the equilibrium strategy and the paper's experiments
 add_library(myofem_model STATIC
+  clip_recording.cpp
   dynamics.cpp
   frame_clip.cpp
   jointed_muscle_system.cpp
   model.cpp
+  model_modes.cpp
+  model_summary.cpp
   muscle_system.cpp
   muscle_trajectory.cpp
   quick_release.cpp
+  simulation_probe.cpp
   static_equilibrium.cpp
+  static_solution.cpp
   tension_length.cpp
   trajectory_sample.cpp
 )

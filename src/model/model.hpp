@@ -44,6 +44,9 @@ struct Model {
   /// vertices (only the surfaces they name are embedded); null without colliders.
   std::shared_ptr<const contact::ContactSet> contact;
 
+  /// The scene's activation a(t) (its dynamics included), 0 without a muscle.
+  double activation_at(double time) const { return activation ? (*activation)(time) : 0.0; }
+
   /// The equations of motion (refers to body and operators), with contact.
   MuscleSystem system() const;
   /// The same with the activation replaced by a constant (statics).

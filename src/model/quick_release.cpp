@@ -48,4 +48,22 @@ std::vector<QuickReleaseSample> run_quick_release(const MuscleSystem& system, in
   return samples;
 }
 
+QuickReleaseProtocol quick_release_protocol(const scene::Scene& scene) {
+  const scene::QuickReleaseSpec spec = scene.quick_release.value_or(scene::QuickReleaseSpec{});
+  QuickReleaseProtocol protocol;
+  protocol.release_time = spec.release_time;
+  protocol.shortening = spec.shortening;
+  protocol.release_duration = spec.release_duration;
+  protocol.duration = scene.simulation.duration;
+  protocol.output_interval = scene.simulation.output_interval;
+  return protocol;
+}
+
+MuscleSystem without_force_velocity(const Model& model) {
+  muscle::FiberProperties properties = model.fibers->properties();
+  properties.force_velocity = false;
+  return MuscleSystem(*model.body, *model.operators, muscle::FiberBundle(model.fibers->fibers(), properties),
+                      model.tendons, *model.activation);
+}
+
 }  // namespace myofem::model

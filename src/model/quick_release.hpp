@@ -9,7 +9,9 @@
 
 #include <vector>
 
+#include "model/model.hpp"
 #include "model/muscle_system.hpp"
+#include "scene/scene.hpp"
 #include "solve/cvode_integrator.hpp"
 
 namespace myofem::model {
@@ -27,6 +29,16 @@ struct QuickReleaseSample {
   double force;        ///< on the clamp, dyne
   double length_norm;  ///< muscle length / rest length
 };
+
+/// The scene's [quick_release] (the struct's defaults where it has none)
+/// over its [simulation] duration, one sample per output_interval.
+QuickReleaseProtocol quick_release_protocol(const scene::Scene& scene);
+
+/// The model's muscle with the fibers' force-velocity switched off: the
+/// paper's comparison, a released muscle ringing like a plucked string. Like
+/// the experiment's own system it keeps the scene's activation; it has no
+/// contact (the experiment is of the muscle alone).
+MuscleSystem without_force_velocity(const Model& model);
 
 /// Runs the protocol; the clamp group's own motion is replaced by it.
 /// @param[out] stats CVODE's counters (may be null)

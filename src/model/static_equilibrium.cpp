@@ -78,4 +78,12 @@ JointedEquilibrium jointed_static_equilibrium(const Model& model, double activat
   return {state.head(system.num_muscle_dofs()), system.angle(state)};
 }
 
+Equilibrium model_equilibrium(const Model& model, double activation) {
+  if (model.joint && model.joint->dynamic) {
+    JointedEquilibrium jointed = jointed_static_equilibrium(model, activation);
+    return {std::move(jointed.displacement), jointed.angle};
+  }
+  return {static_equilibrium(model, activation), std::nullopt};
+}
+
 }  // namespace myofem::model

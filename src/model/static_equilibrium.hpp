@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <optional>
+
 #include "model/model.hpp"
 
 namespace myofem::model {
@@ -33,5 +35,19 @@ struct JointedEquilibrium {
 /// continuation (the body swings until the muscle or a limit holds it).
 /// Throws SolverError when no equilibrium is found.
 JointedEquilibrium jointed_static_equilibrium(const Model& model, double activation);
+
+/// The equilibrium `static` reports and `modes` linearises about.
+struct Equilibrium {
+  Eigen::VectorXd displacement;  ///< the muscle's free DOFs, cm
+  /// rad: a dynamic [joint]'s angle, a state of the equilibrium; empty
+  /// without a joint or with a kinematic one (its angle follows the
+  /// muscle's end: follow_angle).
+  std::optional<double> joint_angle;
+};
+
+/// The muscle with the body a dynamic [joint] hangs on it
+/// (jointed_static_equilibrium), else the muscle alone (static_equilibrium).
+/// Throws SolverError when no equilibrium is found.
+Equilibrium model_equilibrium(const Model& model, double activation);
 
 }  // namespace myofem::model

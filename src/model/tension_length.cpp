@@ -8,6 +8,7 @@
 #include "solve/continuation_equilibrium.hpp"
 #include "solve/newton_equilibrium.hpp"
 #include "util/errors.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::model {
 
@@ -47,13 +48,18 @@ Eigen::VectorXd at_point(double length_norm, const char* state, Solve solve) {
   try {
     return solve();
   } catch (const SolverError& e) {
-    char where[96];
-    std::snprintf(where, sizeof where, "tension-length at length %.4g (%s): ", length_norm, state);
-    throw SolverError(where + std::string(e.what()));
+    throw SolverError("tension-length at length " + format_number(length_norm, 4) + " (" + state + "): " + e.what());
   }
 }
 
 }  // namespace
+
+std::vector<double> tension_length_series(int num_lengths) {
+  std::vector<double> lengths;
+  for (int i = 0; i < num_lengths; ++i) lengths.push_back(0.5 + 1.1 * i / (num_lengths - 1));
+  lengths.push_back(1.0);
+  return lengths;
+}
 
 MuscleAxis muscle_axis(const MuscleSystem& system, int clamp_group) {
   const auto& groups = system.tendons().groups();

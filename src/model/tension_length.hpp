@@ -20,6 +20,11 @@ struct TensionLengthPoint {
   double active_force;               ///< total - passive, dyne
 };
 
+/// The paper's series of set lengths: `num_lengths` evenly from 0.5 to 1.6
+/// rest lengths, then the rest length itself (its force is F0's check).
+/// @param[in] num_lengths >= 2
+std::vector<double> tension_length_series(int num_lengths);
+
 /// @param[in] system the muscle, whose activation is ignored (0 and 1 are used)
 /// @param[in] clamp_group tendon group moved along the muscle axis to set the length
 /// @param[in] length_norms set lengths / rest length, any order
