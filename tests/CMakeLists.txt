@@ -72,6 +72,10 @@ myofem_add_test_binary(test_util
   SOURCES util/test_atomic_file.cpp util/test_settings_fields.cpp util/test_number_format.cpp
   LIBS myofem::util Threads::Threads Eigen3::Eigen)
 
+myofem_add_test_binary(test_io
+  SOURCES io/test_csv_table.cpp io/test_json_value.cpp io/test_integrator_stats_line.cpp
+  LIBS myofem::io myofem::util Eigen3::Eigen)
+
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp scene/test_scene_fingerprint.cpp scene/test_read_mesh.cpp scene/test_read_material.cpp
           scene/test_read_simulation.cpp scene/test_read_muscle.cpp scene/test_read_joint.cpp
