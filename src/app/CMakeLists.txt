@@ -1,6 +1,20 @@
 # the commands live in a library so tests can drive them; main is only the CLI
-add_library(myofem_app STATIC cache_match.cpp camera_framing.cpp commands.cpp export_command.cpp frame_assembly.cpp huge_page_relaunch.cpp render_command.cpp
-  simulation_thread.cpp)
+add_library(myofem_app STATIC
+  cache_match.cpp
+  camera_framing.cpp
+  experiment_commands.cpp
+  experiment_plot.cpp
+  export_command.cpp
+  frame_assembly.cpp
+  huge_page_relaunch.cpp
+  info_command.cpp
+  modes_command.cpp
+  prepare_model.cpp
+  render_command.cpp
+  simulate_command.cpp
+  simulation_thread.cpp
+  static_command.cpp
+)
 target_include_directories(myofem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(myofem_app
   PUBLIC myofem::io myofem::model myofem::scene myofem::solve myofem::fem myofem::embed myofem::render myofem::util

@@ -1,8 +1,10 @@
 #pragma once
 /// @file commands.hpp
-/// The `myofem` subcommands. Each reads its scene, does the least work its
-/// output needs, and writes its files atomically. They throw InputError or
-/// SolverError; main turns those into messages and exit codes.
+/// The `myofem` subcommands that need no GL: info, static, modes, simulate
+/// and the paper's two experiments. Each takes one request (what the command
+/// line said), opens with prepare_model, asks src/model for the result and
+/// src/io to write it; files are written atomically. They throw InputError
+/// or SolverError; main turns those into messages and exit codes.
 
 #include <optional>
 #include <ostream>
@@ -10,11 +12,25 @@
 
 namespace myofem::app {
 
-/// JSON summary of a scene: nodes, elements, dofs, free_dofs, fibers, tendons, surfaces.
-void run_info(const std::string& scene_path, std::ostream& out);
+struct InfoRequest {
+  std::string scene_path;
+};
 
-/// Linear elastic equilibrium; CSV node,x,y,z,ux,uy,uz (input node ids, cm).
-void run_static(const std::string& scene_path, const std::string& csv_path, std::ostream& log);
+/// JSON summary of a scene: nodes, elements, dofs, free_dofs, fibers,
+/// tendons, surfaces, colliders, material, mass, frames, fps [, joint].
+void run_info(const InfoRequest& request, std::ostream& out);
+
+struct StaticRequest {
+  std::string scene_path;
+  std::string csv_path;  ///< empty: none
+};
+
+/// The static equilibrium under the scene's loads, fibers at their t = 0
+/// activation, tendons and contact (linear elastic alone: one Cholesky
+/// solve; otherwise Newton with load stepping, then continuation); a dynamic
+/// [joint]'s body hangs on the muscle. Reports on `log`; CSV
+/// node,x,y,z,ux,uy,uz (input node ids, cm).
+void run_static(const StaticRequest& request, std::ostream& log);
 
 struct ModesRequest {
   std::string scene_path;
@@ -35,29 +51,47 @@ struct ModesRequest {
 /// mode,frequency_hz[,natural_hz,damped_hz,damping_ratio].
 void run_modes(const ModesRequest& request, std::ostream& out);
 
-/// Tension-length experiment: CSV length_norm, fiber_length_passive_norm,
-/// fiber_length_active_norm, passive_force_dyn, total_force_dyn, active_force_dyn.
-void run_tension_length(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
-                        int num_lengths, std::ostream& log);
+struct SimulateRequest {
+  std::string scene_path;
+  std::string csv_path;            ///< empty: none
+  std::string cache_path;          ///< empty: none (not both empty: the CLI requires one)
+  std::string displacements_path;  ///< empty: none
+  std::string nset;                ///< node set whose mean displacement the CSV gets; empty: none
+  bool print_stats = false;        ///< CVODE's counters on the log
+};
 
-/// Dynamics without rendering: CSV time_s, force_dyn, activation [, ux, uy, uz
-/// (mean over node set `nset`, cm)], one row per [simulation] output_interval.
-/// With `displacements_path`, a second CSV with every node's displacement at
-/// the same times: time_s, then ux_<id>, uy_<id>, uz_<id> for each mesh node
-/// in mesh order (ids of the input mesh; fixed nodes are zero), cm.
-/// On a failure the rows so far are written, then the SolverError is rethrown.
+/// Dynamics without rendering. CSV: time_s, force_dyn, activation
+/// [, elbow_angle_deg] [, ux, uy, uz (mean over node set `nset`, cm)]
+/// [, penetration_cm], one row per [simulation] output_interval. With
+/// `displacements_path`, a second CSV with every node's displacement at the
+/// same times: time_s, then ux_<id>, uy_<id>, uz_<id> for each mesh node in
+/// mesh order (ids of the input mesh; fixed nodes are zero), cm. On a
+/// failure the rows so far are written, then the SolverError is rethrown.
 /// With `cache_path`, also simulates the render clip's frames (1/fps apart)
 /// and writes them as a trajectory cache (io/trajectory_cache.hpp), whole or
-/// not at all. Either path may be empty (not both: the CLI requires one).
-/// With `displacements_path`, also every node's displacement at each output
-/// row: time_s, ux_<id>, uy_<id>, uz_<id>, ... (cm).
-void run_simulate(const std::string& scene_path, const std::string& csv_path, const std::string& nset,
-                  const std::string& cache_path, bool print_stats, std::ostream& log,
-                  const std::string& displacements_path = "");
+/// not at all.
+void run_simulate(const SimulateRequest& request, std::ostream& log);
+
+struct TensionLengthRequest {
+  std::string scene_path;
+  std::string csv_path;
+  std::string plot_path;  ///< empty: none
+  int num_lengths = 23;   ///< from 0.5 to 1.6 rest lengths, >= 2
+};
+
+/// Tension-length experiment: CSV length_norm, fiber_length_passive_norm,
+/// fiber_length_active_norm, passive_force_dyn, total_force_dyn, active_force_dyn.
+void run_tension_length(const TensionLengthRequest& request, std::ostream& log);
+
+struct QuickReleaseRequest {
+  std::string scene_path;
+  std::string csv_path;
+  std::string plot_path;  ///< empty: none
+  bool print_stats = false;
+};
 
 /// Quick-release experiment: CSV time_s, force_dyn, length_norm; a second CSV
 /// <csv>_no_force_velocity.csv with f_V switched off; both in one plot.
-void run_quick_release(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
-                       bool print_stats, std::ostream& log);
+void run_quick_release(const QuickReleaseRequest& request, std::ostream& log);
 
 }  // namespace myofem::app

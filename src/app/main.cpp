@@ -25,62 +25,58 @@ int main(int argc, char** argv) {
   const CLI::Validator non_empty(
       [](std::string& text) { return text.empty() ? std::string("must not be empty") : std::string(); }, "");
 
-  std::string scene_path;
-  std::string csv_path;
-
+  myofem::app::InfoRequest info_request;
   auto* info = app.add_subcommand("info", "JSON summary of a scene");
-  info->add_option("scene", scene_path, "scene file (.toml)")->required()->check(non_empty);
+  info->add_option("scene", info_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
 
+  myofem::app::StaticRequest static_request;
   auto* statics = app.add_subcommand("static", "equilibrium displacements as CSV");
-  statics->add_option("scene", scene_path, "scene file (.toml)")->required()->check(non_empty);
-  statics->add_option("--csv", csv_path, "output CSV: node,x,y,z,ux,uy,uz")->check(non_empty);
+  statics->add_option("scene", static_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
+  statics->add_option("--csv", static_request.csv_path, "output CSV: node,x,y,z,ux,uy,uz")->check(non_empty);
 
   myofem::app::ModesRequest modes_request;
   auto* modes = app.add_subcommand("modes", "natural frequencies (and damping) of the model linearised about its static equilibrium");
   modes->add_option("scene", modes_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
   modes->add_option("--count", modes_request.count, "number of modes (default 10)")->check(CLI::Range(1, 100000));
   modes->add_option("--csv", modes_request.csv_path, "output CSV: mode,frequency_hz[,natural_hz,damped_hz,damping_ratio]")->check(non_empty);
-  double modes_activation = 0.0;
-  auto* modes_activation_option = modes->add_option("--activation", modes_activation, "fiber activation of the equilibrium (default: the scene's at t = 0)")
+  modes->add_option("--activation", modes_request.activation, "fiber activation of the equilibrium (default: the scene's at t = 0)")
       ->check(CLI::Range(0.0, 1.0));
   modes->add_flag("--damped", modes_request.damped, "also solve (lambda^2 M + lambda D + K) phi = 0: natural and damped frequency, damping ratio");
   modes->add_flag("--spectrum", modes_request.spectrum, "also the damped spectrum by decade of |lambda| (count, damping ratios)");
-  double modes_time = 0.0;
-  auto* modes_time_option = modes->add_option("--time", modes_time, "linearise about the simulated state at this time, s (not the static equilibrium)")
+  modes->add_option("--time", modes_request.time, "linearise about the simulated state at this time, s (not the static equilibrium)")
       ->check(CLI::PositiveNumber);
   modes->add_flag("--elastic", modes_request.elastic_only, "the elastic body alone at rest (no fibers, tendons, contact)");
 
-  std::string plot_path;
-  int num_lengths = 23;
   auto* experiment = app.add_subcommand("experiment", "the paper's validation experiments");
   experiment->require_subcommand(1);
+  myofem::app::TensionLengthRequest tension_length_request;
   auto* tension_length = experiment->add_subcommand("tension-length", "isometric force against length (Fig. 13)");
-  tension_length->add_option("scene", scene_path, "scene file (.toml)")->required()->check(non_empty);
-  tension_length->add_option("--csv", csv_path, "output CSV")->required()->check(non_empty);
-  tension_length->add_option("--plot", plot_path, "output plot (PNG)")->check(non_empty);
-  tension_length->add_option("--lengths", num_lengths, "number of lengths from 0.5 to 1.6")->check(CLI::Range(2, 1000));
+  tension_length->add_option("scene", tension_length_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
+  tension_length->add_option("--csv", tension_length_request.csv_path, "output CSV")->required()->check(non_empty);
+  tension_length->add_option("--plot", tension_length_request.plot_path, "output plot (PNG)")->check(non_empty);
+  tension_length->add_option("--lengths", tension_length_request.num_lengths, "number of lengths from 0.5 to 1.6")
+      ->check(CLI::Range(2, 1000));
 
+  myofem::app::QuickReleaseRequest quick_release_request;
   auto* quick_release = experiment->add_subcommand("quick-release", "force after a quick release (Fig. 14)");
-  quick_release->add_option("scene", scene_path, "scene file (.toml)")->required()->check(non_empty);
-  quick_release->add_option("--csv", csv_path, "output CSV")->required()->check(non_empty);
-  quick_release->add_option("--plot", plot_path, "output plot (PNG)")->check(non_empty);
-  bool print_stats = false;
-  quick_release->add_flag("--stats", print_stats, "print CVODE's counters");
+  quick_release->add_option("scene", quick_release_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
+  quick_release->add_option("--csv", quick_release_request.csv_path, "output CSV")->required()->check(non_empty);
+  quick_release->add_option("--plot", quick_release_request.plot_path, "output plot (PNG)")->check(non_empty);
+  quick_release->add_flag("--stats", quick_release_request.print_stats, "print CVODE's counters");
 
-  std::string nset, cache_path;
+  myofem::app::SimulateRequest simulate_request;
   auto* simulate = app.add_subcommand("simulate", "dynamics without rendering, as CSV and/or a trajectory cache");
-  simulate->add_option("scene", scene_path, "scene file (.toml)")->required()->check(non_empty);
-  auto* simulate_csv = simulate->add_option("--csv", csv_path, "output CSV: time_s,force_dyn,activation[,ux,uy,uz]")->check(non_empty);
-  auto* simulate_cache = simulate->add_option("--cache", cache_path, "output trajectory cache of the render clip's frames")->check(non_empty);
+  simulate->add_option("scene", simulate_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
+  auto* simulate_csv = simulate->add_option("--csv", simulate_request.csv_path, "output CSV: time_s,force_dyn,activation[,ux,uy,uz]")->check(non_empty);
+  auto* simulate_cache = simulate->add_option("--cache", simulate_request.cache_path, "output trajectory cache of the render clip's frames")->check(non_empty);
   simulate->callback([simulate_csv, simulate_cache] {
     if (simulate_csv->count() == 0 && simulate_cache->count() == 0)
       throw CLI::ValidationError("simulate: needs --csv F or --cache F (or both)");
   });
-  simulate->add_option("--nset", nset, "node set whose mean displacement is written")->check(non_empty);
-  std::string displacements_path;
-  simulate->add_option("--displacements", displacements_path,
+  simulate->add_option("--nset", simulate_request.nset, "node set whose mean displacement is written")->check(non_empty);
+  simulate->add_option("--displacements", simulate_request.displacements_path,
                        "also write every node's displacement per row: time_s,ux_<id>,uy_<id>,uz_<id>,... (cm)")->check(non_empty);
-  simulate->add_flag("--stats", print_stats, "print CVODE's counters");
+  simulate->add_flag("--stats", simulate_request.print_stats, "print CVODE's counters");
 
   myofem::app::RenderRequest render_request;
   auto* render = app.add_subcommand("render", "render the clip to PNG frames (and a movie)");
@@ -132,17 +128,12 @@ int main(int argc, char** argv) {
   } report{profile};
   try {
     MYOFEM_PROFILE_SCOPE("command");
-    if (*info) myofem::app::run_info(scene_path, std::cout);
-    if (*statics) myofem::app::run_static(scene_path, csv_path, std::cerr);
-    if (*modes) {
-      if (modes_activation_option->count() > 0) modes_request.activation = modes_activation;
-      if (modes_time_option->count() > 0) modes_request.time = modes_time;
-      myofem::app::run_modes(modes_request, std::cout);
-    }
-    if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr);
-    if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr);
-    if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, cache_path, print_stats, std::cerr,
-                                             displacements_path);
+    if (*info) myofem::app::run_info(info_request, std::cout);
+    if (*statics) myofem::app::run_static(static_request, std::cerr);
+    if (*modes) myofem::app::run_modes(modes_request, std::cout);
+    if (*tension_length) myofem::app::run_tension_length(tension_length_request, std::cerr);
+    if (*quick_release) myofem::app::run_quick_release(quick_release_request, std::cerr);
+    if (*simulate) myofem::app::run_simulate(simulate_request, std::cerr);
     if (*render) myofem::app::run_render(render_request, std::cerr);
     if (*exporter) myofem::app::run_export(export_request, std::cerr);
   } catch (const myofem::InputError& e) {

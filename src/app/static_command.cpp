@@ -1,0 +1,23 @@
+// myofem static SCENE [--csv F]: the equilibrium.
+
+#include "app/commands.hpp"
+#include "app/prepare_model.hpp"
+#include "io/static_output.hpp"
+#include "model/static_solution.hpp"
+
+namespace myofem::app {
+
+void run_static(const StaticRequest& request, std::ostream& log) {
+  Opening opening;
+  opening.scene_path = request.scene_path;
+  opening.outputs = {request.csv_path};
+  opening.model_until = at_start;
+  const Prepared prepared = prepare_model(opening);
+  const model::Model& model = model_of(prepared);
+  const model::StaticSolution solution = model::solve_static(model);
+  io::write_static_report(model, solution, log);
+  if (!request.csv_path.empty())
+    io::static_displacement_table(model.body->mesh(), solution.displacement).write_file(request.csv_path);
+}
+
+}  // namespace myofem::app
