@@ -1,11 +1,11 @@
 #include "app/export_command.hpp"
 
 #include <cctype>
-#include <cstdio>
 #include <filesystem>
 
 #include "app/cache_match.hpp"
 #include "app/frame_assembly.hpp"
+#include "app/prepare_model.hpp"
 #include "io/obj_writer.hpp"
 #include "io/point_cache.hpp"
 #include "io/trajectory_cache.hpp"
@@ -13,6 +13,7 @@
 #include "model/model.hpp"
 #include "scene/scene.hpp"
 #include "util/errors.hpp"
+#include "util/profiler.hpp"
 
 namespace myofem::app {
 
@@ -81,15 +82,13 @@ void export_surfaces(const ExportRequest& request, const scene::Scene& scene, co
 }
 
 std::string vtu_name(const std::string& stem, std::size_t frame) {
-  char index[32];
-  std::snprintf(index, sizeof index, "_%04zu.vtu", frame);
-  return stem + index;
+  std::string index = std::to_string(frame);
+  if (index.size() < 4) index.insert(0, 4 - index.size(), '0');
+  return stem + "_" + index + ".vtu";
 }
 
-void export_vtu(const ExportRequest& request, const scene::Scene& scene, const io::TrajectoryCache& cache,
-                std::ostream& log) {
-  // the fibers only: the operators (K, M, C) are not needed to write a cached clip
-  const model::Model model = model::build_model(scene, scene.simulation.duration, model::ModelParts::summary);
+void export_vtu(const ExportRequest& request, const scene::Scene& scene, const model::Model& model,
+                const io::TrajectoryCache& cache, std::ostream& log) {
   const int num_fibers = model.fibers ? model.fibers->num_fibers() : 0;
   if (static_cast<std::uint32_t>(num_fibers) != cache.header.num_fibers)
     throw InputError(request.from_cache, 0, "the cache has " + std::to_string(cache.header.num_fibers) + " fibers, the scene " +
@@ -129,10 +128,28 @@ void export_vtu(const ExportRequest& request, const scene::Scene& scene, const i
 }  // namespace
 
 void run_export(const ExportRequest& request, std::ostream& log) {
-  const scene::Scene scene = scene::load_scene(request.scene_path);
-  const io::TrajectoryCache cache = load_matching_cache(request.from_cache, scene);
-  if (!request.obj.empty() || !request.pc2.empty() || !request.mdd.empty()) export_surfaces(request, scene, cache, log);
-  if (!request.vtu_dir.empty()) export_vtu(request, scene, cache, log);
+  io::TrajectoryCache cache;
+  Opening opening;
+  opening.scene_path = request.scene_path;
+  // every file before any is written: a bad --mdd does not leave an --obj behind
+  opening.outputs = {request.obj, request.pc2, request.mdd};
+  opening.check_scene = [&](const scene::Scene& scene) {
+    MYOFEM_PROFILE_SCOPE("export.cache");
+    cache = load_matching_cache(request.from_cache, scene);
+  };
+  opening.relaunch = false;  // nothing is assembled or integrated
+  // the fibers only, for the .vtu: the operators (K, M, C) are not needed to write a cached clip
+  if (!request.vtu_dir.empty()) opening.model_until = through_duration;
+  opening.parts = model::ModelParts::summary;
+  const Prepared prepared = prepare_model(opening);
+  if (!request.obj.empty() || !request.pc2.empty() || !request.mdd.empty()) {
+    MYOFEM_PROFILE_SCOPE("export.surfaces");
+    export_surfaces(request, prepared.scene, cache, log);
+  }
+  if (!request.vtu_dir.empty()) {
+    MYOFEM_PROFILE_SCOPE("export.vtu");
+    export_vtu(request, prepared.scene, model_of(prepared), cache, log);
+  }
 }
 
 }  // namespace myofem::app

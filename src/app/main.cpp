@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
 
   // --profile on every command: where the time went, on stderr after the run
   bool profile = false;
-  for (auto* command : {info, statics, modes, tension_length, quick_release, simulate, render})
+  for (auto* command : {info, statics, modes, tension_length, quick_release, simulate, render, exporter})
     command->add_flag("--profile", profile, "print where the time went (sections, counts, seconds) on stderr");
 
   try {

@@ -280,6 +280,21 @@ TEST(Exports, NeedsAnOutputAndAMatchingCache) {
   EXPECT_FALSE(fs::exists(x.dir / "other.obj"));
 }
 
+// every output is checked before any is written: an --mdd into a missing
+// directory stops the export before the --obj and --pc2 exist
+TEST(Exports, AnUnwritableOutputStopsTheExportBeforeAnyFile) {
+  const Exported x = exported("");
+  ASSERT_TRUE(x.error.empty()) << x.error;
+  const fs::path bad = x.dir / "missing" / "clip.mdd";
+  const auto r = run_myofem("export " + quoted(x.scene) + " --from-cache " + quoted(x.cache) + " --obj " + quoted(x.obj) +
+                                " --pc2 " + quoted(x.pc2) + " --mdd " + quoted(bad),
+                            ::testing::TempDir());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("error: " + bad.string() + ": ", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(x.obj));
+  EXPECT_FALSE(fs::exists(x.pc2));
+}
+
 // Without a [[surface]], what render draws is exported: the mesh's outer
 // faces, whose vertices in every frame are the nodes on them, where
 // `simulate --displacements` (a separate run) puts them.

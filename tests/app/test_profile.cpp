@@ -186,3 +186,20 @@ TEST(Profile, RenderEmbedsOnceAndComputesArrowsOnlyWhenShown) {
     EXPECT_EQ(count_of(counts, "solve.sample_state"), 3) << r.err;
   }
 }
+
+TEST(Profile, ExportReadsTheCacheAndIntegratesNothing) {
+  const std::string scene = frog_sag("profile_export.toml", {{"duration = 3.0", "duration = 0.1"}});
+  const std::string cache = scratch + "/profile_export.cache";
+  const auto simulated = run_myofem("simulate '" + scene + "' --cache '" + cache + "'", scratch);
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
+  const auto r = run_myofem("export '" + scene + "' --from-cache '" + cache + "' --obj '" + scratch +
+                                "/profile_export.obj' --vtu '" + scratch + "/profile_export_vtu' --profile",
+                            scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto counts = profile_counts(r.err);
+  for (const char* section : {"command", "export.cache", "export.surfaces", "export.vtu"})
+    EXPECT_EQ(count_of(counts, section), 1) << section << "\n" << r.err;
+  // the clip comes from the cache: no step integrated, no operator assembled
+  for (const char* section : {"cvode.steps", "solve.rhs", "assembly.stiffness", "assembly.mass"})
+    EXPECT_EQ(count_of(counts, section), 0) << section << "\n" << r.err;
+}
