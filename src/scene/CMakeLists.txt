@@ -1,5 +1,6 @@
 # a scene's TOML file read into typed settings, and nothing else
 add_library(myofem_scene STATIC
+  cage_mesh_table.cpp
   mesh_sets.cpp
   read_collider.cpp
   read_joint.cpp
@@ -17,5 +18,5 @@ add_library(myofem_scene STATIC
 )
 add_library(myofem::scene ALIAS myofem_scene)
 target_link_libraries(myofem_scene
-  PUBLIC myofem::contact myofem::embed myofem::muscle myofem::fem myofem::util tomlplusplus::tomlplusplus Eigen3::Eigen
+  PUBLIC myofem::cage myofem::contact myofem::embed myofem::muscle myofem::fem myofem::util tomlplusplus::tomlplusplus Eigen3::Eigen
   PRIVATE myofem::warnings)

@@ -14,7 +14,8 @@
 
 namespace myofem::scene {
 
-/// [mesh]: an .inp deck (file, relative to the scene) or generator = "box".
+/// [mesh]: an .inp deck (file, relative to the scene), generator = "box", or
+/// generator = "cage" (cage_mesh_table.hpp).
 fem::Mesh read_mesh(TableReader& table, const std::filesystem::path& scene_dir);
 
 /// [material]: the model and its constants.
