@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <string>
+
+#include "util/number_format.hpp"
 
 namespace myofem::solve {
 
@@ -50,10 +52,11 @@ void print_spectrum(const Eigen::VectorXcd& eigenvalues, std::ostream& out) {
   out << "# spectrum of the damped problem (one eigenvalue per conjugate pair; zeta = -Re(lambda)/|lambda|)\n"
       << "# |lambda|_rad_per_s  count  zeta<" << lightly_damped_ratio << "  zeta_min  zeta_max\n";
   for (const SpectrumDecade& d : spectrum_by_decade(eigenvalues)) {
-    char line[160];
-    std::snprintf(line, sizeof line, "# %8.3g-%-8.3g %6d %8d %9.4g %9.4g\n", d.low, d.high, d.count, d.lightly_damped,
-                  d.min_damping_ratio, d.max_damping_ratio);
-    out << line;
+    // # %8.3g-%-8.3g %6d %8d %9.4g %9.4g
+    out << "# " << align_right(format_number(d.low, 3), 8) << '-' << align_left(format_number(d.high, 3), 8) << ' '
+        << align_right(std::to_string(d.count), 6) << ' ' << align_right(std::to_string(d.lightly_damped), 8) << ' '
+        << align_right(format_number(d.min_damping_ratio, 4), 9) << ' '
+        << align_right(format_number(d.max_damping_ratio, 4), 9) << '\n';
   }
   const double largest = eigenvalues.size() ? eigenvalues.cwiseAbs().maxCoeff() : 0.0;
   const auto rigid = std::count_if(eigenvalues.begin(), eigenvalues.end(),

@@ -41,4 +41,9 @@ std::string align_right(std::string text, std::size_t width) {
   return text;
 }
 
+std::string align_left(std::string text, std::size_t width) {
+  if (text.size() < width) text.append(width - text.size(), ' ');
+  return text;
+}
+
 }  // namespace myofem

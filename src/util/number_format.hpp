@@ -35,4 +35,7 @@ std::string format_hex(std::uint64_t value, int digits = 16);
 /// text already as wide or wider is returned whole.
 std::string align_right(std::string text, std::size_t width);
 
+/// `text` left-aligned in a field of `width` characters (printf's %-<width>s).
+std::string align_left(std::string text, std::size_t width);
+
 }  // namespace myofem

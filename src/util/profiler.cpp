@@ -1,11 +1,12 @@
 #include "util/profiler.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <ctime>
 #include <deque>
 #include <map>
 #include <mutex>
+
+#include "util/number_format.hpp"
 
 namespace myofem::profile {
 
@@ -75,20 +76,13 @@ void report(std::ostream& out) {
   out << "profile: section count seconds\n";
   // CPU time of the whole process so far (all threads): on a loaded machine
   // the sections' steady-clock seconds include waiting for a core
-  {
-    char line[160];
-    std::snprintf(line, sizeof line, "profile: %-28s %10d %12.6f\n", "process.cpu", 1,
-                  static_cast<double>(std::clock()) / CLOCKS_PER_SEC);
-    out << line;
-  }
-  for (const Entry& e : entries()) {
-    char line[160];
-    if (e.seconds >= 0.0)
-      std::snprintf(line, sizeof line, "profile: %-28s %10ld %12.6f\n", e.name.c_str(), e.calls, e.seconds);
-    else
-      std::snprintf(line, sizeof line, "profile: %-28s %10ld %12s\n", e.name.c_str(), e.calls, "-");
-    out << line;
-  }
+  // profile: %-28s %10ld %12.6f
+  auto line = [&](const std::string& name, long calls, const std::string& seconds) {
+    out << "profile: " << align_left(name, 28) << ' ' << align_right(std::to_string(calls), 10) << ' '
+        << align_right(seconds, 12) << '\n';
+  };
+  line("process.cpu", 1, format_fixed(static_cast<double>(std::clock()) / CLOCKS_PER_SEC, 6));
+  for (const Entry& e : entries()) line(e.name, e.calls, e.seconds >= 0.0 ? format_fixed(e.seconds, 6) : "-");
 }
 
 void reset() {

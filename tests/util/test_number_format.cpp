@@ -17,6 +17,7 @@
 
 namespace {
 
+using myofem::align_left;
 using myofem::align_right;
 using myofem::format_fixed;
 using myofem::format_hex;
@@ -107,6 +108,14 @@ TEST(NumberFormat, AlignRightPadsLikePrintfWidth) {
       std::snprintf(buffer, sizeof buffer, "%12.4f", value);
       return std::string(buffer);
     }());
+}
+
+TEST(NumberFormat, AlignLeftPadsLikePrintfMinusWidth) {
+  for (const char* text : {"", "a", "process.cpu", "a.section.name.longer.than.the.field"}) {
+    char buffer[96];
+    std::snprintf(buffer, sizeof buffer, "%-28s|", text);
+    EXPECT_EQ(align_left(text, 28) + "|", buffer) << text;
+  }
 }
 
 TEST(NumberFormat, RefusesAnImpossiblePrecision) {
