@@ -1,6 +1,5 @@
 #include "cage/cage_cache.hpp"
 
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +8,7 @@
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
 #include "util/fnv1a.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::cage {
 
@@ -58,9 +58,7 @@ std::uint64_t cage_key(const CageJob& job) {
 }
 
 std::string cache_key_line(std::uint64_t key) {
-  char text[64];
-  std::snprintf(text, sizeof text, "** myofem cage key %016llx", static_cast<unsigned long long>(key));
-  return text;
+  return "** myofem cage key " + format_hex(key);
 }
 
 CachedCage cached_cage(const CageJob& job, const std::string& cache_path) {

@@ -1,20 +1,16 @@
 #include "cage/cage_report.hpp"
 
-#include <cstdio>
 #include <iomanip>
 #include <sstream>
 
 #include "cage/scene_writer.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::cage {
 
 namespace {
 
-std::string number(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
+std::string number(double value) { return format_number(value, 6); }
 
 }  // namespace
 

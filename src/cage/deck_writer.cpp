@@ -1,8 +1,9 @@
 #include "cage/deck_writer.hpp"
 
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
+
+#include "util/number_format.hpp"
 
 namespace myofem::cage {
 
@@ -23,12 +24,11 @@ constexpr std::size_t max_number_width = 20;  // what ccx reads of a number
 }  // namespace
 
 std::string deck_text(double value) {
-  char text[64];
   std::string longest_fitting;
   for (int digits = 1; digits <= std::numeric_limits<double>::max_digits10; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, value);
-    if (std::strtod(text, nullptr) == value && std::string(text).size() <= max_number_width) return text;
-    if (std::string(text).size() <= max_number_width) longest_fitting = text;
+    const std::string text = format_number(value, digits);
+    if (std::strtod(text.c_str(), nullptr) == value && text.size() <= max_number_width) return text;
+    if (text.size() <= max_number_width) longest_fitting = text;
   }
   return longest_fitting;
 }

@@ -1,26 +1,20 @@
 #include "embed/surface_embedding.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "embed/point_location.hpp"
 #include "util/errors.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::embed {
 
 namespace {
 
-std::string format_length(double value) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.3g", value);
-  return buffer;
-}
+std::string format_length(double value) { return format_number(value, 3); }
 
 std::string format_position(const Eigen::Vector3d& x) {
-  char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "(%.3f, %.3f, %.3f)", x[0], x[1], x[2]);
-  return buffer;
+  return "(" + format_fixed(x[0], 3) + ", " + format_fixed(x[1], 3) + ", " + format_fixed(x[2], 3) + ")";
 }
 
 }  // namespace

@@ -1,9 +1,8 @@
 #include "fem/elastic_body.hpp"
 
-#include <cstdio>
-
 #include "fem/element_matrices.hpp"
 #include "util/errors.hpp"
+#include "util/number_format.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::fem {
@@ -17,8 +16,7 @@ std::vector<std::vector<PointShape>> checked_shapes(const Mesh& mesh, int points
   for (int e = 0; e < mesh.num_elements(); ++e) {
     const hex20::NodeCoords coords = mesh.element_coords(e);
     if (const auto bad = find_invalid_jacobian(coords, rule)) {
-      char det[32];
-      std::snprintf(det, sizeof det, "%.3g", bad->determinant);
+      const std::string det = format_number(bad->determinant, 3);
       const char* kind = bad->determinant < 0 ? "inverted" : "degenerate";
       throw InputError(mesh.source_file, 0,
                        "element " + std::to_string(mesh.element_ids[e]) + " is " + kind +

@@ -2,7 +2,7 @@
 
 #include <Eigen/LU>
 
-#include <cstdio>
+#include "util/number_format.hpp"
 
 namespace myofem::fem {
 
@@ -46,9 +46,7 @@ std::optional<InvalidJacobian> find_invalid_jacobian(const hex20::NodeCoords& co
 }
 
 std::string format_natural_point(const Eigen::Vector3d& xi) {
-  char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "(%.3f, %.3f, %.3f)", xi[0], xi[1], xi[2]);
-  return buffer;
+  return "(" + format_fixed(xi[0], 3) + ", " + format_fixed(xi[1], 3) + ", " + format_fixed(xi[2], 3) + ")";
 }
 
 }  // namespace myofem::fem

@@ -1,9 +1,9 @@
 #include "fem/nonlinear_elasticity.hpp"
 
-#include <cstdio>
 #include <string>
 
 #include "util/errors.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::fem {
 
@@ -33,10 +33,8 @@ void NonlinearElasticity::element_terms(int element, const Eigen::VectorXd& full
           : corotational_element(m_corotational[static_cast<std::size_t>(element)],
                                  m_body.shapes(element), displacement, force, tangent);
   if (!(smallest > 0.0)) {
-    char jac[32];
-    std::snprintf(jac, sizeof jac, "%.3g", smallest);
     throw SolverError("element " + std::to_string(mesh.element_ids[element]) + " inverted (J = " +
-                      jac + ")");
+                      format_number(smallest, 3) + ")");
   }
 }
 

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "util/errors.hpp"
+#include "util/number_format.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::solve {
@@ -60,10 +60,8 @@ NewtonResult solve_equilibrium_by_continuation(const SecondOrderSystem& system, 
     mu *= accepted ? std::clamp(0.7 * ratio, 0.05, 10.0) : 10.0;
     if (mu > 1e12 * mu_start) break;
   }
-  char message[160];
-  std::snprintf(message, sizeof message, "continuation did not reach equilibrium in %d steps (residual %.3g dyne)",
-                max_steps, residual.norm());
-  throw SolverError(message);
+  throw SolverError("continuation did not reach equilibrium in " + std::to_string(max_steps) + " steps (residual " +
+                    format_number(residual.norm(), 3) + " dyne)");
 }
 
 }  // namespace myofem::solve

@@ -1,10 +1,10 @@
 #include "solve/linear_static.hpp"
 
-#include <cstdio>
 #include <string>
 
 #include "solve/sparse_cholesky.hpp"
 #include "util/errors.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::solve {
 
@@ -20,10 +20,8 @@ Eigen::VectorXd solve_linear_static(const fem::ElasticBody& body, const Eigen::V
   cholesky.factorize(body.stiffness());
   const Eigen::VectorXd free = cholesky.solve(rhs);
   if (!free.allFinite()) {
-    char load[32];
-    std::snprintf(load, sizeof load, "%.3g", rhs.cwiseAbs().maxCoeff());
-    throw SolverError(std::string("static: the displacements overflow double precision (nodal loads up to ") + load +
-                      " dyne)");
+    throw SolverError("static: the displacements overflow double precision (nodal loads up to " +
+                      format_number(rhs.cwiseAbs().maxCoeff(), 3) + " dyne)");
   }
   return body.dofs().expand(free, constrained);
 }

@@ -3,9 +3,9 @@
 #include <Eigen/SparseLU>
 
 #include <cmath>
-#include <cstdio>
 
 #include "util/errors.hpp"
+#include "util/number_format.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::solve {
@@ -71,10 +71,8 @@ NewtonResult solve_equilibrium(const SecondOrderSystem& system, double time, con
       return result;
     }
   }
-  char message[160];
-  std::snprintf(message, sizeof message, "Newton did not converge in %d iterations (residual %.3g dyne)",
-                options.max_iterations, residual.norm());
-  throw SolverError(message);
+  throw SolverError("Newton did not converge in " + std::to_string(options.max_iterations) + " iterations (residual " +
+                    format_number(residual.norm(), 3) + " dyne)");
 }
 
 }  // namespace myofem::solve
