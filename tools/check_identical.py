@@ -7,12 +7,15 @@ For a change that must not change behaviour (a refactor): runs both binaries
 on each scenes/*.toml and compares their exit codes, their stdout and stderr
 and every file they write, byte for byte:
 
+  info        info (the JSON on stdout)
   simulate    simulate --csv --displacements --cache --stats (CSV, every
               node's displacement, the render clip's trajectory cache: its
               header holds the scene fingerprint, so a changed fingerprint
               shows here; --stats: CVODE's counters, so the same steps)
   static      static --csv
   modes       modes --csv (and the listing on stdout)
+  damped      modes --count 4 --damped --spectrum --csv (the annotated listing;
+              refused alike beyond the dense solver's 1500 DOFs)
   tension     experiment tension-length --csv (scenes with a [muscle] and two
               [[tendon]] groups)
   release     experiment quick-release --csv --stats (such scenes that also
@@ -22,6 +25,8 @@ and every file they write, byte for byte:
               (tests/golden/goldens.txt), every frame compared
   old-cache   NEW renders frame 0 from BASE's trajectory cache: caches written
               before the change must still match the scene
+  export      export --obj --pc2 --mdd --vtu from BASE's trajectory cache (every
+              file of the .vtu series; refused alike without a surface to export)
 
 A case where both binaries fail alike (same exit code and message: a scene
 an experiment does not apply to) counts as the same. Scenes too slow for a
@@ -47,7 +52,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 # whether the experiments run (frog_sag_refined: 4515 DOF, ~4 min of dynamics)
 HEAVY = {"frog_sag_refined": {"duration": 0.1, "experiments": False}}
 
-CASE_NAMES = ["simulate", "static", "modes", "tension", "release", "golden", "old-cache"]
+CASE_NAMES = ["info", "simulate", "static", "modes", "damped", "tension", "release", "golden", "old-cache", "export"]
 
 
 def goldens():
@@ -101,10 +106,12 @@ def cases_of(name, scene, golden_frames):
     heavy = HEAVY.get(name, {})
     s = str(path)
     cases = {
+        "info": (["info", s], []),
         "simulate": (["simulate", s, "--csv", "sim.csv", "--displacements", "disp.csv", "--cache", "clip.cache",
                       "--stats"], ["sim.csv", "disp.csv", "clip.cache"]),
         "static": (["static", s, "--csv", "static.csv"], ["static.csv"]),
         "modes": (["modes", s, "--csv", "modes.csv"], ["modes.csv"]),
+        "damped": (["modes", s, "--count", "4", "--damped", "--spectrum", "--csv", "damped.csv"], ["damped.csv"]),
     }
     experiment = "muscle" in table and len(table.get("tendon", [])) >= 2 and heavy.get("experiments", True)
     cases["tension"] = (["experiment", "tension-length", s, "--csv", "tl.csv"], ["tl.csv"]) if experiment else None
@@ -137,6 +144,15 @@ def compare(base, new, args, files, base_dir, new_dir, new_args=None):
         differences.append("stdout")
     if err_base != err_new:
         differences.append("stderr")
+    # a folder ("vtu/") stands for every file in it, in either run
+    listed = []
+    for f in files:
+        if f.endswith("/"):
+            found = {p.relative_to(d).as_posix() for d in (base_dir, new_dir) for p in (d / f).rglob("*") if p.is_file()}
+            listed += sorted(found)
+        else:
+            listed.append(f)
+    files = listed
     for f in files:
         a, b = base_dir / f, new_dir / f
         if a.exists() != b.exists():
@@ -202,23 +218,30 @@ def main():
             for name in names:
                 cache = work / "out" / name / "simulate" / "base" / "clip.cache"
                 if not cache.exists():
-                    results[name]["old-cache"] = "-"
+                    results[name]["old-cache"] = results[name]["export"] = "-"
                     continue
                 command = ["render", str(scenes[name][0]), "--from-cache", str(cache), "--frames", "0:1", "--size",
                            "64x36", "-o", "frame"]
                 out = work / "out" / name / "old-cache"
                 cache_jobs[pool.submit(compare, base, new, command, ["frame/frame_0000.png"], out / "base",
-                                       out / "new")] = name
+                                       out / "new")] = (name, "old-cache")
+                command = ["export", str(scenes[name][0]), "--from-cache", str(cache), "--obj", "clip.obj", "--pc2",
+                           "clip.pc2", "--mdd", "clip.mdd", "--vtu", "vtu"]
+                out = work / "out" / name / "export"
+                cache_jobs[pool.submit(compare, base, new, command, ["clip.obj", "clip.pc2", "clip.mdd", "vtu/"],
+                                       out / "base", out / "new")] = (name, "export")
             for job in concurrent.futures.as_completed(cache_jobs):
-                results[cache_jobs[job]]["old-cache"] = job.result()
+                name, case = cache_jobs[job]
+                results[name][case] = job.result()
+                print(f"  {name} {case}: {results[name][case]}", file=sys.stderr)
 
         width = max(len(n) for n in names) + 2
         print(f"base: {base}\nnew:  {new}\n")
-        print("scene".ljust(width) + "  ".join(c.ljust(10) for c in CASE_NAMES))
+        print("scene".ljust(width) + "  ".join(c.ljust(9) for c in CASE_NAMES))
         all_same = True
         for name in names:
             cells = [results[name].get(c, "-") for c in CASE_NAMES]
-            print(name.ljust(width) + "  ".join(cell(c).ljust(10) for c in cells)
+            print(name.ljust(width) + "  ".join(cell(c).ljust(9) for c in cells)
                   + ("   (shortened: duration %g s, no experiments)" % HEAVY[name]["duration"] if name in HEAVY else ""))
             all_same &= not any(c.startswith("DIFF") for c in cells)
         print("\nsame*: both binaries refused the case alike (the same exit code and message); -: not applicable")
