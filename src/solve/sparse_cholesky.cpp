@@ -26,38 +26,28 @@ constexpr double simplicial_below_flops_per_entry = 100.0;
 // From this size on the analysis tries AMD and CHOLMOD's nested dissection
 // cut down to leaves of 4 nodes with no constrained minimum degree after it
 // (methods 1 and 6 of the nine it can try) and keeps the one with the smaller
-// nnz(L). The reduced Newton matrix of the 4515-DOF frog: AMD 5.8e8 flops,
-// 32 ms a factorisation; the nested dissection 2.8e8 flops, 19 ms (the first
-// 0.05 s of the refined frog: 6.8-7.8 s wall against 5.5-5.8 s). Of all
-// nine, that nested dissection filled least on every matrix measured from
-// 3870 to 30051 rows (bars, the refined frog, a tube with holes and shuffled
-// node numbers, a 30k-DOF box), so trying all nine found the same
-// permutation in 3.4-4.7x the time (the frog: 99 ms against 29 ms).
-// Below this size the analysis tries AMD and AMD of the graph with each
-// node's DOFs merged into one vertex (compressed_pattern.hpp), which filled
-// 10% less at 423 and 720 rows (the human gastrocnemius, the 783-DOF ccx
-// bar: 15-18% less time a factorisation) and tied at 168. On the large
-// matrices the compressed graph's orderings, CHOLMOD's nested dissections
-// included, filled up to 10% more than the nested dissection above: the
-// graph loses the vertex weights that CHOLMOD's nested dissection keeps
-// when it merges the DOFs itself.
+// nnz(L): that nested dissection filled least of all nine on every large
+// matrix measured, at a quarter of the analysis time. Below this size the
+// analysis tries AMD and AMD of the graph with each node's DOFs merged into
+// one vertex (compressed_pattern.hpp), which fills less there; on large
+// matrices the compressed graph loses the vertex weights CHOLMOD's nested
+// dissection keeps when it merges the DOFs itself. The measurements: the
+// README's Benchmarks, "What was made faster".
 constexpr Eigen::Index candidate_orderings_from_rows = 2000;
 
 // The supernodes of these meshes are small: OpenBLAS's threads cost more than
-// they give (4515 DOF on 2 busy cores: 2x the CPU time, 3.6x the wall time of
-// one thread) and make the results depend on the thread count. One thread
+// they give and make the results depend on the thread count. One thread
 // unless the user asks otherwise; found at run time, so any BLAS links.
 // CHOLMOD's own OpenMP loops (Debian builds it with libgomp, 4 threads) are
-// made single-threaded too: their spinning team cost a 4515-DOF bar 40% of
-// its CPU (3.8 s against 2.3 s with OMP_THREAD_LIMIT=1) and a third of it in
-// the kernel. max-active-levels 0 makes every parallel region a team of one.
+// made single-threaded too: their spinning team costs CPU, much of it in the
+// kernel. max-active-levels 0 makes every parallel region a team of one.
 // OMP_NUM_THREADS=1 is honoured the same way: CHOLMOD's num_threads clause
 // would otherwise override it.
 //
 // OpenBLAS starts its worker threads when it loads, and each spins on
-// sched_yield for about 0.1 s waiting for work that never comes: 13% of the
-// frog clip's CPU, and a tenth of a second of a core in every test process.
-// With one thread wanted they are stopped (joined) as this library loads.
+// sched_yield for a while waiting for work that never comes; with one thread
+// wanted they are stopped (joined) as this library loads. The measurements:
+// the README's Benchmarks.
 void limit_numeric_threads() {
   static const bool done = [] {
     using SetCount = void (*)(int);
@@ -134,14 +124,9 @@ void start_common(cholmod_common& common) {
   common.print = 0;
   // Simplicial below 100 flops per factor entry, supernodal above (CHOLMOD
   // picks at analysis, from the pattern only, so the choice is
-  // deterministic). Reduced Newton matrices measured on one core:
-  //   n     flops/entry  supernodal   simplicial  (factorisation; solve)
-  //   168        44        330 us       175 us    (7.0 us; 4.3 us)
-  //   240        44        690 us       410 us    (13 us; 9.8 us)
-  //   423        85       1750 us      1460 us    (27 us; 20 us)
-  //   4515      420         64 ms       390 ms    (0.85 ms; 2.7 ms)
-  // CHOLMOD's own switch (40) keeps the small ones supernodal, where BLAS
-  // calls on tiny supernodes cost more than they save.
+  // deterministic). CHOLMOD's own switch (40) keeps the small ones
+  // supernodal, where BLAS calls on tiny supernodes cost more than they save
+  // (the README's Benchmarks: the table by matrix size).
   common.supernodal = CHOLMOD_AUTO;
   common.supernodal_switch = simplicial_below_flops_per_entry;
 }
