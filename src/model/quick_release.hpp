@@ -16,12 +16,14 @@
 
 namespace myofem::model {
 
+/// Made by quick_release_protocol from the scene: the defaults are
+/// scene::QuickReleaseSpec's and [simulation]'s, not this struct's.
 struct QuickReleaseProtocol {
-  double release_time = 0.3;        ///< s
-  double shortening = 1.3;          ///< cm, the stop's distance from the rest length
-  double release_duration = 1e-3;   ///< s the stop takes to get there
-  double duration = 1.0;            ///< s of simulated time
-  double output_interval = 1e-3;    ///< s
+  double release_time = 0.0;      ///< s
+  double shortening = 0.0;        ///< cm, the stop's distance from the rest length
+  double release_duration = 0.0;  ///< s the stop takes to get there
+  double duration = 0.0;          ///< s of simulated time
+  double output_interval = 0.0;   ///< s
 };
 
 struct QuickReleaseSample {
@@ -30,7 +32,7 @@ struct QuickReleaseSample {
   double length_norm;  ///< muscle length / rest length
 };
 
-/// The scene's [quick_release] (the struct's defaults where it has none)
+/// The scene's [quick_release] (QuickReleaseSpec's defaults where it has none)
 /// over its [simulation] duration, one sample per output_interval.
 QuickReleaseProtocol quick_release_protocol(const scene::Scene& scene);
 
