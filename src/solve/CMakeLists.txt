@@ -2,14 +2,20 @@ add_library(myofem_solve STATIC
   continuation_equilibrium.cpp
   compressed_pattern.cpp
   cvode_integrator.cpp
+  dense_first_order_jacobian.cpp
   jointed_muscle_system.cpp
   first_order_newton_matrix.cpp
   linear_static.cpp
   linearised_modes.cpp
+  linearised_stiffness.cpp
+  m_orthonormal.cpp
   modal_analysis.cpp
+  modal_derivatives.cpp
   muscle_system.cpp
   newton_equilibrium.cpp
+  projected_system.cpp
   quick_release.cpp
+  reduced_basis.cpp
   shared_pattern_product.cpp
   sparse_cholesky.cpp
   spectrum_summary.cpp

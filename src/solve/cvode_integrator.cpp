@@ -2,8 +2,11 @@
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
+#include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <Eigen/SparseLU>
 
 #include <algorithm>
@@ -18,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "solve/dense_first_order_jacobian.hpp"
 #include "solve/first_order_newton_matrix.hpp"
 #include "solve/shared_pattern_product.hpp"
 #include "solve/sparse_cholesky.hpp"
@@ -75,7 +79,8 @@ class ReducedNewtonSolver {
                       const IntegratorOptions& options)
       : m_system(system), m_mass(mass), m_size(system.size()), m_stiffness(mass), m_damping(mass),
         m_symmetrize(!system.symmetric_tangents() && options.symmetric_newton_matrix),
-        m_use_lu(!system.symmetric_tangents() && !m_symmetrize), m_u(m_size), m_v(m_size),
+        m_use_lu(!system.symmetric_tangents() && !m_symmetrize),
+        m_dense(options.linear_solver == IntegratorOptions::LinearSolver::dense_reduced), m_u(m_size), m_v(m_size),
         m_rhs(m_size), m_x_v(m_size) {
     if (!mass.isCompressed()) throw std::invalid_argument("CvodeIntegrator: the mass matrix must be compressed");
     m_steps_between_setups = options.max_steps_between_setups > 0 ? options.max_steps_between_setups
@@ -84,7 +89,7 @@ class ReducedNewtonSolver {
                                                                        : default_steps_between_tangents;
     m_gamma_change = options.max_gamma_change > 0.0 ? options.max_gamma_change : default_gamma_change;
     if (m_symmetrize) check_symmetric_pattern(mass);
-    if (!m_use_lu) m_cholesky.take_analysis(mass_cholesky);
+    if (!m_use_lu && !m_dense) m_cholesky.take_analysis(mass_cholesky);
   }
 
   /// Forgets the factorisation and the counters' reference points: CVODE
@@ -137,7 +142,11 @@ class ReducedNewtonSolver {
     // (M + g D + g^2 K) x_v = M b_v - g K b_u
     m_rhs.setZero();
     add_shared_pattern_product(m_mass, b_v, 1.0, m_stiffness, b_u, -m_gamma, m_rhs);
-    if (m_use_lu)
+    if (m_dense && m_use_lu)
+      m_x_v = m_dense_lu.solve(m_rhs);
+    else if (m_dense)
+      m_x_v = m_dense_cholesky.solve(m_rhs);
+    else if (m_use_lu)
       m_x_v = m_lu.solve(m_rhs);
     else
       m_cholesky.solve_in_place(m_rhs, m_x_v);
@@ -180,6 +189,10 @@ class ReducedNewtonSolver {
     const double gamma2 = gamma * gamma;
     ++m_num_setups;
 
+    if (m_dense) {
+      factorize_dense(gamma);
+      return;
+    }
     if (!m_use_lu) {
       try {
         ++m_num_factorizations;
@@ -215,6 +228,32 @@ class ReducedNewtonSolver {
   }
 
  private:
+  /// Dense: A = M + g D + g^2 K (or its symmetric part) by Eigen's Cholesky,
+  /// LU when not symmetric or not positive definite.
+  void factorize_dense(double gamma) {
+    ++m_num_factorizations;
+    m_dense_matrix = Eigen::MatrixXd(m_mass) + gamma * Eigen::MatrixXd(m_damping) +
+                     (gamma * gamma) * Eigen::MatrixXd(m_stiffness);
+    if (m_symmetrize) m_dense_matrix = 0.5 * (m_dense_matrix + m_dense_matrix.transpose()).eval();
+    if (!m_use_lu) {
+      m_dense_cholesky.compute(m_dense_matrix);
+      if (m_dense_cholesky.info() == Eigen::Success) {
+        m_gamma = gamma;
+        m_have_factorization = true;
+        return;
+      }
+      m_use_lu = true;  // not positive definite: LU of the exact matrix from now on
+      m_symmetrize = false;
+      m_dense_matrix = Eigen::MatrixXd(m_mass) + gamma * Eigen::MatrixXd(m_damping) +
+                       (gamma * gamma) * Eigen::MatrixXd(m_stiffness);
+    }
+    m_dense_lu.compute(m_dense_matrix);
+    if (!(std::abs(m_dense_lu.determinant()) > 0.0) || !std::isfinite(m_dense_lu.determinant()))
+      throw SolverError("the Newton matrix M + gamma D + gamma^2 K is singular (dense LU)");
+    m_gamma = gamma;
+    m_have_factorization = true;
+  }
+
   // the symmetric part is taken entry by entry with its transpose
   static void check_symmetric_pattern(const SparseMatrix& a) {
     for (int col = 0; col < a.outerSize(); ++col)
@@ -237,6 +276,10 @@ class ReducedNewtonSolver {
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> m_lu;
   bool m_symmetrize;  // Cholesky of the symmetric part of a non-symmetric matrix
   bool m_use_lu;
+  bool m_dense;       // dense_reduced: Eigen's dense factorisations
+  Eigen::MatrixXd m_dense_matrix;
+  Eigen::LLT<Eigen::MatrixXd> m_dense_cholesky;
+  Eigen::PartialPivLU<Eigen::MatrixXd> m_dense_lu;
   long m_steps_between_setups;
   long m_steps_between_tangents;
   double m_gamma_change;
@@ -269,17 +312,20 @@ struct CvodeIntegrator::Impl {
         options.linear_solver == IntegratorOptions::LinearSolver::klu)
       first_order_matrix.emplace(system.mass());
     else if (options.method == IntegratorOptions::Method::bdf &&
-             options.linear_solver != IntegratorOptions::LinearSolver::dense)
+             options.linear_solver != IntegratorOptions::LinearSolver::dense &&
+             options.linear_solver != IntegratorOptions::LinearSolver::dense_tangents)
       newton.emplace(system, system.mass(), mass_solver, options);
   }
 
   bool uses_reduced_solver() const { return newton.has_value(); }
   bool uses_direct_reduced_solver() const {
-    return newton && options.linear_solver == IntegratorOptions::LinearSolver::reduced_direct;
+    return newton && (options.linear_solver == IntegratorOptions::LinearSolver::reduced_direct ||
+                      options.linear_solver == IntegratorOptions::LinearSolver::dense_reduced);
   }
   bool uses_dense_solver() const {
     return options.method == IntegratorOptions::Method::bdf &&
-           options.linear_solver == IntegratorOptions::LinearSolver::dense;
+           (options.linear_solver == IntegratorOptions::LinearSolver::dense ||
+            options.linear_solver == IntegratorOptions::LinearSolver::dense_tangents);
   }
 
   bool uses_klu_solver() const { return first_order_matrix.has_value(); }
@@ -335,12 +381,18 @@ struct CvodeIntegrator::Impl {
     check_sundials(CVodeInit(memory, &Impl::rhs_callback, t0, state.get()), "CVodeInit");
     check_sundials(CVodeSetUserData(memory, this), "CVodeSetUserData");
     check_sundials(CVodeSetErrHandlerFn(memory, &Impl::error_callback, this), "CVodeSetErrHandlerFn");
-    if (options.atol_velocity > 0.0) {
+    if (options.atol_scale.size() > 0 && options.atol_scale.size() != size)
+      throw std::invalid_argument("CvodeIntegrator: atol_scale must have size() entries");
+    if (options.atol_velocity > 0.0 || options.atol_scale.size() > 0) {
       // u and v in their own units: CVODE copies the vector
       const SunVector atol = make_serial_vector(length, context.get());
       auto weights = serial_view(atol.get());
       weights.head(size).setConstant(options.atol);
-      weights.tail(size).setConstant(options.atol_velocity);
+      weights.tail(size).setConstant(options.atol_velocity > 0.0 ? options.atol_velocity : options.atol);
+      if (options.atol_scale.size() > 0) {
+        weights.head(size).array() *= options.atol_scale.array();
+        weights.tail(size).array() *= options.atol_scale.array();
+      }
       check_sundials(CVodeSVtolerances(memory, options.rtol, atol.get()), "CVodeSVtolerances");
     } else {
       check_sundials(CVodeSStolerances(memory, options.rtol, options.atol), "CVodeSStolerances");
@@ -399,6 +451,11 @@ struct CvodeIntegrator::Impl {
       linear_solver = make_dense_linear_solver(state.get(), dense_matrix.get(), context.get());
       check_sundials(CVodeSetLinearSolver(memory, linear_solver.get(), dense_matrix.get()), "CVodeSetLinearSolver",
                      SundialsFlagTable::cvode_linear_solver);
+      if (options.linear_solver == IntegratorOptions::LinearSolver::dense_tangents) {
+        dense_jacobian.emplace(system);
+        check_sundials(CVodeSetJacFn(memory, &Impl::jacobian_callback), "CVodeSetJacFn",
+                       SundialsFlagTable::cvode_linear_solver);
+      }
       set_setup_frequencies(memory);
     } else {
       // Adams: functional iteration, no Anderson acceleration
@@ -654,6 +711,19 @@ struct CvodeIntegrator::Impl {
 
   static Impl& from(void* data) { return *static_cast<Impl*>(data); }
 
+  // dense_tangents: J = [[0, I], [-M^-1 K, -M^-1 D]] from the system's tangents
+  static int jacobian_callback(realtype t, N_Vector y, N_Vector, SUNMatrix jacobian, void* user_data, N_Vector,
+                               N_Vector, N_Vector) {
+    Impl& impl = from(user_data);
+    return impl.guarded(
+        [&] {
+          MYOFEM_PROFILE_SCOPE("solve.jacobian");
+          impl.dense_jacobian->evaluate(t, serial_view(y), impl.mass_solver, SM_CONTENT_D(jacobian)->data);
+          return 0;
+        },
+        1, -1);
+  }
+
   static int rhs_callback(realtype t, N_Vector y, N_Vector y_dot, void* user_data) {
     Impl& impl = from(user_data);
     return impl.guarded([&] { return impl.evaluate_rhs(t, y, y_dot); }, 1, -1);
@@ -779,6 +849,7 @@ struct CvodeIntegrator::Impl {
   SparseCholesky mass_solver;
   std::optional<ReducedNewtonSolver> newton;  // bdf + reduced only
   std::optional<FirstOrderNewtonMatrix> first_order_matrix;  // bdf + klu only
+  std::optional<DenseFirstOrderJacobian> dense_jacobian;      // bdf + dense_tangents only
   long klu_setups = 0;               // klu: matrix fills + KLU factorisations, across restarts
   long klu_tangent_evaluations = 0;  // klu: tangents() calls
 

@@ -52,6 +52,13 @@ struct IntegratorOptions {
     /// CVODE's SUNDenseMatrix + SUNLinSol_Dense on the 2n system with CVODE's
     /// difference-quotient Jacobian (small systems, cross-checks)
     dense,
+    /// the same dense LU with the exact Jacobian from tangents() (CVodeSetJacFn):
+    /// small dense systems, such as a ProjectedSystem's 2r reduced state
+    dense_tangents,
+    /// reduced_direct's n x n Newton system M + gamma D + gamma^2 K, factorised
+    /// densely (Eigen's Cholesky, or LU when not symmetric): small dense
+    /// systems (a ProjectedSystem), an eighth of dense_tangents' 2n x 2n LU
+    dense_reduced,
     /// CVODE's SUNLinSol_KLU (sparse LU) on the 2n first-order system in a
     /// SUNSparseMatrix, filled with the exact tangents through
     /// CVodeSetLinSysFn; the second block row is multiplied by M to keep it
@@ -80,6 +87,11 @@ struct IntegratorOptions {
   /// atol_velocity = atol / T weighs both alike on the time scale T of the
   /// motion (CVodeSVtolerances).
   double atol_velocity = 0.0;
+  /// Per-DOF factors on the absolute tolerances (n entries, > 0): DOF i's
+  /// displacement gets atol * atol_scale[i] and its velocity atol_velocity
+  /// (or atol) times the same. Empty: 1 for all. For coordinates whose unit
+  /// moves the nodes by different amounts (a reduced basis' modes).
+  Eigen::VectorXd atol_scale;
 
   // When the Newton matrix is rebuilt (bdf; 0 = CVODE's defaults). Fewer
   // setups trade factorisations for Newton iterations on a stale matrix;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -525,6 +526,38 @@ void SparseCholesky::solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, 
 }
 
 bool SparseCholesky::supernodal() const { return m_impl->factor && m_impl->factor->is_super; }
+
+double SparseCholesky::pivot_ratio() const {
+  const cholmod_factor* factor = m_impl->factor;
+  if (!factor || factor->xtype != CHOLMOD_REAL) throw std::logic_error("SparseCholesky: pivot_ratio without a factorisation");
+  const double* x = static_cast<const double*>(factor->x);
+  double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
+  auto pivot = [&](double value) {
+    smallest = std::min(smallest, value);
+    largest = std::max(largest, std::abs(value));
+  };
+  if (factor->is_super) {
+    // each supernode is a dense column-major block, its diagonal on top
+    const auto* super = static_cast<const int*>(factor->super);
+    const auto* row_start = static_cast<const int*>(factor->pi);
+    const auto* value_start = static_cast<const int*>(factor->px);
+    for (std::size_t s = 0; s < factor->nsuper; ++s) {
+      const long rows = row_start[s + 1] - row_start[s], columns = super[s + 1] - super[s];
+      for (long j = 0; j < columns; ++j) {
+        const double diagonal = x[value_start[s] + j * rows + j];
+        pivot(diagonal * diagonal);
+      }
+    }
+  } else {
+    // column k starts with its diagonal (L's in LL^T, D's in LDL^T)
+    const auto* column_start = static_cast<const int*>(factor->p);
+    for (std::size_t k = 0; k < factor->n; ++k) {
+      const double diagonal = x[column_start[k]];
+      pivot(factor->is_ll ? diagonal * diagonal : diagonal);
+    }
+  }
+  return largest > 0.0 ? smallest / largest : 0.0;
+}
 
 Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
   Eigen::VectorXd x(b.size());

@@ -51,6 +51,11 @@ class SparseCholesky {
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   /// x = a^-1 b into x (resized only when its size differs); b and x must not alias.
   void solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) const;
+  /// The smallest pivot of the last factorisation over the largest (the
+  /// diagonal of D in LDL^T, of L squared in LL^T): a matrix CHOLMOD factorised
+  /// but which is singular to working precision (a free body's stiffness:
+  /// simplicial LDL^T accepts it) has a ratio near the roundoff, or negative.
+  double pivot_ratio() const;
   /// Number of numeric factorisations so far.
   long num_factorizations() const { return m_num_factorizations; }
   /// Whether CHOLMOD chose its supernodal factorisation for the analysed

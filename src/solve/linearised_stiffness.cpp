@@ -1,0 +1,141 @@
+#include "solve/linearised_stiffness.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymGEigsShiftSolver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "util/errors.hpp"
+#include "util/profiler.hpp"
+
+namespace myofem::solve {
+
+namespace {
+
+/// Below this many DOFs, or for a third of the spectrum or more, the modes
+/// come from the dense generalised eigensolver: Lanczos' restarts cost more.
+constexpr int dense_modes_limit = 240;
+
+/// A factorised stiffness whose pivots span more than this (smallest over
+/// largest) is singular to working precision: rigid motions, whose pivots
+/// are roundoff (1e-13 or less of the largest), or negative.
+constexpr double singular_pivot_ratio = 1e-11;
+
+/// Spectra's shift-invert operator on the factorisation already made.
+class FactorisedShift {
+ public:
+  using Scalar = double;
+  FactorisedShift(const SparseCholesky& factor, Eigen::Index size) : m_factor(factor), m_size(size) {}
+  Eigen::Index rows() const { return m_size; }
+  Eigen::Index cols() const { return m_size; }
+  void set_shift(double) {}  // the factorisation is of K_s - sigma M with Spectra's sigma
+  void perform_op(const double* x_in, double* y_out) const {
+    m_in = Eigen::Map<const Eigen::VectorXd>(x_in, m_size);
+    m_factor.solve_in_place(m_in, m_out);
+    Eigen::Map<Eigen::VectorXd>(y_out, m_size) = m_out;
+  }
+
+ private:
+  const SparseCholesky& m_factor;
+  Eigen::Index m_size;
+  mutable Eigen::VectorXd m_in, m_out;
+};
+
+Modes sorted(const Eigen::VectorXd& values, const Eigen::MatrixXd& vectors, int count) {
+  std::vector<int> order(static_cast<std::size_t>(values.size()));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return values[a] < values[b]; });
+  Modes modes;
+  modes.eigenvalues.resize(count);
+  modes.shapes.resize(vectors.rows(), count);
+  for (int i = 0; i < count; ++i) {
+    modes.eigenvalues[i] = values[order[static_cast<std::size_t>(i)]];
+    modes.shapes.col(i) = vectors.col(order[static_cast<std::size_t>(i)]);
+  }
+  return modes;
+}
+
+}  // namespace
+
+LinearisedStiffness::LinearisedStiffness(const SecondOrderSystem& system, double time,
+                                         const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity)
+    : m_system(system), m_stiffness(system.mass()), m_damping(system.mass()) {
+  MYOFEM_PROFILE_SCOPE("reduction.factorization");
+  system.tangents(time, displacement, velocity, m_stiffness, m_damping);
+  if (!system.symmetric_tangents()) {
+    const SparseMatrix transpose = m_stiffness.transpose();
+    m_stiffness = 0.5 * (m_stiffness + transpose);
+  }
+  try {
+    m_factor.factorize(m_stiffness);
+    if (m_factor.pivot_ratio() > singular_pivot_ratio) return;
+  } catch (const SolverError&) {
+  }
+  // semi-definite (rigid motions) or indefinite: try a little below zero
+  const SparseMatrix& mass = system.mass();
+  m_shift = -1e-6 * m_stiffness.diagonal().sum() / mass.diagonal().sum();
+  try {
+    m_factor.factorize(m_stiffness - m_shift * mass);
+    if (!(m_factor.pivot_ratio() > 0.0)) throw SolverError("a pivot is not positive");
+  } catch (const SolverError&) {
+    throw SolverError(
+        "reduction: the tangent stiffness at the linearisation point is not positive semi-definite (an unstable "
+        "state has no modes to keep)");
+  }
+}
+
+Modes LinearisedStiffness::lowest_modes(int count) const {
+  MYOFEM_PROFILE_SCOPE("reduction.eigen");
+  const int n = static_cast<int>(m_stiffness.rows());
+  if (count < 1 || count > n) throw SolverError("reduction: the mode count must be between 1 and " + std::to_string(n));
+  const SparseMatrix& mass = m_system.mass();
+  if (n <= dense_modes_limit || 3 * count >= n) {
+    const Eigen::MatrixXd stiffness = m_stiffness, dense_mass = mass;
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense(stiffness, dense_mass);
+    if (dense.info() != Eigen::Success) throw SolverError("reduction: the mass matrix is not positive definite");
+    return Modes{dense.eigenvalues().head(count), dense.eigenvectors().leftCols(count)};
+  }
+  FactorisedShift op(m_factor, n);
+  Spectra::SparseSymMatProd<double> mass_op(mass);
+  const int ncv = std::min(n, std::max(2 * count + 1, count + 20));
+  Spectra::SymGEigsShiftSolver<FactorisedShift, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert>
+      eigs(op, mass_op, count, ncv, m_shift);
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10);
+  if (eigs.info() != Spectra::CompInfo::Successful)
+    throw SolverError("reduction: the Lanczos iteration for the modes did not converge");
+  return sorted(eigs.eigenvalues(), eigs.eigenvectors(), count);
+}
+
+Modes LinearisedStiffness::modes_below(double cutoff_omega, int max_count) const {
+  const int n = static_cast<int>(m_stiffness.rows());
+  const int limit = std::min(max_count, n);
+  const double cutoff2 = cutoff_omega * cutoff_omega;
+  int count = std::min(limit, 16);
+  for (;;) {
+    Modes modes = lowest_modes(count);
+    const bool beyond = modes.eigenvalues[count - 1] >= cutoff2;
+    if (beyond || count == limit) {
+      int kept = 0;
+      while (kept < count && modes.eigenvalues[kept] < cutoff2) ++kept;
+      modes.eigenvalues.conservativeResize(kept);
+      modes.shapes.conservativeResize(Eigen::NoChange, kept);
+      return modes;
+    }
+    count = std::min(limit, 2 * count);
+  }
+}
+
+Eigen::VectorXd LinearisedStiffness::static_response(const Eigen::VectorXd& load) const {
+  MYOFEM_PROFILE_SCOPE("reduction.static_response");
+  Eigen::VectorXd response;
+  m_factor.solve_in_place(load, response);
+  return response;
+}
+
+}  // namespace myofem::solve

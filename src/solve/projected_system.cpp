@@ -1,0 +1,147 @@
+#include "solve/projected_system.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "util/profiler.hpp"
+
+namespace myofem::solve {
+
+namespace {
+
+/// Phi^T A Phi for a sparse A (any pattern), r x r.
+Eigen::MatrixXd project(const SparseMatrix& matrix, const Eigen::MatrixXd& basis) {
+  if (matrix.nonZeros() == 0) return Eigen::MatrixXd::Zero(basis.cols(), basis.cols());
+  const Eigen::MatrixXd product = matrix * basis;
+  return basis.transpose() * product;
+}
+
+/// Writes a dense r x r matrix into a sparse one that stores every entry
+/// (column-major values, as Eigen keeps them).
+void write_dense(const Eigen::MatrixXd& dense, SparseMatrix& target) {
+  if (target.rows() != dense.rows() || target.nonZeros() != dense.size() || !target.isCompressed())
+    throw std::logic_error("ProjectedSystem: the tangent matrices must have mass()'s (full) pattern");
+  std::copy_n(dense.data(), dense.size(), target.valuePtr());
+}
+
+}  // namespace
+
+ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split)
+    : m_full(full), m_basis(std::move(basis)), m_split(split) {
+  const int n = full.size();
+  const Eigen::Index r = m_basis.cols();
+  if (m_basis.rows() != n)
+    throw std::invalid_argument("ProjectedSystem: the basis has " + std::to_string(m_basis.rows()) +
+                                " rows, the system " + std::to_string(n) + " DOFs");
+  if (r < 1) throw std::invalid_argument("ProjectedSystem: the basis has no vectors");
+  const Eigen::MatrixXd gram = m_basis.transpose() * (full.mass() * m_basis);
+  const double deviation = (gram - Eigen::MatrixXd::Identity(r, r)).cwiseAbs().maxCoeff();
+  if (!(deviation <= 1e-8))
+    throw std::invalid_argument("ProjectedSystem: the basis is not M-orthonormal (|Phi^T M Phi - I| = " +
+                                std::to_string(deviation) + ")");
+
+  // the identity with every entry stored, so that any tangent fits its pattern
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(r * r));
+  for (Eigen::Index j = 0; j < r; ++j)
+    for (Eigen::Index i = 0; i < r; ++i)
+      entries.emplace_back(static_cast<int>(i), static_cast<int>(j), i == j ? 1.0 : 0.0);
+  m_mass.resize(r, r);
+  m_mass.setFromTriplets(entries.begin(), entries.end());
+  m_mass.makeCompressed();
+
+  if (m_split) {
+    m_linear_stiffness = project(m_split->linear_stiffness(), m_basis);
+    m_linear_damping = project(m_split->linear_damping(), m_basis);
+    m_constant_force = m_basis.transpose() * m_split->constant_force();
+    m_full_stiffness.resize(n, n);  // the remainder's own (small) pattern grows as it inserts
+    m_full_damping.resize(n, n);
+  } else {
+    m_full_stiffness = full.mass();
+    m_full_damping = full.mass();
+  }
+  m_u.resize(n);
+  m_v.resize(n);
+  m_f.resize(n);
+}
+
+void ProjectedSystem::force(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
+                            Eigen::VectorXd& force) const {
+  MYOFEM_PROFILE_SCOPE("solve.reduced.force");
+  m_u.noalias() = m_basis * coordinates;
+  m_v.noalias() = m_basis * rates;
+  if (m_split) {
+    m_split->remainder_force(time, m_u, m_v, m_f);
+    force = m_constant_force;
+    force.noalias() -= m_linear_stiffness * coordinates;
+    force.noalias() -= m_linear_damping * rates;
+    force.noalias() += m_basis.transpose() * m_f;
+  } else {
+    m_full.force(time, m_u, m_v, m_f);
+    force.noalias() = m_basis.transpose() * m_f;
+  }
+  if (m_added_damping.size() > 0) force.noalias() -= m_added_damping * rates;
+}
+
+void ProjectedSystem::set_added_damping(Eigen::MatrixXd damping) {
+  if (damping.size() > 0 && (damping.rows() != size() || damping.cols() != size()))
+    throw std::invalid_argument("ProjectedSystem: the added damping must be r x r");
+  m_added_damping = std::move(damping);
+}
+
+Eigen::MatrixXd critical_damping_above(const ProjectedSystem& system, double time, const Eigen::VectorXd& coordinates,
+                                       const Eigen::VectorXd& rates, double cutoff_omega, int* num_damped) {
+  Eigen::MatrixXd stiffness, damping;
+  system.dense_tangents(time, coordinates, rates, stiffness, damping);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> modes(0.5 * (stiffness + stiffness.transpose()));
+  const Eigen::Index r = stiffness.rows();
+  Eigen::MatrixXd added = Eigen::MatrixXd::Zero(r, r);
+  int count = 0;
+  for (Eigen::Index i = 0; i < r; ++i) {
+    const double omega = std::sqrt(std::max(0.0, modes.eigenvalues()[i]));
+    if (!(omega > cutoff_omega)) continue;
+    const Eigen::VectorXd psi = modes.eigenvectors().col(i);
+    const double missing = 2.0 * omega - psi.dot(damping * psi);
+    if (missing > 0.0) {
+      added.noalias() += missing * psi * psi.transpose();
+      ++count;
+    }
+  }
+  if (num_damped) *num_damped = count;
+  return added;
+}
+
+void ProjectedSystem::dense_tangents(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
+                                     Eigen::MatrixXd& stiffness, Eigen::MatrixXd& damping) const {
+  MYOFEM_PROFILE_SCOPE("solve.reduced.tangents");
+  m_u.noalias() = m_basis * coordinates;
+  m_v.noalias() = m_basis * rates;
+  if (m_split) {
+    m_split->remainder_tangents(time, m_u, m_v, m_full_stiffness, m_full_damping);
+    stiffness = m_linear_stiffness + project(m_full_stiffness, m_basis);
+    damping = m_linear_damping + project(m_full_damping, m_basis);
+  } else {
+    m_full.tangents(time, m_u, m_v, m_full_stiffness, m_full_damping);
+    stiffness = project(m_full_stiffness, m_basis);
+    damping = project(m_full_damping, m_basis);
+  }
+  if (m_added_damping.size() > 0) damping += m_added_damping;
+}
+
+void ProjectedSystem::tangents(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
+                               SparseMatrix& stiffness, SparseMatrix& damping) const {
+  dense_tangents(time, coordinates, rates, m_dense_stiffness, m_dense_damping);
+  write_dense(m_dense_stiffness, stiffness);
+  write_dense(m_dense_damping, damping);
+}
+
+Eigen::VectorXd ProjectedSystem::coordinates_of(const Eigen::VectorXd& displacement) const {
+  return m_basis.transpose() * (m_full.mass() * displacement);
+}
+
+}  // namespace myofem::solve

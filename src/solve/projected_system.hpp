@@ -1,0 +1,87 @@
+#pragma once
+/// @file projected_system.hpp
+/// The Galerkin projection of a SecondOrderSystem onto a basis: with
+/// \f$ u = \Phi q \f$, \f$ \Phi \f$ (n x r) M-orthonormal,
+/// \f[ \ddot q = \Phi^T f(t, \Phi q, \Phi \dot q) \f]
+/// (the reduced mass \f$ \Phi^T M \Phi \f$ is I). The full force is
+/// evaluated at \f$ u = \Phi q \f$ and projected; its tangents are
+/// \f$ \Phi^T K \Phi \f$ and \f$ \Phi^T D \Phi \f$ from the full sparse
+/// tangents. With a LinearForceSplit of the full force, its linear part is
+/// projected once (r x r) and only the remainder is evaluated per call, so
+/// the cost per call is the remainder's plus the two projections (O(n r)).
+///
+/// It is itself a SecondOrderSystem of size r (its mass and tangents are
+/// dense r x r, stored as sparse matrices with every entry), so the
+/// integrators, Newton and the modes run on it unchanged; CVODE's dense
+/// linear solver (IntegratorOptions::LinearSolver::dense_tangents) suits it.
+
+#include <Eigen/Core>
+
+#include "solve/linear_force_split.hpp"
+#include "solve/second_order_system.hpp"
+
+namespace myofem::solve {
+
+class ProjectedSystem : public SecondOrderSystem {
+ public:
+  /// @param[in] full the equations (reference kept: it must outlive this)
+  /// @param[in] basis n x r, M-orthonormal for full.mass() (checked to 1e-8)
+  /// @param[in] split a split of full's force, or null (reference kept)
+  /// @throws std::invalid_argument for a basis of the wrong size, no columns, or not M-orthonormal
+  ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split = nullptr);
+
+  int size() const override { return static_cast<int>(m_basis.cols()); }
+  /// I, r x r, every entry stored.
+  const SparseMatrix& mass() const override { return m_mass; }
+  /// \f$ \Phi^T f(t, \Phi q, \Phi \dot q) \f$.
+  void force(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
+             Eigen::VectorXd& force) const override;
+  /// \f$ \Phi^T K \Phi \f$ and \f$ \Phi^T D \Phi \f$ into matrices of mass()'s pattern.
+  void tangents(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
+                SparseMatrix& stiffness, SparseMatrix& damping) const override;
+  bool symmetric_tangents() const override { return m_full.symmetric_tangents(); }
+
+  /// The same tangents as dense r x r matrices.
+  void dense_tangents(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
+                      Eigen::MatrixXd& stiffness, Eigen::MatrixXd& damping) const;
+
+  /// Adds the constant damping force -D_a q' (r x r, dyne s/cm in the
+  /// reduced coordinates) to the projection; see critical_damping_above().
+  void set_added_damping(Eigen::MatrixXd damping);
+  const Eigen::MatrixXd& added_damping() const { return m_added_damping; }
+
+  const SecondOrderSystem& full() const { return m_full; }
+  /// \f$ \Phi \f$, n x r.
+  const Eigen::MatrixXd& basis() const { return m_basis; }
+  bool uses_split() const { return m_split != nullptr; }
+  /// u = \Phi q, n.
+  Eigen::VectorXd expand(const Eigen::VectorXd& coordinates) const { return m_basis * coordinates; }
+  /// The coordinates of the M-orthogonal projection of u onto the basis, \f$ \Phi^T M u \f$, r.
+  Eigen::VectorXd coordinates_of(const Eigen::VectorXd& displacement) const;
+
+ private:
+  const SecondOrderSystem& m_full;
+  Eigen::MatrixXd m_basis;
+  const LinearForceSplit* m_split;
+  SparseMatrix m_mass;
+  // the split's linear part, projected: r x r and r
+  Eigen::MatrixXd m_linear_stiffness, m_linear_damping;
+  Eigen::MatrixXd m_added_damping;  // r x r or empty
+  Eigen::VectorXd m_constant_force;
+  // scratch
+  mutable Eigen::VectorXd m_u, m_v, m_f;
+  mutable SparseMatrix m_full_stiffness, m_full_damping;
+  mutable Eigen::MatrixXd m_dense_stiffness, m_dense_damping;
+};
+
+/// The damping that makes each mode of the reduced model linearised at
+/// (time, q, q') with a frequency above `cutoff_omega` at least critically
+/// damped: for each eigenpair (omega_i^2, psi_i) of the symmetric part of
+/// its stiffness (its mass is I), (2 omega_i - psi_i^T D psi_i) psi_i psi_i^T
+/// where positive. Such a mode then follows its load quasi-statically
+/// (within about 1 / omega_i) instead of ringing, and its static response is
+/// unchanged. Returns r x r; `num_damped` counts the modes it damps.
+Eigen::MatrixXd critical_damping_above(const ProjectedSystem& system, double time, const Eigen::VectorXd& coordinates,
+                                       const Eigen::VectorXd& rates, double cutoff_omega, int* num_damped = nullptr);
+
+}  // namespace myofem::solve
