@@ -55,6 +55,7 @@ MuscleSystem::MuscleSystem(const fem::ElasticBody& body, const ElasticOperators&
   m_v.resize(m_reference.size());
   m_nodal.resize(m_reference.size());
   m_fused_elastic_damping = same_pattern(operators.stiffness, operators.damping);
+  m_no_matrix.resize(operators.stiffness.rows(), operators.stiffness.cols());
 }
 
 void MuscleSystem::load_nodal_state(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) const {
@@ -88,6 +89,11 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
     force.noalias() -= m_operators.damping * velocity;
   }
 
+  add_nodal_forces(time, displacement, velocity, force);
+}
+
+void MuscleSystem::add_nodal_forces(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                                    Eigen::VectorXd& force) const {
   // fibers and tendons act on nodes: evaluate on full vectors, then restrict
   if (!has_nodal_forces()) return;
   MYOFEM_PROFILE_SCOPE("solve.force.fibers_tendons");
@@ -116,6 +122,12 @@ void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, co
     stiffness = m_operators.stiffness;
   }
   damping = m_operators.damping;
+  add_nodal_tangents(time, displacement, velocity, stiffness, damping);
+}
+
+void MuscleSystem::add_nodal_tangents(double time, const Eigen::VectorXd& displacement,
+                                      const Eigen::VectorXd& velocity, SparseMatrix& stiffness,
+                                      SparseMatrix& damping) const {
   if (!has_nodal_forces()) return;
   const auto& dofs = m_body.dofs();
   load_nodal_state(displacement, velocity);
@@ -130,6 +142,36 @@ void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, co
     if (m_fibers) m_fibers->add_rest_stiffness(m_x, activation, c_beta);
     m_tendons.add_tangents(m_x, time, c_beta);
   }
+}
+
+void MuscleSystem::remainder_force(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                                   Eigen::VectorXd& force) const {
+  if (m_operators.nonlinear) {
+    MYOFEM_PROFILE_SCOPE("solve.force");
+    m_operators.nonlinear->internal_force(m_body.dofs().expand(displacement), force);
+    force = -force;
+  } else {
+    force.setZero();
+  }
+  add_nodal_forces(time, displacement, velocity, force);
+}
+
+void MuscleSystem::remainder_tangents(double time, const Eigen::VectorXd& displacement,
+                                      const Eigen::VectorXd& velocity, SparseMatrix& stiffness,
+                                      SparseMatrix& damping) const {
+  if (m_operators.nonlinear) {
+    // the elastic tangent fills the assembler's pattern
+    if (stiffness.nonZeros() != m_operators.stiffness.nonZeros()) stiffness = m_operators.stiffness;
+    for (Eigen::Index k = 0; k < stiffness.nonZeros(); ++k) stiffness.valuePtr()[k] = 0.0;
+    m_operators.nonlinear->add_tangent(m_body.dofs().expand(displacement), stiffness);
+  } else {
+    // only the nodal forces' entries: the pattern grows as they insert
+    for (Eigen::Index k = 0; k < stiffness.nonZeros(); ++k) stiffness.valuePtr()[k] = 0.0;
+  }
+  for (Eigen::Index k = 0; k < damping.nonZeros(); ++k) damping.valuePtr()[k] = 0.0;
+  add_nodal_tangents(time, displacement, velocity, stiffness, damping);
+  stiffness.makeCompressed();
+  damping.makeCompressed();
 }
 
 bool MuscleSystem::symmetric_tangents() const {

@@ -16,6 +16,7 @@
 #include "muscle/activation.hpp"
 #include "muscle/fiber_bundle.hpp"
 #include "muscle/tendon.hpp"
+#include "solve/linear_force_split.hpp"
 #include "solve/second_order_system.hpp"
 
 namespace myofem::solve {
@@ -49,7 +50,12 @@ ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eige
 /// Tangents are exact except for the change of the fibers' and tendons'
 /// stiffness-proportional damping with position (a term of order beta |v|,
 /// left out as is usual for Rayleigh damping of nonlinear forces).
-class MuscleSystem : public SecondOrderSystem {
+///
+/// Its force splits (LinearForceSplit) into the constant loads, the
+/// linear elastic K u (none for a large-deformation material, whose elastic
+/// force is in the remainder), the Rayleigh C v, and the remainder: the
+/// nodal forces of fibers, tendons and contact.
+class MuscleSystem : public SecondOrderSystem, public LinearForceSplit {
  public:
   /// Keeps references to body and operators (they must outlive the system);
   /// owns its copies of fibers, tendons and activation.
@@ -64,6 +70,16 @@ class MuscleSystem : public SecondOrderSystem {
   void tangents(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
                 SparseMatrix& stiffness, SparseMatrix& damping) const override;
   bool symmetric_tangents() const override;
+
+  const SparseMatrix& linear_stiffness() const override {
+    return m_operators.nonlinear ? m_no_matrix : m_operators.stiffness;
+  }
+  const SparseMatrix& linear_damping() const override { return m_operators.damping; }
+  const Eigen::VectorXd& constant_force() const override { return m_operators.external_force; }
+  void remainder_force(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                       Eigen::VectorXd& force) const override;
+  void remainder_tangents(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                          SparseMatrix& stiffness, SparseMatrix& damping) const override;
 
   const fem::ElasticBody& body() const { return m_body; }
   const ElasticOperators& operators() const { return m_operators; }
@@ -97,6 +113,12 @@ class MuscleSystem : public SecondOrderSystem {
   }
   /// m_x = X + u and m_v = v on all nodes (fixed DOFs at rest).
   void load_nodal_state(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) const;
+  /// force += the nodal forces (fibers, tendons, contact) on the free DOFs.
+  void add_nodal_forces(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                        Eigen::VectorXd& force) const;
+  /// The nodal forces' tangents added into stiffness and damping (their patterns must hold them, or insert).
+  void add_nodal_tangents(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                          SparseMatrix& stiffness, SparseMatrix& damping) const;
 
   const fem::ElasticBody& m_body;
   const ElasticOperators& m_operators;
@@ -108,6 +130,7 @@ class MuscleSystem : public SecondOrderSystem {
   mutable Eigen::VectorXd m_x, m_v, m_nodal;  // scratch, full length
   mutable Eigen::VectorXd m_elastic;          // scratch, free DOFs
   bool m_fused_elastic_damping = false;       // K and C share a pattern: K u + C v in one pass
+  SparseMatrix m_no_matrix;                   // n x n without entries: no linear elastic part
 };
 
 }  // namespace myofem::solve

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
+#include <utility>
 
 #include "fem/box_mesh.hpp"
 #include "scene/model.hpp"
@@ -20,13 +22,14 @@ struct Fixture {
   std::unique_ptr<solve::MuscleSystem> system;
 };
 
-Fixture frog(bool force_velocity, double activation, double stiffness_damping) {
+Fixture frog(bool force_velocity, double activation, double stiffness_damping,
+             std::optional<fem::NonlinearModel> material = std::nullopt) {
   Fixture f;
   fem::Mesh mesh = fem::generate_box({1.0, 1.0, 6.0}, {1, 1, 4}, {-0.5, -0.5, 0.0});
   f.body = std::make_unique<fem::ElasticBody>(mesh, fem::MaterialConstants{1000.0, 0.49, 1.04}, std::vector<int>{});
   f.operators = std::make_unique<solve::ElasticOperators>(
       solve::make_elastic_operators(*f.body, {0.0, -980.0, 0.0}, Eigen::VectorXd::Zero(mesh.num_dofs()), 0.5,
-                                    stiffness_damping));
+                                    stiffness_damping, false, material));
   std::vector<int> all(mesh.num_elements());
   for (int e = 0; e < mesh.num_elements(); ++e) all[e] = e;
   muscle::FiberProperties props;
@@ -95,3 +98,36 @@ TEST_P(MuscleTangents, MatchFiniteDifferences) {
 INSTANTIATE_TEST_SUITE_P(States, MuscleTangents,
                          ::testing::Combine(::testing::Bool(), ::testing::Values(0.0, 0.6, 1.0),
                                             ::testing::Values(0.8, 1.0, 1.25), ::testing::Values(0.0, 1e-3)));
+
+// the linear force split (LinearForceSplit) recomposes the force and the
+// tangents: f = f_0 - K_0 u - C_0 v + g, with g the nodal forces alone
+TEST(MuscleSystem, LinearSplitRecomposesTheForceAndTangents) {
+  for (auto [beta, material] : {std::pair<double, std::optional<fem::NonlinearModel>>{0.0, std::nullopt},
+                                 {3e-4, std::nullopt}, {3e-4, fem::NonlinearModel::neo_hookean}}) {
+    const Fixture f = frog(true, 0.7, beta, material);
+    const solve::MuscleSystem& s = *f.system;
+    const int n = s.size();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> pick(-0.05, 0.05);
+    Eigen::VectorXd u(n), v(n);
+    for (int i = 0; i < n; ++i) {
+      u[i] = pick(rng);
+      v[i] = 10.0 * pick(rng);
+    }
+    Eigen::VectorXd whole(n), remainder(n);
+    s.force(0.0, u, v, whole);
+    s.remainder_force(0.0, u, v, remainder);
+    const Eigen::VectorXd recomposed =
+        s.constant_force() - s.linear_stiffness() * u - s.linear_damping() * v + remainder;
+    EXPECT_LT((recomposed - whole).norm(), 1e-12 * whole.norm()) << beta;
+
+    solve::SparseMatrix k = s.mass(), d = s.mass(), k_rest(n, n), d_rest(n, n);
+    s.tangents(0.0, u, v, k, d);
+    for (int call = 0; call < 2; ++call) s.remainder_tangents(0.0, u, v, k_rest, d_rest);  // the second reuses the pattern
+    if (!material) {
+      EXPECT_LT(k_rest.nonZeros(), k.nonZeros() / 2);  // only the nodal forces' entries
+    }
+    EXPECT_LT(solve::SparseMatrix(s.linear_stiffness() + k_rest - k).norm(), 1e-12 * k.norm()) << beta;
+    EXPECT_LT(solve::SparseMatrix(s.linear_damping() + d_rest - d).norm(), 1e-12 * d.norm()) << beta;
+  }
+}
