@@ -68,7 +68,7 @@ myofem_add_test_binary(test_util
   LIBS myofem::util Threads::Threads)
 
 myofem_add_test_binary(test_scene
-  SOURCES scene/test_scene.cpp
+  SOURCES scene/test_scene.cpp scene/test_reduced_model.cpp
   LIBS myofem::scene)
 
 myofem_add_test_binary(test_app
@@ -78,6 +78,7 @@ myofem_add_test_binary(test_app
     app/test_tension_length.cpp
     app/test_quick_release.cpp
     app/test_simulate.cpp
+    app/test_reduced_dynamics.cpp
     app/test_tight_tolerance.cpp
     app/test_render_command.cpp
     app/test_golden_frames.cpp

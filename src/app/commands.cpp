@@ -75,6 +75,29 @@ void print_integrator_stats(const solve::IntegratorStats& s, std::ostream& log) 
   log << "\n";
 }
 
+/// With [reduction]: the basis and its build, and the cost per step.
+void print_reduction(const scene::Dynamics& dynamics, const solve::IntegratorStats& stats, std::ostream& log) {
+  const scene::ReducedModel* reduced = dynamics.reduced();
+  if (!reduced) return;
+  const scene::ReductionSummary& r = reduced->summary();
+  log << "reduction: basis " << r.size << " (" << r.num_modes << " modes up to " << format_number(r.highest_mode_hz)
+      << " Hz";
+  if (r.num_skipped_modes > 0) log << " (" << r.num_skipped_modes << " lower ones no load excites skipped)";
+  log << ", " << r.num_corrections << " static corrections";
+  if (r.num_refinements > 0) log << " (" << r.num_refinements << " from the refinement at full activation)";
+  log << ", " << r.num_derivatives << " modal derivatives";
+  if (r.num_dropped > 0) log << ", " << r.num_dropped << " dropped as already in the span";
+  if (r.num_damped_modes > 0) log << "; " << r.num_damped_modes << " of its modes above the cutoff damped critically";
+  log << ") of " << reduced->system().full().size() << " DOFs, linearised about " << r.linearised_about << "\n";
+  log << "reduction: built in " << format_number(r.total_seconds) << " s (equilibrium "
+      << format_number(r.equilibrium_seconds) << " s, eigen-solve " << format_number(r.eigen_seconds)
+      << " s, corrections " << format_number(r.corrections_seconds) << " s, derivatives "
+      << format_number(r.derivatives_seconds) << " s); integration " << format_number(dynamics.integration_seconds())
+      << " s, " << stats.steps << " steps, "
+      << format_number(stats.steps > 0 ? 1e6 * dynamics.integration_seconds() / static_cast<double>(stats.steps) : 0.0)
+      << " us per step\n";
+}
+
 /// Simulates the render clip's frames and writes them as a trajectory cache
 /// (nothing on a failure: a cache holds the whole clip or does not exist).
 void write_cache(const scene::Scene& scene, const scene::Model& model, const std::string& path, bool print_stats,
@@ -89,7 +112,10 @@ void write_cache(const scene::Scene& scene, const scene::Model& model, const std
         if (cache.frames.size() < times.size()) cache.frames.push_back(dynamics.sample(t, u, v));
       },
       times.back());
-  if (print_stats) print_integrator_stats(stats, log);
+  if (print_stats) {
+    print_integrator_stats(stats, log);
+    print_reduction(dynamics, stats, log);
+  }
   io::write_trajectory_cache(path, cache);
   log << "wrote " << cache.frames.size() << " frames to " << path << "\n";
 }
@@ -448,7 +474,10 @@ void write_csv(const scene::Scene& scene, const scene::Model& model, const scene
           if (model.contact) rows << ',' << format_number(deepest_penetration(*model.contact, system.positions(u)));
           rows << '\n';
         });
-    if (print_stats) print_integrator_stats(stats, log);
+    if (print_stats) {
+      print_integrator_stats(stats, log);
+      print_reduction(dynamics, stats, log);
+    }
   } catch (const SolverError&) {
     write();
     throw;

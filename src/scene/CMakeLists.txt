@@ -1,7 +1,10 @@
 add_library(myofem_scene STATIC
+  correction_loads.cpp
   dynamics.cpp
   frame_clip.cpp
   model.cpp
+  reduced_model.cpp
+  reduction_settings.cpp
   scene_fingerprint.cpp
   scene.cpp
   static_equilibrium.cpp

@@ -1,5 +1,7 @@
 #include "scene/dynamics.hpp"
 
+#include <chrono>
+
 #include "rigid/hinge_inverse_kinematics.hpp"
 
 namespace myofem::scene {
@@ -19,7 +21,12 @@ Dynamics::Dynamics(const Model& model)
     : m_model(model), m_muscle(std::make_unique<solve::MuscleSystem>(model.system())) {
   if (model.joint && model.joint->dynamic)
     m_jointed = std::make_unique<solve::JointedMuscleSystem>(model.jointed(model.system()));
+  // the muscle alone splits off its linear part; a jointed system is projected whole
+  if (model.reduction)
+    m_reduced = std::make_unique<ReducedModel>(model, system(), m_jointed ? nullptr : m_muscle.get());
 }
+
+Dynamics::~Dynamics() = default;
 
 const solve::SecondOrderSystem& Dynamics::system() const {
   if (m_jointed) return *m_jointed;
@@ -66,8 +73,30 @@ Eigen::VectorXd Dynamics::applied_forces(double time, const Eigen::VectorXd& sta
 
 solve::IntegratorStats Dynamics::integrate(const solve::IntegratorOptions& options, double duration, double interval,
                                            const solve::OutputCallback& output, double until) const {
-  return solve::integrate_trajectory(system(), solve::loading_kinks(*m_muscle, duration), options, duration, interval,
-                                     output, until);
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<double> kinks = solve::loading_kinks(*m_muscle, duration);
+  solve::IntegratorStats stats;
+  if (m_reduced) {
+    using Solver = solve::IntegratorOptions::LinearSolver;
+    solve::IntegratorOptions reduced_options = options;
+    // the reduced Newton system r x r, densely; "dense": CVODE's own dense LU on the 2r state, exact Jacobian
+    reduced_options.linear_solver = options.linear_solver == Solver::dense ? Solver::dense_tangents : Solver::dense_reduced;
+    reduced_options.atol_scale = m_reduced->atol_scale();
+    const solve::ProjectedSystem& reduced = m_reduced->system();
+    Eigen::VectorXd u, v;
+    stats = solve::integrate_trajectory(
+        reduced, kinks, reduced_options, duration, interval,
+        [&](double t, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates) {
+          u.noalias() = reduced.basis() * coordinates;
+          v.noalias() = reduced.basis() * rates;
+          output(t, u, v);
+        },
+        until);
+  } else {
+    stats = solve::integrate_trajectory(system(), kinks, options, duration, interval, output, until);
+  }
+  m_integration_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return stats;
 }
 
 }  // namespace myofem::scene

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "scene/model.hpp"
+#include "scene/reduced_model.hpp"
 #include "solve/cvode_integrator.hpp"
 #include "solve/jointed_muscle_system.hpp"
 #include "solve/trajectory.hpp"
@@ -31,8 +32,10 @@ double follow_angle(const JointSpec& spec, const Eigen::MatrixXd& rest_nodes, co
 
 class Dynamics {
  public:
-  /// Keeps a reference to the model (it must outlive this).
+  /// Keeps a reference to the model (it must outlive this). With
+  /// [reduction] it builds the reduced model (its basis) here.
   explicit Dynamics(const Model& model);
+  ~Dynamics();
 
   const solve::SecondOrderSystem& system() const;
   const solve::MuscleSystem& muscle() const { return *m_muscle; }
@@ -60,8 +63,16 @@ class Dynamics {
   solve::TrajectorySample sample(double time, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) const;
 
   /// Integrates from rest, restarting at the loading's kinks (integrate_trajectory).
+  /// With [reduction], the reduced model's 2r state (CVODE's dense solver,
+  /// the tolerances' atol per coordinate), handing `output` the full state
+  /// Phi q, Phi q' at each output time.
   solve::IntegratorStats integrate(const solve::IntegratorOptions& options, double duration, double interval,
                                    const solve::OutputCallback& output, double until = 1e300) const;
+
+  /// Null without [reduction].
+  const ReducedModel* reduced() const { return m_reduced.get(); }
+  /// Wall time of the last integrate(), s.
+  double integration_seconds() const { return m_integration_seconds; }
 
  private:
   Eigen::Vector3d muscle_end(const Eigen::VectorXd& state) const;
@@ -69,6 +80,8 @@ class Dynamics {
   const Model& m_model;
   std::unique_ptr<solve::MuscleSystem> m_muscle;
   std::unique_ptr<solve::JointedMuscleSystem> m_jointed;
+  std::unique_ptr<ReducedModel> m_reduced;
+  mutable double m_integration_seconds = 0.0;
 };
 
 }  // namespace myofem::scene

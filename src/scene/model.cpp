@@ -150,6 +150,19 @@ Model build_model(const Scene& scene, double end_time, ModelParts parts) {
     MYOFEM_PROFILE_SCOPE("scene.contact");
     model.contact = make_contact(scene);
   }
+  if (scene.reduction) {
+    model.reduction = scene.reduction;
+    model.reduction->cutoff_hz = scene.reduction->cutoff(scene.render.fps);
+    if (parts == ModelParts::full) {
+      const fem::ElasticBody& body = *model.body;
+      if (scene.gravity.squaredNorm() > 0.0) model.load_cases.push_back({"gravity", body.body_force(scene.gravity)});
+      for (const auto& load : scene.nodal_loads) {
+        Eigen::VectorXd full = Eigen::VectorXd::Zero(body.dofs().num_full());
+        for (int node : load.nodes) full.segment<3>(3 * node) = load.force;
+        model.load_cases.push_back({"[[nodal_load]] '" + load.nset + "'", body.dofs().restrict(full)});
+      }
+    }
+  }
   return model;
 }
 

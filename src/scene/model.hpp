@@ -43,6 +43,15 @@ struct Model {
   /// The [[collider]]s with their colliding nodes and embedded surface
   /// vertices (only the surfaces they name are embedded); null without colliders.
   std::shared_ptr<const contact::ContactSet> contact;
+  /// [reduction], its cutoff resolved (Hz); none: the full model is integrated.
+  std::optional<ReductionSettings> reduction;
+  /// With [reduction]: the constant loads one by one (gravity, each
+  /// [[nodal_load]]): the reduced basis' static corrections.
+  struct LoadCase {
+    std::string name;
+    Eigen::VectorXd force;  ///< free DOFs, dyne
+  };
+  std::vector<LoadCase> load_cases;
 
   /// The equations of motion (refers to body and operators), with contact.
   solve::MuscleSystem system() const;

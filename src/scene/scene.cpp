@@ -622,6 +622,17 @@ Scene load_scene(const std::string& path) {
     table.finish();
   }
 
+  if (const auto* reduction_table = top.subtable("reduction")) {
+    TableReader table(*reduction_table, path, "[reduction]");
+    scene.reduction = read_reduction(table);
+    // the reduced state is small and dense: CVODE's dense solver (or its difference quotients)
+    const std::string& solver = scene.simulation.linear_solver;
+    if (solver != "reduced" && solver != "dense")
+      throw InputError(path, scene.reduction->line,
+                       "[reduction]: [simulation] linear_solver = \"" + solver +
+                           "\" does not apply: a reduced model uses CVODE's dense solver on its 2r state");
+  }
+
   top.finish();
   return scene;
 }

@@ -17,6 +17,7 @@
 #include "fem/elastic_body.hpp"
 #include "fem/mesh.hpp"
 #include "muscle/fiber_bundle.hpp"
+#include "scene/reduction_settings.hpp"
 
 namespace myofem::scene {
 
@@ -236,6 +237,8 @@ struct Scene {
   CameraSpec camera;
   std::vector<LightSpec> lights;  ///< defaults to a key and a fill light when empty
   RenderSpec render;
+  /// [reduction]: reduced dynamics (none: the full model)
+  std::optional<ReductionSettings> reduction;
   /// Index into tendons of the group whose reaction is the muscle force (-1: none).
   int measured_tendon = -1;
 

@@ -139,6 +139,16 @@ std::uint64_t trajectory_fingerprint(const Scene& scene) {
   for (const auto& collider : scene.colliders) add_collider(hash, collider);
   add_simulation(hash, scene.simulation);
   hash.add(scene.render.fps);
+  // hashed only when present, so that caches of full models keep their fingerprints
+  if (scene.reduction) {
+    const ReductionSettings& r = *scene.reduction;
+    hash.add(std::string("reduction"));
+    hash.add(r.modes);
+    hash.add(r.cutoff(scene.render.fps));
+    hash.add(r.corrections);
+    hash.add(r.modal_derivatives);
+    hash.add(r.damp_fast_modes);
+  }
   return hash.value();
 }
 

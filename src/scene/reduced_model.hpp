@@ -1,0 +1,89 @@
+#pragma once
+/// @file reduced_model.hpp
+/// A scene's reduced dynamics ([reduction]): the Galerkin projection of its
+/// equations of motion onto a small basis (solve::ProjectedSystem). The
+/// basis: the lowest modes of the model linearised about its static
+/// equilibrium at t = 0 (`myofem modes` finds the same ones), then static
+/// corrections, M-orthonormalised:
+///   - that equilibrium itself (the motion from rest ends there),
+///   - K^-1 f for each of the model's correction loads (correction_loads.hpp),
+///   - with fibers, the equilibrium at full activation by refinement: the
+///     reduced equilibrium there is solved, and the full model's Newton step
+///     from it (its residual through its tangent there) joins the basis, until
+///     the reduced equilibrium is the full one (the nonlinear part of the
+///     response that K^-1 f misses; Newton's quadratic convergence: 4 steps
+///     on the frog),
+///   - with a dynamic [joint], the response to a torque on the joint;
+/// then, when asked, modal derivatives of the lowest modes.
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scene/model.hpp"
+#include "solve/linearised_stiffness.hpp"
+#include "solve/projected_system.hpp"
+#include "solve/reduced_basis.hpp"
+
+namespace myofem::scene {
+
+/// How the basis was built, for --stats and --profile.
+struct ReductionSummary {
+  int size = 0;             ///< r
+  int num_modes = 0;
+  int num_skipped_modes = 0;  ///< lower modes no load excites (the scene's symmetry keeps them at rest)
+  int num_corrections = 0;  ///< static corrections kept (the refinements included)
+  int num_refinements = 0;  ///< of them, from the refinement at full activation
+  int num_derivatives = 0;
+  int num_dropped = 0;      ///< already in the span
+  int num_damped_modes = 0; ///< the reduced model's modes above the cutoff, damped critically
+  double highest_mode_hz = 0.0;
+  std::string linearised_about;  ///< "the static equilibrium at t = 0", or why the rest state instead
+  // wall time, s
+  double equilibrium_seconds = 0.0;
+  double eigen_seconds = 0.0;        ///< the tangent's factorisation and the eigen-solve
+  double corrections_seconds = 0.0;  ///< static responses and refinements
+  double derivatives_seconds = 0.0;
+  double total_seconds = 0.0;
+};
+
+class ReducedModel {
+ public:
+  /// Builds the basis of `full` (the muscle's system, or the muscle with a
+  /// dynamic [joint]'s body) for model.reduction.
+  /// @param[in] full the system to reduce (reference kept: it must outlive this)
+  /// @param[in] split full's linear force split, or null (reference kept)
+  /// Throws SolverError when the linearised model has no stable state to expand about.
+  ReducedModel(const Model& model, const solve::SecondOrderSystem& full, const solve::LinearForceSplit* split);
+
+  const solve::ProjectedSystem& system() const { return *m_system; }
+  const solve::ReducedBasis& basis() const { return m_basis; }
+  const ReductionSummary& summary() const { return m_summary; }
+  /// Per coordinate: 1 / the largest nodal displacement of a unit of it, so
+  /// that CVODE's atol (cm) means the same for every coordinate (IntegratorOptions::atol_scale).
+  const Eigen::VectorXd& atol_scale() const { return m_atol_scale; }
+
+ private:
+  /// Solves the reduced equilibrium at full activation and adds the full
+  /// model's Newton step from it to the basis, until that step is negligible
+  /// (`stiffness`, the tangent at t = 0, where the one there is not definite).
+  void refine_at_full_activation(const Model& model, const solve::LinearisedStiffness& stiffness,
+                                 const Eigen::VectorXd& rest_state);
+
+  solve::ReducedBasis m_basis;
+  std::unique_ptr<solve::ProjectedSystem> m_system;
+  ReductionSummary m_summary;
+  Eigen::VectorXd m_atol_scale;
+};
+
+/// The reduced equilibrium of `system` (a muscle or jointed system) in the
+/// span of `basis`: Newton in the coordinates from the projection of
+/// `initial`, else pseudo-transient continuation; the full displacement.
+/// Throws SolverError when none is found.
+Eigen::VectorXd reduced_equilibrium(const solve::SecondOrderSystem& system, const solve::LinearForceSplit* split,
+                                    const solve::ReducedBasis& basis, const Eigen::VectorXd& initial,
+                                    double force_scale);
+
+}  // namespace myofem::scene

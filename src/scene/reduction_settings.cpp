@@ -1,0 +1,26 @@
+#include "scene/reduction_settings.hpp"
+
+namespace myofem::scene {
+
+ReductionSettings read_reduction(TableReader& table) {
+  ReductionSettings settings;
+  settings.file = table.file();
+  settings.line = table.line_of("");
+  if (table.has("modes") && table.has("cutoff_hz"))
+    table.fail("cutoff_hz", "give either modes or cutoff_hz, not both");
+  if (table.has("modes")) {
+    const long modes = table.integer("modes", 0);
+    if (modes < 1 || modes > 100000) table.fail("modes", "must be a whole number >= 1");
+    settings.modes = static_cast<int>(modes);
+  }
+  if (table.has("cutoff_hz")) settings.cutoff_hz = table.positive_number("cutoff_hz");
+  settings.corrections = table.boolean("corrections", settings.corrections);
+  settings.damp_fast_modes = table.boolean("damp_fast_modes", settings.damp_fast_modes);
+  const long derivatives = table.integer("modal_derivatives", settings.modal_derivatives);
+  if (derivatives < 0 || derivatives > 40) table.fail("modal_derivatives", "must be a whole number from 0 to 40");
+  settings.modal_derivatives = static_cast<int>(derivatives);
+  table.finish();
+  return settings;
+}
+
+}  // namespace myofem::scene

@@ -1,0 +1,34 @@
+#pragma once
+/// @file reduction_settings.hpp
+/// [reduction]: the scene opts into reduced dynamics, the Galerkin
+/// projection of its equations onto the lowest modes of the model linearised
+/// about its equilibrium at t = 0, plus static corrections (see
+/// scene/reduced_model.hpp).
+
+#include <optional>
+#include <string>
+
+#include "scene/table_reader.hpp"
+
+namespace myofem::scene {
+
+struct ReductionSettings {
+  int modes = 0;                      ///< the lowest modes kept; 0: those below cutoff_hz
+  std::optional<double> cutoff_hz;    ///< Hz; default twice the [render] fps
+  bool corrections = true;            ///< static corrections (gravity, loads, fibers, tendons, contact)
+  /// Modal derivatives of the lowest this many kept modes (all pairs: m (m + 1) / 2
+  /// vectors). The frog sag's best approximation in a basis of 30 modes and its
+  /// corrections is 1.0e-2 of its length with none, 2.0e-3 with 6, 6.3e-5 with 8.
+  int modal_derivatives = 8;
+  bool damp_fast_modes = false;       ///< the reduced model's modes above the cutoff damped critically
+  std::string file;                   ///< the scene file, for messages
+  int line = 0;                       ///< of the table, for messages
+
+  /// The cutoff in Hz with its default for a clip at `fps`.
+  double cutoff(double fps) const { return cutoff_hz.value_or(2.0 * fps); }
+};
+
+/// Reads [reduction] (every key checked, unknown keys refused).
+ReductionSettings read_reduction(TableReader& table);
+
+}  // namespace myofem::scene

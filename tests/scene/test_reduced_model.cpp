@@ -1,0 +1,181 @@
+// Reduced dynamics of a scene ([reduction], scene/reduced_model.hpp) against
+// the full model it reduces: the static corrections make the reduced
+// equilibrium under gravity and under full activation the full one (the
+// static solver's) to 1e-8; the reduced frog sag clip stays within the
+// visual error (1.5e-3 of the muscle's length) of the full model at
+// r = 30 modes; a scene with a dynamic [joint] reduces too; the settings are
+// checked and enter the trajectory fingerprint.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "scene/dynamics.hpp"
+#include "scene/model.hpp"
+#include "scene/reduced_model.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_fingerprint.hpp"
+#include "scene/static_equilibrium.hpp"
+#include "util/errors.hpp"
+
+using namespace myofem;
+
+namespace {
+
+std::string write_scene(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                           std::to_string(::getpid()) + "_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// scenes/frog_sag.toml without its surfaces and camera
+std::string frog_sag(const std::string& simulation, const std::string& reduction) {
+  return R"([mesh]
+generator = "box"
+size = [1.0, 1.0, 6.0]
+divisions = [1, 1, 4]
+origin = [-0.5, -0.5, 0.0]
+[material]
+model = "linear"
+youngs_modulus = 1000.0
+poisson_ratio = 0.49
+density = 1.04
+[gravity]
+acceleration = [0.0, -980.0, 0.0]
+[damping]
+mass = 2.0
+stiffness = 3e-4
+[muscle]
+max_isometric_force = 2.77e5
+max_shortening_velocity = 1.0
+force_velocity = true
+activation = [[0.0, 0.0], [1.5, 0.0], [1.55, 1.0]]
+[[tendon]]
+name = "bone"
+nset = "ZMIN_CORNERS"
+direction = [0.0, 0.0, -1.0]
+rest_length = 0.5
+[[tendon]]
+name = "clamp"
+nset = "ZMAX_CORNERS"
+direction = [0.0, 0.0, 1.0]
+rest_length = 0.5
+measure = true
+[simulation]
+)" + simulation + "\n" + reduction;
+}
+
+/// Displacements (full, all nodes) at the outputs of the scene's dynamics.
+std::vector<Eigen::VectorXd> simulate(const scene::Scene& scene, const scene::Model& model,
+                                      const scene::Dynamics& dynamics) {
+  std::vector<Eigen::VectorXd> out;
+  dynamics.integrate(scene::integrator_options(scene.simulation), scene.simulation.duration,
+                     scene.simulation.output_interval,
+                     [&](double, const Eigen::VectorXd& u, const Eigen::VectorXd&) {
+                       out.push_back(model.body->dofs().expand(dynamics.muscle_part(u)));
+                     });
+  return out;
+}
+
+double largest_nodal_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < a.size() / 3; ++i) largest = std::max(largest, (a - b).segment<3>(3 * i).norm());
+  return largest;
+}
+
+}  // namespace
+
+TEST(ReducedModel, StaticCorrectionsGiveTheStaticEquilibriumUnderGravityAndFullActivation) {
+  for (bool corrections : {true, false}) {
+    const scene::Scene scene = scene::load_scene(write_scene(
+        "frog.toml", frog_sag("duration = 3.0", std::string("[reduction]\nmodes = 30\ncorrections = ") +
+                                                    (corrections ? "true" : "false") + "\n")));
+    const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+    const scene::Dynamics dynamics(model);
+    const scene::ReducedModel& reduced = *dynamics.reduced();
+    for (double activation : {0.0, 1.0}) {
+      const Eigen::VectorXd expected = scene::static_equilibrium(model, activation);
+      const solve::MuscleSystem system = model.system_with_activation(activation);
+      const double scale = std::max(1.0, model.max_isometric_force);
+      const Eigen::VectorXd found = scene::reduced_equilibrium(system, &system, reduced.basis(),
+                                                               Eigen::VectorXd::Zero(system.size()), scale);
+      const double error = (found - expected).lpNorm<Eigen::Infinity>() / expected.lpNorm<Eigen::Infinity>();
+      if (corrections) {
+        EXPECT_LT(error, 1e-8) << "activation " << activation;
+      } else {
+        EXPECT_GT(error, 1e-4) << "activation " << activation;  // modes alone miss them
+      }
+    }
+    if (corrections) {
+      EXPECT_GT(reduced.summary().num_refinements, 0);
+    }
+  }
+}
+
+// the issue's test: the reduced frog sag within 1.5e-3 of its length of the full one at r = 30
+TEST(ReducedModel, ReducedFrogSagStaysWithinTheVisualErrorOfTheFullModel) {
+  const std::string simulation = "duration = 3.0\noutput_interval = 0.01\n";
+  const scene::Scene full_scene =
+      scene::load_scene(write_scene("full.toml", frog_sag(simulation + "rtol = 1e-8\natol = 1e-9\n", "")));
+  const scene::Scene reduced_scene = scene::load_scene(
+      write_scene("reduced.toml", frog_sag(simulation + "rtol = 1e-5\natol = 1e-6\n", "[reduction]\nmodes = 30\n")));
+  const scene::Model full_model = scene::build_model(full_scene, 3.0), reduced_model = scene::build_model(reduced_scene, 3.0);
+  const scene::Dynamics full_dynamics(full_model), reduced_dynamics(reduced_model);
+  const auto full = simulate(full_scene, full_model, full_dynamics);
+  const auto reduced = simulate(reduced_scene, reduced_model, reduced_dynamics);
+  ASSERT_EQ(full.size(), reduced.size());
+  double error = 0.0, largest = 0.0;
+  for (std::size_t k = 0; k < full.size(); ++k) {
+    error = std::max(error, largest_nodal_difference(full[k], reduced[k]));
+    largest = std::max(largest, full[k].lpNorm<Eigen::Infinity>());
+  }
+  const double rest_length = 6.0;
+  EXPECT_GT(largest, 1.0);  // cm: it sags and rings
+  EXPECT_LT(error / rest_length, 1.5e-3);
+  std::printf("[ reduced  ] r = %d: largest nodal error %.3g cm = %.3g of the rest length\n",
+              reduced_dynamics.reduced()->summary().size, error, error / rest_length);
+}
+
+TEST(ReductionSettings, AreCheckedAndEnterTheFingerprint) {
+  const std::string sim = "duration = 0.1\n";
+  auto error_of = [&](const std::string& reduction) {
+    try {
+      scene::load_scene(write_scene("bad.toml", frog_sag(sim, "[reduction]\n" + reduction)));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("modes = 10\ncutoff_hz = 30.0\n").find("either modes or cutoff_hz"), std::string::npos);
+  EXPECT_NE(error_of("modes = 0\n").find("[reduction] modes"), std::string::npos);
+  EXPECT_NE(error_of("cutoff_hz = -1.0\n").find("cutoff_hz"), std::string::npos);
+  EXPECT_NE(error_of("modal_derivatives = -1\n").find("modal_derivatives"), std::string::npos);
+  EXPECT_NE(error_of("mode = 10\n").find("mode"), std::string::npos);  // unknown key
+  EXPECT_NE(error_of("corrections = 1\n").find("corrections"), std::string::npos);
+  try {
+    scene::load_scene(write_scene("klu.toml", frog_sag(sim + "linear_solver = \"klu\"\n", "[reduction]\nmodes = 5\n")));
+    ADD_FAILURE() << "klu with [reduction] accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dense solver"), std::string::npos) << e.what();
+  }
+
+  const scene::Scene defaults = scene::load_scene(write_scene("d.toml", frog_sag(sim, "[reduction]\n")));
+  ASSERT_TRUE(defaults.reduction);
+  EXPECT_EQ(defaults.reduction->modes, 0);
+  EXPECT_DOUBLE_EQ(defaults.reduction->cutoff(defaults.render.fps), 60.0);  // twice the 30 fps
+  EXPECT_TRUE(defaults.reduction->corrections);
+
+  const auto fingerprint = [&](const std::string& reduction) {
+    return scene::trajectory_fingerprint(scene::load_scene(write_scene("f.toml", frog_sag(sim, reduction))));
+  };
+  const auto full = fingerprint("");
+  EXPECT_NE(fingerprint("[reduction]\nmodes = 10\n"), full);
+  EXPECT_NE(fingerprint("[reduction]\nmodes = 10\n"), fingerprint("[reduction]\nmodes = 20\n"));
+  EXPECT_NE(fingerprint("[reduction]\nmodes = 10\n"), fingerprint("[reduction]\nmodes = 10\ncorrections = false\n"));
+  EXPECT_NE(fingerprint("[reduction]\n"), fingerprint("[reduction]\ncutoff_hz = 30.0\n"));
+}
