@@ -3,15 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <optional>
 
 #include "scene/correction_loads.hpp"
 #include "scene/static_equilibrium.hpp"
-#include "solve/continuation_equilibrium.hpp"
-#include "solve/linearised_stiffness.hpp"
 #include "solve/modal_derivatives.hpp"
-#include "solve/newton_equilibrium.hpp"
+#include "solve/subspace_equilibrium.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
@@ -23,41 +20,41 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-/// The refinement stops once K^-1 r moves no DOF by more than this fraction
-/// of the largest displacement: the reduced equilibrium is then the full one
-/// to well below the 1e-8 a static comparison asks for.
-constexpr double refinement_tolerance = 1e-10;
-constexpr int max_refinements = 8;
+bool is_jointed(const Model& model) { return model.joint && model.joint->dynamic; }
 
-double force_scale(const Model& model) {
-  return std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
+solve::SubspaceEquilibriumOptions equilibrium_options(const Model& model) {
+  solve::SubspaceEquilibriumOptions options;
+  options.newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
+  return options;
 }
 
-/// A muscle-DOF vector padded with the joint's coordinate (zero) for a jointed system of size n + 1.
-Eigen::MatrixXd padded(const Eigen::MatrixXd& muscle, int size) {
-  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(size, muscle.cols());
-  out.topRows(muscle.rows()) = muscle;
+/// The correction loads at the free state (muscle DOFs, and the joint's
+/// angle last for a jointed system of size n): padded with the joint's
+/// coordinate, and a torque on the joint itself.
+Eigen::MatrixXd applied_loads(const Model& model, const Eigen::VectorXd& state, int size) {
+  const int muscle_dofs = model.body->dofs().num_free();
+  const CorrectionLoads loads = correction_loads(model, state.head(muscle_dofs));
+  if (!is_jointed(model)) return loads.loads;
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(size, loads.loads.cols() + 1);
+  out.topLeftCorner(muscle_dofs, loads.loads.cols()) = loads.loads;
+  out(size - 1, loads.loads.cols()) = 1.0;
   return out;
 }
 
-bool is_jointed(const Model& model) { return model.joint && model.joint->dynamic; }
+Eigen::MatrixXd static_responses(const solve::LinearisedStiffness& stiffness, const Eigen::MatrixXd& loads) {
+  Eigen::MatrixXd out(loads.rows(), loads.cols());
+  for (Eigen::Index j = 0; j < loads.cols(); ++j) out.col(j) = stiffness.static_response(loads.col(j));
+  return out;
+}
 
 }  // namespace
 
 Eigen::VectorXd reduced_equilibrium(const solve::SecondOrderSystem& system, const solve::LinearForceSplit* split,
                                     const solve::ReducedBasis& basis, const Eigen::VectorXd& initial,
-                                    double scale) {
-  const solve::ProjectedSystem reduced(system, basis.vectors(), split);
+                                    double force_scale) {
   solve::NewtonOptions newton;
-  newton.force_scale = scale;
-  const Eigen::VectorXd start = basis.coordinates_of(initial);
-  Eigen::VectorXd coordinates;
-  try {
-    coordinates = solve::solve_equilibrium(reduced, 0.0, start, newton).displacement;
-  } catch (const SolverError&) {
-    coordinates = solve::solve_equilibrium_by_continuation(reduced, 0.0, start, newton).displacement;
-  }
-  return reduced.expand(coordinates);
+  newton.force_scale = force_scale;
+  return solve::galerkin_equilibrium(system, split, 0.0, basis, initial, newton);
 }
 
 ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& full,
@@ -66,71 +63,32 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
   const Clock::time_point start = Clock::now();
   const ReductionSettings& settings = *model.reduction;
   const int n = full.size();
-  const bool jointed = is_jointed(model);
-  const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
+  if (settings.modes >= n)
+    throw InputError(settings.file, settings.line,
+                     "[reduction] modes = " + std::to_string(settings.modes) + ": the model has only " +
+                         std::to_string(n) + " free DOFs");
 
-  // the linearisation point: the static equilibrium at t = 0 (rest when there is none)
-  Eigen::VectorXd rest_state = Eigen::VectorXd::Zero(n);
-  {
-    MYOFEM_PROFILE_SCOPE("reduction.equilibrium");
-    const Clock::time_point at = Clock::now();
-    try {
-      if (jointed) {
-        const JointedEquilibrium equilibrium = jointed_static_equilibrium(model, activation);
-        rest_state << equilibrium.displacement, equilibrium.angle - model.joint->initial_angle;
-      } else {
-        rest_state = static_equilibrium(model, activation);
-      }
-      m_summary.linearised_about = "the static equilibrium at t = 0";
-    } catch (const SolverError& e) {
-      // a body nothing holds (free, under gravity): its modes about rest still span its motion
-      m_summary.linearised_about = std::string("the rest state (no static equilibrium: ") + e.what() + ")";
-      rest_state.setZero();
-    }
-    m_summary.equilibrium_seconds = seconds_since(at);
-  }
-
-  // the loads the model answers to (they choose the modes and give the corrections)
-  const int muscle_dofs = model.body->dofs().num_free();
-  const CorrectionLoads loads = correction_loads(model, rest_state.head(muscle_dofs));
-  Eigen::MatrixXd applied = jointed ? padded(loads.loads, n) : loads.loads;
-  if (jointed) {
-    applied.conservativeResize(n, applied.cols() + 1);
-    applied.col(applied.cols() - 1) = Eigen::VectorXd::Unit(n, n - 1);  // a torque on the joint
-  }
-
-  // the lowest modes of the tangent there that the loads excite
   Clock::time_point at = Clock::now();
+  solve::ReducedBasis path;  // the shapes the way from rest to the equilibrium went through
+  const Eigen::VectorXd rest_state = linearisation_point(model, full, split, path);
+  m_summary.equilibrium_seconds = seconds_since(at);
+
+  // the lowest modes there that the loads excite
+  at = Clock::now();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  const solve::LinearisedStiffness stiffness(full, 0.0, rest_state, zero);
+  const solve::LinearisedStiffness stiffness(full, 0.0, rest_state, zero, m_at_rest.get());
+  const Eigen::MatrixXd applied = applied_loads(model, rest_state, n);
   solve::BasisParts parts;
-  if (settings.modes > 0) {
-    if (settings.modes >= n)
-      throw InputError(settings.file, settings.line,
-                       "[reduction] modes = " + std::to_string(settings.modes) + ": the model has only " +
-                           std::to_string(n) + " free DOFs");
-    // a pool twice as large, doubled while it holds too few excited modes
-    for (int pool = std::min(n - 1, 2 * settings.modes);; pool = std::min(n - 1, 2 * pool)) {
-      const solve::Modes candidates = stiffness.lowest_modes(pool);
-      parts.modes = solve::excited_modes(candidates, applied, settings.modes, 1e-8, &m_summary.num_skipped_modes);
-      if (parts.modes.eigenvalues.size() >= settings.modes || pool == n - 1) break;
-    }
-  } else {
-    const solve::Modes candidates = stiffness.modes_below(2.0 * M_PI * *settings.cutoff_hz, n - 1);
-    parts.modes = solve::excited_modes(candidates, applied, 0, 1e-8, &m_summary.num_skipped_modes);
-    if (parts.modes.eigenvalues.size() == 0) parts.modes = stiffness.lowest_modes(1);  // at least one
-  }
+  parts.modes = excited_modes(stiffness, settings, applied, n);
   m_summary.eigen_seconds = seconds_since(at);
 
-  // static corrections: the equilibrium itself, then K^-1 f of each load
+  // static corrections: the equilibrium itself, K^-1 f of each load, the path there
   at = Clock::now();
   if (settings.corrections) {
     MYOFEM_PROFILE_SCOPE("reduction.corrections");
-    Eigen::MatrixXd corrections(n, applied.cols() + 1);
-    int count = 0;
-    if (rest_state.squaredNorm() > 0.0) corrections.col(count++) = rest_state;
-    for (Eigen::Index j = 0; j < applied.cols(); ++j) corrections.col(count++) = stiffness.static_response(applied.col(j));
-    parts.corrections = corrections.leftCols(count);
+    const Eigen::MatrixXd responses = static_responses(stiffness, applied);
+    parts.corrections.resize(n, 1 + responses.cols() + path.size());
+    parts.corrections << rest_state, responses, path.vectors();
   }
   m_basis = solve::make_reduced_basis(full.mass(), parts);
   if (settings.corrections && model.fibers) refine_at_full_activation(model, stiffness, rest_state);
@@ -142,12 +100,11 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
     const int count = std::min<int>(settings.modal_derivatives, static_cast<int>(parts.modes.shapes.cols()));
     const auto& nodes = model.body->mesh().nodes;
     const double size = (nodes.colwise().maxCoeff() - nodes.colwise().minCoeff()).norm();
-    parts.derivatives =
+    const Eigen::MatrixXd derivatives =
         solve::modal_derivatives(full, stiffness, 0.0, rest_state, zero, parts.modes.shapes, count, 1e-4 * size);
-    const int kept = static_cast<int>(
-        solve::m_orthonormal_append(full.mass(), parts.derivatives, 1e-8, m_basis.set).size());
+    const int kept = static_cast<int>(solve::m_orthonormal_append(full.mass(), derivatives, 1e-8, m_basis.set).size());
     m_basis.num_derivatives = kept;
-    m_basis.num_dropped += static_cast<int>(parts.derivatives.cols()) - kept;
+    m_basis.num_dropped += static_cast<int>(derivatives.cols()) - kept;
     m_summary.derivatives_seconds = seconds_since(at);
   }
 
@@ -173,6 +130,72 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
   profile::add_count("reduction.basis_size", m_summary.size);
 }
 
+Eigen::VectorXd ReducedModel::linearisation_point(const Model& model, const solve::SecondOrderSystem& full,
+                                                  const solve::LinearForceSplit* split, solve::ReducedBasis& path) {
+  MYOFEM_PROFILE_SCOPE("reduction.equilibrium");
+  const int n = full.size();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  // Newton in the span of the loads' responses at rest, growing it by its steps
+  try {
+    m_at_rest = std::make_unique<solve::LinearisedStiffness>(full, 0.0, zero, zero);
+    const solve::LinearisedStiffness& at_rest = *m_at_rest;
+    solve::BasisParts parts;
+    parts.corrections = static_responses(at_rest, applied_loads(model, zero, n));
+    path = solve::make_reduced_basis(full.mass(), parts);
+    if (path.size() == 0) {
+      m_summary.linearised_about = "the rest state (no loads)";
+      return zero;
+    }
+    const solve::SubspaceEquilibrium found =
+        solve::subspace_equilibrium(full, split, 0.0, path, zero, &at_rest, equilibrium_options(model));
+    if (found.converged) {
+      m_summary.linearised_about = "the static equilibrium at t = 0";
+      m_summary.equilibrium_iterations = found.iterations;
+      return found.displacement;
+    }
+  } catch (const SolverError&) {
+  }
+  // the static solver's load stepping and continuation
+  path = solve::ReducedBasis{};
+  const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
+  try {
+    Eigen::VectorXd state(n);
+    if (is_jointed(model)) {
+      const JointedEquilibrium equilibrium = jointed_static_equilibrium(model, activation);
+      state << equilibrium.displacement, equilibrium.angle - model.joint->initial_angle;
+    } else {
+      state = static_equilibrium(model, activation);
+    }
+    m_summary.linearised_about = "the static equilibrium at t = 0 (by the static solver)";
+    return state;
+  } catch (const SolverError& e) {
+    // a body nothing holds (free, under gravity): its modes about rest still span its motion
+    m_summary.linearised_about = std::string("the rest state (no static equilibrium: ") + e.what() + ")";
+    return zero;
+  }
+}
+
+solve::Modes ReducedModel::excited_modes(const solve::LinearisedStiffness& stiffness, const ReductionSettings& settings,
+                                         const Eigen::MatrixXd& loads, int size) {
+  solve::Modes modes;
+  if (settings.modes > 0) {
+    // a pool twice as large (and a few), grown by the share of excited modes it held
+    const int wanted = settings.modes;
+    for (int pool = std::min(size - 1, 2 * wanted + 8);;) {
+      const solve::Modes candidates = stiffness.lowest_modes(pool);
+      modes = solve::excited_modes(candidates, loads, wanted, 1e-8, &m_summary.num_skipped_modes);
+      const int found = static_cast<int>(modes.eigenvalues.size());
+      if (found >= wanted || pool == size - 1) return modes;
+      const double share = std::max(found, 1) / static_cast<double>(pool);
+      pool = std::min(size - 1, std::max(pool + 8, static_cast<int>(std::ceil(1.2 * wanted / share)) + 4));
+    }
+  }
+  const solve::Modes candidates = stiffness.modes_below(2.0 * M_PI * *settings.cutoff_hz, size - 1);
+  modes = solve::excited_modes(candidates, loads, 0, 1e-8, &m_summary.num_skipped_modes);
+  if (modes.eigenvalues.size() == 0) modes = stiffness.lowest_modes(1);  // at least one
+  return modes;
+}
+
 void ReducedModel::refine_at_full_activation(const Model& model, const solve::LinearisedStiffness& stiffness,
                                              const Eigen::VectorXd& rest_state) {
   MYOFEM_PROFILE_SCOPE("reduction.refinement");
@@ -181,29 +204,12 @@ void ReducedModel::refine_at_full_activation(const Model& model, const solve::Li
   if (is_jointed(model)) jointed.emplace(model.jointed(model.system_with_activation(1.0)));
   const solve::SecondOrderSystem& system = jointed ? static_cast<const solve::SecondOrderSystem&>(*jointed) : active;
   const solve::LinearForceSplit* split = jointed ? nullptr : &active;
-  const double scale = force_scale(model);
-  Eigen::VectorXd guess = rest_state, residual(system.size());
-  for (int k = 0; k < max_refinements; ++k) {
-    Eigen::VectorXd equilibrium;
-    try {
-      equilibrium = reduced_equilibrium(system, split, m_basis, guess, scale);
-    } catch (const SolverError&) {
-      return;  // no reduced equilibrium at full activation: the corrections so far stay
-    }
-    system.force(0.0, equilibrium, Eigen::VectorXd::Zero(system.size()), residual);
-    // a Newton step from the reduced equilibrium (the tangent there: quadratic
-    // convergence), or the tangent at t = 0's where that one is not definite
-    Eigen::VectorXd correction;
-    try {
-      const solve::LinearisedStiffness tangent(system, 0.0, equilibrium, Eigen::VectorXd::Zero(system.size()));
-      correction = tangent.static_response(residual);
-    } catch (const SolverError&) {
-      correction = stiffness.static_response(residual);
-    }
-    if (correction.lpNorm<Eigen::Infinity>() <= refinement_tolerance * equilibrium.lpNorm<Eigen::Infinity>()) return;
-    if (solve::add_corrections(system.mass(), correction, m_basis) == 0) return;
-    ++m_summary.num_refinements;
-    guess = equilibrium;
+  try {
+    const solve::SubspaceEquilibrium found =
+        solve::subspace_equilibrium(system, split, 0.0, m_basis, rest_state, &stiffness, equilibrium_options(model));
+    m_summary.num_refinements = found.iterations;
+  } catch (const SolverError&) {
+    // no reduced equilibrium at full activation: the corrections so far stay
   }
 }
 

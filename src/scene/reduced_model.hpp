@@ -3,9 +3,10 @@
 /// A scene's reduced dynamics ([reduction]): the Galerkin projection of its
 /// equations of motion onto a small basis (solve::ProjectedSystem). The
 /// basis: the lowest modes of the model linearised about its static
-/// equilibrium at t = 0 (`myofem modes` finds the same ones), then static
-/// corrections, M-orthonormalised:
-///   - that equilibrium itself (the motion from rest ends there),
+/// equilibrium at t = 0 (`myofem modes` finds the same ones) that some load
+/// excites, then static corrections, M-orthonormalised:
+///   - that equilibrium itself (the motion from rest ends there), and the
+///     span the Newton steps from rest to it went through,
 ///   - K^-1 f for each of the model's correction loads (correction_loads.hpp),
 ///   - with fibers, the equilibrium at full activation by refinement: the
 ///     reduced equilibrium there is solved, and the full model's Newton step
@@ -41,6 +42,7 @@ struct ReductionSummary {
   int num_damped_modes = 0; ///< the reduced model's modes above the cutoff, damped critically
   double highest_mode_hz = 0.0;
   std::string linearised_about;  ///< "the static equilibrium at t = 0", or why the rest state instead
+  int equilibrium_iterations = 0;  ///< full Newton steps the equilibrium took (in a growing span)
   // wall time, s
   double equilibrium_seconds = 0.0;
   double eigen_seconds = 0.0;        ///< the tangent's factorisation and the eigen-solve
@@ -66,12 +68,22 @@ class ReducedModel {
   const Eigen::VectorXd& atol_scale() const { return m_atol_scale; }
 
  private:
+  /// The static equilibrium at t = 0, by Newton steps from rest in a growing
+  /// span (solve::subspace_equilibrium, started from the loads' static
+  /// responses at rest; `path` returns that span), else by the static
+  /// solver, else the rest state (a body nothing holds).
+  Eigen::VectorXd linearisation_point(const Model& model, const solve::SecondOrderSystem& full,
+                                      const solve::LinearForceSplit* split, solve::ReducedBasis& path);
+  /// The lowest modes the loads excite: `modes` of them, or those below the cutoff.
+  solve::Modes excited_modes(const solve::LinearisedStiffness& stiffness, const ReductionSettings& settings,
+                             const Eigen::MatrixXd& loads, int size);
   /// Solves the reduced equilibrium at full activation and adds the full
   /// model's Newton step from it to the basis, until that step is negligible
   /// (`stiffness`, the tangent at t = 0, where the one there is not definite).
   void refine_at_full_activation(const Model& model, const solve::LinearisedStiffness& stiffness,
                                  const Eigen::VectorXd& rest_state);
 
+  std::unique_ptr<solve::LinearisedStiffness> m_at_rest;  // the tangent at rest, while building
   solve::ReducedBasis m_basis;
   std::unique_ptr<solve::ProjectedSystem> m_system;
   ReductionSummary m_summary;

@@ -19,6 +19,7 @@ add_library(myofem_solve STATIC
   shared_pattern_product.cpp
   sparse_cholesky.cpp
   spectrum_summary.cpp
+  subspace_equilibrium.cpp
   tension_length.cpp
   trajectory.cpp
   trajectory_sample.cpp

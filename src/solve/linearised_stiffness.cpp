@@ -63,9 +63,11 @@ Modes sorted(const Eigen::VectorXd& values, const Eigen::MatrixXd& vectors, int 
 }  // namespace
 
 LinearisedStiffness::LinearisedStiffness(const SecondOrderSystem& system, double time,
-                                         const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity)
+                                         const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                                         const LinearisedStiffness* analysed)
     : m_system(system), m_stiffness(system.mass()), m_damping(system.mass()) {
   MYOFEM_PROFILE_SCOPE("reduction.factorization");
+  if (analysed && analysed->m_stiffness.nonZeros() == m_stiffness.nonZeros()) m_factor.take_analysis(analysed->m_factor);
   system.tangents(time, displacement, velocity, m_stiffness, m_damping);
   if (!system.symmetric_tangents()) {
     const SparseMatrix transpose = m_stiffness.transpose();

@@ -24,9 +24,12 @@ class LinearisedStiffness {
  public:
   /// Evaluates the tangents at (time, u, v) and factorises K_s (or K_s - sigma M).
   /// @param[in] system only a reference is kept (it must outlive this)
+  /// @param[in] analysed if not null, a LinearisedStiffness of the same
+  ///            system whose factorisation's analysis (ordering) is taken
+  ///            instead of computing it again
   /// @throws SolverError when K_s is indefinite (an unstable state: no modes to keep)
   LinearisedStiffness(const SecondOrderSystem& system, double time, const Eigen::VectorXd& displacement,
-                      const Eigen::VectorXd& velocity);
+                      const Eigen::VectorXd& velocity, const LinearisedStiffness* analysed = nullptr);
 
   /// K_s, dyne/cm, in mass()'s pattern.
   const SparseMatrix& stiffness() const { return m_stiffness; }

@@ -156,22 +156,42 @@ void MuscleSystem::remainder_force(double time, const Eigen::VectorXd& displacem
   add_nodal_forces(time, displacement, velocity, force);
 }
 
+namespace {
+
+/// Sets every stored value to zero, keeping the pattern (compressed or not).
+void zero_values(SparseMatrix& matrix) {
+  for (int j = 0; j < matrix.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(matrix, j); it; ++it) it.valueRef() = 0.0;
+}
+
+/// Room for the nodal blocks in each column of an empty matrix: its entries
+/// are then inserted in place as the contributors add them (an insertion into
+/// a compressed matrix moves every entry after it). A node's column meets its
+/// fiber neighbours' and a colliding vertex's host element's nodes.
+void reserve_nodal_pattern(SparseMatrix& matrix) {
+  constexpr int entries_per_column = 64;
+  if (matrix.nonZeros() == 0) matrix.reserve(Eigen::VectorXi::Constant(matrix.cols(), entries_per_column));
+}
+
+}  // namespace
+
 void MuscleSystem::remainder_tangents(double time, const Eigen::VectorXd& displacement,
                                       const Eigen::VectorXd& velocity, SparseMatrix& stiffness,
                                       SparseMatrix& damping) const {
   if (m_operators.nonlinear) {
     // the elastic tangent fills the assembler's pattern
-    if (stiffness.nonZeros() != m_operators.stiffness.nonZeros()) stiffness = m_operators.stiffness;
-    for (Eigen::Index k = 0; k < stiffness.nonZeros(); ++k) stiffness.valuePtr()[k] = 0.0;
+    if (stiffness.nonZeros() != m_operators.stiffness.nonZeros() || !stiffness.isCompressed())
+      stiffness = m_operators.stiffness;
+    zero_values(stiffness);
     m_operators.nonlinear->add_tangent(m_body.dofs().expand(displacement), stiffness);
   } else {
     // only the nodal forces' entries: the pattern grows as they insert
-    for (Eigen::Index k = 0; k < stiffness.nonZeros(); ++k) stiffness.valuePtr()[k] = 0.0;
+    reserve_nodal_pattern(stiffness);
+    zero_values(stiffness);
   }
-  for (Eigen::Index k = 0; k < damping.nonZeros(); ++k) damping.valuePtr()[k] = 0.0;
+  reserve_nodal_pattern(damping);
+  zero_values(damping);
   add_nodal_tangents(time, displacement, velocity, stiffness, damping);
-  stiffness.makeCompressed();
-  damping.makeCompressed();
 }
 
 bool MuscleSystem::symmetric_tangents() const {

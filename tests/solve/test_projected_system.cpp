@@ -27,6 +27,8 @@
 #include "solve/projected_system.hpp"
 #include "solve/reduced_basis.hpp"
 #include "solve/sparse_cholesky.hpp"
+#include "solve/newton_equilibrium.hpp"
+#include "solve/subspace_equilibrium.hpp"
 
 using namespace myofem;
 using solve::SparseMatrix;
@@ -389,4 +391,26 @@ TEST(ModalDerivatives, VanishForALinearModelAndMatchACubicSpringsAnalyticDerivat
       const Eigen::VectorXd expected = -6.0 * c * u * modes.shapes(tip_dof, j) * modes.shapes(tip_dof, i) * unit_response;
       EXPECT_LT((psi.col(j * (j + 1) / 2 + i) - expected).norm(), 1e-5 * scale) << i << "," << j;
     }
+}
+
+// Newton steps that grow a basis reach the full model's own equilibrium (Newton on all DOFs)
+TEST(SubspaceEquilibrium, ReachesTheFullEquilibriumAndKeepsItInTheSpan) {
+  const fem::ElasticBody body = make_column(3);
+  const int tip_dof = body.dofs().free_index(3 * body.mesh().node_sets.at("ZMAX").front() + 1);
+  const CubicSpringColumn column(body, tip_dof, 2e5);
+  const int n = column.size();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd expected = solve::solve_equilibrium(column, 0.0, zero).displacement;
+  const solve::LinearisedStiffness at_rest(column, 0.0, zero, zero);
+  solve::BasisParts parts;
+  parts.corrections = at_rest.static_response(column.load());
+  solve::ReducedBasis basis = solve::make_reduced_basis(column.mass(), parts);
+  ASSERT_EQ(basis.size(), 1);
+  const solve::SubspaceEquilibrium found = solve::subspace_equilibrium(column, &column, 0.0, basis, zero, &at_rest);
+  EXPECT_TRUE(found.converged);
+  EXPECT_GE(found.iterations, 1);                    // the cubic spring bends the response: more than K^-1 f
+  EXPECT_EQ(basis.size(), 1 + found.iterations);     // each step joined the basis
+  EXPECT_LT((found.displacement - expected).lpNorm<Eigen::Infinity>(), 1e-9 * expected.lpNorm<Eigen::Infinity>());
+  const Eigen::VectorXd in_span = basis.vectors() * basis.coordinates_of(expected);
+  EXPECT_LT((in_span - expected).lpNorm<Eigen::Infinity>(), 1e-9 * expected.lpNorm<Eigen::Infinity>());
 }
