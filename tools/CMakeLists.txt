@@ -8,3 +8,8 @@ if(benchmark_FOUND)
   add_executable(myofem_bench_cholesky EXCLUDE_FROM_ALL bench_cholesky.cpp)
   target_link_libraries(myofem_bench_cholesky PRIVATE myofem::solve myofem::fem benchmark::benchmark myofem::warnings)
 endif()
+
+# the reduced-dynamics speed targets, in-process (issue #17): make myofem_bench_reduced
+add_executable(myofem_bench_reduced EXCLUDE_FROM_ALL bench_reduced.cpp)
+target_link_libraries(myofem_bench_reduced PRIVATE myofem::scene myofem::warnings)
+target_compile_definitions(myofem_bench_reduced PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,197 @@
+// The reduced-dynamics speed targets of issue #17, in-process (no process
+// start, no CSV): each scene's model build, reduced basis build (its
+// equilibrium, eigen-solve, corrections and derivatives) and integration,
+// median wall and CPU time over --repeats runs, beside the full model.
+//
+//   frog     scenes/frog_sag_reduced.toml, the 3 s clip (168 DOF);
+//            target < 20 ms at a visual error <= 1.5e-3 (the error: with --error,
+//            against the full model at rtol 1e-9, computed here)
+//   refined  scenes/frog_sag_refined.toml with the same [reduction] and
+//            tolerances, 1 simulated s (4,515 DOF); target < 0.2 s, basis included
+//   box      the frog on 8 x 8 x 32 bricks (30,051 DOF), 1 simulated s;
+//            target < 5 s, basis included
+// The full model's figure beside: the whole clip for the frog, and for the
+// larger meshes its first --full-duration s (default 0.02) scaled to one second.
+//
+//   build/tools/myofem_bench_reduced [--only frog,refined,box] [--repeats N] [--error] [--full-duration S]
+
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scene/dynamics.hpp"
+#include "scene/model.hpp"
+#include "scene/scene.hpp"
+#include "util/errors.hpp"
+
+namespace {
+
+using namespace myofem;
+
+double wall_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// A scene file from a shipped one: [simulation] and [mesh] keys replaced, [reduction] replaced or dropped.
+std::string variant(const std::string& shipped, const std::vector<std::pair<std::string, std::string>>& keys,
+                    const std::string& reduction, const std::string& name) {
+  std::string text = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/" + shipped);
+  text = std::regex_replace(text, std::regex("\\.\\./assets/"), std::string(MYOFEM_SOURCE_DIR) + "/assets/");
+  const auto at = text.find("\n[reduction]");
+  if (at != std::string::npos) {
+    const auto end = text.find("\n[", at + 1);
+    text.erase(at, end == std::string::npos ? std::string::npos : end - at);
+  }
+  for (const auto& [key, value] : keys) {
+    const std::regex line("\\n" + key + " = [^\\n]*");
+    if (std::regex_search(text, line))
+      text = std::regex_replace(text, line, "\n" + key + " = " + value);
+    else
+      text = std::regex_replace(text, std::regex("\\n\\[simulation\\]\\n"), "\n[simulation]\n" + key + " = " + value + "\n");
+  }
+  const std::string path = "/tmp/myofem_bench_reduced_" + std::to_string(::getpid()) + "_" + name + ".toml";
+  std::ofstream(path) << text << "\n" << reduction;
+  return path;
+}
+
+struct Timing {
+  double build_wall = 0, build_cpu = 0;          // model and basis
+  double integrate_wall = 0, integrate_cpu = 0;
+  long steps = 0;
+  scene::ReductionSummary summary;
+  std::vector<Eigen::VectorXd> outputs;          // full displacements
+  double total_wall() const { return build_wall + integrate_wall; }
+  double total_cpu() const { return build_cpu + integrate_cpu; }
+};
+
+Timing run(const std::string& path, bool keep_outputs) {
+  Timing t;
+  const scene::Scene scene = scene::load_scene(path);
+  double wall = wall_now(), cpu = cpu_now();
+  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
+  const scene::Dynamics dynamics(model);
+  t.build_wall = wall_now() - wall;
+  t.build_cpu = cpu_now() - cpu;
+  if (dynamics.reduced()) t.summary = dynamics.reduced()->summary();
+  wall = wall_now();
+  cpu = cpu_now();
+  const auto stats = dynamics.integrate(scene::integrator_options(scene.simulation), scene.simulation.duration,
+                                        scene.simulation.output_interval,
+                                        [&](double, const Eigen::VectorXd& u, const Eigen::VectorXd&) {
+                                          if (keep_outputs)
+                                            t.outputs.push_back(model.body->dofs().expand(dynamics.muscle_part(u)));
+                                        });
+  t.integrate_wall = wall_now() - wall;
+  t.integrate_cpu = cpu_now() - cpu;
+  t.steps = stats.steps;
+  return t;
+}
+
+Timing median_of(const std::string& path, int repeats) {
+  std::vector<Timing> runs;
+  for (int k = 0; k < repeats; ++k) runs.push_back(run(path, false));
+  std::sort(runs.begin(), runs.end(), [](const Timing& a, const Timing& b) { return a.total_wall() < b.total_wall(); });
+  return runs[runs.size() / 2];
+}
+
+double visual_error(const std::vector<Eigen::VectorXd>& run, const std::vector<Eigen::VectorXd>& reference,
+                    double rest_length) {
+  double largest = 0.0;
+  for (std::size_t k = 0; k < std::min(run.size(), reference.size()); ++k)
+    for (Eigen::Index i = 0; i < run[k].size() / 3; ++i)
+      largest = std::max(largest, (run[k] - reference[k]).segment<3>(3 * i).norm());
+  return largest / rest_length;
+}
+
+void report(const char* name, const Timing& reduced, double target, const char* full_label, double full_wall) {
+  const auto& s = reduced.summary;
+  std::printf("%s: basis %d (%d modes to %.1f Hz, %d corrections, %d derivatives)\n", name, s.size, s.num_modes,
+              s.highest_mode_hz, s.num_corrections, s.num_derivatives);
+  std::printf("  reduced: model + basis %.4f s wall (%.4f CPU; equilibrium %.4f, eigen-solve %.4f, corrections %.4f, "
+              "derivatives %.4f), integration %.4f s wall (%.4f CPU), %ld steps, %.1f us per step\n",
+              reduced.build_wall, reduced.build_cpu, s.equilibrium_seconds, s.eigen_seconds, s.corrections_seconds,
+              s.derivatives_seconds, reduced.integrate_wall, reduced.integrate_cpu, reduced.steps,
+              1e6 * reduced.integrate_wall / std::max(1L, reduced.steps));
+  std::printf("  total %.4f s wall (%.4f CPU); integration alone %.4f s; target %.3g s: %s (%.1fx)\n",
+              reduced.total_wall(), reduced.total_cpu(), reduced.integrate_wall, target,
+              reduced.total_wall() < target ? "met" : "missed", reduced.total_wall() / target);
+  std::printf("  full model: %s %.3f s wall\n", full_label, full_wall);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string only = "frog,refined,box";
+  int repeats = 3;
+  bool with_error = false;
+  double full_duration = 0.02;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--only" && i + 1 < argc) only = argv[++i];
+    else if (a == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--error") with_error = true;
+    else if (a == "--full-duration" && i + 1 < argc) full_duration = std::atof(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: %s [--only frog,refined,box] [--repeats N] [--error] [--full-duration S]\n", argv[0]);
+      return 2;
+    }
+  }
+  try {
+    const std::string reduced_keys = "[reduction]\nmodes = 30\n";
+    const std::vector<std::pair<std::string, std::string>> loose = {{"rtol", "1e-3"}, {"atol", "1e-4"}};
+    if (only.find("frog") != std::string::npos) {
+      const std::string reduced = variant("frog_sag_reduced.toml", loose, reduced_keys, "frog");
+      const std::string full = variant("frog_sag.toml", {}, "", "frog_full");
+      const Timing r = median_of(reduced, repeats), f = median_of(full, repeats);
+      report("frog (168 DOF, 3 s)", r, 0.020, "the clip (scenes/frog_sag.toml, rtol 1e-5)", f.total_wall());
+      if (with_error) {
+        const std::string reference = variant("frog_sag.toml", {{"rtol", "1e-9"}, {"atol", "1e-10"}}, "", "frog_ref");
+        const Timing ref = run(reference, true), again = run(reduced, true), full_again = run(full, true);
+        std::printf("  visual error (largest nodal error / 6 cm) against the full model at rtol 1e-9: reduced %.2e, "
+                    "the full model at its rtol 1e-5 %.2e\n",
+                    visual_error(again.outputs, ref.outputs, 6.0), visual_error(full_again.outputs, ref.outputs, 6.0));
+      }
+    }
+    for (const auto& [label, divisions] : {std::pair<std::string, std::string>{"refined", "[4, 4, 16]"},
+                                           {"box", "[8, 8, 32]"}}) {
+      if (only.find(label) == std::string::npos) continue;
+      auto keys = loose;
+      keys.emplace_back("duration", "1.0");
+      keys.emplace_back("divisions", divisions);
+      const std::string reduced = variant("frog_sag.toml", keys, reduced_keys, label);
+      const std::string full =
+          variant("frog_sag.toml", {{"duration", std::to_string(full_duration)}, {"divisions", divisions}}, "", label + "_full");
+      const Timing r = median_of(reduced, label == "box" ? 1 : repeats);
+      const Timing f = run(full, false);
+      const std::string full_label = "rtol 1e-5, its first " + std::to_string(full_duration) + " s took " +
+                                     std::to_string(f.total_wall()) + " s wall (" + std::to_string(f.steps) +
+                                     " steps); per simulated s";
+      report(label == "refined" ? "refined frog (4,515 DOF, 1 s)" : "box 8x8x32 (30,051 DOF, 1 s)", r,
+             label == "refined" ? 0.2 : 5.0, full_label.c_str(), f.total_wall() / full_duration);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
