@@ -123,7 +123,8 @@ double visual_error(const std::vector<Eigen::VectorXd>& run, const std::vector<E
   return largest / rest_length;
 }
 
-void report(const char* name, const Timing& reduced, double target, const char* full_label, double full_wall) {
+void report(const char* name, const Timing& reduced, double target, const char* full_label, double full_wall,
+            double full_cpu) {
   const auto& s = reduced.summary;
   std::printf("%s: basis %d (%d modes to %.1f Hz, %d corrections, %d derivatives)\n", name, s.size, s.num_modes,
               s.highest_mode_hz, s.num_corrections, s.num_derivatives);
@@ -135,7 +136,8 @@ void report(const char* name, const Timing& reduced, double target, const char* 
   std::printf("  total %.4f s wall (%.4f CPU); integration alone %.4f s; target %.3g s: %s (%.1fx)\n",
               reduced.total_wall(), reduced.total_cpu(), reduced.integrate_wall, target,
               reduced.total_wall() < target ? "met" : "missed", reduced.total_wall() / target);
-  std::printf("  full model: %s %.3f s wall\n", full_label, full_wall);
+  std::printf("  full model: %s %.3f s wall (%.3f CPU); reduced / full: %.3g wall, %.3g CPU\n", full_label, full_wall,
+              full_cpu, reduced.total_wall() / full_wall, reduced.total_cpu() / full_cpu);
 }
 
 }  // namespace
@@ -163,7 +165,8 @@ int main(int argc, char** argv) {
       const std::string reduced = variant("frog_sag_reduced.toml", loose, reduced_keys, "frog");
       const std::string full = variant("frog_sag.toml", {}, "", "frog_full");
       const Timing r = median_of(reduced, repeats), f = median_of(full, repeats);
-      report("frog (168 DOF, 3 s)", r, 0.020, "the clip (scenes/frog_sag.toml, rtol 1e-5)", f.total_wall());
+      report("frog (168 DOF, 3 s)", r, 0.020, "the clip (scenes/frog_sag.toml, rtol 1e-5)", f.total_wall(),
+             f.total_cpu());
       if (with_error) {
         const std::string reference = variant("frog_sag.toml", {{"rtol", "1e-9"}, {"atol", "1e-10"}}, "", "frog_ref");
         const Timing ref = run(reference, true), again = run(reduced, true), full_again = run(full, true);
@@ -187,7 +190,8 @@ int main(int argc, char** argv) {
                                      std::to_string(f.total_wall()) + " s wall (" + std::to_string(f.steps) +
                                      " steps); per simulated s";
       report(label == "refined" ? "refined frog (4,515 DOF, 1 s)" : "box 8x8x32 (30,051 DOF, 1 s)", r,
-             label == "refined" ? 0.2 : 5.0, full_label.c_str(), f.total_wall() / full_duration);
+             label == "refined" ? 0.2 : 5.0, full_label.c_str(), f.total_wall() / full_duration,
+             f.total_cpu() / full_duration);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

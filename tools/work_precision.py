@@ -25,6 +25,17 @@ What it measures
      |angle - angle_ref| / (max - min of angle_ref)   (the flexion the reference sweeps).
    Nodal displacements come from `myofem simulate --displacements`.
 
+   The `reduced` family (--only reduced, or reduced_<family> for one): the
+   same scenes with [reduction] (reduced dynamics: modes = r of 5, 10, 20, 40,
+   80, each with and without static corrections, the other [reduction] keys at
+   their defaults; r below the model's DOFs only) at rtol 1e-3 and 1e-5 (1e-3
+   with --quick), against the same full-model reference.  Besides the errors
+   above it reports the visual error: the largest nodal displacement error
+   over the muscle's rest length (the largest extent of the rest mesh), which
+   is about a pixel at 1.5e-3 for a muscle spanning half of a 1280-pixel frame.
+   The families: frog_sag, frog_refined, human_gastrocnemius, biceps,
+   biceps_dynamic.
+
 2. CalculiX (ccx *DYNAMIC, DIRECT: fixed increments, HHT-alpha Newmark) and
    myofem on one linear elastic dynamic problem: a 1 x 1 x 6 cm bar of C3D20
    bricks held at z = 0, gravity switched on at t = 0 along -y, Rayleigh
@@ -55,10 +66,13 @@ Run from the repository root after building myofem:
     /usr/bin/python3 tools/work_precision.py --quick    # fewer tolerances, 1 repeat (a few minutes)
     /usr/bin/python3 tools/work_precision.py --only ccx          # only the CalculiX side-by-side
     /usr/bin/python3 tools/work_precision.py --only frog_sag,frog_refined
+    /usr/bin/python3 tools/work_precision.py --only reduced --quick       # reduced dynamics on the five scenes
+    /usr/bin/python3 tools/work_precision.py --only reduced_frog_sag,reduced_biceps
 
 Options: --myofem PATH (default build/src/app/myofem), --ccx PATH, --out DIR
 (default out/work_precision), --repeats N, --timeout S (a run past it is
-recorded as "timeout").  Writes DIR/work_precision.csv, DIR/work_precision.png,
+recorded as "timeout"), --solvers bdf-reduced,... (only these of the full
+ladders).  Writes DIR/work_precision.csv, DIR/work_precision.png,
 DIR/ccx_comparison.csv, DIR/ccx_work_precision.png, and prints the tables.
 """
 
@@ -114,25 +128,29 @@ class Family:
     fallback_divisions: tuple = ()
     quick_release: bool = False  # turn the scene's [quick_release] into clamp motion
     reference_rtol: float = 0.0  # 0 = REFERENCE_RTOL (1e-10), else this (where 1e-10 takes too long)
+    reduced: bool = False        # part of the `reduced` family (reduced dynamics against this reference)
 
 
 FAMILIES = [
-    Family("frog_sag", "scenes/frog_sag.toml", refinements=[(2, 2, 8)]),
+    Family("frog_sag", "scenes/frog_sag.toml", refinements=[(2, 2, 8)], reduced=True),
     Family("frog_quick_release", "scenes/frog_quick_release.toml", duration=0.6, quick_release=True),
     # 4,515 DOF: the first 0.2 s (sag only) with --quick, reference at rtol 1e-9
     Family("frog_refined", "scenes/frog_sag_refined.toml", duration=2.0, quick_duration=0.2,
            solvers=("bdf-reduced", "bdf-klu"), reference_rtol=1e-9,
-           fallback="scenes/frog_sag.toml", fallback_divisions=(4, 4, 16)),
+           fallback="scenes/frog_sag.toml", fallback_divisions=(4, 4, 16), reduced=True),
     # 2.0 s of the scene's 3 s: the sag, the activation at 1.5-1.6 s and the pull
     # taut; reference at rtol 1e-9 (1e-8 alone takes ~50 s of CPU over 3 s)
     Family("human_gastrocnemius", "scenes/human_gastrocnemius.toml", duration=2.0,
-           solvers=("bdf-reduced", "bdf-klu"), reference_rtol=1e-9),
+           solvers=("bdf-reduced", "bdf-klu"), reference_rtol=1e-9, reduced=True),
     # the whole 2 s (flexion to 92 / 74 degrees): seconds of CPU even at the
     # reference's rtol 1e-10 (CVODE stalled there while f_T's slope jumped at
     # strain 0, as tendons went slack; the knee is rounded now)
-    Family("biceps", "scenes/biceps_flexion.toml", solvers=("bdf-reduced", "bdf-klu")),
-    Family("biceps_dynamic", "scenes/biceps_flexion_dynamic.toml", solvers=("bdf-reduced", "bdf-klu")),
+    Family("biceps", "scenes/biceps_flexion.toml", solvers=("bdf-reduced", "bdf-klu"), reduced=True),
+    Family("biceps_dynamic", "scenes/biceps_flexion_dynamic.toml", solvers=("bdf-reduced", "bdf-klu"), reduced=True),
 ]
+
+# the `reduced` family: [reduction] modes = r, with and without static corrections
+REDUCED_MODES = [5, 10, 20, 40, 80]
 
 SOLVERS = {
     "bdf-reduced": {"method": '"bdf"', "linear_solver": '"reduced"'},
@@ -188,9 +206,10 @@ def section(sections, header, create=True):
     return sections[-1][1]
 
 
-def variant_scene(source, settings, divisions=None, quick_release=False):
+def variant_scene(source, settings, divisions=None, quick_release=False, reduction=None):
     """The scene text of `source` with [simulation] keys replaced, surfaces and
-    camera dropped (simulate ignores them), relative mesh paths made absolute."""
+    camera dropped (simulate ignores them), relative mesh paths made absolute;
+    with `reduction` (a dict) a [reduction] table with those keys."""
     text = Path(source).read_text()
     parsed = tomllib.loads(text)
     sections = [s for s in split_sections(text)
@@ -220,6 +239,10 @@ def variant_scene(source, settings, divisions=None, quick_release=False):
                 d = np.array(spec["direction"], dtype=float)
                 jump = -qr["shortening"] * d / np.linalg.norm(d)
                 lines.insert(0, f"motion = [[{t0!r}, 0.0, 0.0, 0.0], [{t1!r}, {jump[0]!r}, {jump[1]!r}, {jump[2]!r}]]")
+    if reduction is not None:
+        table = section(sections, "[reduction]")
+        for key, value in reduction.items():
+            set_key(table, key, value)
     return join_sections(sections)
 
 
@@ -260,6 +283,7 @@ class Run:
     angle: np.ndarray = None  # elbow_angle_deg where the scene has a [joint]
     u: np.ndarray = None   # (rows, nodes, 3)
     message: str = ""
+    basis: int = 0         # [reduction]: the basis size --stats reports
 
 
 def run_simulate(myofem, scene_path, workdir, repeats, timeout, want_nodal=True):
@@ -289,6 +313,9 @@ def run_simulate(myofem, scene_path, workdir, repeats, timeout, want_nodal=True)
         m = re.search(r"cvode: steps (\d+)", res.stderr)
         if m:
             result.steps = int(m.group(1))
+        m = re.search(r"reduction: basis (\d+)", res.stderr)
+        if m:
+            result.basis = int(m.group(1))
         if nodal:
             table = np.loadtxt(csv_path, delimiter=",", skiprows=1, ndmin=2)
             header = csv_path.read_text().split("\n", 1)[0].strip().split(",")
@@ -316,6 +343,21 @@ def trajectory_error(run, ref, f0):
     return disp, force, angle
 
 
+def visual_error(run, ref, rest_length):
+    """The largest nodal displacement error over the muscle's rest length."""
+    return np.linalg.norm(run.u - ref.u, axis=2).max() / rest_length
+
+
+def rest_length(myofem, scene_path, workdir):
+    """The rest mesh's largest extent, cm (its nodes from `myofem static --csv`)."""
+    out = Path(workdir) / "rest_nodes.csv"
+    res = subprocess.run([myofem, "static", str(scene_path), "--csv", str(out)], capture_output=True, text=True)
+    if res.returncode != 0:
+        raise SystemExit(f"error: static for the rest mesh failed: {res.stderr.strip()}")
+    xyz = np.loadtxt(out, delimiter=",", skiprows=1, ndmin=2)[:, 1:4]
+    return float((xyz.max(axis=0) - xyz.min(axis=0)).max())
+
+
 def family_scene_source(family, workdir):
     path = ROOT / family.scene
     if path.exists():
@@ -329,10 +371,15 @@ def family_scene_source(family, workdir):
     return None, "missing"
 
 
-def run_families(args, families, workdir):
+def run_families(args, families, workdir, reduced_families=()):
+    """The full ladders of `families`, and the `reduced` family's runs of
+    `reduced_families` (each against its reference)."""
     rows = []
     rtols = [1e-3, 1e-5, 1e-7] if args.quick else [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
-    for family in families:
+    names = {f.name for f in families} | {f.name for f in reduced_families}
+    for family in [f for f in FAMILIES if f.name in names]:
+        full_ladder = family in families
+        reduced_runs = family in reduced_families
         source, origin = family_scene_source(family, workdir)
         if source is None:
             print(f"\n== {family.name}: {family.scene} not found, skipped")
@@ -340,7 +387,7 @@ def run_families(args, families, workdir):
         parsed = tomllib.loads(Path(source).read_text())
         f0 = parsed.get("muscle", {}).get("max_isometric_force", 0.0)
         base_div = tuple(parsed["mesh"].get("divisions", ())) if parsed["mesh"].get("generator") == "box" else None
-        meshes = [None] + ([tuple(d) for d in family.refinements] if base_div else [])
+        meshes = [None] + ([tuple(d) for d in family.refinements] if base_div and full_ladder else [])
         print(f"\n== {family.name} ({family.scene}: {origin})")
         for divisions in meshes:
             mesh_label = "x".join(str(d) for d in (divisions or base_div)) if (divisions or base_div) else "file"
@@ -349,8 +396,8 @@ def run_families(args, families, workdir):
             if duration > 0:
                 common["duration"] = repr(duration)
 
-            def scene_for(settings, tag):
-                text = variant_scene(source, {**common, **settings}, divisions, family.quick_release)
+            def scene_for(settings, tag, reduction=None):
+                text = variant_scene(source, {**common, **settings}, divisions, family.quick_release, reduction)
                 path = Path(workdir) / f"{family.name}_{mesh_label}_{tag}.toml"
                 path.write_text(text)
                 return path
@@ -371,7 +418,13 @@ def run_families(args, families, workdir):
             dofs = ref.u.shape[1] * 3
             # a run is measured only 100x or more above the reference's rtol
             ladder = [r for r in rtols if r >= 100 * ref_rtol * (1 - 1e-9)]
+            if reduced_runs and divisions is None:
+                rows += run_reduced(args, family, scene_for, ref, f0, mesh_label, dofs, ref_rtol, workdir)
+            if not full_ladder:
+                continue
             solvers = ["bdf-reduced"] if divisions is not None else list(family.solvers)
+            if args.solvers:
+                solvers = [x for x in solvers if x in args.solvers]
             for solver in solvers:
                 for rtol in ladder:
                     atol = rtol * family.atol_scale
@@ -398,17 +451,52 @@ def run_families(args, families, workdir):
     return rows
 
 
+def run_reduced(args, family, scene_for, ref, f0, mesh_label, dofs, ref_rtol, workdir):
+    """[reduction] modes = r with and without corrections against the full reference."""
+    rows = []
+    length = rest_length(args.myofem, scene_for({}, "rest"), workdir)
+    rtols = [1e-3] if args.quick else [1e-3, 1e-5]
+    for corrections in (True, False):
+        for modes in REDUCED_MODES:
+            if modes >= dofs - 6:
+                continue
+            for rtol in rtols:
+                atol = rtol * family.atol_scale
+                settings = {**SOLVERS["bdf-reduced"], "rtol": repr(rtol), "atol": repr(atol),
+                            "max_num_steps": MAX_STEPS["bdf-reduced"]}
+                reduction = {"modes": str(modes), "corrections": "true" if corrections else "false"}
+                solver = f"reduced-r{modes}" + ("" if corrections else "-nocorr")
+                run = run_simulate(args.myofem, scene_for(settings, f"{solver}_{rtol:g}", reduction), workdir,
+                                   args.repeats, args.timeout)
+                row = {"family": f"reduced_{family.name}", "mesh": mesh_label, "dofs": dofs,
+                       "reference_rtol": ref_rtol, "solver": solver, "rtol": rtol, "atol": atol,
+                       "status": run.status, "steps": run.steps, "wall_s": "", "cpu_s": "", "disp_error": "",
+                       "force_error": "", "angle_error": "", "error": "", "visual_error": "",
+                       "basis": run.basis, "note": run.message}
+                if run.status == "ok":
+                    disp, force, angle = trajectory_error(run, ref, f0)
+                    row.update(wall_s=statistics.median(run.walls), cpu_s=statistics.median(run.cpus),
+                               disp_error=disp, force_error=force, angle_error="" if angle is None else angle,
+                               error=max(disp, force, angle or 0.0), visual_error=visual_error(run, ref, length))
+                rows.append(row)
+                print(format_family_row(row), flush=True)
+    return rows
+
+
 def format_family_row(r):
     if r["status"] != "ok":
         return (f"   {r['family']:<20} {r['mesh']:>7} {r['dofs']:>6} {r['solver']:<12} {r['rtol']:>7.0e}  "
                 f"{r['status']}: {r['note']}")
     return (f"   {r['family']:<20} {r['mesh']:>7} {r['dofs']:>6} {r['solver']:<12} {r['rtol']:>7.0e} "
             f"{r['steps']:>7} {r['wall_s'] * 1000:>10.1f} {r['cpu_s'] * 1000:>10.1f} {r['disp_error']:>10.2e} "
-            f"{r['force_error']:>10.2e}" + (f" {r['angle_error']:>10.2e}" if r["angle_error"] != "" else ""))
+            f"{r['force_error']:>10.2e}" + (f" {r['angle_error']:>10.2e}" if r["angle_error"] != "" else
+                                             (" " * 11 if r.get("visual_error", "") != "" else "")) +
+            (f" {r['visual_error']:>10.2e} r={r['basis']}" if r.get("visual_error", "") != "" else ""))
 
 
 FAMILY_HEADER = (f"   {'family':<20} {'mesh':>7} {'dofs':>6} {'solver':<12} {'rtol':>7} {'steps':>7} "
-                 f"{'wall_ms':>10} {'cpu_ms':>10} {'u_error':>10} {'F_error':>10} {'angle_error':>10}")
+                 f"{'wall_ms':>10} {'cpu_ms':>10} {'u_error':>10} {'F_error':>10} {'angle_error':>10} "
+                 f"{'visual':>10} (reduced: basis size)")
 
 
 # ---------------------------------------------------------------------------
@@ -637,8 +725,9 @@ def run_ccx_comparison(args, workdir):
 def write_csv(path, rows):
     if not rows:
         return
+    fields = list(dict.fromkeys(key for row in rows for key in row))  # every row's keys, first seen first
     with open(path, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        writer = csv.DictWriter(f, fieldnames=fields, restval="")
         writer.writeheader()
         writer.writerows(rows)
     print(f"wrote {path}")
@@ -648,7 +737,8 @@ def plot_families(args, rows):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    families = sorted({r["family"] for r in rows}, key=[f.name for f in FAMILIES].index)
+    order = [f.name for f in FAMILIES] + [f"reduced_{f.name}" for f in FAMILIES]
+    families = sorted({r["family"] for r in rows}, key=order.index)
     if not families:
         return
     fig, axes = plt.subplots(1, len(families), figsize=(5 * len(families), 4.2), squeeze=False)
@@ -702,18 +792,23 @@ def main():
     parser.add_argument("--timeout", type=float, default=120.0,
                         help="CPU s per run (wall limit: 20x that); Adams runs get 20 s at most")
     parser.add_argument("--ref-timeout", type=float, default=600.0, help="CPU s per reference run")
-    parser.add_argument("--only", default="", help="comma-separated family names and/or 'ccx'")
+    parser.add_argument("--only", default="",
+                        help="comma-separated family names, 'reduced' or reduced_<family>, and/or 'ccx'")
+    parser.add_argument("--solvers", default="",
+                        help="comma-separated solver choices of the full ladders to run (default: each family's)")
     parser.add_argument("--ccx-meshes", default="", help="comma-separated bar meshes for ccx: 2x2x8,4x4x16 (default both)")
     args = parser.parse_args()
     args.repeats = args.repeats or (1 if args.quick else 3)
+    args.solvers = [x for x in args.solvers.split(",") if x]
     if not Path(args.myofem).exists():
         raise SystemExit(f"error: {args.myofem} not found (build it: cmake --build build --target myofem)")
     Path(args.out).mkdir(parents=True, exist_ok=True)
     only = {s for s in args.only.split(",") if s}
     families = [f for f in FAMILIES if not only or f.name in only]
+    reduced_families = [f for f in FAMILIES if f.reduced and ("reduced" in only or f"reduced_{f.name}" in only)]
     with tempfile.TemporaryDirectory(prefix="myofem_wp_") as workdir:
         print(FAMILY_HEADER)
-        rows = run_families(args, families, workdir)
+        rows = run_families(args, families, workdir, reduced_families)
         write_csv(Path(args.out) / "work_precision.csv", rows)
         if rows:
             plot_families(args, rows)
