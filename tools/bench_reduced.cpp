@@ -27,8 +27,8 @@
 #include <string>
 #include <vector>
 
-#include "scene/dynamics.hpp"
-#include "scene/model.hpp"
+#include "model/dynamics.hpp"
+#include "model/model.hpp"
 #include "scene/scene.hpp"
 #include "util/errors.hpp"
 
@@ -78,7 +78,7 @@ struct Timing {
   double build_wall = 0, build_cpu = 0;          // model and basis
   double integrate_wall = 0, integrate_cpu = 0;
   long steps = 0;
-  scene::ReductionSummary summary;
+  model::ReductionSummary summary;
   std::vector<Eigen::VectorXd> outputs;          // full displacements
   double total_wall() const { return build_wall + integrate_wall; }
   double total_cpu() const { return build_cpu + integrate_cpu; }
@@ -88,14 +88,14 @@ Timing run(const std::string& path, bool keep_outputs) {
   Timing t;
   const scene::Scene scene = scene::load_scene(path);
   double wall = wall_now(), cpu = cpu_now();
-  const scene::Model model = scene::build_model(scene, scene.simulation.duration);
-  const scene::Dynamics dynamics(model);
+  const model::Model model = model::build_model(scene, scene.simulation.duration);
+  const model::Dynamics dynamics(model);
   t.build_wall = wall_now() - wall;
   t.build_cpu = cpu_now() - cpu;
   if (dynamics.reduced()) t.summary = dynamics.reduced()->summary();
   wall = wall_now();
   cpu = cpu_now();
-  const auto stats = dynamics.integrate(scene::integrator_options(scene.simulation), scene.simulation.duration,
+  const auto stats = dynamics.integrate(scene.simulation.integrator, scene.simulation.duration,
                                         scene.simulation.output_interval,
                                         [&](double, const Eigen::VectorXd& u, const Eigen::VectorXd&) {
                                           if (keep_outputs)

@@ -1,16 +1,22 @@
+# a scene's TOML file read into typed settings, and nothing else
 add_library(myofem_scene STATIC
-  correction_loads.cpp
-  dynamics.cpp
-  frame_clip.cpp
-  model.cpp
-  reduced_model.cpp
-  reduction_settings.cpp
-  scene_fingerprint.cpp
+  mesh_sets.cpp
+  read_collider.cpp
+  read_joint.cpp
+  read_loads.cpp
+  read_material.cpp
+  read_mesh.cpp
+  read_muscle.cpp
+  read_reduction.cpp
+  read_simulation.cpp
+  read_surface.cpp
+  read_tendon.cpp
+  read_view.cpp
   scene.cpp
-  static_equilibrium.cpp
+  scene_fingerprint.cpp
   table_reader.cpp
 )
 add_library(myofem::scene ALIAS myofem_scene)
 target_link_libraries(myofem_scene
-  PUBLIC myofem::solve myofem::contact myofem::embed myofem::muscle myofem::fem myofem::util tomlplusplus::tomlplusplus Eigen3::Eigen
+  PUBLIC myofem::contact myofem::embed myofem::muscle myofem::fem myofem::util tomlplusplus::tomlplusplus Eigen3::Eigen
   PRIVATE myofem::warnings)

@@ -3,12 +3,13 @@
 /// [reduction]: the scene opts into reduced dynamics, the Galerkin
 /// projection of its equations onto the lowest modes of the model linearised
 /// about its equilibrium at t = 0, plus static corrections (see
-/// scene/reduced_model.hpp).
+/// model/reduced_model.hpp). Plain data, read by read_reduction
+/// (scene/table_readers.hpp).
 
 #include <optional>
 #include <string>
 
-#include "scene/table_reader.hpp"
+#include "util/settings_fields.hpp"
 
 namespace myofem::scene {
 
@@ -27,8 +28,18 @@ struct ReductionSettings {
   /// The cutoff in Hz with its default for a clip at `fps`.
   double cutoff(double fps) const { return cutoff_hz.value_or(2.0 * fps); }
 };
-
-/// Reads [reduction] (every key checked, unknown keys refused).
-ReductionSettings read_reduction(TableReader& table);
+/// All in the fingerprint (the scene's only when [reduction] is present).
+/// cutoff_hz as given: its default follows from [render] fps, which is in it.
+template <class S, class Visitor, if_settings<S, ReductionSettings> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  using R = FieldRole;
+  visit("modes", s.modes, R::trajectory);
+  visit("cutoff_hz", s.cutoff_hz, R::trajectory);
+  visit("corrections", s.corrections, R::trajectory);
+  visit("modal_derivatives", s.modal_derivatives, R::trajectory);
+  visit("damp_fast_modes", s.damp_fast_modes, R::trajectory);
+  visit("file", s.file, R::presentation);
+  visit("line", s.line, R::presentation);
+}
 
 }  // namespace myofem::scene

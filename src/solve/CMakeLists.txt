@@ -3,7 +3,6 @@ add_library(myofem_solve STATIC
   compressed_pattern.cpp
   cvode_integrator.cpp
   dense_first_order_jacobian.cpp
-  jointed_muscle_system.cpp
   first_order_newton_matrix.cpp
   linear_static.cpp
   linearised_modes.cpp
@@ -11,23 +10,19 @@ add_library(myofem_solve STATIC
   m_orthonormal.cpp
   modal_analysis.cpp
   modal_derivatives.cpp
-  muscle_system.cpp
   newton_equilibrium.cpp
   projected_system.cpp
-  quick_release.cpp
   reduced_basis.cpp
   shared_pattern_product.cpp
   sparse_cholesky.cpp
   spectrum_summary.cpp
   subspace_equilibrium.cpp
-  tension_length.cpp
   trajectory.cpp
-  trajectory_sample.cpp
   sundials_handles.cpp
 )
 add_library(myofem::solve ALIAS myofem_solve)
 target_link_libraries(myofem_solve
-  PUBLIC myofem::fem myofem::muscle myofem::rigid myofem::contact myofem::util Eigen3::Eigen
+  PUBLIC myofem::fem myofem::util Eigen3::Eigen
   PRIVATE Cholmod::Cholmod Spectra::Spectra myofem::warnings
     SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
     SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu

@@ -8,9 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "scene/model.hpp"
-#include "scene/scene_fingerprint.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_fingerprint.hpp"
 #include "util/errors.hpp"
 
 using namespace myofem;
@@ -83,7 +82,7 @@ TEST(Scene, ReadsEveryDesignKey) {
   EXPECT_DOUBLE_EQ(s.nodal_force().sum(), -10.0 * s.mesh.node_sets.at("ZMAX").size());
   EXPECT_DOUBLE_EQ(s.damping.mass, 0.5);
   EXPECT_DOUBLE_EQ(s.simulation.duration, 2.0);
-  EXPECT_DOUBLE_EQ(s.simulation.atol, 1e-8);
+  EXPECT_DOUBLE_EQ(s.simulation.integrator.atol, 1e-8);
 }
 
 TEST(Scene, UnknownKeyNamesKeyAndLine) {
@@ -112,20 +111,32 @@ TEST(Scene, ValuesAreChecked) {
             4);
 }
 
+// [reduction] is read after [simulation], whose linear solver it checks,
+// wherever the two tables stand in the file
+TEST(Scene, AReductionChecksTheSimulationsLinearSolver) {
+  const scene::Scene s = scene::load_scene(write_scene("reduced.toml", std::string(box_scene) + "[reduction]\nmodes = 5\n"));
+  ASSERT_TRUE(s.reduction);
+  EXPECT_EQ(s.reduction->modes, 5);
+  EXPECT_FALSE(scene::load_scene(write_scene("full.toml", box_scene)).reduction);
+  EXPECT_EQ(error_line("[reduction]\nmodes = 5\n" + replace(box_scene, "rtol = 1e-6", "linear_solver = \"klu\""),
+                       "[reduction]: [simulation] linear_solver = \"klu\" does not apply"),
+            1);
+}
+
 // CVODE's order cap and BDF stability limit detection, for lightly damped
 // scenes at loose tolerances (the frog clip at rtol 3e-2 stalls at order 5
 // and completes with max_order = 2)
 TEST(Scene, OrderAndStabilityLimitDetection) {
   const scene::Scene defaults = scene::load_scene(write_scene("defaults.toml", box_scene));
-  EXPECT_EQ(defaults.simulation.max_order, 0);
-  EXPECT_FALSE(defaults.simulation.stability_limit_detection);
+  EXPECT_EQ(defaults.simulation.integrator.max_order, 0);
+  EXPECT_FALSE(defaults.simulation.integrator.stability_limit_detection);
   const scene::Scene s = scene::load_scene(
       write_scene("ok.toml", replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmax_order = 2\nstability_limit_detection = true")));
-  EXPECT_EQ(s.simulation.max_order, 2);
-  EXPECT_TRUE(s.simulation.stability_limit_detection);
+  EXPECT_EQ(s.simulation.integrator.max_order, 2);
+  EXPECT_TRUE(s.simulation.integrator.stability_limit_detection);
   const scene::Scene adams =
       scene::load_scene(write_scene("adams.toml", replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmethod = \"adams\"\nmax_order = 12")));
-  EXPECT_EQ(adams.simulation.max_order, 12);
+  EXPECT_EQ(adams.simulation.integrator.max_order, 12);
   EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmax_order = 6"), "max_order: must be a whole number from 1 to 5 for bdf"), 24);
   EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmax_order = 0"), "max_order"), 24);
   EXPECT_EQ(error_line(replace(box_scene, "rtol = 1e-6", "rtol = 1e-6\nmethod = \"adams\"\nstability_limit_detection = true"),
@@ -167,39 +178,15 @@ TEST(Scene, MeshFileIsRelativeToTheScene) {
   }
 }
 
-TEST(Scene, TendonSlackMovesTheAnchorCloser) {
-  const std::string tendon = "[[tendon]]\nnset = \"ZMAX\"\ndirection = [0.0, 0.0, 2.0]\nrest_length = 2.0\nmax_force = 100.0\n";
-  auto tension_after = [&](const std::string& slack, double dz) {
-    const scene::Scene s = scene::load_scene(write_scene("slack.toml", std::string(box_scene) + tendon + slack));
-    const scene::Model model = scene::build_model(s, 0.0);
-    const auto& group = model.tendons.groups().at(0);
-    const int node = group.nodes.at(0);
-    Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(s.mesh.nodes.transpose().eval().data(), s.mesh.num_dofs());
-    const double distance = (group.anchor(0, 0.0) - x.segment<3>(3 * node)).norm();
-    // away from the anchor (it lies along +z) by dz
-    for (int n : group.nodes) x[3 * n + 2] -= dz;
-    return std::pair{distance, model.tendons.tension(0, 0, x, 0.0)};
-  };
-  EXPECT_DOUBLE_EQ(tension_after("", 0.0).first, 2.0);  // no slack: taut at rest
-  EXPECT_GT(tension_after("", 0.01).second, 0.0);
-  EXPECT_DOUBLE_EQ(tension_after("slack = 0.5\n", 0.0).first, 1.5);
-  EXPECT_EQ(tension_after("slack = 0.5\n", 0.49).second, 0.0);  // slack until the node has moved 0.5 cm
-  EXPECT_GT(tension_after("slack = 0.5\n", 0.51).second, 0.0);
-  EXPECT_GT(tension_after("slack = -0.1\n", 0.0).second, 0.0);  // pre-stretched: pulls at rest
-  const std::string base = std::string(box_scene) + tendon;
-  EXPECT_EQ(error_line(base + "slack = 2.0\n", "slack"), 30);
-  EXPECT_EQ(error_line(base + "slack = -2.5\n", "slack"), 30);
-}
-
 TEST(Scene, FiberForceSplitKey) {
   const std::string muscle = std::string(box_scene) + "[muscle]\nmax_isometric_force = 2.77e5\n";
-  EXPECT_EQ(scene::load_scene(write_scene("default.toml", muscle)).muscle->force_split, muscle::ForceSplit::series);
-  const std::pair<const char*, muscle::ForceSplit> known[] = {{"series", muscle::ForceSplit::series},
-                                                             {"cross_section", muscle::ForceSplit::cross_section},
-                                                             {"paper", muscle::ForceSplit::paper}};
+  EXPECT_EQ(scene::load_scene(write_scene("default.toml", muscle)).muscle->fiber_force_split, scene::FiberForceSplit::series);
+  const std::pair<const char*, scene::FiberForceSplit> known[] = {{"series", scene::FiberForceSplit::series},
+                                                             {"cross_section", scene::FiberForceSplit::cross_section},
+                                                             {"paper", scene::FiberForceSplit::paper}};
   for (const auto& [name, split] : known) {
     const auto s = scene::load_scene(write_scene("split.toml", muscle + "fiber_force_split = \"" + name + "\"\n"));
-    EXPECT_EQ(s.muscle->force_split, split) << name;
+    EXPECT_EQ(s.muscle->fiber_force_split, split) << name;
   }
   // line 27: after the 24 lines of box_scene and the two [muscle] lines
   EXPECT_EQ(error_line(muscle + "fiber_force_split = \"local\"\n", "\"series\", \"cross_section\" or \"paper\""), 27);

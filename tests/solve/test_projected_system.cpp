@@ -191,7 +191,7 @@ TEST(ProjectedSystem, FullBasisReproducesTheFullModel) {
   ASSERT_EQ(basis.size(), n);
   const solve::ProjectedSystem reduced(column, basis.vectors(), &column);
 
-  solve::CvodeIntegrator full_integrator(column, tight(solve::IntegratorOptions::LinearSolver::reduced_direct));
+  solve::CvodeIntegrator full_integrator(column, tight(solve::IntegratorOptions::LinearSolver::reduced));
   solve::CvodeIntegrator reduced_integrator(reduced, tight(solve::IntegratorOptions::LinearSolver::dense_tangents));
   full_integrator.initialize(0.0, zero, zero);
   reduced_integrator.initialize(0.0, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));

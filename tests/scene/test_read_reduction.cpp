@@ -1,0 +1,69 @@
+// [reduction]: the reduced model's basis, read into its settings; the keys'
+// checks, and the linear solvers a reduced model allows.
+
+#include <gtest/gtest.h>
+
+#include "scene/table_readers.hpp"
+#include "table_fixture.hpp"
+
+namespace {
+
+using namespace myofem;
+using namespace myofem::scene;
+using namespace myofem::scene::testing;
+using Solver = IntegratorOptions::LinearSolver;
+
+auto read_with(Solver solver) {
+  return [solver](TableReader& table) { return read_reduction(table, solver); };
+}
+const auto read_default = read_with(Solver::reduced);
+
+TEST(ReadReduction, AnEmptyTableHoldsTheDefaults) {
+  const ReductionSettings r = read_whole("", "[reduction]", read_default);
+  const ReductionSettings defaults;
+  EXPECT_EQ(r.modes, 0);
+  EXPECT_FALSE(r.cutoff_hz);
+  EXPECT_DOUBLE_EQ(r.cutoff(30.0), 60.0);  // twice the fps
+  EXPECT_EQ(r.corrections, defaults.corrections);
+  EXPECT_EQ(r.modal_derivatives, defaults.modal_derivatives);
+  EXPECT_EQ(r.damp_fast_modes, defaults.damp_fast_modes);
+  EXPECT_EQ(r.file, "scene.toml");
+}
+
+TEST(ReadReduction, EveryKeyIntoItsSetting) {
+  const ReductionSettings by_count =
+      read_whole("modes = 12\ncorrections = false\nmodal_derivatives = 3\ndamp_fast_modes = true", "[reduction]",
+                 read_with(Solver::dense));
+  EXPECT_EQ(by_count.modes, 12);
+  EXPECT_FALSE(by_count.cutoff_hz);
+  EXPECT_FALSE(by_count.corrections);
+  EXPECT_EQ(by_count.modal_derivatives, 3);
+  EXPECT_TRUE(by_count.damp_fast_modes);
+  const ReductionSettings by_cutoff = read_whole("cutoff_hz = 45.0", "[reduction]", read_default);
+  EXPECT_EQ(by_cutoff.modes, 0);
+  EXPECT_EQ(by_cutoff.cutoff(30.0), 45.0);
+}
+
+TEST(ReadReduction, BadValuesFailAtTheirKey) {
+  EXPECT_TRUE(fails_with(failure_of("modes = 10\ncutoff_hz = 30.0", "[reduction]", read_default), 2,
+                         "give either modes or cutoff_hz, not both"));
+  EXPECT_TRUE(fails_with(failure_of("modes = 0", "[reduction]", read_default), 1, "[reduction] modes: must be"));
+  EXPECT_TRUE(fails_with(failure_of("modes = 2.5", "[reduction]", read_default), 1, "modes"));
+  EXPECT_TRUE(fails_with(failure_of("cutoff_hz = -1.0", "[reduction]", read_default), 1, "cutoff_hz: must be > 0"));
+  EXPECT_TRUE(fails_with(failure_of("\nmodal_derivatives = -1", "[reduction]", read_default), 2,
+                         "modal_derivatives: must be a whole number from 0 to 40"));
+  EXPECT_TRUE(fails_with(failure_of("modal_derivatives = 41", "[reduction]", read_default), 1, "from 0 to 40"));
+  EXPECT_TRUE(fails_with(failure_of("corrections = 1", "[reduction]", read_default), 1, "corrections"));
+  EXPECT_TRUE(fails_with(failure_of("mode = 10", "[reduction]", read_default), 1, "mode"));  // unknown key
+}
+
+// the reduced state is small and dense: a sparse solver does not apply
+TEST(ReadReduction, TakesTheReducedOrDenseSolverOnly) {
+  EXPECT_NO_THROW(read_whole("modes = 5", "[reduction]", read_with(Solver::reduced)));
+  EXPECT_NO_THROW(read_whole("modes = 5", "[reduction]", read_with(Solver::dense)));
+  for (const Solver solver : {Solver::klu, Solver::reduced_embedded})
+    EXPECT_TRUE(fails_with(failure_of("modes = 5", "[reduction]", read_with(solver)), 1,
+                           "linear_solver = \"" + std::string(choice_name(solver)) + "\" does not apply"));
+}
+
+}  // namespace
