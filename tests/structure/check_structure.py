@@ -28,15 +28,17 @@ ALLOWED = {
     "rigid": {"util"},
     "contact": {"fem", "util"},
     "embed": {"fem", "util"},
+    # myofem cage: a muscle surface's C3D20 cage, its deck, scene text and report
+    "cage": {"embed", "fem", "contact", "muscle", "util"},
     "render": {"util"},
     # numerics only: names no muscle, tendon or scene
     "solve": {"fem", "util"},
     # TOML into typed settings, nothing else (no solve/, no model/)
-    "scene": {"fem", "muscle", "contact", "embed", "util"},
+    "scene": {"fem", "muscle", "contact", "embed", "cage", "util"},
     # how a scene becomes the system the solvers run
     "model": {"scene", "solve", "fem", "muscle", "contact", "rigid", "embed", "util"},
     "io": {"model", "solve", "fem", "util"},
-    "app": {"io", "model", "scene", "solve", "render", "embed", "fem", "muscle", "contact", "rigid", "util"},
+    "app": {"io", "model", "scene", "solve", "render", "embed", "cage", "fem", "muscle", "contact", "rigid", "util"},
 }
 
 MAX_LINES = 600
