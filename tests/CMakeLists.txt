@@ -46,6 +46,7 @@ myofem_add_test_binary(test_solve
     solve/test_sparse_cholesky.cpp
     solve/test_compressed_pattern.cpp
     solve/test_projected_system.cpp
+    solve/test_growing_projection.cpp
   LIBS myofem::model myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_model

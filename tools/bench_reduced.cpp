@@ -14,6 +14,7 @@
 // larger meshes its first --full-duration s (default 0.02) scaled to one second.
 //
 //   build/tools/myofem_bench_reduced [--only frog,refined,box] [--repeats N] [--error] [--full-duration S]
+//                                    [--rtol R] [--atol A] [--reduction "modes = 30\nmodal_derivatives = 8"]
 
 #include <time.h>
 #include <unistd.h>
@@ -147,20 +148,28 @@ int main(int argc, char** argv) {
   int repeats = 3;
   bool with_error = false;
   double full_duration = 0.02;
+  std::string rtol = "1e-3", atol = "1e-4", reduction_keys = "modes = 30";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--only" && i + 1 < argc) only = argv[++i];
     else if (a == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
     else if (a == "--error") with_error = true;
     else if (a == "--full-duration" && i + 1 < argc) full_duration = std::atof(argv[++i]);
+    else if (a == "--rtol" && i + 1 < argc) rtol = argv[++i];
+    else if (a == "--atol" && i + 1 < argc) atol = argv[++i];
+    else if (a == "--reduction" && i + 1 < argc) reduction_keys = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--only frog,refined,box] [--repeats N] [--error] [--full-duration S]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--only frog,refined,box] [--repeats N] [--error] [--full-duration S] "
+                   "[--rtol R] [--atol A] [--reduction KEYS]\n", argv[0]);
       return 2;
     }
   }
   try {
-    const std::string reduced_keys = "[reduction]\nmodes = 30\n";
-    const std::vector<std::pair<std::string, std::string>> loose = {{"rtol", "1e-3"}, {"atol", "1e-4"}};
+    std::string keys_text = std::regex_replace(reduction_keys, std::regex("\\\\n"), "\n");
+    const std::string reduced_keys = "[reduction]\n" + keys_text + "\n";
+    std::printf("reduced: rtol %s, atol %s, [reduction] %s\n", rtol.c_str(), atol.c_str(),
+                std::regex_replace(keys_text, std::regex("\n"), "; ").c_str());
+    const std::vector<std::pair<std::string, std::string>> loose = {{"rtol", rtol}, {"atol", atol}};
     if (only.find("frog") != std::string::npos) {
       const std::string reduced = variant("frog_sag_reduced.toml", loose, reduced_keys, "frog");
       const std::string full = variant("frog_sag.toml", {}, "", "frog_full");

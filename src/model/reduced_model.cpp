@@ -68,6 +68,7 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
                      "[reduction] modes = " + std::to_string(settings.modes) + ": the model has only " +
                          std::to_string(n) + " free DOFs");
 
+  if (split) m_projections = std::make_unique<solve::SplitProjections>(*split);
   Clock::time_point at = Clock::now();
   solve::ReducedBasis path;  // the shapes the way from rest to the equilibrium went through
   const Eigen::VectorXd rest_state = linearisation_point(model, full, split, path);
@@ -108,7 +109,8 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
     m_summary.derivatives_seconds = seconds_since(at);
   }
 
-  m_system = std::make_unique<solve::ProjectedSystem>(full, m_basis.vectors(), split);
+  m_system = std::make_unique<solve::ProjectedSystem>(full, m_basis.vectors(), split, m_projections.get());
+  m_projections.reset();
   if (settings.damp_fast_modes) {
     // the reduced model's own modes above the cutoff follow quasi-statically: a frame cannot show them ring
     const Eigen::VectorXd coordinates = m_basis.coordinates_of(rest_state);
@@ -147,7 +149,8 @@ Eigen::VectorXd ReducedModel::linearisation_point(const Model& model, const solv
       return zero;
     }
     const solve::SubspaceEquilibrium found =
-        solve::subspace_equilibrium(full, split, 0.0, path, zero, &at_rest, equilibrium_options(model));
+        solve::subspace_equilibrium(full, split, 0.0, path, zero, &at_rest, equilibrium_options(model),
+                                    m_projections.get());
     if (found.converged) {
       m_summary.linearised_about = "the static equilibrium at t = 0";
       m_summary.equilibrium_iterations = found.iterations;
@@ -206,7 +209,8 @@ void ReducedModel::refine_at_full_activation(const Model& model, const solve::Li
   const solve::LinearForceSplit* split = jointed ? nullptr : &active;
   try {
     const solve::SubspaceEquilibrium found =
-        solve::subspace_equilibrium(system, split, 0.0, m_basis, rest_state, &stiffness, equilibrium_options(model));
+        solve::subspace_equilibrium(system, split, 0.0, m_basis, rest_state, &stiffness, equilibrium_options(model),
+                                    m_projections.get());
     m_summary.num_refinements = found.iterations;
   } catch (const SolverError&) {
     // no reduced equilibrium at full activation: the corrections so far stay

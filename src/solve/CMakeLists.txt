@@ -4,6 +4,7 @@ add_library(myofem_solve STATIC
   cvode_integrator.cpp
   dense_first_order_jacobian.cpp
   first_order_newton_matrix.cpp
+  growing_projection.cpp
   linear_static.cpp
   linearised_modes.cpp
   linearised_stiffness.cpp

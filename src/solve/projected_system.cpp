@@ -31,7 +31,8 @@ void write_dense(const Eigen::MatrixXd& dense, SparseMatrix& target) {
 
 }  // namespace
 
-ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split)
+ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split,
+                                 SplitProjections* projections)
     : m_full(full), m_basis(std::move(basis)), m_split(split) {
   const int n = full.size();
   const Eigen::Index r = m_basis.cols();
@@ -56,8 +57,13 @@ ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd 
   m_mass.makeCompressed();
 
   if (m_split) {
-    m_linear_stiffness = project(m_split->linear_stiffness(), m_basis);
-    m_linear_damping = project(m_split->linear_damping(), m_basis);
+    if (projections && projections->of(*m_split)) {
+      m_linear_stiffness = projections->stiffness.project(m_basis);
+      m_linear_damping = projections->damping.project(m_basis);
+    } else {
+      m_linear_stiffness = project(m_split->linear_stiffness(), m_basis);
+      m_linear_damping = project(m_split->linear_damping(), m_basis);
+    }
     m_constant_force = m_basis.transpose() * m_split->constant_force();
     m_full_stiffness.resize(n, n);  // the remainder's own (small) pattern grows as it inserts
     m_full_damping.resize(n, n);

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "solve/growing_projection.hpp"
 #include "solve/linear_force_split.hpp"
 #include "solve/second_order_system.hpp"
 
@@ -27,8 +28,12 @@ class ProjectedSystem : public SecondOrderSystem {
   /// @param[in] full the equations (reference kept: it must outlive this)
   /// @param[in] basis n x r, M-orthonormal for full.mass() (checked to 1e-8)
   /// @param[in] split a split of full's force, or null (reference kept)
+  /// @param[in,out] projections if not null and of `split`'s matrices, its
+  ///            linear part is projected through them (only the columns the
+  ///            basis gained since their last use are multiplied)
   /// @throws std::invalid_argument for a basis of the wrong size, no columns, or not M-orthonormal
-  ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split = nullptr);
+  ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split = nullptr,
+                  SplitProjections* projections = nullptr);
 
   int size() const override { return static_cast<int>(m_basis.cols()); }
   /// I, r x r, every entry stored.

@@ -11,8 +11,8 @@ namespace myofem::solve {
 
 Eigen::VectorXd galerkin_equilibrium(const SecondOrderSystem& system, const LinearForceSplit* split, double time,
                                      const ReducedBasis& basis, const Eigen::VectorXd& initial,
-                                     const NewtonOptions& newton) {
-  const ProjectedSystem reduced(system, basis.vectors(), split);
+                                     const NewtonOptions& newton, SplitProjections* projections) {
+  const ProjectedSystem reduced(system, basis.vectors(), split, projections);
   const Eigen::VectorXd start = basis.coordinates_of(initial);
   Eigen::VectorXd coordinates;
   try {
@@ -26,16 +26,18 @@ Eigen::VectorXd galerkin_equilibrium(const SecondOrderSystem& system, const Line
 SubspaceEquilibrium subspace_equilibrium(const SecondOrderSystem& system, const LinearForceSplit* split, double time,
                                          ReducedBasis& basis, const Eigen::VectorXd& initial,
                                          const LinearisedStiffness* fallback,
-                                         const SubspaceEquilibriumOptions& options) {
+                                         const SubspaceEquilibriumOptions& options, SplitProjections* projections) {
   MYOFEM_PROFILE_SCOPE("reduction.subspace_equilibrium");
   if (basis.size() == 0) throw std::invalid_argument("subspace_equilibrium: an empty basis");
+  std::optional<SplitProjections> own;
+  if (split && !(projections && projections->of(*split))) projections = &own.emplace(*split);
   const int n = system.size();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   SubspaceEquilibrium result;
   result.displacement = initial;
   Eigen::VectorXd residual(n);
   for (int k = 0;; ++k) {
-    result.displacement = galerkin_equilibrium(system, split, time, basis, result.displacement, options.newton);
+    result.displacement = galerkin_equilibrium(system, split, time, basis, result.displacement, options.newton, projections);
     system.force(time, result.displacement, zero, residual);
     // the full model's Newton step from there
     Eigen::VectorXd step;

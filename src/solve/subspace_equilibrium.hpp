@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "solve/linear_force_split.hpp"
+#include "solve/growing_projection.hpp"
 #include "solve/linearised_stiffness.hpp"
 #include "solve/newton_equilibrium.hpp"
 #include "solve/reduced_basis.hpp"
@@ -35,19 +36,22 @@ struct SubspaceEquilibrium {
 
 /// The Galerkin equilibrium in the span of `basis`: Newton in the
 /// coordinates from the projection of `initial`, else continuation; the full
-/// displacement. Throws SolverError when neither finds one.
+/// displacement. Throws SolverError when neither finds one. `projections`
+/// (may be null) carry the split's projection from one call to the next.
 Eigen::VectorXd galerkin_equilibrium(const SecondOrderSystem& system, const LinearForceSplit* split, double time,
                                      const ReducedBasis& basis, const Eigen::VectorXd& initial,
-                                     const NewtonOptions& newton);
+                                     const NewtonOptions& newton, SplitProjections* projections = nullptr);
 
 /// See the file comment. `basis` grows by the Newton steps (as corrections);
 /// it must not be empty. `fallback` (may be null) gives the step where the
 /// tangent at an iterate is not definite. Throws SolverError when a Galerkin
 /// equilibrium cannot be found; returns converged = false when the
-/// iterations run out.
+/// iterations run out. `projections` (may be null; made here for `split`
+/// when null) project the split's linear part column by column as the basis grows.
 SubspaceEquilibrium subspace_equilibrium(const SecondOrderSystem& system, const LinearForceSplit* split, double time,
                                          ReducedBasis& basis, const Eigen::VectorXd& initial,
                                          const LinearisedStiffness* fallback,
-                                         const SubspaceEquilibriumOptions& options = {});
+                                         const SubspaceEquilibriumOptions& options = {},
+                                         SplitProjections* projections = nullptr);
 
 }  // namespace myofem::solve
