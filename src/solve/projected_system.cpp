@@ -21,6 +21,42 @@ Eigen::MatrixXd project(const SparseMatrix& matrix, const Eigen::MatrixXd& basis
   return basis.transpose() * product;
 }
 
+}  // namespace
+
+void ProjectedSystem::TangentProjection::project(const SparseMatrix& matrix, const Eigen::MatrixXd& basis,
+                                                 Eigen::MatrixXd& out) {
+  const Eigen::Index n = basis.rows(), r = basis.cols();
+  if (matrix.nonZeros() == 0) {
+    out.setZero(r, r);
+    return;
+  }
+  // the rows A has entries in (a pattern kept between calls: checked by its size)
+  if (matrix.nonZeros() != m_pattern_size) {
+    std::vector<char> used(static_cast<std::size_t>(n), 0);
+    for (Eigen::Index k = 0; k < matrix.outerSize(); ++k)
+      for (SparseMatrix::InnerIterator it(matrix, k); it; ++it) used[static_cast<std::size_t>(it.row())] = 1;
+    m_rows.clear();
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (used[static_cast<std::size_t>(i)]) m_rows.push_back(static_cast<int>(i));
+    m_pattern_size = matrix.nonZeros();
+    m_basis_rows.resize(static_cast<Eigen::Index>(m_rows.size()), r);
+    for (std::size_t i = 0; i < m_rows.size(); ++i)
+      m_basis_rows.row(static_cast<Eigen::Index>(i)) = basis.row(m_rows[i]);
+  }
+  m_product.noalias() = matrix * basis;  // n x r, zero outside m_rows
+  if (4 * static_cast<Eigen::Index>(m_rows.size()) > 3 * n) {
+    out.noalias() = basis.transpose() * m_product;
+    return;
+  }
+  // Phi^T (A Phi) over the rows A touches only
+  m_product_rows.resize(static_cast<Eigen::Index>(m_rows.size()), r);
+  for (std::size_t i = 0; i < m_rows.size(); ++i)
+    m_product_rows.row(static_cast<Eigen::Index>(i)) = m_product.row(m_rows[i]);
+  out.noalias() = m_basis_rows.transpose() * m_product_rows;
+}
+
+namespace {
+
 /// Writes a dense r x r matrix into a sparse one that stores every entry
 /// (column-major values, as Eigen keeps them).
 void write_dense(const Eigen::MatrixXd& dense, SparseMatrix& target) {
@@ -129,12 +165,14 @@ void ProjectedSystem::dense_tangents(double time, const Eigen::VectorXd& coordin
   m_v.noalias() = m_basis * rates;
   if (m_split) {
     m_split->remainder_tangents(time, m_u, m_v, m_full_stiffness, m_full_damping);
-    stiffness = m_linear_stiffness + project(m_full_stiffness, m_basis);
-    damping = m_linear_damping + project(m_full_damping, m_basis);
+    m_stiffness_projection.project(m_full_stiffness, m_basis, stiffness);
+    m_damping_projection.project(m_full_damping, m_basis, damping);
+    stiffness += m_linear_stiffness;
+    damping += m_linear_damping;
   } else {
     m_full.tangents(time, m_u, m_v, m_full_stiffness, m_full_damping);
-    stiffness = project(m_full_stiffness, m_basis);
-    damping = project(m_full_damping, m_basis);
+    m_stiffness_projection.project(m_full_stiffness, m_basis, stiffness);
+    m_damping_projection.project(m_full_damping, m_basis, damping);
   }
   if (m_added_damping.size() > 0) damping += m_added_damping;
 }

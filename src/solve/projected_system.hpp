@@ -17,6 +17,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "solve/growing_projection.hpp"
 #include "solve/linear_force_split.hpp"
 #include "solve/second_order_system.hpp"
@@ -73,7 +75,20 @@ class ProjectedSystem : public SecondOrderSystem {
   Eigen::MatrixXd m_linear_stiffness, m_linear_damping;
   Eigen::MatrixXd m_added_damping;  // r x r or empty
   Eigen::VectorXd m_constant_force;
+  /// Phi^T A Phi of a full tangent A: A Phi into a kept buffer, then only
+  /// the rows A has entries in meet Phi^T (the fibers and tendons of the
+  /// split's remainder touch some of the nodes).
+  class TangentProjection {
+   public:
+    void project(const SparseMatrix& matrix, const Eigen::MatrixXd& basis, Eigen::MatrixXd& out);
+
+   private:
+    Eigen::Index m_pattern_size = -1;
+    std::vector<int> m_rows;
+    Eigen::MatrixXd m_basis_rows, m_product, m_product_rows;
+  };
   // scratch
+  mutable TangentProjection m_stiffness_projection, m_damping_projection;
   mutable Eigen::VectorXd m_u, m_v, m_f;
   mutable SparseMatrix m_full_stiffness, m_full_damping;
   mutable Eigen::MatrixXd m_dense_stiffness, m_dense_damping;

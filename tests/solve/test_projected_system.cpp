@@ -266,6 +266,11 @@ TEST(ProjectedSystem, SplitAndFullEvaluationAgree) {
   whole.dense_tangents(0.0, q, p, k_whole, d_whole);
   EXPECT_LT((k_split - k_whole).norm(), 1e-10 * k_whole.norm());
   EXPECT_LT((d_split - d_whole).norm(), 1e-10 * d_whole.norm());
+  // again elsewhere: the split's remainder touches one row, kept from the first call
+  split.dense_tangents(0.0, 2.0 * q, p, k_split, d_split);
+  whole.dense_tangents(0.0, 2.0 * q, p, k_whole, d_whole);
+  EXPECT_LT((k_split - k_whole).norm(), 1e-10 * k_whole.norm());
+  split.dense_tangents(0.0, q, p, k_split, d_split);
   // and the tangent is the force's derivative (central differences)
   const double h = 1e-6;
   for (int j = 0; j < 7; ++j) {
