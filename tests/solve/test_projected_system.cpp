@@ -148,23 +148,27 @@ TEST(MOrthonormalize, GivesAnMOrthonormalBasisOfTheSameSpanAndDropsDependentColu
 }
 
 TEST(LinearisedStiffness, ModesAndStaticResponseMatchTheDirectSolvers) {
-  const fem::ElasticBody body = make_column(4);
-  const LinearColumn column(body, 0.0, 0.0, {0.0, -980.0, 0.0});
-  const int n = column.size();
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  const solve::LinearisedStiffness stiffness(column, 0.0, zero, zero);
-  EXPECT_EQ(stiffness.shift(), 0.0);
-  const solve::Modes reference = solve::lowest_modes(column.stiffness(), column.mass(), 12);
-  const solve::Modes modes = stiffness.lowest_modes(12);
-  for (int i = 0; i < 12; ++i) EXPECT_NEAR(modes.eigenvalues[i], reference.eigenvalues[i], 1e-9 * reference.eigenvalues[i]);
-  solve::SparseCholesky cholesky;
-  cholesky.factorize(column.stiffness());
-  const Eigen::VectorXd expected = cholesky.solve(column.load());
-  EXPECT_LT((stiffness.static_response(column.load()) - expected).norm(), 1e-12 * expected.norm());
+  // 4 bricks: the dense eigensolver; 12 (432 DOFs): Lanczos on the factorisation
+  for (const int bricks : {4, 12}) {
+    SCOPED_TRACE(bricks);
+    const fem::ElasticBody body = make_column(bricks);
+    const LinearColumn column(body, 0.0, 0.0, {0.0, -980.0, 0.0});
+    const int n = column.size();
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    const solve::LinearisedStiffness stiffness(column, 0.0, zero, zero);
+    EXPECT_EQ(stiffness.shift(), 0.0);
+    const solve::Modes reference = solve::lowest_modes(column.stiffness(), column.mass(), 12);
+    const solve::Modes modes = stiffness.lowest_modes(12);
+    for (int i = 0; i < 12; ++i) EXPECT_NEAR(modes.eigenvalues[i], reference.eigenvalues[i], 1e-9 * reference.eigenvalues[i]);
+    solve::SparseCholesky cholesky;
+    cholesky.factorize(column.stiffness());
+    const Eigen::VectorXd expected = cholesky.solve(column.load());
+    EXPECT_LT((stiffness.static_response(column.load()) - expected).norm(), 1e-12 * expected.norm());
 
-  const double cutoff = std::sqrt(reference.eigenvalues[7]) * 1.0001;
-  const solve::Modes below = stiffness.modes_below(cutoff, 100);
-  EXPECT_EQ(below.eigenvalues.size(), 8);
+    const double cutoff = std::sqrt(reference.eigenvalues[7]) * 1.0001;
+    const solve::Modes below = stiffness.modes_below(cutoff, 100);
+    EXPECT_EQ(below.eigenvalues.size(), 8);
+  }
 }
 
 TEST(LinearisedStiffness, AFreeBodyIsShiftedAndKeepsItsSixRigidModes) {
