@@ -102,7 +102,7 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
     const auto& nodes = model.body->mesh().nodes;
     const double size = (nodes.colwise().maxCoeff() - nodes.colwise().minCoeff()).norm();
     const Eigen::MatrixXd derivatives =
-        solve::modal_derivatives(full, stiffness, 0.0, rest_state, zero, parts.modes.shapes, count, 1e-4 * size);
+        solve::modal_derivatives(full, stiffness, 0.0, rest_state, zero, parts.modes.shapes, count, 1e-4 * size, split);
     const int kept = static_cast<int>(solve::m_orthonormal_append(full.mass(), derivatives, 1e-8, m_basis.set).size());
     m_basis.num_derivatives = kept;
     m_basis.num_dropped += static_cast<int>(derivatives.cols()) - kept;

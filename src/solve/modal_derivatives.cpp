@@ -8,11 +8,19 @@ namespace myofem::solve {
 
 namespace {
 
-/// The symmetric part of -df/du at (u, v).
-SparseMatrix symmetric_tangent(const SecondOrderSystem& system, double time, const Eigen::VectorXd& u,
-                               const Eigen::VectorXd& v) {
-  SparseMatrix stiffness = system.mass(), damping = system.mass();
-  system.tangents(time, u, v, stiffness, damping);
+/// The symmetric part of -df/du at (u, v), or of -dg/du for the split's remainder g.
+SparseMatrix symmetric_tangent(const SecondOrderSystem& system, const LinearForceSplit* split, double time,
+                               const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+  SparseMatrix stiffness, damping;
+  if (split) {
+    stiffness.resize(system.size(), system.size());
+    damping.resize(system.size(), system.size());
+    split->remainder_tangents(time, u, v, stiffness, damping);
+  } else {
+    stiffness = system.mass();
+    damping = system.mass();
+    system.tangents(time, u, v, stiffness, damping);
+  }
   if (system.symmetric_tangents()) return stiffness;
   const SparseMatrix transpose = stiffness.transpose();
   return 0.5 * (stiffness + transpose);
@@ -22,7 +30,8 @@ SparseMatrix symmetric_tangent(const SecondOrderSystem& system, double time, con
 
 Eigen::MatrixXd modal_derivatives(const SecondOrderSystem& system, const LinearisedStiffness& stiffness, double time,
                                   const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
-                                  const Eigen::MatrixXd& modes, int count, double step) {
+                                  const Eigen::MatrixXd& modes, int count, double step,
+                                  const LinearForceSplit* split) {
   MYOFEM_PROFILE_SCOPE("reduction.modal_derivatives");
   if (count < 0 || count > modes.cols()) throw std::invalid_argument("modal_derivatives: count exceeds the modes");
   if (!(step > 0.0)) throw std::invalid_argument("modal_derivatives: the step must be > 0");
@@ -33,8 +42,8 @@ Eigen::MatrixXd modal_derivatives(const SecondOrderSystem& system, const Lineari
     const double largest = modes.col(j).cwiseAbs().maxCoeff();
     if (!(largest > 0.0)) throw std::invalid_argument("modal_derivatives: a mode is zero");
     const double h = step / largest;
-    const SparseMatrix ahead = symmetric_tangent(system, time, displacement + h * modes.col(j), velocity);
-    const SparseMatrix behind = symmetric_tangent(system, time, displacement - h * modes.col(j), velocity);
+    const SparseMatrix ahead = symmetric_tangent(system, split, time, displacement + h * modes.col(j), velocity);
+    const SparseMatrix behind = symmetric_tangent(system, split, time, displacement - h * modes.col(j), velocity);
     const SparseMatrix derivative = (ahead - behind) / (2.0 * h);
     for (int i = 0; i <= j; ++i) derivatives.col(column++) = -stiffness.static_response(derivative * modes.col(i));
   }

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "solve/linear_force_split.hpp"
 #include "solve/linearised_stiffness.hpp"
 #include "solve/second_order_system.hpp"
 
@@ -22,8 +23,12 @@ namespace myofem::solve {
 /// @param[in] modes n x >= count
 /// @param[in] step cm: the central difference moves the nodes along mode j
 ///            by at most this much (a small fraction of the body's size)
+/// @param[in] split if not null, a split of system's force: only its
+///            remainder's tangents are differenced (the linear part's
+///            derivative is zero), on their own few entries
 Eigen::MatrixXd modal_derivatives(const SecondOrderSystem& system, const LinearisedStiffness& stiffness, double time,
                                   const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
-                                  const Eigen::MatrixXd& modes, int count, double step);
+                                  const Eigen::MatrixXd& modes, int count, double step,
+                                  const LinearForceSplit* split = nullptr);
 
 }  // namespace myofem::solve

@@ -391,6 +391,10 @@ TEST(ModalDerivatives, VanishForALinearModelAndMatchACubicSpringsAnalyticDerivat
   const solve::LinearisedStiffness stiffness(cubic, 0.0, sagged, zero);
   const solve::Modes modes = stiffness.lowest_modes(2);
   const Eigen::MatrixXd psi = solve::modal_derivatives(cubic, stiffness, 0.0, sagged, zero, modes.shapes, 2, 1e-4);
+  // through the split: only the cubic remainder's tangent differenced, the same derivatives
+  const Eigen::MatrixXd psi_split =
+      solve::modal_derivatives(cubic, stiffness, 0.0, sagged, zero, modes.shapes, 2, 1e-4, &cubic);
+  EXPECT_LT((psi_split - psi).cwiseAbs().maxCoeff(), 1e-6 * psi.cwiseAbs().maxCoeff());
   const double c = 5e4, u = 0.3;
   const Eigen::VectorXd unit_response = stiffness.static_response(Eigen::VectorXd::Unit(cubic.size(), tip_dof));
   const double scale = 6.0 * c * u * modes.shapes.row(tip_dof).squaredNorm() * unit_response.norm();
