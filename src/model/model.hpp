@@ -53,6 +53,9 @@ struct Model {
   };
   std::vector<LoadCase> load_cases;
 
+  /// The scene's activation a(t) (its dynamics included), 0 without a muscle.
+  double activation_at(double time) const { return activation ? (*activation)(time) : 0.0; }
+
   /// The equations of motion (refers to body and operators), with contact.
   MuscleSystem system() const;
   /// The same with the activation replaced by a constant (statics).
