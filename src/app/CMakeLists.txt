@@ -14,6 +14,7 @@ add_library(myofem_app STATIC
   movie_look.cpp
   overlay_content.cpp
   prepare_model.cpp
+  reduction_stats.cpp
   render_command.cpp
   simulate_command.cpp
   simulation_thread.cpp

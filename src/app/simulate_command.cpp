@@ -5,6 +5,7 @@
 #include "app/cache_match.hpp"
 #include "app/commands.hpp"
 #include "app/prepare_model.hpp"
+#include "app/reduction_stats.hpp"
 #include "io/integrator_stats_line.hpp"
 #include "io/simulation_output.hpp"
 #include "io/trajectory_cache.hpp"
@@ -39,7 +40,10 @@ void write_outputs(const SimulateRequest& request, const scene::Scene& scene, co
           io::add_reading(readings, probe.read(t, state));
           if (displacements) io::add_nodal_displacement(*displacements, t, probe.nodal_displacement(state));
         });
-    if (request.print_stats) io::write_integrator_stats(stats, log);
+    if (request.print_stats) {
+      io::write_integrator_stats(stats, log);
+      write_reduction_stats(dynamics, stats, log);
+    }
   } catch (const SolverError&) {
     write();
     throw;
@@ -59,7 +63,10 @@ void write_cache(const SimulateRequest& request, const scene::Scene& scene, cons
     const progress::Task task("simulate --cache", clip.times.back(), "s", log);
     return model::record_clip(dynamics, scene, clip);
   }();
-  if (request.print_stats) io::write_integrator_stats(recording.stats, log);
+  if (request.print_stats) {
+    io::write_integrator_stats(recording.stats, log);
+    write_reduction_stats(dynamics, recording.stats, log);
+  }
   cache.frames = std::move(recording.frames);
   io::write_trajectory_cache(request.cache_path, cache);
   log << "wrote " << cache.frames.size() << " frames to " << request.cache_path << "\n";

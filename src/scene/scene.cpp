@@ -116,6 +116,10 @@ Scene load_scene(const std::string& path) {
     scene.render.shading = read_shading(t);
   });
 
+  read_table(top, "reduction", [&](TableReader& t) {
+    scene.reduction = read_reduction(t, scene.simulation.integrator.linear_solver);
+  });
+
   top.finish();
   return scene;
 }

@@ -50,6 +50,10 @@ SurfaceSpec read_surface(TableReader& table, const std::filesystem::path& scene_
 /// A [[collider]], its shape placed and checked; `scene` holds the mesh and the surfaces.
 ColliderSpec read_collider(TableReader& table, const Scene& scene, const std::filesystem::path& scene_dir);
 
+/// [reduction]: reduced dynamics.
+/// @param[in] linear_solver [simulation]'s: a reduced model takes `reduced` or `dense` only
+ReductionSettings read_reduction(TableReader& table, IntegratorOptions::LinearSolver linear_solver);
+
 /// [camera], [[light]] and [render]: the look of the frames.
 CameraSpec read_camera(TableReader& table);
 LightSpec read_light(TableReader& table);
