@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "contact/point_distance.hpp"
+#include "contact/pseudo_normals.hpp"
 
 namespace myofem::contact {
 
@@ -22,14 +23,15 @@ std::map<std::pair<int, int>, std::vector<int>> directed_edges(const Triangles& 
   return edges;
 }
 
-double signed_volume(const Vertices& v, const Triangles& triangles) {
+}  // namespace
+
+double signed_volume(const Vertices& vertices, const Triangles& triangles) {
   double volume = 0.0;
   for (int t = 0; t < triangles.rows(); ++t)
-    volume += v.row(triangles(t, 0)).dot(v.row(triangles(t, 1)).cross(v.row(triangles(t, 2)))) / 6.0;
+    volume += vertices.row(triangles(t, 0)).dot(vertices.row(triangles(t, 1)).cross(vertices.row(triangles(t, 2)))) /
+              6.0;
   return volume;
 }
-
-}  // namespace
 
 std::string closed_surface_problem(const Triangles& triangles) {
   const auto edges = directed_edges(triangles);
@@ -57,31 +59,8 @@ MeshDistance::MeshDistance(const Vertices& vertices, const Triangles& triangles)
   }
   if (!(m_volume > 0.0)) throw std::invalid_argument("the mesh encloses no volume");
 
-  const int num_triangles = static_cast<int>(m_triangles.rows());
-  m_face_normals.resize(num_triangles);
-  m_corner_normals.assign(m_vertices.rows(), Eigen::Vector3d::Zero());
-  for (int t = 0; t < num_triangles; ++t) {
-    Eigen::Vector3d corner[3];
-    for (int k = 0; k < 3; ++k) corner[k] = m_vertices.row(m_triangles(t, k)).transpose();
-    const Eigen::Vector3d cross = (corner[1] - corner[0]).cross(corner[2] - corner[0]);
-    m_face_normals[t] = cross.norm() > 0.0 ? Eigen::Vector3d(cross.normalized()) : Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d e1 = corner[(k + 1) % 3] - corner[k], e2 = corner[(k + 2) % 3] - corner[k];
-      const double denominator = e1.norm() * e2.norm();
-      if (denominator <= 0.0) continue;
-      const double angle = std::acos(std::clamp(e1.dot(e2) / denominator, -1.0, 1.0));
-      m_corner_normals[m_triangles(t, k)] += angle * m_face_normals[t];
-    }
-  }
-  // an edge's pseudo-normal: the sum of its two faces' normals
-  const auto edges = directed_edges(m_triangles);
-  m_edge_normals.resize(3 * num_triangles);
-  for (int t = 0; t < num_triangles; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int a = m_triangles(t, k), b = m_triangles(t, (k + 1) % 3);
-      const int other = edges.at({b, a}).front();
-      m_edge_normals[3 * t + k] = m_face_normals[t] + m_face_normals[other];
-    }
+  m_normals = std::make_unique<PseudoNormals>(m_triangles, edge_neighbours(m_triangles));
+  m_normals->update(m_vertices, m_triangles);
   m_bvh = std::make_unique<TriangleBvh>(m_vertices, m_triangles);
 }
 
@@ -89,26 +68,22 @@ DistanceSample MeshDistance::evaluate(const Eigen::Vector3d& x) const {
   const ClosestTriangle hit = m_bvh->closest(x);
   const int t = hit.triangle;
   const Eigen::Vector3d q = hit.closest.point;
-  Eigen::Vector3d pseudo_normal, axis = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d& pseudo_normal = m_normals->of(t, hit.closest.feature, m_triangles);
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();
   bool on_face = false;
   switch (hit.closest.feature) {
     case TriangleFeature::face:
-      pseudo_normal = m_face_normals[t];
       on_face = true;
       break;
     case TriangleFeature::edge0:
     case TriangleFeature::edge1:
     case TriangleFeature::edge2: {
       const int k = static_cast<int>(hit.closest.feature) - static_cast<int>(TriangleFeature::edge0);
-      pseudo_normal = m_edge_normals[3 * t + k];
       axis = (m_vertices.row(m_triangles(t, (k + 1) % 3)) - m_vertices.row(m_triangles(t, k))).transpose().normalized();
       break;
     }
-    default: {
-      const int k = static_cast<int>(hit.closest.feature) - static_cast<int>(TriangleFeature::corner0);
-      pseudo_normal = m_corner_normals[m_triangles(t, k)];
+    default:
       break;
-    }
   }
   const double sign = (x - q).dot(pseudo_normal) < 0.0 ? -1.0 : 1.0;
   DistanceSample s;

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "contact/pseudo_normals.hpp"
 #include "contact/signed_distance.hpp"
 #include "contact/triangle_bvh.hpp"
 
@@ -27,6 +28,10 @@ namespace myofem::contact {
 /// Why the mesh does not bound a solid ("" when it does): every edge must be
 /// shared by exactly two triangles that run along it in opposite directions.
 std::string closed_surface_problem(const Triangles& triangles);
+
+/// The volume a closed surface encloses, cm^3: > 0 when its triangles run
+/// counter-clockwise seen from outside, < 0 when they all run the other way.
+double signed_volume(const Vertices& vertices, const Triangles& triangles);
 
 class MeshDistance final : public SignedDistance {
  public:
@@ -47,9 +52,7 @@ class MeshDistance final : public SignedDistance {
  private:
   Vertices m_vertices;
   Triangles m_triangles;
-  std::vector<Eigen::Vector3d> m_face_normals;     // unit
-  std::vector<Eigen::Vector3d> m_edge_normals;     // 3 per triangle, sum of the two faces' normals
-  std::vector<Eigen::Vector3d> m_corner_normals;   // per vertex, angle-weighted
+  std::unique_ptr<PseudoNormals> m_normals;
   std::unique_ptr<TriangleBvh> m_bvh;
   double m_volume = 0.0;
 };

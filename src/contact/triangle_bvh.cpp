@@ -4,6 +4,7 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 namespace myofem::contact {
 
@@ -32,24 +33,25 @@ TriangleBvh::TriangleBvh(Vertices vertices, Triangles triangles)
   build(0, n);
 }
 
+void TriangleBvh::fit_leaf(Node& node) const {
+  node.lower = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  node.upper = -node.lower;
+  for (int i = node.first; i < node.first + node.count; ++i)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d v = m_vertices.row(m_triangles(m_order[i], k)).transpose();
+      node.lower = node.lower.cwiseMin(v);
+      node.upper = node.upper.cwiseMax(v);
+    }
+}
+
 int TriangleBvh::build(int first, int count) {
   const int index = static_cast<int>(m_nodes.size());
   m_nodes.emplace_back();
-  Eigen::Vector3d lower = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d upper = -lower;
-  for (int i = first; i < first + count; ++i)
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d v = m_vertices.row(m_triangles(m_order[i], k)).transpose();
-      lower = lower.cwiseMin(v);
-      upper = upper.cwiseMax(v);
-    }
-  m_nodes[index].lower = lower;
-  m_nodes[index].upper = upper;
-  if (count <= leaf_size) {
-    m_nodes[index].first = first;
-    m_nodes[index].count = count;
-    return index;
-  }
+  m_nodes[index].first = first;
+  m_nodes[index].count = count;
+  fit_leaf(m_nodes[index]);
+  const Eigen::Vector3d lower = m_nodes[index].lower, upper = m_nodes[index].upper;
+  if (count <= leaf_size) return index;
   // split at the median centroid along the box's longest side
   int axis = 0;
   (upper - lower).maxCoeff(&axis);
@@ -64,6 +66,24 @@ int TriangleBvh::build(int first, int count) {
   m_nodes[index].left = left;
   m_nodes[index].right = right;
   return index;
+}
+
+void TriangleBvh::refit(const Vertices& vertices) {
+  if (vertices.rows() != m_vertices.rows())
+    throw std::invalid_argument("TriangleBvh::refit: " + std::to_string(vertices.rows()) + " vertices for a tree of " +
+                                std::to_string(m_vertices.rows()));
+  m_vertices = vertices;
+  // children come after their parent (pre-order), so a backward sweep sees
+  // both children's new boxes before the parent's
+  for (auto node = m_nodes.rbegin(); node != m_nodes.rend(); ++node) {
+    if (node->left < 0) {
+      fit_leaf(*node);
+      continue;
+    }
+    const Node &left = m_nodes[node->left], &right = m_nodes[node->right];
+    node->lower = left.lower.cwiseMin(right.lower);
+    node->upper = left.upper.cwiseMax(right.upper);
+  }
 }
 
 void TriangleBvh::visit_triangle(int t, const Eigen::Vector3d& x, ClosestTriangle& best) const {

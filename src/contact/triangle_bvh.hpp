@@ -2,7 +2,10 @@
 /// @file triangle_bvh.hpp
 /// A bounding-volume hierarchy (axis-aligned boxes, median splits) over the
 /// triangles of a mesh, built once, answering "which triangle is closest to
-/// x" by branch and bound in O(log n) for well-shaped meshes.
+/// x" by branch and bound in O(log n) for well-shaped meshes. A deforming
+/// mesh (a muscle's boundary) keeps its tree and refits the boxes to the
+/// moved vertices in O(n): the tree stays correct, only less tight as the
+/// shape departs from the one it was built on.
 
 #include <Eigen/Core>
 
@@ -28,6 +31,16 @@ class TriangleBvh {
 
   ClosestTriangle closest(const Eigen::Vector3d& x) const;
 
+  /// Moves the vertices (same count, same triangles) and recomputes every
+  /// box bottom-up over the unchanged tree, O(#triangles).
+  /// @throws std::invalid_argument when the vertex count differs
+  void refit(const Vertices& vertices);
+
+  /// The box around every triangle (the root's), cm.
+  const Eigen::Vector3d& lower() const { return m_nodes.front().lower; }
+  const Eigen::Vector3d& upper() const { return m_nodes.front().upper; }
+  const Vertices& vertices() const { return m_vertices; }
+
   /// The same by visiting every triangle (for tests and as a reference).
   ClosestTriangle closest_brute_force(const Eigen::Vector3d& x) const;
 
@@ -37,9 +50,11 @@ class TriangleBvh {
   struct Node {
     Eigen::Vector3d lower, upper;
     int first = 0, count = 0;  // leaf: triangles m_order[first, first + count)
-    int left = -1, right = -1; // inner: children
+    int left = -1, right = -1; // inner: children, both after the node in m_nodes
   };
   int build(int first, int count);
+  /// The box of triangles m_order[first, first + count).
+  void fit_leaf(Node& node) const;
   void visit_triangle(int t, const Eigen::Vector3d& x, ClosestTriangle& best) const;
 
   Vertices m_vertices;
