@@ -1,4 +1,5 @@
-# Benchmarks: built on request (make myofem_bench_frame myofem_bench_cholesky),
+# Benchmarks: built on request (make myofem_bench_frame myofem_bench_cholesky
+# myofem_bench_muscle_contact),
 # never run by ctest.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
@@ -7,4 +8,7 @@ if(benchmark_FOUND)
   target_compile_definitions(myofem_bench_frame PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(myofem_bench_cholesky EXCLUDE_FROM_ALL bench_cholesky.cpp)
   target_link_libraries(myofem_bench_cholesky PRIVATE myofem::solve myofem::fem benchmark::benchmark myofem::warnings)
+  add_executable(myofem_bench_muscle_contact EXCLUDE_FROM_ALL bench_muscle_contact.cpp)
+  target_link_libraries(myofem_bench_muscle_contact PRIVATE myofem::contact myofem::fem benchmark::benchmark
+                        myofem::warnings)
 endif()
