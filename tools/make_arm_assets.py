@@ -29,6 +29,25 @@ along a path with an elliptic section (a lathe with a bent axis):
   assets/arm_weight.obj
       The hand load of the dynamic scene: a ball held at the hand point (0.6, -30, 0).
 
+The three muscles of scenes/arm_flexion.toml, each laid on what lies under
+it at a clearance of CLEARANCE cm (checked: no vertex of one within it of
+another's surface, none inside another) so that their FEM meshes start apart
+and meet only as they bulge and slide:
+
+  assets/arm_brachialis.obj
+      The brachialis, deep to the biceps: a flat, wide spindle (up to 1.9 cm
+      thick, 3.6 cm wide) on the front of the humerus's lower half, from
+      y = 17 down over the condyles to y = -1.8 near the ulna's coronoid.
+  assets/arm_flexion_biceps.obj
+      The biceps of the three-muscle arm: the two heads of arm_biceps.obj
+      (same sections, same parting toward the shoulder), laid on the front of
+      the brachialis and, above it, of the humerus; its distal end at
+      y = -1.6, in front of the brachialis's.
+  assets/arm_triceps.obj
+      The triceps behind the humerus: one thick spindle (up to 2.9 cm deep,
+      4 cm wide) from y = 25.5 below the humerus's head down to y = 4.2, its
+      tendon's insertion on the olecranon's tip, behind the hinge.
+
 Every mesh is closed, consistently oriented with outward normals, checked.
 Deterministic: same numbers, same bytes. Run from anywhere:
 
@@ -45,6 +64,7 @@ import numpy as np
 from polygon_mesh import check_closed_and_oriented, signed_volume, write_obj
 
 AROUND = 20          # points around each ring
+CLEARANCE = 0.3      # cm between the arm_flexion muscles at rest, and from them to the humerus
 FEM_BOX = (np.array([-0.2, -3.5, -1.5]), np.array([3.4, 27.0, 1.5]))
 
 
@@ -170,6 +190,140 @@ def weight():
     return ball([2.6, -30.0, 0.0], 2.0)
 
 
+def smooth_max(a, b, sharpness=12.0):
+    """A smooth max (log-sum-exp), at most log(2)/sharpness above the max."""
+    top = np.maximum(a, b)
+    return top + np.log(np.exp(sharpness * (a - top)) + np.exp(sharpness * (b - top))) / sharpness
+
+
+def bump(y, centre, width):
+    return np.exp(-((y - centre) / width) ** 2)
+
+
+def humerus_extent(y, side):
+    """How far the humerus reaches in front (side = +1, largest x) or behind
+    (side = -1, smallest x, returned negated) at height y, near z = 0: the
+    shaft, the condyles across the hinge and the head, as humerus() makes
+    them (a smooth max of the three, never below the true extent)."""
+    shaft_x = -0.4 - 1.0 * (y - 0.8) / 26.2
+    radius = 0.85 + 0.25 * np.exp(-((y - 1.5) / 2.5) ** 2)
+    shaft = side * shaft_x + radius
+    shaft = np.where((y > 0.8) & (y < 27.0), shaft, -10.0)
+    condyles = np.where(np.abs(y) < 1.1, side * -0.1 + np.sqrt(np.clip(1.1 ** 2 - y ** 2, 0.0, None)), -10.0)
+    head = np.where(np.abs(y - 28.3) < 2.2, side * -1.7 + np.sqrt(np.clip(2.2 ** 2 - (y - 28.3) ** 2, 0.0, None)),
+                    -10.0)
+    return smooth_max(smooth_max(shaft, condyles), head)
+
+
+def brachialis_sections(y):
+    """Centre x, half-thickness (x) and half-width (z) of the brachialis."""
+    half_thickness = 0.22 + 0.73 * bump(y, 5.0, 6.5)
+    half_width = 0.35 + 1.45 * bump(y, 5.0, 7.0)
+    # below the condyles' middle it leaves the bone, slanting back to its insertion
+    centre = (humerus_extent(np.maximum(y, -0.2), 1.0) + CLEARANCE * (1.0 + 0.3 * bump(y, 0.0, 1.5)) + half_thickness +
+              0.25 * np.minimum(y, 0.0))
+    return centre, half_thickness, half_width
+
+
+def brachialis():
+    y = np.linspace(-1.8, 17.0, 41)
+    centre, half_thickness, half_width = brachialis_sections(y)
+    z = 0.45 * (1.0 - smoothstep(-1.8, 2.0, y))   # its insertion lies medial, on the ulna
+    return tube(np.column_stack([centre, y, z]), half_thickness, half_width, [1.0, 0.0, 0.0])
+
+
+def flexion_biceps():
+    """The two heads of biceps(), laid on the brachialis and the humerus."""
+    y = np.linspace(-1.6, 26.8, 41)
+    belly = np.exp(-((y - 9.0) / 8.0) ** 2)
+    half_depth = 0.32 + 0.98 * belly + 0.18 * smoothstep(18.0, 26.8, y)
+    half_width = 0.30 + 1.10 * belly
+    # over the brachialis, and past its top end blending down onto the humerus
+    brachialis_centre, brachialis_half, _ = brachialis_sections(np.minimum(y, 17.0))
+    bone = humerus_extent(np.maximum(y, -0.2), 1.0)
+    under = bone + (brachialis_centre + brachialis_half - bone) * (1.0 - smoothstep(17.5, 21.0, y))
+    # (the sections tilt where the path bends over the condyles: a little more room there)
+    base = smooth_max(under, bone) + CLEARANCE * (1.0 + 0.5 * (1.0 - smoothstep(0.0, 3.0, y)))
+    parts = []
+    for side, depth_shift in ((1.0, 0.15), (-1.0, -0.15)):
+        spread = smoothstep(6.0, 24.0, y)
+        z = side * 0.55 * spread
+        x = base + half_depth + depth_shift * spread + 0.15 * spread
+        width = half_width * (1.0 - 0.35 * spread)
+        parts.append(tube(np.column_stack([x, y, z]), half_depth, width, [1.0, 0.0, 0.0]))
+    return merge(parts)
+
+
+def triceps():
+    y = np.linspace(4.2, 25.5, 41)
+    half_depth = 0.45 + 1.0 * bump(y, 13.0, 8.0)
+    half_width = 0.7 + 1.3 * bump(y, 12.0, 9.0)
+    centre = -humerus_extent(y, -1.0) - CLEARANCE - half_depth
+    return tube(np.column_stack([centre, y, 0.0 * y]), half_depth, half_width, [1.0, 0.0, 0.0])
+
+
+def triangles(polygons):
+    return np.array([(p[0], p[k], p[k + 1]) for p in polygons for k in range(1, len(p) - 1)])
+
+
+def point_triangle_distances(points, vertices, polygons):
+    """The distance of each point to the nearest triangle of a surface (Ericson's
+    closest point, vectorised over triangles), #points."""
+    tri = vertices[triangles(polygons)]
+    a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
+    out = np.empty(len(points))
+    for i, x in enumerate(points):
+        ab, ac, ax = b - a, c - a, x - a
+        d1, d2 = np.einsum("ij,ij->i", ab, ax), np.einsum("ij,ij->i", ac, ax)
+        bx, cx = x - b, x - c
+        d3, d4 = np.einsum("ij,ij->i", ab, bx), np.einsum("ij,ij->i", ac, bx)
+        d5, d6 = np.einsum("ij,ij->i", ab, cx), np.einsum("ij,ij->i", ac, cx)
+        va, vb, vc = d3 * d6 - d5 * d4, d5 * d2 - d1 * d6, d1 * d4 - d3 * d2
+        denominator = va + vb + vc
+        denominator = np.where(np.abs(denominator) > 1e-300, denominator, 1e-300)
+        v, w = vb / denominator, vc / denominator
+        q = a + ab * v[:, None] + ac * w[:, None]
+        # regions outside the face, in Ericson's order of precedence
+        q = np.where(((vb <= 0) & (d2 >= 0) & (d6 <= 0))[:, None], a + ac * (d2 / np.where(d2 - d6 != 0, d2 - d6, 1))[:, None], q)
+        e = (d4 - d3) + (d5 - d6)
+        q = np.where(((va <= 0) & (d4 - d3 >= 0) & (d5 - d6 >= 0))[:, None],
+                     b + (c - b) * ((d4 - d3) / np.where(e != 0, e, 1))[:, None], q)
+        q = np.where(((vc <= 0) & (d1 >= 0) & (d3 <= 0))[:, None], a + ab * (d1 / np.where(d1 - d3 != 0, d1 - d3, 1))[:, None], q)
+        q = np.where(((d6 >= 0) & (d5 <= d6))[:, None], c, q)
+        q = np.where(((d3 >= 0) & (d4 <= d3))[:, None], b, q)
+        q = np.where(((d1 <= 0) & (d2 <= 0))[:, None], a, q)
+        out[i] = np.sqrt(np.min(np.einsum("ij,ij->i", x - q, x - q)))
+    return out
+
+
+def winding_numbers(points, vertices, polygons):
+    """The generalised winding number of a closed surface at each point (1 inside, 0 outside)."""
+    tri = vertices[triangles(polygons)]
+    out = np.empty(len(points))
+    for i, x in enumerate(points):
+        a, b, c = tri[:, 0] - x, tri[:, 1] - x, tri[:, 2] - x
+        la, lb, lc = np.linalg.norm(a, axis=1), np.linalg.norm(b, axis=1), np.linalg.norm(c, axis=1)
+        numerator = np.einsum("ij,ij->i", a, np.cross(b, c))
+        denominator = (la * lb * lc + np.einsum("ij,ij->i", a, b) * lc + np.einsum("ij,ij->i", b, c) * la +
+                       np.einsum("ij,ij->i", c, a) * lb)
+        out[i] = np.sum(2.0 * np.arctan2(numerator, denominator)) / (4.0 * math.pi)
+    return out
+
+
+def check_apart(name, mesh, others, clearance):
+    """No vertex of `mesh` inside any of `others`, nor nearer than `clearance` to one, and back."""
+    for other_name, other in others:
+        for (a_name, (va, pa)), (b_name, (vb, pb)) in (((name, mesh), (other_name, other)),
+                                                       ((other_name, other), (name, mesh))):
+            inside = winding_numbers(va, vb, pb) > 0.5
+            if inside.any():
+                sys.exit(f"{a_name}: {inside.sum()} vertices inside {b_name}")
+            nearest = point_triangle_distances(va, vb, pb).min()
+            if nearest < clearance:
+                sys.exit(f"{a_name}: a vertex {nearest:.4f} cm from {b_name}, under the clearance {clearance}")
+            print(f"{a_name}: {nearest:.3f} cm from {b_name} at the nearest")
+
+
 def number(x):
     text = f"{x:.5f}".rstrip("0").rstrip(".")
     return "0" if text in ("-0", "") else text
@@ -188,6 +342,25 @@ def main():
         ("arm_hand", "a simple hand at the forearm's end, on the elbow joint", hand()),
         ("arm_weight", "the hand load, a ball at the hand", weight()),
     ]
+    arm = {
+        "arm_brachialis": brachialis(),
+        "arm_flexion_biceps": flexion_biceps(),
+        "arm_triceps": triceps(),
+    }
+    shapes += [
+        ("arm_brachialis", "brachialis on the humerus's front, under the biceps (scenes/arm_flexion.toml)",
+         arm["arm_brachialis"]),
+        ("arm_flexion_biceps", "two-headed biceps laid on the brachialis (scenes/arm_flexion.toml)",
+         arm["arm_flexion_biceps"]),
+        ("arm_triceps", "triceps behind the humerus (scenes/arm_flexion.toml)", arm["arm_triceps"]),
+    ]
+    # the muscles keep their clearance from each other and from the humerus;
+    # the biceps' two heads overlap each other by design (one surface)
+    humerus_mesh = shapes[1][2]
+    names = list(arm)
+    for i, name in enumerate(names):
+        check_apart(name, arm[name], [(other, arm[other]) for other in names[i + 1:]] + [("arm_humerus", humerus_mesh)],
+                    0.8 * CLEARANCE)
     for name, description, (vertices, polygons) in shapes:
         check_closed_and_positive(name, vertices, polygons)
         if name == "arm_biceps":
