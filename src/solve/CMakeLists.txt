@@ -1,4 +1,5 @@
 add_library(myofem_solve STATIC
+  block_diagonal_pattern.cpp
   continuation_equilibrium.cpp
   compressed_pattern.cpp
   cvode_integrator.cpp
