@@ -47,6 +47,7 @@ myofem_add_test_binary(test_solve
     solve/test_sparse_cholesky.cpp
     solve/test_compressed_pattern.cpp
     solve/test_block_diagonal_pattern.cpp
+    solve/test_growing_pattern.cpp
   LIBS myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_embed

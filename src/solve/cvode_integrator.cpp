@@ -194,7 +194,10 @@ class ReducedNewtonSolver {
       }
     }
     // A = M + g D + g^2 K, entry by entry in the shared pattern
-    if (m_newton_matrix.nonZeros() != m_mass.nonZeros()) m_newton_matrix = m_mass;
+    if (m_newton_matrix.nonZeros() != m_mass.nonZeros()) {  // the first time, or mass()'s pattern grew
+      m_newton_matrix = m_mass;
+      m_lu_analysed = false;
+    }
     const Eigen::Index num_values = m_mass.nonZeros();
     const double* mass = m_mass.valuePtr();
     const double* damping = m_damping.valuePtr();

@@ -5,7 +5,8 @@
 namespace myofem::solve {
 
 FirstOrderNewtonMatrix::FirstOrderNewtonMatrix(const SparseMatrix& mass)
-    : m_mass(mass), m_size(static_cast<int>(mass.rows())), m_stiffness(mass), m_damping(mass) {
+    : m_mass(mass), m_size(static_cast<int>(mass.rows())), m_num_mass_entries(mass.nonZeros()), m_stiffness(mass),
+      m_damping(mass) {
   if (!mass.isCompressed() || mass.rows() != mass.cols())
     throw std::invalid_argument("FirstOrderNewtonMatrix: the mass matrix must be square and compressed");
   const int n = m_size;
@@ -31,6 +32,10 @@ void FirstOrderNewtonMatrix::evaluate_tangents(const SecondOrderSystem& system, 
   m_u = state.head(m_size);
   m_v = state.tail(m_size);
   system.tangents(time, m_u, m_v, m_stiffness, m_damping);
+  // the first-order matrix was laid out on the pattern of construction
+  if (m_mass.nonZeros() != m_num_mass_entries)
+    throw std::logic_error("the pattern of mass() grew (new contact pairs): the KLU solver keeps the pattern it was "
+                           "made with; use the reduced solver");
   if (m_stiffness.nonZeros() != m_mass.nonZeros() || m_damping.nonZeros() != m_mass.nonZeros())
     throw std::logic_error("SecondOrderSystem::tangents changed the sparsity pattern of mass()");
   m_have_tangents = true;

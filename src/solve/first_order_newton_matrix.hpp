@@ -48,6 +48,7 @@ class FirstOrderNewtonMatrix {
  private:
   const SparseMatrix& m_mass;
   int m_size;
+  Eigen::Index m_num_mass_entries;      // nnz(M) at construction: the layout's
   SparseMatrix m_stiffness, m_damping;  // the mass pattern
   Eigen::VectorXd m_u, m_v;
   bool m_have_tangents = false;

@@ -22,7 +22,12 @@ class SecondOrderSystem {
   virtual int size() const = 0;
 
   /// The constant mass matrix, n x n, g (both triangles stored). Its pattern
-  /// contains the patterns of the tangent matrices below.
+  /// contains the patterns of the tangent matrices below. The pattern may
+  /// grow during tangents(), by explicit zeros only (contact that reaches
+  /// new node pairs between bodies; M's values never change): tangents()
+  /// then resizes the matrices it is given to it. Callers that keep a
+  /// pattern of their own must check it after tangents() (the reduced
+  /// Newton solver follows it; CVODE's KLU refuses it).
   virtual const SparseMatrix& mass() const = 0;
 
   /// Net force f(t, u, v) = R - f_int - C v, dyne.
@@ -36,7 +41,8 @@ class SecondOrderSystem {
 
   /// Tangents of the net force: stiffness = -df/du (dyne/cm) and
   /// damping = -df/dv (dyne s/cm), both written into matrices with the
-  /// pattern of mass() (values overwritten, pattern kept).
+  /// pattern of mass() (values overwritten; the pattern kept, or made that
+  /// of a grown mass(), see above).
   virtual void tangents(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
                         SparseMatrix& stiffness, SparseMatrix& damping) const = 0;
 
