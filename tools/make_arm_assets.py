@@ -62,9 +62,13 @@ import sys
 import numpy as np
 
 from polygon_mesh import check_closed_and_oriented, signed_volume, write_obj
+from swept_deck import SweptDeck
 
 AROUND = 20          # points around each ring
 CLEARANCE = 0.3      # cm between the arm_flexion muscles at rest, and from them to the humerus
+DECK_PAD = 0.04      # cm from a muscle's surface to its deck's faces
+DECK_BRICKS = {"arm_brachialis": 5, "arm_flexion_biceps": 7, "arm_triceps": 5}   # along each muscle
+DECK_CLEARANCE = 0.07  # cm the decks keep from each other at rest (checked): more than the scene's contact margin
 FEM_BOX = (np.array([-0.2, -3.5, -1.5]), np.array([3.4, 27.0, 1.5]))
 
 
@@ -225,16 +229,18 @@ def brachialis_sections(y):
     return centre, half_thickness, half_width
 
 
-def brachialis():
-    y = np.linspace(-1.8, 17.0, 41)
+# Each muscle as heads: for stations y, per head its path's x and z and its
+# section's half-axes along x and z (tube() sweeps them; muscle_extent()
+# bounds them for the deck).
+
+def brachialis_heads(y):
     centre, half_thickness, half_width = brachialis_sections(y)
     z = 0.45 * (1.0 - smoothstep(-1.8, 2.0, y))   # its insertion lies medial, on the ulna
-    return tube(np.column_stack([centre, y, z]), half_thickness, half_width, [1.0, 0.0, 0.0])
+    return [(centre, z, half_thickness, half_width)]
 
 
-def flexion_biceps():
+def flexion_biceps_heads(y):
     """The two heads of biceps(), laid on the brachialis and the humerus."""
-    y = np.linspace(-1.6, 26.8, 41)
     belly = np.exp(-((y - 9.0) / 8.0) ** 2)
     half_depth = 0.32 + 0.98 * belly + 0.18 * smoothstep(18.0, 26.8, y)
     half_width = 0.30 + 1.10 * belly
@@ -243,23 +249,53 @@ def flexion_biceps():
     bone = humerus_extent(np.maximum(y, -0.2), 1.0)
     under = bone + (brachialis_centre + brachialis_half - bone) * (1.0 - smoothstep(17.5, 21.0, y))
     # (the sections tilt where the path bends over the condyles: a little more room there)
-    base = smooth_max(under, bone) + CLEARANCE * (1.0 + 0.5 * (1.0 - smoothstep(0.0, 3.0, y)))
-    parts = []
+    base = smooth_max(under, bone) + CLEARANCE * (1.0 + 0.5 * (1.0 - smoothstep(1.0, 5.0, y)))
+    heads = []
     for side, depth_shift in ((1.0, 0.15), (-1.0, -0.15)):
         spread = smoothstep(6.0, 24.0, y)
         z = side * 0.55 * spread
         x = base + half_depth + depth_shift * spread + 0.15 * spread
         width = half_width * (1.0 - 0.35 * spread)
-        parts.append(tube(np.column_stack([x, y, z]), half_depth, width, [1.0, 0.0, 0.0]))
-    return merge(parts)
+        heads.append((x, z, half_depth, width))
+    return heads
 
 
-def triceps():
-    y = np.linspace(4.2, 25.5, 41)
+def triceps_heads(y):
     half_depth = 0.45 + 1.0 * bump(y, 13.0, 8.0)
     half_width = 0.7 + 1.3 * bump(y, 12.0, 9.0)
     centre = -humerus_extent(y, -1.0) - CLEARANCE - half_depth
-    return tube(np.column_stack([centre, y, 0.0 * y]), half_depth, half_width, [1.0, 0.0, 0.0])
+    return [(centre, 0.0 * y, half_depth, half_width)]
+
+
+MUSCLE_SPANS = {"arm_brachialis": (brachialis_heads, -1.8, 17.0), "arm_flexion_biceps": (flexion_biceps_heads, -1.6, 26.8),
+                "arm_triceps": (triceps_heads, 4.2, 25.5)}
+
+
+def muscle_surface(name):
+    heads_of, first, last = MUSCLE_SPANS[name]
+    y = np.linspace(first, last, 41)
+    return merge([tube(np.column_stack([x, y, z]), half_x, half_z, [1.0, 0.0, 0.0])
+                  for x, z, half_x, half_z in heads_of(y)])
+
+
+def muscle_extent(name):
+    """The muscle's extent in x and z across the plane at height y (a
+    section perpendicular to a path of slope dx/dy reaches sqrt(1 + slope^2)
+    times its half-axis in x there), as a function of y."""
+    heads_of, first, last = MUSCLE_SPANS[name]
+
+    def extent(y):
+        y = np.clip(y, first, last)
+        here, below, above = heads_of(np.array([y])), heads_of(np.array([y - 1e-4])), heads_of(np.array([y + 1e-4]))
+        x_lo = z_lo = math.inf
+        x_hi = z_hi = -math.inf
+        for (x, z, half_x, half_z), (xb, zb, _, _), (xa, za, _, _) in zip(here, below, above):
+            tilt_x = math.sqrt(1.0 + ((xa[0] - xb[0]) / 2e-4) ** 2)
+            tilt_z = math.sqrt(1.0 + ((za[0] - zb[0]) / 2e-4) ** 2)
+            x_lo, x_hi = min(x_lo, x[0] - half_x[0] * tilt_x), max(x_hi, x[0] + half_x[0] * tilt_x)
+            z_lo, z_hi = min(z_lo, z[0] - half_z[0] * tilt_z), max(z_hi, z[0] + half_z[0] * tilt_z)
+        return x_lo, x_hi, z_lo, z_hi
+    return extent
 
 
 def triangles(polygons):
@@ -342,11 +378,7 @@ def main():
         ("arm_hand", "a simple hand at the forearm's end, on the elbow joint", hand()),
         ("arm_weight", "the hand load, a ball at the hand", weight()),
     ]
-    arm = {
-        "arm_brachialis": brachialis(),
-        "arm_flexion_biceps": flexion_biceps(),
-        "arm_triceps": triceps(),
-    }
+    arm = {name: muscle_surface(name) for name in MUSCLE_SPANS}
     shapes += [
         ("arm_brachialis", "brachialis on the humerus's front, under the biceps (scenes/arm_flexion.toml)",
          arm["arm_brachialis"]),
@@ -361,6 +393,25 @@ def main():
     for i, name in enumerate(names):
         check_apart(name, arm[name], [(other, arm[other]) for other in names[i + 1:]] + [("arm_humerus", humerus_mesh)],
                     0.8 * CLEARANCE)
+    # their FEM decks: a column of bricks around each, apart from each other
+    decks = {name: SweptDeck(arm[name][0], DECK_BRICKS[name], DECK_PAD, muscle_extent(name)) for name in names}
+    for name in names:
+        decks[name].check_holds(name, arm[name][0])
+    for i, name in enumerate(names):
+        for other in names[i + 1:]:
+            for a, b in ((name, other), (other, name)):
+                mesh_a, mesh_b = decks[a], decks[b]
+                triangles_a, triangles_b = mesh_a.boundary_triangles(), mesh_b.boundary_triangles()
+                samples = np.vstack([mesh_a.nodes, np.array([mesh_a.nodes[list(t)].mean(axis=0) for t in triangles_a])])
+                if (winding_numbers(samples, mesh_b.nodes, triangles_b) > 0.5).any():
+                    sys.exit(f"the deck of {a} enters the deck of {b}")
+                nearest = point_triangle_distances(samples, mesh_b.nodes, triangles_b).min()
+                if nearest < DECK_CLEARANCE:
+                    sys.exit(f"the deck of {a} comes {nearest:.4f} cm near the deck of {b}")
+                print(f"deck of {a}: {nearest:.3f} cm from the deck of {b} at the nearest")
+    for name in names:
+        decks[name].write_inp(os.path.join(out_dir, name + ".inp"), name,
+                              "the FEM deck around " + name + ".obj (scenes/arm_flexion.toml)", number)
     for name, description, (vertices, polygons) in shapes:
         check_closed_and_positive(name, vertices, polygons)
         if name == "arm_biceps":
