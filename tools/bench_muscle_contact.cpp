@@ -8,6 +8,10 @@
 // The counter faces is both bodies' boundary faces; faces_per_s should stay
 // near constant (a log factor from the tree queries), and the fit to O(N)
 // prints its RMS error. Not part of ctest.
+// arm_*: the three muscles of scenes/arm_flexion.toml (their decks and
+// embedded surfaces from assets/, 820 to 1,640 vertices each), the biceps
+// moved 0.12 cm back onto the brachialis so that its points reach into the
+// contact layer: what one evaluation costs in that scene.
 //   build/tools/myofem_bench_muscle_contact [--benchmark_repetitions=3]
 
 #include <benchmark/benchmark.h>
@@ -17,7 +21,9 @@
 #include <random>
 
 #include "contact/muscle_contact.hpp"
+#include "embed/surface_embedding.hpp"
 #include "fem/box_mesh.hpp"
+#include "fem/inp_reader.hpp"
 #include "fem/sparse_assembler.hpp"
 
 namespace {
@@ -87,6 +93,83 @@ void report(benchmark::State& state, const Slabs& s) {
   state.SetComplexityN(s.num_faces);
 }
 
+struct Arm {
+  std::unique_ptr<contact::MuscleContact> contact;
+  Eigen::VectorXd x, v;
+  fem::SparseMatrix stiffness, damping;
+  std::unique_ptr<fem::DofMap> dofs;
+  int num_faces = 0, num_vertices = 0;
+
+  Arm() {
+    std::vector<contact::ContactBody> bodies;
+    int first = 0;
+    std::vector<Eigen::VectorXd> positions;
+    for (const char* name : {"arm_brachialis", "arm_flexion_biceps", "arm_triceps"}) {
+      const std::string stem = std::string(MYOFEM_SOURCE_DIR) + "/assets/" + name;
+      const fem::Mesh mesh = fem::read_inp(stem + ".inp");
+      const auto surface = embed::load_surface(stem + ".obj");
+      contact::ContactBody body;
+      body.name = name;
+      body.first_node = first;
+      body.rest_positions = Eigen::Map<const Eigen::VectorXd>(mesh.nodes.data(), mesh.num_dofs());
+      body.faces = fem::boundary_faces(mesh);
+      auto points = contact::EmbeddedPoints::from_interpolation(
+          name, embed::SurfaceEmbedding::embed(mesh, surface, 0.05, name).interpolation());
+      num_vertices += static_cast<int>(points.interpolation.rows());
+      body.surfaces.push_back(std::make_shared<const contact::EmbeddedPoints>(std::move(points)));
+      num_faces += static_cast<int>(body.faces.size());
+      first += mesh.num_nodes();
+      positions.push_back(body.rest_positions);
+      if (std::string(name) == "arm_flexion_biceps")
+        for (int n = 0; n < mesh.num_nodes(); ++n) positions.back()[3 * n] -= 0.12;
+      bodies.push_back(std::move(body));
+    }
+    x.resize(3 * first);
+    x << positions[0], positions[1], positions[2];
+    v = Eigen::VectorXd::Zero(x.size());
+    contact = std::make_unique<contact::MuscleContact>(std::move(bodies), contact::PenaltyLaw{1e6, 0.05}, 10.0);
+    dofs = std::make_unique<fem::DofMap>(first);
+    // a dense pattern: the arm's 228 nodes are few
+    std::vector<Eigen::Triplet<double>> entries;
+    for (int i = 0; i < x.size(); ++i)
+      for (int j = 0; j < x.size(); ++j) entries.emplace_back(i, j, 0.0);
+    stiffness.resize(x.size(), x.size());
+    stiffness.setFromTriplets(entries.begin(), entries.end());
+    damping = stiffness;
+  }
+};
+
+Arm& arm() {
+  static Arm a;
+  return a;
+}
+
+void arm_report(benchmark::State& state, const Arm& a) {
+  state.counters["faces"] = a.num_faces;
+  state.counters["vertices"] = a.num_vertices;
+  state.counters["pairs"] = static_cast<double>(a.contact->coupled_node_pairs(a.x).size());
+}
+
+void arm_forces(benchmark::State& state) {
+  Arm& a = arm();
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(a.x.size());
+  for (auto _ : state) {
+    a.contact->add_forces(a.x, a.v, f);
+    benchmark::DoNotOptimize(f.data());
+  }
+  arm_report(state, a);
+}
+
+void arm_tangents(benchmark::State& state) {
+  Arm& a = arm();
+  fem::NodalBlockWriter kw(*a.dofs, a.stiffness), dw(*a.dofs, a.damping);
+  for (auto _ : state) {
+    a.contact->add_tangents(a.x, kw, dw);
+    benchmark::DoNotOptimize(a.stiffness.valuePtr());
+  }
+  arm_report(state, a);
+}
+
 void forces(benchmark::State& state) {
   Slabs& s = slabs(static_cast<int>(state.range(0)));
   Eigen::VectorXd f = Eigen::VectorXd::Zero(s.x.size());
@@ -118,5 +201,8 @@ void penetration(benchmark::State& state) {
 BENCHMARK(forces)->RangeMultiplier(2)->Range(4, 64)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
 BENCHMARK(tangents)->RangeMultiplier(2)->Range(4, 64)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
 BENCHMARK(penetration)->RangeMultiplier(2)->Range(4, 64)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
+
+BENCHMARK(arm_forces)->Unit(benchmark::kMicrosecond);
+BENCHMARK(arm_tangents)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
