@@ -4,7 +4,8 @@
 // contact grow with the faces, the worst case), every node jittered so that
 // no two are aligned. Each benchmark evaluates one configuration: the forces
 // (refit of both boundaries, broad phase, closest points), the tangents
-// (the same plus the Hessians and the block writes), and the refit alone.
+// (the same plus the Hessians and the block writes), and the deepest
+// penetration (refit and closest points, no forces).
 // The counter faces is both bodies' boundary faces; faces_per_s should stay
 // near constant (a log factor from the tree queries), and the fit to O(N)
 // prints its RMS error. Not part of ctest.

@@ -77,13 +77,17 @@ void MuscleContact::for_each_contact(const Eigen::VectorXd& x, double reach, Vis
           double radius = 0.0;
           for (int node : hosts) radius = std::max(radius, (x.segment<3>(3 * node) - centre).norm());
           radius *= group.spread;
-          if (!target.may_reach(centre, radius, reach) || target.closest(centre).distance - radius >= reach) continue;
+          if (!target.may_reach(centre, radius, reach)) continue;
+          const double centre_distance = target.closest(centre).distance;
+          if (centre_distance - radius >= reach) continue;
           for (int vertex : group.vertices) {
             const int start = interpolation.outerIndexPtr()[vertex];
             const double* weights = interpolation.valuePtr() + start;
             c.position.setZero();
             for (std::size_t k = 0; k < hosts.size(); ++k) c.position += weights[k] * x.segment<3>(3 * hosts[k]);
-            if (!target.may_reach(c.position, 0.0, reach)) continue;
+            // d is 1-Lipschitz: d(x) >= d(centre) - |x - centre|
+            if (centre_distance - (c.position - centre).norm() >= reach || !target.may_reach(c.position, 0.0, reach))
+              continue;
             c.hit = target.closest(c.position);
             if (c.hit.distance >= reach) continue;
             c.hosts = hosts.data(), c.weights = weights, c.num_hosts = static_cast<int>(hosts.size());

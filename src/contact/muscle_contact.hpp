@@ -20,9 +20,10 @@
 ///
 /// Broad phase: a point is tested only when it is within the margin of the
 /// other's box (refitted each evaluation); a vertex group (EmbeddedPoints)
-/// is skipped whole when the ball around it is provably out of reach
-/// (a signed distance is 1-Lipschitz). Cost: O(#faces) to refit plus
-/// O(log #faces) per point near another body.
+/// is skipped whole when the ball around it is provably out of reach, and
+/// a vertex when its distance from the group's centre says so (a signed
+/// distance is 1-Lipschitz: d(x) >= d(c) - |x - c|). Cost: O(#faces) to
+/// refit plus O(log #faces) per point near another body.
 ///
 /// Bodies live in one combined node numbering (body b's nodes at
 /// first_node + 0 .. #nodes - 1), that of the system that holds them all;
