@@ -185,6 +185,41 @@ TEST(TriangleBvh, ARefittedTreeFindsWhatAScanFinds) {
   EXPECT_THROW(tree.refit(vertices.topRows(3)), std::invalid_argument);
 }
 
+namespace {
+
+struct TangentErrors {
+  double stiffness = 0.0, damping = 0.0, cross = 0.0, asymmetry = 0.0;
+};
+
+/// K = -df/dx and D = -df/dv of `contact` at (x, v) against central
+/// differences; cross: the largest block of one body's force against the
+/// other's DOFs, relative to K's largest entry.
+TangentErrors tangent_errors(const contact::MuscleContact& contact, const Eigen::VectorXd& x, const Eigen::VectorXd& v,
+                             int first_upper) {
+  const Tangents t = tangents(contact, x);
+  const int n = static_cast<int>(x.size());
+  Eigen::MatrixXd fd_k(n, n), fd_d(n, n);
+  // the force is linear in the velocity: a long step loses nothing to truncation
+  const double h = 1e-7, hv = 1e-2;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  for (int j = 0; j < n; ++j) {
+    Eigen::VectorXd xp = x, xm = x, vp = v, vm = v;
+    xp[j] += h, xm[j] -= h, vp[j] += hv, vm[j] -= hv;
+    fd_k.col(j) = -(forces(contact, xp, zero) - forces(contact, xm, zero)) / (2 * h);
+    fd_d.col(j) = -(forces(contact, x, vp) - forces(contact, x, vm)) / (2 * hv);
+  }
+  const double k_scale = fd_k.cwiseAbs().maxCoeff(), d_scale = fd_d.cwiseAbs().maxCoeff();
+  TangentErrors e;
+  e.stiffness = (t.stiffness - fd_k).cwiseAbs().maxCoeff() / k_scale;
+  e.damping = (t.damping - fd_d).cwiseAbs().maxCoeff() / d_scale;
+  const int split = 3 * first_upper;
+  e.cross = t.stiffness.topRightCorner(split, n - split).cwiseAbs().maxCoeff() / k_scale;
+  e.asymmetry = (t.stiffness - t.stiffness.transpose()).cwiseAbs().maxCoeff() / k_scale;
+  return e;
+}
+
+}  // namespace
+
 TEST(MuscleContact, TangentsAreTheForcesDerivativesInBothBodiesDofs) {
   for (unsigned seed : {1u, 2u, 3u}) {
     const Pair p = overlapping_boxes(0.03, 0.01, seed);
@@ -192,33 +227,41 @@ TEST(MuscleContact, TangentsAreTheForcesDerivativesInBothBodiesDofs) {
     const int first_upper = p.lower.num_nodes();
     const contact::MuscleContact contact({body_of(p.lower, "lower", 0, {cloud}), body_of(p.upper, "upper", first_upper)},
                                          {2e4, 0.05}, 40.0);
-    Eigen::VectorXd v = Eigen::VectorXd::Random(p.x.size());
-    const Tangents t = tangents(contact, p.x);
-    const int n = static_cast<int>(p.x.size());
-    Eigen::MatrixXd fd_k(n, n), fd_d(n, n);
-    // the force is linear in the velocity: a long step loses nothing to truncation
-    const double h = 1e-7, hv = 1e-2;
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-    for (int j = 0; j < n; ++j) {
-      Eigen::VectorXd xp = p.x, xm = p.x, vp = v, vm = v;
-      xp[j] += h, xm[j] -= h, vp[j] += hv, vm[j] -= hv;
-      fd_k.col(j) = -(forces(contact, xp, zero) - forces(contact, xm, zero)) / (2 * h);
-      fd_d.col(j) = -(forces(contact, p.x, vp) - forces(contact, p.x, vm)) / (2 * hv);
-    }
-    const double k_scale = fd_k.cwiseAbs().maxCoeff(), d_scale = fd_d.cwiseAbs().maxCoeff();
-    const double k_error = (t.stiffness - fd_k).cwiseAbs().maxCoeff() / k_scale;
-    const double d_error = (t.damping - fd_d).cwiseAbs().maxCoeff() / d_scale;
-    // the cross blocks (one body's force against the other's DOFs) are not zero
-    const int split = 3 * first_upper;
-    const double cross = t.stiffness.topRightCorner(split, n - split).cwiseAbs().maxCoeff() / k_scale;
-    const double asymmetry = (t.stiffness - t.stiffness.transpose()).cwiseAbs().maxCoeff() / k_scale;
+    const TangentErrors e = tangent_errors(contact, p.x, Eigen::VectorXd::Random(p.x.size()), first_upper);
     std::printf("seed %u: |K - FD| / |K| %.1e, |D - FD| / |D| %.1e, cross blocks %.2f of |K|, asymmetry %.1e\n", seed,
-                k_error, d_error, cross, asymmetry);
-    EXPECT_LT(k_error, 1e-5);
-    EXPECT_LT(d_error, 1e-9);
-    EXPECT_GT(cross, 0.1);
-    EXPECT_LT(asymmetry, 1e-10);
+                e.stiffness, e.damping, e.cross, e.asymmetry);
+    EXPECT_LT(e.stiffness, 1e-5);
+    EXPECT_LT(e.damping, 1e-9);
+    EXPECT_GT(e.cross, 0.1);  // the cross blocks (one body's force against the other's DOFs) count
+    EXPECT_LT(e.asymmetry, 1e-10);
   }
+}
+
+TEST(MuscleContact, TangentsHoldWhereEdgesAndCornersPressIntoFaces) {
+  // the upper box tilted 25 degrees about x and 15 about y, its lowest edge
+  // and corner pressed into the lower's top face, deep past the margin, and
+  // bent: points meet faces, edges and corners on both sides
+  Pair p = overlapping_boxes(0.0, 0.0, 1);
+  const int first_upper = p.lower.num_nodes();
+  const Eigen::Matrix3d tilt = (Eigen::AngleAxisd(0.44, Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(0.26, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  const Eigen::Vector3d pivot(0.87, 0.51, 1.0);
+  for (int n = first_upper; n < p.x.size() / 3; ++n) {
+    Eigen::Vector3d y = tilt * (p.x.segment<3>(3 * n) - pivot);
+    y.z() += 0.02 * y.x() * y.x();  // a slight bend
+    p.x.segment<3>(3 * n) = pivot + y + Eigen::Vector3d(0.0, 0.0, -0.12);
+  }
+  const auto cloud = embedded_cloud(p.upper, {0}, 60, -1.0, 4);
+  const contact::MuscleContact contact({body_of(p.lower, "lower", 0), body_of(p.upper, "upper", first_upper, {cloud})},
+                                       {3e4, 0.03}, 25.0);
+  EXPECT_GT(contact.deepest_penetration(p.x), 0.05);
+  const TangentErrors e = tangent_errors(contact, p.x, Eigen::VectorXd::Random(p.x.size()), first_upper);
+  std::printf("tilted: |K - FD| / |K| %.1e, |D - FD| / |D| %.1e, cross blocks %.2f of |K|, asymmetry %.1e\n",
+              e.stiffness, e.damping, e.cross, e.asymmetry);
+  EXPECT_LT(e.stiffness, 1e-5);
+  EXPECT_LT(e.damping, 1e-9);
+  EXPECT_GT(e.cross, 0.1);
+  EXPECT_LT(e.asymmetry, 1e-10);
 }
 
 TEST(MuscleContact, ForcesAreEqualAndOppositeAndHaveNoMoment) {
@@ -348,4 +391,55 @@ TEST(MuscleContact, TheReportedPairsHoldEveryCrossBlockOfTheTangents) {
   const auto wider = contact.coupled_node_pairs(p.x, 0.2);
   EXPECT_TRUE(std::includes(wider.begin(), wider.end(), pairs.begin(), pairs.end()));
   EXPECT_GT(wider.size(), pairs.size());
+}
+
+TEST(MuscleContact, DampingSeesOnlyTheNormalRateOfApproach) {
+  // frictionless: a rigid motion of both bodies together (translation and
+  // rotation), or the upper one sliding along the interface, costs nothing
+  const Pair p = overlapping_boxes(0.015, 0.0, 1);  // flat faces: the normals are the face normals
+  const int first_upper = p.lower.num_nodes();
+  const contact::MuscleContact contact({body_of(p.lower, "lower", 0), body_of(p.upper, "upper", first_upper)},
+                                       {1e5, 0.02}, 80.0);
+  const Eigen::VectorXd still = forces(contact, p.x, Eigen::VectorXd::Zero(p.x.size()));
+  const double scale = still.cwiseAbs().maxCoeff();
+  ASSERT_GT(scale, 0.0);
+  const Eigen::Vector3d translation(0.3, -1.2, 0.7), spin(0.4, -0.2, 0.9);
+  Eigen::VectorXd rigid(p.x.size()), sliding = Eigen::VectorXd::Zero(p.x.size()), pressing = sliding;
+  for (int n = 0; n < p.x.size() / 3; ++n) {
+    rigid.segment<3>(3 * n) = translation + spin.cross(p.x.segment<3>(3 * n));
+    if (n >= first_upper) {
+      sliding.segment<3>(3 * n) = Eigen::Vector3d(0.8, -0.5, 0.0);
+      pressing.segment<3>(3 * n) = Eigen::Vector3d(0.0, 0.0, -0.5);
+    }
+  }
+  EXPECT_LT((forces(contact, p.x, rigid) - still).cwiseAbs().maxCoeff(), 1e-12 * scale);
+  EXPECT_LT((forces(contact, p.x, sliding) - still).cwiseAbs().maxCoeff(), 1e-12 * scale);
+  // pressing on: the damping pushes the upper body back up, harder
+  Eigen::Vector3d push_still = Eigen::Vector3d::Zero(), push_pressing = Eigen::Vector3d::Zero();
+  const Eigen::VectorXd f = forces(contact, p.x, pressing);
+  for (int n = first_upper; n < p.x.size() / 3; ++n) {
+    push_still += still.segment<3>(3 * n);
+    push_pressing += f.segment<3>(3 * n);
+  }
+  EXPECT_GT(push_pressing.z(), push_still.z() + 1.0);
+}
+
+TEST(MuscleContact, ADeepPointIsPushedOutTheNearestWayWithTheLinearLaw) {
+  // a small brick wholly inside the lower box, 0.15 to 0.25 cm under its top
+  // face (the nearest), no node of the box in or near it: each of its nodes
+  // is pushed straight up with k (depth + margin / 2), the linear law
+  const fem::Mesh lower = fem::generate_box({2.0, 1.0, 1.0}, {2, 1, 1});
+  const fem::Mesh small = fem::generate_box({0.2, 0.2, 0.1}, {1, 1, 1}, {0.9, 0.4, 0.75});
+  const contact::PenaltyLaw law{1e5, 0.02};
+  const int first_small = lower.num_nodes();
+  const contact::MuscleContact contact({body_of(lower, "lower", 0), body_of(small, "small", first_small)}, law);
+  Eigen::VectorXd x(lower.num_dofs() + small.num_dofs());
+  x << flat(lower), flat(small);
+  const Eigen::VectorXd f = forces(contact, x, Eigen::VectorXd::Zero(x.size()));
+  for (int node = 0; node < small.num_nodes(); ++node) {
+    const double depth = 1.0 - small.nodes(node, 2);
+    const Eigen::Vector3d expected(0.0, 0.0, law(-depth).force);
+    EXPECT_LT((f.segment<3>(3 * (first_small + node)) - expected).norm(), 1e-9 * expected.z()) << node;
+  }
+  EXPECT_NEAR(contact.deepest_penetration(x), 0.25, 1e-12);
 }
