@@ -4,6 +4,7 @@ add_library(myofem_muscle STATIC
   fiber_bundle.cpp
   series_chains.cpp
   tendon.cpp
+  tendon_segment.cpp
   zajac_curves.cpp
 )
 add_library(myofem::muscle ALIAS myofem_muscle)
