@@ -56,7 +56,7 @@ myofem_add_test_binary(test_embed
 
 myofem_add_test_binary(test_contact
   SOURCES contact/test_analytic_distances.cpp contact/test_mesh_distance.cpp contact/test_contact_set.cpp
-          contact/test_point_triangle_distance.cpp contact/test_muscle_contact.cpp
+          contact/test_point_triangle_distance.cpp contact/test_muscle_contact.cpp contact/test_blended_penalty.cpp
   LIBS myofem::contact myofem::embed myofem::fem)
 
 myofem_add_test_binary(test_render

@@ -1,6 +1,7 @@
 # rigid colliders: signed distances (analytic and meshes) and the penalty contact;
 # contact between deforming bodies (muscles) on their deformed boundaries
 add_library(myofem_contact STATIC
+  blended_penalty.cpp
   capsule_distance.cpp
   closest_point_on_triangle.cpp
   contact_set.cpp

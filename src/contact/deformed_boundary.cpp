@@ -36,8 +36,7 @@ void DeformedBoundary::refit(const Eigen::Ref<const Eigen::VectorXd>& positions)
   m_bvh->refit(m_vertices);
 }
 
-DeformedBoundary::Hit DeformedBoundary::closest(const Eigen::Vector3d& x) const {
-  const ClosestTriangle found = m_bvh->closest(x);
+DeformedBoundary::Hit DeformedBoundary::hit_of(const ClosestTriangle& found, const Eigen::Vector3d& x) const {
   Hit hit;
   hit.triangle = found.triangle;
   hit.closest = found.closest;
@@ -49,6 +48,14 @@ DeformedBoundary::Hit DeformedBoundary::closest(const Eigen::Vector3d& x) const 
   else
     hit.distance = offset.dot(pseudo_normal) < 0.0 ? -offset.norm() : offset.norm();
   return hit;
+}
+
+DeformedBoundary::Hit DeformedBoundary::closest(const Eigen::Vector3d& x) const { return hit_of(m_bvh->closest(x), x); }
+
+void DeformedBoundary::within(const Eigen::Vector3d& x, double radius, std::vector<Hit>& out) const {
+  m_bvh->within(x, radius, m_found);
+  out.clear();
+  for (const ClosestTriangle& found : m_found) out.push_back(hit_of(found, x));
 }
 
 bool DeformedBoundary::may_reach(const Eigen::Vector3d& x, double radius, double reach) const {

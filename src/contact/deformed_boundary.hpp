@@ -17,7 +17,12 @@
 /// quadratic edge of length h bent to radius R departs from its two chords
 /// by at most (h/2)^2 / (8 R) (0.016 cm for h = 1 cm, R = 2 cm), less than
 /// a usual contact margin, and the triangles are exactly the ones `render`
-/// draws for the mesh.
+/// draws for the mesh. The triangles meet at creases, and where a crease is
+/// concave (a point pressing a dimple into the other body) the closest
+/// triangle changes across its bisector and a closest-point force would
+/// jump; the quadratic faces would not spare that, since neighbouring
+/// elements meet at creases too. blended_penalty.hpp keeps the force
+/// continuous at both kinds.
 
 #include <Eigen/Core>
 
@@ -53,6 +58,11 @@ class DeformedBoundary {
   };
   Hit closest(const Eigen::Vector3d& x) const;
 
+  /// Every triangle whose closest point lies within `radius` of x, each with
+  /// its own signed distance (its closest feature's pseudo-normal deciding
+  /// the sign), in increasing triangle order (into `out`, cleared first).
+  void within(const Eigen::Vector3d& x, double radius, std::vector<Hit>& out) const;
+
   /// Whether a ball of `radius` (cm) around x may come within `reach` of the
   /// surface or inside it: false only when it is outside the surface's box
   /// by more than radius + reach.
@@ -68,12 +78,15 @@ class DeformedBoundary {
   int num_triangles() const { return static_cast<int>(m_triangles.rows()); }
 
  private:
+  Hit hit_of(const ClosestTriangle& found, const Eigen::Vector3d& x) const;
+
   std::vector<int> m_nodes;  // vertex -> node
   Triangles m_triangles;     // vertex indices
   int m_num_faces = 0;
   Vertices m_vertices;
   std::unique_ptr<PseudoNormals> m_normals;
   std::unique_ptr<TriangleBvh> m_bvh;
+  mutable std::vector<ClosestTriangle> m_found;  // scratch for within()
 };
 
 }  // namespace myofem::contact

@@ -1,6 +1,7 @@
 #include "contact/muscle_contact.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace myofem::contact {
@@ -15,8 +16,14 @@ struct MuscleContact::Contact {
   long batch = 0;               // the same for points of one host group and target
 };
 
-MuscleContact::MuscleContact(std::vector<ContactBody> bodies, PenaltyLaw law, double damping)
-    : m_bodies(std::move(bodies)), m_law(law), m_damping(damping) {
+struct MuscleContact::Local {
+  std::vector<int> nodes;  // the candidates' nodes (combined indices): local slots 1, 2, ...
+  double distance = 0.0;   // the closest's signed distance, cm
+  BlendedPenalty penalty;
+};
+
+MuscleContact::MuscleContact(std::vector<ContactBody> bodies, PenaltyLaw law, double damping, double blend)
+    : m_bodies(std::move(bodies)), m_law(law), m_damping(damping), m_blend(blend < 0.0 ? 0.1 * law.margin : blend) {
   for (const ContactBody& body : m_bodies) {
     if (body.rest_positions.size() % 3 != 0)
       throw std::invalid_argument("body '" + body.name + "': rest positions are not 3 per node");
@@ -100,22 +107,64 @@ void MuscleContact::for_each_contact(const Eigen::VectorXd& x, double reach, Vis
   }
 }
 
+void MuscleContact::evaluate(const Contact& c, bool with_hessian, Local& out) const {
+  const DeformedBoundary& target = m_boundaries[c.target];
+  const int first = m_bodies[c.target].first_node;
+  out.nodes.clear();
+  out.distance = c.hit.distance;
+  const double sign = c.hit.distance < 0.0 ? -1.0 : 1.0;
+  // the candidates: every triangle whose blend weight can matter (e^-36 ~ 2e-16 beyond)
+  if (m_blend > 0.0) {
+    const double radius = std::sqrt(c.hit.distance * c.hit.distance + 36.0 * m_blend * m_blend);
+    target.within(c.position, radius, m_hits);
+  } else {
+    m_hits.assign(1, c.hit);
+  }
+  for (const auto& hit : m_hits)
+    for (int node : hit.nodes)
+      if (std::find(out.nodes.begin(), out.nodes.end(), first + node) == out.nodes.end()) out.nodes.push_back(first + node);
+  const int size = 3 * (1 + static_cast<int>(out.nodes.size()));
+  m_candidates.resize(m_hits.size());
+  for (std::size_t t = 0; t < m_hits.size(); ++t) {
+    const PointTriangleDistance d = target.distance(c.position, m_hits[t], with_hessian);
+    // measured on the point's side: the closest's sign times |d_t|
+    const double flip = (d.distance < 0.0 ? -1.0 : 1.0) * sign;
+    PenaltyCandidate& candidate = m_candidates[t];
+    candidate.distance = flip * d.distance;
+    candidate.gradient.setZero(size);
+    if (with_hessian) candidate.hessian.setZero(size, size);
+    int slot[4] = {0, 0, 0, 0};
+    for (int j = 0; j < 3; ++j)
+      slot[1 + j] = 1 + static_cast<int>(std::find(out.nodes.begin(), out.nodes.end(), first + m_hits[t].nodes[j]) -
+                                         out.nodes.begin());
+    for (int a = 0; a < 4; ++a) {
+      candidate.gradient.segment<3>(3 * slot[a]) = flip * d.gradient.segment<3>(3 * a);
+      if (!with_hessian) continue;
+      for (int b = 0; b < 4; ++b)
+        candidate.hessian.block<3, 3>(3 * slot[a], 3 * slot[b]) += flip * d.hessian.block<3, 3>(3 * a, 3 * b);
+    }
+  }
+  out.penalty = m_blend > 0.0 ? blended_penalty(m_law, m_blend, m_candidates, with_hessian)
+                              : blended_penalty(m_law, 1.0, m_candidates, with_hessian);
+}
+
 void MuscleContact::add_forces(const Eigen::VectorXd& x, const Eigen::VectorXd& v, Eigen::VectorXd& force) const {
   refit(x);
+  Local local;
   for_each_contact(x, m_law.margin, [&](const Contact& c) {
-    const PointTriangleDistance s = m_boundaries[c.target].distance(c.position, c.hit, false);
-    const int first = m_bodies[c.target].first_node;
-    double magnitude = m_law(s.distance).force;
+    evaluate(c, false, local);
+    // the force on y = [x; nodes] is -dE/dy, plus damping along the blended normal
+    Eigen::VectorXd f = -local.penalty.gradient;
     if (m_damping > 0.0) {
-      // the normal rate of approach, g . y'
-      double rate = 0.0;
-      for (int k = 0; k < c.num_hosts; ++k) rate += c.weights[k] * s.normal.dot(v.segment<3>(3 * c.hosts[k]));
-      for (int j = 0; j < 3; ++j) rate += s.gradient.segment<3>(3 + 3 * j).dot(v.segment<3>(3 * (first + c.hit.nodes[j])));
-      magnitude -= m_damping * m_law.engagement(s.distance) * rate;
+      const Eigen::VectorXd& n = local.penalty.normal;
+      double rate = 0.0;  // the normal rate of approach, n . y'
+      for (int k = 0; k < c.num_hosts; ++k) rate += c.weights[k] * n.head<3>().dot(v.segment<3>(3 * c.hosts[k]));
+      for (std::size_t j = 0; j < local.nodes.size(); ++j)
+        rate += n.segment<3>(3 + 3 * j).dot(v.segment<3>(3 * local.nodes[j]));
+      f -= (m_damping * m_law.engagement(local.distance) * rate) * n;
     }
-    for (int k = 0; k < c.num_hosts; ++k) force.segment<3>(3 * c.hosts[k]) += c.weights[k] * magnitude * s.normal;
-    for (int j = 0; j < 3; ++j)
-      force.segment<3>(3 * (first + c.hit.nodes[j])) += magnitude * s.gradient.segment<3>(3 + 3 * j);
+    for (int k = 0; k < c.num_hosts; ++k) force.segment<3>(3 * c.hosts[k]) += c.weights[k] * f.head<3>();
+    for (std::size_t j = 0; j < local.nodes.size(); ++j) force.segment<3>(3 * local.nodes[j]) += f.segment<3>(3 + 3 * j);
   });
 }
 
@@ -123,7 +172,7 @@ namespace {
 
 /// The tangent blocks of one host group's points against one body, summed
 /// densely before they touch the sparse matrices: host-host (3h x 3h) and
-/// host-corner (3h x 3 per corner node); corner-corner blocks go straight in.
+/// host-node (3h x 3 per node of the other body); node-node blocks go straight in.
 struct GroupTangents {
   long batch = -1;
   std::vector<int> hosts;
@@ -176,34 +225,33 @@ void MuscleContact::add_tangents(const Eigen::VectorXd& x, fem::NodalBlockWriter
   refit(x);
   const bool with_damping = m_damping > 0.0;
   GroupTangents group;
+  Local local;
   for_each_contact(x, m_law.margin, [&](const Contact& c) {
     if (c.batch != group.batch) {
       if (group.batch >= 0) group.flush(stiffness, damping, with_damping);
       group.start(c.batch, c.hosts, c.num_hosts);
     }
-    const PointTriangleDistance s = m_boundaries[c.target].distance(c.position, c.hit, true);
-    const auto value = m_law(s.distance);
-    const Eigen::Matrix<double, 12, 12> gg = s.gradient * s.gradient.transpose();
-    const Eigen::Matrix<double, 12, 12> k = -value.slope * gg - value.force * s.hessian;
-    const Eigen::Matrix<double, 12, 12> d = m_damping * m_law.engagement(s.distance) * gg;
-    const int first = m_bodies[c.target].first_node;
+    evaluate(c, true, local);
+    // K = d^2E/dy^2, D = c e(d) n n^T
+    const Eigen::MatrixXd& k = local.penalty.hessian;
+    const Eigen::MatrixXd d = (m_damping * m_law.engagement(local.distance)) * local.penalty.normal *
+                              local.penalty.normal.transpose();
     for (int b = 0; b < c.num_hosts; ++b)
       for (int a = 0; a < c.num_hosts; ++a) {
         const double w = c.weights[a] * c.weights[b];
         group.host_stiffness.block<3, 3>(3 * a, 3 * b) += w * k.topLeftCorner<3, 3>();
         if (with_damping) group.host_damping.block<3, 3>(3 * a, 3 * b) += w * d.topLeftCorner<3, 3>();
       }
-    for (int j = 0; j < 3; ++j) {
-      const int corner = first + c.hit.nodes[j];
-      GroupTangents::Cross& cross = group.cross_of(corner);
+    const int num_nodes = static_cast<int>(local.nodes.size());
+    for (int j = 0; j < num_nodes; ++j) {
+      GroupTangents::Cross& cross = group.cross_of(local.nodes[j]);
       for (int a = 0; a < c.num_hosts; ++a) {
         cross.stiffness.block<3, 3>(3 * a, 0) += c.weights[a] * k.block<3, 3>(0, 3 + 3 * j);
         if (with_damping) cross.damping.block<3, 3>(3 * a, 0) += c.weights[a] * d.block<3, 3>(0, 3 + 3 * j);
       }
-      for (int i = 0; i < 3; ++i) {
-        const int other = first + c.hit.nodes[i];
-        stiffness.add(other, corner, k.block<3, 3>(3 + 3 * i, 3 + 3 * j));
-        if (with_damping) damping.add(other, corner, d.block<3, 3>(3 + 3 * i, 3 + 3 * j));
+      for (int i = 0; i < num_nodes; ++i) {
+        stiffness.add(local.nodes[i], local.nodes[j], k.block<3, 3>(3 + 3 * i, 3 + 3 * j));
+        if (with_damping) damping.add(local.nodes[i], local.nodes[j], d.block<3, 3>(3 + 3 * i, 3 + 3 * j));
       }
     }
   });
@@ -213,13 +261,16 @@ void MuscleContact::add_tangents(const Eigen::VectorXd& x, fem::NodalBlockWriter
 std::vector<std::pair<int, int>> MuscleContact::coupled_node_pairs(const Eigen::VectorXd& x, double slack) const {
   refit(x);
   std::vector<std::pair<int, int>> pairs;
+  Local local;
   for_each_contact(x, m_law.margin + slack, [&](const Contact& c) {
-    const int first = m_bodies[c.target].first_node;
+    // the candidates' nodes, as evaluate() gathers them (forces only: cheap)
+    evaluate(c, false, local);
     for (int k = 0; k < c.num_hosts; ++k)
-      for (int j = 0; j < 3; ++j) {
-        const int corner = first + c.hit.nodes[j];
-        pairs.emplace_back(std::min(c.hosts[k], corner), std::max(c.hosts[k], corner));
-      }
+      for (int node : local.nodes) pairs.emplace_back(std::min(c.hosts[k], node), std::max(c.hosts[k], node));
+    // the candidates' nodes with each other: they may lie on different elements
+    for (int a : local.nodes)
+      for (int b : local.nodes)
+        if (a < b) pairs.emplace_back(a, b);
   });
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());

@@ -7,14 +7,17 @@
 /// sliding without friction.
 ///
 /// A point x (a node, or a vertex x = sum_k N_k x_k over its host nodes)
-/// within the margin of triangle (p0, p1, p2) of another body, closest point
-/// q = sum_i w_i p_i, outward normal n, gets with g = grad_y d,
-/// y = [x; p0; p1; p2] (point_triangle_distance.hpp):
-///   F_y = p(d) g - c e(d) (g . y') g        (e: the law's engagement)
-/// so x is pushed along n and the corners back along -w_i n: equal and
-/// opposite, with no moment. The tangents, exact in both bodies' DOFs
-/// (the face's nodes move too), are
-///   K_y = -dF/dy = -p'(d) g g^T - p(d) H,   D_y = -dF/dy' = c e(d) g g^T
+/// within the margin of another body has the penalty energy E of
+/// blended_penalty.hpp over the triangles near it: over a face, E = P(d)
+/// and, with g = grad_y d for y = [x; p0; p1; p2] (point_triangle_distance.hpp),
+/// the force p(d) g pushes x along the normal n and the corners back along
+/// -w_i n; where the closest triangle changes, the force turns over a band
+/// of width `blend` instead of jumping. With nbar the blended distance
+/// gradient,
+///   F_y = -dE/dy - c e(d) (nbar . y') nbar        (e: the law's engagement)
+/// equal and opposite, with no moment. The tangents, exact in both bodies'
+/// DOFs (the faces' nodes move too), are
+///   K_y = d^2E/dy^2 (symmetric),   D_y = c e(d) nbar nbar^T
 /// (the damping force's change with position left out, as for the
 /// colliders), carried to the nodes through x = sum N_k x_k.
 ///
@@ -38,6 +41,7 @@
 #include <utility>
 #include <vector>
 
+#include "contact/blended_penalty.hpp"
 #include "contact/contact_set.hpp"
 #include "contact/deformed_boundary.hpp"
 #include "contact/penalty_law.hpp"
@@ -60,12 +64,16 @@ struct ContactBody {
 class MuscleContact {
  public:
   /// @param[in] damping c, dyne s/cm, on the relative normal velocity
+  /// @param[in] blend eps, cm, the width over which the force turns where the
+  ///   closest triangle changes (blended_penalty.hpp); < 0: a tenth of the
+  ///   margin; 0: the closest triangle alone (the force may jump there)
   /// @throws std::invalid_argument when a body's boundary does not close (see DeformedBoundary)
-  MuscleContact(std::vector<ContactBody> bodies, PenaltyLaw law, double damping = 0.0);
+  MuscleContact(std::vector<ContactBody> bodies, PenaltyLaw law, double damping = 0.0, double blend = -1.0);
 
   const std::vector<ContactBody>& bodies() const { return m_bodies; }
   const PenaltyLaw& law() const { return m_law; }
   double damping() const { return m_damping; }
+  double blend() const { return m_blend; }
   /// The combined number of nodes (the end of the last body's range).
   int num_nodes() const { return m_num_nodes; }
 
@@ -88,6 +96,9 @@ class MuscleContact {
   /// A point of body `body` in contact with body `target`: its host nodes
   /// (combined indices) and weights, and the hit on the target.
   struct Contact;
+  /// One point's contact in local coordinates [x; the candidates' nodes].
+  struct Local;
+  void evaluate(const Contact& c, bool with_hessian, Local& out) const;
   /// Calls visit(const Contact&) for every point closer than `reach` to
   /// another body (or inside it), grouped: one batch after another.
   template <class Visit>
@@ -97,10 +108,13 @@ class MuscleContact {
   std::vector<ContactBody> m_bodies;
   PenaltyLaw m_law;
   double m_damping = 0.0;
+  double m_blend = 0.0;
   int m_num_nodes = 0;
   std::vector<std::vector<int>> m_boundary_nodes;         // per body, its own indices
   std::vector<std::vector<std::vector<int>>> m_group_hosts;  // per body, per vertex group: combined host nodes
   mutable std::vector<DeformedBoundary> m_boundaries;     // per body, refitted to each x
+  mutable std::vector<DeformedBoundary::Hit> m_hits;      // scratch: one point's candidates
+  mutable std::vector<PenaltyCandidate> m_candidates;     // scratch: the same in local coordinates
 };
 
 }  // namespace myofem::contact

@@ -24,6 +24,12 @@ struct PenaltyLaw {
   };
   Value operator()(double distance) const;
 
+  /// The energy P(d) whose derivative is -p (dP/dd = -force), zero beyond
+  /// the margin: k margin^2 (r^4/4 - r^5/10) in the layer, then
+  /// P(margin) + k ((s^2 - margin^2)/2 - margin (s - margin)/2) for s >= margin;
+  /// erg (dyne cm).
+  double energy(double distance) const;
+
   /// -slope / k in [0, 1]: how far into the contact a point is (0 beyond the
   /// margin, 1 at and under the surface); weights the contact damping.
   double engagement(double distance) const;

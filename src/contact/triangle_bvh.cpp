@@ -125,6 +125,29 @@ ClosestTriangle TriangleBvh::closest(const Eigen::Vector3d& x) const {
   return best;
 }
 
+void TriangleBvh::within(const Eigen::Vector3d& x, double radius, std::vector<ClosestTriangle>& out) const {
+  out.clear();
+  const double radius2 = radius * radius;
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = m_nodes[stack[--top]];
+    if (box_squared_distance(x, node.lower, node.upper) > radius2) continue;
+    if (node.left >= 0) {
+      stack[top++] = node.right;
+      stack[top++] = node.left;
+      continue;
+    }
+    for (int i = node.first; i < node.first + node.count; ++i) {
+      ClosestTriangle candidate;
+      visit_triangle(m_order[i], x, candidate);
+      if (candidate.squared_distance <= radius2) out.push_back(candidate);
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const ClosestTriangle& a, const ClosestTriangle& b) { return a.triangle < b.triangle; });
+}
+
 ClosestTriangle TriangleBvh::closest_brute_force(const Eigen::Vector3d& x) const {
   ClosestTriangle best;
   for (int t = 0; t < static_cast<int>(m_triangles.rows()); ++t) visit_triangle(t, x, best);

@@ -41,6 +41,10 @@ class TriangleBvh {
   const Eigen::Vector3d& upper() const { return m_nodes.front().upper; }
   const Vertices& vertices() const { return m_vertices; }
 
+  /// Every triangle whose closest point lies within `radius` of x, with
+  /// that point, in increasing triangle order (appended to `out`, cleared first).
+  void within(const Eigen::Vector3d& x, double radius, std::vector<ClosestTriangle>& out) const;
+
   /// The same by visiting every triangle (for tests and as a reference).
   ClosestTriangle closest_brute_force(const Eigen::Vector3d& x) const;
 

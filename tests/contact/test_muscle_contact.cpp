@@ -337,14 +337,15 @@ TEST(MuscleContact, BroadPhaseSkipsOnlyPointsThatCannotTouch) {
     for (int n = p.lower.num_nodes(); n < p.x.size() / 3; ++n) p.x.segment<3>(3 * n) += offset;
     const auto cloud = embedded_cloud(p.lower, {0, 1}, 30, 0.5, seed);
     const int first_upper = p.lower.num_nodes();
+    // the closest triangle alone (blend 0), as the scan below takes it
     const contact::PenaltyLaw law{1e5, 0.05};
     const contact::MuscleContact contact(
-        {body_of(p.lower, "lower", 0, {cloud}), body_of(p.upper, "upper", first_upper)}, law);
+        {body_of(p.lower, "lower", 0, {cloud}), body_of(p.upper, "upper", first_upper)}, law, 0.0, 0.0);
     const Eigen::VectorXd f = forces(contact, p.x, Eigen::VectorXd::Zero(p.x.size()));
     // a scan: every vertex of the cloud against the upper's surface (the
     // nodes' share is the same with or without the cloud)
     const contact::MuscleContact nodes_only(
-        {body_of(p.lower, "lower", 0), body_of(p.upper, "upper", first_upper)}, law);
+        {body_of(p.lower, "lower", 0), body_of(p.upper, "upper", first_upper)}, law, 0.0, 0.0);
     Eigen::VectorXd expected = forces(nodes_only, p.x, Eigen::VectorXd::Zero(p.x.size()));
     contact::DeformedBoundary upper(fem::boundary_faces(p.upper), flat(p.upper));
     upper.refit(p.x.tail(p.upper.num_dofs()));
