@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace myofem::contact {
@@ -282,6 +283,13 @@ double MuscleContact::deepest_penetration(const Eigen::VectorXd& x) const {
   double deepest = 0.0;
   for_each_contact(x, 0.0, [&](const Contact& c) { deepest = std::max(deepest, -c.hit.distance); });
   return deepest;
+}
+
+double MuscleContact::closest_approach(const Eigen::VectorXd& x, double within) const {
+  refit(x);
+  double closest = std::numeric_limits<double>::infinity();
+  for_each_contact(x, within, [&](const Contact& c) { closest = std::min(closest, c.hit.distance); });
+  return closest;
 }
 
 }  // namespace myofem::contact

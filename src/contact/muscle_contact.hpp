@@ -91,6 +91,9 @@ class MuscleContact {
 
   /// The deepest point of any body inside another at x, cm (0 when none is inside).
   double deepest_penetration(const Eigen::VectorXd& x) const;
+  /// The smallest signed distance of any point of one body to another at x,
+  /// among the points nearer than `within` cm (negative: inside); +inf when none is.
+  double closest_approach(const Eigen::VectorXd& x, double within) const;
 
  private:
   /// A point of body `body` in contact with body `target`: its host nodes

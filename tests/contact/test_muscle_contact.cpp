@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "contact/deformed_boundary.hpp"
@@ -321,8 +322,12 @@ TEST(MuscleContact, ReportsTheDeepestPenetrationAndNothingWhenApart) {
   const Pair apart = overlapping_boxes(-0.021, 0.0, 1);  // a gap just wider than the margin
   EXPECT_EQ(contact.deepest_penetration(apart.x), 0.0);
   EXPECT_EQ(forces(contact, apart.x, Eigen::VectorXd::Zero(apart.x.size())).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(contact.closest_approach(apart.x, 0.02), std::numeric_limits<double>::infinity());
+  EXPECT_NEAR(contact.closest_approach(apart.x, 1.0), 0.021, 1e-12);
   const Pair close = overlapping_boxes(-0.019, 0.0, 1);  // inside the margin: a push, no penetration
   EXPECT_EQ(contact.deepest_penetration(close.x), 0.0);
+  EXPECT_NEAR(contact.closest_approach(close.x, 1.0), 0.019, 1e-12);
+  EXPECT_NEAR(contact.closest_approach(touching.x, 1.0), -0.13, 1e-12);
   EXPECT_GT(forces(contact, close.x, Eigen::VectorXd::Zero(close.x.size())).cwiseAbs().maxCoeff(), 0.0);
 }
 
