@@ -118,7 +118,7 @@ TEST(GrowingPattern, TheReducedSolversFollowAPatternThatGrowsMidIntegration) {
   const fem::ElasticBody body = make_column();
   using Solver = solve::IntegratorOptions::LinearSolver;
   for (const bool symmetric : {true, false})
-    for (const Solver solver : {Solver::reduced, Solver::reduced_direct}) {
+    for (const Solver solver : {Solver::reduced, Solver::reduced_embedded}) {
       const TiedColumns full(body, -1.0, symmetric), growing(body, 0.08, symmetric);
       EXPECT_EQ(full.revision(), 1);
       EXPECT_EQ(growing.revision(), 0);
