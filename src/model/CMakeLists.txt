@@ -6,6 +6,7 @@ add_library(myofem_model STATIC
   frame_clip.cpp
   jointed_muscle_system.cpp
   model.cpp
+  multi_muscle_system.cpp
   muscle_system.cpp
   muscle_trajectory.cpp
   quick_release.cpp

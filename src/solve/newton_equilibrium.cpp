@@ -22,7 +22,7 @@ NewtonResult solve_equilibrium(const SecondOrderSystem& system, double time, con
 
   SparseMatrix stiffness = system.mass(), damping = system.mass();
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu;
-  bool analysed = false;
+  Eigen::Index analysed_entries = -1;  // the pattern analysed (it grows when contact reaches new pairs)
   const double force_floor = options.force_tolerance * options.force_scale;
 
   for (int it = 0; it < options.max_iterations; ++it) {
@@ -33,9 +33,9 @@ NewtonResult solve_equilibrium(const SecondOrderSystem& system, double time, con
 
     system.tangents(time, result.displacement, zero_velocity, stiffness, damping);
     stiffness.makeCompressed();
-    if (!analysed) {
+    if (stiffness.nonZeros() != analysed_entries) {
       lu.analyzePattern(stiffness);
-      analysed = true;
+      analysed_entries = stiffness.nonZeros();
     }
     lu.factorize(stiffness);
     if (lu.info() != Eigen::Success) throw SolverError("Newton: the tangent stiffness is singular");
