@@ -79,7 +79,7 @@ myofem_add_test_binary(test_util
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp scene/test_scene_fingerprint.cpp scene/test_read_mesh.cpp scene/test_read_material.cpp
           scene/test_read_simulation.cpp scene/test_read_muscle.cpp scene/test_read_joint.cpp
-          scene/test_read_collider.cpp scene/test_read_view.cpp
+          scene/test_read_collider.cpp scene/test_read_view.cpp scene/test_read_muscles.cpp
   LIBS myofem::scene tomlplusplus::tomlplusplus)
 
 myofem_add_test_binary(test_app

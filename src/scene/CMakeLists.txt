@@ -1,12 +1,14 @@
 # a scene's TOML file read into typed settings, and nothing else
 add_library(myofem_scene STATIC
   mesh_sets.cpp
+  muscle_scene.cpp
   read_collider.cpp
   read_joint.cpp
   read_loads.cpp
   read_material.cpp
   read_mesh.cpp
   read_muscle.cpp
+  read_muscles.cpp
   read_simulation.cpp
   read_surface.cpp
   read_tendon.cpp

@@ -115,18 +115,18 @@ ColliderSpec read_collider(TableReader& table, const Scene& scene, const std::fi
   if (c.law.margin < 0.0) table.fail("margin", "must be >= 0");
   c.damping = table.number("damping", c.damping);
   if (c.damping < 0.0) table.fail("damping", "must be >= 0");
-  if (table.has("nset")) {
-    c.nodes = node_set(scene.mesh, table);
-  } else {
-    c.nodes.resize(scene.mesh.num_nodes());
-    for (int n = 0; n < scene.mesh.num_nodes(); ++n) c.nodes[n] = n;
-  }
+  // the nodes of one muscle: its nset, or every node of it
+  c.muscle = entry_muscle(scene, table);
+  c.nodes = table.has("nset") ? muscle_node_set(scene, table, c.muscle) : muscle_nodes(scene, c.muscle);
   if (table.has("surfaces")) {
     for (const std::string& name : table.string_array("surfaces", "must be an array of [[surface]] names")) {
       const auto found = std::find_if(scene.surfaces.begin(), scene.surfaces.end(),
                                       [&](const SurfaceSpec& s) { return !s.name.empty() && s.name == name; });
       if (found == scene.surfaces.end()) table.fail("surfaces", "unknown surface '" + name + "' (name it in its [[surface]])");
       if (!found->embedded) table.fail("surfaces", "surface '" + name + "' is not embedded (a fixed prop cannot collide)");
+      if (found->muscle != c.muscle)
+        table.fail("surfaces", "surface '" + name + "' rides on muscle '" + scene.muscles[found->muscle].name +
+                                   "', not on this collider's '" + scene.muscles[c.muscle].name + "'");
       const int index = static_cast<int>(found - scene.surfaces.begin());
       if (std::find(c.surfaces.begin(), c.surfaces.end(), index) == c.surfaces.end()) c.surfaces.push_back(index);
     }

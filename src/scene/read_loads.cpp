@@ -7,17 +7,19 @@ namespace myofem::scene {
 
 Eigen::Vector3d read_gravity(TableReader& table) { return table.required_vector3("acceleration"); }
 
-FixedSet read_fixed(TableReader& table, const fem::Mesh& mesh) {
+FixedSet read_fixed(TableReader& table, const Scene& scene) {
   FixedSet set;
+  set.muscle = entry_muscle(scene, table);
   set.nset = table.required_string("nset");
-  set.nodes = node_set(mesh, table);
+  set.nodes = muscle_node_set(scene, table, set.muscle);
   return set;
 }
 
-NodalLoad read_nodal_load(TableReader& table, const fem::Mesh& mesh) {
+NodalLoad read_nodal_load(TableReader& table, const Scene& scene) {
   NodalLoad load;
+  load.muscle = entry_muscle(scene, table);
   load.nset = table.required_string("nset");
-  load.nodes = node_set(mesh, table);
+  load.nodes = muscle_node_set(scene, table, load.muscle);
   load.force = table.required_vector3("force");
   return load;
 }

@@ -1,5 +1,6 @@
 #include <string>
 
+#include "scene/mesh_sets.hpp"
 #include "scene/table_readers.hpp"
 
 namespace myofem::scene {
@@ -18,6 +19,11 @@ SurfaceSpec read_surface(TableReader& table, const std::filesystem::path& scene_
   surface.tolerance = table.positive_number("tolerance", surface.tolerance);
   surface.scale = table.positive_number("scale", surface.scale);
   surface.body = table.string("body", surface.body);
+  // in a scene of several muscles an embedded surface says which it rides on
+  if (surface.embedded)
+    surface.muscle = entry_muscle(scene, table);
+  else if (table.has("muscle"))
+    table.fail("muscle", "only an embedded surface rides on a muscle (this one is a prop: embedded = false)");
   if (!surface.body.empty()) {
     if (!scene.joint || scene.joint->name != surface.body)
       table.fail("body", "no [joint] named '" + surface.body + "' (body = the joint's name)");

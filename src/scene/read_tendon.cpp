@@ -5,10 +5,13 @@
 
 namespace myofem::scene {
 
-TendonSpec read_tendon(TableReader& table, const fem::Mesh& mesh, double default_max_force) {
+TendonSpec read_tendon(TableReader& table, const Scene& scene) {
   TendonSpec t;
+  t.muscle = entry_muscle(scene, table);
+  const std::optional<MuscleSpec>& fibers = scene.has_muscles() ? scene.muscles[t.muscle].fibers : scene.muscle;
+  const double default_max_force = fibers ? fibers->max_isometric_force : 0.0;
   t.name = table.string("name", t.name);
-  t.nodes = node_set(mesh, table);
+  t.nodes = muscle_node_set(scene, table, t.muscle);
   if (t.name.empty()) t.name = table.required_string("nset");
   t.direction = table.required_vector3("direction");
   if (t.direction.norm() < 1e-12) table.fail("direction", "must not be zero");
@@ -17,7 +20,9 @@ TendonSpec read_tendon(TableReader& table, const fem::Mesh& mesh, double default
   t.slack = table.number("slack", t.slack);
   if (!(std::abs(t.slack) < t.rest_length)) table.fail("slack", "must lie in (-rest_length, rest_length)");
   t.max_force = table.positive_number("max_force", default_max_force);
-  if (!(t.max_force > 0.0)) table.fail("max_force", "missing: give max_force or a [muscle] max_isometric_force");
+  if (!(t.max_force > 0.0))
+    table.fail("max_force", scene.has_muscles() ? "missing: give max_force or the muscle's [muscles.fibers] max_isometric_force"
+                                                : "missing: give max_force or a [muscle] max_isometric_force");
   if (table.has("motion")) {
     t.motion_times.clear();
     t.motion_offsets.clear();

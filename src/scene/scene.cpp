@@ -36,6 +36,12 @@ void read_tables(TableReader& top, const std::string& key, Read read) {
 
 std::vector<int> Scene::fixed_dofs() const { return scene::fixed_dofs(fixed); }
 
+int Scene::find_muscle(const std::string& name) const {
+  for (std::size_t i = 0; i < muscles.size(); ++i)
+    if (muscles[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
 std::vector<int> fixed_dofs(const std::vector<FixedSet>& sets) {
   std::vector<int> dofs;
   for (const auto& set : sets)
@@ -72,23 +78,41 @@ Scene load_scene(const std::string& path) {
   const auto require = [&](const char* key) {
     if (!root.contains(key)) throw InputError(path, 0, std::string("missing table [") + key + "]");
   };
-  require("mesh");
-  read_table(top, "mesh", [&](TableReader& t) { scene.mesh = read_mesh(t, scene_dir); });
-  require("material");
-  read_table(top, "material", [&](TableReader& t) { read_material(t, scene.material_model, scene.material); });
+  if (root.contains("muscles")) {
+    // several muscles, each with its own mesh, material and fibers; the scene's mesh is their union
+    for (const char* key : {"mesh", "material", "muscle"})
+      if (const toml::node* node = root.get(key))
+        throw InputError(path, static_cast<int>(node->source().begin.line),
+                         std::string("[") + key + "]: a scene of [[muscles]] gives each muscle its own [muscles." +
+                             (std::string(key) == "muscle" ? "fibers" : key) + "]");
+    read_tables(top, "muscles", [&](TableReader& t) { scene.muscles.push_back(read_muscle_entry(t, scene_dir, scene)); });
+    if (scene.muscles.empty()) throw InputError(path, 0, "[[muscles]]: must be an array of tables, one per muscle");
+    scene.mesh = union_of_muscles(scene.muscles);
+    scene.mesh.source_file = path;
+    scene.material_model = scene.muscles.front().material_model;
+    scene.material = scene.muscles.front().material;
+  } else {
+    require("mesh");
+    read_table(top, "mesh", [&](TableReader& t) { scene.mesh = read_mesh(t, scene_dir); });
+    require("material");
+    read_table(top, "material", [&](TableReader& t) { read_material(t, scene.material_model, scene.material); });
+  }
   read_table(top, "gravity", [&](TableReader& t) { scene.gravity = read_gravity(t); });
-  read_tables(top, "fixed", [&](TableReader& t) { scene.fixed.push_back(read_fixed(t, scene.mesh)); });
-  read_tables(top, "nodal_load", [&](TableReader& t) { scene.nodal_loads.push_back(read_nodal_load(t, scene.mesh)); });
+  read_tables(top, "fixed", [&](TableReader& t) { scene.fixed.push_back(read_fixed(t, scene)); });
+  read_tables(top, "nodal_load", [&](TableReader& t) { scene.nodal_loads.push_back(read_nodal_load(t, scene)); });
   read_table(top, "damping", [&](TableReader& t) { scene.damping = read_damping(t); });
   read_table(top, "simulation", [&](TableReader& t) { scene.simulation = read_simulation(t); });
 
-  read_table(top, "muscle", [&](TableReader& t) { scene.muscle = read_muscle(t, scene.mesh); });
-  const double muscle_force = scene.muscle ? scene.muscle->max_isometric_force : 0.0;
+  if (!scene.has_muscles()) read_table(top, "muscle", [&](TableReader& t) { scene.muscle = read_muscle(t, scene.mesh); });
   read_tables(top, "tendon", [&](TableReader& t) {
-    scene.tendons.push_back(read_tendon(t, scene.mesh, muscle_force));
+    scene.tendons.push_back(read_tendon(t, scene));
     if (scene.tendons.back().measure) {
-      if (scene.measured_tendon >= 0) t.fail("measure", "only one [[tendon]] group may be measured");
-      scene.measured_tendon = static_cast<int>(scene.tendons.size()) - 1;
+      // one measured group per muscle (its force_dyn)
+      for (std::size_t i = 0; i + 1 < scene.tendons.size(); ++i)
+        if (scene.tendons[i].measure && scene.tendons[i].muscle == scene.tendons.back().muscle)
+          t.fail("measure", scene.has_muscles() ? "only one [[tendon]] group of a muscle may be measured"
+                                                : "only one [[tendon]] group may be measured");
+      if (scene.measured_tendon < 0) scene.measured_tendon = static_cast<int>(scene.tendons.size()) - 1;
     }
   });
   // without an explicit choice, the last group (the clamp, by convention) is measured
@@ -97,10 +121,13 @@ Scene load_scene(const std::string& path) {
              [&](TableReader& t) { scene.quick_release = read_quick_release(t, scene.simulation.duration); });
 
   // the joint before the surfaces riding on it, the surfaces before the colliders naming them
-  read_table(top, "joint",
-             [&](TableReader& t) { scene.joint = read_joint(t, scene.mesh, scene.muscle ? &*scene.muscle : nullptr); });
+  read_table(top, "joint", [&](TableReader& t) { scene.joint = read_joint(t, scene); });
   read_tables(top, "surface", [&](TableReader& t) { scene.surfaces.push_back(read_surface(t, scene_dir, scene)); });
   read_tables(top, "collider", [&](TableReader& t) { scene.colliders.push_back(read_collider(t, scene, scene_dir)); });
+  read_table(top, "muscle_contact", [&](TableReader& t) {
+    if (!scene.has_muscles()) t.fail("stiffness", "contact between muscles needs several, named in [[muscles]]");
+    scene.muscle_contact = read_muscle_contact(t);
+  });
 
   read_table(top, "camera", [&](TableReader& t) { scene.camera = read_camera(t); });
   read_tables(top, "light", [&](TableReader& t) { scene.lights.push_back(read_light(t)); });

@@ -40,12 +40,14 @@ constexpr auto choices_of(MaterialModel) {
 /// A [[fixed]] node set: all three displacement components held at zero.
 struct FixedSet {
   std::string nset;
-  std::vector<int> nodes;  ///< node indices
+  std::vector<int> nodes;  ///< node indices (of Scene::mesh)
+  int muscle = 0;          ///< which of Scene::muscles the set is of (0 with one muscle)
 };
 template <class S, class Visitor, if_settings<S, FixedSet> = 0>
 void visit_fields(S& s, Visitor&& visit) {
   visit("nset", s.nset, FieldRole::presentation);
   visit("nodes", s.nodes, FieldRole::trajectory);
+  visit("muscle", s.muscle, FieldRole::derived);  // the nodes say it
 }
 
 /// Full DOF indices of every fixed node's three components, sorted, unique.
@@ -54,14 +56,16 @@ std::vector<int> fixed_dofs(const std::vector<FixedSet>& sets);
 /// A [[nodal_load]]: the same force on each node of a set.
 struct NodalLoad {
   std::string nset;
-  std::vector<int> nodes;  ///< node indices
+  std::vector<int> nodes;  ///< node indices (of Scene::mesh)
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< dyne per node
+  int muscle = 0;          ///< which of Scene::muscles the set is of
 };
 template <class S, class Visitor, if_settings<S, NodalLoad> = 0>
 void visit_fields(S& s, Visitor&& visit) {
   visit("nset", s.nset, FieldRole::presentation);
   visit("nodes", s.nodes, FieldRole::trajectory);
   visit("force", s.force, FieldRole::trajectory);
+  visit("muscle", s.muscle, FieldRole::derived);
 }
 
 /// [damping]: Rayleigh damping C = mass * M + stiffness * K.
@@ -176,10 +180,12 @@ struct TendonSpec {
   std::vector<double> motion_times{0.0};
   std::vector<Eigen::Vector3d> motion_offsets{Eigen::Vector3d::Zero()};  ///< cm
   bool measure = false;                 ///< its reaction is the whole-muscle force
+  int muscle = 0;                       ///< which of Scene::muscles its nodes are of
 };
 template <class S, class Visitor, if_settings<S, TendonSpec> = 0>
 void visit_fields(S& s, Visitor&& visit) {
   using R = FieldRole;
+  visit("muscle", s.muscle, R::derived);
   visit("name", s.name, R::presentation);
   visit("nodes", s.nodes, R::trajectory);
   visit("direction", s.direction, R::trajectory);
@@ -217,6 +223,7 @@ struct SurfaceSpec {
   double tolerance = 0.05;             ///< cm a vertex may lie outside the mesh
   double scale = 1.0;                  ///< file units to cm
   std::string body;                    ///< props only: rides on the [joint] of this name
+  int muscle = 0;                      ///< embedded: which of Scene::muscles it rides on
 };
 /// Not in the fingerprint (a known gap: the vertices of a surface a
 /// [[collider]] names do meet the colliders).
@@ -232,6 +239,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("tolerance", s.tolerance, R::presentation);
   visit("scale", s.scale, R::presentation);
   visit("body", s.body, R::presentation);
+  visit("muscle", s.muscle, R::presentation);
 }
 
 /// [joint] coupling
@@ -241,6 +249,28 @@ enum class Coupling {
 };
 constexpr auto choices_of(Coupling) {
   return Choices<Coupling, 2>{{{{Coupling::kinematic, "kinematic"}, {Coupling::dynamic, "dynamic"}}}};
+}
+
+/// A [[joint.tendons]] entry (scenes of several muscles): one muscle's
+/// tendons to the jointed body, one from each node of its set to its own
+/// insertion on the body.
+struct JointTendonSpec {
+  int muscle = 0;                       ///< index into Scene::muscles
+  std::string nset;
+  std::vector<int> nodes;               ///< node indices (of Scene::mesh)
+  Eigen::Vector3d insertion = Eigen::Vector3d::Zero();  ///< on the body at the rest angle, cm
+  double max_force = 0.0;               ///< dyne, the whole group (default the muscle's F0)
+  double rest_length = 0.0;             ///< cm; 0 = each node's rest distance to the insertion
+};
+template <class S, class Visitor, if_settings<S, JointTendonSpec> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  using R = FieldRole;
+  visit("muscle", s.muscle, R::trajectory);
+  visit("nset", s.nset, R::presentation);
+  visit("nodes", s.nodes, R::trajectory);
+  visit("insertion", s.insertion, R::trajectory);
+  visit("max_force", s.max_force, R::trajectory);
+  visit("rest_length", s.rest_length, R::trajectory);
 }
 
 /// [joint]: a rigid body (the forearm) on a hinge that the muscle's end
@@ -272,6 +302,9 @@ struct JointSpec {
   double tendon_rest_length = 0.0;              ///< cm; 0 = each node's rest distance to the insertion
   double tendon_max_force = 0.0;                ///< dyne, whole group (default the muscle's F0); 0 = no tendons
   Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();  ///< constant world force at the insertion, dyne
+  /// Scenes of several muscles: each driving muscle's tendons ([[joint.tendons]]);
+  /// insertion and nodes above are then the first entry's.
+  std::vector<JointTendonSpec> tendons;
 };
 template <class S, class Visitor, if_settings<S, JointSpec> = 0>
 void visit_fields(S& s, Visitor&& visit) {
@@ -297,6 +330,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("tendon_rest_length", s.tendon_rest_length, R::trajectory);
   visit("tendon_max_force", s.tendon_max_force, R::trajectory);
   visit("applied_force", s.applied_force, R::trajectory);
+  visit("tendons", s.tendons, R::added_later);
 }
 
 /// A [[collider]]: a rigid shape that nodes and embedded surface vertices
@@ -308,8 +342,9 @@ struct ColliderSpec {
   std::shared_ptr<const contact::SignedDistance> distance;
   contact::PenaltyLaw law{0.0, 0.05};  ///< stiffness (dyne/cm per cm, required), margin (cm)
   double damping = 0.0;                ///< dyne s/cm, along the normal
-  std::vector<int> nodes;              ///< node indices that collide
+  std::vector<int> nodes;              ///< node indices (of Scene::mesh) that collide
   std::vector<int> surfaces;           ///< indices into Scene::surfaces whose vertices collide
+  int muscle = 0;                      ///< which of Scene::muscles collides with it
   int num_triangles = 0;               ///< of a mesh collider (0 for analytic shapes)
   /// Hash of the table and, for a mesh, of its placed triangles: what a
   /// trajectory cache must match (the distance object itself is opaque).
@@ -327,6 +362,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("nodes", s.nodes, R::trajectory);
   visit("surfaces", s.surfaces, R::trajectory);
   visit("num_triangles", s.num_triangles, R::derived);
+  visit("muscle", s.muscle, R::derived);
 }
 
 /// [camera]. What is not given is chosen by render to frame the rest mesh and
@@ -409,6 +445,52 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("ground_color", s.ground_color, R::presentation);
 }
 
+/// One [[muscles]] entry: a muscle with a mesh, material and fibers of its
+/// own. Scene::mesh is the union of the muscles' meshes, theirs in order:
+/// muscle i's nodes and elements follow those of the muscles before it, so
+/// every node index elsewhere in the scene (sets, tendons, colliders, the
+/// joint) is one of Scene::mesh.
+struct MuscleEntry {
+  std::string name;                     ///< unique; what entries' muscle = ... names
+  int line = 0;                         ///< where it was declared
+  fem::Mesh mesh;                       ///< its own mesh, node and element sets
+  int first_node = 0;                   ///< its first node in Scene::mesh
+  int first_element = 0;                ///< its first element in Scene::mesh
+  MaterialModel material_model = MaterialModel::linear;
+  fem::MaterialConstants material{};
+  std::optional<MuscleSpec> fibers;     ///< [muscles.fibers] (the [muscle] keys), elements its own
+};
+template <class S, class Visitor, if_settings<S, MuscleEntry> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  using R = FieldRole;
+  visit("name", s.name, R::presentation);
+  visit("line", s.line, R::presentation);
+  visit("mesh", s.mesh, R::trajectory);
+  visit("first_node", s.first_node, R::derived);
+  visit("first_element", s.first_element, R::derived);
+  visit("material_model", s.material_model, R::trajectory);
+  visit("material", s.material, R::trajectory);
+  visit("fibers", s.fibers, R::trajectory);
+}
+
+/// [muscle_contact]: the muscles keep out of each other (contact/muscle_contact.hpp).
+struct MuscleContactSpec {
+  contact::PenaltyLaw law{0.0, 0.05};   ///< stiffness (required), margin (cm)
+  double damping = 0.0;                 ///< dyne s/cm, on the normal rate of approach
+  double blend = -1.0;                  ///< cm the force turns over at creases; < 0: a tenth of the margin
+  bool surfaces = true;                 ///< the embedded surfaces' vertices are kept out too
+  int line = 0;
+};
+template <class S, class Visitor, if_settings<S, MuscleContactSpec> = 0>
+void visit_fields(S& s, Visitor&& visit) {
+  using R = FieldRole;
+  visit("law", s.law, R::trajectory);
+  visit("damping", s.damping, R::trajectory);
+  visit("blend", s.blend, R::trajectory);
+  visit("surfaces", s.surfaces, R::trajectory);
+  visit("line", s.line, R::presentation);
+}
+
 struct Scene {
   std::string file;  ///< the scene file as given
   fem::Mesh mesh;
@@ -430,6 +512,15 @@ struct Scene {
   RenderSpec render;
   /// Index into tendons of the group whose reaction is the muscle force (-1: none).
   int measured_tendon = -1;
+  /// [[muscles]]: several muscles, mesh their union (above); empty for the
+  /// one muscle of [mesh], [material] and [muscle].
+  std::vector<MuscleEntry> muscles;
+  std::optional<MuscleContactSpec> muscle_contact;
+
+  /// Whether the scene names its muscles ([[muscles]]).
+  bool has_muscles() const { return !muscles.empty(); }
+  /// The index in `muscles` of the muscle called `name`, or -1.
+  int find_muscle(const std::string& name) const;
 
   /// Full DOF indices of every fixed node's three components, sorted, unique.
   std::vector<int> fixed_dofs() const;
@@ -460,6 +551,8 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("camera", s.camera, R::presentation);
   visit("lights", s.lights, R::presentation);
   visit("measured_tendon", s.measured_tendon, R::derived);
+  visit("muscles", s.muscles, R::added_later);
+  visit("muscle_contact", s.muscle_contact, R::added_later);
 }
 
 /// Reads and validates a scene. Throws InputError naming the file and line.

@@ -59,8 +59,19 @@ class FingerprintVisitor {
             m_hash.add(std::string(name));
             if constexpr (!std::is_same_v<T, bool>) add(field);
           }
+        } else if constexpr (is_vector<T>::value || is_optional<T>::value) {
+          // a list only when it has items, an optional only when present
+          const bool present = [&] {
+            if constexpr (is_vector<T>::value) return !field.empty();
+            else return field.has_value();
+          }();
+          if (present) {
+            m_hash.add(std::string(name));
+            add(field);
+          }
         } else {
-          throw std::logic_error(std::string("fingerprint: ") + name + " is added later but not a number or choice");
+          throw std::logic_error(std::string("fingerprint: ") + name +
+                                 " is added later but not a number, choice, list or optional");
         }
         break;
       case FieldRole::derived:

@@ -22,10 +22,10 @@ void read_material(TableReader& table, MaterialModel& model, fem::MaterialConsta
 
 /// [gravity]: the acceleration, cm/s^2.
 Eigen::Vector3d read_gravity(TableReader& table);
-/// A [[fixed]] node set.
-FixedSet read_fixed(TableReader& table, const fem::Mesh& mesh);
+/// A [[fixed]] node set; `scene` holds the mesh (and the [[muscles]]).
+FixedSet read_fixed(TableReader& table, const Scene& scene);
 /// A [[nodal_load]].
-NodalLoad read_nodal_load(TableReader& table, const fem::Mesh& mesh);
+NodalLoad read_nodal_load(TableReader& table, const Scene& scene);
 /// [damping]: Rayleigh damping.
 RayleighDamping read_damping(TableReader& table);
 
@@ -34,15 +34,24 @@ SimulationSettings read_simulation(TableReader& table);
 
 /// [muscle]: the fibers and their activation.
 MuscleSpec read_muscle(TableReader& table, const fem::Mesh& mesh);
-/// A [[tendon]] group.
-/// @param[in] default_max_force the muscle's F0 (0 without a [muscle]), dyne
-TendonSpec read_tendon(TableReader& table, const fem::Mesh& mesh, double default_max_force);
+/// A [[tendon]] group; its max_force defaults to its muscle's F0.
+TendonSpec read_tendon(TableReader& table, const Scene& scene);
 /// [quick_release]: the experiment's protocol, which must end within `duration`, s.
 QuickReleaseSpec read_quick_release(TableReader& table, double duration);
 
-/// [joint]: the hinged body the muscle moves.
-/// @param[in] muscle the scene's [muscle] (its F0 is the tendons' default), or null
-JointSpec read_joint(TableReader& table, const fem::Mesh& mesh, const MuscleSpec* muscle);
+/// [joint]: the hinged body the muscle moves (its tendons' F0 defaults to the
+/// muscle's); in a scene of [[muscles]], the body the [[joint.tendons]] drive.
+JointSpec read_joint(TableReader& table, const Scene& scene);
+
+/// A [[muscles]] entry: its name, [muscles.mesh], [muscles.material] and
+/// [muscles.fibers]; `scene` holds the entries read before it.
+MuscleEntry read_muscle_entry(TableReader& table, const std::filesystem::path& scene_dir, const Scene& scene);
+/// The union of the muscles' meshes, theirs in order (first_node and
+/// first_element set in each entry): node and element sets qualified by the
+/// muscle's name ("BICEPS.ORIGIN"), each muscle's nodes as the set of its name.
+fem::Mesh union_of_muscles(std::vector<MuscleEntry>& muscles);
+/// [muscle_contact]: how the muscles keep out of each other.
+MuscleContactSpec read_muscle_contact(TableReader& table);
 
 /// A [[surface]]; `scene` holds the surfaces read before it and the [joint].
 SurfaceSpec read_surface(TableReader& table, const std::filesystem::path& scene_dir, const Scene& scene);

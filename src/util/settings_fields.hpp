@@ -24,7 +24,8 @@ enum class FieldRole {
   /// decides the trajectory, and came after caches existed: in the
   /// fingerprint after its name, and only where it differs from its type's
   /// zero value (which must be its default), so that the caches written
-  /// before it keep matching; a number, flag or choice
+  /// before it keep matching; a number, flag or choice, or a list (only when
+  /// not empty) or an optional (only when present)
   added_later,
   /// follows from other fields that are in the fingerprint (a collider's
   /// shape object from its geometry hash, the measured group from the flags)

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "fem/box_mesh.hpp"
+#include "scene/scene.hpp"
 #include "scene/table_reader.hpp"
 #include "util/errors.hpp"
 
@@ -20,6 +21,18 @@ struct Table {
   TableReader reader(const std::string& name) const { return TableReader(root, "scene.toml", name); }
   toml::table root;
 };
+
+/// A single-muscle scene of `mesh`, with a [muscle] of F0 `max_isometric_force` (none when 0), as the
+/// readers of the tables after [mesh] and [muscle] see it.
+inline Scene scene_of(const fem::Mesh& mesh, double max_isometric_force = 0.0) {
+  Scene scene;
+  scene.mesh = mesh;
+  if (max_isometric_force > 0.0) {
+    scene.muscle.emplace();
+    scene.muscle->max_isometric_force = max_isometric_force;
+  }
+  return scene;
+}
 
 /// Reads `text` with `read(TableReader&)` and then finish(), as load_scene does.
 template <class Read>

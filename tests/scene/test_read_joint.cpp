@@ -14,7 +14,8 @@ using namespace myofem::scene;
 using namespace myofem::scene::testing;
 
 const fem::Mesh mesh = two_bricks();
-const auto joint = [](TableReader& t) { return read_joint(t, mesh, nullptr); };
+const Scene scene = scene_of(mesh);
+const auto joint = [](TableReader& t) { return read_joint(t, scene); };
 const std::string hinge = "hinge = [0.0, 0.0, -1.0]\naxis = [2.0, 0.0, 0.0]\ninsertion = [0.0, 0.5, -1.5]\nnset = \"ZMIN\"\n";
 
 double radians(double degrees) { return degrees * M_PI / 180.0; }
@@ -59,10 +60,9 @@ applied_force = [0.0, 0.0, 100.0]
   EXPECT_DOUBLE_EQ(j.tendon_max_force, 2e5);
   EXPECT_EQ(j.applied_force, Eigen::Vector3d(0.0, 0.0, 100.0));
   // the tendons' force defaults to the muscle's F0
-  MuscleSpec muscle;
-  muscle.max_isometric_force = 3e5;
+  const Scene with_f0 = scene_of(mesh, 3e5);
   const JointSpec with_muscle = read_whole(hinge + "coupling = \"dynamic\"\nmass = 1.0\nhand = [0.0, 3.0, -1.0]", "[joint]",
-                                           [&](TableReader& t) { return read_joint(t, mesh, &muscle); });
+                                           [&](TableReader& t) { return read_joint(t, with_f0); });
   EXPECT_DOUBLE_EQ(with_muscle.tendon_max_force, 3e5);
 }
 

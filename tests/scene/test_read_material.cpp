@@ -47,12 +47,13 @@ TEST(ReadMaterial, RefusesUnknownModelsAndImpossibleConstants) {
 
 TEST(ReadLoads, GravityFixedSetsNodalLoadsAndDamping) {
   const fem::Mesh mesh = two_bricks();
+  const Scene scene = scene_of(mesh);
   EXPECT_EQ(read_whole("acceleration = [0.0, -980.0, 0.0]", "[gravity]", read_gravity), Eigen::Vector3d(0, -980, 0));
-  const FixedSet fixed = read_whole("nset = \"ZMIN\"", "[[fixed]]", [&](TableReader& t) { return read_fixed(t, mesh); });
+  const FixedSet fixed = read_whole("nset = \"ZMIN\"", "[[fixed]]", [&](TableReader& t) { return read_fixed(t, scene); });
   EXPECT_EQ(fixed.nset, "ZMIN");
   EXPECT_EQ(fixed.nodes, *mesh.find_node_set("ZMIN"));
   const NodalLoad load = read_whole("nset = \"ZMAX\"\nforce = [0.0, 0.0, -10.0]", "[[nodal_load]]",
-                                    [&](TableReader& t) { return read_nodal_load(t, mesh); });
+                                    [&](TableReader& t) { return read_nodal_load(t, scene); });
   EXPECT_EQ(load.nodes, *mesh.find_node_set("ZMAX"));
   EXPECT_EQ(load.force, Eigen::Vector3d(0, 0, -10));
   const RayleighDamping none = read_whole("", "[damping]", read_damping);
@@ -64,7 +65,7 @@ TEST(ReadLoads, GravityFixedSetsNodalLoadsAndDamping) {
   EXPECT_TRUE(fails_with(failure_of("mass = 1.0\nstiffness = -1e-3", "[damping]", read_damping), 2,
                          "[damping] stiffness: must be >= 0"));
   EXPECT_TRUE(fails_with(failure_of("acceleration = [0.0, -980.0]", "[gravity]", read_gravity), 1, "3 numbers"));
-  EXPECT_TRUE(fails_with(failure_of("nset = \"ZMAX\"", "[[nodal_load]]", [&](TableReader& t) { return read_nodal_load(t, mesh); }),
+  EXPECT_TRUE(fails_with(failure_of("nset = \"ZMAX\"", "[[nodal_load]]", [&](TableReader& t) { return read_nodal_load(t, scene); }),
                          1, "force: missing"));
 }
 

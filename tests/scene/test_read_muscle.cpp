@@ -70,7 +70,8 @@ TEST(ReadMuscle, RefusesBadFibersAndSchedules) {
   EXPECT_TRUE(fails_with(failure_of("fiber_length = 3.0", "[muscle]", muscle), 1, "max_isometric_force: missing"));
 }
 
-const auto tendon = [](TableReader& t) { return read_tendon(t, mesh, 1e5); };
+const Scene scene_with_f0 = scene_of(mesh, 1e5), scene_without = scene_of(mesh);
+const auto tendon = [](TableReader& t) { return read_tendon(t, scene_with_f0); };
 
 TEST(ReadTendon, AGroupFromANodeSetTowardItsAnchors) {
   const TendonSpec t = read_whole("nset = \"ZMAX\"\ndirection = [0.0, 0.0, 2.0]\nrest_length = 0.5", "[[tendon]]", tendon);
@@ -105,7 +106,7 @@ TEST(ReadTendon, RefusesWhatCannotPull) {
   EXPECT_TRUE(fails_with(failure_of("nset = \"ZMAX\"\ndirection = [0.0, 0.0, 0.0]\nrest_length = 0.5", "[[tendon]]", tendon),
                          2, "direction: must not be zero"));
   EXPECT_TRUE(fails_with(failure_of(base + "motion = [[0.0, 1.0]]", "[[tendon]]", tendon), 4, "each knot must be [time_s, 3 value(s)]"));
-  EXPECT_TRUE(fails_with(failure_of(base, "[[tendon]]", [](TableReader& t) { return read_tendon(t, mesh, 0.0); }), 1,
+  EXPECT_TRUE(fails_with(failure_of(base, "[[tendon]]", [](TableReader& t) { return read_tendon(t, scene_without); }), 1,
                          "max_force: missing: give max_force or a [muscle] max_isometric_force"));
 }
 
