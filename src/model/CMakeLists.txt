@@ -7,6 +7,7 @@ add_library(myofem_model STATIC
   jointed_muscle_system.cpp
   model.cpp
   multi_muscle_system.cpp
+  muscles_equilibrium.cpp
   muscle_system.cpp
   muscle_trajectory.cpp
   quick_release.cpp

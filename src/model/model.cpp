@@ -5,6 +5,8 @@
 
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
+#include "fem/boundary_faces.hpp"
+#include "scene/muscle_scene.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
@@ -115,10 +117,86 @@ std::shared_ptr<const contact::ContactSet> make_contact(const scene::Scene& scen
   return std::make_shared<const contact::ContactSet>(std::move(colliders));
 }
 
+/// A [joint] that several muscles' [[joint.tendons]] drive.
+JointModel make_shared_joint(const scene::Scene& scene, const scene::JointSpec& spec) {
+  scene::JointSpec body_only = spec;
+  body_only.tendon_max_force = 0.0;  // the insertions below take the tendons
+  JointModel joint = make_joint(scene, body_only);
+  if (!joint.dynamic) return joint;
+  for (const scene::JointTendonSpec& t : spec.tendons) {
+    MuscleInsertion insertion;
+    insertion.muscle = t.muscle;
+    insertion.insertion = t.insertion;
+    const int first = scene.muscles[t.muscle].first_node;
+    const double per_tendon = t.max_force / static_cast<double>(t.nodes.size());
+    for (int node : t.nodes) {
+      const double distance = (scene.mesh.nodes.row(node).transpose() - t.insertion).norm();
+      insertion.nodes.push_back(node - first);
+      insertion.rest_lengths.push_back(t.rest_length > 0.0 ? t.rest_length : distance);
+      insertion.max_forces.push_back(per_tendon);
+    }
+    joint.insertions.push_back(std::move(insertion));
+  }
+  return joint;
+}
+
+/// The contact between the muscles: each one's boundary and, where asked,
+/// its embedded surfaces' vertices (loaded and embedded in its own mesh).
+std::shared_ptr<const contact::MuscleContact> make_muscle_contact(const scene::Scene& scene) {
+  const scene::MuscleContactSpec& spec = *scene.muscle_contact;
+  std::vector<contact::ContactBody> bodies;
+  for (std::size_t i = 0; i < scene.muscles.size(); ++i) {
+    const scene::MuscleEntry& entry = scene.muscles[i];
+    contact::ContactBody body;
+    body.name = entry.name;
+    body.first_node = entry.first_node;
+    body.rest_positions = Eigen::Map<const Eigen::VectorXd>(entry.mesh.nodes.data(), entry.mesh.num_dofs());
+    body.faces = fem::boundary_faces(entry.mesh);
+    if (spec.surfaces)
+      for (const scene::SurfaceSpec& surface : scene.surfaces) {
+        if (!surface.embedded || surface.muscle != static_cast<int>(i)) continue;
+        try {
+          const auto mesh = embed::load_surface(surface.file, surface.scale);
+          body.surfaces.push_back(std::make_shared<const contact::EmbeddedPoints>(contact::EmbeddedPoints::from_interpolation(
+              surface.name.empty() ? surface.file : surface.name,
+              embed::SurfaceEmbedding::embed(entry.mesh, mesh, surface.tolerance, surface.file).interpolation())));
+        } catch (const InputError& e) {
+          throw InputError(scene.file, surface.line, e.reason());
+        }
+      }
+    bodies.push_back(std::move(body));
+  }
+  try {
+    return std::make_shared<const contact::MuscleContact>(std::move(bodies), spec.law, spec.damping, spec.blend);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(scene.file, spec.line, std::string("[muscle_contact]: ") + e.what());
+  }
+}
+
+/// A scene of [[muscles]]: each muscle's model from its own scene, then what couples them.
+Model build_muscles_model(const scene::Scene& scene, double end_time, ModelParts parts) {
+  Model model;
+  for (std::size_t i = 0; i < scene.muscles.size(); ++i) {
+    model.muscles.push_back(build_model(scene::muscle_scene(scene, static_cast<int>(i)), end_time, parts));
+    model.muscle_names.push_back(scene.muscles[i].name);
+    model.muscle_first_nodes.push_back(scene.muscles[i].first_node);
+  }
+  if (scene.joint) {
+    model.joint = make_shared_joint(scene, *scene.joint);
+    model.joint_spec = scene.joint;
+  }
+  if (scene.muscle_contact && parts == ModelParts::full) {
+    MYOFEM_PROFILE_SCOPE("scene.muscle_contact");
+    model.muscle_contact = make_muscle_contact(scene);
+  }
+  return model;
+}
+
 }  // namespace
 
 Model build_model(const scene::Scene& scene, double end_time, ModelParts parts) {
   MYOFEM_PROFILE_SCOPE("scene.build_model");
+  if (scene.has_muscles()) return build_muscles_model(scene, end_time, parts);
   Model model;
   model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
   if (parts == ModelParts::full) {
@@ -182,6 +260,43 @@ MuscleSystem Model::system_with_activation(double value) const {
                              muscle::Activation(muscle::PiecewiseLinear::constant(value)));
   system.set_contact(contact);
   return system;
+}
+
+namespace {
+
+std::optional<SharedJoint> shared_joint(const Model& model, double fraction) {
+  if (!model.joint || !model.joint->dynamic) return std::nullopt;
+  SharedJoint joint;
+  joint.body = model.joint->body;
+  joint.insertions = model.joint->insertions;
+  joint.gravity = fraction * model.joint->gravity;  // the hand load's too
+  joint.body.applied_force *= fraction;
+  joint.initial_angle = model.joint->initial_angle;
+  return joint;
+}
+
+}  // namespace
+
+MultiMuscleSystem Model::muscles_system() const {
+  std::vector<MuscleSystem> systems;
+  for (const Model& m : muscles) systems.push_back(m.system());
+  return MultiMuscleSystem(std::move(systems), muscle_contact, shared_joint(*this, 1.0));
+}
+
+MultiMuscleSystem Model::muscles_system_at_rest(double fraction, std::vector<ElasticOperators>& scaled) const {
+  scaled.clear();
+  scaled.reserve(muscles.size());  // the systems refer to them: no reallocation
+  std::vector<MuscleSystem> systems;
+  for (const Model& m : muscles) {
+    scaled.push_back(*m.operators);
+    scaled.back().external_force *= fraction;
+    const double activation = m.activation ? (*m.activation)(0.0) : 0.0;
+    MuscleSystem system(*m.body, scaled.back(), m.fibers, m.tendons,
+                        muscle::Activation(muscle::PiecewiseLinear::constant(fraction * activation)));
+    system.set_contact(m.contact);
+    systems.push_back(std::move(system));
+  }
+  return MultiMuscleSystem(std::move(systems), muscle_contact, shared_joint(*this, fraction));
 }
 
 }  // namespace myofem::model

@@ -8,7 +8,9 @@
 
 #include "contact/contact_set.hpp"
 #include "fem/elastic_body.hpp"
+#include "contact/muscle_contact.hpp"
 #include "model/jointed_muscle_system.hpp"
+#include "model/multi_muscle_system.hpp"
 #include "model/muscle_system.hpp"
 #include "muscle/activation.hpp"
 #include "muscle/fiber_bundle.hpp"
@@ -28,6 +30,10 @@ struct JointModel {
   InsertionTendons tendons;  ///< dynamic: from each node to the insertion
   double initial_angle = 0.0;       ///< rad, dynamic
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< cm/s^2
+  /// A scene of several muscles: each driving muscle's tendons, to its own
+  /// insertion (`tendons` above is then empty; `nodes` are the first one's,
+  /// of Scene::mesh).
+  std::vector<MuscleInsertion> insertions;
 };
 
 struct Model {
@@ -43,6 +49,25 @@ struct Model {
   /// The [[collider]]s with their colliding nodes and embedded surface
   /// vertices (only the surfaces they name are embedded); null without colliders.
   std::shared_ptr<const contact::ContactSet> contact;
+
+  /// A scene of [[muscles]]: one model per muscle, built from it as a scene
+  /// of its own (scene::muscle_scene), in the scene's order; the
+  /// single-muscle parts above are then empty, but for the joint. Empty for
+  /// the one muscle of [mesh].
+  std::vector<Model> muscles;
+  std::vector<std::string> muscle_names;
+  std::vector<int> muscle_first_nodes;  ///< each muscle's first node in Scene::mesh
+  /// [muscle_contact] between them (null without).
+  std::shared_ptr<const contact::MuscleContact> muscle_contact;
+
+  bool has_muscles() const { return !muscles.empty(); }
+  /// Several muscles as one system, with their contact and a dynamic
+  /// [joint]'s body (needs has_muscles()).
+  MultiMuscleSystem muscles_system() const;
+  /// The same, each muscle's activation held at `fraction` of its value at
+  /// t = 0 and the loads (gravity, nodal loads, the body's gravity) scaled
+  /// by `fraction` (statics; `scaled` keeps the scaled operators alive).
+  MultiMuscleSystem muscles_system_at_rest(double fraction, std::vector<ElasticOperators>& scaled) const;
 
   /// The equations of motion (refers to body and operators), with contact.
   MuscleSystem system() const;
