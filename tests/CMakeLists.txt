@@ -55,6 +55,7 @@ myofem_add_test_binary(test_model
     model/test_muscle_system.cpp
     model/test_jointed_muscle_system.cpp
     model/test_multi_muscle_system.cpp
+    model/test_muscles_scene.cpp
   LIBS myofem::model myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_embed

@@ -11,6 +11,7 @@
 
 #include "app/cache_match.hpp"
 #include "app/huge_page_relaunch.hpp"
+#include "app/muscles_csv.hpp"
 #include "io/trajectory_cache.hpp"
 #include "model/dynamics.hpp"
 #include "model/frame_clip.hpp"
@@ -81,7 +82,7 @@ void write_cache(const scene::Scene& scene, const model::Model& model, const std
                  std::ostream& log) {
   const model::Dynamics dynamics(model);
   io::TrajectoryCache cache;
-  cache.header = clip_cache_header(scene, model.fibers ? model.fibers->num_fibers() : 0);
+  cache.header = clip_cache_header(scene, model::num_fibers(model));
   const auto& times = cache.header.frame_times;
   const auto stats = dynamics.integrate(
       scene.simulation.integrator, scene.simulation.duration, 1.0 / scene.render.fps,
@@ -473,7 +474,10 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
   relaunch_if_large(scene.mesh.num_dofs());
   const model::Model model = model::build_model(scene, scene.simulation.duration);
   const model::Dynamics dynamics(model);
-  if (!csv_path.empty() || !displacements_path.empty())
+  if (dynamics.muscles() && (!csv_path.empty() || !displacements_path.empty())) {
+    const auto stats = write_muscles_csv(scene, *dynamics.muscles(), set_nodes, csv_path, displacements_path);
+    if (print_stats) print_integrator_stats(stats, log);
+  } else if (!csv_path.empty() || !displacements_path.empty())
     write_csv(scene, model, dynamics, set_nodes, csv_path, displacements_path, print_stats, log);
   if (!cache_path.empty()) write_cache(scene, model, cache_path, print_stats, log);
 }

@@ -43,7 +43,11 @@ FrameAssembly::FrameAssembly(const scene::Scene& scene)
     surface.on_joint = !spec.body.empty();
     if (spec.embedded) {
       try {
-        surface.embedding = embed::SurfaceEmbedding::embed(scene.mesh, surface.mesh, spec.tolerance, spec.file);
+        // in a scene of several muscles, in its own muscle's mesh (not a neighbour's it may touch)
+        const fem::Mesh& mesh = scene.has_muscles() ? scene.muscles[spec.muscle].mesh : scene.mesh;
+        surface.first_node = scene.has_muscles() ? scene.muscles[spec.muscle].first_node : 0;
+        surface.num_nodes = mesh.num_nodes();
+        surface.embedding = embed::SurfaceEmbedding::embed(mesh, surface.mesh, spec.tolerance, spec.file);
       } catch (const InputError& e) {
         throw InputError(scene.file, spec.line, e.reason());  // the scene line that asked for it
       }
@@ -122,7 +126,7 @@ embed::SurfaceVertices FrameAssembly::node_positions(const model::TrajectorySamp
 embed::SurfaceVertices FrameAssembly::surface_vertices(std::size_t index, const embed::SurfaceVertices& nodes,
                                                        const Eigen::Isometry3d& joint) const {
   const Surface& surface = m_surfaces.at(index);
-  if (surface.embedded) return surface.embedding.deform(nodes);
+  if (surface.embedded) return surface.embedding.deform(nodes.middleRows(surface.first_node, surface.num_nodes));
   if (surface.on_joint)  // rigid: every vertex by the joint's transform
     return (surface.mesh.vertices * joint.linear().transpose()).rowwise() + joint.translation().transpose();
   return surface.mesh.vertices;

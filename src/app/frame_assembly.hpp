@@ -65,6 +65,7 @@ class FrameAssembly {
     embed::SurfaceEmbedding embedding;  // empty for props
     bool embedded;
     bool on_joint;  // a prop moved by the joint's transform
+    int first_node = 0, num_nodes = 0;  // embedded: its muscle's nodes in the scene's mesh
     std::vector<std::uint32_t> triangles;
     render::SurfaceMesh rest;  // props: drawn as they are
   };

@@ -3,6 +3,7 @@
 # and without a joint), the equilibrium strategy and the paper's experiments
 add_library(myofem_model STATIC
   dynamics.cpp
+  muscles_dynamics.cpp
   frame_clip.cpp
   jointed_muscle_system.cpp
   model.cpp

@@ -16,13 +16,18 @@ double follow_angle(const scene::JointSpec& spec, const Eigen::MatrixXd& rest_no
   return rigid::follow_target(hinge_joint(spec), spec.insertion, end).angle;
 }
 
-Dynamics::Dynamics(const Model& model)
-    : m_model(model), m_muscle(std::make_unique<MuscleSystem>(model.system())) {
+Dynamics::Dynamics(const Model& model) : m_model(model) {
+  if (model.has_muscles()) {
+    m_muscles = std::make_unique<MusclesDynamics>(model);
+    return;
+  }
+  m_muscle = std::make_unique<MuscleSystem>(model.system());
   if (model.joint && model.joint->dynamic)
     m_jointed = std::make_unique<JointedMuscleSystem>(model.jointed(model.system()));
 }
 
 const solve::SecondOrderSystem& Dynamics::system() const {
+  if (m_muscles) return m_muscles->system();
   if (m_jointed) return *m_jointed;
   return *m_muscle;
 }
@@ -35,12 +40,14 @@ Eigen::Vector3d Dynamics::muscle_end(const Eigen::VectorXd& state) const {
 }
 
 double Dynamics::joint_angle(const Eigen::VectorXd& state) const {
+  if (m_muscles) return m_muscles->joint_angle(state);
   if (m_jointed) return m_jointed->angle(state);
   return follow_angle(*m_model.joint_spec, m_muscle->body().mesh().nodes, m_muscle->full(muscle_part(state)));
 }
 
 TrajectorySample Dynamics::sample(double time, const Eigen::VectorXd& state,
                                          const Eigen::VectorXd& velocity) const {
+  if (m_muscles) return m_muscles->sample(time, state, velocity);
   TrajectorySample s = sample_state(*m_muscle, time, muscle_part(state), muscle_part(velocity));
   if (m_jointed) {
     s.force = m_jointed->applied_forces(time, state, velocity);
@@ -61,12 +68,14 @@ double Dynamics::insertion_gap(const Eigen::VectorXd& state) const {
 
 Eigen::VectorXd Dynamics::applied_forces(double time, const Eigen::VectorXd& state,
                                          const Eigen::VectorXd& velocity) const {
+  if (m_muscles) return m_muscles->system().applied_forces(time, state, velocity);
   if (m_jointed) return m_jointed->applied_forces(time, state, velocity);
   return m_muscle->applied_forces(time, state, velocity);
 }
 
 solve::IntegratorStats Dynamics::integrate(const solve::IntegratorOptions& options, double duration, double interval,
                                            const solve::OutputCallback& output, double until) const {
+  if (m_muscles) return m_muscles->integrate(options, duration, interval, output, until);
   return solve::integrate_trajectory(system(), loading_kinks(*m_muscle, duration), options, duration, interval,
                                      output, until);
 }

@@ -14,6 +14,7 @@
 
 #include "model/jointed_muscle_system.hpp"
 #include "model/model.hpp"
+#include "model/muscles_dynamics.hpp"
 #include "model/trajectory_sample.hpp"
 #include "solve/cvode_integrator.hpp"
 #include "solve/trajectory.hpp"
@@ -35,14 +36,17 @@ class Dynamics {
   explicit Dynamics(const Model& model);
 
   const solve::SecondOrderSystem& system() const;
+  /// The one muscle's system (not for a scene of several: see muscles()).
   const MuscleSystem& muscle() const { return *m_muscle; }
+  /// A scene of several muscles' dynamics (null for one muscle).
+  const MusclesDynamics* muscles() const { return m_muscles.get(); }
   /// Null unless the joint is dynamic.
   const JointedMuscleSystem* jointed() const { return m_jointed.get(); }
 
   /// The muscle's free displacements (or velocities) out of a system state.
   Eigen::VectorXd muscle_part(const Eigen::VectorXd& state) const { return state.head(m_muscle->size()); }
 
-  bool has_joint() const { return m_model.joint.has_value(); }
+  bool has_joint() const { return m_muscles ? m_muscles->has_joint() : m_model.joint.has_value(); }
   /// The joint angle of a state, rad: the state's (dynamic) or the inverse
   /// kinematics' (kinematic: the angle putting the insertion nearest the mean
   /// position of the joint's nodes). Requires has_joint().
@@ -69,6 +73,7 @@ class Dynamics {
   const Model& m_model;
   std::unique_ptr<MuscleSystem> m_muscle;
   std::unique_ptr<JointedMuscleSystem> m_jointed;
+  std::unique_ptr<MusclesDynamics> m_muscles;
 };
 
 }  // namespace myofem::model
