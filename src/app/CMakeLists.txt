@@ -1,5 +1,5 @@
 # the commands live in a library so tests can drive them; main is only the CLI
-add_library(myofem_app STATIC cache_match.cpp cage_command.cpp camera_framing.cpp commands.cpp export_command.cpp frame_assembly.cpp huge_page_relaunch.cpp muscles_csv.cpp render_command.cpp
+add_library(myofem_app STATIC cache_match.cpp cage_command.cpp camera_framing.cpp commands.cpp export_command.cpp frame_assembly.cpp huge_page_relaunch.cpp muscles_commands.cpp muscles_csv.cpp render_command.cpp
   simulation_thread.cpp)
 target_include_directories(myofem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(myofem_app

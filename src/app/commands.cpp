@@ -11,6 +11,7 @@
 
 #include "app/cache_match.hpp"
 #include "app/huge_page_relaunch.hpp"
+#include "app/muscles_commands.hpp"
 #include "app/muscles_csv.hpp"
 #include "io/trajectory_cache.hpp"
 #include "model/dynamics.hpp"
@@ -161,6 +162,7 @@ void report_contact(const contact::ContactSet& contact, const Eigen::VectorXd& p
 void run_info(const std::string& scene_path, std::ostream& out) {
   const scene::Scene scene = scene::load_scene(scene_path);
   const model::Model model = model::build_model(scene, 0.0, model::ModelParts::summary);
+  if (model.has_muscles()) return write_muscles_info(scene_path, scene, model, out);
   const fem::ElasticBody& body = *model.body;
   const int num_fibers = model.fibers ? model.fibers->num_fibers() : 0;
   out << "{\n"
@@ -188,6 +190,7 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   const scene::Scene scene = scene::load_scene(scene_path);
   relaunch_if_large(scene.mesh.num_dofs());
   const model::Model model = model::build_model(scene, 0.0);
+  if (model.has_muscles()) return run_muscles_static(scene, model, csv_path, log);
   const fem::ElasticBody& body = *model.body;
   // muscle forces or large deformation: Newton, ramping the loads and the t = 0 activation
   const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
@@ -282,6 +285,8 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
   const std::string& scene_path = request.scene_path;
   const scene::Scene scene = scene::load_scene(scene_path);
   relaunch_if_large(scene.mesh.num_dofs());
+  if (scene.has_muscles())
+    throw InputError(scene_path, 0, "modes: a scene of several muscles ([[muscles]]) is not supported yet");
   const model::Model model = model::build_model(scene, request.time.value_or(0.0));
   const fem::ElasticBody& body = *model.body;
   // a dynamic [joint]'s body is part of the motion: its angle is one more DOF
@@ -376,6 +381,8 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
   for (const std::string* path : {&csv_path, &plot_path})
     if (!path->empty()) check_writable(*path);
   const scene::Scene scene = scene::load_scene(scene_path);
+  if (scene.has_muscles())
+    throw InputError(scene_path, 0, "tension-length: runs on one muscle; a scene of several muscles ([[muscles]]) is not supported yet");
   if (!scene.muscle) throw InputError(scene_path, 0, "tension-length needs a [muscle] table");
   if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "tension-length needs two [[tendon]] groups (bone and clamp)");
   relaunch_if_large(scene.mesh.num_dofs());
@@ -487,6 +494,8 @@ void run_quick_release(const std::string& scene_path, const std::string& csv_pat
   for (const std::string* path : {&csv_path, &plot_path})
     if (!path->empty()) check_writable(*path);
   const scene::Scene scene = scene::load_scene(scene_path);
+  if (scene.has_muscles())
+    throw InputError(scene_path, 0, "quick-release: runs on one muscle; a scene of several muscles ([[muscles]]) is not supported yet");
   if (!scene.muscle) throw InputError(scene_path, 0, "quick-release needs a [muscle] table");
   if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "quick-release needs two [[tendon]] groups (bone and clamp)");
   relaunch_if_large(scene.mesh.num_dofs());

@@ -10,7 +10,9 @@
 #include "io/point_cache.hpp"
 #include "io/trajectory_cache.hpp"
 #include "io/vtk_series.hpp"
+#include "model/muscles_dynamics.hpp"
 #include "model/model.hpp"
+#include "model/muscles_dynamics.hpp"
 #include "scene/scene.hpp"
 #include "util/errors.hpp"
 
@@ -90,7 +92,7 @@ void export_vtu(const ExportRequest& request, const scene::Scene& scene, const i
                 std::ostream& log) {
   // the fibers only: the operators (K, M, C) are not needed to write a cached clip
   const model::Model model = model::build_model(scene, scene.simulation.duration, model::ModelParts::summary);
-  const int num_fibers = model.fibers ? model.fibers->num_fibers() : 0;
+  const int num_fibers = model::num_fibers(model);
   if (static_cast<std::uint32_t>(num_fibers) != cache.header.num_fibers)
     throw InputError(request.from_cache, 0, "the cache has " + std::to_string(cache.header.num_fibers) + " fibers, the scene " +
                                                 std::to_string(num_fibers));
@@ -102,6 +104,10 @@ void export_vtu(const ExportRequest& request, const scene::Scene& scene, const i
   frame.hexes = &scene.mesh.elements;
   if (model.fibers)
     for (const auto& fiber : model.fibers->fibers()) frame.lines.emplace_back(fiber.node_a, fiber.node_b);
+  for (std::size_t i = 0; i < model.muscles.size(); ++i)  // several muscles: theirs in order, on the union mesh
+    if (const auto& fibers = model.muscles[i].fibers)
+      for (const auto& fiber : fibers->fibers())
+        frame.lines.emplace_back(fiber.node_a + model.muscle_first_nodes[i], fiber.node_b + model.muscle_first_nodes[i]);
   const std::size_t num_hexes = static_cast<std::size_t>(scene.mesh.num_elements());
   const Eigen::VectorXd reference = Eigen::Map<const Eigen::VectorXd>(scene.mesh.nodes.data(), scene.mesh.nodes.size());
 

@@ -20,6 +20,8 @@
 #include "model/model.hpp"
 #include "model/muscle_trajectory.hpp"
 #include "model/muscles_dynamics.hpp"
+#include "model/muscles_equilibrium.hpp"
+#include "model/static_equilibrium.hpp"
 #include "scene/scene.hpp"
 
 using namespace myofem;
@@ -221,4 +223,21 @@ TEST(MusclesScene, MusclesWrittenInTheOtherOrderGiveTheSameTrajectories) {
   std::printf("largest displacement %.4f cm; the two orders differ by %.2e cm at worst\n", largest, worst);
   EXPECT_GT(largest, 0.05);
   EXPECT_LT(worst, 1e-5 * largest + 1e-7);
+}
+
+TEST(MusclesScene, UncoupledMusclesStandAsEachDoesAlone) {
+  const scene::Scene both = scene::load_scene(write_scene("both", two_bars(true)));
+  const model::Model model = model::build_model(both, 0.0);
+  const model::MusclesDynamics dynamics(model);
+  const Eigen::VectorXd together = dynamics.full(model::muscles_static_equilibrium(model));
+  double worst = 0.0, largest = 0.0;
+  for (const auto& [name, offset, active] : {std::tuple{"active", 0.0, true}, std::tuple{"passive", 10.0, false}}) {
+    const model::Model alone = model::build_model(scene::load_scene(write_scene(name, bar_alone(offset, active))), 0.0);
+    const Eigen::VectorXd u = alone.body->dofs().expand(model::static_equilibrium(alone, 0.0));
+    worst = std::max(worst, max_abs(part(both, name, together) - u));
+    largest = std::max(largest, max_abs(u));
+  }
+  std::printf("static: largest displacement %.4f cm; together and alone differ by %.2e cm\n", largest, worst);
+  EXPECT_GT(largest, 0.01);
+  EXPECT_LT(worst, 1e-8 * largest + 1e-10);
 }

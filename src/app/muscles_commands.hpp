@@ -1,0 +1,22 @@
+#pragma once
+/// @file muscles_commands.hpp
+/// `info` and `static` for a scene of several muscles ([[muscles]]).
+
+#include <ostream>
+#include <string>
+
+#include "model/model.hpp"
+#include "scene/scene.hpp"
+
+namespace myofem::app {
+
+/// The JSON of `info`: the scene's totals, then each muscle with its counts.
+void write_muscles_info(const std::string& scene_path, const scene::Scene& scene, const model::Model& model,
+                        std::ostream& out);
+
+/// `static`: the muscles' equilibrium together (model::muscles_static_equilibrium);
+/// the CSV gains a `muscle` column.
+void run_muscles_static(const scene::Scene& scene, const model::Model& model, const std::string& csv_path,
+                        std::ostream& log);
+
+}  // namespace myofem::app
