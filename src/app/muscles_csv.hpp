@@ -2,7 +2,7 @@
 /// @file muscles_csv.hpp
 /// `simulate --csv/--displacements` for a scene of several muscles: per
 /// output a row of time_s, force_dyn_<name> for each muscle with a measured
-/// tendon group, activation_<name> for each with fibers, elbow_angle_deg with
+/// tendon group (or, without one, tendons to the joint: their summed tension), activation_<name> for each with fibers, elbow_angle_deg with
 /// a joint, the mean displacement of --nset, and muscle_penetration_cm (the
 /// deepest point of any muscle inside another) with [muscle_contact];
 /// --displacements columns ux_<muscle>_<id>.

@@ -17,9 +17,18 @@ Eigen::VectorXd MusclesDynamics::full(const Eigen::VectorXd& state) const {
   return out;
 }
 
+bool MusclesDynamics::measures(int i) const {
+  if (m_model.muscles[i].measured_tendon >= 0) return true;
+  if (!m_system.joint()) return false;
+  for (const MuscleInsertion& insertion : m_system.joint()->insertions)
+    if (insertion.muscle == i) return true;
+  return false;
+}
+
 double MusclesDynamics::measured_force(int i, double time, const Eigen::VectorXd& state) const {
   const int group = m_model.muscles[i].measured_tendon;
-  return group >= 0 ? m_system.muscle(i).muscle_force(group, time, m_system.part(i, state)) : 0.0;
+  if (group >= 0) return m_system.muscle(i).muscle_force(group, time, m_system.part(i, state));
+  return m_system.insertion_force(i, state);
 }
 
 double MusclesDynamics::activation(int i, double time) const {

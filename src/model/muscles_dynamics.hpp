@@ -31,9 +31,10 @@ class MusclesDynamics {
   Eigen::VectorXd full(const Eigen::VectorXd& state) const;
   /// The joint angle of a state, rad (requires has_joint()).
   double joint_angle(const Eigen::VectorXd& state) const { return m_system.angle(state); }
-  /// Whether muscle i has a measured tendon group.
-  bool measures(int i) const { return m_model.muscles[i].measured_tendon >= 0; }
-  /// Muscle i's measured tendon group's reaction, dyne (0 without one).
+  /// Whether muscle i has a force to report: a measured [[tendon]] group, or tendons to the joint.
+  bool measures(int i) const;
+  /// Muscle i's force, dyne: its measured tendon group's reaction, or
+  /// without one the summed tension of its tendons to the joint (0 without either).
   double measured_force(int i, double time, const Eigen::VectorXd& state) const;
   /// Muscle i's activation a(t) (0 without fibers).
   double activation(int i, double time) const;
