@@ -1,5 +1,5 @@
 # Benchmarks: built on request (make myofem_bench_frame myofem_bench_cholesky myofem_bench_cage
-# myofem_bench_muscle_contact),
+# myofem_bench_muscle_contact myofem_bench_arm_muscles),
 # never run by ctest.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
@@ -12,6 +12,9 @@ if(benchmark_FOUND)
   target_link_libraries(myofem_bench_muscle_contact PRIVATE myofem::contact myofem::embed myofem::fem
                         benchmark::benchmark myofem::warnings)
   target_compile_definitions(myofem_bench_muscle_contact PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(myofem_bench_arm_muscles EXCLUDE_FROM_ALL bench_arm_muscles.cpp)
+  target_link_libraries(myofem_bench_arm_muscles PRIVATE myofem::model myofem::scene benchmark::benchmark myofem::warnings)
+  target_compile_definitions(myofem_bench_arm_muscles PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   find_package(assimp REQUIRED)
   add_executable(myofem_bench_cage EXCLUDE_FROM_ALL bench_cage.cpp)
   target_link_libraries(myofem_bench_cage PRIVATE myofem::cage assimp::assimp benchmark::benchmark myofem::warnings)
