@@ -377,12 +377,10 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
 }
 
 void run_tension_length(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
-                        int num_lengths, std::ostream& log) {
+                        int num_lengths, std::ostream& log, const std::string& muscle) {
   for (const std::string* path : {&csv_path, &plot_path})
     if (!path->empty()) check_writable(*path);
-  const scene::Scene scene = scene::load_scene(scene_path);
-  if (scene.has_muscles())
-    throw InputError(scene_path, 0, "tension-length: runs on one muscle; a scene of several muscles ([[muscles]]) is not supported yet");
+  const scene::Scene scene = experiment_scene(scene::load_scene(scene_path), muscle, "tension-length");
   if (!scene.muscle) throw InputError(scene_path, 0, "tension-length needs a [muscle] table");
   if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "tension-length needs two [[tendon]] groups (bone and clamp)");
   relaunch_if_large(scene.mesh.num_dofs());
@@ -490,12 +488,10 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
 }
 
 void run_quick_release(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
-                       bool print_stats, std::ostream& log) {
+                       bool print_stats, std::ostream& log, const std::string& muscle) {
   for (const std::string* path : {&csv_path, &plot_path})
     if (!path->empty()) check_writable(*path);
-  const scene::Scene scene = scene::load_scene(scene_path);
-  if (scene.has_muscles())
-    throw InputError(scene_path, 0, "quick-release: runs on one muscle; a scene of several muscles ([[muscles]]) is not supported yet");
+  const scene::Scene scene = experiment_scene(scene::load_scene(scene_path), muscle, "quick-release");
   if (!scene.muscle) throw InputError(scene_path, 0, "quick-release needs a [muscle] table");
   if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "quick-release needs two [[tendon]] groups (bone and clamp)");
   relaunch_if_large(scene.mesh.num_dofs());

@@ -37,8 +37,10 @@ void run_modes(const ModesRequest& request, std::ostream& out);
 
 /// Tension-length experiment: CSV length_norm, fiber_length_passive_norm,
 /// fiber_length_active_norm, passive_force_dyn, total_force_dyn, active_force_dyn.
+/// In a scene of several muscles `muscle` names the one it runs on (as a
+/// scene of its own: scene::muscle_scene); required there, refused elsewhere.
 void run_tension_length(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
-                        int num_lengths, std::ostream& log);
+                        int num_lengths, std::ostream& log, const std::string& muscle = "");
 
 /// Dynamics without rendering: CSV time_s, force_dyn, activation [, ux, uy, uz
 /// (mean over node set `nset`, cm)], one row per [simulation] output_interval.
@@ -57,7 +59,8 @@ void run_simulate(const std::string& scene_path, const std::string& csv_path, co
 
 /// Quick-release experiment: CSV time_s, force_dyn, length_norm; a second CSV
 /// <csv>_no_force_velocity.csv with f_V switched off; both in one plot.
+/// `muscle` as for run_tension_length.
 void run_quick_release(const std::string& scene_path, const std::string& csv_path, const std::string& plot_path,
-                       bool print_stats, std::ostream& log);
+                       bool print_stats, std::ostream& log, const std::string& muscle = "");
 
 }  // namespace myofem::app

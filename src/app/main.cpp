@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
       [](std::string& text) { return text.empty() ? std::string("must not be empty") : std::string(); }, "");
 
   std::string scene_path;
+  std::string muscle_name;  // experiment --muscle
   std::string csv_path;
 
   auto* info = app.add_subcommand("info", "JSON summary of a scene");
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
   tension_length->add_option("scene", scene_path, "scene file (.toml)")->required()->check(non_empty);
   tension_length->add_option("--csv", csv_path, "output CSV")->required()->check(non_empty);
   tension_length->add_option("--plot", plot_path, "output plot (PNG)")->check(non_empty);
+  tension_length->add_option("--muscle", muscle_name, "in a scene of several muscles, the one to run on")->check(non_empty);
   tension_length->add_option("--lengths", num_lengths, "number of lengths from 0.5 to 1.6")->check(CLI::Range(2, 1000));
 
   auto* quick_release = experiment->add_subcommand("quick-release", "force after a quick release (Fig. 14)");
@@ -67,6 +69,7 @@ int main(int argc, char** argv) {
   quick_release->add_option("--plot", plot_path, "output plot (PNG)")->check(non_empty);
   bool print_stats = false;
   quick_release->add_flag("--stats", print_stats, "print CVODE's counters");
+  quick_release->add_option("--muscle", muscle_name, "in a scene of several muscles, the one to run on")->check(non_empty);
 
   std::string nset, cache_path;
   auto* simulate = app.add_subcommand("simulate", "dynamics without rendering, as CSV and/or a trajectory cache");
@@ -153,8 +156,8 @@ int main(int argc, char** argv) {
       if (modes_time_option->count() > 0) modes_request.time = modes_time;
       myofem::app::run_modes(modes_request, std::cout);
     }
-    if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr);
-    if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr);
+    if (*tension_length) myofem::app::run_tension_length(scene_path, csv_path, plot_path, num_lengths, std::cerr, muscle_name);
+    if (*quick_release) myofem::app::run_quick_release(scene_path, csv_path, plot_path, print_stats, std::cerr, muscle_name);
     if (*simulate) myofem::app::run_simulate(scene_path, csv_path, nset, cache_path, print_stats, std::cerr,
                                              displacements_path);
     if (*render) myofem::app::run_render(render_request, std::cerr);

@@ -6,6 +6,8 @@
 #include "model/frame_clip.hpp"
 #include "model/muscles_dynamics.hpp"
 #include "model/muscles_equilibrium.hpp"
+#include "scene/muscle_scene.hpp"
+#include "util/errors.hpp"
 #include "util/atomic_file.hpp"
 
 namespace myofem::app {
@@ -98,6 +100,20 @@ void run_muscles_static(const scene::Scene& scene, const model::Model& model, co
       csv << '\n';
     }
   });
+}
+
+scene::Scene experiment_scene(scene::Scene scene, const std::string& muscle, const std::string& experiment) {
+  if (!scene.has_muscles()) {
+    if (!muscle.empty()) throw InputError(scene.file, 0, "--muscle: the scene has one muscle ([mesh]); no name to give");
+    return scene;
+  }
+  std::string known;
+  for (const scene::MuscleEntry& m : scene.muscles) known += (known.empty() ? "" : ", ") + m.name;
+  if (muscle.empty())
+    throw InputError(scene.file, 0, experiment + " runs on one muscle: name it with --muscle (the scene's are " + known + ")");
+  const int index = scene.find_muscle(muscle);
+  if (index < 0) throw InputError(scene.file, 0, "--muscle: no muscle named '" + muscle + "' (the scene's are " + known + ")");
+  return scene::muscle_scene(scene, index);
 }
 
 }  // namespace myofem::app

@@ -19,4 +19,10 @@ void write_muscles_info(const std::string& scene_path, const scene::Scene& scene
 void run_muscles_static(const scene::Scene& scene, const model::Model& model, const std::string& csv_path,
                         std::ostream& log);
 
+/// The scene an experiment runs on: `scene` itself, or in a scene of several
+/// muscles the one `muscle` names as a scene of its own. Throws InputError
+/// when a scene of several muscles names none (or an unknown one), or a
+/// scene of one is given a name.
+scene::Scene experiment_scene(scene::Scene scene, const std::string& muscle, const std::string& experiment);
+
 }  // namespace myofem::app

@@ -2,7 +2,8 @@
 // muscle's force column of `simulate --csv` against the same muscle simulated
 // as a scene of its own, `static --csv` with its muscle column against the
 // muscle alone, `info`'s muscle list, `--displacements` named by muscle, and
-// what is refused (a per-muscle entry that names none; `modes`).
+// what is refused (a per-muscle entry that names none; `modes`); an
+// experiment on one muscle of several (--muscle) against it alone.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -139,4 +140,33 @@ TEST(MusclesCommands, RefusesAnEntryWithoutItsMuscleAndModes) {
   r = run_myofem("modes '" + write("modes.toml", both) + "'", ::testing::TempDir());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("not supported yet"), std::string::npos) << r.err;
+}
+
+// an experiment on one muscle of several (--muscle) is the experiment on that
+// muscle's scene alone, byte for byte
+TEST(MusclesCommands, AnExperimentOnOneMuscleOfSeveralIsItAlone) {
+  std::string frog = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_tension_length.toml");
+  const std::string single = write("frog.toml", frog);
+  frog.replace(frog.find("[mesh]"), 6, "[[muscles]]\nname = \"frog\"\n[muscles.mesh]");
+  frog.replace(frog.find("[material]"), 10, "[muscles.material]");
+  frog.replace(frog.find("[muscle]"), 8, "[muscles.fibers]");
+  for (std::size_t at = frog.find("[[tendon]]"); at != std::string::npos; at = frog.find("[[tendon]]", at + 1))
+    frog.insert(at + 10, "\nmuscle = \"frog\"");
+  // a second muscle, far away, written first
+  const std::string other = entry("other", 20.0, false);
+  const std::string several = write("frogs.toml", other + frog.substr(frog.find("[[muscles]]")));
+  const std::string a = path_of("alone.csv"), b = path_of("several.csv");
+  auto r = run_myofem("experiment tension-length '" + single + "' --csv '" + a + "' --lengths 4", ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_myofem("experiment tension-length '" + several + "' --csv '" + b + "' --lengths 4 --muscle frog",
+                 ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_text(a), read_text(b));
+  EXPECT_GT(read_text(a).size(), 100u);
+  r = run_myofem("experiment tension-length '" + several + "' --csv '" + b + "'", ::testing::TempDir());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("name it with --muscle (the scene's are other, frog)"), std::string::npos) << r.err;
+  r = run_myofem("experiment tension-length '" + single + "' --csv '" + b + "' --muscle frog", ::testing::TempDir());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--muscle: the scene has one muscle"), std::string::npos) << r.err;
 }
