@@ -170,3 +170,50 @@ TEST(MusclesCommands, AnExperimentOnOneMuscleOfSeveralIsItAlone) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--muscle: the scene has one muscle"), std::string::npos) << r.err;
 }
+
+// a [joint] driven through [[joint.tendons]] by the one muscle of a scene of
+// [[muscles]] moves as the single-muscle [joint] does (JointedMuscleSystem)
+TEST(MusclesCommands, AJointDrivenByOneOfTheMusclesMovesAsTheSingleMusclesJoint) {
+  std::string text = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/biceps_flexion_dynamic.toml");
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("duration = 2.0", "duration = 0.6");
+  const std::size_t cut = text.find("\n[[surface]]");
+  text = text.substr(0, cut) + "\n";  // the surfaces are drawn only; their paths are relative
+  const std::string single = write("elbow.toml", text);
+  replace("[mesh]", "[[muscles]]\nname = \"biceps\"\n[muscles.mesh]");
+  replace("[material]", "[muscles.material]");
+  replace("[muscle]", "[muscles.fibers]");
+  replace("[[tendon]]", "[[tendon]]\nmuscle = \"biceps\"");
+  // the joint's tendon keys move into its [[joint.tendons]] entry
+  replace("insertion = [1.8286, -4.0, 0.0]", "");
+  replace("nset = \"YMIN\"", "");
+  replace("tendon_max_force = 1.05986e8", "");
+  text += "[[joint.tendons]]\nmuscle = \"biceps\"\nnset = \"YMIN\"\ninsertion = [1.8286, -4.0, 0.0]\nmax_force = 1.05986e8\n";
+  const std::string several = write("elbow_muscles.toml", text);
+  const std::string a = path_of("elbow.csv"), b = path_of("elbow_muscles.csv");
+  auto r = run_myofem("simulate '" + single + "' --csv '" + a + "'", ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_myofem("simulate '" + several + "' --csv '" + b + "'", ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string ha, hb;
+  const auto ra = read_numeric_csv(a, ha), rb = read_numeric_csv(b, hb);
+  const auto angle_a = column(ha, ra, "elbow_angle_deg"), angle_b = column(hb, rb, "elbow_angle_deg");
+  const auto force_a = column(ha, ra, "force_dyn"), force_b = column(hb, rb, "force_dyn_biceps");
+  ASSERT_EQ(angle_a.size(), angle_b.size());
+  double worst_angle = 0.0, worst_force = 0.0, largest_angle = 0.0, largest_force = 0.0;
+  for (std::size_t k = 0; k < angle_a.size(); ++k) {
+    worst_angle = std::max(worst_angle, std::abs(angle_a[k] - angle_b[k]));
+    worst_force = std::max(worst_force, std::abs(force_a[k] - force_b[k]));
+    largest_angle = std::max(largest_angle, std::abs(angle_a[k]));
+    largest_force = std::max(largest_force, std::abs(force_a[k]));
+  }
+  std::printf("[ muscles  ] elbow to %.3f deg, shoulder tendon to %.4g dyne; the scene of [[muscles]] differs by %.2e deg, "
+              "%.2e dyne\n", largest_angle, largest_force, worst_angle, worst_force);
+  EXPECT_GT(largest_angle, 1.0);
+  EXPECT_LT(worst_angle, 1e-3 * largest_angle);
+  EXPECT_LT(worst_force, 1e-3 * largest_force);
+}
