@@ -1,7 +1,6 @@
 #include "app/muscles_commands.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "model/frame_clip.hpp"
 #include "model/muscles_dynamics.hpp"
@@ -9,16 +8,11 @@
 #include "scene/muscle_scene.hpp"
 #include "util/errors.hpp"
 #include "util/atomic_file.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::app {
 
 namespace {
-
-std::string number(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.12g", value);
-  return buffer;
-}
 
 /// Names here are checked at load (no quotes or backslashes); paths may hold anything.
 std::string quoted(const std::string& text) {
@@ -52,9 +46,9 @@ void write_muscles_info(const std::string& scene_path, const scene::Scene& scene
       << "  \"surfaces\": " << scene.surfaces.size() << ",\n"
       << "  \"colliders\": " << scene.colliders.size() << ",\n"
       << "  \"muscle_contact\": " << (scene.muscle_contact ? "true" : "false") << ",\n"
-      << "  \"mass_g\": " << number(mass) << ",\n"
+      << "  \"mass_g\": " << format_number(mass) << ",\n"
       << "  \"frames\": " << model::frame_clip(scene).size() << ",\n"
-      << "  \"fps\": " << number(scene.render.fps) << ",\n"
+      << "  \"fps\": " << format_number(scene.render.fps) << ",\n"
       << "  \"muscles\": [";
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     const model::Model& m = model.muscles[i];
@@ -63,7 +57,7 @@ void write_muscles_info(const std::string& scene_path, const scene::Scene& scene
         << ", \"elements\": " << entry.mesh.num_elements() << ", \"free_dofs\": " << m.body->dofs().num_free()
         << ", \"fibers\": " << model::num_fibers(m) << ", \"tendons\": " << m.tendons.num_tendons()
         << ", \"material\": " << quoted(std::string(choice_name(entry.material_model)))
-        << ", \"mass_g\": " << number(m.body->total_mass()) << "}";
+        << ", \"mass_g\": " << format_number(m.body->total_mass()) << "}";
   }
   out << "\n  ]";
   if (model.joint) out << ",\n  \"joint\": {\"name\": " << quoted(model.joint->name) << ", \"driven_by\": " << model.joint->insertions.size() << "}";
@@ -83,20 +77,20 @@ void run_muscles_static(const scene::Scene& scene, const model::Model& model, co
   for (std::size_t i = 0; i < scene.muscles.size(); ++i)
     for (int n = 0; n < scene.muscles[i].mesh.num_nodes(); ++n) muscle_of[scene.muscles[i].first_node + n] = static_cast<int>(i);
   log << "static: " << scene.muscles.size() << " muscles, " << mesh.num_nodes() << " nodes, " << state.size()
-      << " free dofs; largest displacement " << number(u.segment<3>(3 * largest).stableNorm()) << " cm at node "
+      << " free dofs; largest displacement " << format_number(u.segment<3>(3 * largest).stableNorm()) << " cm at node "
       << mesh.node_ids[largest] << " of '" << scene.muscles[muscle_of[largest]].name << "'\n";
   if (dynamics.has_joint())
-    log << "static: [joint] '" << model.joint->name << "' at " << number(dynamics.joint_angle(state) * 180.0 / M_PI)
+    log << "static: [joint] '" << model.joint->name << "' at " << format_number(dynamics.joint_angle(state) * 180.0 / M_PI)
         << " deg (held by the muscles)\n";
   if (dynamics.system().contact())
-    log << "static: deepest point of a muscle inside another " << number(dynamics.penetration(state)) << " cm\n";
+    log << "static: deepest point of a muscle inside another " << format_number(dynamics.penetration(state)) << " cm\n";
   if (csv_path.empty()) return;
   write_file_atomically(csv_path, [&](std::ostream& csv) {
     csv << "muscle,node,x,y,z,ux,uy,uz\n";
     for (int n = 0; n < mesh.num_nodes(); ++n) {
       csv << scene.muscles[muscle_of[n]].name << ',' << mesh.node_ids[n];
-      for (int d = 0; d < 3; ++d) csv << ',' << number(mesh.nodes(n, d));
-      for (int d = 0; d < 3; ++d) csv << ',' << number(u[3 * n + d]);
+      for (int d = 0; d < 3; ++d) csv << ',' << format_number(mesh.nodes(n, d));
+      for (int d = 0; d < 3; ++d) csv << ',' << format_number(u[3 * n + d]);
       csv << '\n';
     }
   });

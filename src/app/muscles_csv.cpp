@@ -1,23 +1,13 @@
 #include "app/muscles_csv.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "util/atomic_file.hpp"
+#include "util/number_format.hpp"
 #include "util/errors.hpp"
 
 namespace myofem::app {
-
-namespace {
-
-std::string number(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.12g", value);
-  return buffer;
-}
-
-}  // namespace
 
 solve::IntegratorStats write_muscles_csv(const scene::Scene& scene, const model::MusclesDynamics& dynamics,
                                          const std::vector<int>& set_nodes, const std::string& csv_path,
@@ -54,22 +44,22 @@ solve::IntegratorStats write_muscles_csv(const scene::Scene& scene, const model:
     stats = dynamics.integrate(
         scene.simulation.integrator, scene.simulation.duration, scene.simulation.output_interval,
         [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
-          rows << number(t);
-          for (int i : measured) rows << ',' << number(dynamics.measured_force(i, t, state));
-          for (int i : active) rows << ',' << number(dynamics.activation(i, t));
-          if (dynamics.has_joint()) rows << ',' << number(dynamics.joint_angle(state) * 180.0 / M_PI);
+          rows << format_number(t);
+          for (int i : measured) rows << ',' << format_number(dynamics.measured_force(i, t, state));
+          for (int i : active) rows << ',' << format_number(dynamics.activation(i, t));
+          if (dynamics.has_joint()) rows << ',' << format_number(dynamics.joint_angle(state) * 180.0 / M_PI);
           const Eigen::VectorXd full = dynamics.full(state);
           if (!set_nodes.empty()) {
             Eigen::Vector3d mean = Eigen::Vector3d::Zero();
             for (int n : set_nodes) mean += full.segment<3>(3 * n);
             mean /= static_cast<double>(set_nodes.size());
-            rows << ',' << number(mean.x()) << ',' << number(mean.y()) << ',' << number(mean.z());
+            rows << ',' << format_number(mean.x()) << ',' << format_number(mean.y()) << ',' << format_number(mean.z());
           }
-          if (system.contact()) rows << ',' << number(dynamics.penetration(state));
+          if (system.contact()) rows << ',' << format_number(dynamics.penetration(state));
           rows << '\n';
           if (!displacements_path.empty()) {
-            nodal_rows << number(t);
-            for (Eigen::Index i = 0; i < full.size(); ++i) nodal_rows << ',' << number(full[i]);
+            nodal_rows << format_number(t);
+            for (Eigen::Index i = 0; i < full.size(); ++i) nodal_rows << ',' << format_number(full[i]);
             nodal_rows << '\n';
           }
         });

@@ -2,6 +2,7 @@
 # experiments solve: the model builder, the muscle's equations of motion (with
 # and without a joint), the equilibrium strategy and the paper's experiments
 add_library(myofem_model STATIC
+  clip_recording.cpp
   dynamics.cpp
   muscles_dynamics.cpp
   frame_clip.cpp
@@ -9,10 +10,14 @@ add_library(myofem_model STATIC
   model.cpp
   multi_muscle_system.cpp
   muscles_equilibrium.cpp
+  model_modes.cpp
+  model_summary.cpp
   muscle_system.cpp
   muscle_trajectory.cpp
   quick_release.cpp
+  simulation_probe.cpp
   static_equilibrium.cpp
+  static_solution.cpp
   tension_length.cpp
   trajectory_sample.cpp
 )
