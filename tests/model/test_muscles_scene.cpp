@@ -119,14 +119,6 @@ double crossing_gap(const scene::Scene& scene, const Trajectory& run, std::size_
 
 const std::string crossing_path = std::string(MYOFEM_SOURCE_DIR) + "/scenes/two_muscles_crossing.toml";
 
-/// The output nearest t.
-std::size_t at(const Trajectory& run, double t) {
-  std::size_t best = 0;
-  for (std::size_t k = 0; k < run.times.size(); ++k)
-    if (std::abs(run.times[k] - t) < std::abs(run.times[best] - t)) best = k;
-  return best;
-}
-
 }  // namespace
 
 TEST(MusclesScene, TheUpperOfTwoCrossingMusclesRestsOnTheLowerOnlyWithContact) {
