@@ -47,6 +47,8 @@ myofem_add_test_binary(test_solve
     solve/test_compressed_pattern.cpp
     solve/test_block_diagonal_pattern.cpp
     solve/test_growing_pattern.cpp
+    solve/test_projected_system.cpp
+    solve/test_growing_projection.cpp
   LIBS myofem::model myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_model
@@ -57,6 +59,7 @@ myofem_add_test_binary(test_model
     model/test_multi_muscle_system.cpp
     model/test_muscles_scene.cpp
     model/test_model_results.cpp
+    model/test_reduced_model.cpp
   LIBS myofem::model myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_embed
@@ -85,7 +88,7 @@ myofem_add_test_binary(test_io
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp scene/test_scene_fingerprint.cpp scene/test_read_mesh.cpp scene/test_read_material.cpp
           scene/test_read_simulation.cpp scene/test_read_muscle.cpp scene/test_read_joint.cpp
-          scene/test_read_collider.cpp scene/test_read_view.cpp scene/test_read_muscles.cpp
+          scene/test_read_collider.cpp scene/test_read_view.cpp scene/test_read_muscles.cpp scene/test_read_reduction.cpp
   LIBS myofem::scene tomlplusplus::tomlplusplus)
 
 myofem_add_test_binary(test_app
@@ -96,6 +99,7 @@ myofem_add_test_binary(test_app
     app/test_quick_release.cpp
     app/test_simulate.cpp
     app/test_muscles_commands.cpp
+    app/test_reduced_dynamics.cpp
     app/test_tight_tolerance.cpp
     app/test_render_command.cpp
     app/test_golden_frames.cpp

@@ -22,3 +22,8 @@ if(benchmark_FOUND)
   target_include_directories(myofem_bench_cage PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(myofem_bench_cage PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# the reduced-dynamics speed targets, in-process (issue #17): make myofem_bench_reduced
+add_executable(myofem_bench_reduced EXCLUDE_FROM_ALL bench_reduced.cpp)
+target_link_libraries(myofem_bench_reduced PRIVATE myofem::model myofem::warnings)
+target_compile_definitions(myofem_bench_reduced PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,6 +13,7 @@ add_library(myofem_app STATIC
   muscles_commands.cpp
   muscles_csv.cpp
   prepare_model.cpp
+  reduction_stats.cpp
   render_command.cpp
   simulate_command.cpp
   simulation_thread.cpp

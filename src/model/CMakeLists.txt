@@ -3,6 +3,7 @@
 # and without a joint), the equilibrium strategy and the paper's experiments
 add_library(myofem_model STATIC
   clip_recording.cpp
+  correction_loads.cpp
   dynamics.cpp
   muscles_dynamics.cpp
   frame_clip.cpp
@@ -15,6 +16,7 @@ add_library(myofem_model STATIC
   muscle_system.cpp
   muscle_trajectory.cpp
   quick_release.cpp
+  reduced_model.cpp
   simulation_probe.cpp
   static_equilibrium.cpp
   static_solution.cpp

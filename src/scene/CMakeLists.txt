@@ -10,6 +10,7 @@ add_library(myofem_scene STATIC
   read_mesh.cpp
   read_muscle.cpp
   read_muscles.cpp
+  read_reduction.cpp
   read_simulation.cpp
   read_surface.cpp
   read_tendon.cpp

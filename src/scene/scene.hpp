@@ -20,6 +20,7 @@
 #include "contact/signed_distance.hpp"
 #include "fem/elastic_body.hpp"
 #include "fem/mesh.hpp"
+#include "scene/reduction_settings.hpp"
 #include "util/choices.hpp"
 #include "util/integrator_options.hpp"
 #include "util/settings_fields.hpp"
@@ -510,6 +511,8 @@ struct Scene {
   CameraSpec camera;
   std::vector<LightSpec> lights;  ///< defaults to a key and a fill light when empty
   RenderSpec render;
+  /// [reduction]: reduced dynamics (none: the full model)
+  std::optional<ReductionSettings> reduction;
   /// Index into tendons of the group whose reaction is the muscle force (-1: none).
   int measured_tendon = -1;
   /// [[muscles]]: several muscles, mesh their union (above); empty for the
@@ -546,6 +549,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("colliders", s.colliders, R::trajectory);
   visit("simulation", s.simulation, R::trajectory);
   visit("render", s.render, R::trajectory);
+  visit("reduction", s.reduction, R::trajectory_if_present);  // after layout 3's fields: old caches match
   visit("quick_release", s.quick_release, R::presentation);
   visit("surfaces", s.surfaces, R::presentation);
   visit("camera", s.camera, R::presentation);

@@ -107,4 +107,6 @@ TEST(ReadMuscles, RefusesEntriesThatDoNotSayTheirMuscle) {
             std::string::npos);
   EXPECT_NE(error_of(single + "[muscle_contact]\nstiffness = 1e6\n").find("needs several"), std::string::npos);
   EXPECT_NE(error_of(two + "[muscle_contact]\n").find("muscle_contact"), std::string::npos);
+  EXPECT_NE(error_of(two + "[reduction]\nmodes = 10\n").find("not supported yet in a scene of several muscles"),
+            std::string::npos);
 }

@@ -1,0 +1,220 @@
+#include "model/reduced_model.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "model/correction_loads.hpp"
+#include "model/static_equilibrium.hpp"
+#include "solve/modal_derivatives.hpp"
+#include "solve/subspace_equilibrium.hpp"
+#include "util/errors.hpp"
+#include "util/profiler.hpp"
+
+namespace myofem::model {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+bool is_jointed(const Model& model) { return model.joint && model.joint->dynamic; }
+
+solve::SubspaceEquilibriumOptions equilibrium_options(const Model& model) {
+  solve::SubspaceEquilibriumOptions options;
+  options.newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
+  return options;
+}
+
+/// The correction loads at the free state (muscle DOFs, and the joint's
+/// angle last for a jointed system of size n): padded with the joint's
+/// coordinate, and a torque on the joint itself.
+Eigen::MatrixXd applied_loads(const Model& model, const Eigen::VectorXd& state, int size) {
+  const int muscle_dofs = model.body->dofs().num_free();
+  const CorrectionLoads loads = correction_loads(model, state.head(muscle_dofs));
+  if (!is_jointed(model)) return loads.loads;
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(size, loads.loads.cols() + 1);
+  out.topLeftCorner(muscle_dofs, loads.loads.cols()) = loads.loads;
+  out(size - 1, loads.loads.cols()) = 1.0;
+  return out;
+}
+
+Eigen::MatrixXd static_responses(const solve::LinearisedStiffness& stiffness, const Eigen::MatrixXd& loads) {
+  Eigen::MatrixXd out(loads.rows(), loads.cols());
+  for (Eigen::Index j = 0; j < loads.cols(); ++j) out.col(j) = stiffness.static_response(loads.col(j));
+  return out;
+}
+
+}  // namespace
+
+Eigen::VectorXd reduced_equilibrium(const solve::SecondOrderSystem& system, const solve::LinearForceSplit* split,
+                                    const solve::ReducedBasis& basis, const Eigen::VectorXd& initial,
+                                    double force_scale) {
+  solve::NewtonOptions newton;
+  newton.force_scale = force_scale;
+  return solve::galerkin_equilibrium(system, split, 0.0, basis, initial, newton);
+}
+
+ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& full,
+                           const solve::LinearForceSplit* split) {
+  MYOFEM_PROFILE_SCOPE("reduction.build");
+  const Clock::time_point start = Clock::now();
+  const scene::ReductionSettings& settings = *model.reduction;
+  const int n = full.size();
+  if (settings.modes >= n)
+    throw InputError(settings.file, settings.line,
+                     "[reduction] modes = " + std::to_string(settings.modes) + ": the model has only " +
+                         std::to_string(n) + " free DOFs");
+
+  if (split) m_projections = std::make_unique<solve::SplitProjections>(*split);
+  Clock::time_point at = Clock::now();
+  solve::ReducedBasis path;  // the shapes the way from rest to the equilibrium went through
+  const Eigen::VectorXd rest_state = linearisation_point(model, full, split, path);
+  m_summary.equilibrium_seconds = seconds_since(at);
+
+  // the lowest modes there that the loads excite
+  at = Clock::now();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const solve::LinearisedStiffness stiffness(full, 0.0, rest_state, zero, m_at_rest.get());
+  const Eigen::MatrixXd applied = applied_loads(model, rest_state, n);
+  solve::BasisParts parts;
+  parts.modes = excited_modes(stiffness, settings, applied, n);
+  m_summary.eigen_seconds = seconds_since(at);
+
+  // static corrections: the equilibrium itself, K^-1 f of each load, the path there
+  at = Clock::now();
+  if (settings.corrections) {
+    MYOFEM_PROFILE_SCOPE("reduction.corrections");
+    const Eigen::MatrixXd responses = static_responses(stiffness, applied);
+    parts.corrections.resize(n, 1 + responses.cols() + path.size());
+    parts.corrections << rest_state, responses, path.vectors();
+  }
+  m_basis = solve::make_reduced_basis(full.mass(), parts);
+  if (settings.corrections && model.fibers) refine_at_full_activation(model, stiffness, rest_state);
+  m_summary.corrections_seconds = seconds_since(at);
+
+  // modal derivatives of the lowest modes (the large-rotation part of the motion)
+  if (settings.modal_derivatives > 0) {
+    at = Clock::now();
+    const int count = std::min<int>(settings.modal_derivatives, static_cast<int>(parts.modes.shapes.cols()));
+    const auto& nodes = model.body->mesh().nodes;
+    const double size = (nodes.colwise().maxCoeff() - nodes.colwise().minCoeff()).norm();
+    const Eigen::MatrixXd derivatives =
+        solve::modal_derivatives(full, stiffness, 0.0, rest_state, zero, parts.modes.shapes, count, 1e-4 * size, split);
+    const int kept = static_cast<int>(solve::m_orthonormal_append(full.mass(), derivatives, 1e-8, m_basis.set).size());
+    m_basis.num_derivatives = kept;
+    m_basis.num_dropped += static_cast<int>(derivatives.cols()) - kept;
+    m_summary.derivatives_seconds = seconds_since(at);
+  }
+
+  m_system = std::make_unique<solve::ProjectedSystem>(full, m_basis.vectors(), split, m_projections.get());
+  m_projections.reset();
+  if (settings.damp_fast_modes) {
+    // the reduced model's own modes above the cutoff follow quasi-statically: a frame cannot show them ring
+    const Eigen::VectorXd coordinates = m_basis.coordinates_of(rest_state);
+    m_system->set_added_damping(solve::critical_damping_above(*m_system, 0.0, coordinates,
+                                                              Eigen::VectorXd::Zero(coordinates.size()),
+                                                              2.0 * M_PI * *settings.cutoff_hz,
+                                                              &m_summary.num_damped_modes));
+  }
+  m_atol_scale = m_basis.vectors().cwiseAbs().colwise().maxCoeff().cwiseInverse().transpose();
+
+  m_summary.size = m_basis.size();
+  m_summary.num_modes = m_basis.num_modes;
+  m_summary.num_corrections = m_basis.num_corrections;
+  m_summary.num_derivatives = m_basis.num_derivatives;
+  m_summary.num_dropped = m_basis.num_dropped;
+  const Eigen::VectorXd& omega2 = m_basis.mode_omega2;
+  m_summary.highest_mode_hz = omega2.size() > 0 ? std::sqrt(std::max(0.0, omega2[omega2.size() - 1])) / (2.0 * M_PI) : 0.0;
+  m_summary.total_seconds = seconds_since(start);
+  profile::add_count("reduction.basis_size", m_summary.size);
+}
+
+Eigen::VectorXd ReducedModel::linearisation_point(const Model& model, const solve::SecondOrderSystem& full,
+                                                  const solve::LinearForceSplit* split, solve::ReducedBasis& path) {
+  MYOFEM_PROFILE_SCOPE("reduction.equilibrium");
+  const int n = full.size();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  // Newton in the span of the loads' responses at rest, growing it by its steps
+  try {
+    m_at_rest = std::make_unique<solve::LinearisedStiffness>(full, 0.0, zero, zero);
+    const solve::LinearisedStiffness& at_rest = *m_at_rest;
+    solve::BasisParts parts;
+    parts.corrections = static_responses(at_rest, applied_loads(model, zero, n));
+    path = solve::make_reduced_basis(full.mass(), parts);
+    if (path.size() == 0) {
+      m_summary.linearised_about = "the rest state (no loads)";
+      return zero;
+    }
+    const solve::SubspaceEquilibrium found =
+        solve::subspace_equilibrium(full, split, 0.0, path, zero, &at_rest, equilibrium_options(model),
+                                    m_projections.get());
+    if (found.converged) {
+      m_summary.linearised_about = "the static equilibrium at t = 0";
+      m_summary.equilibrium_iterations = found.iterations;
+      return found.displacement;
+    }
+  } catch (const SolverError&) {
+  }
+  // the static solver's load stepping and continuation
+  path = solve::ReducedBasis{};
+  const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
+  try {
+    Eigen::VectorXd state(n);
+    if (is_jointed(model)) {
+      const JointedEquilibrium equilibrium = jointed_static_equilibrium(model, activation);
+      state << equilibrium.displacement, equilibrium.angle - model.joint->initial_angle;
+    } else {
+      state = static_equilibrium(model, activation);
+    }
+    m_summary.linearised_about = "the static equilibrium at t = 0 (by the static solver)";
+    return state;
+  } catch (const SolverError& e) {
+    // a body nothing holds (free, under gravity): its modes about rest still span its motion
+    m_summary.linearised_about = std::string("the rest state (no static equilibrium: ") + e.what() + ")";
+    return zero;
+  }
+}
+
+solve::Modes ReducedModel::excited_modes(const solve::LinearisedStiffness& stiffness, const scene::ReductionSettings& settings,
+                                         const Eigen::MatrixXd& loads, int size) {
+  solve::Modes modes;
+  if (settings.modes > 0) {
+    // a pool twice as large (and a few), grown by the share of excited modes it held
+    const int wanted = settings.modes;
+    for (int pool = std::min(size - 1, 2 * wanted + 8);;) {
+      const solve::Modes candidates = stiffness.lowest_modes(pool);
+      modes = solve::excited_modes(candidates, loads, wanted, 1e-8, &m_summary.num_skipped_modes);
+      const int found = static_cast<int>(modes.eigenvalues.size());
+      if (found >= wanted || pool == size - 1) return modes;
+      const double share = std::max(found, 1) / static_cast<double>(pool);
+      pool = std::min(size - 1, std::max(pool + 8, static_cast<int>(std::ceil(1.2 * wanted / share)) + 4));
+    }
+  }
+  const solve::Modes candidates = stiffness.modes_below(2.0 * M_PI * *settings.cutoff_hz, size - 1);
+  modes = solve::excited_modes(candidates, loads, 0, 1e-8, &m_summary.num_skipped_modes);
+  if (modes.eigenvalues.size() == 0) modes = stiffness.lowest_modes(1);  // at least one
+  return modes;
+}
+
+void ReducedModel::refine_at_full_activation(const Model& model, const solve::LinearisedStiffness& stiffness,
+                                             const Eigen::VectorXd& rest_state) {
+  MYOFEM_PROFILE_SCOPE("reduction.refinement");
+  const MuscleSystem active = model.system_with_activation(1.0);
+  std::optional<JointedMuscleSystem> jointed;
+  if (is_jointed(model)) jointed.emplace(model.jointed(model.system_with_activation(1.0)));
+  const solve::SecondOrderSystem& system = jointed ? static_cast<const solve::SecondOrderSystem&>(*jointed) : active;
+  const solve::LinearForceSplit* split = jointed ? nullptr : &active;
+  try {
+    const solve::SubspaceEquilibrium found =
+        solve::subspace_equilibrium(system, split, 0.0, m_basis, rest_state, &stiffness, equilibrium_options(model),
+                                    m_projections.get());
+    m_summary.num_refinements = found.iterations;
+  } catch (const SolverError&) {
+    // no reduced equilibrium at full activation: the corrections so far stay
+  }
+}
+
+}  // namespace myofem::model
