@@ -30,7 +30,7 @@ myofem_add_test_binary(test_fem
 
 myofem_add_test_binary(test_muscle
   SOURCES muscle/test_zajac_curves.cpp muscle/test_fiber_bundle.cpp muscle/test_series_split.cpp
-          muscle/test_activation.cpp muscle/test_nodal_fiber_field.cpp
+          muscle/test_activation.cpp muscle/test_nodal_fiber_field.cpp muscle/test_tendon_segment.cpp
   LIBS myofem::muscle myofem::fem)
 
 myofem_add_test_binary(test_rigid
@@ -46,6 +46,8 @@ myofem_add_test_binary(test_solve
     solve/test_cvode_integrator.cpp
     solve/test_sparse_cholesky.cpp
     solve/test_compressed_pattern.cpp
+    solve/test_block_diagonal_pattern.cpp
+    solve/test_growing_pattern.cpp
     solve/test_projected_system.cpp
     solve/test_growing_projection.cpp
   LIBS myofem::model myofem::solve myofem::fem)
@@ -55,6 +57,8 @@ myofem_add_test_binary(test_model
     model/test_build_model.cpp
     model/test_muscle_system.cpp
     model/test_jointed_muscle_system.cpp
+    model/test_multi_muscle_system.cpp
+    model/test_muscles_scene.cpp
     model/test_model_results.cpp
     model/test_reduced_model.cpp
   LIBS myofem::model myofem::scene myofem::solve myofem::fem)
@@ -65,6 +69,7 @@ myofem_add_test_binary(test_embed
 
 myofem_add_test_binary(test_contact
   SOURCES contact/test_analytic_distances.cpp contact/test_mesh_distance.cpp contact/test_contact_set.cpp
+          contact/test_point_triangle_distance.cpp contact/test_muscle_contact.cpp contact/test_blended_penalty.cpp
   LIBS myofem::contact myofem::embed myofem::fem)
 
 myofem_add_test_binary(test_render
@@ -85,7 +90,8 @@ myofem_add_test_binary(test_io
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp scene/test_scene_fingerprint.cpp scene/test_read_mesh.cpp scene/test_read_material.cpp
           scene/test_read_simulation.cpp scene/test_read_muscle.cpp scene/test_read_joint.cpp
-          scene/test_read_collider.cpp scene/test_read_view.cpp scene/test_movie_keys.cpp scene/test_read_reduction.cpp
+          scene/test_read_collider.cpp scene/test_read_view.cpp scene/test_movie_keys.cpp scene/test_read_muscles.cpp
+          scene/test_read_reduction.cpp
   LIBS myofem::scene tomlplusplus::tomlplusplus)
 
 myofem_add_test_binary(test_app
@@ -95,6 +101,7 @@ myofem_add_test_binary(test_app
     app/test_tension_length.cpp
     app/test_quick_release.cpp
     app/test_simulate.cpp
+    app/test_muscles_commands.cpp
     app/test_reduced_dynamics.cpp
     app/test_tight_tolerance.cpp
     app/test_render_command.cpp

@@ -77,6 +77,9 @@ struct TensionLengthRequest {
   std::string csv_path;
   std::string plot_path;  ///< empty: none
   int num_lengths = 23;   ///< from 0.5 to 1.6 rest lengths, >= 2
+  /// In a scene of several muscles the one it runs on, as a scene of its own
+  /// (scene::muscle_scene); required there, refused in a scene of one.
+  std::string muscle;
 };
 
 /// Tension-length experiment: CSV length_norm, fiber_length_passive_norm,
@@ -88,6 +91,7 @@ struct QuickReleaseRequest {
   std::string csv_path;
   std::string plot_path;  ///< empty: none
   bool print_stats = false;
+  std::string muscle;     ///< as TensionLengthRequest's
 };
 
 /// Quick-release experiment: CSV time_s, force_dyn, length_norm; a second CSV

@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
   tension_length->add_option("scene", tension_length_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
   tension_length->add_option("--csv", tension_length_request.csv_path, "output CSV")->required()->check(non_empty);
   tension_length->add_option("--plot", tension_length_request.plot_path, "output plot (PNG)")->check(non_empty);
+  tension_length->add_option("--muscle", tension_length_request.muscle, "in a scene of several muscles, the one to run on")
+      ->check(non_empty);
   tension_length->add_option("--lengths", tension_length_request.num_lengths, "number of lengths from 0.5 to 1.6")
       ->check(CLI::Range(2, 1000));
 
@@ -64,6 +66,8 @@ int main(int argc, char** argv) {
   quick_release->add_option("--csv", quick_release_request.csv_path, "output CSV")->required()->check(non_empty);
   quick_release->add_option("--plot", quick_release_request.plot_path, "output plot (PNG)")->check(non_empty);
   quick_release->add_flag("--stats", quick_release_request.print_stats, "print CVODE's counters");
+  quick_release->add_option("--muscle", quick_release_request.muscle, "in a scene of several muscles, the one to run on")
+      ->check(non_empty);
 
   myofem::app::SimulateRequest simulate_request;
   auto* simulate = app.add_subcommand("simulate", "dynamics without rendering, as CSV and/or a trajectory cache");

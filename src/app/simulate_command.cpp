@@ -4,6 +4,7 @@
 
 #include "app/cache_match.hpp"
 #include "app/commands.hpp"
+#include "app/muscles_csv.hpp"
 #include "app/prepare_model.hpp"
 #include "app/reduction_stats.hpp"
 #include "io/integrator_stats_line.hpp"
@@ -24,6 +25,12 @@ namespace {
 void write_outputs(const SimulateRequest& request, const scene::Scene& scene, const model::Model& model,
                    const std::vector<int>& set_nodes, std::ostream& log) {
   const model::Dynamics dynamics(model);
+  if (dynamics.muscles()) {  // several muscles: their columns (muscles_csv.hpp)
+    const solve::IntegratorStats stats =
+        write_muscles_csv(scene, *dynamics.muscles(), set_nodes, request.csv_path, request.displacements_path);
+    if (request.print_stats) io::write_integrator_stats(stats, log);
+    return;
+  }
   const model::SimulationProbe probe(model, dynamics, set_nodes);
   io::CsvTable readings = io::probe_table(probe);
   std::optional<io::CsvTable> displacements;
@@ -57,7 +64,7 @@ void write_cache(const SimulateRequest& request, const scene::Scene& scene, cons
                  std::ostream& log) {
   const model::Dynamics dynamics(model);
   io::TrajectoryCache cache;
-  cache.header = clip_cache_header(scene, model.fibers ? model.fibers->num_fibers() : 0);
+  cache.header = clip_cache_header(scene, model::num_fibers(model));
   const model::FrameClip clip = model::frame_clip(scene);
   model::ClipRecording recording = [&] {
     const progress::Task task("simulate --cache", clip.times.back(), "s", log);

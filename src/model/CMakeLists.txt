@@ -5,9 +5,12 @@ add_library(myofem_model STATIC
   clip_recording.cpp
   correction_loads.cpp
   dynamics.cpp
+  muscles_dynamics.cpp
   frame_clip.cpp
   jointed_muscle_system.cpp
   model.cpp
+  multi_muscle_system.cpp
+  muscles_equilibrium.cpp
   model_modes.cpp
   model_summary.cpp
   muscle_system.cpp

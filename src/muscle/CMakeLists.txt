@@ -5,6 +5,7 @@ add_library(myofem_muscle STATIC
   nodal_fiber_field.cpp
   series_chains.cpp
   tendon.cpp
+  tendon_segment.cpp
   zajac_curves.cpp
 )
 add_library(myofem::muscle ALIAS myofem_muscle)
