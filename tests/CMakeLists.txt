@@ -46,6 +46,8 @@ myofem_add_test_binary(test_solve
     solve/test_jointed_muscle_system.cpp
     solve/test_sparse_cholesky.cpp
     solve/test_compressed_pattern.cpp
+    solve/test_rigid_motions.cpp
+    solve/test_singular_pivot.cpp
   LIBS myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_embed
@@ -94,6 +96,7 @@ myofem_add_test_binary(test_app
     app/test_osmesa_loading.cpp
     app/test_camera_framing.cpp
     app/test_huge_page_relaunch.cpp
+    app/test_free_body.cpp
   LIBS myofem_app myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 # a library by libOSMesa's SONAME that lacks its entry points, alone in its

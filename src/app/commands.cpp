@@ -20,6 +20,7 @@
 #include "solve/tension_length.hpp"
 #include "solve/trajectory.hpp"
 #include "solve/trajectory_sample.hpp"
+#include "scene/rigid_restraints.hpp"
 #include "scene/static_equilibrium.hpp"
 #include "solve/linearised_modes.hpp"
 #include "solve/modal_analysis.hpp"
@@ -187,6 +188,8 @@ void run_static(const std::string& scene_path, const std::string& csv_path, std:
   const scene::Scene scene = scene::load_scene(scene_path);
   relaunch_if_large(scene.mesh.num_dofs());
   const scene::Model model = scene::build_model(scene, 0.0);
+  // a rigid motion nothing holds makes the equilibrium singular: refused before any solve
+  scene::require_held(scene, model);
   const fem::ElasticBody& body = *model.body;
   // muscle forces or large deformation: Newton, ramping the loads and the t = 0 activation
   const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
@@ -314,13 +317,21 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
   if (with_joint) jointed.emplace(model.jointed(std::move(muscle_system)));
   const solve::SecondOrderSystem& system =
       jointed ? static_cast<const solve::SecondOrderSystem&>(*jointed) : muscle_system;
+  // free-free modes are legitimate: the motions nothing holds are zero modes
+  const auto free_motions = scene::free_rigid_motions(model, request.elastic_only);
+  int num_rigid = 0;
+  for (const auto& motions : free_motions) num_rigid += motions.count();
   LinearisationPoint point;
   if (request.time) {
     point = simulated_state(scene, model, *request.time, with_joint);
   } else {
     point.displacement = Eigen::VectorXd::Zero(n);
     point.velocity = Eigen::VectorXd::Zero(n);
-    if (!request.elastic_only && !scene::is_linear_elastic(model)) {
+    if (num_rigid > 0 && !request.elastic_only && !scene::is_linear_elastic(model)) {
+      // no equilibrium to find: a load along a free motion has none, and one
+      // without is not unique
+      point.at_rest_because = scene::free_motions_phrase(model, free_motions);
+    } else if (!request.elastic_only && !scene::is_linear_elastic(model)) {
       try {
         if (jointed) {
           const scene::JointedEquilibrium equilibrium = scene::jointed_static_equilibrium(model, activation);
@@ -335,8 +346,9 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
       }
     }
   }
-  const solve::LinearisedModes modes =
+  solve::LinearisedModes modes =
       solve::linearised_modes(system, point.time, point.displacement, point.velocity, request.count, damped);
+  const int num_zero = solve::zero_rigid_modes(modes, num_rigid);
   const Eigen::VectorXd hz = modes.undamped_hz();
 
   // the plain listing keeps the contract's format (mode frequency_hz rows):
@@ -345,6 +357,16 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
   notes << "# modes of " << linearisation_summary(scene, model, request, activation) << "; " << n << " free DOFs\n";
   if (!point.at_rest_because.empty())
     notes << "# no static equilibrium (" << point.at_rest_because << "): linearised about the rest state instead\n";
+  if (num_rigid > 0) {
+    notes << "# " << num_rigid << " rigid-body mode" << (num_rigid > 1 ? "s" : "") << ": "
+          << scene::free_motions_phrase(model, free_motions) << "; ";
+    if (num_zero > 0)
+      notes << "mode" << (num_zero > 1 ? "s 1-" + std::to_string(num_zero) : std::string(" 1")) << " at frequency 0";
+    if (num_zero < std::min(num_rigid, request.count))
+      notes << (num_zero > 0 ? ", " : "") << std::min(num_rigid, request.count) - num_zero
+            << " resisted by the linearisation (tension)";
+    notes << "\n";
+  }
   if (modes.stiffness_asymmetry > 1e-12)
     notes << "# K = -df/du is not symmetric (|K - K^T|/|K| = " << format_number(modes.stiffness_asymmetry)
         << "): frequency_hz is of its symmetric part; the damped columns use K itself\n";
@@ -379,6 +401,7 @@ void run_tension_length(const std::string& scene_path, const std::string& csv_pa
   if (scene.tendons.size() < 2) throw InputError(scene_path, 0, "tension-length needs two [[tendon]] groups (bone and clamp)");
   relaunch_if_large(scene.mesh.num_dofs());
   const scene::Model model = scene::build_model(scene, 0.0);
+  scene::require_held(scene, model);
   std::vector<double> lengths;
   for (int i = 0; i < num_lengths; ++i) lengths.push_back(0.5 + 1.1 * i / (num_lengths - 1));
   lengths.push_back(1.0);

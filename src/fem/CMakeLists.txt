@@ -10,6 +10,7 @@ add_library(myofem_fem STATIC
   inp_reader.cpp
   linear_elastic.cpp
   mesh.cpp
+  mesh_parts.cpp
   nonlinear_elasticity.cpp
   nonlinear_element.cpp
   quadrature.cpp

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "scene/rigid_restraints.hpp"
 #include "solve/continuation_equilibrium.hpp"
 #include "solve/linear_static.hpp"
 #include "solve/newton_equilibrium.hpp"
@@ -23,6 +24,9 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
   Eigen::VectorXd free = Eigen::VectorXd::Zero(body.dofs().num_free());
   solve::NewtonOptions newton;
   newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
+  // what only frictionless contact leaves free (sliding nothing pushes, as
+  // require_held allows) stays where it is
+  newton.held_dofs = dofs_holding_free_motions(model);
   auto solve_at = [&](double load, const Eigen::VectorXd& guess) {
     solve::ElasticOperators scaled = *model.operators;
     scaled.external_force *= load;
@@ -45,7 +49,8 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
         // start; continuation from the last equilibrium to the full loads
         try {
           const solve::MuscleSystem system = model.system_with_activation(activation);
-          return solve::solve_equilibrium_by_continuation(system, 0.0, free, newton).displacement;
+          const Eigen::VectorXd settled = solve::solve_equilibrium_by_continuation(system, 0.0, free, newton).displacement;
+          return newton.held_dofs.empty() ? settled : without_free_motions(model, settled);
         } catch (const SolverError&) {
         }
         char factor[40];
@@ -54,7 +59,8 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
       }
     }
   }
-  return free;
+  // of the equilibria that slide into each other, the one that has not slid on average
+  return newton.held_dofs.empty() ? free : without_free_motions(model, free);
 }
 
 JointedEquilibrium jointed_static_equilibrium(const Model& model, double activation) {

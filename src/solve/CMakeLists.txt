@@ -10,7 +10,9 @@ add_library(myofem_solve STATIC
   muscle_system.cpp
   newton_equilibrium.cpp
   quick_release.cpp
+  rigid_motions.cpp
   shared_pattern_product.cpp
+  singular_pivot.cpp
   sparse_cholesky.cpp
   spectrum_summary.cpp
   tension_length.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "solve/singular_pivot.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
@@ -19,6 +20,7 @@ NewtonResult solve_equilibrium_by_continuation(const SecondOrderSystem& system, 
   const Eigen::VectorXd zero_velocity = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd u = initial, residual(n), trial_residual(n);
   system.force(time, u, zero_velocity, residual);
+  hold_dofs(options.held_dofs, residual);
   SparseMatrix stiffness = system.mass(), damping = system.mass();
   system.tangents(time, u, zero_velocity, stiffness, damping);
   const SparseMatrix& mass = system.mass();
@@ -27,21 +29,23 @@ NewtonResult solve_equilibrium_by_continuation(const SecondOrderSystem& system, 
   double mu = mu_start;
   // hand over to Newton once the residual is this small
   const double handover = 1e-6 * options.force_scale;
-  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu;
+  SparseLUSolver lu;
   bool analysed = false;
   for (int step = 0; step < max_steps; ++step) {
     if (residual.norm() <= handover) return solve_equilibrium(system, time, u, options);
     if (!std::isfinite(residual.norm())) break;
     SparseMatrix shifted = stiffness + mu * mass;
     shifted.makeCompressed();
+    hold_dofs(options.held_dofs, shifted, residual);
     if (!analysed) lu.analyzePattern(shifted), analysed = true;
     lu.factorize(shifted);
     bool accepted = false;
     double ratio = 10.0;
-    if (lu.info() == Eigen::Success) {
+    if (is_regular(lu, shifted)) {
       const Eigen::VectorXd trial = u + lu.solve(residual);
       try {
         system.force(time, trial, zero_velocity, trial_residual);
+        hold_dofs(options.held_dofs, trial_residual);
         // any finite step is taken (a fall under gravity keeps |f| flat
         // until the tendons catch it); only a growing residual shrinks it
         ratio = trial_residual.norm() / residual.norm();

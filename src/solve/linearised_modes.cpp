@@ -76,6 +76,7 @@ LinearisedModes sparse_undamped_modes(const SparseMatrix& stiffness, const Spars
   LinearisedModes result;
   const double norm = stiffness.norm();
   result.stiffness_asymmetry = norm > 0.0 ? SparseMatrix(stiffness - transpose).norm() / norm : 0.0;
+  result.omega2_scale = std::abs(stiffness.diagonal().sum()) / mass.diagonal().sum();
   const Modes modes = lowest_modes(SparseMatrix(0.5 * (stiffness + transpose)), mass, count);
   result.undamped_omega2 = modes.eigenvalues;
   result.shapes = modes.shapes;
@@ -86,6 +87,18 @@ LinearisedModes sparse_undamped_modes(const SparseMatrix& stiffness, const Spars
 
 Eigen::VectorXd LinearisedModes::undamped_hz() const {
   return undamped_omega2.array().max(0.0).sqrt() / (2.0 * M_PI);
+}
+
+int zero_rigid_modes(LinearisedModes& modes, int num_rigid) {
+  int zeroed = 0;
+  for (Eigen::Index i = 0; i < std::min<Eigen::Index>(num_rigid, modes.undamped_omega2.size()); ++i)
+    if (std::abs(modes.undamped_omega2[i]) <= 1e-9 * modes.omega2_scale) {
+      modes.undamped_omega2[i] = 0.0;
+      // a rigid motion does not oscillate: its damped eigenvalues are round-off too
+      if (static_cast<std::size_t>(i) < modes.damped.size()) modes.damped[static_cast<std::size_t>(i)] = {0.0, 0.0, not_a_number};
+      ++zeroed;
+    }
+  return zeroed;
 }
 
 QuadraticEigen quadratic_eigen(const Eigen::MatrixXd& mass, const Eigen::MatrixXd& damping,
@@ -215,6 +228,7 @@ LinearisedModes linearised_modes(const SecondOrderSystem& system, double time, c
   LinearisedModes result;
   const double norm = stiffness.norm();
   result.stiffness_asymmetry = norm > 0.0 ? (stiffness - stiffness.transpose()).norm() / norm : 0.0;
+  result.omega2_scale = std::abs(stiffness.trace()) / mass.trace();
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> undamped;
   {
     MYOFEM_PROFILE_SCOPE("modes.undamped_eigen");

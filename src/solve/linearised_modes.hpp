@@ -40,6 +40,9 @@ struct LinearisedModes {
   /// (`count`) its damped counterpart.
   Eigen::VectorXcd eigenvalues;
   std::vector<DampedMode> damped;
+  /// trace(K) / trace(M), 1/s^2: the spectrum's scale (its mean, for a
+  /// lumped mass), against which an eigenvalue is zero.
+  double omega2_scale = 0.0;
 
   Eigen::VectorXd undamped_hz() const;
 };
@@ -51,6 +54,14 @@ struct LinearisedModes {
 /// for the damped problem beyond the dense limit.
 LinearisedModes linearised_modes(const SecondOrderSystem& system, double time, const Eigen::VectorXd& displacement,
                                  const Eigen::VectorXd& velocity, int count, bool damped);
+
+/// The eigenvalues of rigid-body motions nothing holds come out as
+/// round-off (+-1e-12 of the scale); the lowest `num_rigid` undamped ones
+/// within 1e-9 omega2_scale of zero are set to exactly 0 (a motion that the
+/// linearisation does resist, e.g. a rotation of a body under tension, keeps
+/// its value), and their damped counterparts to 0 Hz with no damping ratio
+/// (nan). Returns how many were.
+int zero_rigid_modes(LinearisedModes& modes, int num_rigid);
 
 /// The quadratic eigenproblem's eigenvalues and displacement parts of the
 /// eigenvectors (columns), Im lambda >= 0 only (one of each conjugate pair).

@@ -5,10 +5,28 @@
 #include <cmath>
 #include <cstdio>
 
+#include "solve/singular_pivot.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::solve {
+
+void hold_dofs(const std::vector<int>& held_dofs, Eigen::VectorXd& residual) {
+  for (int dof : held_dofs) residual[dof] = 0.0;
+}
+
+void hold_dofs(const std::vector<int>& held_dofs, SparseMatrix& tangent, Eigen::VectorXd& residual) {
+  hold_dofs(held_dofs, residual);
+  if (held_dofs.empty()) return;
+  std::vector<bool> held(static_cast<std::size_t>(tangent.rows()), false);
+  for (int dof : held_dofs) held[static_cast<std::size_t>(dof)] = true;
+  // the identity's rows at the scale of the diagonal, so the pivots stay of one size
+  const double scale = tangent.diagonal().cwiseAbs().mean();
+  for (int col = 0; col < tangent.outerSize(); ++col)
+    for (SparseMatrix::InnerIterator it(tangent, col); it; ++it)
+      if (held[static_cast<std::size_t>(it.row())] || held[static_cast<std::size_t>(col)])
+        it.valueRef() = it.row() == col ? scale : 0.0;
+}
 
 NewtonResult solve_equilibrium(const SecondOrderSystem& system, double time, const Eigen::VectorXd& initial,
                                const NewtonOptions& options) {
@@ -19,9 +37,10 @@ NewtonResult solve_equilibrium(const SecondOrderSystem& system, double time, con
   result.displacement = initial;
   Eigen::VectorXd residual(n), trial_residual(n);
   system.force(time, result.displacement, zero_velocity, residual);
+  hold_dofs(options.held_dofs, residual);
 
   SparseMatrix stiffness = system.mass(), damping = system.mass();
-  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu;
+  SparseLUSolver lu;
   bool analysed = false;
   const double force_floor = options.force_tolerance * options.force_scale;
 
@@ -33,12 +52,14 @@ NewtonResult solve_equilibrium(const SecondOrderSystem& system, double time, con
 
     system.tangents(time, result.displacement, zero_velocity, stiffness, damping);
     stiffness.makeCompressed();
+    hold_dofs(options.held_dofs, stiffness, residual);
     if (!analysed) {
       lu.analyzePattern(stiffness);
       analysed = true;
     }
     lu.factorize(stiffness);
-    if (lu.info() != Eigen::Success) throw SolverError("Newton: the tangent stiffness is singular");
+    // a tiny pivot too: a free motion's step would be round-off amplified
+    if (!is_regular(lu, stiffness)) throw SolverError("Newton: the tangent stiffness is singular");
     const Eigen::VectorXd step = lu.solve(residual);
 
     // backtracking: halve the step until the residual norm drops
@@ -50,6 +71,7 @@ NewtonResult solve_equilibrium(const SecondOrderSystem& system, double time, con
       trial = result.displacement + alpha * step;
       try {
         system.force(time, trial, zero_velocity, trial_residual);
+        hold_dofs(options.held_dofs, trial_residual);
       } catch (const SolverError&) {
         continue;  // an unphysical trial state: shorten the step
       }

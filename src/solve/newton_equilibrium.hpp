@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "solve/second_order_system.hpp"
 
 namespace myofem::solve {
@@ -23,7 +25,18 @@ struct NewtonOptions {
   /// tangent, e.g. fibers in series on the descending limb), a residual
   /// below stall_tolerance * force_scale is accepted instead of failing.
   double stall_tolerance = 0.0;
+  /// Free DOFs kept at their initial values: their rows and columns of the
+  /// tangent become the identity's (scaled) and their residual zero. For
+  /// motions nothing resists and nothing pushes (a body sliding on a
+  /// frictionless floor), which would leave the tangent singular.
+  std::vector<int> held_dofs;
 };
+
+/// Applies options.held_dofs to a tangent (same pattern, values only) and
+/// its residual.
+void hold_dofs(const std::vector<int>& held_dofs, SparseMatrix& tangent, Eigen::VectorXd& residual);
+/// The residual alone.
+void hold_dofs(const std::vector<int>& held_dofs, Eigen::VectorXd& residual);
 
 struct NewtonResult {
   Eigen::VectorXd displacement;  ///< free DOFs, cm

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "solve/compressed_pattern.hpp"
+#include "solve/singular_pivot.hpp"
 #include "util/errors.hpp"
 
 namespace myofem::solve {
@@ -346,6 +348,11 @@ struct SparseCholesky::Impl {
   void gather_sum(std::initializer_list<SparseCholesky::Term> terms, bool symmetric_part);
   void factorize_numeric();
   void check_factorization() const;
+  struct SmallestPivot {
+    double ratio = 1.0;
+    int row = -1;  ///< of the matrix as given
+  };
+  SmallestPivot smallest_relative_pivot() const;
 };
 
 SparseCholesky::SparseCholesky() : m_impl(std::make_unique<Impl>()) {}
@@ -467,7 +474,55 @@ void SparseCholesky::Impl::check_factorization() const {
     throw SolverError("sparse Cholesky factorisation failed (CHOLMOD status " + std::to_string(common.status) + ")");
   if (common.status == CHOLMOD_NOT_POSDEF || factor->minor < factor->n)
     throw SolverError("sparse Cholesky factorisation failed: the matrix is not positive definite"
-                      " (is the body held by a [[fixed]] node set?)");
+                      " (is the body held against every rigid motion?)");
+  const SmallestPivot smallest = smallest_relative_pivot();
+  if (smallest.ratio <= singular_pivot_ratio) {
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%.2g", smallest.ratio);
+    throw SolverError(std::string("sparse Cholesky factorisation failed: the matrix is singular (a pivot ") + ratio +
+                      " of its diagonal entry, at row " + std::to_string(smallest.row) +
+                      "; is the body held against every rigid motion?)");
+  }
+}
+
+// pivot j of the factor (L_jj^2 of LL', D_jj of LDL') against the permuted
+// matrix's diagonal entry: the fraction of it that elimination left
+SparseCholesky::Impl::SmallestPivot SparseCholesky::Impl::smallest_relative_pivot() const {
+  const auto n = static_cast<int>(factor->n);
+  std::vector<double> diagonal(static_cast<std::size_t>(n), 0.0);
+  const std::vector<int>& p = analysis->permuted_p;
+  const std::vector<int>& i = analysis->permuted_i;
+  for (int col = 0; col < n; ++col)
+    for (int k = p[static_cast<std::size_t>(col)]; k < p[static_cast<std::size_t>(col) + 1]; ++k)
+      if (i[static_cast<std::size_t>(k)] == col) diagonal[static_cast<std::size_t>(col)] = permuted_values[static_cast<std::size_t>(k)];
+  const auto* x = static_cast<const double*>(factor->x);
+  SmallestPivot smallest;
+  auto visit = [&](int col, double pivot) {
+    const double entry = diagonal[static_cast<std::size_t>(col)];
+    const double ratio = entry > 0.0 ? pivot / entry : 1.0;
+    if (ratio < smallest.ratio) smallest = {ratio, static_cast<const int*>(factor->Perm)[col]};
+  };
+  if (factor->is_super) {
+    const auto* super = static_cast<const int*>(factor->super);
+    const auto* pi = static_cast<const int*>(factor->pi);
+    const auto* px = static_cast<const int*>(factor->px);
+    for (std::size_t s = 0; s < factor->nsuper; ++s) {
+      const int num_rows = pi[s + 1] - pi[s];
+      for (int col = super[s]; col < super[s + 1]; ++col) {
+        const double l = x[px[s] + (col - super[s]) * num_rows + (col - super[s])];
+        visit(col, l * l);
+      }
+    }
+  } else {
+    const auto* column = static_cast<const int*>(factor->p);
+    for (int col = 0; col < n; ++col) {
+      // the diagonal comes first in each column; an LDL' factor may take a
+      // regular indefinite matrix (CVODE's Newton matrices may be): |D_jj|
+      const double d = x[column[col]];
+      visit(col, factor->is_ll ? d * d : std::abs(d));
+    }
+  }
+  return smallest;
 }
 
 void SparseCholesky::take_analysis(const SparseCholesky& analysed) {
