@@ -12,6 +12,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MYOFEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+# tools/run_tests.sh --sanitize: every target (libraries, tests, the command)
+# with AddressSanitizer and UndefinedBehaviorSanitizer; a report stops the
+# process (no recovery), so a test that runs myofem sees it fail
+option(MYOFEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# seconds a test may take; a sanitized Debug build runs ~10x slower
+set(MYOFEM_TEST_TIMEOUT 300 CACHE STRING "ctest TIMEOUT of each GoogleTest case, s")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
@@ -27,6 +33,11 @@ find_package(Spectra REQUIRED)
 add_library(myofem_warnings INTERFACE)
 target_compile_options(myofem_warnings INTERFACE -Wall -Wextra)
 add_library(myofem::warnings ALIAS myofem_warnings)
+
+if(MYOFEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(src/util)
 add_subdirectory(src/fem)

@@ -12,7 +12,7 @@ function(myofem_add_test_binary name)
     MYOFEM_TEST_DATA_DIR="${MYOFEM_TEST_DATA_DIR}"
     MYOFEM_EXECUTABLE="$<TARGET_FILE:myofem>"
     MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${MYOFEM_TEST_TIMEOUT})
 endfunction()
 
 myofem_add_test_binary(test_fem
@@ -118,7 +118,7 @@ target_link_libraries(test_stress PRIVATE GTest::gtest_main myofem::warnings)
 target_compile_definitions(test_stress PRIVATE
   MYOFEM_EXECUTABLE="$<TARGET_FILE:myofem>" MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_stress myofem)
-gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS stress)
+gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${MYOFEM_TEST_TIMEOUT} LABELS stress)
 
 # the Slurm farm scripts on a throwaway one-node cluster (skips, exit 77, where
 # slurm-wlm or munge cannot start); its own limits stay below TIMEOUT so that

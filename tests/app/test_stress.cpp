@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -37,8 +38,14 @@ constexpr double kRestLength = 6.0;                       // cm, the frog muscle
 constexpr double kDisplacementBound = 3.0 * kRestLength;  // cm
 // per run: killed past either limit (wall: a blocked hang; CPU: a spinning one,
 // and robust to a loaded machine, where wall time runs 5-10x the CPU time)
+// (MYOFEM_TEST_TIME_SCALE stretches both for a slower build: tools/run_tests.sh --sanitize)
 constexpr int kWallLimitSeconds = 240;
 constexpr int kCpuLimitSeconds = 60;
+
+int time_scale() {
+  const char* scale = std::getenv("MYOFEM_TEST_TIME_SCALE");
+  return scale && std::atoi(scale) > 1 ? std::atoi(scale) : 1;
+}
 
 struct StressCase {
   std::string name;
@@ -139,8 +146,8 @@ Outcome run_limited(const std::string& args, const std::string& stem) {
   const std::string err_file = stem + ".stderr";
   // coreutils timeout: SIGKILL past the wall limit (exit 137); ulimit -t: SIGKILL
   // past the CPU limit (exit 137 too)
-  const std::string command = "ulimit -t " + std::to_string(kCpuLimitSeconds) + "; timeout -s KILL " +
-                              std::to_string(kWallLimitSeconds) + " '" + MYOFEM_EXECUTABLE + "' " + args +
+  const std::string command = "ulimit -t " + std::to_string(kCpuLimitSeconds * time_scale()) + "; timeout -s KILL " +
+                              std::to_string(kWallLimitSeconds * time_scale()) + " '" + MYOFEM_EXECUTABLE + "' " + args +
                               " >/dev/null 2>'" + err_file + "' </dev/null";
   rusage before{}, after{};
   getrusage(RUSAGE_CHILDREN, &before);
