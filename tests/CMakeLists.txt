@@ -28,7 +28,7 @@ myofem_add_test_binary(test_fem
 
 myofem_add_test_binary(test_muscle
   SOURCES muscle/test_zajac_curves.cpp muscle/test_fiber_bundle.cpp muscle/test_series_split.cpp
-          muscle/test_activation.cpp
+          muscle/test_activation.cpp muscle/test_tendon_damping.cpp
   LIBS myofem::muscle myofem::fem)
 
 myofem_add_test_binary(test_rigid

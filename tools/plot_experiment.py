@@ -33,12 +33,51 @@ def tension_length(data, ax):
     ax.set_title("Tension-length (Chen & Zeltzer 1992, Fig. 13)")
 
 
-def quick_release(datasets, ax):
-    for label, data in datasets:
-        ax.plot(data["time_s"], data["force_dyn"], label=label)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("muscle force (dyne)")
-    ax.set_title("Quick release (Chen & Zeltzer 1992, Fig. 14)")
+def release_index(force):
+    """The last sample before the force first falls below half of what it held."""
+    peak = 0.0
+    for i, f in enumerate(force):
+        peak = max(peak, f)
+        if i > 0 and peak > 0.0 and f < 0.5 * force[i - 1] and force[i - 1] > 0.5 * peak:
+            return i - 1
+    return None
+
+
+def quick_release(datasets, axes):
+    """The whole run, and the drop and the recovery after the release. The
+    scale is the force held before the release (plus 15%), so that a spike,
+    should a run have one, does not flatten the recovery: it is clipped and
+    its peak written in the legend."""
+    held = None
+    release = None
+    for _, data in datasets:
+        i = release_index(data["force_dyn"])
+        if i is not None and held is None:
+            held, release = data["force_dyn"][i], data["time_s"][i]
+    if held is None:
+        held = max(max(d["force_dyn"]) for _, d in datasets)
+    top = 1.15 * held
+    for ax in axes:
+        for label, data in datasets:
+            peak = max(data["force_dyn"])
+            if peak > top:
+                label += " (peak %.3g dyne, clipped)" % peak
+            ax.plot(data["time_s"], data["force_dyn"], label=label)
+        ax.axhline(held, color="0.5", linewidth=0.8, linestyle=":", label="held before the release")
+        ax.set_ylim(0.0, top)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("muscle force (dyne)")
+    axes[0].set_title("Quick release (Chen & Zeltzer 1992, Fig. 14)")
+    if release is not None:
+        axes[1].set_xlim(release - 0.02, release + 0.18)
+        axes[1].set_title("the drop and the recovery")
+    axes[0].legend(fontsize="small")
+
+
+def label(path):
+    """myofem's second quick-release CSV is the first's name + _no_force_velocity."""
+    stem = os.path.splitext(os.path.basename(path))[0]
+    return "without force-velocity" if stem.endswith("_no_force_velocity") else "with force-velocity (" + stem + ")"
 
 
 def main(argv):
@@ -46,14 +85,17 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 2
     kind, csv_path, png_path = argv[1], argv[2], argv[3]
-    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
     if kind == "tension-length":
+        fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
         tension_length(read(csv_path), ax)
+        ax.grid(True, alpha=0.3)
+        ax.legend()
     else:
+        fig, axes = plt.subplots(2, 1, figsize=(7, 7), dpi=120)
         paths = [csv_path] + argv[4:]
-        quick_release([(os.path.splitext(os.path.basename(p))[0], read(p)) for p in paths], ax)
-    ax.grid(True, alpha=0.3)
-    ax.legend()
+        quick_release([(label(p), read(p)) for p in paths], axes)
+        for ax in axes:
+            ax.grid(True, alpha=0.3)
     fig.tight_layout()
     tmp = os.path.join(os.path.dirname(os.path.abspath(png_path)), "." + os.path.basename(png_path) + ".tmp")
     fig.savefig(tmp, format="png")

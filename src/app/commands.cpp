@@ -450,9 +450,11 @@ void write_csv(const scene::Scene& scene, const scene::Model& model, const scene
   try {
     const auto stats = dynamics.integrate(
         scene::integrator_options(scene.simulation), scene.simulation.duration, scene.simulation.output_interval,
-        [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
+        [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd& rate) {
           const Eigen::VectorXd u = dynamics.muscle_part(state);
-          const double force = model.measured_tendon >= 0 ? system.muscle_force(model.measured_tendon, t, u) : 0.0;
+          const double force = model.measured_tendon >= 0
+                                   ? system.muscle_force(model.measured_tendon, t, u, dynamics.muscle_part(rate))
+                                   : 0.0;
           rows << format_number(t) << ',' << format_number(force) << ',' << format_number(system.activation()(t));
           if (dynamics.has_joint()) rows << ',' << format_number(degrees(dynamics.joint_angle(state)));
           if (!displacements_path.empty()) {

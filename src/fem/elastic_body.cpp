@@ -84,6 +84,23 @@ SparseMatrix ElasticBody::lumped_mass_matrix() const {
   return assembler().diagonal_matrix(lumped_mass());
 }
 
+std::vector<double> ElasticBody::lumped_node_masses(const std::vector<int>& nodes) const {
+  std::vector<double> mass(static_cast<std::size_t>(m_mesh.num_nodes()), 0.0);
+  std::vector<bool> wanted(static_cast<std::size_t>(m_mesh.num_nodes()), false);
+  for (int node : nodes) wanted[static_cast<std::size_t>(node)] = true;
+  hex20::ElementVector me;
+  for (int e = 0; e < m_mesh.num_elements(); ++e) {
+    bool touches = false;
+    for (int a = 0; a < hex20::num_nodes && !touches; ++a) touches = wanted[static_cast<std::size_t>(m_mesh.elements(e, a))];
+    if (!touches) continue;
+    element_lumped_mass(m_shapes[e], m_material.density, me);
+    for (int a = 0; a < hex20::num_nodes; ++a) mass[static_cast<std::size_t>(m_mesh.elements(e, a))] += me[3 * a];
+  }
+  std::vector<double> result;
+  for (int node : nodes) result.push_back(mass[static_cast<std::size_t>(node)]);
+  return result;
+}
+
 Eigen::VectorXd ElasticBody::body_force(const Eigen::Vector3d& acceleration) const {
   const SparseAssembler& assembler = this->assembler();
   Eigen::VectorXd f = Eigen::VectorXd::Zero(m_dofs.num_free());

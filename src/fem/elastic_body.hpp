@@ -53,6 +53,9 @@ class ElasticBody {
   Eigen::VectorXd lumped_mass() const;
   /// The same as a matrix in the pattern of stiffness() (zeros off the diagonal), g.
   SparseMatrix lumped_mass_matrix() const;
+  /// The HRZ-lumped mass at each of `nodes` (its x entry; the three are
+  /// equal), g, integrating only the elements around them.
+  std::vector<double> lumped_node_masses(const std::vector<int>& nodes) const;
   /// Consistent body force of a uniform acceleration on the free DOFs, dyne.
   Eigen::VectorXd body_force(const Eigen::Vector3d& acceleration) const;
   /// K u for a full-length displacement u (fixed entries may be non-zero),

@@ -23,6 +23,13 @@ double PiecewiseLinear::operator()(double time) const {
   return m_values[lo] + s * (m_values[hi] - m_values[lo]);
 }
 
+double PiecewiseLinear::slope(double time) const {
+  if (time <= m_times.front() || time > m_times.back()) return 0.0;
+  const auto hi = std::lower_bound(m_times.begin(), m_times.end(), time) - m_times.begin();
+  const auto lo = hi - 1;
+  return (m_values[hi] - m_values[lo]) / (m_times[hi] - m_times[lo]);
+}
+
 Activation::Activation(PiecewiseLinear schedule) : m_curve(std::move(schedule)), m_kinks(m_curve.times()) {}
 
 Activation::Activation(PiecewiseLinear excitation, const ActivationDynamics& dynamics, double end_time)

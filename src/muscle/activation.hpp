@@ -18,6 +18,10 @@ class PiecewiseLinear {
   PiecewiseLinear(std::vector<double> times, std::vector<double> values);
   static PiecewiseLinear constant(double value) { return PiecewiseLinear({0.0}, {value}); }
   double operator()(double time) const;
+  /// d/dt: the slope of the piece time lies in, the earlier one at a knot (an
+  /// integration that stops at a knot sees the piece it integrated), 0
+  /// outside the knots.
+  double slope(double time) const;
   /// Knot times, where the slope may jump (integrators restart there).
   const std::vector<double>& times() const { return m_times; }
 

@@ -12,10 +12,11 @@ namespace myofem::scene {
 
 namespace {
 
-muscle::TendonGroup make_tendon_group(const Scene& scene, const TendonSpec& spec) {
+muscle::TendonGroup make_tendon_group(const Scene& scene, const TendonSpec& spec, const fem::ElasticBody* body) {
   muscle::TendonGroup group;
   group.name = spec.name;
   group.nodes = spec.nodes;
+  group.damping_ratio = spec.damping_ratio;
   const double per_tendon = spec.max_force / static_cast<double>(spec.nodes.size());
   for (int node : spec.nodes) {
     const Eigen::Vector3d rest = scene.mesh.nodes.row(node).transpose();
@@ -23,6 +24,8 @@ muscle::TendonGroup make_tendon_group(const Scene& scene, const TendonSpec& spec
     group.rest_lengths.push_back(spec.rest_length);
     group.max_forces.push_back(per_tendon);
   }
+  // a tendon's damping is scaled by its node's mass (HRZ-lumped: positive)
+  if (body) group.node_masses = body->lumped_node_masses(spec.nodes);
   std::vector<double> dx, dy, dz;
   for (const auto& offset : spec.motion_offsets) {
     dx.push_back(offset.x());
@@ -40,7 +43,7 @@ std::optional<fem::NonlinearModel> nonlinear_model(const std::string& name) {
   return std::nullopt;
 }
 
-JointModel make_joint(const Scene& scene, const JointSpec& spec) {
+JointModel make_joint(const Scene& scene, const JointSpec& spec, const fem::ElasticBody* elastic) {
   JointModel joint;
   joint.name = spec.name;
   joint.dynamic = spec.dynamic;
@@ -66,6 +69,8 @@ JointModel make_joint(const Scene& scene, const JointSpec& spec) {
       joint.tendons.rest_lengths.push_back(spec.tendon_rest_length > 0.0 ? spec.tendon_rest_length : distance);
       joint.tendons.max_forces.push_back(per_tendon);
     }
+    joint.tendons.damping_ratio = spec.tendon_damping_ratio;
+    if (elastic) joint.tendons.node_masses = elastic->lumped_node_masses(joint.tendons.nodes);
   }
   return joint;
 }
@@ -138,12 +143,14 @@ Model build_model(const Scene& scene, double end_time, ModelParts parts) {
       model.activation.emplace(schedule);
   }
 
+  // the tendons' node masses (their damping's scale) only where they move
+  const fem::ElasticBody* moving = parts == ModelParts::full ? model.body.get() : nullptr;
   std::vector<muscle::TendonGroup> groups;
-  for (const auto& spec : scene.tendons) groups.push_back(make_tendon_group(scene, spec));
+  for (const auto& spec : scene.tendons) groups.push_back(make_tendon_group(scene, spec, moving));
   model.tendons = muscle::TendonSet(std::move(groups));
   model.measured_tendon = scene.measured_tendon;
   if (scene.joint) {
-    model.joint = make_joint(scene, *scene.joint);
+    model.joint = make_joint(scene, *scene.joint, moving);
     model.joint_spec = scene.joint;
   }
   {

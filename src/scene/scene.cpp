@@ -174,6 +174,8 @@ TendonSpec read_tendon(TableReader& table, const toml::table& raw, const fem::Me
     }
   }
   t.measure = table.boolean("measure", false);
+  t.damping_ratio = table.number("damping_ratio", t.damping_ratio);
+  if (!(t.damping_ratio >= 0.0)) table.fail("damping_ratio", "must be >= 0");
   return t;
 }
 
@@ -224,6 +226,8 @@ JointSpec read_joint(TableReader& table, const fem::Mesh& mesh, const MuscleSpec
   if (j.tendon_rest_length < 0.0) table.fail("tendon_rest_length", "must be > 0 (or 0: each node's rest distance)");
   j.tendon_max_force = table.number("tendon_max_force", muscle ? muscle->max_isometric_force : 0.0);
   if (j.tendon_max_force < 0.0) table.fail("tendon_max_force", "must be >= 0");
+  j.tendon_damping_ratio = table.number("tendon_damping_ratio", j.tendon_damping_ratio);
+  if (!(j.tendon_damping_ratio >= 0.0)) table.fail("tendon_damping_ratio", "must be >= 0");
   j.applied_force = table.vector3("applied_force", j.applied_force);
   if (j.dynamic) {
     if (!table.has("mass") || !(j.mass > 0.0)) table.fail("mass", "coupling = \"dynamic\" needs the body's mass > 0, g");

@@ -17,6 +17,7 @@
 #include "fem/elastic_body.hpp"
 #include "fem/mesh.hpp"
 #include "muscle/fiber_bundle.hpp"
+#include "muscle/tendon.hpp"
 
 namespace myofem::scene {
 
@@ -102,6 +103,8 @@ struct TendonSpec {
   std::vector<double> motion_times{0.0};
   std::vector<Eigen::Vector3d> motion_offsets{Eigen::Vector3d::Zero()};  ///< cm
   bool measure = false;                 ///< its reaction is the whole-muscle force
+  /// zeta of each tendon's node on its tendon (muscle/tendon.hpp)
+  double damping_ratio = muscle::default_tendon_damping_ratio;
 };
 
 /// [quick_release]: the protocol of the quick-release experiment.
@@ -153,6 +156,7 @@ struct JointSpec {
   double limit_stiffness = 1e11;                ///< dyne cm / rad^2
   double tendon_rest_length = 0.0;              ///< cm; 0 = each node's rest distance to the insertion
   double tendon_max_force = 0.0;                ///< dyne, whole group (default the muscle's F0); 0 = no tendons
+  double tendon_damping_ratio = muscle::default_tendon_damping_ratio;  ///< zeta, as a [[tendon]]'s
   Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();  ///< constant world force at the insertion, dyne
 };
 

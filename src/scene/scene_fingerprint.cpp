@@ -49,6 +49,7 @@ void add_tendon(Fnv1a64& hash, const TendonSpec& t) {
   add_all(hash, t.nodes);
   add_vector(hash, t.direction);
   hash.add(t.rest_length);
+  hash.add(t.damping_ratio);
   hash.add(t.max_force);
   add_all(hash, t.motion_times);
   hash.add(t.motion_offsets.size());
@@ -75,6 +76,7 @@ void add_joint(Fnv1a64& hash, const JointSpec& j) {
   hash.add(j.limit_stiffness);
   hash.add(j.tendon_rest_length);
   hash.add(j.tendon_max_force);
+  hash.add(j.tendon_damping_ratio);
   add_vector(hash, j.applied_force);
 }
 

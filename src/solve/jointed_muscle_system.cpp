@@ -1,7 +1,9 @@
 #include "solve/jointed_muscle_system.hpp"
 
+#include <array>
 #include <stdexcept>
 
+#include "muscle/tendon.hpp"
 #include "muscle/zajac_curves.hpp"
 
 namespace myofem::solve {
@@ -51,19 +53,37 @@ Eigen::VectorXd JointedMuscleSystem::node_positions(const Eigen::VectorXd& displ
 }
 
 JointedMuscleSystem::TendonState JointedMuscleSystem::tendon_state(int i, const Eigen::Vector3d& node,
-                                                                   const Eigen::Vector3d& insertion) const {
+                                                                   const Eigen::Vector3d& insertion,
+                                                                   const double* rate) const {
   TendonState s;
   const Eigen::Vector3d r = insertion - node;
   const double length = r.norm();
-  if (length < min_length) return {Eigen::Vector3d::Zero(), 0.0, Eigen::Matrix3d::Zero()};
+  if (length < min_length) return {Eigen::Vector3d::Zero(), 0.0, Eigen::Matrix3d::Zero(), 0.0};
   s.direction = r / length;
-  const double rest = m_tendons.rest_lengths[i];
+  const auto index = static_cast<std::size_t>(i);
+  const double rest = m_tendons.rest_lengths[index];
   const muscle::CurveValue f = muscle::tendon_force_strain((length - rest) / rest);
-  s.tension = m_tendons.max_forces[i] * f.value;
-  const double slope = m_tendons.max_forces[i] * f.slope / rest;
+  s.tension = m_tendons.max_forces[index] * f.value;
+  double slope = m_tendons.max_forces[index] * f.slope / rest;
+  if (rate && index < m_tendons.node_masses.size()) {
+    const muscle::ViscoelasticTension t =
+        muscle::viscoelastic_tension(s.tension, slope, 0.0, *rate, m_tendons.damping_ratio, m_tendons.node_masses[index]);
+    s.tension = t.tension;
+    slope = t.stiffness;
+    s.damping = t.damping;
+  }
   const Eigen::Matrix3d outer = s.direction * s.direction.transpose();
   s.hessian = slope * outer + (s.tension / length) * (Eigen::Matrix3d::Identity() - outer);
   return s;
+}
+
+double JointedMuscleSystem::tendon_rate(int i, const Eigen::Vector3d& direction, const Eigen::VectorXd& velocity,
+                                        const Eigen::Vector3d& point_rate) const {
+  const auto index = static_cast<std::size_t>(i);
+  Eigen::Vector3d node_velocity = Eigen::Vector3d::Zero();
+  for (int d = 0; d < 3; ++d)
+    if (m_tendon_dofs[index][d] >= 0) node_velocity[d] = velocity[m_tendon_dofs[index][d]];
+  return direction.dot(point_rate * velocity[m_num_muscle] - node_velocity);
 }
 
 Eigen::Matrix4d JointedMuscleSystem::tendon_tangent(const TendonState& s, const Eigen::Vector3d& rate,
@@ -90,20 +110,30 @@ void JointedMuscleSystem::embed_muscle_matrix(const SparseMatrix& muscle, Sparse
       values[outer[col] + (k - muscle_outer[col])] = muscle.valuePtr()[k];
 }
 
-void JointedMuscleSystem::add_tendon_tangents(const Eigen::VectorXd& x, double angle, double scale,
-                                              SparseMatrix& target) const {
+void JointedMuscleSystem::add_tendon_tangents(const Eigen::VectorXd& x, double angle, const Eigen::VectorXd& velocity,
+                                              SparseMatrix& stiffness, SparseMatrix& damping) const {
   const int n = m_num_muscle;
   const Eigen::Vector3d insertion = m_body.joint.point(m_body.insertion, angle);
   const Eigen::Vector3d rate = m_body.joint.point_rate(m_body.insertion, angle);
   const Eigen::Vector3d curvature = m_body.joint.point_curvature(m_body.insertion, angle);
   for (std::size_t i = 0; i < m_tendons.nodes.size(); ++i) {
-    const TendonState s = tendon_state(static_cast<int>(i), x.segment<3>(3 * m_tendons.nodes[i]), insertion);
-    const Eigen::Matrix4d k = scale * tendon_tangent(s, rate, curvature);
+    const Eigen::Vector3d node = x.segment<3>(3 * m_tendons.nodes[i]);
+    const TendonState elastic = tendon_state(static_cast<int>(i), node, insertion);
+    const double length_rate = tendon_rate(static_cast<int>(i), elastic.direction, velocity, rate);
+    const TendonState s = tendon_state(static_cast<int>(i), node, insertion, &length_rate);
+    const Eigen::Matrix4d k = tendon_tangent(s, rate, curvature);
+    // dl/dt = g . (v_node, theta') with g = (-e, e . p'): D = (dT/dl') g g^T
+    Eigen::Vector4d g;
+    g << -s.direction, s.direction.dot(rate);
+    const Eigen::Matrix4d c = s.damping * g * g.transpose();
     std::array<int, 4> index{m_tendon_dofs[i][0], m_tendon_dofs[i][1], m_tendon_dofs[i][2], n};
     for (int col = 0; col < 4; ++col) {
       if (index[col] < 0) continue;
       for (int row = 0; row < 4; ++row)
-        if (index[row] >= 0) target.coeffRef(index[row], index[col]) += k(row, col);
+        if (index[row] >= 0) {
+          stiffness.coeffRef(index[row], index[col]) += k(row, col);
+          if (s.damping > 0.0) damping.coeffRef(index[row], index[col]) += c(row, col);
+        }
     }
   }
 }
@@ -122,20 +152,15 @@ void JointedMuscleSystem::force(double time, const Eigen::VectorXd& displacement
   const Eigen::VectorXd x = m_muscle.positions(m_head);
   const Eigen::Vector3d insertion = m_body.joint.point(m_body.insertion, angle);
   const Eigen::Vector3d point_rate = m_body.joint.point_rate(m_body.insertion, angle);
-  const Eigen::Vector3d point_curvature = m_body.joint.point_curvature(m_body.insertion, angle);
-  const double beta = m_muscle.operators().stiffness_damping;
   for (std::size_t i = 0; i < m_tendons.nodes.size(); ++i) {
-    const TendonState s = tendon_state(static_cast<int>(i), x.segment<3>(3 * m_tendons.nodes[i]), insertion);
-    // elastic part: T e on the node, -T e . p' on the joint
+    // the tendon's own damping (Kelvin-Voigt), not the tissue's beta
+    const Eigen::Vector3d node = x.segment<3>(3 * m_tendons.nodes[i]);
+    const TendonState elastic = tendon_state(static_cast<int>(i), node, insertion);
+    const double length_rate = tendon_rate(static_cast<int>(i), elastic.direction, velocity, point_rate);
+    const TendonState s = tendon_state(static_cast<int>(i), node, insertion, &length_rate);
+    // T e on the node, -T e . p' on the joint
     Eigen::Vector4d pull;
     pull << s.tension * s.direction, -s.tension * s.direction.dot(point_rate);
-    if (beta > 0.0) {
-      Eigen::Vector4d local_velocity = Eigen::Vector4d::Zero();
-      for (int d = 0; d < 3; ++d)
-        if (m_tendon_dofs[i][d] >= 0) local_velocity[d] = velocity[m_tendon_dofs[i][d]];
-      local_velocity[3] = rate;
-      pull -= beta * tendon_tangent(s, point_rate, point_curvature) * local_velocity;
-    }
     for (int d = 0; d < 3; ++d)
       if (m_tendon_dofs[i][d] >= 0) force[m_tendon_dofs[i][d]] += pull[d];
     joint_force += pull[3];
@@ -155,9 +180,7 @@ void JointedMuscleSystem::tangents(double time, const Eigen::VectorXd& displacem
   stiffness.coeffRef(n, n) += m_body.stiffness(angle, m_gravity);
   damping.coeffRef(n, n) += m_body.damping_coefficient();
   const Eigen::VectorXd x = m_muscle.positions(m_head);
-  add_tendon_tangents(x, angle, 1.0, stiffness);
-  const double beta = m_muscle.operators().stiffness_damping;
-  if (beta > 0.0) add_tendon_tangents(x, angle, beta, damping);
+  add_tendon_tangents(x, angle, velocity, stiffness, damping);
 }
 
 double JointedMuscleSystem::insertion_force(const Eigen::VectorXd& displacement) const {
@@ -177,9 +200,12 @@ Eigen::VectorXd JointedMuscleSystem::applied_forces(double time, const Eigen::Ve
   const double angle = this->angle(displacement);
   const Eigen::VectorXd x = node_positions(displacement);
   const Eigen::Vector3d insertion = m_body.joint.point(m_body.insertion, angle);
+  const Eigen::Vector3d point_rate = m_body.joint.point_rate(m_body.insertion, angle);
   for (std::size_t i = 0; i < m_tendons.nodes.size(); ++i) {
     const int node = m_tendons.nodes[i];
-    const TendonState s = tendon_state(static_cast<int>(i), x.segment<3>(3 * node), insertion);
+    const TendonState elastic = tendon_state(static_cast<int>(i), x.segment<3>(3 * node), insertion);
+    const double length_rate = tendon_rate(static_cast<int>(i), elastic.direction, velocity, point_rate);
+    const TendonState s = tendon_state(static_cast<int>(i), x.segment<3>(3 * node), insertion, &length_rate);
     forces.segment<3>(3 * node) += s.tension * s.direction;
   }
   return forces;

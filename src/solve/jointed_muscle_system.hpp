@@ -29,10 +29,14 @@
 namespace myofem::solve {
 
 /// Tendons from muscle nodes to the hinged body's insertion point.
+/// Their damping is their own, as a [[tendon]]'s (muscle/tendon.hpp):
+/// Kelvin-Voigt on the rate of their length, with the insertion's motion.
 struct InsertionTendons {
   std::vector<int> nodes;            ///< node indices
   std::vector<double> rest_lengths;  ///< slack lengths, cm (> 0)
   std::vector<double> max_forces;    ///< F0_t of each, dyne
+  double damping_ratio = 0.0;        ///< zeta of each node on its tendon
+  std::vector<double> node_masses;   ///< g (empty: no damping)
 };
 
 class JointedMuscleSystem : public SecondOrderSystem {
@@ -68,15 +72,22 @@ class JointedMuscleSystem : public SecondOrderSystem {
  private:
   struct TendonState {
     Eigen::Vector3d direction;  // e, node toward insertion
-    double tension;             // T, dyne
+    double tension;             // T, dyne (elastic and viscous)
     Eigen::Matrix3d hessian;    // H, dyne/cm
+    double damping = 0.0;       // dT/dl', dyne s/cm
   };
-  TendonState tendon_state(int i, const Eigen::Vector3d& node, const Eigen::Vector3d& insertion) const;
+  /// Tendon i's state; with `rate` (dl/dt, cm/s) its viscous part too.
+  TendonState tendon_state(int i, const Eigen::Vector3d& node, const Eigen::Vector3d& insertion,
+                           const double* rate = nullptr) const;
+  /// dl/dt of tendon i along e: the insertion's velocity less the node's.
+  double tendon_rate(int i, const Eigen::Vector3d& direction, const Eigen::VectorXd& velocity,
+                     const Eigen::Vector3d& point_rate) const;
   /// The 4 x 4 Hessian of one tendon's energy in (x_node, theta).
   Eigen::Matrix4d tendon_tangent(const TendonState& s, const Eigen::Vector3d& rate,
                                  const Eigen::Vector3d& curvature) const;
-  /// target += scale * (tendon tangents) in the augmented pattern.
-  void add_tendon_tangents(const Eigen::VectorXd& x, double angle, double scale, SparseMatrix& target) const;
+  /// stiffness += the tendons' tangents, damping += their viscous part's, in the augmented pattern.
+  void add_tendon_tangents(const Eigen::VectorXd& x, double angle, const Eigen::VectorXd& velocity,
+                           SparseMatrix& stiffness, SparseMatrix& damping) const;
   /// Copies a muscle-pattern matrix into the augmented pattern (row and column n zero).
   void embed_muscle_matrix(const SparseMatrix& muscle, SparseMatrix& target) const;
   /// Nodal positions X + u (full 3n) from the augmented state.

@@ -100,8 +100,8 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
     m_fibers->add_forces(m_x, m_v, activation, m_nodal);
     if (beta > 0.0) m_fibers->add_stiffness_damping(m_x, m_v, activation, beta, m_nodal);
   }
-  m_tendons.add_forces(m_x, time, m_nodal);
-  if (beta > 0.0) m_tendons.add_stiffness_damping(m_x, m_v, time, beta, m_nodal);
+  // a tendon's damping is its own (Kelvin-Voigt), not the tissue's beta
+  m_tendons.add_forces(m_x, m_v, time, m_nodal);
   if (m_contact) m_contact->add_forces(m_x, m_v, m_nodal);
   for (int i = 0; i < dofs.num_free(); ++i) force[i] += m_nodal[dofs.free_to_full()[i]];
 }
@@ -123,18 +123,17 @@ void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, co
   if (m_contact) m_contact->add_tangents(m_x, k, c);
   const double activation = m_activation(time);
   if (m_fibers) m_fibers->add_tangents(m_x, m_v, activation, k, c);
-  m_tendons.add_tangents(m_x, time, k);
+  m_tendons.add_tangents(m_x, m_v, time, k, c);
   const double beta = m_operators.stiffness_damping;
-  if (beta > 0.0) {
+  if (beta > 0.0 && m_fibers) {
     fem::NodalBlockWriter c_beta(dofs, damping, beta);
-    if (m_fibers) m_fibers->add_rest_stiffness(m_x, activation, c_beta);
-    m_tendons.add_tangents(m_x, time, c_beta);
+    m_fibers->add_rest_stiffness(m_x, activation, c_beta);
   }
 }
 
 bool MuscleSystem::symmetric_tangents() const {
   const bool elastic_symmetric = !m_operators.nonlinear || m_operators.nonlinear->symmetric_tangent();
-  return elastic_symmetric && (!m_fibers || !m_fibers->properties().force_velocity);
+  return elastic_symmetric && (!m_fibers || !m_fibers->properties().force_velocity) && !m_tendons.damped();
 }
 
 Eigen::VectorXd MuscleSystem::applied_forces(double time, const Eigen::VectorXd& displacement,
@@ -142,13 +141,14 @@ Eigen::VectorXd MuscleSystem::applied_forces(double time, const Eigen::VectorXd&
   Eigen::VectorXd forces = m_body.dofs().expand(m_operators.external_force);
   const Eigen::VectorXd x = positions(displacement), v = full(velocity);
   if (m_fibers) m_fibers->add_forces(x, v, m_activation(time), forces);
-  m_tendons.add_forces(x, time, forces);
+  m_tendons.add_forces(x, v, time, forces);
   if (m_contact) m_contact->add_forces(x, v, forces);
   return forces;
 }
 
-double MuscleSystem::muscle_force(int group, double time, const Eigen::VectorXd& displacement) const {
-  return m_tendons.reaction(group, positions(displacement), time).norm();
+double MuscleSystem::muscle_force(int group, double time, const Eigen::VectorXd& displacement,
+                                  const Eigen::VectorXd& velocity) const {
+  return m_tendons.reaction(group, positions(displacement), full(velocity), time).norm();
 }
 
 }  // namespace myofem::solve

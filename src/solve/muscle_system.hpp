@@ -27,8 +27,9 @@ struct ElasticOperators {
   SparseMatrix damping;             ///< C = alpha M + beta K, dyne s/cm
   Eigen::VectorXd external_force;   ///< gravity + nodal loads, dyne
   /// beta, s: Rayleigh stiffness damping, applied to the elastic K in
-  /// `damping` and to the current tangent stiffness of fibers and tendons
-  /// (which alone hold the muscle laterally when E is as soft as the paper's).
+  /// `damping` and to the current tangent stiffness of the fibers (which
+  /// alone hold the muscle laterally when E is as soft as the paper's); not
+  /// to the tendons, whose damping is their own (muscle/tendon.hpp).
   double stiffness_damping = 0.0;
   /// Large-deformation elasticity (corotational, neo-Hookean) replacing K u
   /// in the force and K in the tangent; null for the paper's linear model.
@@ -46,9 +47,10 @@ ElasticOperators make_elastic_operators(const fem::ElasticBody& body, const Eige
                                         double stiffness_damping, bool lumped_mass = false,
                                         std::optional<fem::NonlinearModel> nonlinear = std::nullopt);
 
-/// Tangents are exact except for the change of the fibers' and tendons'
+/// Tangents are exact except for the change of the fibers'
 /// stiffness-proportional damping with position (a term of order beta |v|,
-/// left out as is usual for Rayleigh damping of nonlinear forces).
+/// left out as is usual for Rayleigh damping of nonlinear forces) and of the
+/// tendons' viscous tension with length.
 class MuscleSystem : public SecondOrderSystem {
  public:
   /// Keeps references to body and operators (they must outlive the system);
@@ -87,8 +89,10 @@ class MuscleSystem : public SecondOrderSystem {
   Eigen::VectorXd applied_forces(double time, const Eigen::VectorXd& displacement,
                                  const Eigen::VectorXd& velocity) const;
 
-  /// Magnitude of the force the muscle exerts on tendon group `group`, dyne.
-  double muscle_force(int group, double time, const Eigen::VectorXd& displacement) const;
+  /// Magnitude of the force the muscle exerts on tendon group `group`
+  /// (elastic and viscous), dyne. @param[in] velocity free DOFs, cm/s
+  double muscle_force(int group, double time, const Eigen::VectorXd& displacement,
+                      const Eigen::VectorXd& velocity) const;
 
  private:
   /// Whether any force besides elasticity, damping and the constant loads acts.

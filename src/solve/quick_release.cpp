@@ -21,13 +21,12 @@ std::vector<QuickReleaseSample> run_quick_release(const MuscleSystem& system, in
                                                   const IntegratorOptions& options, IntegratorStats* stats) {
   const MuscleAxis axis = muscle_axis(system, clamp_group);
 
-  // the stop: clamp anchors jump by `shortening` toward the bone at release
+  // the stop: the clamp pays out `shortening` of slack at release, as a
+  // released lever runs free until its stop; its anchors stay where they are
+  // (anchors jumping toward the bone overtook the muscle's end, and its
+  // tendons then pulled it from the far side)
   muscle::TendonSet tendons = system.tendons();
-  const Eigen::Vector3d jump = -protocol.shortening * axis.direction;
-  const double t0 = protocol.release_time, t1 = protocol.release_time + protocol.release_duration;
-  tendons.groups()[clamp_group].motion = {muscle::PiecewiseLinear({t0, t1}, {0.0, jump.x()}),
-                                          muscle::PiecewiseLinear({t0, t1}, {0.0, jump.y()}),
-                                          muscle::PiecewiseLinear({t0, t1}, {0.0, jump.z()})};
+  tendons.groups()[clamp_group].payout = {protocol.release_time, protocol.release_duration, protocol.shortening};
   const MuscleSystem released(system.body(), system.operators(), system.fibers(), tendons, system.activation());
 
   // the muscle's length: between the attachment nodes of the clamp and of the others
@@ -38,10 +37,10 @@ std::vector<QuickReleaseSample> run_quick_release(const MuscleSystem& system, in
   std::vector<QuickReleaseSample> samples;
   const IntegratorStats counters = integrate_trajectory(
       released, options, protocol.duration, protocol.output_interval,
-      [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd&) {
+      [&](double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
         const Eigen::VectorXd x = released.positions(u);
         const double length = (centroid(x, clamp_nodes) - centroid(x, other_nodes)).dot(axis.direction);
-        samples.push_back({t, released.muscle_force(clamp_group, t, u), length / axis.rest_length});
+        samples.push_back({t, released.muscle_force(clamp_group, t, u, v), length / axis.rest_length});
       });
   if (stats) *stats = counters;
   record_in_profile(counters);

@@ -4,8 +4,10 @@
 /// (section 5.2, Fig. 14): the muscle, activated and held isometric at rest
 /// length, is released against no load and shortens onto a stop; the force
 /// drops and then recovers slowly toward the isometric force of the new
-/// length. The stop is the clamp's anchors jumping toward the bone faster
-/// than the muscle can follow, so its tendons go slack until it arrives.
+/// length. The release is the clamp's tendons paying out `shortening` of
+/// slack in `release_duration`, faster than the muscle can follow: they go
+/// slack until the muscle's end arrives at the stop, `shortening` nearer the
+/// bone, where they pull again.
 
 #include <vector>
 

@@ -143,8 +143,9 @@ std::vector<TensionLengthPoint> run_tension_length(const MuscleSystem& system, i
     p.length_norm = lambda;
     p.fiber_length_passive_norm = system.fibers()->mean_length_norm(passive.positions(u_passive));
     p.fiber_length_active_norm = system.fibers()->mean_length_norm(active.positions(u_active));
-    p.passive_force = passive.muscle_force(clamp_group, 0.0, u_passive);
-    p.total_force = active.muscle_force(clamp_group, 0.0, u_active);
+    const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(u_passive.size());
+    p.passive_force = passive.muscle_force(clamp_group, 0.0, u_passive, at_rest);
+    p.total_force = active.muscle_force(clamp_group, 0.0, u_active, at_rest);
     p.active_force = p.total_force - p.passive_force;
     passive_guess = u_passive;
     active_guess = u_active;

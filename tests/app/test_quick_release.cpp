@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "muscle/zajac_curves.hpp"
@@ -39,14 +40,15 @@ std::vector<Sample> read_samples(const std::string& path) {
   return samples;
 }
 
-/// Time after the release until the force first reaches `fraction` of its final value.
+/// How long after the release the force stays below `fraction` of its final
+/// value: from its first sample under it to its first one back at it.
 double recovery_time(const std::vector<Sample>& samples, double fraction) {
   const double target = fraction * samples.back().force;
-  bool dropped = false;
+  double dropped_at = -1.0;
   for (const auto& s : samples) {
     if (s.time <= release_time) continue;
-    if (s.force < 0.5 * target) dropped = true;
-    if (dropped && s.force >= target) return s.time - release_time;
+    if (dropped_at < 0.0 && s.force < target) dropped_at = s.time;
+    if (dropped_at >= 0.0 && s.force >= target) return s.time - dropped_at;
   }
   return 1e9;
 }
@@ -91,4 +93,35 @@ TEST(QuickRelease, DropsAndRecoversSlowlyTowardTheNewIsometricForce) {
   std::printf("recovery to 90%%: %.4f s with force-velocity, %.4f s without\n", slow, fast);
   EXPECT_LT(slow, 0.5);
   EXPECT_GT(slow, 3.0 * fast);
+}
+
+// A released muscle never pulls harder than it held: not right after the
+// release, not when it reaches the stop, with force-velocity or without,
+// sampled every 0.1 ms. (With the tissue's Rayleigh beta on the stiff
+// tendons, and the stop made by anchors that overtook the muscle's end, the
+// first row after the release read 13 F0.)
+TEST(QuickRelease, NeverPullsHarderThanItHeld) {
+  const std::string dir = ::testing::TempDir() + "/quick_release_bound_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::string text = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_quick_release.toml");
+  text.replace(text.find("duration = 1.0 "), 15, "duration = 0.5 ");
+  text.replace(text.find("output_interval = 0.001"), 23, "output_interval = 0.0001");
+  const std::string scene = dir + "/bound.toml";
+  std::ofstream(scene) << text;
+  const std::string csv = dir + "/bound.csv";
+  const auto r = run_myofem("experiment quick-release '" + scene + "' --csv '" + csv + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const std::string& path : {csv, dir + "/bound_no_force_velocity.csv"}) {
+    const auto samples = read_samples(path);
+    ASSERT_GT(samples.size(), 4000u) << path;
+    double held = 0.0, after = 0.0, when = 0.0;
+    for (const auto& s : samples) {
+      if (s.time <= release_time) held = s.force;
+      if (s.time > release_time && s.force > after) after = s.force, when = s.time;
+    }
+    std::printf("%s: held %.6g dyne, at most %.6g dyne after the release (t = %.4f s)\n", path.c_str(), held, after, when);
+    EXPECT_NEAR(held, f0, 0.01 * f0) << path;
+    EXPECT_LE(after, held) << path << " at t = " << when << " s";
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -163,8 +163,8 @@ TEST(RenderCommand, MovieThroughFfmpegOrAClearMessage) {
 
 TEST(RenderCommand, SolverFailureMidClipWritesTheFramesBeforeItThenExitsOne) {
   const ScratchDir dir("render_solver_failure");
-  // 100 steps between two frames suffice until the activation at 0.3 s, not after it
-  const fs::path failing = short_scene(dir, "failing.toml", {{"\natol = 1e-6", "\natol = 1e-6\nmax_num_steps = 100"}});
+  // 150 steps between two frames suffice until the activation at 0.3 s, not after it
+  const fs::path failing = short_scene(dir, "failing.toml", {{"\natol = 1e-6", "\natol = 1e-6\nmax_num_steps = 150"}});
   const fs::path healthy = short_scene(dir, "healthy.toml");
   // the reference: simulate's report of the same failure and its rows, one per frame reached
   const auto simulated = run_myofem("simulate " + quoted(failing) + " --csv " + quoted(dir.path() / "rows.csv"), dir.path().string());

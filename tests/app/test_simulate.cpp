@@ -182,7 +182,9 @@ TEST(Simulate, MaxOrderCapsTheBdfOrder) {
 TEST(Simulate, StabilityLimitDetectionCutsOrders) {
   std::string text = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/frog_sag.toml");
   text.replace(text.find("rtol = 1e-5"), 11, "rtol = 1e-2");
-  text.replace(text.find("atol = 1e-6"), 11, "atol = 1e-3\natol_velocity = 0.1");
+  // (atol_velocity 0.1 took too much work with the detection once the tendons
+  // damped themselves; 0.03 completes either way)
+  text.replace(text.find("atol = 1e-6"), 11, "atol = 1e-3\natol_velocity = 0.03");
   for (auto at = text.find("../assets"); at != std::string::npos; at = text.find("../assets"))
     text.replace(at, 9, std::string(MYOFEM_SOURCE_DIR) + "/assets");
   long reductions[2];

@@ -134,7 +134,8 @@ TEST_P(CoupledTangents, MatchFiniteDifferences) {
     fd_d.col(j) = -(plus - minus) / (2 * h);
   }
   EXPECT_LT((dense(damping) - fd_d).norm(), 1e-6 * fd_d.norm()) << "damping";
-  EXPECT_EQ(system.symmetric_tangents(), !force_velocity);
+  // a damped tendon's K is not symmetric once it moves (its dl/dt turns with it)
+  EXPECT_FALSE(system.symmetric_tangents());
   if (!force_velocity) {
     EXPECT_LT((k - k.transpose()).norm(), 1e-12 * k.norm());
   }
