@@ -97,6 +97,7 @@ myofem_add_test_binary(test_app
     app/test_camera_framing.cpp
     app/test_huge_page_relaunch.cpp
     app/test_free_body.cpp
+    app/test_bad_inputs.cpp
   LIBS myofem_app myofem::io myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 # a library by libOSMesa's SONAME that lacks its entry points, alone in its

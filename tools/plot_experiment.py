@@ -8,7 +8,9 @@ The CSV is the source of truth; the picture only shows it. Written whole or
 not at all (temporary name, then rename).
 """
 import csv
+import io
 import os
+import stat
 import sys
 
 import matplotlib
@@ -83,7 +85,7 @@ def label(path):
 def main(argv):
     if len(argv) < 4 or argv[1] not in ("tension-length", "quick-release"):
         print(__doc__, file=sys.stderr)
-        return 2
+        return 64  # EX_USAGE: 2 means the write failed
     kind, csv_path, png_path = argv[1], argv[2], argv[3]
     if kind == "tension-length":
         fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
@@ -97,9 +99,34 @@ def main(argv):
         for ax in axes:
             ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    tmp = os.path.join(os.path.dirname(os.path.abspath(png_path)), "." + os.path.basename(png_path) + ".tmp")
-    fig.savefig(tmp, format="png")
-    os.replace(tmp, png_path)
+    return write_png(fig, png_path)
+
+
+def write_png(fig, png_path):
+    """As myofem writes its outputs (util/atomic_file): a file whole or not at
+    all (a temporary name beside it, then a rename), through a symbolic link
+    to the file it names; a device or a FIFO (/dev/null, /dev/full) is written
+    into, never replaced. Returns 2 (printing nothing: myofem reports it)
+    when the write fails."""
+    target = os.path.realpath(png_path)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png")
+    data = buffer.getvalue()
+    try:
+        if os.path.exists(target) and not stat.S_ISREG(os.stat(target).st_mode):
+            with open(target, "wb") as out:
+                out.write(data)
+            return 0
+        tmp = os.path.join(os.path.dirname(target), "." + os.path.basename(target) + ".tmp")
+        try:
+            with open(tmp, "wb") as out:
+                out.write(data)
+            os.replace(tmp, target)
+        finally:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+    except OSError:
+        return 2
     return 0
 
 

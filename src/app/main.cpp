@@ -145,6 +145,8 @@ int main(int argc, char** argv) {
                                              displacements_path);
     if (*render) myofem::app::run_render(render_request, std::cerr);
     if (*exporter) myofem::app::run_export(export_request, std::cerr);
+    // info's JSON, modes' table: output like any other (`> /dev/full` is a failure)
+    if (!std::cout.flush()) throw myofem::InputError("standard output", 0, "write failed");
   } catch (const myofem::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

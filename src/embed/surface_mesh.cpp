@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "util/errors.hpp"
+#include "util/input_file.hpp"
 
 namespace myofem::embed {
 
@@ -36,6 +37,8 @@ TriangleMesh load_surface(const std::string& path, double scale) {
     std::error_code error;
     if (std::filesystem::is_directory(path, error))
       throw InputError(path, 0, "cannot read the surface: it is a directory");
+    if (const std::string why = not_a_regular_file(path); !why.empty())
+      throw InputError(path, 0, "cannot read the surface: it " + why);
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw InputError(path, 0, "cannot read the surface file");
   }

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "util/errors.hpp"
+#include "util/input_file.hpp"
 
 namespace myofem::fem {
 
@@ -245,6 +246,10 @@ class InpReader {
 void InpReader::read_file(const std::string& path, int depth, const Where* included_from) {
   std::error_code ec;
   const bool directory = std::filesystem::is_directory(path, ec);
+  if (const std::string why = not_a_regular_file(path); !directory && !why.empty()) {
+    if (included_from) fail(*included_from, "included file " + quote_token(path) + " " + why);
+    throw InputError(path, 0, why);
+  }
   std::ifstream in;
   if (!directory) in.open(path, std::ios::binary);
   if (!in.is_open()) {  // (an ifstream never opened does not test false)

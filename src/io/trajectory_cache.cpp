@@ -8,6 +8,7 @@
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
 #include "util/fnv1a.hpp"
+#include "util/machine_memory.hpp"
 
 namespace myofem::io {
 
@@ -134,7 +135,12 @@ void write_trajectory_cache(const std::string& path, const TrajectoryCache& cach
 TrajectoryCache read_trajectory_cache(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, 0, "cannot open the trajectory cache");
-  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  // the header first, then as many bytes as it says: a device or a pipe is
+  // read no further than that (/dev/zero would have no end), and the file
+  // is read once, so a cache cut short while it is read reads as truncated
+  std::string bytes(header_size, '\0');
+  file.read(bytes.data(), static_cast<std::streamsize>(header_size));
+  bytes.resize(static_cast<std::size_t>(file.gcount()));
   if (file.bad()) throw InputError(path, 0, "cannot read the trajectory cache");
   if (bytes.size() < header_size || std::memcmp(bytes.data(), magic, sizeof magic) != 0) {
     if (bytes.size() >= sizeof magic && std::memcmp(bytes.data(), magic, sizeof magic) == 0)
@@ -149,9 +155,18 @@ TrajectoryCache read_trajectory_cache(const std::string& path) {
   const std::uint32_t reserved = in.u32();
   const std::uint64_t stored_checksum = in.u64();
   const std::uint64_t stated_size = in.u64();
-  if (stated_size != bytes.size())
-    throw InputError(path, 0, "truncated or damaged trajectory cache: " + std::to_string(bytes.size()) +
-                                  " bytes, its header says " + std::to_string(stated_size));
+  if (stated_size < header_size || stated_size > usable_memory_bytes())
+    throw InputError(path, 0, "damaged trajectory cache: its header says " + std::to_string(stated_size) + " bytes");
+  bytes.resize(static_cast<std::size_t>(stated_size));
+  file.read(bytes.data() + header_size, static_cast<std::streamsize>(stated_size - header_size));
+  const std::uint64_t read = header_size + static_cast<std::uint64_t>(file.gcount());
+  if (file.bad()) throw InputError(path, 0, "cannot read the trajectory cache");
+  const bool longer = read == stated_size && file.peek() != std::ifstream::traits_type::eof();
+  if (read != stated_size || longer)
+    throw InputError(path, 0, "truncated or damaged trajectory cache: " +
+                                  (longer ? std::string("more") : std::to_string(read)) + " bytes, its header says " +
+                                  std::to_string(stated_size));
+  bytes.resize(static_cast<std::size_t>(read));
   if (checksum(bytes) != stored_checksum || reserved != 0)
     throw InputError(path, 0, "corrupted trajectory cache: the checksum does not match its contents");
 

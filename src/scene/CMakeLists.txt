@@ -2,6 +2,7 @@ add_library(myofem_scene STATIC
   dynamics.cpp
   frame_clip.cpp
   model.cpp
+  model_memory.cpp
   rigid_restraints.cpp
   scene_fingerprint.cpp
   scene.cpp

@@ -5,6 +5,7 @@
 
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
+#include "scene/model_memory.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
@@ -112,6 +113,8 @@ std::shared_ptr<const contact::ContactSet> make_contact(const Scene& scene) {
 
 Model build_model(const Scene& scene, double end_time, ModelParts parts) {
   MYOFEM_PROFILE_SCOPE("scene.build_model");
+  // refused before anything large is allocated
+  if (parts == ModelParts::full) require_memory(scene);
   Model model;
   model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
   if (parts == ModelParts::full) {

@@ -18,6 +18,7 @@
 #include "fem/inp_reader.hpp"
 #include "scene/table_reader.hpp"
 #include "util/fnv1a.hpp"
+#include "util/input_file.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::scene {
@@ -390,6 +391,7 @@ Scene load_scene(const std::string& path) {
   MYOFEM_PROFILE_SCOPE("scene.load");
   if (!fs::exists(path)) throw InputError(path, 0, "cannot open scene file");
   if (fs::is_directory(path)) throw InputError(path, 0, "is a directory, not a scene file");
+  if (const std::string why = not_a_regular_file(path); !why.empty()) throw InputError(path, 0, why);
   toml::table root;
   try {
     root = toml::parse_file(path);
