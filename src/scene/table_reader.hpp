@@ -7,11 +7,14 @@
 #include <Eigen/Core>
 #include <toml++/toml.h>
 
+#include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "util/choices.hpp"
 #include "util/errors.hpp"
 
 namespace myofem::scene {
@@ -41,15 +44,34 @@ class TableReader {
   /// A display colour: three numbers in [0, 1] (a 0-255 colour is refused,
   /// not drawn white).
   Eigen::Vector3d color(const std::string& key, const Eigen::Vector3d& fallback);
+  /// One of an enum's words (util/choices.hpp): `fallback` when absent; a
+  /// word not among them fails with "must be \"a\", \"b\" or \"c\"".
+  template <class Enum>
+  Enum choice(const std::string& key, Enum fallback) {
+    const auto choices = choices_of(fallback);
+    const std::string word = string(key, std::string(choices.name(fallback)));
+    if (const auto value = choices.parse(word)) return *value;
+    fail(key, "must be " + choices.listing());
+  }
   /// An array of numbers of any length (>= 1).
   std::vector<double> number_array(const std::string& key);
+  /// [[t, v1, v2, ...], ...] knots with increasing t and `width` values
+  /// each (an activation or motion schedule).
+  std::vector<std::vector<double>> knots(const std::string& key, std::size_t width);
+  /// An array of strings; otherwise fails with `what` ("must be an array of ...").
+  std::vector<std::string> string_array(const std::string& key, const std::string& what);
+  /// A file named by a string, relative to `scene_dir` unless absolute;
+  /// fails "<kind> '<path>' does not exist" when it does not.
+  std::filesystem::path existing_file(const std::string& key, const std::filesystem::path& scene_dir,
+                                      const std::string& kind);
   /// A sub-table, marked used.
   const toml::table* subtable(const std::string& key);
   /// An array of tables ([[name]]), marked used; empty when absent.
   std::vector<const toml::table*> table_array(const std::string& key);
 
-  /// Marks a key as read by the caller (who parsed it from the raw table).
-  void number_array_used(const std::string& key) { m_used.insert(key); }
+  /// The whole table as toml++ prints it (keys sorted, so stable): what a
+  /// fingerprint of everything the table says hashes.
+  std::string text() const;
 
   /// Throws for the first key that was never read.
   void finish() const;
