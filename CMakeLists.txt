@@ -16,6 +16,9 @@ option(MYOFEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 # with AddressSanitizer and UndefinedBehaviorSanitizer; a report stops the
 # process (no recovery), so a test that runs myofem sees it fail
 option(MYOFEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# tools/fuzz.sh: libFuzzer targets (tests/fuzz), clang only; every target is
+# instrumented for coverage and built with ASan + UBSan
+option(MYOFEM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
 # seconds a test may take; a sanitized Debug build runs ~10x slower
 set(MYOFEM_TEST_TIMEOUT 300 CACHE STRING "ctest TIMEOUT of each GoogleTest case, s")
 
@@ -38,6 +41,13 @@ if(MYOFEM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(MYOFEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MYOFEM_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(src/util)
 add_subdirectory(src/fem)
@@ -57,4 +67,7 @@ add_subdirectory(tools)
 if(MYOFEM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MYOFEM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

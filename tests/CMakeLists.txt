@@ -107,6 +107,7 @@ myofem_add_test_binary(test_app
     app/test_cage_command.cpp
     app/test_free_body.cpp
     app/test_bad_inputs.cpp
+    app/test_fuzz_findings.cpp
   LIBS myofem_app myofem::io myofem::model myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 # a library by libOSMesa's SONAME that lacks its entry points, alone in its

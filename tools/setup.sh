@@ -3,8 +3,19 @@
 # then configures and builds it in build/ (Release).
 #   tools/setup.sh            install + build
 #   tools/setup.sh --no-build install only
+#   tools/setup.sh --fuzz     also what tools/fuzz.sh needs (clang and libFuzzer), not the frog movie
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+build=1
+fuzz=0
+for arg in "$@"; do
+  case "$arg" in
+    --no-build) build=0 ;;
+    --fuzz) fuzz=1 ;;
+    *) echo "setup.sh: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   cmake g++ make pkg-config
@@ -16,6 +27,8 @@ packages=(
   slurm-wlm munge        # the farm test starts a throwaway one-node Slurm (tests/farm)
   ffmpeg                 # render --movie (optional for users; the movie test encodes one)
 )
+# tools/fuzz.sh: clang with its libFuzzer and sanitizer runtimes
+((fuzz)) && packages+=(clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -31,6 +44,6 @@ else
   echo "setup: all Debian packages present"
 fi
 
-[ "${1:-}" = "--no-build" ] && exit 0
+((build)) || exit 0
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
