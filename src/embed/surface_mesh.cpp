@@ -27,6 +27,19 @@ constexpr int removed_components = aiComponent_NORMALS | aiComponent_TANGENTS_AN
 constexpr unsigned int import_flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                       aiProcess_PreTransformVertices | aiProcess_RemoveComponent;
 
+/// aiMesh::mPrimitiveTypes as its faces say (what the post-processing trusts).
+void set_primitive_types(aiMesh& mesh) {
+  unsigned int types = 0;
+  for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
+    const unsigned int corners = mesh.mFaces[f].mNumIndices;
+    types |= corners == 1   ? aiPrimitiveType_POINT
+             : corners == 2 ? aiPrimitiveType_LINE
+             : corners == 3 ? aiPrimitiveType_TRIANGLE
+                            : aiPrimitiveType_POLYGON;
+  }
+  mesh.mPrimitiveTypes = types;
+}
+
 }  // namespace
 
 TriangleMesh load_surface(const std::string& path, double scale) {
@@ -45,7 +58,21 @@ TriangleMesh load_surface(const std::string& path, double scale) {
 
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, removed_components);
-  const aiScene* scene = importer.ReadFile(path, import_flags);
+  // read first, post-process after: a reader may mark a mesh of faces with
+  // at most three corners as polygons, or give a face no corners (OFF, on
+  // garbled faces), and Debian's assimp, built with its assertions, aborts on
+  // either in triangulation; the types are recomputed from the faces
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (scene != nullptr) {
+    for (unsigned int m = 0; m < scene->mNumMeshes; ++m) {
+      const aiMesh& mesh = *scene->mMeshes[m];
+      // (triangulation asserts on these too)
+      for (unsigned int f = 0; f < mesh.mNumFaces; ++f)
+        if (mesh.mFaces[f].mNumIndices == 0) throw InputError(path, 0, "the surface has a face without corners");
+      set_primitive_types(*scene->mMeshes[m]);
+    }
+    scene = importer.ApplyPostProcessing(import_flags);
+  }
   if (scene == nullptr) {
     std::string message = importer.GetErrorString();
     while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
