@@ -26,6 +26,7 @@ packages=(
   python3-vtk9 blender   # the export tests read our .vtu with VTK and play our PC2/MDD in Blender
   slurm-wlm munge        # the farm test starts a throwaway one-node Slurm (tests/farm)
   ffmpeg                 # render --movie (optional for users; the movie test encodes one)
+  time                   # GNU time: a fuzz finding's replay bounds its peak memory
 )
 # tools/fuzz.sh: clang with its libFuzzer and sanitizer runtimes
 ((fuzz)) && packages+=(clang libclang-rt-14-dev)

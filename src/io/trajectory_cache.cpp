@@ -1,5 +1,6 @@
 #include "io/trajectory_cache.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -155,18 +156,28 @@ TrajectoryCache read_trajectory_cache(const std::string& path) {
   const std::uint32_t reserved = in.u32();
   const std::uint64_t stored_checksum = in.u64();
   const std::uint64_t stated_size = in.u64();
-  if (stated_size < header_size || stated_size > usable_memory_bytes())
+  if (stated_size < header_size)
     throw InputError(path, 0, "damaged trajectory cache: its header says " + std::to_string(stated_size) + " bytes");
-  bytes.resize(static_cast<std::size_t>(stated_size));
-  file.read(bytes.data() + header_size, static_cast<std::streamsize>(stated_size - header_size));
-  const std::uint64_t read = header_size + static_cast<std::uint64_t>(file.gcount());
+  if (stated_size > usable_memory_bytes())
+    throw InputError(path, 0, "the trajectory cache says it holds " + format_bytes(static_cast<double>(stated_size)) +
+                                  ", more than this machine allows (" +
+                                  format_bytes(static_cast<double>(usable_memory_bytes())) + ")");
+  // in pieces, so that a header claiming more than there is costs no more
+  // memory than what is there
+  constexpr std::size_t piece = 1 << 20;
+  while (bytes.size() < stated_size && file) {
+    const std::size_t at = bytes.size();
+    bytes.resize(at + static_cast<std::size_t>(std::min<std::uint64_t>(piece, stated_size - at)));
+    file.read(bytes.data() + at, static_cast<std::streamsize>(bytes.size() - at));
+    bytes.resize(at + static_cast<std::size_t>(file.gcount()));
+  }
+  const std::uint64_t read = bytes.size();
   if (file.bad()) throw InputError(path, 0, "cannot read the trajectory cache");
   const bool longer = read == stated_size && file.peek() != std::ifstream::traits_type::eof();
   if (read != stated_size || longer)
     throw InputError(path, 0, "truncated or damaged trajectory cache: " +
                                   (longer ? std::string("more") : std::to_string(read)) + " bytes, its header says " +
                                   std::to_string(stated_size));
-  bytes.resize(static_cast<std::size_t>(read));
   if (checksum(bytes) != stored_checksum || reserved != 0)
     throw InputError(path, 0, "corrupted trajectory cache: the checksum does not match its contents");
 

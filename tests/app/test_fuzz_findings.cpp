@@ -5,9 +5,9 @@
 //   inp_reader/        .inp decks: `info` of a scene whose [mesh] is the deck
 //   scene/             scenes (their ../assets is the repository's): `static`
 //   trajectory_cache/  caches (checksums as the harness wrote them): `export
-//                      --from-cache` with the fuzzer's seed scene, in 400 MB
-//                      of address space (a header claiming gigabytes must not
-//                      cost them)
+//                      --from-cache` with the fuzzer's seed scene, at a peak
+//                      of at most 200 MB resident (a header claiming hundreds
+//                      of megabytes must not cost them)
 //   surface/           surfaces, named with their format's extension: `render`
 //                      of a block with the surface embedded
 //   cage/              surfaces, named the same way: `cage --bricks 2x2x4`
@@ -83,8 +83,8 @@ TEST_P(FuzzFinding, ReplaysThroughTheCommandWithAClearEnd) {
   } else if (target == "trajectory_cache") {
     const fs::path scene = fs::path(MYOFEM_SOURCE_DIR) / "tests/fuzz/seeds/trajectory_cache/tiny.toml";
     args = "export " + quoted(scene) + " --from-cache " + quoted(finding) + " --obj " + quoted(dir.path() / "clip.obj");
-    // (ASan's shadow memory needs an unlimited address space)
-    if (!std::getenv("ASAN_OPTIONS")) limits = "ulimit -v 400000; ";
+    // GNU time's peak resident set (ASan's shadow memory and quarantine make it another figure)
+    if (!std::getenv("ASAN_OPTIONS")) limits = "/usr/bin/time -f %M -o " + quoted(dir.path() / "peak_rss_kb") + " ";
   } else if (target == "surface") {
     const fs::path scene = dir.path() / "surface.toml";
     std::ofstream(scene) << block << "[[surface]]\nfile = \"" << finding.string() << "\"\n";
@@ -99,6 +99,13 @@ TEST_P(FuzzFinding, ReplaysThroughTheCommandWithAClearEnd) {
   EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1 || r.exit_code == 2) << "exit " << r.exit_code << "\n" << r.err;
   if (r.exit_code != 0) {
     EXPECT_EQ(last_line(r.err).rfind("error: ", 0), 0u) << r.err;
+  }
+  if (std::ifstream rss(dir.path() / "peak_rss_kb"); rss) {
+    // its last word (a failing command's status comes first)
+    std::string word, kilobytes;
+    while (rss >> word) kilobytes = word;
+    ASSERT_FALSE(kilobytes.empty());
+    EXPECT_LT(std::stol(kilobytes), 200000) << "peak resident set, kB";
   }
 }
 
