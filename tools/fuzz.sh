@@ -9,7 +9,7 @@
 # Builds the targets in build-fuzz/ (clang, ASan + UBSan, Debug at -O1: every
 # assertion on), seeds build-fuzz/corpus/TARGET with the shipped scenes, decks
 # and surfaces and tests/fuzz/seeds/, and runs TARGET with a one-second limit
-# per input (-timeout=1) and 2 GB of memory (-rss_limit_mb=2048). Inputs that
+# per input (-timeout=1; caging 20 s) and 2 GB of memory (-rss_limit_mb=2048). Inputs that
 # crash, hang, run out of memory or break a harness check land in
 # build-fuzz/findings/TARGET/ (crash-*, timeout-*, oom-*); keep each one in
 # tests/data/fuzz/TARGET/ (ctest replays them through myofem) and fix it.
@@ -67,6 +67,10 @@ esac
 # every finding kept so far, so that a fixed one stays fixed
 case "$target" in surface | cage) ;; *) seed tests/data/fuzz/"$target"/* ;; esac
 
+# caging a 144-triangle spindle takes ~4 s in this build (1 s: every seed a
+# "hang"): caging gets 20 s an input, the readers 1 s
+timeout=1
+[ "$target" = cage ] && timeout=20
 # assimp under ASan takes ~0.3 s for a 50 KB OBJ: shorter surfaces, more runs
 max_len=65536
 [ "$target" = surface ] || [ "$target" = cage ] && max_len=8192
@@ -75,7 +79,7 @@ scratch="$(mktemp -d "${TMPDIR:-/tmp}/myofem_fuzz.XXXXXX")"
 trap 'rm -rf "$scratch"' EXIT
 TMPDIR="$scratch" ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-  "$build/tests/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \
+  "$build/tests/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 \
   -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$findings/" "$@" 2>&1 |
   tee "$build/fuzz_$target.log" | grep -E '^#[0-9]+[[:space:]]+(INITED|DONE|pulse)|^==|ERROR|SUMMARY|Test unit|stat::' ||
   true

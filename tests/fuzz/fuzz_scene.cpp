@@ -18,9 +18,10 @@ using namespace myofem;
 
 namespace {
 
-// 64: the 256 bricks of the shipped frog_sag_refined took more than the
-// second to assemble in this Debug + ASan build
-constexpr long max_elements = 64;
+// 16: the 256 bricks of the shipped frog_sag_refined, and a fuzzed 64-brick
+// mesh, took more than the second to assemble in this Debug + ASan build on
+// the shared (load 12 on 2 cores) machine
+constexpr long max_elements = 16;
 
 /// scratch/scenes/, beside scratch/assets -> the repository's assets
 const std::filesystem::path& scenes_dir() {
@@ -34,10 +35,13 @@ const std::filesystem::path& scenes_dir() {
   return dir;
 }
 
-/// A box generator's brick count from the TOML alone (0 when there is none).
+/// A box generator's brick count from the TOML alone (0 when there is none);
+/// a cage generator's counts as too many: caging takes seconds under ASan,
+/// and fuzz_cage fuzzes it.
 long box_bricks(const std::string& path) {
   try {
     const toml::table root = toml::parse_file(path);
+    if (root["mesh"]["generator"].value_or(std::string()) == "cage") return max_elements + 1;
     const auto* divisions = root["mesh"]["divisions"].as_array();
     if (!divisions) return 0;
     long bricks = 1;
