@@ -40,6 +40,18 @@ void set_primitive_types(aiMesh& mesh) {
   mesh.mPrimitiveTypes = types;
 }
 
+/// A PLY file (by its magic, which assimp reads it by too) must end its
+/// header within its first 64 KiB: Debian's assimp loops without end on a
+/// header whose end_header is garbled (found by fuzz_cage).
+void require_ply_header_end(std::ifstream& file, const std::string& path) {
+  std::string head(64 * 1024, '\0');
+  file.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(file.gcount()));
+  if (head.size() < 3 || head.compare(0, 3, "ply") != 0) return;
+  if (head.find("end_header") == std::string::npos)
+    throw InputError(path, 0, "a PLY file whose header has no end_header line (in its first 64 KiB)");
+}
+
 }  // namespace
 
 TriangleMesh load_surface(const std::string& path, double scale) {
@@ -54,6 +66,7 @@ TriangleMesh load_surface(const std::string& path, double scale) {
       throw InputError(path, 0, "cannot read the surface: it " + why);
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw InputError(path, 0, "cannot read the surface file");
+    require_ply_header_end(probe, path);
   }
 
   Assimp::Importer importer;
