@@ -8,6 +8,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -48,8 +49,15 @@ void require_ply_header_end(std::ifstream& file, const std::string& path) {
   file.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(file.gcount()));
   if (head.size() < 3 || head.compare(0, 3, "ply") != 0) return;
-  if (head.find("end_header") == std::string::npos)
-    throw InputError(path, 0, "a PLY file whose header has no end_header line (in its first 64 KiB)");
+  // a line that is the keyword (after spaces): "eend_header" hangs it too
+  std::istringstream lines(head);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line.compare(start, 10, "end_header") != 0) continue;
+    const std::size_t after = start + 10;
+    if (after == line.size() || std::isspace(static_cast<unsigned char>(line[after]))) return;
+  }
+  throw InputError(path, 0, "a PLY file whose header has no end_header line (in its first 64 KiB)");
 }
 
 }  // namespace
