@@ -54,6 +54,7 @@ myofem_add_test_binary(test_model
     model/test_build_model.cpp
     model/test_muscle_system.cpp
     model/test_jointed_muscle_system.cpp
+    model/test_model_results.cpp
   LIBS myofem::model myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_embed
@@ -71,8 +72,12 @@ myofem_add_test_binary(test_render
 
 find_package(Threads REQUIRED)
 myofem_add_test_binary(test_util
-  SOURCES util/test_atomic_file.cpp util/test_settings_fields.cpp
+  SOURCES util/test_atomic_file.cpp util/test_settings_fields.cpp util/test_number_format.cpp
   LIBS myofem::util Threads::Threads Eigen3::Eigen)
+
+myofem_add_test_binary(test_io
+  SOURCES io/test_csv_table.cpp io/test_json_value.cpp io/test_integrator_stats_line.cpp
+  LIBS myofem::io myofem::util Eigen3::Eigen)
 
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp scene/test_scene_fingerprint.cpp scene/test_read_mesh.cpp scene/test_read_material.cpp

@@ -11,17 +11,21 @@
 
 #include <vector>
 
+#include "model/model.hpp"
 #include "model/muscle_system.hpp"
+#include "scene/scene.hpp"
 #include "solve/cvode_integrator.hpp"
 
 namespace myofem::model {
 
+/// Made by quick_release_protocol from the scene: the defaults are
+/// scene::QuickReleaseSpec's and [simulation]'s, not this struct's.
 struct QuickReleaseProtocol {
-  double release_time = 0.3;        ///< s
-  double shortening = 1.3;          ///< cm, the stop's distance from the rest length
-  double release_duration = 1e-3;   ///< s the stop takes to get there
-  double duration = 1.0;            ///< s of simulated time
-  double output_interval = 1e-3;    ///< s
+  double release_time = 0.0;      ///< s
+  double shortening = 0.0;        ///< cm, the stop's distance from the rest length
+  double release_duration = 0.0;  ///< s the stop takes to get there
+  double duration = 0.0;          ///< s of simulated time
+  double output_interval = 0.0;   ///< s
 };
 
 struct QuickReleaseSample {
@@ -29,6 +33,16 @@ struct QuickReleaseSample {
   double force;        ///< on the clamp, dyne
   double length_norm;  ///< muscle length / rest length
 };
+
+/// The scene's [quick_release] (QuickReleaseSpec's defaults where it has none)
+/// over its [simulation] duration, one sample per output_interval.
+QuickReleaseProtocol quick_release_protocol(const scene::Scene& scene);
+
+/// The model's muscle with the fibers' force-velocity switched off: the
+/// paper's comparison, a released muscle ringing like a plucked string. Like
+/// the experiment's own system it keeps the scene's activation; it has no
+/// contact (the experiment is of the muscle alone).
+MuscleSystem without_force_velocity(const Model& model);
 
 /// Runs the protocol; the clamp group's own motion is replaced by it.
 /// @param[out] stats CVODE's counters (may be null)

@@ -1,7 +1,6 @@
 #include "model/static_equilibrium.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 
 #include "model/rigid_restraints.hpp"
@@ -9,6 +8,7 @@
 #include "solve/linear_static.hpp"
 #include "solve/newton_equilibrium.hpp"
 #include "util/errors.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::model {
 
@@ -53,9 +53,7 @@ Eigen::VectorXd static_equilibrium(const Model& model, double activation) {
           return newton.held_dofs.empty() ? settled : without_free_motions(model, settled);
         } catch (const SolverError&) {
         }
-        char factor[40];
-        std::snprintf(factor, sizeof factor, "%.12g", load);
-        throw SolverError(std::string("static: no equilibrium beyond load factor ") + factor + ": " + e.what());
+        throw SolverError("static: no equilibrium beyond load factor " + format_number(load) + ": " + e.what());
       }
     }
   }
@@ -84,6 +82,14 @@ JointedEquilibrium jointed_static_equilibrium(const Model& model, double activat
     }
   }
   return {state.head(system.num_muscle_dofs()), system.angle(state)};
+}
+
+Equilibrium model_equilibrium(const Model& model, double activation) {
+  if (model.joint && model.joint->dynamic) {
+    JointedEquilibrium jointed = jointed_static_equilibrium(model, activation);
+    return {std::move(jointed.displacement), jointed.angle};
+  }
+  return {static_equilibrium(model, activation), std::nullopt};
 }
 
 }  // namespace myofem::model
