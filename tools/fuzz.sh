@@ -78,6 +78,7 @@ max_len=65536
 scratch="$(mktemp -d "${TMPDIR:-/tmp}/myofem_fuzz.XXXXXX")"
 trap 'rm -rf "$scratch"' EXIT
 TMPDIR="$scratch" ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1" \
+  LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan_suppressions.txt" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   "$build/tests/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 \
   -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$findings/" "$@" 2>&1 |
