@@ -6,6 +6,7 @@
 #include "io/experiment_output.hpp"
 #include "io/integrator_stats_line.hpp"
 #include "model/quick_release.hpp"
+#include "model/rigid_restraints.hpp"
 #include "model/tension_length.hpp"
 
 namespace myofem::app {
@@ -29,6 +30,7 @@ void run_tension_length(const TensionLengthRequest& request, std::ostream& log) 
   opening.model_until = at_start;
   const Prepared prepared = prepare_model(opening);
   const model::Model& model = model_of(prepared);
+  model::require_held(prepared.scene, model);
   const auto points = model::run_tension_length(model.system(), model.measured_tendon,
                                                 model::tension_length_series(request.num_lengths),
                                                 model.max_isometric_force);

@@ -1,5 +1,7 @@
 #include "app/experiment_plot.hpp"
 
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <filesystem>
 
@@ -17,7 +19,10 @@ void plot_experiment(const std::string& kind, const std::vector<std::string>& cs
   std::string command = python + " " + shell_quote(script) + " " + kind + " " + shell_quote(csv_paths.front()) + " " +
                         shell_quote(plot_path);
   for (std::size_t i = 1; i < csv_paths.size(); ++i) command += " " + shell_quote(csv_paths[i]);
-  if (std::system(command.c_str()) != 0) throw InputError(plot_path, 0, "plotting failed (needs python3-matplotlib)");
+  const int status = std::system(command.c_str());
+  // the script exits 2 when it could not write the picture (a full device)
+  if (status != 0 && WIFEXITED(status) && WEXITSTATUS(status) == 2) throw InputError(plot_path, 0, "write failed");
+  if (status != 0) throw InputError(plot_path, 0, "plotting failed (needs python3-matplotlib)");
   log << "wrote " << plot_path << "\n";
 }
 

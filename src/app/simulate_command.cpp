@@ -33,8 +33,8 @@ void write_outputs(const SimulateRequest& request, const scene::Scene& scene, co
   try {
     const solve::IntegratorStats stats = dynamics.integrate(
         scene.simulation.integrator, scene.simulation.duration, scene.simulation.output_interval,
-        [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
-          io::add_reading(readings, probe.read(t, state));
+        [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd& rate) {
+          io::add_reading(readings, probe.read(t, state, rate));
           if (displacements) io::add_nodal_displacement(*displacements, t, probe.nodal_displacement(state));
         });
     if (request.print_stats) io::write_integrator_stats(stats, log);

@@ -3,6 +3,7 @@
 #include "app/commands.hpp"
 #include "app/prepare_model.hpp"
 #include "io/static_output.hpp"
+#include "model/rigid_restraints.hpp"
 #include "model/static_solution.hpp"
 
 namespace myofem::app {
@@ -14,6 +15,8 @@ void run_static(const StaticRequest& request, std::ostream& log) {
   opening.model_until = at_start;
   const Prepared prepared = prepare_model(opening);
   const model::Model& model = model_of(prepared);
+  // a rigid motion nothing holds makes the equilibrium singular: refused before any solve
+  model::require_held(prepared.scene, model);
   const model::StaticSolution solution = model::solve_static(model);
   io::write_static_report(model, solution, log);
   if (!request.csv_path.empty())

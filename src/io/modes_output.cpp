@@ -1,6 +1,8 @@
 #include "io/modes_output.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "solve/spectrum_summary.hpp"
 #include "util/number_format.hpp"
@@ -41,6 +43,16 @@ void write_modes_listing(const model::ModelModes& result, bool damped, bool spec
   if (!result.at_rest_because.empty())
     notes << "# no static equilibrium (" << result.at_rest_because
           << "): linearised about the rest state instead\n";
+  if (result.num_rigid > 0) {
+    const int num_rigid = result.num_rigid, num_zero = result.num_zero;
+    const int listed = std::min(num_rigid, static_cast<int>(result.modes.undamped_omega2.size()));
+    notes << "# " << num_rigid << " rigid-body mode" << (num_rigid > 1 ? "s" : "") << ": " << result.free_motions
+          << "; ";
+    if (num_zero > 0)
+      notes << "mode" << (num_zero > 1 ? "s 1-" + std::to_string(num_zero) : std::string(" 1")) << " at frequency 0";
+    if (num_zero < listed) notes << (num_zero > 0 ? ", " : "") << listed - num_zero << " resisted by the linearisation (tension)";
+    notes << "\n";
+  }
   if (result.modes.stiffness_asymmetry > 1e-12)
     notes << "# K = -df/du is not symmetric (|K - K^T|/|K| = " << format_number(result.modes.stiffness_asymmetry)
           << "): frequency_hz is of its symmetric part; the damped columns use K itself\n";

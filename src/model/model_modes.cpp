@@ -1,6 +1,7 @@
 #include "model/model_modes.hpp"
 
 #include "model/dynamics.hpp"
+#include "model/rigid_restraints.hpp"
 #include "model/static_equilibrium.hpp"
 #include "util/errors.hpp"
 #include "util/number_format.hpp"
@@ -68,11 +69,18 @@ LinearisationPoint simulated_state(const scene::Scene& scene, const Model& model
 
 /// The static equilibrium as a state of the linearised system (rest for a
 /// linear elastic model, whose modes do not depend on its loads).
-LinearisationPoint equilibrium_state(const Model& model, const ModesQuery& query, double activation, int num_dofs) {
+LinearisationPoint equilibrium_state(const Model& model, const ModesQuery& query, double activation, int num_dofs,
+                                     const std::string& free_motions) {
   LinearisationPoint point;
   point.displacement = Eigen::VectorXd::Zero(num_dofs);
   point.velocity = Eigen::VectorXd::Zero(num_dofs);
   if (query.elastic_only || is_linear_elastic(model)) return point;
+  if (!free_motions.empty()) {
+    // no equilibrium to find: a load along a free motion has none, and one
+    // without is not unique
+    point.at_rest_because = free_motions;
+    return point;
+  }
   try {
     const Equilibrium equilibrium = model_equilibrium(model, activation);
     if (equilibrium.joint_angle)
@@ -109,12 +117,16 @@ ModelModes model_modes(const scene::Scene& scene, const Model& model, const Mode
   if (with_joint) jointed.emplace(model.jointed(std::move(muscle_system)));
   const solve::SecondOrderSystem& system = jointed ? static_cast<const solve::SecondOrderSystem&>(*jointed)
                                                    : muscle_system;
-  const LinearisationPoint point = query.time
-                                       ? simulated_state(scene, model, *query.time, with_joint)
-                                       : equilibrium_state(model, query, result.activation, result.num_dofs);
+  const auto free = free_rigid_motions(model, query.elastic_only);
+  for (const auto& motions : free) result.num_rigid += motions.count();
+  if (result.num_rigid > 0) result.free_motions = free_motions_phrase(model, free);
+  const LinearisationPoint point =
+      query.time ? simulated_state(scene, model, *query.time, with_joint)
+                 : equilibrium_state(model, query, result.activation, result.num_dofs, result.free_motions);
   result.at_rest_because = point.at_rest_because;
   result.modes = solve::linearised_modes(system, point.time, point.displacement, point.velocity, query.count,
                                          query.damped);
+  result.num_zero = solve::zero_rigid_modes(result.modes, result.num_rigid);
   return result;
 }
 

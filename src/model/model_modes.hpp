@@ -35,6 +35,11 @@ struct ModelModes {
   /// Why the rest state stands in for the static equilibrium (empty when it does not):
   /// a body nothing holds against its loads has none, yet its modes about rest mean something.
   std::string at_rest_because;
+  /// The rigid motions nothing holds (free-free modes are legitimate): how
+  /// many, in words, and how many of the lowest modes were set to frequency 0.
+  int num_rigid = 0;
+  std::string free_motions;
+  int num_zero = 0;
 };
 
 /// Throws InputError (at the scene file) for a query the model cannot answer:

@@ -11,12 +11,13 @@ Eigen::VectorXd SimulationProbe::nodal_displacement(const Eigen::VectorXd& state
   return m_dynamics.muscle().full(m_dynamics.muscle_part(state));
 }
 
-ProbeReading SimulationProbe::read(double time, const Eigen::VectorXd& state) const {
+ProbeReading SimulationProbe::read(double time, const Eigen::VectorXd& state, const Eigen::VectorXd& rate) const {
   const MuscleSystem& system = m_dynamics.muscle();
   const Eigen::VectorXd u = m_dynamics.muscle_part(state);
   ProbeReading reading;
   reading.time = time;
-  reading.muscle_force = m_model.measured_tendon >= 0 ? system.muscle_force(m_model.measured_tendon, time, u) : 0.0;
+  reading.muscle_force = m_model.measured_tendon >= 0 ? system.muscle_force(m_model.measured_tendon, time, u, m_dynamics.muscle_part(rate))
+                                                    : 0.0;
   reading.activation = system.activation()(time);
   if (reads_joint_angle()) reading.joint_angle = m_dynamics.joint_angle(state);
   if (reads_node_set()) {

@@ -34,7 +34,8 @@ class SimulationProbe {
   bool reads_penetration() const { return m_model.contact != nullptr; }
 
   /// The reading at a system state (Dynamics' state: the muscle's free DOFs, a dynamic joint's angle).
-  ProbeReading read(double time, const Eigen::VectorXd& state) const;
+  /// `rate`: the state's time derivative (the measured tendon's damping reads its velocity)
+  ProbeReading read(double time, const Eigen::VectorXd& state, const Eigen::VectorXd& rate) const;
   /// Every node's displacement at a state, full 3n, cm (zero at fixed DOFs).
   Eigen::VectorXd nodal_displacement(const Eigen::VectorXd& state) const;
 
