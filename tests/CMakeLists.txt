@@ -47,6 +47,8 @@ myofem_add_test_binary(test_solve
     solve/test_compressed_pattern.cpp
     solve/test_rigid_motions.cpp
     solve/test_singular_pivot.cpp
+    solve/test_projected_system.cpp
+    solve/test_growing_projection.cpp
   LIBS myofem::model myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_model
@@ -55,6 +57,7 @@ myofem_add_test_binary(test_model
     model/test_muscle_system.cpp
     model/test_jointed_muscle_system.cpp
     model/test_model_results.cpp
+    model/test_reduced_model.cpp
   LIBS myofem::model myofem::scene myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_embed
@@ -82,7 +85,7 @@ myofem_add_test_binary(test_io
 myofem_add_test_binary(test_scene
   SOURCES scene/test_scene.cpp scene/test_scene_fingerprint.cpp scene/test_read_mesh.cpp scene/test_read_material.cpp
           scene/test_read_simulation.cpp scene/test_read_muscle.cpp scene/test_read_joint.cpp
-          scene/test_read_collider.cpp scene/test_read_view.cpp
+          scene/test_read_collider.cpp scene/test_read_view.cpp scene/test_read_reduction.cpp
   LIBS myofem::scene tomlplusplus::tomlplusplus)
 
 myofem_add_test_binary(test_app
@@ -92,6 +95,7 @@ myofem_add_test_binary(test_app
     app/test_tension_length.cpp
     app/test_quick_release.cpp
     app/test_simulate.cpp
+    app/test_reduced_dynamics.cpp
     app/test_tight_tolerance.cpp
     app/test_render_command.cpp
     app/test_golden_frames.cpp

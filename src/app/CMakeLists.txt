@@ -11,6 +11,7 @@ add_library(myofem_app STATIC
   info_command.cpp
   modes_command.cpp
   prepare_model.cpp
+  reduction_stats.cpp
   render_command.cpp
   simulate_command.cpp
   simulation_thread.cpp

@@ -55,6 +55,7 @@ MuscleSystem::MuscleSystem(const fem::ElasticBody& body, const ElasticOperators&
   m_v.resize(m_reference.size());
   m_nodal.resize(m_reference.size());
   m_fused_elastic_damping = solve::same_pattern(operators.stiffness, operators.damping);
+  m_no_matrix.resize(operators.stiffness.rows(), operators.stiffness.cols());
 }
 
 void MuscleSystem::load_nodal_state(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) const {
@@ -88,6 +89,11 @@ void MuscleSystem::force(double time, const Eigen::VectorXd& displacement, const
     force.noalias() -= m_operators.damping * velocity;
   }
 
+  add_nodal_forces(time, displacement, velocity, force);
+}
+
+void MuscleSystem::add_nodal_forces(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                                    Eigen::VectorXd& force) const {
   // fibers and tendons act on nodes: evaluate on full vectors, then restrict
   if (!has_nodal_forces()) return;
   MYOFEM_PROFILE_SCOPE("solve.force.fibers_tendons");
@@ -116,6 +122,12 @@ void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, co
     stiffness = m_operators.stiffness;
   }
   damping = m_operators.damping;
+  add_nodal_tangents(time, displacement, velocity, stiffness, damping);
+}
+
+void MuscleSystem::add_nodal_tangents(double time, const Eigen::VectorXd& displacement,
+                                      const Eigen::VectorXd& velocity, solve::SparseMatrix& stiffness,
+                                      solve::SparseMatrix& damping) const {
   if (!has_nodal_forces()) return;
   const auto& dofs = m_body.dofs();
   load_nodal_state(displacement, velocity);
@@ -129,6 +141,56 @@ void MuscleSystem::tangents(double time, const Eigen::VectorXd& displacement, co
     fem::NodalBlockWriter c_beta(dofs, damping, beta);
     m_fibers->add_rest_stiffness(m_x, activation, c_beta);
   }
+}
+
+void MuscleSystem::remainder_force(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                                   Eigen::VectorXd& force) const {
+  if (m_operators.nonlinear) {
+    MYOFEM_PROFILE_SCOPE("solve.force");
+    m_operators.nonlinear->internal_force(m_body.dofs().expand(displacement), force);
+    force = -force;
+  } else {
+    force.setZero();
+  }
+  add_nodal_forces(time, displacement, velocity, force);
+}
+
+namespace {
+
+/// Sets every stored value to zero, keeping the pattern (compressed or not).
+void zero_values(solve::SparseMatrix& matrix) {
+  for (int j = 0; j < matrix.outerSize(); ++j)
+    for (solve::SparseMatrix::InnerIterator it(matrix, j); it; ++it) it.valueRef() = 0.0;
+}
+
+/// Room for the nodal blocks in each column of an empty matrix: its entries
+/// are then inserted in place as the contributors add them (an insertion into
+/// a compressed matrix moves every entry after it). A node's column meets its
+/// fiber neighbours' and a colliding vertex's host element's nodes.
+void reserve_nodal_pattern(solve::SparseMatrix& matrix) {
+  constexpr int entries_per_column = 64;
+  if (matrix.nonZeros() == 0) matrix.reserve(Eigen::VectorXi::Constant(matrix.cols(), entries_per_column));
+}
+
+}  // namespace
+
+void MuscleSystem::remainder_tangents(double time, const Eigen::VectorXd& displacement,
+                                      const Eigen::VectorXd& velocity, solve::SparseMatrix& stiffness,
+                                      solve::SparseMatrix& damping) const {
+  if (m_operators.nonlinear) {
+    // the elastic tangent fills the assembler's pattern
+    if (stiffness.nonZeros() != m_operators.stiffness.nonZeros() || !stiffness.isCompressed())
+      stiffness = m_operators.stiffness;
+    zero_values(stiffness);
+    m_operators.nonlinear->add_tangent(m_body.dofs().expand(displacement), stiffness);
+  } else {
+    // only the nodal forces' entries: the pattern grows as they insert
+    reserve_nodal_pattern(stiffness);
+    zero_values(stiffness);
+  }
+  reserve_nodal_pattern(damping);
+  zero_values(damping);
+  add_nodal_tangents(time, displacement, velocity, stiffness, damping);
 }
 
 bool MuscleSystem::symmetric_tangents() const {

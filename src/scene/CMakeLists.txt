@@ -8,6 +8,7 @@ add_library(myofem_scene STATIC
   read_material.cpp
   read_mesh.cpp
   read_muscle.cpp
+  read_reduction.cpp
   read_simulation.cpp
   read_surface.cpp
   read_tendon.cpp

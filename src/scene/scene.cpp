@@ -108,6 +108,10 @@ Scene load_scene(const std::string& path) {
   read_tables(top, "light", [&](TableReader& t) { scene.lights.push_back(read_light(t)); });
   read_table(top, "render", [&](TableReader& t) { scene.render = read_render(t); });
 
+  read_table(top, "reduction", [&](TableReader& t) {
+    scene.reduction = read_reduction(t, scene.simulation.integrator.linear_solver);
+  });
+
   top.finish();
   return scene;
 }

@@ -2,16 +2,24 @@ add_library(myofem_solve STATIC
   continuation_equilibrium.cpp
   compressed_pattern.cpp
   cvode_integrator.cpp
+  dense_first_order_jacobian.cpp
   first_order_newton_matrix.cpp
+  growing_projection.cpp
   linear_static.cpp
   linearised_modes.cpp
+  linearised_stiffness.cpp
+  m_orthonormal.cpp
   modal_analysis.cpp
+  modal_derivatives.cpp
   newton_equilibrium.cpp
   rigid_motions.cpp
+  projected_system.cpp
+  reduced_basis.cpp
   shared_pattern_product.cpp
   singular_pivot.cpp
   sparse_cholesky.cpp
   spectrum_summary.cpp
+  subspace_equilibrium.cpp
   trajectory.cpp
   sundials_handles.cpp
 )

@@ -5,6 +5,8 @@
 /// scene::SimulationSettings and handed to the integrator as it is. Plain
 /// data here, below both, so that the scene parser needs no solver.
 
+#include <Eigen/Core>
+
 #include "util/choices.hpp"
 #include "util/settings_fields.hpp"
 
@@ -36,6 +38,15 @@ struct IntegratorOptions {
     /// CVODE's SUNDenseMatrix + SUNLinSol_Dense on the 2n system with CVODE's
     /// difference-quotient Jacobian (small systems, cross-checks)
     dense,
+    /// the same dense LU with the exact Jacobian from tangents()
+    /// (CVodeSetJacFn). No scene word: model::Dynamics picks it for a
+    /// reduced model's small dense 2r state when the scene asks for `dense`.
+    dense_tangents,
+    /// `reduced`'s n x n Newton system M + gamma D + gamma^2 K, factorised
+    /// densely (Eigen's Cholesky, or LU when not symmetric), an eighth of
+    /// dense_tangents' 2n x 2n LU. No scene word: model::Dynamics picks it
+    /// for a reduced model's small dense state.
+    dense_reduced,
     /// CVODE's SUNLinSol_KLU (sparse LU) on the 2n first-order system in a
     /// SUNSparseMatrix, filled with the exact tangents through
     /// CVodeSetLinSysFn; the second block row is multiplied by M to keep it
@@ -64,6 +75,12 @@ struct IntegratorOptions {
   /// atol_velocity = atol / T weighs both alike on the time scale T of the
   /// motion (CVodeSVtolerances).
   double atol_velocity = 0.0;
+  /// Per-DOF factors on the absolute tolerances (n entries, > 0): DOF i's
+  /// displacement gets atol * atol_scale[i] and its velocity atol_velocity
+  /// (or atol) times the same. Empty: 1 for all. For coordinates whose unit
+  /// moves the nodes by different amounts (a reduced basis' modes). No
+  /// scene key: the model sets it (derived from [reduction]).
+  Eigen::VectorXd atol_scale;
 
   // When the Newton matrix is rebuilt (bdf; 0 = CVODE's defaults). Fewer
   // setups trade factorisations for Newton iterations on a stale matrix;
@@ -98,6 +115,7 @@ constexpr auto choices_of(IntegratorOptions::Method) {
   return Choices<M, 2>{{{{M::bdf, "bdf"}, {M::adams, "adams"}}}};
 }
 
+/// The scene's words; dense_tangents and dense_reduced have none (the model's own choices).
 constexpr auto choices_of(IntegratorOptions::LinearSolver) {
   using L = IntegratorOptions::LinearSolver;
   return Choices<L, 4>{{{{L::reduced, "reduced"}, {L::reduced_embedded, "reduced_embedded"}, {L::klu, "klu"},
@@ -120,6 +138,7 @@ void visit_fields(Options& o, Visitor&& visit) {
   visit("method", o.method, R::trajectory);
   visit("linear_solver", o.linear_solver, R::trajectory);
   visit("atol_velocity", o.atol_velocity, R::trajectory);
+  visit("atol_scale", o.atol_scale, R::derived);
   visit("newton_matrix", o.newton_matrix, R::trajectory);
   visit("max_steps_between_setups", o.max_steps_between_setups, R::trajectory);
   visit("max_steps_between_jacobians", o.max_steps_between_jacobians, R::trajectory);

@@ -111,6 +111,18 @@ TEST(Scene, ValuesAreChecked) {
             4);
 }
 
+// [reduction] is read after [simulation], whose linear solver it checks,
+// wherever the two tables stand in the file
+TEST(Scene, AReductionChecksTheSimulationsLinearSolver) {
+  const scene::Scene s = scene::load_scene(write_scene("reduced.toml", std::string(box_scene) + "[reduction]\nmodes = 5\n"));
+  ASSERT_TRUE(s.reduction);
+  EXPECT_EQ(s.reduction->modes, 5);
+  EXPECT_FALSE(scene::load_scene(write_scene("full.toml", box_scene)).reduction);
+  EXPECT_EQ(error_line("[reduction]\nmodes = 5\n" + replace(box_scene, "rtol = 1e-6", "linear_solver = \"klu\""),
+                       "[reduction]: [simulation] linear_solver = \"klu\" does not apply"),
+            1);
+}
+
 // CVODE's order cap and BDF stability limit detection, for lightly damped
 // scenes at loose tolerances (the frog clip at rtol 3e-2 stalls at order 5
 // and completes with max_order = 2)

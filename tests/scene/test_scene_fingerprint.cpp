@@ -187,6 +187,25 @@ TEST(TrajectoryFingerprint, ATendonsSlackChangesIt) {
   EXPECT_NE(stretched, slack);
 }
 
+// [reduction] enters only where present, so that a full model's caches keep
+// matching; then each of its settings changes it
+TEST(TrajectoryFingerprint, AReductionChangesIt) {
+  const std::string simulation = "[simulation]\nduration = 0.5\n";
+  const std::string full = std::string(plain_scene) + simulation;
+  EXPECT_EQ(fingerprint_of("full", full), fingerprint_of("full_again", full));
+  const auto reduced = [&](const std::string& name, const std::string& keys) {
+    return fingerprint_of(name, full + "[reduction]\n" + keys);
+  };
+  const auto defaults = reduced("reduction", "");
+  EXPECT_NE(defaults, fingerprint_of("full", full));
+  EXPECT_NE(reduced("modes", "modes = 10\n"), defaults);
+  EXPECT_NE(reduced("modes", "modes = 10\n"), reduced("modes_20", "modes = 20\n"));
+  EXPECT_NE(reduced("cutoff", "cutoff_hz = 30.0\n"), defaults);
+  EXPECT_NE(reduced("no_corrections", "corrections = false\n"), defaults);
+  EXPECT_NE(reduced("derivatives", "modal_derivatives = 2\n"), defaults);
+  EXPECT_NE(reduced("damped", "damp_fast_modes = true\n"), defaults);
+}
+
 /// Counts the fields a list names, checks each list against its struct.
 struct CompleteLists {
   std::set<std::string> checked;
@@ -220,6 +239,7 @@ TEST(SettingsFields, EveryStructsListNamesEveryField) {
   lists.check(scene::CameraSpec{}, field_count<scene::CameraSpec>());
   lists.check(scene::LightSpec{}, field_count<scene::LightSpec>());
   lists.check(scene::RenderSpec{}, field_count<scene::RenderSpec>());
+  lists.check(scene::ReductionSettings{}, field_count<scene::ReductionSettings>());
   lists.check(scene::Scene{}, field_count<scene::Scene>());
 }
 
@@ -311,6 +331,8 @@ TEST(TrajectoryFingerprint, EveryTrajectoryFieldChangesItAndNoOtherDoes) {
   rich.surfaces.push_back(scene::SurfaceSpec{});
   rich.lights.push_back(scene::LightSpec{});
   rich.camera.eye = Eigen::Vector3d(1.0, 2.0, 3.0);
+  rich.reduction = scene::ReductionSettings{};  // every one of its fields, the optional one set
+  rich.reduction->cutoff_hz = 40.0;
   const std::uint64_t reference = scene::trajectory_fingerprint(rich);
   int num_leaves = 0;
   {
