@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
+
+#include "util/errors.hpp"
+#include "util/number_format.hpp"
 
 namespace myofem::solve {
 
@@ -36,6 +40,13 @@ double smallest_relative_pivot(const SparseLUSolver& lu, const Eigen::SparseMatr
 
 bool is_regular(const SparseLUSolver& lu, const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& a) {
   return lu.info() == Eigen::Success && smallest_relative_pivot(lu, a) > singular_pivot_ratio;
+}
+
+void require_regular_pivot(double ratio, long row) {
+  if (ratio > singular_pivot_ratio) return;
+  throw SolverError("sparse Cholesky factorisation failed: the matrix is singular (a pivot " + format_number(ratio) +
+                    " of its diagonal entry, at row " + std::to_string(row) +
+                    "; is the body held against every rigid motion?)");
 }
 
 }  // namespace myofem::solve

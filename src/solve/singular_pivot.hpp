@@ -32,4 +32,8 @@ double smallest_relative_pivot(const SparseLUSolver& lu, const Eigen::SparseMatr
 /// below singular_pivot_ratio.
 bool is_regular(const SparseLUSolver& lu, const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& a);
 
+/// Throws SolverError naming the pivot when `ratio` (a pivot against its
+/// diagonal entry, at `row`) is at most singular_pivot_ratio.
+void require_regular_pivot(double ratio, long row);
+
 }  // namespace myofem::solve

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 #include <cstdlib>
 #include <cstring>
@@ -21,7 +20,6 @@
 #include "util/errors.hpp"
 
 namespace myofem::solve {
-
 namespace {
 
 constexpr double simplicial_below_flops_per_entry = 100.0;
@@ -462,13 +460,7 @@ void SparseCholesky::Impl::check_factorization() const {
     throw SolverError("sparse Cholesky factorisation failed: the matrix is not positive definite"
                       " (is the body held against every rigid motion?)");
   const SmallestPivot smallest = smallest_relative_pivot();
-  if (smallest.ratio <= singular_pivot_ratio) {
-    char ratio[32];
-    std::snprintf(ratio, sizeof ratio, "%.2g", smallest.ratio);
-    throw SolverError(std::string("sparse Cholesky factorisation failed: the matrix is singular (a pivot ") + ratio +
-                      " of its diagonal entry, at row " + std::to_string(smallest.row) +
-                      "; is the body held against every rigid motion?)");
-  }
+  require_regular_pivot(smallest.ratio, static_cast<long>(smallest.row));
 }
 
 // pivot j of the factor (L_jj^2 of LL', D_jj of LDL') against the permuted
