@@ -12,6 +12,15 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MYOFEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+# tools/run_tests.sh --sanitize: every target (libraries, tests, the command)
+# with AddressSanitizer and UndefinedBehaviorSanitizer; a report stops the
+# process (no recovery), so a test that runs myofem sees it fail
+option(MYOFEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# tools/fuzz.sh: libFuzzer targets (tests/fuzz), clang only; every target is
+# instrumented for coverage and built with ASan + UBSan
+option(MYOFEM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+# seconds a test may take; a sanitized Debug build runs ~10x slower
+set(MYOFEM_TEST_TIMEOUT 300 CACHE STRING "ctest TIMEOUT of each GoogleTest case, s")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
@@ -27,6 +36,18 @@ find_package(Spectra REQUIRED)
 add_library(myofem_warnings INTERFACE)
 target_compile_options(myofem_warnings INTERFACE -Wall -Wextra)
 add_library(myofem::warnings ALIAS myofem_warnings)
+
+if(MYOFEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MYOFEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MYOFEM_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(src/util)
 add_subdirectory(src/fem)
@@ -46,4 +67,7 @@ add_subdirectory(tools)
 if(MYOFEM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MYOFEM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -12,7 +12,7 @@ function(myofem_add_test_binary name)
     MYOFEM_TEST_DATA_DIR="${MYOFEM_TEST_DATA_DIR}"
     MYOFEM_EXECUTABLE="$<TARGET_FILE:myofem>"
     MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${MYOFEM_TEST_TIMEOUT})
 endfunction()
 
 myofem_add_test_binary(test_fem
@@ -31,6 +31,7 @@ myofem_add_test_binary(test_fem
 myofem_add_test_binary(test_muscle
   SOURCES muscle/test_zajac_curves.cpp muscle/test_fiber_bundle.cpp muscle/test_series_split.cpp
           muscle/test_activation.cpp muscle/test_nodal_fiber_field.cpp muscle/test_tendon_segment.cpp
+          muscle/test_tendon_damping.cpp
   LIBS myofem::muscle myofem::fem)
 
 myofem_add_test_binary(test_rigid
@@ -48,6 +49,8 @@ myofem_add_test_binary(test_solve
     solve/test_compressed_pattern.cpp
     solve/test_block_diagonal_pattern.cpp
     solve/test_growing_pattern.cpp
+    solve/test_rigid_motions.cpp
+    solve/test_singular_pivot.cpp
     solve/test_projected_system.cpp
     solve/test_growing_projection.cpp
   LIBS myofem::model myofem::solve myofem::fem)
@@ -125,6 +128,9 @@ myofem_add_test_binary(test_app
     app/test_movie_look.cpp
     app/test_progress.cpp
     app/test_cage_command.cpp
+    app/test_free_body.cpp
+    app/test_bad_inputs.cpp
+    app/test_fuzz_findings.cpp
   LIBS myofem_app myofem::io myofem::model myofem::scene myofem::embed myofem::muscle myofem::render myofem::fem myofem::util PNG::PNG
        tomlplusplus::tomlplusplus)
 # a library by libOSMesa's SONAME that lacks its entry points, alone in its
@@ -150,7 +156,7 @@ target_link_libraries(test_stress PRIVATE GTest::gtest_main myofem::warnings)
 target_compile_definitions(test_stress PRIVATE
   MYOFEM_EXECUTABLE="$<TARGET_FILE:myofem>" MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_stress myofem)
-gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS stress)
+gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${MYOFEM_TEST_TIMEOUT} LABELS stress)
 
 # the Slurm farm scripts on a throwaway one-node cluster (skips, exit 77, where
 # slurm-wlm or munge cannot start); its own limits stay below TIMEOUT so that

@@ -4,16 +4,19 @@
 #   tools/setup.sh                 everything the test suite needs, then build with the tests
 #   tools/setup.sh --movie         only what building myofem and rendering a movie need, then build without tests
 #   tools/setup.sh [--movie] --no-build   install only
+#   tools/setup.sh --fuzz          also what tools/fuzz.sh needs (clang and libFuzzer)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 movie=0
 build=1
+fuzz=0
 for argument in "$@"; do
   case "$argument" in
     --movie) movie=1 ;;
     --no-build) build=0 ;;
-    *) echo "setup: unknown option $argument (known: --movie, --no-build)" >&2; exit 2 ;;
+    --fuzz) fuzz=1 ;;
+    *) echo "setup: unknown option $argument (known: --movie, --no-build, --fuzz)" >&2; exit 2 ;;
   esac
 done
 
@@ -31,8 +34,11 @@ if ((movie == 0)); then
     calculix-ccx python3 python3-numpy python3-matplotlib   # references, experiment plots
     python3-vtk9 blender   # the export tests read our .vtu with VTK and play our PC2/MDD in Blender
     slurm-wlm munge        # the farm test starts a throwaway one-node Slurm (tests/farm)
+    time                   # GNU time: a fuzz finding's replay bounds its peak memory
   )
 fi
+# tools/fuzz.sh: clang with its libFuzzer and sanitizer runtimes
+((fuzz)) && packages+=(clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

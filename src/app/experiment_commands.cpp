@@ -7,6 +7,7 @@
 #include "io/experiment_output.hpp"
 #include "io/integrator_stats_line.hpp"
 #include "model/quick_release.hpp"
+#include "model/rigid_restraints.hpp"
 #include "model/tension_length.hpp"
 #include "util/progress.hpp"
 
@@ -32,6 +33,7 @@ void run_tension_length(const TensionLengthRequest& request, std::ostream& log) 
   opening.model_until = at_start;
   const Prepared prepared = prepare_model(opening);
   const model::Model& model = model_of(prepared);
+  model::require_held(prepared.scene, model);
   const std::vector<double> lengths = model::tension_length_series(request.num_lengths);
   const auto points = [&] {
     const progress::Task task("tension-length", static_cast<double>(lengths.size()), "lengths", log);

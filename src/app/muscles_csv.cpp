@@ -43,9 +43,9 @@ solve::IntegratorStats write_muscles_csv(const scene::Scene& scene, const model:
   try {
     stats = dynamics.integrate(
         scene.simulation.integrator, scene.simulation.duration, scene.simulation.output_interval,
-        [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
+        [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) {
           rows << format_number(t);
-          for (int i : measured) rows << ',' << format_number(dynamics.measured_force(i, t, state));
+          for (int i : measured) rows << ',' << format_number(dynamics.measured_force(i, t, state, velocity));
           for (int i : active) rows << ',' << format_number(dynamics.activation(i, t));
           if (dynamics.has_joint()) rows << ',' << format_number(dynamics.joint_angle(state) * 180.0 / M_PI);
           const Eigen::VectorXd full = dynamics.full(state);

@@ -47,7 +47,12 @@ double OverlayContent::value(const model::TrajectorySample& sample) const {
     return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(mesh.nodes.data(), mesh.nodes.size()) + sample.displacement);
   };
   switch (m_column) {
-    case P::force_dyn: return m_model.tendons.reaction(m_model.measured_tendon, positions(), sample.time).norm();
+    case P::force_dyn: {
+      // the tendons' own damping enters with the nodes' velocities (zero where the sample has none)
+      const Eigen::VectorXd x = positions();
+      const Eigen::VectorXd v = sample.velocity.size() == x.size() ? sample.velocity : Eigen::VectorXd::Zero(x.size());
+      return m_model.tendons.reaction(m_model.measured_tendon, x, v, sample.time).norm();
+    }
     case P::activation: return sample.activation;
     case P::elbow_angle_deg: {
       const scene::JointSpec& joint = *m_scene.joint;

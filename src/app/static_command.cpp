@@ -4,6 +4,7 @@
 #include "app/muscles_commands.hpp"
 #include "app/prepare_model.hpp"
 #include "io/static_output.hpp"
+#include "model/rigid_restraints.hpp"
 #include "model/static_solution.hpp"
 #include "util/progress.hpp"
 
@@ -17,6 +18,8 @@ void run_static(const StaticRequest& request, std::ostream& log) {
   const Prepared prepared = prepare_model(opening);
   const model::Model& model = model_of(prepared);
   if (model.has_muscles()) return run_muscles_static(prepared.scene, model, request.csv_path, log);
+  // a rigid motion nothing holds makes the equilibrium singular: refused before any solve
+  model::require_held(prepared.scene, model);
   const model::StaticSolution solution = [&] {
     progress::Task task("static equilibrium", 1.0, "of the loads", log);  // the load steps report to it
     model::StaticSolution solved = model::solve_static(model);

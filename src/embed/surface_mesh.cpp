@@ -8,10 +8,12 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "util/errors.hpp"
+#include "util/input_file.hpp"
 
 namespace myofem::embed {
 
@@ -26,6 +28,38 @@ constexpr int removed_components = aiComponent_NORMALS | aiComponent_TANGENTS_AN
 constexpr unsigned int import_flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                       aiProcess_PreTransformVertices | aiProcess_RemoveComponent;
 
+/// aiMesh::mPrimitiveTypes as its faces say (what the post-processing trusts).
+void set_primitive_types(aiMesh& mesh) {
+  unsigned int types = 0;
+  for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
+    const unsigned int corners = mesh.mFaces[f].mNumIndices;
+    types |= corners == 1   ? aiPrimitiveType_POINT
+             : corners == 2 ? aiPrimitiveType_LINE
+             : corners == 3 ? aiPrimitiveType_TRIANGLE
+                            : aiPrimitiveType_POLYGON;
+  }
+  mesh.mPrimitiveTypes = types;
+}
+
+/// A PLY file (by its magic, which assimp reads it by too) must end its
+/// header within its first 64 KiB: Debian's assimp loops without end on a
+/// header whose end_header is garbled (found by fuzz_cage).
+void require_ply_header_end(std::ifstream& file, const std::string& path) {
+  std::string head(64 * 1024, '\0');
+  file.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(file.gcount()));
+  if (head.size() < 3 || head.compare(0, 3, "ply") != 0) return;
+  // a line that is the keyword (after spaces): "eend_header" hangs it too
+  std::istringstream lines(head);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line.compare(start, 10, "end_header") != 0) continue;
+    const std::size_t after = start + 10;
+    if (after == line.size() || std::isspace(static_cast<unsigned char>(line[after]))) return;
+  }
+  throw InputError(path, 0, "a PLY file whose header has no end_header line (in its first 64 KiB)");
+}
+
 }  // namespace
 
 TriangleMesh load_surface(const std::string& path, double scale) {
@@ -36,13 +70,30 @@ TriangleMesh load_surface(const std::string& path, double scale) {
     std::error_code error;
     if (std::filesystem::is_directory(path, error))
       throw InputError(path, 0, "cannot read the surface: it is a directory");
+    if (const std::string why = not_a_regular_file(path); !why.empty())
+      throw InputError(path, 0, "cannot read the surface: it " + why);
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw InputError(path, 0, "cannot read the surface file");
+    require_ply_header_end(probe, path);
   }
 
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, removed_components);
-  const aiScene* scene = importer.ReadFile(path, import_flags);
+  // read first, post-process after: a reader may mark a mesh of faces with
+  // at most three corners as polygons, or give a face no corners (OFF, on
+  // garbled faces), and Debian's assimp, built with its assertions, aborts on
+  // either in triangulation; the types are recomputed from the faces
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (scene != nullptr) {
+    for (unsigned int m = 0; m < scene->mNumMeshes; ++m) {
+      const aiMesh& mesh = *scene->mMeshes[m];
+      // (triangulation asserts on these too)
+      for (unsigned int f = 0; f < mesh.mNumFaces; ++f)
+        if (mesh.mFaces[f].mNumIndices == 0) throw InputError(path, 0, "the surface has a face without corners");
+      set_primitive_types(*scene->mMeshes[m]);
+    }
+    scene = importer.ApplyPostProcessing(import_flags);
+  }
   if (scene == nullptr) {
     std::string message = importer.GetErrorString();
     while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))

@@ -1,5 +1,6 @@
 #include "io/trajectory_cache.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -8,6 +9,7 @@
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
 #include "util/fnv1a.hpp"
+#include "util/machine_memory.hpp"
 
 namespace myofem::io {
 
@@ -134,7 +136,12 @@ void write_trajectory_cache(const std::string& path, const TrajectoryCache& cach
 TrajectoryCache read_trajectory_cache(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, 0, "cannot open the trajectory cache");
-  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  // the header first, then as many bytes as it says: a device or a pipe is
+  // read no further than that (/dev/zero would have no end), and the file
+  // is read once, so a cache cut short while it is read reads as truncated
+  std::string bytes(header_size, '\0');
+  file.read(bytes.data(), static_cast<std::streamsize>(header_size));
+  bytes.resize(static_cast<std::size_t>(file.gcount()));
   if (file.bad()) throw InputError(path, 0, "cannot read the trajectory cache");
   if (bytes.size() < header_size || std::memcmp(bytes.data(), magic, sizeof magic) != 0) {
     if (bytes.size() >= sizeof magic && std::memcmp(bytes.data(), magic, sizeof magic) == 0)
@@ -149,9 +156,28 @@ TrajectoryCache read_trajectory_cache(const std::string& path) {
   const std::uint32_t reserved = in.u32();
   const std::uint64_t stored_checksum = in.u64();
   const std::uint64_t stated_size = in.u64();
-  if (stated_size != bytes.size())
-    throw InputError(path, 0, "truncated or damaged trajectory cache: " + std::to_string(bytes.size()) +
-                                  " bytes, its header says " + std::to_string(stated_size));
+  if (stated_size < header_size)
+    throw InputError(path, 0, "damaged trajectory cache: its header says " + std::to_string(stated_size) + " bytes");
+  if (stated_size > usable_memory_bytes())
+    throw InputError(path, 0, "the trajectory cache says it holds " + format_bytes(static_cast<double>(stated_size)) +
+                                  ", more than this machine allows (" +
+                                  format_bytes(static_cast<double>(usable_memory_bytes())) + ")");
+  // in pieces, so that a header claiming more than there is costs no more
+  // memory than what is there
+  constexpr std::size_t piece = 1 << 20;
+  while (bytes.size() < stated_size && file) {
+    const std::size_t at = bytes.size();
+    bytes.resize(at + static_cast<std::size_t>(std::min<std::uint64_t>(piece, stated_size - at)));
+    file.read(bytes.data() + at, static_cast<std::streamsize>(bytes.size() - at));
+    bytes.resize(at + static_cast<std::size_t>(file.gcount()));
+  }
+  const std::uint64_t read = bytes.size();
+  if (file.bad()) throw InputError(path, 0, "cannot read the trajectory cache");
+  const bool longer = read == stated_size && file.peek() != std::ifstream::traits_type::eof();
+  if (read != stated_size || longer)
+    throw InputError(path, 0, "truncated or damaged trajectory cache: " +
+                                  (longer ? std::string("more") : std::to_string(read)) + " bytes, its header says " +
+                                  std::to_string(stated_size));
   if (checksum(bytes) != stored_checksum || reserved != 0)
     throw InputError(path, 0, "corrupted trajectory cache: the checksum does not match its contents");
 

@@ -9,6 +9,7 @@ add_library(myofem_model STATIC
   frame_clip.cpp
   jointed_muscle_system.cpp
   model.cpp
+  model_memory.cpp
   multi_muscle_system.cpp
   muscles_equilibrium.cpp
   model_modes.cpp
@@ -16,6 +17,7 @@ add_library(myofem_model STATIC
   muscle_system.cpp
   muscle_trajectory.cpp
   quick_release.cpp
+  rigid_restraints.cpp
   reduced_model.cpp
   simulation_probe.cpp
   static_equilibrium.cpp

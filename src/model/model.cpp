@@ -6,6 +6,7 @@
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
 #include "fem/boundary_faces.hpp"
+#include "model/model_memory.hpp"
 #include "scene/muscle_scene.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
@@ -14,10 +15,11 @@ namespace myofem::model {
 
 namespace {
 
-muscle::TendonGroup make_tendon_group(const scene::Scene& scene, const scene::TendonSpec& spec) {
+muscle::TendonGroup make_tendon_group(const scene::Scene& scene, const scene::TendonSpec& spec, const fem::ElasticBody* body) {
   muscle::TendonGroup group;
   group.name = spec.name;
   group.nodes = spec.nodes;
+  group.damping_ratio = spec.damping_ratio;
   const double per_tendon = spec.max_force / static_cast<double>(spec.nodes.size());
   for (int node : spec.nodes) {
     const Eigen::Vector3d rest = scene.mesh.nodes.row(node).transpose();
@@ -25,6 +27,8 @@ muscle::TendonGroup make_tendon_group(const scene::Scene& scene, const scene::Te
     group.rest_lengths.push_back(spec.rest_length);
     group.max_forces.push_back(per_tendon);
   }
+  // a tendon's damping is scaled by its node's mass (HRZ-lumped: positive)
+  if (body) group.node_masses = body->lumped_node_masses(spec.nodes);
   std::vector<double> dx, dy, dz;
   for (const auto& offset : spec.motion_offsets) {
     dx.push_back(offset.x());
@@ -54,7 +58,7 @@ muscle::ForceSplit force_split(scene::FiberForceSplit split) {
   return muscle::ForceSplit::series;
 }
 
-JointModel make_joint(const scene::Scene& scene, const scene::JointSpec& spec) {
+JointModel make_joint(const scene::Scene& scene, const scene::JointSpec& spec, const fem::ElasticBody* elastic) {
   JointModel joint;
   joint.name = spec.name;
   joint.dynamic = spec.coupling == scene::Coupling::dynamic;
@@ -80,6 +84,8 @@ JointModel make_joint(const scene::Scene& scene, const scene::JointSpec& spec) {
       joint.tendons.rest_lengths.push_back(spec.tendon_rest_length > 0.0 ? spec.tendon_rest_length : distance);
       joint.tendons.max_forces.push_back(per_tendon);
     }
+    joint.tendons.damping_ratio = spec.tendon_damping_ratio;
+    if (elastic) joint.tendons.node_masses = elastic->lumped_node_masses(joint.tendons.nodes);
   }
   return joint;
 }
@@ -121,7 +127,7 @@ std::shared_ptr<const contact::ContactSet> make_contact(const scene::Scene& scen
 JointModel make_shared_joint(const scene::Scene& scene, const scene::JointSpec& spec) {
   scene::JointSpec body_only = spec;
   body_only.tendon_max_force = 0.0;  // the insertions below take the tendons
-  JointModel joint = make_joint(scene, body_only);
+  JointModel joint = make_joint(scene, body_only, nullptr);  // no tendons of its own: no masses needed
   if (!joint.dynamic) return joint;
   for (const scene::JointTendonSpec& t : spec.tendons) {
     MuscleInsertion insertion;
@@ -196,6 +202,8 @@ Model build_muscles_model(const scene::Scene& scene, double end_time, ModelParts
 
 Model build_model(const scene::Scene& scene, double end_time, ModelParts parts) {
   MYOFEM_PROFILE_SCOPE("scene.build_model");
+  // refused before anything large is allocated
+  if (parts == ModelParts::full) require_memory(scene);
   if (scene.has_muscles()) return build_muscles_model(scene, end_time, parts);
   Model model;
   model.body = std::make_unique<fem::ElasticBody>(scene.mesh, scene.material, scene.fixed_dofs());
@@ -229,12 +237,14 @@ Model build_model(const scene::Scene& scene, double end_time, ModelParts parts) 
       model.activation.emplace(schedule);
   }
 
+  // the tendons' node masses (their damping's scale) only where they move
+  const fem::ElasticBody* moving = parts == ModelParts::full ? model.body.get() : nullptr;
   std::vector<muscle::TendonGroup> groups;
-  for (const auto& spec : scene.tendons) groups.push_back(make_tendon_group(scene, spec));
+  for (const auto& spec : scene.tendons) groups.push_back(make_tendon_group(scene, spec, moving));
   model.tendons = muscle::TendonSet(std::move(groups));
   model.measured_tendon = scene.measured_tendon;
   if (scene.joint) {
-    model.joint = make_joint(scene, *scene.joint);
+    model.joint = make_joint(scene, *scene.joint, moving);
     model.joint_spec = scene.joint;
   }
   {

@@ -25,9 +25,11 @@ bool MusclesDynamics::measures(int i) const {
   return false;
 }
 
-double MusclesDynamics::measured_force(int i, double time, const Eigen::VectorXd& state) const {
+double MusclesDynamics::measured_force(int i, double time, const Eigen::VectorXd& state,
+                                       const Eigen::VectorXd& velocity) const {
   const int group = m_model.muscles[i].measured_tendon;
-  if (group >= 0) return m_system.muscle(i).muscle_force(group, time, m_system.part(i, state));
+  if (group >= 0)
+    return m_system.muscle(i).muscle_force(group, time, m_system.part(i, state), m_system.part(i, velocity));
   return m_system.insertion_force(i, state);
 }
 

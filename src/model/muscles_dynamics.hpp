@@ -35,7 +35,8 @@ class MusclesDynamics {
   bool measures(int i) const;
   /// Muscle i's force, dyne: its measured tendon group's reaction, or
   /// without one the summed tension of its tendons to the joint (0 without either).
-  double measured_force(int i, double time, const Eigen::VectorXd& state) const;
+  /// The state's rate enters through the tendons' own damping.
+  double measured_force(int i, double time, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) const;
   /// Muscle i's activation a(t) (0 without fibers).
   double activation(int i, double time) const;
   /// The deepest point of any muscle inside another, cm (0 without [muscle_contact]).

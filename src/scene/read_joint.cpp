@@ -107,6 +107,8 @@ JointSpec read_joint(TableReader& table, const Scene& scene) {
     if (j.tendon_rest_length < 0.0) table.fail("tendon_rest_length", "must be > 0 (or 0: each node's rest distance)");
     j.tendon_max_force = table.number("tendon_max_force", muscle ? muscle->max_isometric_force : 0.0);
     if (j.tendon_max_force < 0.0) table.fail("tendon_max_force", "must be >= 0");
+    j.tendon_damping_ratio = table.number("tendon_damping_ratio", j.tendon_damping_ratio);
+    if (!(j.tendon_damping_ratio >= 0.0)) table.fail("tendon_damping_ratio", "must be >= 0");
   }
   j.applied_force = table.vector3("applied_force", j.applied_force);
   if (dynamic && scene.has_muscles()) {

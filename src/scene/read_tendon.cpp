@@ -32,6 +32,8 @@ TendonSpec read_tendon(TableReader& table, const Scene& scene) {
     }
   }
   t.measure = table.boolean("measure", t.measure);
+  t.damping_ratio = table.number("damping_ratio", t.damping_ratio);
+  if (!(t.damping_ratio >= 0.0)) table.fail("damping_ratio", "must be >= 0");
   return t;
 }
 

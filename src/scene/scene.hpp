@@ -21,6 +21,7 @@
 #include "fem/elastic_body.hpp"
 #include "fem/mesh.hpp"
 #include "scene/movie_settings.hpp"
+#include "muscle/tendon.hpp"
 #include "scene/reduction_settings.hpp"
 #include "util/choices.hpp"
 #include "util/integrator_options.hpp"
@@ -183,6 +184,8 @@ struct TendonSpec {
   std::vector<Eigen::Vector3d> motion_offsets{Eigen::Vector3d::Zero()};  ///< cm
   bool measure = false;                 ///< its reaction is the whole-muscle force
   int muscle = 0;                       ///< which of Scene::muscles its nodes are of
+  /// zeta of each tendon's node on its tendon (muscle/tendon.hpp)
+  double damping_ratio = myofem::muscle::default_tendon_damping_ratio;
 };
 template <class S, class Visitor, if_settings<S, TendonSpec> = 0>
 void visit_fields(S& s, Visitor&& visit) {
@@ -197,6 +200,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("motion_times", s.motion_times, R::trajectory);
   visit("motion_offsets", s.motion_offsets, R::trajectory);
   visit("measure", s.measure, R::trajectory);
+  visit("damping_ratio", s.damping_ratio, R::trajectory);
 }
 
 /// [quick_release]: the protocol of the quick-release experiment.
@@ -303,6 +307,7 @@ struct JointSpec {
   double limit_stiffness = 1e11;                ///< dyne cm / rad^2
   double tendon_rest_length = 0.0;              ///< cm; 0 = each node's rest distance to the insertion
   double tendon_max_force = 0.0;                ///< dyne, whole group (default the muscle's F0); 0 = no tendons
+  double tendon_damping_ratio = myofem::muscle::default_tendon_damping_ratio;  ///< zeta, as a [[tendon]]'s
   Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();  ///< constant world force at the insertion, dyne
   /// Scenes of several muscles: each driving muscle's tendons ([[joint.tendons]]);
   /// insertion and nodes above are then the first entry's.
@@ -331,6 +336,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("limit_stiffness", s.limit_stiffness, R::trajectory);
   visit("tendon_rest_length", s.tendon_rest_length, R::trajectory);
   visit("tendon_max_force", s.tendon_max_force, R::trajectory);
+  visit("tendon_damping_ratio", s.tendon_damping_ratio, R::trajectory);
   visit("applied_force", s.applied_force, R::trajectory);
   visit("tendons", s.tendons, R::added_later);
 }

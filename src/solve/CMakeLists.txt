@@ -13,9 +13,11 @@ add_library(myofem_solve STATIC
   modal_analysis.cpp
   modal_derivatives.cpp
   newton_equilibrium.cpp
+  rigid_motions.cpp
   projected_system.cpp
   reduced_basis.cpp
   shared_pattern_product.cpp
+  singular_pivot.cpp
   sparse_cholesky.cpp
   spectrum_summary.cpp
   subspace_equilibrium.cpp

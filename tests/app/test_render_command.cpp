@@ -163,11 +163,11 @@ TEST(RenderCommand, MovieThroughFfmpegOrAClearMessage) {
 
 TEST(RenderCommand, SolverFailureMidClipWritesTheFramesBeforeItThenExitsOne) {
   const ScratchDir dir("render_solver_failure");
-  // 100 steps between two frames suffice until the activation at 0.3 s, not after it
+  // 150 steps between two frames suffice until the activation at 0.3 s, not after it
   // a [camera]: each frame is drawn as soon as it is simulated (see below for the framed clip)
   auto edits = myofem::testing::streaming_edits();
   const fs::path healthy = short_scene(dir, "healthy.toml", edits);
-  edits.emplace_back("\natol = 1e-6", "\natol = 1e-6\nmax_num_steps = 100");
+  edits.emplace_back("\natol = 1e-6", "\natol = 1e-6\nmax_num_steps = 150");
   const fs::path failing = short_scene(dir, "failing.toml", edits);
   // the reference: simulate's report of the same failure and its rows, one per frame reached
   const auto simulated = run_myofem("simulate " + quoted(failing) + " --csv " + quoted(dir.path() / "rows.csv"), dir.path().string());

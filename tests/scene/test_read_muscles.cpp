@@ -23,13 +23,13 @@ std::string write_scene(const std::string& text) {
   return path;
 }
 
-std::string muscle(const std::string& name, double y) {
+std::string muscle_entry(const std::string& name, double y) {
   return "[[muscles]]\nname = \"" + name + "\"\n[muscles.mesh]\ngenerator = \"box\"\nsize = [1.0, 1.0, 4.0]\n"
          "divisions = [1, 1, 2]\norigin = [0.0, " + std::to_string(y) + ", 0.0]\n[muscles.material]\nmodel = \"linear\"\n"
          "youngs_modulus = 1000.0\npoisson_ratio = 0.4\ndensity = 1.04\n";
 }
 
-const std::string two = muscle("upper", 3.0) + "[muscles.fibers]\nmax_isometric_force = 2e5\n" + muscle("lower", 0.0) +
+const std::string two = muscle_entry("upper", 3.0) + "[muscles.fibers]\nmax_isometric_force = 2e5\n" + muscle_entry("lower", 0.0) +
                         "[[fixed]]\nmuscle = \"lower\"\nnset = \"ZMIN\"\n[[fixed]]\nmuscle = \"upper\"\nnset = \"ZMIN\"\n"
                         "[[tendon]]\nmuscle = \"upper\"\nnset = \"ZMAX\"\ndirection = [0.0, 0.0, 1.0]\nrest_length = 1.0\n"
                         "[muscle_contact]\nstiffness = 1e6\nmargin = 0.02\n";
@@ -96,7 +96,7 @@ TEST(ReadMuscles, RefusesEntriesThatDoNotSayTheirMuscle) {
   EXPECT_NE(error_of(two + "[[nodal_load]]\nmuscle = \"middle\"\nnset = \"ZMAX\"\nforce = [0.0, 0.0, 1.0]\n")
                 .find("no muscle named 'middle'"),
             std::string::npos);
-  EXPECT_NE(error_of(muscle("a", 0.0) + muscle("A", 3.0)).find("already named"), std::string::npos);
+  EXPECT_NE(error_of(muscle_entry("a", 0.0) + muscle_entry("A", 3.0)).find("already named"), std::string::npos);
   EXPECT_NE(error_of(two + "[mesh]\ngenerator = \"box\"\n").find("its own [muscles.mesh]"), std::string::npos);
   EXPECT_NE(error_of("[[muscles]]\nname = \"x\"\n").find("[muscles.mesh]"), std::string::npos);
   // a single-muscle scene refuses the key, and [muscle_contact]

@@ -140,14 +140,19 @@ std::uint64_t fingerprint_of(const std::string& name, const std::string& text) {
 
 // The fingerprints of layout 3, hand-written over the settings before each
 // struct listed its fields: computed by myofem at 03b376f on these scenes.
+// A scene without tendons keeps its fingerprint; one with tendons (or a
+// dynamic joint's) does not: a tendon's damping became its own (#19,
+// Kelvin-Voigt instead of the tissue's beta), so its caches hold another
+// trajectory.
 TEST(TrajectoryFingerprint, IsLayoutThreesSoThatOldCachesStillMatch) {
   struct Case {
     const char* name;
     std::string text;
     std::uint64_t layout3;
+    bool has_tendons = true;
   };
   const std::vector<Case> cases = {
-      {"plain", plain_scene, 0x1c3aeea0f542e09bULL},
+      {"plain", plain_scene, 0x1c3aeea0f542e09bULL, false},
       {"rich", rich_scene, 0x1f512c0c9af0523eULL},
       {"kinematic", with(with(with(rich_scene, "coupling = \"dynamic\"", "coupling = \"kinematic\""),
                               "fiber_direction = [0.1, 0.0, 1.0]", "fiber_direction = \"eta\""),
@@ -163,7 +168,10 @@ TEST(TrajectoryFingerprint, IsLayoutThreesSoThatOldCachesStillMatch) {
   };
   for (const auto& c : cases) {
     const std::uint64_t value = fingerprint_of(c.name, c.text);
-    EXPECT_EQ(value, c.layout3) << c.name;
+    if (c.has_tendons)
+      EXPECT_NE(value, c.layout3) << c.name;
+    else
+      EXPECT_EQ(value, c.layout3) << c.name;
   }
 }
 
@@ -171,10 +179,11 @@ TEST(TrajectoryFingerprint, IsLayoutThreesSoThatOldCachesStillMatch) {
 // as the fingerprint of layout 3 left it out
 TEST(TrajectoryFingerprint, ATendonsSlackChangesIt) {
   const std::string taut = with(rich_scene, "measure = true\n", "measure = true\nslack = 0.0\n");
-  EXPECT_EQ(fingerprint_of("taut", taut), 0x1f512c0c9af0523eULL);  // the rich scene's, as before
+  const auto rich = fingerprint_of("rich", rich_scene);
+  EXPECT_EQ(fingerprint_of("taut", taut), rich);  // the rich scene's, as before
   const auto slack = fingerprint_of("slack", with(rich_scene, "measure = true\n", "measure = true\nslack = 0.1\n"));
   const auto stretched = fingerprint_of("stretched", with(rich_scene, "measure = true\n", "measure = true\nslack = -0.1\n"));
-  EXPECT_NE(slack, 0x1f512c0c9af0523eULL);
+  EXPECT_NE(slack, rich);
   EXPECT_NE(stretched, slack);
 }
 
@@ -354,3 +363,13 @@ TEST(TrajectoryFingerprint, EveryTrajectoryFieldChangesItAndNoOtherDoes) {
 }
 
 }  // namespace
+
+// a tendon's damping (its own since #19) changes how it pulls in motion
+TEST(TrajectoryFingerprint, ATendonsDampingRatioChangesIt) {
+  const auto rich = fingerprint_of("rich", rich_scene);
+  EXPECT_NE(fingerprint_of("tendon_zeta", with(rich_scene, "measure = true\n", "measure = true\ndamping_ratio = 0.5\n")),
+            rich);
+  EXPECT_NE(fingerprint_of("joint_zeta", with(rich_scene, "tendon_max_force = 2e5\n",
+                                               "tendon_max_force = 2e5\ntendon_damping_ratio = 0.5\n")),
+            rich);
+}
