@@ -2,6 +2,7 @@ add_library(myofem_solve STATIC
   continuation_equilibrium.cpp
   compressed_pattern.cpp
   cvode_integrator.cpp
+  reduced_newton_solver.cpp
   dense_first_order_jacobian.cpp
   first_order_newton_matrix.cpp
   growing_projection.cpp
