@@ -1,7 +1,13 @@
 add_library(myofem_solve STATIC
   continuation_equilibrium.cpp
   compressed_pattern.cpp
+  custom_linear_solver.cpp
+  cvode_failure.cpp
   cvode_integrator.cpp
+  cvode_options.cpp
+  integrator_stats.cpp
+  klu_linear_solver.cpp
+  reduced_linear_solver.cpp
   reduced_newton_solver.cpp
   dense_first_order_jacobian.cpp
   first_order_newton_matrix.cpp

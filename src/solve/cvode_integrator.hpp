@@ -25,6 +25,7 @@
 
 #include <memory>
 
+#include "solve/integrator_stats.hpp"
 #include "solve/second_order_system.hpp"
 #include "util/integrator_options.hpp"
 
@@ -33,24 +34,6 @@ namespace myofem::solve {
 /// CVODE's options, the [simulation] table's (plain data in util/, so that
 /// the scene holds them without depending on the solvers).
 using myofem::IntegratorOptions;
-
-/// Cumulative counters since initialize(), summed over reinitialize() restarts.
-struct IntegratorStats {
-  long steps = 0;             ///< internal steps
-  long rhs_evals = 0;         ///< RHS evaluations by the integrator (each: one force() and one M solve)
-  long linear_setups = 0;     ///< Newton matrix setups (reduced: refills of M + gamma D + gamma^2 K)
-  long newton_iters = 0;      ///< nonlinear iterations (Newton; fixed-point for adams)
-  long newton_conv_fails = 0; ///< nonlinear solver convergence failures
-  long error_test_fails = 0;  ///< local error test failures
-  long factorizations = 0;    ///< numeric factorisations of the Newton matrix
-  long jacobian_evals = 0;    ///< reduced: tangents() calls; dense: difference-quotient Jacobians
-  long jacobian_rhs_evals = 0;///< dense only: RHS evaluations spent on difference quotients
-  double last_step = 0.0;     ///< size of the last successful step, s
-  long stability_order_reductions = 0;  ///< BDF orders cut by stability limit detection (when on)
-};
-
-/// Adds the counters to the profile (cvode.steps, cvode.rhs_evals, ...), when profiling is on.
-void record_in_profile(const IntegratorStats& stats);
 
 class CvodeIntegrator {
  public:
