@@ -45,7 +45,6 @@ MAX_LINES = 600
 
 # file -> the issue whose work splits it; remove a line when its file is split
 LONG_EXCEPTIONS = {
-    "src/solve/cvode_integrator.cpp": "#15 phase 2: the reduced Newton solver and the SUNDIALS operation tables",
     "src/render/renderer.cpp": "#20: the renderer's passes, each in its own file",
 }
 
