@@ -47,6 +47,8 @@ myofem_add_test_binary(test_solve
     solve/test_compressed_pattern.cpp
     solve/test_projected_system.cpp
     solve/test_growing_projection.cpp
+    solve/test_cvode_failure.cpp
+    solve/test_custom_linear_solver.cpp
   LIBS myofem::model myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_model
