@@ -1,5 +1,11 @@
 #include "solve/cvode_integrator.hpp"
 
+// The driver: CVODE's set-up, stepping, stop times and restarts. Its parts,
+// one idea each: reduced_linear_solver (the reduced Newton solver's CVODE
+// forms), klu_linear_solver, custom_linear_solver (the one builder of
+// SUNDIALS operation tables), cvode_options, cvode_failure (what the C
+// callbacks catch; none lets an exception through), integrator_stats.
+
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <sunmatrix/sunmatrix_dense.h>
