@@ -11,7 +11,8 @@ and every file they write, byte for byte:
   simulate    simulate --csv --displacements --cache --stats (CSV, every
               node's displacement, the render clip's trajectory cache: its
               header holds the scene fingerprint, so a changed fingerprint
-              shows here; --stats: CVODE's counters, so the same steps)
+              shows here; --stats: CVODE's counters, so the same steps;
+              the reduction line's wall-clock times are masked)
   static      static --csv
   modes       modes --csv (and the listing on stdout)
   damped      modes --count 4 --damped --spectrum --csv (the annotated listing;
@@ -133,6 +134,18 @@ def run(binary, args, cwd):
     return result.returncode, result.stdout, result.stderr
 
 
+# --stats' reduction line reports wall-clock times ("built in 0.1 s (...);
+# integration 0.2 s, 2582 steps, 78.7 us per step"), which differ between two
+# runs of one binary: those figures are masked, everything else (the step
+# count included) is compared byte for byte
+WALL_CLOCK_LINE = re.compile(rb"^reduction: built in .*$", re.MULTILINE)
+WALL_CLOCK_FIGURE = re.compile(rb"\d+(?:\.\d+)?(?:e-?\d+)? (?:s|us)\b")
+
+
+def without_wall_clock(stderr):
+    return WALL_CLOCK_LINE.sub(lambda line: WALL_CLOCK_FIGURE.sub(b"<time>", line.group(0)), stderr)
+
+
 def compare(base, new, args, files, base_dir, new_dir, new_args=None):
     """'same', 'same (both exit N)' or what differs."""
     rc_base, out_base, err_base = run(base, args, base_dir)
@@ -142,7 +155,7 @@ def compare(base, new, args, files, base_dir, new_dir, new_args=None):
         differences.append(f"exit {rc_base} vs {rc_new}")
     if out_base != out_new:
         differences.append("stdout")
-    if err_base != err_new:
+    if without_wall_clock(err_base) != without_wall_clock(err_new):
         differences.append("stderr")
     # a folder ("vtu/") stands for every file in it, in either run
     listed = []
