@@ -1,6 +1,9 @@
 // Blinn-Phong shading of a surface by directional lights; the first light,
 // when NUM_SHADOW_TAPS > 0, is the key light, shadowed through a depth map
-// with percentage-closer filtering.
+// with percentage-closer filtering. Where the surface rides on muscle fibers
+// (v_fiber non-zero), part of the highlight is anisotropic (Kajiya-Kay): it
+// runs across the fibers as on a bundle of threads, so that the sheen shows
+// which way the muscle pulls.
 //
 // Colours come in as display values, gamma 2 encoded (close to sRGB, and
 // decoded and encoded by a square and a square root, which cost llvmpipe far
@@ -8,7 +11,7 @@
 // decodes u_albedo) and the result encoded back, so a surface lit head-on by
 // a light of radiance 1 shows its own colour.
 //
-// The renderer #defines NUM_LIGHTS (0 .. 4) and NUM_SHADOW_TAPS (0 or 4) after
+// The renderer #defines NUM_LIGHTS (0 .. 4) and NUM_SHADOW_TAPS (0, 1 or 4) after
 // the #version line and compiles a program per combination: llvmpipe runs
 // loops with constant bounds unrolled, while a loop over a uniform count, or
 // an array indexed by its counter, costs several times more per pixel.
@@ -24,6 +27,8 @@
 in vec3 v_position;
 in vec3 v_normal;
 in vec3 v_shadow_coord;
+in vec3 v_albedo;  // linear RGB
+in vec3 v_fiber;   // fiber direction, length = the anisotropic highlight's weight
 
 uniform vec3 u_camera_position;  // world, cm
 #if NUM_LIGHTS > 0
@@ -33,7 +38,6 @@ uniform vec3 u_light_radiance[NUM_LIGHTS];  // linear RGB
 uniform sampler2DShadow u_shadow_map;  // depth compare, bilinear
 uniform vec2 u_shadow_texel;           // 1 / shadow map size
 uniform vec3 u_ambient;                // linear RGB irradiance
-uniform vec3 u_albedo;                 // linear RGB
 uniform float u_specular;              // specular weight
 
 out vec4 o_color;
@@ -49,10 +53,24 @@ float highlight_power(float x) {
   return power * power;
 }
 
+// sin^64 of the angle between the fiber and the halfway vector, from its
+// cosine: (1 - c^2)^32 by five squarings
+float fiber_highlight_power(float cosine) {
+  float power = max(1.0 - cosine * cosine, 0.0);
+  power *= power;
+  power *= power;
+  power *= power;
+  power *= power;
+  return power * power;
+}
+
 // fraction of the key light that reaches this point: the mean of four
-// bilinear depth-compare taps, i.e. a smooth 3 x 3 texel filter
+// bilinear depth-compare taps, i.e. a smooth 3 x 3 texel filter, or one
+// bilinear tap where the map's texels are smaller than a couple of pixels
 float shadow_visibility() {
-#if NUM_SHADOW_TAPS > 0
+#if NUM_SHADOW_TAPS == 1
+  return texture(u_shadow_map, v_shadow_coord);
+#elif NUM_SHADOW_TAPS > 0
   vec2 step = 0.75 * u_shadow_texel;
   float lit = texture(u_shadow_map, vec3(v_shadow_coord.xy + vec2(-step.x, -step.y), v_shadow_coord.z));
   lit += texture(u_shadow_map, vec3(v_shadow_coord.xy + vec2(step.x, -step.y), v_shadow_coord.z));
@@ -69,13 +87,22 @@ void main() {
   float normal_length = length(v_normal);
   vec3 normal = normal_length > 0.0 ? v_normal / normal_length : view;
 
-  vec3 radiance = u_ambient * u_albedo;
+  // the fiber direction in the surface's tangent plane, and the weight of its highlight
+  float fiber_weight = length(v_fiber);
+  vec3 fiber = v_fiber - dot(v_fiber, normal) * normal;
+  float fiber_length = length(fiber);
+  fiber = fiber_length > 1e-6 ? fiber / fiber_length : vec3(0.0);
+  fiber_weight = fiber_length > 1e-6 ? min(fiber_weight, 1.0) : 0.0;
+
+  vec3 radiance = u_ambient * v_albedo;
 #if NUM_LIGHTS > 0
   for (int light = 0; light < NUM_LIGHTS; ++light) {
     float cosine = max(dot(normal, u_light_to[light]), 0.0);
     vec3 halfway = normalize(u_light_to[light] + view);
-    float highlight = cosine > 0.0 ? u_specular * highlight_power(max(dot(normal, halfway), 0.0)) : 0.0;
-    vec3 term = u_light_radiance[light] * (u_albedo * cosine + vec3(highlight));
+    float isotropic = highlight_power(max(dot(normal, halfway), 0.0));
+    float along_fibers = 0.6 * fiber_highlight_power(dot(fiber, halfway)) * sqrt(cosine);
+    float highlight = cosine > 0.0 ? u_specular * mix(isotropic, along_fibers, fiber_weight) : 0.0;
+    vec3 term = u_light_radiance[light] * (v_albedo * cosine + vec3(highlight));
     // light 0 is the key light when there is a shadow map
     if (NUM_SHADOW_TAPS > 0 && light == 0) term *= shadow_visibility();
     radiance += term;

@@ -3,6 +3,7 @@ add_library(myofem_app STATIC
   cache_match.cpp
   cage_command.cpp
   camera_framing.cpp
+  camera_path.cpp
   experiment_commands.cpp
   experiment_plot.cpp
   export_command.cpp
@@ -10,12 +11,15 @@ add_library(myofem_app STATIC
   huge_page_relaunch.cpp
   info_command.cpp
   modes_command.cpp
+  movie_look.cpp
+  overlay_content.cpp
   prepare_model.cpp
   reduction_stats.cpp
   render_command.cpp
   simulate_command.cpp
   simulation_thread.cpp
   static_command.cpp
+  surface_fields.cpp
 )
 target_include_directories(myofem_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(myofem_app

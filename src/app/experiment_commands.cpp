@@ -7,6 +7,7 @@
 #include "io/integrator_stats_line.hpp"
 #include "model/quick_release.hpp"
 #include "model/tension_length.hpp"
+#include "util/progress.hpp"
 
 namespace myofem::app {
 
@@ -29,9 +30,11 @@ void run_tension_length(const TensionLengthRequest& request, std::ostream& log) 
   opening.model_until = at_start;
   const Prepared prepared = prepare_model(opening);
   const model::Model& model = model_of(prepared);
-  const auto points = model::run_tension_length(model.system(), model.measured_tendon,
-                                                model::tension_length_series(request.num_lengths),
-                                                model.max_isometric_force);
+  const std::vector<double> lengths = model::tension_length_series(request.num_lengths);
+  const auto points = [&] {
+    const progress::Task task("tension-length", static_cast<double>(lengths.size()), "lengths", log);
+    return model::run_tension_length(model.system(), model.measured_tendon, lengths, model.max_isometric_force);
+  }();
   io::write_tension_length_log(points, log);
   io::tension_length_table(points).write_file(request.csv_path);
   plot_experiment("tension-length", {request.csv_path}, request.plot_path, log);
@@ -50,8 +53,10 @@ void run_quick_release(const QuickReleaseRequest& request, std::ostream& log) {
 
   auto run = [&](const model::MuscleSystem& system, const std::string& path, const char* label) {
     solve::IntegratorStats stats;
-    const auto samples =
-        model::run_quick_release(system, model.measured_tendon, protocol, scene.simulation.integrator, &stats);
+    const auto samples = [&] {
+      const progress::Task task(std::string("quick-release, ") + label, protocol.duration, "s", log);
+      return model::run_quick_release(system, model.measured_tendon, protocol, scene.simulation.integrator, &stats);
+    }();
     if (request.print_stats) {
       log << label << ": ";
       io::write_integrator_stats(stats, log);

@@ -14,6 +14,7 @@
 #include "model/frame_clip.hpp"
 #include "model/simulation_probe.hpp"
 #include "util/errors.hpp"
+#include "util/progress.hpp"
 
 namespace myofem::app {
 
@@ -32,6 +33,7 @@ void write_outputs(const SimulateRequest& request, const scene::Scene& scene, co
     if (displacements) displacements->write_file(request.displacements_path);
   };
   try {
+    const progress::Task task("simulate", scene.simulation.duration, "s", log);
     const solve::IntegratorStats stats = dynamics.integrate(
         scene.simulation.integrator, scene.simulation.duration, scene.simulation.output_interval,
         [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd&) {
@@ -56,7 +58,11 @@ void write_cache(const SimulateRequest& request, const scene::Scene& scene, cons
   const model::Dynamics dynamics(model);
   io::TrajectoryCache cache;
   cache.header = clip_cache_header(scene, model.fibers ? model.fibers->num_fibers() : 0);
-  model::ClipRecording recording = model::record_clip(dynamics, scene, model::frame_clip(scene));
+  const model::FrameClip clip = model::frame_clip(scene);
+  model::ClipRecording recording = [&] {
+    const progress::Task task("simulate --cache", clip.times.back(), "s", log);
+    return model::record_clip(dynamics, scene, clip);
+  }();
   if (request.print_stats) {
     io::write_integrator_stats(recording.stats, log);
     write_reduction_stats(dynamics, recording.stats, log);

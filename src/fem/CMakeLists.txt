@@ -11,6 +11,7 @@ add_library(myofem_fem STATIC
   inp_syntax.cpp
   linear_elastic.cpp
   mesh.cpp
+  nodal_stress.cpp
   nonlinear_elasticity.cpp
   nonlinear_element.cpp
   quadrature.cpp

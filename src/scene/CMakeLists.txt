@@ -2,6 +2,7 @@
 add_library(myofem_scene STATIC
   cage_mesh_table.cpp
   mesh_sets.cpp
+  movie_keys.cpp
   read_collider.cpp
   read_joint.cpp
   read_loads.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "scene/movie_keys.hpp"
 #include "scene/table_readers.hpp"
 #include "util/profiler.hpp"
 
@@ -102,9 +103,18 @@ Scene load_scene(const std::string& path) {
   read_tables(top, "surface", [&](TableReader& t) { scene.surfaces.push_back(read_surface(t, scene_dir, scene)); });
   read_tables(top, "collider", [&](TableReader& t) { scene.colliders.push_back(read_collider(t, scene, scene_dir)); });
 
-  read_table(top, "camera", [&](TableReader& t) { scene.camera = read_camera(t); });
+  read_table(top, "camera", [&](TableReader& t) {
+    scene.camera = read_camera(t);
+    scene.camera.motion = read_camera_motion(t);
+  });
+  scene.camera_keys = read_camera_keys(top, top.file());
   read_tables(top, "light", [&](TableReader& t) { scene.lights.push_back(read_light(t)); });
-  read_table(top, "render", [&](TableReader& t) { scene.render = read_render(t); });
+  read_table(top, "render", [&](TableReader& t) {
+    scene.render = read_render(t);
+    scene.render.field = read_field(t);
+    scene.render.overlay = read_overlay(t, scene.mesh);
+    scene.render.shading = read_shading(t);
+  });
 
   read_table(top, "reduction", [&](TableReader& t) {
     scene.reduction = read_reduction(t, scene.simulation.integrator.linear_solver);

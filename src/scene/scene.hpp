@@ -20,6 +20,7 @@
 #include "contact/signed_distance.hpp"
 #include "fem/elastic_body.hpp"
 #include "fem/mesh.hpp"
+#include "scene/movie_settings.hpp"
 #include "scene/reduction_settings.hpp"
 #include "util/choices.hpp"
 #include "util/integrator_options.hpp"
@@ -330,13 +331,14 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("num_triangles", s.num_triangles, R::derived);
 }
 
-/// [camera]. What is not given is chosen by render to frame the rest mesh and
-/// surfaces (app/camera_framing.hpp).
+/// [camera]. What is not given is chosen by render to frame the muscle over
+/// the clip (app/camera_framing.hpp).
 struct CameraSpec {
   std::optional<Eigen::Vector3d> eye;
   std::optional<Eigen::Vector3d> target;
   std::optional<Eigen::Vector3d> up;  ///< default: against gravity, else +y
   double fov_deg = 35.0;
+  CameraMotion motion;  ///< orbit and follow
   int line = 0;  ///< of [camera] in the scene (0: no table)
 };
 template <class S, class Visitor, if_settings<S, CameraSpec> = 0>
@@ -345,6 +347,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("target", s.target, FieldRole::presentation);
   visit("up", s.up, FieldRole::presentation);
   visit("fov_deg", s.fov_deg, FieldRole::presentation);
+  visit("motion", s.motion, FieldRole::presentation);
   visit("line", s.line, FieldRole::presentation);
 }
 
@@ -383,9 +386,13 @@ struct RenderSpec {
   Eigen::Vector3d mesh_color{0.78, 0.30, 0.26};
   Eigen::Vector3d background{0.62, 0.70, 0.80};
   bool ground = true;
-  /// cm, along the up axis; default: below the rest mesh and surfaces
+  /// cm, along the up axis; default: at the lowest point of the surfaces
+  /// and of the muscle over the clip
   std::optional<double> ground_height;
   Eigen::Vector3d ground_color{0.55, 0.55, 0.52};
+  FieldSpec field;      ///< color_by and its colour bar
+  OverlaySpec overlay;  ///< time, activation and a live plot
+  ShadingSpec shading;  ///< fiber highlight, contact shadow
 };
 /// fps alone decides the trajectory (the frames' times); the rest is the look.
 template <class S, class Visitor, if_settings<S, RenderSpec> = 0>
@@ -408,6 +415,9 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("ground", s.ground, R::presentation);
   visit("ground_height", s.ground_height, R::presentation);
   visit("ground_color", s.ground_color, R::presentation);
+  visit("field", s.field, R::presentation);
+  visit("overlay", s.overlay, R::presentation);
+  visit("shading", s.shading, R::presentation);
 }
 
 struct Scene {
@@ -427,6 +437,7 @@ struct Scene {
   std::vector<SurfaceSpec> surfaces;
   std::vector<ColliderSpec> colliders;
   CameraSpec camera;
+  std::vector<CameraKey> camera_keys;  ///< [[camera_key]], in time order
   std::vector<LightSpec> lights;  ///< defaults to a key and a fill light when empty
   RenderSpec render;
   /// [reduction]: reduced dynamics (none: the full model)
@@ -462,6 +473,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("quick_release", s.quick_release, R::presentation);
   visit("surfaces", s.surfaces, R::presentation);
   visit("camera", s.camera, R::presentation);
+  visit("camera_keys", s.camera_keys, R::presentation);
   visit("lights", s.lights, R::presentation);
   visit("measured_tendon", s.measured_tendon, R::derived);
 }

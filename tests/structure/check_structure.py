@@ -44,9 +44,8 @@ ALLOWED = {
 MAX_LINES = 600
 
 # file -> the issue whose work splits it; remove a line when its file is split
-LONG_EXCEPTIONS = {
-    "src/render/renderer.cpp": "#20: the renderer's passes, each in its own file",
-}
+# (empty since #15 split cvode_integrator.cpp and #20 renderer.cpp)
+LONG_EXCEPTIONS = {}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.MULTILINE)
 
