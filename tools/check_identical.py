@@ -130,7 +130,9 @@ def cases_of(name, scene, golden_frames):
 
 def run(binary, args, cwd):
     cwd.mkdir(parents=True, exist_ok=True)
-    result = subprocess.run([str(binary)] + args, cwd=cwd, capture_output=True, timeout=1800)
+    # progress lines come at a steady interval of wall time: off, in both runs
+    env = dict(os.environ, MYOFEM_PROGRESS="off")
+    result = subprocess.run([str(binary)] + args, cwd=cwd, capture_output=True, timeout=1800, env=env)
     return result.returncode, result.stdout, result.stderr
 
 
