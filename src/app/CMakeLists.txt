@@ -13,6 +13,8 @@ add_library(myofem_app STATIC
   modes_command.cpp
   movie_look.cpp
   overlay_content.cpp
+  muscles_commands.cpp
+  muscles_csv.cpp
   prepare_model.cpp
   reduction_stats.cpp
   render_command.cpp

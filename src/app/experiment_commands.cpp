@@ -2,6 +2,7 @@
 
 #include "app/commands.hpp"
 #include "app/experiment_plot.hpp"
+#include "app/muscles_commands.hpp"
 #include "app/prepare_model.hpp"
 #include "io/experiment_output.hpp"
 #include "io/integrator_stats_line.hpp"
@@ -26,6 +27,7 @@ void run_tension_length(const TensionLengthRequest& request, std::ostream& log) 
   Opening opening;
   opening.scene_path = request.scene_path;
   opening.outputs = {request.csv_path, request.plot_path};
+  opening.check_scene = [&](scene::Scene& scene) { scene = experiment_scene(std::move(scene), request.muscle, "tension-length"); };
   opening.needs_muscle_and_tendons = "tension-length";
   opening.model_until = at_start;
   const Prepared prepared = prepare_model(opening);
@@ -44,6 +46,7 @@ void run_quick_release(const QuickReleaseRequest& request, std::ostream& log) {
   Opening opening;
   opening.scene_path = request.scene_path;
   opening.outputs = {request.csv_path, request.plot_path};
+  opening.check_scene = [&](scene::Scene& scene) { scene = experiment_scene(std::move(scene), request.muscle, "quick-release"); };
   opening.needs_muscle_and_tendons = "quick-release";
   opening.model_until = through_duration;
   const Prepared prepared = prepare_model(opening);

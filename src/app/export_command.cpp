@@ -11,6 +11,7 @@
 #include "io/trajectory_cache.hpp"
 #include "io/vtk_series.hpp"
 #include "model/model.hpp"
+#include "model/muscles_dynamics.hpp"
 #include "scene/scene.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
@@ -89,7 +90,7 @@ std::string vtu_name(const std::string& stem, std::size_t frame) {
 
 void export_vtu(const ExportRequest& request, const scene::Scene& scene, const model::Model& model,
                 const io::TrajectoryCache& cache, std::ostream& log) {
-  const int num_fibers = model.fibers ? model.fibers->num_fibers() : 0;
+  const int num_fibers = model::num_fibers(model);
   if (static_cast<std::uint32_t>(num_fibers) != cache.header.num_fibers)
     throw InputError(request.from_cache, 0, "the cache has " + std::to_string(cache.header.num_fibers) + " fibers, the scene " +
                                                 std::to_string(num_fibers));
@@ -101,6 +102,10 @@ void export_vtu(const ExportRequest& request, const scene::Scene& scene, const m
   frame.hexes = &scene.mesh.elements;
   if (model.fibers)
     for (const auto& fiber : model.fibers->fibers()) frame.lines.emplace_back(fiber.node_a, fiber.node_b);
+  for (std::size_t i = 0; i < model.muscles.size(); ++i)  // several muscles: theirs in order, on the union mesh
+    if (const auto& fibers = model.muscles[i].fibers)
+      for (const auto& fiber : fibers->fibers())
+        frame.lines.emplace_back(fiber.node_a + model.muscle_first_nodes[i], fiber.node_b + model.muscle_first_nodes[i]);
   const std::size_t num_hexes = static_cast<std::size_t>(scene.mesh.num_elements());
   const Eigen::VectorXd reference = Eigen::Map<const Eigen::VectorXd>(scene.mesh.nodes.data(), scene.mesh.nodes.size());
 

@@ -1,6 +1,7 @@
 // myofem static SCENE [--csv F]: the equilibrium.
 
 #include "app/commands.hpp"
+#include "app/muscles_commands.hpp"
 #include "app/prepare_model.hpp"
 #include "io/static_output.hpp"
 #include "model/static_solution.hpp"
@@ -15,6 +16,7 @@ void run_static(const StaticRequest& request, std::ostream& log) {
   opening.model_until = at_start;
   const Prepared prepared = prepare_model(opening);
   const model::Model& model = model_of(prepared);
+  if (model.has_muscles()) return run_muscles_static(prepared.scene, model, request.csv_path, log);
   const model::StaticSolution solution = [&] {
     progress::Task task("static equilibrium", 1.0, "of the loads", log);  // the load steps report to it
     model::StaticSolution solved = model::solve_static(model);

@@ -3,12 +3,14 @@ add_library(myofem_scene STATIC
   cage_mesh_table.cpp
   mesh_sets.cpp
   movie_keys.cpp
+  muscle_scene.cpp
   read_collider.cpp
   read_joint.cpp
   read_loads.cpp
   read_material.cpp
   read_mesh.cpp
   read_muscle.cpp
+  read_muscles.cpp
   read_reduction.cpp
   read_simulation.cpp
   read_surface.cpp
