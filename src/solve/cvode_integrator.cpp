@@ -1,308 +1,32 @@
 #include "solve/cvode_integrator.hpp"
 
+// The driver: CVODE's set-up, stepping, stop times and restarts. Its parts,
+// one idea each: reduced_linear_solver (the reduced Newton solver's CVODE
+// forms), klu_linear_solver, custom_linear_solver (the one builder of
+// SUNDIALS operation tables), cvode_options, cvode_failure (what the C
+// callbacks catch; none lets an exception through), integrator_stats.
+
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <sunmatrix/sunmatrix_dense.h>
-#include <sunmatrix/sunmatrix_sparse.h>
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
-#include <Eigen/SparseLU>
-
-#include <algorithm>
-#include <cassert>
 #include <cmath>
-#include <cstring>
-#include <exception>
 #include <limits>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
+#include "solve/cvode_failure.hpp"
+#include "solve/cvode_options.hpp"
 #include "solve/dense_first_order_jacobian.hpp"
-#include "solve/first_order_newton_matrix.hpp"
-#include "solve/shared_pattern_product.hpp"
+#include "solve/klu_linear_solver.hpp"
+#include "solve/reduced_linear_solver.hpp"
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sundials_handles.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::solve {
-
-namespace {
-
-// CVODE's own heuristics for refreshing the Newton matrix (MSBP, CVLS_MSBJ and
-// DGMAX_LSETUP in cvode.c / cvode_ls.c). CVODE 6.4 never calls the setup of a
-// matrix-embedded linear solver (cvLsInitialize sets lsetup to NULL), so the
-// reduced solver applies them itself.
-constexpr long default_steps_between_setups = 20;
-constexpr long default_steps_between_tangents = 51;
-constexpr double default_gamma_change = 0.3;
-
-std::string format_time(double time) {
-  std::ostringstream out;
-  out.precision(6);
-  out << time;
-  return out.str();
-}
-
-// what a failing CVode return flag means, in words
-const char* describe_cvode_flag(int flag) {
-  switch (flag) {
-    case CV_TOO_MUCH_WORK: return "took too many internal steps before reaching the output time";
-    case CV_TOO_MUCH_ACC: return "the requested accuracy cannot be reached (tolerances too tight)";
-    case CV_ERR_FAILURE: return "the local error test failed repeatedly or with |h| = hmin";
-    case CV_CONV_FAILURE: return "the nonlinear solver failed to converge repeatedly or with |h| = hmin";
-    case CV_LINIT_FAIL: return "the linear solver failed to initialise";
-    case CV_LSETUP_FAIL: return "the linear solver setup failed unrecoverably";
-    case CV_LSOLVE_FAIL: return "the linear solve failed unrecoverably";
-    case CV_RHSFUNC_FAIL: return "the force evaluation failed unrecoverably";
-    case CV_FIRST_RHSFUNC_ERR: return "the force evaluation failed at the initial state";
-    case CV_REPTD_RHSFUNC_ERR: return "the force evaluation failed recoverably too many times";
-    case CV_UNREC_RHSFUNC_ERR: return "the force evaluation failed and the step could not be recovered";
-    case CV_NLS_FAIL: return "the nonlinear solver failed unrecoverably";
-    case CV_TOO_CLOSE: return "the output time is too close to the start time";
-    case CV_BAD_T: return "the output time lies outside the last step";
-    case CV_ILL_INPUT: return "an input to CVODE was illegal";
-    default: return "CVODE failed";
-  }
-}
-
-// the reduced Newton solver: (I - gamma J) x = b on [u; v] through one n x n system
-class ReducedNewtonSolver {
- public:
-  /// @param mass_cholesky mass factorised: the Newton matrix has its pattern
-  /// and takes its analysis
-  ReducedNewtonSolver(const SecondOrderSystem& system, const SparseMatrix& mass, const SparseCholesky& mass_cholesky,
-                      const IntegratorOptions& options)
-      : m_system(system), m_mass(mass), m_size(system.size()), m_stiffness(mass), m_damping(mass),
-        m_symmetrize(!system.symmetric_tangents() &&
-                     options.newton_matrix == IntegratorOptions::NewtonMatrix::symmetric),
-        m_use_lu(!system.symmetric_tangents() && !m_symmetrize),
-        m_dense(options.linear_solver == IntegratorOptions::LinearSolver::dense_reduced), m_u(m_size), m_v(m_size),
-        m_rhs(m_size), m_x_v(m_size) {
-    if (!mass.isCompressed()) throw std::invalid_argument("CvodeIntegrator: the mass matrix must be compressed");
-    m_steps_between_setups = options.max_steps_between_setups > 0 ? options.max_steps_between_setups
-                                                                   : default_steps_between_setups;
-    m_steps_between_tangents = options.max_steps_between_jacobians > 0 ? options.max_steps_between_jacobians
-                                                                       : default_steps_between_tangents;
-    m_gamma_change = options.max_gamma_change > 0.0 ? options.max_gamma_change : default_gamma_change;
-    if (m_symmetrize) check_symmetric_pattern(mass);
-    if (!m_use_lu && !m_dense) m_cholesky.take_analysis(mass_cholesky);
-  }
-
-  /// Forgets the factorisation and the counters' reference points: CVODE
-  /// restarted (its step and failure counters start again from zero).
-  void restart() {
-    m_have_factorization = false;
-    m_have_tangents = false;
-    m_steps_at_setup = m_steps_at_tangents = m_conv_fails_at_setup = m_error_fails_at_setup = 0;
-  }
-  /// The next solve evaluates tangents and factorises (SUNLinSolSetup).
-  void request_setup() { m_have_tangents = false; }
-
-  /// Refreshes the factorisation when CVODE's heuristics would (see above).
-  void update(void* cvode_memory, double gamma) {
-    long steps = 0, conv_fails = 0, error_fails = 0;
-    check_sundials(CVodeGetNumSteps(cvode_memory, &steps), "CVodeGetNumSteps");
-    check_sundials(CVodeGetNumNonlinSolvConvFails(cvode_memory, &conv_fails), "CVodeGetNumNonlinSolvConvFails");
-    check_sundials(CVodeGetNumErrTestFails(cvode_memory, &error_fails), "CVodeGetNumErrTestFails");
-    // a convergence failure may come from stale tangents: CVODE re-evaluates J then
-    const bool new_tangents = !m_have_tangents || conv_fails > m_conv_fails_at_setup ||
-                              steps >= m_steps_at_tangents + m_steps_between_tangents;
-    const bool new_matrix = new_tangents || !m_have_factorization || error_fails > m_error_fails_at_setup ||
-                            steps >= m_steps_at_setup + m_steps_between_setups ||
-                            std::abs(gamma / m_gamma - 1.0) > m_gamma_change;
-    if (!new_matrix) return;
-    if (new_tangents) {
-      double time = 0.0;
-      N_Vector state = nullptr;
-      check_sundials(CVodeGetCurrentTime(cvode_memory, &time), "CVodeGetCurrentTime");
-      check_sundials(CVodeGetCurrentState(cvode_memory, &state), "CVodeGetCurrentState");
-      evaluate_tangents(time, serial_view(state));
-      m_steps_at_tangents = steps;
-    }
-    factorize(gamma);
-    m_steps_at_setup = steps;
-    m_conv_fails_at_setup = conv_fails;
-    m_error_fails_at_setup = error_fails;
-  }
-
-  /// x = (I - gamma J)^-1 b with the factorised gamma, scaled for CVODE's
-  /// current gamma as CVODE scales its own stale matrix-based solves for BDF
-  /// (it does not for matrix-embedded solvers).
-  /// @param[in] b 2n, may alias x
-  /// @param[in] gamma CVODE's current gamma, s
-  /// @param[out] x 2n
-  void solve(const Eigen::Map<Eigen::VectorXd>& b, double gamma, Eigen::Map<Eigen::VectorXd>& x) {
-    MYOFEM_PROFILE_SCOPE("solve.linear_solve");
-    const auto b_u = b.head(m_size);
-    const auto b_v = b.tail(m_size);
-    // (M + g D + g^2 K) x_v = M b_v - g K b_u
-    m_rhs.setZero();
-    add_shared_pattern_product(m_mass, b_v, 1.0, m_stiffness, b_u, -m_gamma, m_rhs);
-    if (m_dense && m_use_lu)
-      m_x_v = m_dense_lu.solve(m_rhs);
-    else if (m_dense)
-      m_x_v = m_dense_cholesky.solve(m_rhs);
-    else if (m_use_lu)
-      m_x_v = m_lu.solve(m_rhs);
-    else
-      m_cholesky.solve_in_place(m_rhs, m_x_v);
-    // x_u = b_u + g x_v (reads b_u before writing x_u, entry by entry)
-    x.head(m_size) = b_u + m_gamma * m_x_v;
-    x.tail(m_size) = m_x_v;
-    if (gamma != m_gamma) x *= 2.0 / (1.0 + gamma / m_gamma);
-  }
-
-  void reset_counters() { m_num_setups = m_num_factorizations = m_num_tangent_evaluations = 0; }
-  long num_setups() const { return m_num_setups; }
-  long num_factorizations() const { return m_num_factorizations; }
-  long num_tangent_evaluations() const { return m_num_tangent_evaluations; }
-  /// gamma of the factorised matrix, s
-  double factorized_gamma() const { return m_gamma; }
-
-  /// K and D at the state y = [u; v] (2n) and time (s).
-  void evaluate_tangents(double time, const Eigen::Map<Eigen::VectorXd>& state) {
-    MYOFEM_PROFILE_SCOPE("solve.jacobian");
-    m_have_tangents = false;
-    m_u = state.head(m_size);
-    m_v = state.tail(m_size);
-    m_system.tangents(time, m_u, m_v, m_stiffness, m_damping);
-    ++m_num_tangent_evaluations;
-    // the contract: tangents keep mass()'s pattern (values refilled in place)
-    if (m_stiffness.nonZeros() != m_mass.nonZeros() || m_damping.nonZeros() != m_mass.nonZeros() ||
-        !m_stiffness.isCompressed() || !m_damping.isCompressed())
-      throw std::logic_error("SecondOrderSystem::tangents changed the sparsity pattern of mass()");
-    assert(std::memcmp(m_stiffness.innerIndexPtr(), m_mass.innerIndexPtr(), sizeof(int) * m_mass.nonZeros()) == 0);
-    assert(std::memcmp(m_damping.innerIndexPtr(), m_mass.innerIndexPtr(), sizeof(int) * m_mass.nonZeros()) == 0);
-    m_have_tangents = true;
-  }
-
-  /// Factorises M + gamma D + gamma^2 K with the last tangents: Cholesky
-  /// sums it where it gathers the entries it reads, LU assembles it.
-  /// Throws SolverError when the matrix is singular.
-  void factorize(double gamma) {
-    MYOFEM_PROFILE_SCOPE("solve.factorization");
-    m_have_factorization = false;
-    const double gamma2 = gamma * gamma;
-    ++m_num_setups;
-
-    if (m_dense) {
-      factorize_dense(gamma);
-      return;
-    }
-    if (!m_use_lu) {
-      try {
-        ++m_num_factorizations;
-        m_cholesky.factorize_sum({{1.0, m_mass}, {gamma, m_damping}, {gamma2, m_stiffness}}, m_symmetrize);
-        m_gamma = gamma;
-        m_have_factorization = true;
-        return;
-      } catch (const SolverError&) {
-        // not positive definite (e.g. buckling, tangents flagged symmetric but
-        // indefinite): sparse LU from now on, on the exact matrix
-        m_use_lu = true;
-      }
-    }
-    // A = M + g D + g^2 K, entry by entry in the shared pattern
-    if (m_newton_matrix.nonZeros() != m_mass.nonZeros()) {  // the first time, or mass()'s pattern grew
-      m_newton_matrix = m_mass;
-      m_lu_analysed = false;
-    }
-    const Eigen::Index num_values = m_mass.nonZeros();
-    const double* mass = m_mass.valuePtr();
-    const double* damping = m_damping.valuePtr();
-    const double* stiffness = m_stiffness.valuePtr();
-    double* newton = m_newton_matrix.valuePtr();
-    for (Eigen::Index i = 0; i < num_values; ++i) newton[i] = mass[i] + gamma * damping[i] + gamma2 * stiffness[i];
-    if (!m_lu_analysed) {
-      m_lu.analyzePattern(m_newton_matrix);
-      m_lu_analysed = true;
-    }
-    ++m_num_factorizations;
-    m_lu.factorize(m_newton_matrix);
-    if (m_lu.info() != Eigen::Success)
-      throw SolverError("the Newton matrix M + gamma D + gamma^2 K is singular (sparse LU: " +
-                        m_lu.lastErrorMessage() + ")");
-    m_gamma = gamma;
-    m_have_factorization = true;
-  }
-
- private:
-  /// Dense: A = M + g D + g^2 K (or its symmetric part) by Eigen's Cholesky,
-  /// LU when not symmetric or not positive definite.
-  void factorize_dense(double gamma) {
-    ++m_num_factorizations;
-    m_dense_matrix = Eigen::MatrixXd(m_mass) + gamma * Eigen::MatrixXd(m_damping) +
-                     (gamma * gamma) * Eigen::MatrixXd(m_stiffness);
-    if (m_symmetrize) m_dense_matrix = 0.5 * (m_dense_matrix + m_dense_matrix.transpose()).eval();
-    if (!m_use_lu) {
-      m_dense_cholesky.compute(m_dense_matrix);
-      if (m_dense_cholesky.info() == Eigen::Success) {
-        m_gamma = gamma;
-        m_have_factorization = true;
-        return;
-      }
-      m_use_lu = true;  // not positive definite: LU of the exact matrix from now on
-      m_symmetrize = false;
-      m_dense_matrix = Eigen::MatrixXd(m_mass) + gamma * Eigen::MatrixXd(m_damping) +
-                       (gamma * gamma) * Eigen::MatrixXd(m_stiffness);
-    }
-    m_dense_lu.compute(m_dense_matrix);
-    if (!(std::abs(m_dense_lu.determinant()) > 0.0) || !std::isfinite(m_dense_lu.determinant()))
-      throw SolverError("the Newton matrix M + gamma D + gamma^2 K is singular (dense LU)");
-    m_gamma = gamma;
-    m_have_factorization = true;
-  }
-
-  // the symmetric part is taken entry by entry with its transpose
-  static void check_symmetric_pattern(const SparseMatrix& a) {
-    for (int col = 0; col < a.outerSize(); ++col)
-      for (Eigen::Index k = a.outerIndexPtr()[col]; k < a.outerIndexPtr()[col + 1]; ++k) {
-        const int row = a.innerIndexPtr()[k];
-        const int* begin = a.innerIndexPtr() + a.outerIndexPtr()[row];
-        const int* end = a.innerIndexPtr() + a.outerIndexPtr()[row + 1];
-        if (!std::binary_search(begin, end, col))
-          throw std::invalid_argument("CvodeIntegrator: the mass matrix pattern is not symmetric");
-      }
-  }
-
-  const SecondOrderSystem& m_system;
-  const SparseMatrix& m_mass;
-  int m_size;
-  SparseMatrix m_stiffness;      // K = -df/du at the last tangent evaluation, mass()'s pattern
-  SparseMatrix m_damping;        // D = -df/dv, likewise
-  SparseMatrix m_newton_matrix;  // M + gamma D + gamma^2 K, likewise, for LU only (empty until then)
-  SparseCholesky m_cholesky;
-  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> m_lu;
-  bool m_symmetrize;  // Cholesky of the symmetric part of a non-symmetric matrix
-  bool m_use_lu;
-  bool m_dense;       // dense_reduced: Eigen's dense factorisations
-  Eigen::MatrixXd m_dense_matrix;
-  Eigen::LLT<Eigen::MatrixXd> m_dense_cholesky;
-  Eigen::PartialPivLU<Eigen::MatrixXd> m_dense_lu;
-  long m_steps_between_setups;
-  long m_steps_between_tangents;
-  double m_gamma_change;
-  bool m_lu_analysed = false;
-  bool m_have_tangents = false;
-  bool m_have_factorization = false;
-  double m_gamma = 1.0;  // gamma of the factorised matrix
-  long m_steps_at_setup = 0;
-  long m_steps_at_tangents = 0;
-  long m_conv_fails_at_setup = 0;
-  long m_error_fails_at_setup = 0;
-  long m_num_setups = 0;
-  long m_num_factorizations = 0;
-  long m_num_tangent_evaluations = 0;
-  // scratch, n each
-  Eigen::VectorXd m_u, m_v, m_rhs, m_x_v;
-};
-
-}  // namespace
 
 struct CvodeIntegrator::Impl {
   Impl(const SecondOrderSystem& system, const IntegratorOptions& options)
@@ -314,16 +38,16 @@ struct CvodeIntegrator::Impl {
     mass_solver.factorize(system.mass());
     if (options.method == IntegratorOptions::Method::bdf &&
         options.linear_solver == IntegratorOptions::LinearSolver::klu)
-      first_order_matrix.emplace(system.mass());
+      klu.emplace(system);
     else if (options.method == IntegratorOptions::Method::bdf &&
              options.linear_solver != IntegratorOptions::LinearSolver::dense &&
              options.linear_solver != IntegratorOptions::LinearSolver::dense_tangents)
-      newton.emplace(system, system.mass(), mass_solver, options);
+      reduced.emplace(system, mass_solver, options, errors);
   }
 
-  bool uses_reduced_solver() const { return newton.has_value(); }
+  bool uses_reduced_solver() const { return reduced.has_value(); }
   bool uses_direct_reduced_solver() const {
-    return newton && (options.linear_solver == IntegratorOptions::LinearSolver::reduced ||
+    return reduced && (options.linear_solver == IntegratorOptions::LinearSolver::reduced ||
                       options.linear_solver == IntegratorOptions::LinearSolver::dense_reduced);
   }
   bool uses_dense_solver() const {
@@ -332,7 +56,7 @@ struct CvodeIntegrator::Impl {
             options.linear_solver == IntegratorOptions::LinearSolver::dense_tangents);
   }
 
-  bool uses_klu_solver() const { return first_order_matrix.has_value(); }
+  bool uses_klu_solver() const { return klu.has_value(); }
 
   void require_initialized() const {
     if (!cvode) throw std::logic_error("CvodeIntegrator: call initialize() first");
@@ -362,10 +86,8 @@ struct CvodeIntegrator::Impl {
     cvode.reset();
     nonlinear_solver.reset();
     linear_solver.reset();
-    klu_solver.reset();
-    klu_rhs.reset();
-    sparse_matrix.reset();
-    placeholder_matrix.reset();
+    if (klu) klu->detach();
+    if (reduced) reduced->detach();
     dense_matrix.reset();
     output.reset();
     state.reset();
@@ -384,72 +106,17 @@ struct CvodeIntegrator::Impl {
     void* memory = cvode.get();
     check_sundials(CVodeInit(memory, &Impl::rhs_callback, t0, state.get()), "CVodeInit");
     check_sundials(CVodeSetUserData(memory, this), "CVodeSetUserData");
-    check_sundials(CVodeSetErrHandlerFn(memory, &Impl::error_callback, this), "CVodeSetErrHandlerFn");
-    if (options.atol_scale.size() > 0 && options.atol_scale.size() != size)
-      throw std::invalid_argument("CvodeIntegrator: atol_scale must have size() entries");
-    if (options.atol_velocity > 0.0 || options.atol_scale.size() > 0) {
-      // u and v in their own units: CVODE copies the vector
-      const SunVector atol = make_serial_vector(length, context.get());
-      auto weights = serial_view(atol.get());
-      weights.head(size).setConstant(options.atol);
-      weights.tail(size).setConstant(options.atol_velocity > 0.0 ? options.atol_velocity : options.atol);
-      if (options.atol_scale.size() > 0) {
-        weights.head(size).array() *= options.atol_scale.array();
-        weights.tail(size).array() *= options.atol_scale.array();
-      }
-      check_sundials(CVodeSVtolerances(memory, options.rtol, atol.get()), "CVodeSVtolerances");
-    } else {
-      check_sundials(CVodeSStolerances(memory, options.rtol, options.atol), "CVodeSStolerances");
-    }
-    if (options.nonlinear_convergence_coefficient > 0.0)
-      check_sundials(CVodeSetNonlinConvCoef(memory, options.nonlinear_convergence_coefficient),
-                     "CVodeSetNonlinConvCoef");
-    if (options.max_newton_iterations > 0)
-      check_sundials(CVodeSetMaxNonlinIters(memory, options.max_newton_iterations), "CVodeSetMaxNonlinIters");
-    if (options.max_step > 0.0) check_sundials(CVodeSetMaxStep(memory, options.max_step), "CVodeSetMaxStep");
-    if (options.max_order > 0) check_sundials(CVodeSetMaxOrd(memory, options.max_order), "CVodeSetMaxOrd");
-    if (bdf && options.stability_limit_detection)
-      check_sundials(CVodeSetStabLimDet(memory, SUNTRUE), "CVodeSetStabLimDet");
-    if (options.initial_step > 0.0)
-      check_sundials(CVodeSetInitStep(memory, options.initial_step), "CVodeSetInitStep");
+    check_sundials(CVodeSetErrHandlerFn(memory, &CallbackErrors::record_message, &errors), "CVodeSetErrHandlerFn");
+    apply_integrator_options(memory, options, size, context.get());
 
     if (uses_direct_reduced_solver()) {
-      // a "direct" solver over a placeholder matrix: CVODE decides when to set
-      // up (linsys_callback assembles and factorises) and keeps its Newton
-      // heuristics; the matrix carries no data
-      placeholder_matrix = make_empty_matrix(context.get());
-      placeholder_matrix.get()->ops->getid = &Impl::matrix_getid_op;
-      placeholder_matrix.get()->ops->destroy = &Impl::matrix_destroy_op;
-      linear_solver = make_empty_linear_solver(context.get());
-      SUNLinearSolver solver = linear_solver.get();
-      solver->content = this;  // not owned: free_op leaves it alone
-      solver->ops->gettype = &Impl::gettype_direct_op;
-      solver->ops->getid = &Impl::getid_op;
-      solver->ops->setup = &Impl::setup_direct_op;
-      solver->ops->solve = &Impl::solve_direct_op;
-      solver->ops->lastflag = &Impl::lastflag_op;
-      solver->ops->free = &Impl::free_op;
-      check_sundials(CVodeSetLinearSolver(memory, solver, placeholder_matrix.get()), "CVodeSetLinearSolver",
-                     SundialsFlagTable::cvode_linear_solver);
-      check_sundials(CVodeSetLinSysFn(memory, &Impl::linsys_callback), "CVodeSetLinSysFn",
-                     SundialsFlagTable::cvode_linear_solver);
-      set_setup_frequencies(memory);
+      reduced->attach_direct(memory, context.get(), &Impl::reduced_linsys_callback);
+      apply_setup_frequencies(memory, options);
     } else if (uses_reduced_solver()) {
-      linear_solver = make_empty_linear_solver(context.get());
-      SUNLinearSolver solver = linear_solver.get();
-      solver->content = this;  // not owned: free_op leaves it alone
-      solver->ops->gettype = &Impl::gettype_op;
-      solver->ops->getid = &Impl::getid_op;
-      solver->ops->initialize = &Impl::initialize_op;
-      solver->ops->setup = &Impl::setup_op;
-      solver->ops->solve = &Impl::solve_op;
-      solver->ops->lastflag = &Impl::lastflag_op;
-      solver->ops->free = &Impl::free_op;
-      check_sundials(CVodeSetLinearSolver(memory, solver, nullptr), "CVodeSetLinearSolver",
-                     SundialsFlagTable::cvode_linear_solver);
+      reduced->attach_embedded(memory, context.get());
     } else if (uses_klu_solver()) {
-      configure_klu(memory, length);
-      set_setup_frequencies(memory);
+      klu->attach(memory, state.get(), context.get(), &Impl::klu_linsys_callback);
+      apply_setup_frequencies(memory, options);
     } else if (uses_dense_solver()) {
       dense_matrix = make_dense_matrix(length, length, context.get());
       linear_solver = make_dense_linear_solver(state.get(), dense_matrix.get(), context.get());
@@ -460,7 +127,7 @@ struct CvodeIntegrator::Impl {
         check_sundials(CVodeSetJacFn(memory, &Impl::jacobian_callback), "CVodeSetJacFn",
                        SundialsFlagTable::cvode_linear_solver);
       }
-      set_setup_frequencies(memory);
+      apply_setup_frequencies(memory, options);
     } else {
       // Adams: functional iteration, no Anderson acceleration
       nonlinear_solver = make_fixed_point_solver(state.get(), 0, context.get());
@@ -468,48 +135,11 @@ struct CvodeIntegrator::Impl {
     }
   }
 
-  // CVODE's rules for a matrix-based solver (the embedded one applies them itself)
-  void set_setup_frequencies(void* memory) {
-    if (options.max_steps_between_setups > 0)
-      check_sundials(CVodeSetLSetupFrequency(memory, options.max_steps_between_setups), "CVodeSetLSetupFrequency");
-    if (options.max_steps_between_jacobians > 0)
-      check_sundials(CVodeSetJacEvalFrequency(memory, options.max_steps_between_jacobians),
-                     "CVodeSetJacEvalFrequency", SundialsFlagTable::cvode_linear_solver);
-    if (options.max_gamma_change > 0.0)
-      check_sundials(CVodeSetDeltaGammaMaxLSetup(memory, options.max_gamma_change), "CVodeSetDeltaGammaMaxLSetup");
-  }
-
-  // SUNLinSol_KLU on the row-scaled 2n system, wrapped in a "direct" solver
-  // that scales the right-hand side the same way (b_v -> M b_v)
-  void configure_klu(void* memory, long length) {
-    const FirstOrderNewtonMatrix& pattern = *first_order_matrix;
-    sparse_matrix = make_sparse_matrix(length, length, pattern.num_nonzeros(), context.get());
-    std::copy(pattern.column_starts().begin(), pattern.column_starts().end(), SM_INDEXPTRS_S(sparse_matrix.get()));
-    std::copy(pattern.row_indices().begin(), pattern.row_indices().end(), SM_INDEXVALS_S(sparse_matrix.get()));
-    std::fill_n(SM_DATA_S(sparse_matrix.get()), pattern.num_nonzeros(), 0.0);
-    klu_solver = make_klu_linear_solver(state.get(), sparse_matrix.get(), context.get());
-    klu_rhs = make_serial_vector(length, context.get());
-    linear_solver = make_empty_linear_solver(context.get());
-    SUNLinearSolver solver = linear_solver.get();
-    solver->content = this;  // not owned: free_op leaves it alone
-    solver->ops->gettype = &Impl::gettype_direct_op;
-    solver->ops->getid = &Impl::getid_op;
-    solver->ops->initialize = &Impl::initialize_klu_op;
-    solver->ops->setup = &Impl::setup_klu_op;
-    solver->ops->solve = &Impl::solve_klu_op;
-    solver->ops->lastflag = &Impl::lastflag_op;
-    solver->ops->free = &Impl::free_op;
-    check_sundials(CVodeSetLinearSolver(memory, solver, sparse_matrix.get()), "CVodeSetLinearSolver",
-                   SundialsFlagTable::cvode_linear_solver);
-    check_sundials(CVodeSetLinSysFn(memory, &Impl::klu_linsys_callback), "CVodeSetLinSysFn",
-                   SundialsFlagTable::cvode_linear_solver);
-  }
-
   void restart(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
     accumulated = cvode_counters();
     load_state(t, u, v);
     check_sundials(CVodeReInit(cvode.get(), t, state.get()), "CVodeReInit");
-    if (newton) newton->restart();
+    if (reduced) reduced->newton().restart();
     // a stop time landed on without CV_TSTOP_RETURN stays set in CVODE 6.4,
     // which then refuses to start at it (CV_ILL_INPUT): push it out of the way
     // (6.4 has no CVodeClearStopTime)
@@ -524,51 +154,25 @@ struct CvodeIntegrator::Impl {
   IntegratorStats cvode_counters() const {
     IntegratorStats counters = accumulated;
     if (!cvode) return counters;
-    void* memory = cvode.get();
-    long value = 0;
-    check_sundials(CVodeGetNumSteps(memory, &value), "CVodeGetNumSteps");
-    counters.steps += value;
-    check_sundials(CVodeGetNumRhsEvals(memory, &value), "CVodeGetNumRhsEvals");
-    counters.rhs_evals += value;
-    check_sundials(CVodeGetNumNonlinSolvIters(memory, &value), "CVodeGetNumNonlinSolvIters");
-    counters.newton_iters += value;
-    check_sundials(CVodeGetNumNonlinSolvConvFails(memory, &value), "CVodeGetNumNonlinSolvConvFails");
-    counters.newton_conv_fails += value;
-    check_sundials(CVodeGetNumErrTestFails(memory, &value), "CVodeGetNumErrTestFails");
-    counters.error_test_fails += value;
-    if (uses_dense_solver()) {
-      check_sundials(CVodeGetNumLinSolvSetups(memory, &value), "CVodeGetNumLinSolvSetups");
-      counters.linear_setups += value;
-      counters.factorizations += value;  // each dense setup is one LU
-      check_sundials(CVodeGetNumJacEvals(memory, &value), "CVodeGetNumJacEvals",
-                     SundialsFlagTable::cvode_linear_solver);
-      counters.jacobian_evals += value;
-      check_sundials(CVodeGetNumLinRhsEvals(memory, &value), "CVodeGetNumLinRhsEvals",
-                     SundialsFlagTable::cvode_linear_solver);
-      counters.jacobian_rhs_evals += value;
-    }
-    if (options.method == IntegratorOptions::Method::bdf && options.stability_limit_detection) {
-      check_sundials(CVodeGetNumStabLimOrderReds(memory, &value), "CVodeGetNumStabLimOrderReds");
-      counters.stability_order_reductions += value;
-    }
-    double last_step = 0.0;
-    check_sundials(CVodeGetLastStep(memory, &last_step), "CVodeGetLastStep");
-    counters.last_step = last_step;
+    add_cvode_counters(cvode.get(), uses_dense_solver(),
+                       options.method == IntegratorOptions::Method::bdf && options.stability_limit_detection,
+                       counters);
     return counters;
   }
 
   IntegratorStats stats() const {
     IntegratorStats result = cvode_counters();
-    if (first_order_matrix) {
-      result.linear_setups = klu_setups;
-      result.factorizations = klu_setups;  // each setup is one KLU (re)factorisation
-      result.jacobian_evals = klu_tangent_evaluations;
+    if (klu) {
+      result.linear_setups = klu->num_setups();
+      result.factorizations = klu->num_setups();  // each setup is one KLU (re)factorisation
+      result.jacobian_evals = klu->num_tangent_evaluations();
     }
-    if (newton) {
+    if (reduced) {
       // our solver's counters already span restarts
-      result.linear_setups = newton->num_setups();
-      result.factorizations = newton->num_factorizations();
-      result.jacobian_evals = newton->num_tangent_evaluations();
+      const ReducedNewtonSolver& newton = reduced->newton();
+      result.linear_setups = newton.num_setups();
+      result.factorizations = newton.num_factorizations();
+      result.jacobian_evals = newton.num_tangent_evaluations();
     }
     return result;
   }
@@ -599,10 +203,7 @@ struct CvodeIntegrator::Impl {
     // one internal step per CVode call (CV_ONE_STEP; steps never forced onto
     // t), so that a stalled integration is stopped at once instead of after
     // max_num_steps ever smaller steps towards a state the system rejects
-    recoverable_error = nullptr;
-    fatal_error = nullptr;
-    cvode_message.clear();
-    cvode_warning.clear();
+    errors.clear();
     long steps = 0;
     while (!reached(t)) {
       if (++steps > options.max_num_steps)
@@ -614,14 +215,14 @@ struct CvodeIntegrator::Impl {
       const double horizon = cvode_stop_pending ? cvode_stop_time : t;
       double returned = 0.0;
       const int flag = CVode(cvode.get(), horizon, output.get(), &returned, CV_ONE_STEP);
-      if (flag < 0) throw_failure(flag_cause(flag));
+      if (flag < 0) throw_failure(describe_cvode_failure(flag));
       if (flag == CV_TSTOP_RETURN)
         cvode_stop_pending = false;  // CVODE 6.4 clears its stop time; the landing step may be short
       else
         check_stall();
     }
     if (stop_time && reached(*stop_time)) stop_time.reset();
-    recoverable_error = nullptr;
+    errors.clear_recoverable();
   }
 
   // steps below ~1e-13 |t| no longer advance the time: the system keeps
@@ -635,53 +236,13 @@ struct CvodeIntegrator::Impl {
       throw_failure("the step size fell to " + format_time(std::abs(last_step)) + " s: the integration stalled");
   }
 
-  static std::string flag_cause(int flag) {
-    return cvode_flag_name(flag) + " (" + describe_cvode_flag(flag) + ")";
-  }
-
-  /// Throws SolverError "integration failed at t = <time reached> s: <cause>"
-  /// with the last recoverable failure and CVODE's message; an exception other
-  /// than SolverError from a callback is nested in it.
   [[noreturn]] void throw_failure(const std::string& cause) {
     double reached_time = std::numeric_limits<double>::quiet_NaN();
     CVodeGetCurrentTime(cvode.get(), &reached_time);
-    std::string message = "integration failed at t = " + format_time(reached_time) + " s: " + cause;
-    if (fatal_error) {
-      try {
-        std::rethrow_exception(fatal_error);
-      } catch (const std::exception& error) {
-        std::throw_with_nested(SolverError(message + "; the system threw: " + error.what()));
-      } catch (...) {
-        std::throw_with_nested(SolverError(message + "; the system threw a non-standard exception"));
-      }
-    }
-    if (recoverable_error) {
-      try {
-        std::rethrow_exception(recoverable_error);
-      } catch (const std::exception& error) {
-        message += std::string("; last recoverable failure: ") + error.what();
-      }
-    }
-    if (!cvode_message.empty()) message += "; " + cvode_message;
-    if (!cvode_warning.empty()) message += "; warning: " + cvode_warning;
-    throw SolverError(message);
+    errors.throw_failure(reached_time, cause);
   }
 
   // --- callbacks: no exception leaves them ------------------------------------
-
-  /// Runs body; a SolverError becomes `recoverable`, anything else `fatal`.
-  template <typename Body>
-  int guarded(Body&& body, int recoverable, int fatal) noexcept {
-    try {
-      return body();
-    } catch (const SolverError&) {
-      recoverable_error = std::current_exception();
-      return recoverable;
-    } catch (...) {
-      fatal_error = std::current_exception();
-      return fatal;
-    }
-  }
 
   // y' = [v; M^-1 f(t, u, v)]
   int evaluate_rhs(double t, N_Vector y, N_Vector y_dot) {
@@ -702,24 +263,13 @@ struct CvodeIntegrator::Impl {
     return 0;
   }
 
-  int newton_solve(N_Vector x, N_Vector b) {
-    void* memory = cvode.get();
-    double gamma = 0.0;
-    check_sundials(CVodeGetCurrentGamma(memory, &gamma), "CVodeGetCurrentGamma");
-    newton->update(memory, gamma);
-    const auto rhs = serial_view(b);
-    auto solution = serial_view(x);
-    newton->solve(rhs, gamma, solution);
-    return SUNLS_SUCCESS;
-  }
-
   static Impl& from(void* data) { return *static_cast<Impl*>(data); }
 
   // dense_tangents: J = [[0, I], [-M^-1 K, -M^-1 D]] from the system's tangents
   static int jacobian_callback(realtype t, N_Vector y, N_Vector, SUNMatrix jacobian, void* user_data, N_Vector,
                                N_Vector, N_Vector) {
     Impl& impl = from(user_data);
-    return impl.guarded(
+    return impl.errors.guarded(
         [&] {
           MYOFEM_PROFILE_SCOPE("solve.jacobian");
           impl.dense_jacobian->evaluate(t, serial_view(y), impl.mass_solver, SM_CONTENT_D(jacobian)->data);
@@ -730,119 +280,23 @@ struct CvodeIntegrator::Impl {
 
   static int rhs_callback(realtype t, N_Vector y, N_Vector y_dot, void* user_data) {
     Impl& impl = from(user_data);
-    return impl.guarded([&] { return impl.evaluate_rhs(t, y, y_dot); }, 1, -1);
+    return impl.errors.guarded([&] { return impl.evaluate_rhs(t, y, y_dot); }, 1, -1);
   }
 
-  static void error_callback(int error_code, const char* module, const char* function, char* message,
-                             void* user_data) {
-    try {
-      Impl& impl = from(user_data);
-      const std::string text = std::string(module) + " (" + function + "): " + message;
-      if (error_code == CV_WARNING)
-        impl.cvode_warning = text;
-      else
-        impl.cvode_message = text;
-    } catch (...) {
-      // the message is lost; the return flag still reports the failure
-    }
-  }
-
-  static SUNLinearSolver_Type gettype_op(SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; }
-  static SUNLinearSolver_ID getid_op(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-  static int initialize_op(SUNLinearSolver solver) {
-    from(solver->content).newton->restart();
-    return SUNLS_SUCCESS;
-  }
-  static int setup_op(SUNLinearSolver solver, SUNMatrix) {
-    // CVODE 6.4 never calls this for a matrix-embedded solver; honour it anyway
-    from(solver->content).newton->request_setup();
-    return SUNLS_SUCCESS;
-  }
-  static int solve_op(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realtype) {
-    Impl& impl = from(solver->content);
-    impl.last_linear_flag = impl.guarded([&] { return impl.newton_solve(x, b); }, SUNLS_PACKAGE_FAIL_REC,
-                                         SUNLS_PACKAGE_FAIL_UNREC);
-    return impl.last_linear_flag;
-  }
-  // direct variant: A = I - gamma J is "formed" (factorised) when CVODE asks
-  int setup_linear_system(double t, N_Vector y, booleantype jacobian_ok, booleantype* jacobian_current,
-                          double gamma) {
-    *jacobian_current = SUNFALSE;
-    if (!jacobian_ok) {
-      newton->evaluate_tangents(t, serial_view(y));
-      *jacobian_current = SUNTRUE;
-    }
-    newton->factorize(gamma);
-    return 0;
-  }
-
-  static int linsys_callback(realtype t, N_Vector y, N_Vector, SUNMatrix, booleantype jacobian_ok,
-                             booleantype* jacobian_current, realtype gamma, void* user_data, N_Vector, N_Vector,
-                             N_Vector) {
+  static int reduced_linsys_callback(realtype t, N_Vector y, N_Vector, SUNMatrix, booleantype jacobian_ok,
+                                     booleantype* jacobian_current, realtype gamma, void* user_data, N_Vector,
+                                     N_Vector, N_Vector) {
     Impl& impl = from(user_data);
-    return impl.guarded([&] { return impl.setup_linear_system(t, y, jacobian_ok, jacobian_current, gamma); }, 1,
-                        -1);
+    return impl.errors.guarded(
+        [&] { return impl.reduced->setup_linear_system(t, y, jacobian_ok, jacobian_current, gamma); }, 1, -1);
   }
-  static SUNLinearSolver_Type gettype_direct_op(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-  static int setup_direct_op(SUNLinearSolver, SUNMatrix) { return SUNLS_SUCCESS; }  // done in linsys_callback
-  static int solve_direct_op(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realtype) {
-    Impl& impl = from(solver->content);
-    impl.last_linear_flag = impl.guarded(
-        [&] {
-          const auto rhs = serial_view(b);
-          auto solution = serial_view(x);
-          // CVODE itself scales for a changed gamma here
-          impl.newton->solve(rhs, impl.newton->factorized_gamma(), solution);
-          return SUNLS_SUCCESS;
-        },
-        SUNLS_PACKAGE_FAIL_REC, SUNLS_PACKAGE_FAIL_UNREC);
-    return impl.last_linear_flag;
-  }
-  // klu: A = diag(I, M) (I - gamma J) is filled here, KLU factorises it in setup_klu_op
-  int setup_klu_system(double t, N_Vector y, booleantype jacobian_ok, booleantype* jacobian_current, double gamma,
-                       SUNMatrix matrix) {
-    *jacobian_current = SUNFALSE;
-    if (!jacobian_ok || !first_order_matrix->has_tangents()) {
-      first_order_matrix->evaluate_tangents(system, t, serial_view(y));
-      ++klu_tangent_evaluations;
-      *jacobian_current = SUNTRUE;
-    }
-    first_order_matrix->write_values(gamma, SM_DATA_S(matrix));
-    ++klu_setups;
-    return 0;
-  }
+
   static int klu_linsys_callback(realtype t, N_Vector y, N_Vector, SUNMatrix matrix, booleantype jacobian_ok,
                                  booleantype* jacobian_current, realtype gamma, void* user_data, N_Vector, N_Vector,
                                  N_Vector) {
     Impl& impl = from(user_data);
-    return impl.guarded(
-        [&] { return impl.setup_klu_system(t, y, jacobian_ok, jacobian_current, gamma, matrix); }, 1, -1);
-  }
-  static int initialize_klu_op(SUNLinearSolver solver) {
-    return SUNLinSolInitialize(from(solver->content).klu_solver.get());
-  }
-  static int setup_klu_op(SUNLinearSolver solver, SUNMatrix matrix) {
-    Impl& impl = from(solver->content);
-    impl.last_linear_flag = SUNLinSolSetup(impl.klu_solver.get(), matrix);
-    return impl.last_linear_flag;
-  }
-  static int solve_klu_op(SUNLinearSolver solver, SUNMatrix matrix, N_Vector x, N_Vector b, realtype tolerance) {
-    Impl& impl = from(solver->content);
-    // CVODE scales the solution for a changed gamma itself (a direct solver)
-    impl.first_order_matrix->scale_rhs(serial_view(b), serial_view(impl.klu_rhs.get()));
-    impl.last_linear_flag = SUNLinSolSolve(impl.klu_solver.get(), matrix, x, impl.klu_rhs.get(), tolerance);
-    return impl.last_linear_flag;
-  }
-
-  static SUNMatrix_ID matrix_getid_op(SUNMatrix) { return SUNMATRIX_CUSTOM; }
-  static void matrix_destroy_op(SUNMatrix matrix) { SUNMatFreeEmpty(matrix); }
-
-  static sunindextype lastflag_op(SUNLinearSolver solver) { return from(solver->content).last_linear_flag; }
-  static int free_op(SUNLinearSolver solver) {
-    if (solver == nullptr) return SUNLS_SUCCESS;
-    solver->content = nullptr;  // the Impl is not owned by the solver
-    SUNLinSolFreeEmpty(solver);
-    return SUNLS_SUCCESS;
+    return impl.errors.guarded(
+        [&] { return impl.klu->setup_linear_system(t, y, jacobian_ok, jacobian_current, gamma, matrix); }, 1, -1);
   }
 
   // --- data -------------------------------------------------------------------
@@ -851,11 +305,7 @@ struct CvodeIntegrator::Impl {
   IntegratorOptions options;
   int size;
   SparseCholesky mass_solver;
-  std::optional<ReducedNewtonSolver> newton;  // bdf + reduced only
-  std::optional<FirstOrderNewtonMatrix> first_order_matrix;  // bdf + klu only
-  std::optional<DenseFirstOrderJacobian> dense_jacobian;      // bdf + dense_tangents only
-  long klu_setups = 0;               // klu: matrix fills + KLU factorisations, across restarts
-  long klu_tangent_evaluations = 0;  // klu: tangents() calls
+  std::optional<DenseFirstOrderJacobian> dense_jacobian;  // bdf + dense_tangents only
 
   // scratch for the RHS, n each
   Eigen::VectorXd force, displacement, velocity, acceleration;
@@ -867,11 +317,7 @@ struct CvodeIntegrator::Impl {
   bool cvode_stop_pending = false;
   IntegratorStats accumulated;  // CVODE's counters before the last restart
 
-  std::exception_ptr recoverable_error;  // last SolverError from a callback
-  std::exception_ptr fatal_error;        // any other exception from a callback
-  std::string cvode_message;             // CVODE's last error message
-  std::string cvode_warning;             // CVODE's last warning
-  int last_linear_flag = SUNLS_SUCCESS;
+  CallbackErrors errors;  // what the callbacks caught, reported when CVode returns
 
   // SUNDIALS objects: the context first and CVODE memory last, so that CVODE
   // is freed first and the context last
@@ -879,27 +325,13 @@ struct CvodeIntegrator::Impl {
   SunVector state;   // initial state handed to CVodeInit / CVodeReInit
   SunVector output;  // dense output
   SunMatrix dense_matrix;
-  SunMatrix placeholder_matrix;  // reduced: no data, only its identity
-  SunMatrix sparse_matrix;       // klu: the 2n x 2n CSC Newton matrix
-  SunVector klu_rhs;             // klu: the scaled right-hand side
-  SunLinearSolver klu_solver;    // klu: SUNLinSol_KLU, wrapped by linear_solver
+  // bdf + reduced, reduced_embedded or dense_reduced (its SUNDIALS objects once attached)
+  std::optional<ReducedLinearSolver> reduced;
+  std::optional<KluLinearSolver> klu;  // bdf + klu only, likewise
   SunLinearSolver linear_solver;
   SunNonlinearSolver nonlinear_solver;
   CvodeMemory cvode;
 };
-
-void record_in_profile(const IntegratorStats& stats) {
-  profile::add_count("cvode.steps", stats.steps);
-  profile::add_count("cvode.rhs_evals", stats.rhs_evals);
-  profile::add_count("cvode.linear_setups", stats.linear_setups);
-  profile::add_count("cvode.factorizations", stats.factorizations);
-  profile::add_count("cvode.jacobian_evals", stats.jacobian_evals);
-  profile::add_count("cvode.newton_iters", stats.newton_iters);
-  profile::add_count("cvode.newton_conv_fails", stats.newton_conv_fails);
-  profile::add_count("cvode.error_test_fails", stats.error_test_fails);
-  if (stats.stability_order_reductions > 0)
-    profile::add_count("cvode.stability_order_reductions", stats.stability_order_reductions);
-}
 
 CvodeIntegrator::CvodeIntegrator(const SecondOrderSystem& system, const IntegratorOptions& options)
     : m_impl(std::make_unique<Impl>(system, options)) {}
@@ -919,8 +351,8 @@ void CvodeIntegrator::initialize(double t0, const Eigen::VectorXd& u0, const Eig
     }
     impl.stop_time.reset();
     impl.accumulated = IntegratorStats{};
-    if (impl.newton) impl.newton->reset_counters();
-    impl.klu_setups = impl.klu_tangent_evaluations = 0;
+    if (impl.reduced) impl.reduced->newton().reset_counters();
+    if (impl.klu) impl.klu->reset_counters();
     return;
   }
   impl.create(t0, u0, v0);

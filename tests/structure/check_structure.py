@@ -44,9 +44,8 @@ ALLOWED = {
 MAX_LINES = 600
 
 # file -> the issue whose work splits it; remove a line when its file is split
-LONG_EXCEPTIONS = {
-    "src/solve/cvode_integrator.cpp": "#15 phase 2: the reduced Newton solver and the SUNDIALS operation tables",
-}
+# (empty since #15 split cvode_integrator.cpp and #20 renderer.cpp)
+LONG_EXCEPTIONS = {}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.MULTILINE)
 
