@@ -139,7 +139,9 @@ embed::SurfaceVertices FrameAssembly::muscle_points(const embed::SurfaceVertices
   Eigen::Index row = 0;
   for (const Surface& surface : m_surfaces) {
     if (!surface.embedded) continue;
-    points.middleRows(row, surface.mesh.vertices.rows()) = surface.embedding.deform(nodes);
+    // each surface rides on its own muscle's nodes (all of them with one muscle)
+    const auto own_nodes = nodes.middleRows(surface.first_node, surface.num_nodes);
+    points.middleRows(row, surface.mesh.vertices.rows()) = surface.embedding.deform(own_nodes);
     row += surface.mesh.vertices.rows();
   }
   for (int node : m_skin_nodes) points.row(row++) = nodes.row(node);

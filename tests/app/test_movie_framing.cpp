@@ -40,13 +40,17 @@ fs::path user_view(const fs::path& shipped, const fs::path& dir) {
   const fs::path scene_dir = shipped.parent_path();
   scene.erase("camera");
   scene.erase("camera_key");
-  if (auto* mesh = scene["mesh"].as_table()) {
-    absolute_file(*mesh, scene_dir);
-    absolute_file(*mesh, scene_dir, "surface");  // a cage generated as the scene loads, and its bones
-    if (auto* bones = (*mesh)["attach"].as_array())
+  auto absolute_mesh = [&](toml::table& mesh) {
+    absolute_file(mesh, scene_dir);
+    absolute_file(mesh, scene_dir, "surface");  // a cage generated as the scene loads, and its bones
+    if (auto* bones = mesh["attach"].as_array())
       for (auto& bone : *bones)
         if (auto* table = bone.as_table()) absolute_file(*table, scene_dir);
-  }
+  };
+  if (auto* mesh = scene["mesh"].as_table()) absolute_mesh(*mesh);
+  if (auto* muscles = scene["muscles"].as_array())  // a scene of several: each muscle's own mesh
+    for (auto& muscle : *muscles)
+      if (auto* mesh = (*muscle.as_table())["mesh"].as_table()) absolute_mesh(*mesh);
   bool any_embedded = false;
   if (auto* surfaces = scene["surface"].as_array())
     for (auto& item : *surfaces) {
