@@ -19,6 +19,7 @@
 #include "app/huge_page_relaunch.hpp"
 #include "app/movie_look.hpp"
 #include "app/simulation_thread.hpp"
+#include "io/integrator_stats_line.hpp"
 #include "io/trajectory_cache.hpp"
 #include "model/frame_clip.hpp"
 #include "model/trajectory_sample.hpp"
@@ -285,11 +286,7 @@ void run_render(const RenderRequest& request, std::ostream& log) {
     writer.finish();  // the frames before the failure stay, whole
     std::rethrow_exception(failure);
   }
-  if (simulation && request.print_stats) {
-    const solve::IntegratorStats stats = simulation->stats();
-    log << "cvode: steps " << stats.steps << ", rhs evaluations " << stats.rhs_evals << ", factorizations "
-        << stats.factorizations << "\n";
-  }
+  if (simulation && request.print_stats) io::write_integrator_stats(simulation->stats(), log);
   {
     MYOFEM_PROFILE_SCOPE("render.png_wait");
     writer.finish();

@@ -181,8 +181,9 @@ TEST_F(FreeBody, ADynamicJointHoldsTheMuscleAKinematicOneDoesNot) {
   std::string text = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/biceps_flexion_dynamic.toml");
   const auto tendon = text.find("[[tendon]]");
   text.erase(tendon, text.find("[joint]") - tendon);
+  // the surfaces go too (the tables after them stay): statics needs none
   const auto surfaces = text.find("[[surface]]");
-  text.erase(surfaces, text.find("[camera]") - surfaces);
+  text.erase(surfaces, text.find("\n[", text.rfind("[[surface]]")) + 1 - surfaces);
   const auto dynamic = run_myofem("static '" + write("hanging.toml", text) + "'", m_dir.string());
   EXPECT_EQ(dynamic.exit_code, 0) << dynamic.err;
 

@@ -197,7 +197,7 @@ TEST(RenderCommand, SolverFailureMidClipWritesTheFramesBeforeItThenExitsOne) {
   EXPECT_EQ(png_count(out), reached);
 
   // framed from the clip (no [camera]), the clip so far is simulated first; its frames are written whole
-  const fs::path framed = short_scene(dir, "framed.toml", {{"\natol = 1e-6", "\natol = 1e-6\nmax_num_steps = 100"}});
+  const fs::path framed = short_scene(dir, "framed.toml", {{"\natol = 1e-6", "\natol = 1e-6\nmax_num_steps = 150"}});
   const fs::path framed_out = dir.path() / "framed_frames";
   const auto f = run_myofem("render " + quoted(framed) + " --size 160x90 -o " + quoted(framed_out), dir.path().string());
   EXPECT_EQ(f.exit_code, 1) << f.err;
