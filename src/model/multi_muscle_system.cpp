@@ -147,38 +147,45 @@ void MultiMuscleSystem::force(double time, const Eigen::VectorXd& displacement, 
   if (m_joint) add_joint_forces(x, displacement, velocity, force);
 }
 
-void MultiMuscleSystem::add_joint_forces(const Eigen::VectorXd& x, const Eigen::VectorXd& displacement,
-                                         const Eigen::VectorXd& velocity, Eigen::VectorXd& force) const {
-  const rigid::HingedBody& body = m_joint->body;
-  const int q = joint_dof();
-  const double angle = this->angle(displacement), rate = velocity[q];
-  double joint_force = body.generalized_force(angle, rate, m_joint->gravity);
+template <class Visit>
+void MultiMuscleSystem::for_each_insertion_tendon(const Eigen::VectorXd& x, double angle, Visit visit) const {
+  const rigid::HingeJoint& hinge = m_joint->body.joint;
   for (std::size_t j = 0; j < m_joint->insertions.size(); ++j) {
     const MuscleInsertion& insertion = m_joint->insertions[j];
-    const Eigen::Vector3d p = body.joint.point(insertion.insertion, angle);
-    const Eigen::Vector3d p_rate = body.joint.point_rate(insertion.insertion, angle);
-    const Eigen::Vector3d p_curvature = body.joint.point_curvature(insertion.insertion, angle);
+    const Eigen::Vector3d p = hinge.point(insertion.insertion, angle);
+    const Eigen::Vector3d p_rate = hinge.point_rate(insertion.insertion, angle);
+    const Eigen::Vector3d p_curvature = hinge.point_curvature(insertion.insertion, angle);
     const double beta = m_muscles[insertion.muscle].operators().stiffness_damping;
     for (std::size_t k = 0; k < insertion.nodes.size(); ++k) {
       const int node = m_node_offsets[insertion.muscle] + insertion.nodes[k];
       const muscle::TendonSegment s =
           muscle::tendon_segment(x.segment<3>(3 * node), p, insertion.rest_lengths[k], insertion.max_forces[k]);
-      // elastic part: T e on the node, -T e . p' on the joint
-      Eigen::Vector4d pull;
-      pull << s.tension * s.direction, -s.tension * s.direction.dot(p_rate);
-      const TendonDofs& dofs = m_tendon_dofs[j][k];
-      if (beta > 0.0) {
-        Eigen::Vector4d local_velocity = Eigen::Vector4d::Zero();
-        for (int d = 0; d < 3; ++d)
-          if (dofs.dofs[d] >= 0) local_velocity[d] = velocity[dofs.dofs[d]];
-        local_velocity[3] = rate;
-        pull -= beta * insertion_tangent(s, p_rate, p_curvature) * local_velocity;
-      }
-      for (int d = 0; d < 3; ++d)
-        if (dofs.dofs[d] >= 0) force[dofs.dofs[d]] += pull[d];
-      joint_force += pull[3];
+      visit(InsertionTendon{s, p_rate, m_tendon_dofs[j][k], insertion_tangent(s, p_rate, p_curvature), beta});
     }
   }
+}
+
+void MultiMuscleSystem::add_joint_forces(const Eigen::VectorXd& x, const Eigen::VectorXd& displacement,
+                                         const Eigen::VectorXd& velocity, Eigen::VectorXd& force) const {
+  const int q = joint_dof();
+  const double angle = this->angle(displacement), rate = velocity[q];
+  double joint_force = m_joint->body.generalized_force(angle, rate, m_joint->gravity);
+  for_each_insertion_tendon(x, angle, [&](const InsertionTendon& t) {
+    const muscle::TendonSegment& s = t.segment;
+    // elastic part: T e on the node, -T e . p' on the joint
+    Eigen::Vector4d pull;
+    pull << s.tension * s.direction, -s.tension * s.direction.dot(t.point_rate);
+    if (t.beta > 0.0) {
+      Eigen::Vector4d local_velocity = Eigen::Vector4d::Zero();
+      for (int d = 0; d < 3; ++d)
+        if (t.dofs.dofs[d] >= 0) local_velocity[d] = velocity[t.dofs.dofs[d]];
+      local_velocity[3] = rate;
+      pull -= t.beta * t.hessian * local_velocity;
+    }
+    for (int d = 0; d < 3; ++d)
+      if (t.dofs.dofs[d] >= 0) force[t.dofs.dofs[d]] += pull[d];
+    joint_force += pull[3];
+  });
   force[q] = joint_force;
 }
 
@@ -224,29 +231,17 @@ void MultiMuscleSystem::add_joint_tangents(const Eigen::VectorXd& x, double angl
   const int q = joint_dof();
   stiffness.coeffRef(q, q) += body.stiffness(angle, m_joint->gravity);
   damping.coeffRef(q, q) += body.damping_coefficient();
-  for (std::size_t j = 0; j < m_joint->insertions.size(); ++j) {
-    const MuscleInsertion& insertion = m_joint->insertions[j];
-    const Eigen::Vector3d p = body.joint.point(insertion.insertion, angle);
-    const Eigen::Vector3d p_rate = body.joint.point_rate(insertion.insertion, angle);
-    const Eigen::Vector3d p_curvature = body.joint.point_curvature(insertion.insertion, angle);
-    const double beta = m_muscles[insertion.muscle].operators().stiffness_damping;
-    for (std::size_t k = 0; k < insertion.nodes.size(); ++k) {
-      const int node = m_node_offsets[insertion.muscle] + insertion.nodes[k];
-      const muscle::TendonSegment s =
-          muscle::tendon_segment(x.segment<3>(3 * node), p, insertion.rest_lengths[k], insertion.max_forces[k]);
-      const Eigen::Matrix4d tangent = insertion_tangent(s, p_rate, p_curvature);
-      const TendonDofs& dofs = m_tendon_dofs[j][k];
-      const std::array<int, 4> index{dofs.dofs[0], dofs.dofs[1], dofs.dofs[2], q};
-      for (int col = 0; col < 4; ++col) {
-        if (index[col] < 0) continue;
-        for (int row = 0; row < 4; ++row) {
-          if (index[row] < 0) continue;
-          stiffness.coeffRef(index[row], index[col]) += tangent(row, col);
-          if (beta > 0.0) damping.coeffRef(index[row], index[col]) += beta * tangent(row, col);
-        }
+  for_each_insertion_tendon(x, angle, [&](const InsertionTendon& t) {
+    const std::array<int, 4> index{t.dofs.dofs[0], t.dofs.dofs[1], t.dofs.dofs[2], q};
+    for (int col = 0; col < 4; ++col) {
+      if (index[col] < 0) continue;
+      for (int row = 0; row < 4; ++row) {
+        if (index[row] < 0) continue;
+        stiffness.coeffRef(index[row], index[col]) += t.hessian(row, col);
+        if (t.beta > 0.0) damping.coeffRef(index[row], index[col]) += t.beta * t.hessian(row, col);
       }
     }
-  }
+  });
 }
 
 Eigen::VectorXd MultiMuscleSystem::contact_forces(const Eigen::VectorXd& displacement,

@@ -34,6 +34,7 @@
 #include "contact/muscle_contact.hpp"
 #include "fem/dof_map.hpp"
 #include "model/muscle_system.hpp"
+#include "muscle/tendon_segment.hpp"
 #include "rigid/hinged_body.hpp"
 #include "solve/block_diagonal_pattern.hpp"
 
@@ -113,6 +114,18 @@ class MultiMuscleSystem : public solve::SecondOrderSystem {
   struct TendonDofs {
     std::array<int, 3> dofs;
   };
+  /// One insertion tendon at a joint angle: its segment, the DOFs it acts on,
+  /// its 4 x 4 Hessian in (x_node, theta) and its muscle's stiffness damping.
+  struct InsertionTendon {
+    muscle::TendonSegment segment;
+    Eigen::Vector3d point_rate;  ///< d(insertion point)/d(theta)
+    const TendonDofs& dofs;
+    Eigen::Matrix4d hessian;
+    double beta;
+  };
+  /// Calls visit(tendon) for every insertion tendon at positions x and the angle.
+  template <class Visit>
+  void for_each_insertion_tendon(const Eigen::VectorXd& x, double angle, Visit visit) const;
   void add_joint_forces(const Eigen::VectorXd& x, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
                         Eigen::VectorXd& force) const;
   void add_joint_tangents(const Eigen::VectorXd& x, double angle, solve::SparseMatrix& stiffness,
