@@ -9,7 +9,7 @@ if(benchmark_FOUND)
   add_executable(myofem_bench_cholesky EXCLUDE_FROM_ALL bench_cholesky.cpp)
   target_link_libraries(myofem_bench_cholesky PRIVATE myofem::solve myofem::fem benchmark::benchmark myofem::warnings)
   add_executable(myofem_bench_muscle_contact EXCLUDE_FROM_ALL bench_muscle_contact.cpp)
-  target_link_libraries(myofem_bench_muscle_contact PRIVATE myofem::contact myofem::embed myofem::fem
+  target_link_libraries(myofem_bench_muscle_contact PRIVATE myofem::model myofem::scene myofem::contact myofem::fem
                         benchmark::benchmark myofem::warnings)
   target_compile_definitions(myofem_bench_muscle_contact PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(myofem_bench_arm_muscles EXCLUDE_FROM_ALL bench_arm_muscles.cpp)

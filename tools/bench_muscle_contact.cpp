@@ -9,10 +9,11 @@
 // The counter faces is both bodies' boundary faces; faces_per_s should stay
 // near constant (a log factor from the tree queries), and the fit to O(N)
 // prints its RMS error. Not part of ctest.
-// arm_*: the three muscles of scenes/arm_flexion.toml (their decks and
-// embedded surfaces from assets/, 820 to 1,640 vertices each), the biceps
-// moved 0.12 cm back onto the brachialis so that its points reach into the
-// contact layer: what one evaluation costs in that scene.
+// arm_*: the three muscles of scenes/arm_flexion.toml (their cages and
+// embedded surfaces, 820 to 1,640 vertices each, as the scene builds them),
+// the biceps moved back onto the brachialis by its gap at rest + 0.05 cm so
+// that its points reach into the contact layer: what one evaluation costs
+// in that scene.
 //   build/tools/myofem_bench_muscle_contact [--benchmark_repetitions=3]
 
 #include <benchmark/benchmark.h>
@@ -22,10 +23,10 @@
 #include <random>
 
 #include "contact/muscle_contact.hpp"
-#include "embed/surface_embedding.hpp"
 #include "fem/box_mesh.hpp"
-#include "fem/inp_reader.hpp"
 #include "fem/sparse_assembler.hpp"
+#include "model/model.hpp"
+#include "scene/scene.hpp"
 
 namespace {
 
@@ -102,33 +103,21 @@ struct Arm {
   int num_faces = 0, num_vertices = 0;
 
   Arm() {
-    std::vector<contact::ContactBody> bodies;
-    int first = 0;
-    std::vector<Eigen::VectorXd> positions;
-    for (const char* name : {"arm_brachialis", "arm_flexion_biceps", "arm_triceps"}) {
-      const std::string stem = std::string(MYOFEM_SOURCE_DIR) + "/assets/" + name;
-      const fem::Mesh mesh = fem::read_inp(stem + ".inp");
-      const auto surface = embed::load_surface(stem + ".obj");
-      contact::ContactBody body;
-      body.name = name;
-      body.first_node = first;
-      body.rest_positions = Eigen::Map<const Eigen::VectorXd>(mesh.nodes.data(), mesh.num_dofs());
-      body.faces = fem::boundary_faces(mesh);
-      auto points = contact::EmbeddedPoints::from_interpolation(
-          name, embed::SurfaceEmbedding::embed(mesh, surface, 0.05, name).interpolation());
-      num_vertices += static_cast<int>(points.interpolation.rows());
-      body.surfaces.push_back(std::make_shared<const contact::EmbeddedPoints>(std::move(points)));
+    // the scene's own contact: its cages (myofem cage, as the scene loads) and embedded surfaces
+    const scene::Scene scene = scene::load_scene(std::string(MYOFEM_SOURCE_DIR) + "/scenes/arm_flexion.toml");
+    const model::Model model = model::build_model(scene, 0.0);
+    const contact::MuscleContact& rest = *model.muscle_contact;
+    x = Eigen::Map<const Eigen::VectorXd>(scene.mesh.nodes.data(), scene.mesh.num_dofs());
+    const double gap = rest.closest_approach(x, 10.0);
+    const int first = rest.num_nodes();
+    for (const contact::ContactBody& body : rest.bodies()) {
       num_faces += static_cast<int>(body.faces.size());
-      first += mesh.num_nodes();
-      positions.push_back(body.rest_positions);
-      if (std::string(name) == "arm_flexion_biceps")
-        for (int n = 0; n < mesh.num_nodes(); ++n) positions.back()[3 * n] -= 0.12;
-      bodies.push_back(std::move(body));
+      for (const auto& surface : body.surfaces) num_vertices += static_cast<int>(surface->interpolation.rows());
+      if (body.name == "biceps")
+        for (int n = 0; n < body.rest_positions.size() / 3; ++n) x[3 * (body.first_node + n)] -= gap + 0.05;
     }
-    x.resize(3 * first);
-    x << positions[0], positions[1], positions[2];
     v = Eigen::VectorXd::Zero(x.size());
-    contact = std::make_unique<contact::MuscleContact>(std::move(bodies), contact::PenaltyLaw{1e6, 0.05}, 10.0);
+    contact = std::make_unique<contact::MuscleContact>(rest.bodies(), contact::PenaltyLaw{1e6, 0.05}, 10.0);
     dofs = std::make_unique<fem::DofMap>(first);
     // a dense pattern: the arm's 228 nodes are few
     std::vector<Eigen::Triplet<double>> entries;

@@ -31,8 +31,10 @@ along a path with an elliptic section (a lathe with a bent axis):
 
 The three muscles of scenes/arm_flexion.toml, each laid on what lies under
 it at a clearance of CLEARANCE cm (checked: no vertex of one within it of
-another's surface, none inside another) so that their FEM meshes start apart
-and meet only as they bulge and slide:
+another's surface, none inside another; the biceps CAGE_ROOM more over the
+brachialis) so that their FEM meshes, which the scene cages from these
+surfaces with `myofem cage` as it loads, start apart and meet only as they
+bulge and slide:
 
   assets/arm_brachialis.obj
       The brachialis, deep to the biceps: a flat, wide spindle (up to 1.9 cm
@@ -62,13 +64,13 @@ import sys
 import numpy as np
 
 from polygon_mesh import check_closed_and_oriented, signed_volume, write_obj
-from swept_deck import SweptDeck
 
 AROUND = 20          # points around each ring
 CLEARANCE = 0.3      # cm between the arm_flexion muscles at rest, and from them to the humerus
-DECK_PAD = 0.04      # cm from a muscle's surface to its deck's faces
-DECK_BRICKS = {"arm_brachialis": 5, "arm_flexion_biceps": 7, "arm_triceps": 5}   # along each muscle
-DECK_CLEARANCE = 0.07  # cm the decks keep from each other at rest (checked): more than the scene's contact margin
+# cm more between the biceps and the brachialis it lies on: their FEM meshes are
+# cages (myofem cage) a little larger than the surfaces, and the cages must start
+# apart by more than the scene's contact margin (tests/app/test_arm_flexion.cpp)
+CAGE_ROOM = 0.45
 FEM_BOX = (np.array([-0.2, -3.5, -1.5]), np.array([3.4, 27.0, 1.5]))
 
 
@@ -230,8 +232,7 @@ def brachialis_sections(y):
 
 
 # Each muscle as heads: for stations y, per head its path's x and z and its
-# section's half-axes along x and z (tube() sweeps them; muscle_extent()
-# bounds them for the deck).
+# section's half-axes along x and z (tube() sweeps them).
 
 def brachialis_heads(y):
     centre, half_thickness, half_width = brachialis_sections(y)
@@ -249,7 +250,7 @@ def flexion_biceps_heads(y):
     bone = humerus_extent(np.maximum(y, -0.2), 1.0)
     under = bone + (brachialis_centre + brachialis_half - bone) * (1.0 - smoothstep(17.5, 21.0, y))
     # (the sections tilt where the path bends over the condyles: a little more room there)
-    base = smooth_max(under, bone) + CLEARANCE * (1.0 + 0.5 * (1.0 - smoothstep(1.0, 5.0, y)))
+    base = smooth_max(under, bone) + CLEARANCE * (1.0 + 0.5 * (1.0 - smoothstep(1.0, 5.0, y))) + CAGE_ROOM
     heads = []
     for side, depth_shift in ((1.0, 0.15), (-1.0, -0.15)):
         spread = smoothstep(6.0, 24.0, y)
@@ -276,26 +277,6 @@ def muscle_surface(name):
     y = np.linspace(first, last, 41)
     return merge([tube(np.column_stack([x, y, z]), half_x, half_z, [1.0, 0.0, 0.0])
                   for x, z, half_x, half_z in heads_of(y)])
-
-
-def muscle_extent(name):
-    """The muscle's extent in x and z across the plane at height y (a
-    section perpendicular to a path of slope dx/dy reaches sqrt(1 + slope^2)
-    times its half-axis in x there), as a function of y."""
-    heads_of, first, last = MUSCLE_SPANS[name]
-
-    def extent(y):
-        y = np.clip(y, first, last)
-        here, below, above = heads_of(np.array([y])), heads_of(np.array([y - 1e-4])), heads_of(np.array([y + 1e-4]))
-        x_lo = z_lo = math.inf
-        x_hi = z_hi = -math.inf
-        for (x, z, half_x, half_z), (xb, zb, _, _), (xa, za, _, _) in zip(here, below, above):
-            tilt_x = math.sqrt(1.0 + ((xa[0] - xb[0]) / 2e-4) ** 2)
-            tilt_z = math.sqrt(1.0 + ((za[0] - zb[0]) / 2e-4) ** 2)
-            x_lo, x_hi = min(x_lo, x[0] - half_x[0] * tilt_x), max(x_hi, x[0] + half_x[0] * tilt_x)
-            z_lo, z_hi = min(z_lo, z[0] - half_z[0] * tilt_z), max(z_hi, z[0] + half_z[0] * tilt_z)
-        return x_lo, x_hi, z_lo, z_hi
-    return extent
 
 
 def triangles(polygons):
@@ -393,25 +374,6 @@ def main():
     for i, name in enumerate(names):
         check_apart(name, arm[name], [(other, arm[other]) for other in names[i + 1:]] + [("arm_humerus", humerus_mesh)],
                     0.8 * CLEARANCE)
-    # their FEM decks: a column of bricks around each, apart from each other
-    decks = {name: SweptDeck(arm[name][0], DECK_BRICKS[name], DECK_PAD, muscle_extent(name)) for name in names}
-    for name in names:
-        decks[name].check_holds(name, arm[name][0])
-    for i, name in enumerate(names):
-        for other in names[i + 1:]:
-            for a, b in ((name, other), (other, name)):
-                mesh_a, mesh_b = decks[a], decks[b]
-                triangles_a, triangles_b = mesh_a.boundary_triangles(), mesh_b.boundary_triangles()
-                samples = np.vstack([mesh_a.nodes, np.array([mesh_a.nodes[list(t)].mean(axis=0) for t in triangles_a])])
-                if (winding_numbers(samples, mesh_b.nodes, triangles_b) > 0.5).any():
-                    sys.exit(f"the deck of {a} enters the deck of {b}")
-                nearest = point_triangle_distances(samples, mesh_b.nodes, triangles_b).min()
-                if nearest < DECK_CLEARANCE:
-                    sys.exit(f"the deck of {a} comes {nearest:.4f} cm near the deck of {b}")
-                print(f"deck of {a}: {nearest:.3f} cm from the deck of {b} at the nearest")
-    for name in names:
-        decks[name].write_inp(os.path.join(out_dir, name + ".inp"), name,
-                              "the FEM deck around " + name + ".obj (scenes/arm_flexion.toml)", number)
     for name, description, (vertices, polygons) in shapes:
         check_closed_and_positive(name, vertices, polygons)
         if name == "arm_biceps":

@@ -11,7 +11,7 @@ namespace myofem::scene {
 
 namespace fs = std::filesystem;
 
-fem::Mesh read_cage_mesh(TableReader& table, const fs::path& scene_dir) {
+fem::Mesh read_cage_mesh(TableReader& table, const fs::path& scene_dir, const std::string& muscle) {
   cage::CageJob job;
   job.surface = table.existing_file("surface", scene_dir, "surface file").string();
   try {
@@ -44,7 +44,9 @@ fem::Mesh read_cage_mesh(TableReader& table, const fs::path& scene_dir) {
   }
 
   const fs::path scene(table.file());
-  const std::string cache = (scene.parent_path() / (scene.stem().string() + ".cage.inp")).string();
+  // one cache per caged muscle: several sharing one file would rebuild each other's at every load
+  const std::string stem = scene.stem().string() + (muscle.empty() ? "" : "." + muscle);
+  const std::string cache = (scene.parent_path() / (stem + ".cage.inp")).string();
   try {
     cage::CachedCage cached = cage::cached_cage(job, cache);
     for (const std::string& warning : cached.warnings)

@@ -8,7 +8,7 @@
 
 namespace myofem::scene {
 
-fem::Mesh read_mesh(TableReader& table, const std::filesystem::path& scene_dir) {
+fem::Mesh read_mesh(TableReader& table, const std::filesystem::path& scene_dir, const std::string& muscle) {
   if (table.has("file")) {
     const std::filesystem::path path = table.existing_file("file", scene_dir, "mesh file");
     fem::Mesh mesh = fem::read_inp(path.string());
@@ -17,7 +17,7 @@ fem::Mesh read_mesh(TableReader& table, const std::filesystem::path& scene_dir) 
   }
   const std::string generator = table.string("generator", "");
   if (generator.empty()) table.fail("file", "missing: give a mesh file or generator = \"box\" or \"cage\"");
-  if (generator == "cage") return read_cage_mesh(table, scene_dir);
+  if (generator == "cage") return read_cage_mesh(table, scene_dir, muscle);
   if (generator != "box") table.fail("generator", "unknown generator '" + generator + "' (known: box, cage)");
   const Eigen::Vector3d size = table.required_vector3("size");
   if ((size.array() <= 0.0).any()) table.fail("size", "every edge length must be > 0");

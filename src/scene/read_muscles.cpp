@@ -42,7 +42,7 @@ MuscleEntry read_muscle_entry(TableReader& table, const std::filesystem::path& s
     table.fail("name", "must not hold spaces, commas, dots or quotes (it names CSV columns and node sets)");
   for (const MuscleEntry& other : scene.muscles)
     if (upper(other.name) == upper(m.name)) table.fail("name", "another [[muscles]] entry is already named '" + other.name + "'");
-  read_subtable(table, "mesh", true, [&](TableReader& t) { m.mesh = read_mesh(t, scene_dir); });
+  read_subtable(table, "mesh", true, [&](TableReader& t) { m.mesh = read_mesh(t, scene_dir, m.name); });
   read_subtable(table, "material", true, [&](TableReader& t) { read_material(t, m.material_model, m.material); });
   read_subtable(table, "fibers", false, [&](TableReader& t) { m.fibers = read_muscle(t, m.mesh); });
   return m;

@@ -15,8 +15,9 @@
 namespace myofem::scene {
 
 /// [mesh]: an .inp deck (file, relative to the scene), generator = "box", or
-/// generator = "cage" (cage_mesh_table.hpp).
-fem::Mesh read_mesh(TableReader& table, const std::filesystem::path& scene_dir);
+/// generator = "cage" (cage_mesh_table.hpp; `muscle` names a [[muscles]]
+/// entry's cage cache).
+fem::Mesh read_mesh(TableReader& table, const std::filesystem::path& scene_dir, const std::string& muscle = "");
 
 /// [material]: the model and its constants.
 void read_material(TableReader& table, MaterialModel& model, fem::MaterialConstants& constants);
