@@ -15,6 +15,7 @@ add_library(myofem_contact STATIC
   point_distance.cpp
   point_triangle_distance.cpp
   pseudo_normals.cpp
+  separation_bounds.cpp
   sphere_distance.cpp
   triangle_bvh.cpp
 )

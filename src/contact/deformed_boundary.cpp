@@ -1,6 +1,7 @@
 #include "contact/deformed_boundary.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "contact/mesh_distance.hpp"
@@ -62,6 +63,11 @@ bool DeformedBoundary::may_reach(const Eigen::Vector3d& x, double radius, double
   const Eigen::Vector3d below = (m_bvh->lower() - x).cwiseMax(0.0), above = (x - m_bvh->upper()).cwiseMax(0.0);
   const double gap = radius + reach;
   return below.squaredNorm() + above.squaredNorm() < gap * gap || (below.isZero() && above.isZero());
+}
+
+double DeformedBoundary::box_gap(const Eigen::Vector3d& x) const {
+  const Eigen::Vector3d below = (m_bvh->lower() - x).cwiseMax(0.0), above = (x - m_bvh->upper()).cwiseMax(0.0);
+  return std::sqrt(below.squaredNorm() + above.squaredNorm());
 }
 
 PointTriangleDistance DeformedBoundary::distance(const Eigen::Vector3d& x, const Hit& hit, bool with_hessian) const {

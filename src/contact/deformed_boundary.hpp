@@ -67,6 +67,9 @@ class DeformedBoundary {
   /// surface or inside it: false only when it is outside the surface's box
   /// by more than radius + reach.
   bool may_reach(const Eigen::Vector3d& x, double radius, double reach) const;
+  /// How far x is outside the surface's box, cm (0 inside it): a lower bound
+  /// on its distance from the surface, and outside it where positive.
+  double box_gap(const Eigen::Vector3d& x) const;
 
   /// The distance at a hit with its gradient and Hessian in
   /// [x; corner nodes] (point_triangle_distance.hpp).

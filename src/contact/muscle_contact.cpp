@@ -43,6 +43,30 @@ MuscleContact::MuscleContact(std::vector<ContactBody> bodies, PenaltyLaw law, do
       }
     m_group_hosts.push_back(std::move(hosts));
   }
+  // the separation bounds' groups: each boundary node alone, then the surfaces' vertex groups
+  std::vector<std::vector<SeparationBounds::Group>> groups(m_bodies.size());
+  std::vector<std::vector<int>> targets(m_bodies.size());
+  for (std::size_t a = 0; a < m_bodies.size(); ++a) {
+    const int first = m_bodies[a].first_node;
+    for (int node : m_boundary_nodes[a]) {
+      groups[a].push_back({{first + node}, {1.0}});
+      targets[a].push_back(first + node);
+    }
+    int group_index = 0;
+    for (const auto& surface : m_bodies[a].surfaces)
+      for (const auto& group : surface->groups) {
+        SeparationBounds::Group bounded{m_group_hosts[a][group_index++], {}};
+        for (int vertex : group.vertices) {
+          double spread = 0.0;
+          for (EmbeddedPoints::Weights::InnerIterator w(surface->interpolation, vertex); w; ++w) spread += std::abs(w.value());
+          bounded.spreads.push_back(spread);
+        }
+        groups[a].push_back(std::move(bounded));
+      }
+  }
+  // re-based after moving twice the margin: a point's bound then loses at most that
+  const double skin = std::max(2.0 * m_law.margin, 1e-3);
+  m_bounds = std::make_unique<SeparationBounds>(std::move(groups), std::move(targets), skin);
 }
 
 void MuscleContact::refit(const Eigen::VectorXd& x) const {
@@ -53,21 +77,31 @@ void MuscleContact::refit(const Eigen::VectorXd& x) const {
 template <class Visit>
 void MuscleContact::for_each_contact(const Eigen::VectorXd& x, double reach, Visit&& visit) const {
   static constexpr double one = 1.0;
+  SeparationBounds& bounds = *m_bounds;
+  bounds.start(x);
   long batch = 0;
   Contact c;
   for (std::size_t a = 0; a < m_bodies.size(); ++a) {
     const ContactBody& body = m_bodies[a];
+    const int body_index = static_cast<int>(a);
     for (std::size_t b = 0; b < m_bodies.size(); ++b) {
       if (a == b) continue;
       const DeformedBoundary& target = m_boundaries[b];
-      c.target = static_cast<int>(b);
-      // the boundary nodes, one point each
+      const int target_index = static_cast<int>(b);
+      c.target = target_index;
+      // the boundary nodes, one point (and one bounds group) each
+      int group = 0;
       for (int node : m_boundary_nodes[a]) {
+        const int own = group++;
+        ++batch;
+        if (bounds.group_clear(body_index, own, target_index, reach)) continue;
         const int combined = body.first_node + node;
         c.position = x.segment<3>(3 * combined);
-        ++batch;
+        const double gap = target.box_gap(c.position);
+        if (gap > 0.0) bounds.record_group(body_index, own, target_index, gap);
         if (!target.may_reach(c.position, 0.0, reach)) continue;
         c.hit = target.closest(c.position);
+        if (c.hit.distance > 0.0) bounds.record_group(body_index, own, target_index, c.hit.distance);
         if (c.hit.distance >= reach) continue;
         c.hosts = &combined, c.weights = &one, c.num_hosts = 1, c.batch = batch;
         visit(c);
@@ -76,32 +110,45 @@ void MuscleContact::for_each_contact(const Eigen::VectorXd& x, double reach, Vis
       int group_index = 0;
       for (const auto& surface : body.surfaces) {
         const EmbeddedPoints::Weights& interpolation = surface->interpolation;
-        for (const auto& group : surface->groups) {
+        for (const auto& points : surface->groups) {
           const std::vector<int>& hosts = m_group_hosts[a][group_index++];
+          const int own = group++;
           ++batch;
+          if (bounds.group_clear(body_index, own, target_index, reach)) continue;
           Eigen::Vector3d centre = Eigen::Vector3d::Zero();
           for (int node : hosts) centre += x.segment<3>(3 * node);
           centre /= static_cast<double>(hosts.size());
           double radius = 0.0;
           for (int node : hosts) radius = std::max(radius, (x.segment<3>(3 * node) - centre).norm());
-          radius *= group.spread;
+          radius *= points.spread;
+          const double gap = target.box_gap(centre) - radius;
+          if (gap > 0.0) bounds.record_group(body_index, own, target_index, gap);
           if (!target.may_reach(centre, radius, reach)) continue;
           const double centre_distance = target.closest(centre).distance;
+          if (centre_distance - radius > 0.0) bounds.record_group(body_index, own, target_index, centre_distance - radius);
           if (centre_distance - radius >= reach) continue;
-          for (int vertex : group.vertices) {
-            const int start = interpolation.outerIndexPtr()[vertex];
+          for (std::size_t k = 0; k < points.vertices.size(); ++k) {
+            const int point = static_cast<int>(k);
+            if (bounds.point_clear(body_index, own, point, target_index, reach)) continue;
+            const int start = interpolation.outerIndexPtr()[points.vertices[k]];
             const double* weights = interpolation.valuePtr() + start;
             c.position.setZero();
-            for (std::size_t k = 0; k < hosts.size(); ++k) c.position += weights[k] * x.segment<3>(3 * hosts[k]);
+            for (std::size_t h = 0; h < hosts.size(); ++h) c.position += weights[h] * x.segment<3>(3 * hosts[h]);
             // d is 1-Lipschitz: d(x) >= d(centre) - |x - centre|
-            if (centre_distance - (c.position - centre).norm() >= reach || !target.may_reach(c.position, 0.0, reach))
-              continue;
+            const double lipschitz = centre_distance - (c.position - centre).norm();
+            if (lipschitz > 0.0) bounds.record_point(body_index, own, point, target_index, lipschitz);
+            if (lipschitz >= reach) continue;
+            const double vertex_gap = target.box_gap(c.position);
+            if (vertex_gap > 0.0) bounds.record_point(body_index, own, point, target_index, vertex_gap);
+            if (!target.may_reach(c.position, 0.0, reach)) continue;
             c.hit = target.closest(c.position);
+            if (c.hit.distance > 0.0) bounds.record_point(body_index, own, point, target_index, c.hit.distance);
             if (c.hit.distance >= reach) continue;
             c.hosts = hosts.data(), c.weights = weights, c.num_hosts = static_cast<int>(hosts.size());
             c.batch = batch;
             visit(c);
           }
+          bounds.settle(body_index, own, target_index);
         }
       }
     }

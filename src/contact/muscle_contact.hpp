@@ -25,8 +25,11 @@
 /// other's box (refitted each evaluation); a vertex group (EmbeddedPoints)
 /// is skipped whole when the ball around it is provably out of reach, and
 /// a vertex when its distance from the group's centre says so (a signed
-/// distance is 1-Lipschitz: d(x) >= d(c) - |x - c|). Cost: O(#faces) to
-/// refit plus O(log #faces) per point near another body.
+/// distance is 1-Lipschitz: d(x) >= d(c) - |x - c|). Between evaluations
+/// every point keeps a lower bound on its distance from each other body
+/// (separation_bounds.hpp): a point that was far is not searched again until
+/// the two may have come within reach. Cost: O(#faces) to refit, O(1) per
+/// group of points out of reach, and O(log #faces) per point near another body.
 ///
 /// Bodies live in one combined node numbering (body b's nodes at
 /// first_node + 0 .. #nodes - 1), that of the system that holds them all;
@@ -45,6 +48,7 @@
 #include "contact/contact_set.hpp"
 #include "contact/deformed_boundary.hpp"
 #include "contact/penalty_law.hpp"
+#include "contact/separation_bounds.hpp"
 #include "fem/boundary_faces.hpp"
 #include "fem/nodal_block_writer.hpp"
 
@@ -117,6 +121,8 @@ class MuscleContact {
   std::vector<std::vector<std::vector<int>>> m_group_hosts;  // per body, per vertex group: combined host nodes
   mutable std::vector<DeformedBoundary> m_boundaries;     // per body, refitted to each x
   mutable std::vector<DeformedBoundary::Hit> m_hits;      // scratch: one point's candidates
+  // per body, its point groups: one per boundary node, then its surfaces' groups
+  mutable std::unique_ptr<SeparationBounds> m_bounds;
   mutable std::vector<PenaltyCandidate> m_candidates;     // scratch: the same in local coordinates
 };
 

@@ -373,6 +373,45 @@ TEST(MuscleContact, BroadPhaseSkipsOnlyPointsThatCannotTouch) {
   EXPECT_LT(touching, 12);
 }
 
+// Between evaluations each point keeps a lower bound on its distance from the
+// other body (separation_bounds.hpp) and is not searched while that bound is
+// out of reach: the forces at a configuration must be those a fresh contact
+// computes there, whatever configurations came before, when the bodies
+// approach in small steps (bounds in use), jump (re-based), deform and go back.
+TEST(MuscleContact, TheForcesAtAConfigurationDoNotDependOnTheOnesBefore) {
+  Pair p = overlapping_boxes(0.0, 0.0, 3);
+  const auto lower_cloud = embedded_cloud(p.lower, {0, 1}, 40, 0.3, 5);
+  const auto upper_cloud = embedded_cloud(p.upper, {0, 1}, 40, -1.0, 6);
+  const int first_upper = p.lower.num_nodes();
+  const contact::PenaltyLaw law{1e5, 0.05};
+  auto make = [&] {
+    return contact::MuscleContact({body_of(p.lower, "lower", 0, {lower_cloud}), body_of(p.upper, "upper", first_upper, {upper_cloud})},
+                                  law, 10.0);
+  };
+  const contact::MuscleContact kept = make();
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Eigen::VectorXd rest = p.x;
+  int touching = 0;
+  double height = 0.25;  // the upper box's lift, cm
+  for (int step = 0; step < 240; ++step) {
+    // down in small steps, a jump back up now and then, wobbling sideways
+    height += step % 37 == 36 ? 0.1 : -0.004;
+    Eigen::VectorXd x = rest;
+    for (int n = first_upper; n < x.size() / 3; ++n)
+      x.segment<3>(3 * n) += Eigen::Vector3d(0.2 * std::sin(0.05 * step), 0.1 * std::cos(0.07 * step), height);
+    for (int i = 0; i < x.size(); ++i) x[i] += 2e-3 * unit(random);  // both bodies deform a little
+    const Eigen::VectorXd v = Eigen::VectorXd::Constant(x.size(), 0.3);
+    const Eigen::VectorXd f = forces(kept, x, v);
+    const contact::MuscleContact fresh = make();
+    ASSERT_EQ(f, forces(fresh, x, v)) << "step " << step;
+    ASSERT_EQ(kept.deepest_penetration(x), fresh.deepest_penetration(x)) << "step " << step;
+    touching += f.cwiseAbs().maxCoeff() > 0.0;
+  }
+  EXPECT_GT(touching, 20);
+  EXPECT_LT(touching, 200);
+}
+
 TEST(MuscleContact, TheReportedPairsHoldEveryCrossBlockOfTheTangents) {
   const Pair p = overlapping_boxes(0.05, 0.02, 13);
   const auto cloud = embedded_cloud(p.lower, {0, 1}, 30, 0.7, 13);
