@@ -123,8 +123,11 @@ std::shared_ptr<const contact::ContactSet> make_contact(const scene::Scene& scen
   return std::make_shared<const contact::ContactSet>(std::move(colliders));
 }
 
-/// A [joint] that several muscles' [[joint.tendons]] drive.
-JointModel make_shared_joint(const scene::Scene& scene, const scene::JointSpec& spec) {
+/// A [joint] that several muscles' [[joint.tendons]] drive; `muscles` their
+/// models, whose bodies give the tendons' node masses (their damping's scale)
+/// where `moving`.
+JointModel make_shared_joint(const scene::Scene& scene, const scene::JointSpec& spec, const std::vector<Model>& muscles,
+                             bool moving) {
   scene::JointSpec body_only = spec;
   body_only.tendon_max_force = 0.0;  // the insertions below take the tendons
   JointModel joint = make_joint(scene, body_only, nullptr);  // no tendons of its own: no masses needed
@@ -141,6 +144,8 @@ JointModel make_shared_joint(const scene::Scene& scene, const scene::JointSpec& 
       insertion.rest_lengths.push_back(t.rest_length > 0.0 ? t.rest_length : distance);
       insertion.max_forces.push_back(per_tendon);
     }
+    insertion.damping_ratio = t.damping_ratio;
+    if (moving) insertion.node_masses = muscles[static_cast<std::size_t>(t.muscle)].body->lumped_node_masses(insertion.nodes);
     joint.insertions.push_back(std::move(insertion));
   }
   return joint;
@@ -188,7 +193,7 @@ Model build_muscles_model(const scene::Scene& scene, double end_time, ModelParts
     model.muscle_first_nodes.push_back(scene.muscles[i].first_node);
   }
   if (scene.joint) {
-    model.joint = make_shared_joint(scene, *scene.joint);
+    model.joint = make_shared_joint(scene, *scene.joint, model.muscles, parts == ModelParts::full);
     model.joint_spec = scene.joint;
   }
   if (scene.muscle_contact && parts == ModelParts::full) {

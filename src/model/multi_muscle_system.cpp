@@ -148,19 +148,35 @@ void MultiMuscleSystem::force(double time, const Eigen::VectorXd& displacement, 
 }
 
 template <class Visit>
-void MultiMuscleSystem::for_each_insertion_tendon(const Eigen::VectorXd& x, double angle, Visit visit) const {
+void MultiMuscleSystem::for_each_insertion_tendon(const Eigen::VectorXd& x, double angle, const Eigen::VectorXd& velocity,
+                                                  Visit visit) const {
   const rigid::HingeJoint& hinge = m_joint->body.joint;
+  const double angle_rate = velocity[joint_dof()];
   for (std::size_t j = 0; j < m_joint->insertions.size(); ++j) {
     const MuscleInsertion& insertion = m_joint->insertions[j];
     const Eigen::Vector3d p = hinge.point(insertion.insertion, angle);
     const Eigen::Vector3d p_rate = hinge.point_rate(insertion.insertion, angle);
     const Eigen::Vector3d p_curvature = hinge.point_curvature(insertion.insertion, angle);
-    const double beta = m_muscles[insertion.muscle].operators().stiffness_damping;
+    const bool damped = insertion.damping_ratio > 0.0 && insertion.node_masses.size() == insertion.nodes.size();
     for (std::size_t k = 0; k < insertion.nodes.size(); ++k) {
       const int node = m_node_offsets[insertion.muscle] + insertion.nodes[k];
-      const muscle::TendonSegment s =
+      const TendonDofs& dofs = m_tendon_dofs[j][k];
+      muscle::TendonSegment s =
           muscle::tendon_segment(x.segment<3>(3 * node), p, insertion.rest_lengths[k], insertion.max_forces[k]);
-      visit(InsertionTendon{s, p_rate, m_tendon_dofs[j][k], insertion_tangent(s, p_rate, p_curvature), beta});
+      Eigen::Matrix4d damping = Eigen::Matrix4d::Zero();
+      if (damped) {
+        // the tendon's own damping on dl/dt = g . (v_node, theta'), g = (-e, e . p')
+        Eigen::Vector4d g, local_velocity = Eigen::Vector4d::Zero();
+        g << -s.direction, s.direction.dot(p_rate);
+        for (int d = 0; d < 3; ++d)
+          if (dofs.dofs[d] >= 0) local_velocity[d] = velocity[dofs.dofs[d]];
+        local_velocity[3] = angle_rate;
+        double rate_damping = 0.0;
+        s = muscle::viscous_tendon_segment(s, g.dot(local_velocity), insertion.damping_ratio, insertion.node_masses[k],
+                                           rate_damping);
+        damping = rate_damping * g * g.transpose();
+      }
+      visit(InsertionTendon{s, node, p_rate, dofs, insertion_tangent(s, p_rate, p_curvature), damping});
     }
   }
 }
@@ -170,18 +186,11 @@ void MultiMuscleSystem::add_joint_forces(const Eigen::VectorXd& x, const Eigen::
   const int q = joint_dof();
   const double angle = this->angle(displacement), rate = velocity[q];
   double joint_force = m_joint->body.generalized_force(angle, rate, m_joint->gravity);
-  for_each_insertion_tendon(x, angle, [&](const InsertionTendon& t) {
+  for_each_insertion_tendon(x, angle, velocity, [&](const InsertionTendon& t) {
     const muscle::TendonSegment& s = t.segment;
-    // elastic part: T e on the node, -T e . p' on the joint
+    // T e on the node, -T e . p' on the joint (T elastic plus viscous)
     Eigen::Vector4d pull;
     pull << s.tension * s.direction, -s.tension * s.direction.dot(t.point_rate);
-    if (t.beta > 0.0) {
-      Eigen::Vector4d local_velocity = Eigen::Vector4d::Zero();
-      for (int d = 0; d < 3; ++d)
-        if (t.dofs.dofs[d] >= 0) local_velocity[d] = velocity[t.dofs.dofs[d]];
-      local_velocity[3] = rate;
-      pull -= t.beta * t.hessian * local_velocity;
-    }
     for (int d = 0; d < 3; ++d)
       if (t.dofs.dofs[d] >= 0) force[t.dofs.dofs[d]] += pull[d];
     joint_force += pull[3];
@@ -222,23 +231,24 @@ void MultiMuscleSystem::tangents(double time, const Eigen::VectorXd& displacemen
     fem::NodalBlockWriter k(*m_dofs, stiffness), c(*m_dofs, damping);
     m_contact->add_tangents(x, k, c);
   }
-  if (m_joint) add_joint_tangents(x, angle(displacement), stiffness, damping);
+  if (m_joint) add_joint_tangents(x, angle(displacement), velocity, stiffness, damping);
 }
 
-void MultiMuscleSystem::add_joint_tangents(const Eigen::VectorXd& x, double angle, solve::SparseMatrix& stiffness,
-                                           solve::SparseMatrix& damping) const {
+void MultiMuscleSystem::add_joint_tangents(const Eigen::VectorXd& x, double angle, const Eigen::VectorXd& velocity,
+                                           solve::SparseMatrix& stiffness, solve::SparseMatrix& damping) const {
   const rigid::HingedBody& body = m_joint->body;
   const int q = joint_dof();
   stiffness.coeffRef(q, q) += body.stiffness(angle, m_joint->gravity);
   damping.coeffRef(q, q) += body.damping_coefficient();
-  for_each_insertion_tendon(x, angle, [&](const InsertionTendon& t) {
+  for_each_insertion_tendon(x, angle, velocity, [&](const InsertionTendon& t) {
+    const bool damped = !t.damping.isZero(0.0);
     const std::array<int, 4> index{t.dofs.dofs[0], t.dofs.dofs[1], t.dofs.dofs[2], q};
     for (int col = 0; col < 4; ++col) {
       if (index[col] < 0) continue;
       for (int row = 0; row < 4; ++row) {
         if (index[row] < 0) continue;
         stiffness.coeffRef(index[row], index[col]) += t.hessian(row, col);
-        if (t.beta > 0.0) damping.coeffRef(index[row], index[col]) += t.beta * t.hessian(row, col);
+        if (damped) damping.coeffRef(index[row], index[col]) += t.damping(row, col);
       }
     }
   });
@@ -263,16 +273,10 @@ Eigen::VectorXd MultiMuscleSystem::applied_forces(double time, const Eigen::Vect
         m_muscles[i].applied_forces(time, part(i, displacement), part(i, velocity));
   forces += contact_forces(displacement, velocity);
   if (m_joint) {
-    const Eigen::VectorXd x = positions(displacement);
-    const double theta = angle(displacement);
-    for (const MuscleInsertion& insertion : m_joint->insertions) {
-      const Eigen::Vector3d p = m_joint->body.joint.point(insertion.insertion, theta);
-      for (std::size_t k = 0; k < insertion.nodes.size(); ++k) {
-        const int node = m_node_offsets[insertion.muscle] + insertion.nodes[k];
-        const auto s = muscle::tendon_segment(x.segment<3>(3 * node), p, insertion.rest_lengths[k], insertion.max_forces[k]);
-        forces.segment<3>(3 * node) += s.tension * s.direction;
-      }
-    }
+    // the insertion tendons' pull on their nodes, the viscous part included
+    for_each_insertion_tendon(positions(displacement), angle(displacement), velocity, [&](const InsertionTendon& t) {
+      forces.segment<3>(3 * t.node) += t.segment.tension * t.segment.direction;
+    });
   }
   return forces;
 }

@@ -21,8 +21,11 @@
 /// W(l), l = |p - x| (muscle::tendon_segment): force T e on the node,
 /// generalized force -T e . p' on the joint, and the symmetric Hessian
 ///   K_xx = H, K_xq = -H p', K_qq = p'^T H p' + T e . p''.
-/// Each muscle's Rayleigh beta damps its own insertion tendons with their
-/// full coupled tangent, as JointedMuscleSystem does for one muscle.
+/// The insertion tendons' damping is their own, as JointedMuscleSystem's for
+/// one muscle (the tissue's Rayleigh beta does not act on them): the
+/// Kelvin-Voigt law of muscle/tendon.hpp on the rate of their length,
+/// dl/dt = g . (v_node, theta'), g = (-e, e . p'), which adds
+/// (dT/dl') g g^T to the damping tangent.
 
 #include <Eigen/Core>
 
@@ -47,6 +50,8 @@ struct MuscleInsertion {
   std::vector<int> nodes;               ///< the muscle's own node indices
   std::vector<double> rest_lengths;     ///< cm (> 0)
   std::vector<double> max_forces;       ///< F0_t of each, dyne
+  double damping_ratio = 0.0;           ///< zeta of each node on its tendon (muscle/tendon.hpp)
+  std::vector<double> node_masses;      ///< of each tendon's node, g (empty: no damping)
 };
 
 /// A hinged body that several muscles drive.
@@ -114,22 +119,25 @@ class MultiMuscleSystem : public solve::SecondOrderSystem {
   struct TendonDofs {
     std::array<int, 3> dofs;
   };
-  /// One insertion tendon at a joint angle: its segment, the DOFs it acts on,
-  /// its 4 x 4 Hessian in (x_node, theta) and its muscle's stiffness damping.
+  /// One insertion tendon at a state: its segment (the tension elastic plus
+  /// viscous), the DOFs it acts on, its 4 x 4 stiffness tangent in
+  /// (x_node, theta) and its damping tangent (dT/dl') g g^T.
   struct InsertionTendon {
     muscle::TendonSegment segment;
+    int node;                    ///< combined numbering
     Eigen::Vector3d point_rate;  ///< d(insertion point)/d(theta)
     const TendonDofs& dofs;
     Eigen::Matrix4d hessian;
-    double beta;
+    Eigen::Matrix4d damping;
   };
-  /// Calls visit(tendon) for every insertion tendon at positions x and the angle.
+  /// Calls visit(tendon) for every insertion tendon at positions x, the angle and the velocities.
   template <class Visit>
-  void for_each_insertion_tendon(const Eigen::VectorXd& x, double angle, Visit visit) const;
+  void for_each_insertion_tendon(const Eigen::VectorXd& x, double angle, const Eigen::VectorXd& velocity,
+                                 Visit visit) const;
   void add_joint_forces(const Eigen::VectorXd& x, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
                         Eigen::VectorXd& force) const;
-  void add_joint_tangents(const Eigen::VectorXd& x, double angle, solve::SparseMatrix& stiffness,
-                          solve::SparseMatrix& damping) const;
+  void add_joint_tangents(const Eigen::VectorXd& x, double angle, const Eigen::VectorXd& velocity,
+                          solve::SparseMatrix& stiffness, solve::SparseMatrix& damping) const;
   /// Grows the pattern to hold the contact pairs at x; refills the mass when it did.
   void cover_contact_pairs(const Eigen::VectorXd& x) const;
   void fill_mass() const;

@@ -1,5 +1,6 @@
 #include "muscle/tendon_segment.hpp"
 
+#include "muscle/tendon.hpp"
 #include "muscle/zajac_curves.hpp"
 
 namespace myofem::muscle {
@@ -13,9 +14,23 @@ TendonSegment tendon_segment(const Eigen::Vector3d& node, const Eigen::Vector3d&
   s.direction = r / s.length;
   const CurveValue f = tendon_force_strain((s.length - rest_length) / rest_length);
   s.tension = max_force * f.value;
-  const double slope = max_force * f.slope / rest_length;
+  s.stiffness = max_force * f.slope / rest_length;
   const Eigen::Matrix3d outer = s.direction * s.direction.transpose();
-  s.hessian = slope * outer + (s.tension / s.length) * (Eigen::Matrix3d::Identity() - outer);
+  s.hessian = s.stiffness * outer + (s.tension / s.length) * (Eigen::Matrix3d::Identity() - outer);
+  return s;
+}
+
+TendonSegment viscous_tendon_segment(const TendonSegment& elastic, double rate, double damping_ratio, double node_mass,
+                                     double& damping) {
+  TendonSegment s = elastic;
+  damping = 0.0;
+  if (!(s.length >= 1e-12)) return s;
+  const ViscoelasticTension t = viscoelastic_tension(s.tension, s.stiffness, 0.0, rate, damping_ratio, node_mass);
+  s.tension = t.tension;
+  s.stiffness = t.stiffness;
+  damping = t.damping;
+  const Eigen::Matrix3d outer = s.direction * s.direction.transpose();
+  s.hessian = s.stiffness * outer + (s.tension / s.length) * (Eigen::Matrix3d::Identity() - outer);
   return s;
 }
 

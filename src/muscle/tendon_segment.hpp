@@ -17,6 +17,7 @@ struct TendonSegment {
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< e, from the node toward the attachment
   double length = 0.0;                                  ///< l, cm
   double tension = 0.0;                                 ///< T, dyne
+  double stiffness = 0.0;                               ///< T' = dT/dl, dyne/cm
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();    ///< H, dyne/cm
 };
 
@@ -25,5 +26,13 @@ struct TendonSegment {
 /// Ends closer than 1e-12 cm pull nothing (no direction).
 TendonSegment tendon_segment(const Eigen::Vector3d& node, const Eigen::Vector3d& attachment, double rest_length,
                              double max_force);
+
+/// A segment's Kelvin-Voigt tension (muscle/tendon.hpp's law, the tendon's
+/// own damping) at the rate of its length dl/dt, cm/s: T, T' at a fixed
+/// rate and H of the damped tendon, and dT/dl' (dyne s/cm) in `damping`.
+/// As a [joint]'s tendons, c's change with l is left out of T'.
+/// @param[in] damping_ratio zeta; @param[in] node_mass m, g
+TendonSegment viscous_tendon_segment(const TendonSegment& elastic, double rate, double damping_ratio, double node_mass,
+                                     double& damping);
 
 }  // namespace myofem::muscle

@@ -33,6 +33,8 @@ JointTendonSpec read_joint_tendons(TableReader& table, const Scene& scene, const
   if (!(t.max_force > 0.0)) table.fail("max_force", "missing: give max_force or the muscle's [muscles.fibers] max_isometric_force");
   t.rest_length = table.number("rest_length", t.rest_length);
   if (t.rest_length < 0.0) table.fail("rest_length", "must be > 0 (or 0: each node's rest distance)");
+  t.damping_ratio = table.number("damping_ratio", joint.tendon_damping_ratio);
+  if (!(t.damping_ratio >= 0.0)) table.fail("damping_ratio", "must be >= 0");
   return t;
 }
 
@@ -50,6 +52,9 @@ JointSpec read_joint(TableReader& table, const Scene& scene) {
   j.axis = table.required_vector3("axis");
   if (j.axis.norm() < 1e-12) table.fail("axis", "must not be zero");
   j.axis.normalize();
+  // the tendons' own damping: the joint's tendons' (one muscle), or each [[joint.tendons]] entry's default
+  j.tendon_damping_ratio = table.number("tendon_damping_ratio", j.tendon_damping_ratio);
+  if (!(j.tendon_damping_ratio >= 0.0)) table.fail("tendon_damping_ratio", "must be >= 0");
   if (scene.has_muscles()) {
     // several muscles: each driving one's tendons in its own entry
     for (const char* key : {"insertion", "nset", "tendon_max_force", "tendon_rest_length"})
@@ -107,8 +112,6 @@ JointSpec read_joint(TableReader& table, const Scene& scene) {
     if (j.tendon_rest_length < 0.0) table.fail("tendon_rest_length", "must be > 0 (or 0: each node's rest distance)");
     j.tendon_max_force = table.number("tendon_max_force", muscle ? muscle->max_isometric_force : 0.0);
     if (j.tendon_max_force < 0.0) table.fail("tendon_max_force", "must be >= 0");
-    j.tendon_damping_ratio = table.number("tendon_damping_ratio", j.tendon_damping_ratio);
-    if (!(j.tendon_damping_ratio >= 0.0)) table.fail("tendon_damping_ratio", "must be >= 0");
   }
   j.applied_force = table.vector3("applied_force", j.applied_force);
   if (dynamic && scene.has_muscles()) {

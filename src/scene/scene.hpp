@@ -267,6 +267,8 @@ struct JointTendonSpec {
   Eigen::Vector3d insertion = Eigen::Vector3d::Zero();  ///< on the body at the rest angle, cm
   double max_force = 0.0;               ///< dyne, the whole group (default the muscle's F0)
   double rest_length = 0.0;             ///< cm; 0 = each node's rest distance to the insertion
+  /// zeta of each node on its tendon (default the [joint]'s tendon_damping_ratio)
+  double damping_ratio = myofem::muscle::default_tendon_damping_ratio;
 };
 template <class S, class Visitor, if_settings<S, JointTendonSpec> = 0>
 void visit_fields(S& s, Visitor&& visit) {
@@ -277,6 +279,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("insertion", s.insertion, R::trajectory);
   visit("max_force", s.max_force, R::trajectory);
   visit("rest_length", s.rest_length, R::trajectory);
+  visit("damping_ratio", s.damping_ratio, R::trajectory);
 }
 
 /// [joint]: a rigid body (the forearm) on a hinge that the muscle's end

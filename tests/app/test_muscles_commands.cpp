@@ -171,13 +171,39 @@ TEST(MusclesCommands, AnExperimentOnOneMuscleOfSeveralIsItAlone) {
   EXPECT_NE(r.err.find("--muscle: the scene has one muscle"), std::string::npos) << r.err;
 }
 
+namespace {
+
+/// The worst differences of the elbow angle (deg) and the measured force
+/// (dyne) between two runs' CSVs, and their largest values in the first.
+struct ElbowDifference {
+  double angle = 0.0, force = 0.0, largest_angle = 0.0, largest_force = 0.0;
+};
+
+ElbowDifference elbow_difference(const std::string& a, const std::string& force_a, const std::string& b,
+                                 const std::string& force_b) {
+  std::string ha, hb;
+  const auto ra = read_numeric_csv(a, ha), rb = read_numeric_csv(b, hb);
+  const auto angle_a = column(ha, ra, "elbow_angle_deg"), angle_b = column(hb, rb, "elbow_angle_deg");
+  const auto fa = column(ha, ra, force_a), fb = column(hb, rb, force_b);
+  EXPECT_EQ(angle_a.size(), angle_b.size());
+  ElbowDifference d;
+  for (std::size_t k = 0; k < std::min(angle_a.size(), angle_b.size()); ++k) {
+    d.angle = std::max(d.angle, std::abs(angle_a[k] - angle_b[k]));
+    d.force = std::max(d.force, std::abs(fa[k] - fb[k]));
+    d.largest_angle = std::max(d.largest_angle, std::abs(angle_a[k]));
+    d.largest_force = std::max(d.largest_force, std::abs(fa[k]));
+  }
+  return d;
+}
+
+}  // namespace
+
 // a [joint] driven through [[joint.tendons]] by the one muscle of a scene of
-// [[muscles]] moves as the single-muscle [joint] does (JointedMuscleSystem).
-// Disabled until [[joint.tendons]] get the tendons' own Kelvin-Voigt damping (#18):
-// the single joint's tendons lost the tissue's stiffness-proportional damping
-// for it (#19), the several muscles' insertions still carry it, and the two
-// now differ by 1.2e-2 deg of 4.7 deg (the test asks 1e-3 of it).
-TEST(MusclesCommands, DISABLED_AJointDrivenByOneOfTheMusclesMovesAsTheSingleMusclesJoint) {
+// [[muscles]] moves as the single-muscle [joint] does (JointedMuscleSystem),
+// to integrator tolerance: its tendons damp themselves by the same law, with
+// the same default; [joint] tendon_damping_ratio means the same in both, and
+// an entry's damping_ratio is that of its tendons.
+TEST(MusclesCommands, AJointDrivenByOneOfTheMusclesMovesAsTheSingleMusclesJoint) {
   std::string text = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/biceps_flexion_dynamic.toml");
   const auto replace = [&](const std::string& from, const std::string& to) {
     const std::size_t at = text.find(from);
@@ -187,12 +213,7 @@ TEST(MusclesCommands, DISABLED_AJointDrivenByOneOfTheMusclesMovesAsTheSingleMusc
   replace("duration = 2.0", "duration = 0.6");
   const std::size_t cut = text.find("\n[[surface]]");
   text = text.substr(0, cut) + "\n";  // the surfaces are drawn only; their paths are relative
-  // tendons undamped on both sides: [[joint.tendons]] have no damping of their own yet, and the
-  // several muscles' measured force is compared without the tendons' viscous part
-  replace("[joint]\n", "[joint]\ntendon_damping_ratio = 0.0\n");
-  replace("[[tendon]]\n", "[[tendon]]\ndamping_ratio = 0.0\n");
-  const std::string single = write("elbow.toml", text);
-  replace("[joint]\ntendon_damping_ratio = 0.0\n", "[joint]\n");
+  const std::string single_text = text;
   replace("[mesh]", "[[muscles]]\nname = \"biceps\"\n[muscles.mesh]");
   replace("[material]", "[muscles.material]");
   replace("[muscle]", "[muscles.fibers]");
@@ -201,28 +222,43 @@ TEST(MusclesCommands, DISABLED_AJointDrivenByOneOfTheMusclesMovesAsTheSingleMusc
   replace("insertion = [1.8286, -4.0, 0.0]", "");
   replace("nset = \"YMIN\"", "");
   replace("tendon_max_force = 1.05986e8", "");
-  text += "[[joint.tendons]]\nmuscle = \"biceps\"\nnset = \"YMIN\"\ninsertion = [1.8286, -4.0, 0.0]\nmax_force = 1.05986e8\n";
-  const std::string several = write("elbow_muscles.toml", text);
-  const std::string a = path_of("elbow.csv"), b = path_of("elbow_muscles.csv");
-  auto r = run_myofem("simulate '" + single + "' --csv '" + a + "'", ::testing::TempDir());
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_myofem("simulate '" + several + "' --csv '" + b + "'", ::testing::TempDir());
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::string ha, hb;
-  const auto ra = read_numeric_csv(a, ha), rb = read_numeric_csv(b, hb);
-  const auto angle_a = column(ha, ra, "elbow_angle_deg"), angle_b = column(hb, rb, "elbow_angle_deg");
-  const auto force_a = column(ha, ra, "force_dyn"), force_b = column(hb, rb, "force_dyn_biceps");
-  ASSERT_EQ(angle_a.size(), angle_b.size());
-  double worst_angle = 0.0, worst_force = 0.0, largest_angle = 0.0, largest_force = 0.0;
-  for (std::size_t k = 0; k < angle_a.size(); ++k) {
-    worst_angle = std::max(worst_angle, std::abs(angle_a[k] - angle_b[k]));
-    worst_force = std::max(worst_force, std::abs(force_a[k] - force_b[k]));
-    largest_angle = std::max(largest_angle, std::abs(angle_a[k]));
-    largest_force = std::max(largest_force, std::abs(force_a[k]));
-  }
+  const std::string several_text = text;
+  const std::string entry = "[[joint.tendons]]\nmuscle = \"biceps\"\nnset = \"YMIN\"\ninsertion = [1.8286, -4.0, 0.0]\n"
+                            "max_force = 1.05986e8\n";
+  const auto simulate = [](const std::string& name, const std::string& scene) {
+    const std::string csv = path_of(name + ".csv");
+    const auto r = run_myofem("simulate '" + write(name + ".toml", scene) + "' --csv '" + csv + "'", ::testing::TempDir());
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    return csv;
+  };
+  const auto with_joint_key = [](std::string scene, const std::string& key) {
+    scene.replace(scene.find("[joint]\n"), 8, "[joint]\n" + key + "\n");
+    return scene;
+  };
+  // the default damping ratio (1) on both sides
+  const std::string single = simulate("elbow", single_text);
+  const std::string several = simulate("elbow_muscles", several_text + entry);
+  // another ratio, given once as the [joint]'s (both kinds of scene) and once as the entry's
+  const std::string light = simulate("elbow_light", with_joint_key(single_text, "tendon_damping_ratio = 0.05"));
+  const std::string light_joint =
+      simulate("elbow_muscles_light_joint", with_joint_key(several_text, "tendon_damping_ratio = 0.05") + entry);
+  const std::string light_entry = simulate("elbow_muscles_light_entry", several_text + entry + "damping_ratio = 0.05\n");
+
+  const ElbowDifference same = elbow_difference(single, "force_dyn", several, "force_dyn_biceps");
+  const ElbowDifference joint_key = elbow_difference(light, "force_dyn", light_joint, "force_dyn_biceps");
+  const ElbowDifference entry_key = elbow_difference(light, "force_dyn", light_entry, "force_dyn_biceps");
+  const ElbowDifference ratio = elbow_difference(single, "force_dyn", light, "force_dyn");
   std::printf("[ muscles  ] elbow to %.3f deg, shoulder tendon to %.4g dyne; the scene of [[muscles]] differs by %.2e deg, "
-              "%.2e dyne\n", largest_angle, largest_force, worst_angle, worst_force);
-  EXPECT_GT(largest_angle, 1.0);
-  EXPECT_LT(worst_angle, 1e-3 * largest_angle);
-  EXPECT_LT(worst_force, 1e-3 * largest_force);
+              "%.2e dyne (zeta 0.05: by %.2e deg as the [joint]'s, %.2e deg as the entry's; zeta 0.05 against 1: "
+              "%.2e deg; forces by %.2e, %.2e dyne)\n",
+              same.largest_angle, same.largest_force, same.angle, same.force, joint_key.angle, entry_key.angle, ratio.angle,
+              joint_key.force, entry_key.force);
+  EXPECT_GT(same.largest_angle, 1.0);
+  for (const ElbowDifference* d : {&same, &joint_key, &entry_key}) {
+    EXPECT_LT(d->angle, 2e-6 * d->largest_angle);
+    EXPECT_LT(d->force, 2e-6 * d->largest_force);
+  }
+  // the ratio matters, beyond the tolerance above (the tissue's beta on these
+  // tendons made the scenes differ by 1.2e-2 deg)
+  EXPECT_GT(ratio.angle, 2e-5 * same.largest_angle);
 }

@@ -105,6 +105,9 @@ TEST(MultiMuscleSystem, TangentsMatchFiniteDifferencesWithContactAndASharedJoint
       tendons.rest_lengths.push_back(0.9 * (insertion - m.body->mesh().nodes.row(node).transpose()).norm());
       tendons.max_forces.push_back(5e4);
     }
+    // their own damping (Kelvin-Voigt, muscle/tendon.hpp)
+    tendons.damping_ratio = 0.7;
+    tendons.node_masses = m.body->lumped_node_masses(tendons.nodes);
     joint.insertions.push_back(tendons);
   }
   std::vector<model::MuscleSystem> muscles;
@@ -119,6 +122,7 @@ TEST(MultiMuscleSystem, TangentsMatchFiniteDifferencesWithContactAndASharedJoint
   Eigen::VectorXd u(n), v(n);
   for (int i = 0; i < n; ++i) u[i] = small(random), v[i] = 50.0 * small(random);
   u[n - 1] = 0.05;
+  v[n - 1] = 30.0;
   ASSERT_GT(system.deepest_penetration(u), 0.0);
 
   solve::SparseMatrix stiffness = system.mass(), damping = system.mass();
@@ -128,7 +132,7 @@ TEST(MultiMuscleSystem, TangentsMatchFiniteDifferencesWithContactAndASharedJoint
   EXPECT_EQ(stiffness.nonZeros(), system.mass().nonZeros());
   Eigen::MatrixXd fd_k(n, n), fd_d(n, n);
   Eigen::VectorXd plus(n), minus(n);
-  const double h = 1e-7, hv = 1e-3;
+  const double h = 1e-7, hv = 1e-5;
   for (int j = 0; j < n; ++j) {
     Eigen::VectorXd up = u, um = u, vp = zero, vm = zero;
     up[j] += h, um[j] -= h, vp[j] += hv, vm[j] -= hv;
@@ -148,10 +152,29 @@ TEST(MultiMuscleSystem, TangentsMatchFiniteDifferencesWithContactAndASharedJoint
   const double joint_row = fd_k.row(n - 1).head(n - 1).cwiseAbs().maxCoeff();
   EXPECT_GT(fd_k.row(n - 1).head(split).cwiseAbs().maxCoeff(), 1e-3 * joint_row);
   EXPECT_GT(fd_k.row(n - 1).segment(split, n - 1 - split).cwiseAbs().maxCoeff(), 1e-3 * joint_row);
+  // ... in the damping too: the insertion tendons' own, (dT/dl') g g^T
+  const double joint_damping_row = fd_d.row(n - 1).head(n - 1).cwiseAbs().maxCoeff();
+  EXPECT_GT(fd_d.row(n - 1).head(split).cwiseAbs().maxCoeff(), 1e-3 * joint_damping_row);
+  EXPECT_GT(fd_d.row(n - 1).segment(split, n - 1 - split).cwiseAbs().maxCoeff(), 1e-3 * joint_damping_row);
+  EXPECT_GT(joint_damping_row, 0.0);
   std::printf("|K - FD| / |K| %.1e, |D - FD| / |D| %.1e; the muscles' cross block %.2e of |K|\n", k_error, d_error, cross);
   EXPECT_LT(k_error, 1e-5);
   EXPECT_LT(d_error, 1e-6);
   EXPECT_GT(cross, 1e-4);
+
+  // D at a moving state, the tendons stretching and shortening (the viscous
+  // part's smooth limit included); v drives the joint fast enough that some do
+  system.tangents(0.0, u, v, stiffness, damping);
+  for (int j = 0; j < n; ++j) {
+    Eigen::VectorXd vp = v, vm = v;
+    vp[j] += hv, vm[j] -= hv;
+    system.force(0.0, u, vp, plus);
+    system.force(0.0, u, vm, minus);
+    fd_d.col(j) = -(plus - minus) / (2 * hv);
+  }
+  const double moving_error = (Eigen::MatrixXd(damping) - fd_d).cwiseAbs().maxCoeff() / fd_d.cwiseAbs().maxCoeff();
+  std::printf("moving: |D - FD| / |D| %.1e\n", moving_error);
+  EXPECT_LT(moving_error, 1e-6);
 }
 
 TEST(MultiMuscleSystem, AMuscleFallingOntoAnotherGrowsThePatternAndContactSumsToZero) {
