@@ -107,6 +107,7 @@ myofem_add_test_binary(test_app
     app/test_quick_release.cpp
     app/test_simulate.cpp
     app/test_muscles_commands.cpp
+    app/test_muscles_modes.cpp
     app/test_reduced_dynamics.cpp
     app/test_tight_tolerance.cpp
     app/test_render_command.cpp

@@ -48,7 +48,7 @@ struct ModesRequest {
 /// Lowest `count` natural frequencies of the model `simulate` integrates,
 /// linearised about the static equilibrium (`static`'s, at the activation
 /// asked for) or about the simulated state at a time: printed (with `# ` comment lines), and as CSV
-/// mode,frequency_hz[,natural_hz,damped_hz,damping_ratio].
+/// mode,frequency_hz[,natural_hz,damped_hz,damping_ratio][,muscle,muscle_share].
 void run_modes(const ModesRequest& request, std::ostream& out);
 
 struct SimulateRequest {

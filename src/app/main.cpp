@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   auto* modes = app.add_subcommand("modes", "natural frequencies (and damping) of the model linearised about its static equilibrium");
   modes->add_option("scene", modes_request.scene_path, "scene file (.toml)")->required()->check(non_empty);
   modes->add_option("--count", modes_request.count, "number of modes (default 10)")->check(CLI::Range(1, 100000));
-  modes->add_option("--csv", modes_request.csv_path, "output CSV: mode,frequency_hz[,natural_hz,damped_hz,damping_ratio]")->check(non_empty);
+  modes->add_option("--csv", modes_request.csv_path, "output CSV: mode,frequency_hz[,natural_hz,damped_hz,damping_ratio][,muscle,muscle_share]")->check(non_empty);
   modes->add_option("--activation", modes_request.activation, "fiber activation of the equilibrium (default: the scene's at t = 0)")
       ->check(CLI::Range(0.0, 1.0));
   modes->add_flag("--damped", modes_request.damped, "also solve (lambda^2 M + lambda D + K) phi = 0: natural and damped frequency, damping ratio");

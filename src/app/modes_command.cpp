@@ -14,10 +14,6 @@ void run_modes(const ModesRequest& request, std::ostream& out) {
   Opening opening;
   opening.scene_path = request.scene_path;
   opening.outputs = {request.csv_path};
-  opening.check_scene = [&](const scene::Scene& scene) {
-    if (scene.has_muscles())
-      throw InputError(request.scene_path, 0, "modes: a scene of several muscles ([[muscles]]) is not supported yet");
-  };
   opening.model_until = [time = request.time.value_or(0.0)](const scene::Scene&) { return time; };
   const Prepared prepared = prepare_model(opening);
   model::ModesQuery query;

@@ -18,6 +18,8 @@ std::string hz_or_nan(double omega) { return std::isfinite(omega) ? format_numbe
 CsvTable modes_table(const model::ModelModes& result, bool damped, char separator) {
   std::vector<std::string> columns = {"mode", "frequency_hz"};
   if (damped) columns.insert(columns.end(), {"natural_hz", "damped_hz", "damping_ratio"});
+  const bool muscles = !result.mode_muscle.empty();
+  if (muscles) columns.insert(columns.end(), {"muscle", "muscle_share"});
   CsvTable table(std::move(columns), separator);
   const Eigen::VectorXd hz = result.modes.undamped_hz();
   for (int i = 0; i < hz.size(); ++i) {
@@ -30,6 +32,7 @@ CsvTable modes_table(const model::ModelModes& result, bool damped, char separato
       else
         table.cell(d.damping_ratio);
     }
+    if (muscles) table.text(result.mode_muscle[static_cast<std::size_t>(i)]).cell(result.mode_muscle_share[static_cast<std::size_t>(i)]);
     table.end_row();
   }
   return table;
@@ -59,6 +62,9 @@ void write_modes_listing(const model::ModelModes& result, bool damped, bool spec
   if (damped)
     out << "# frequency_hz: K phi = w^2 M phi; natural_hz |lambda|/2pi, damped_hz Im(lambda)/2pi and damping_ratio "
            "-Re(lambda)/|lambda| of (lambda^2 M + lambda D + K) phi = 0 (overdamped: the real pair's); nan: unpaired\n";
+  if (!result.mode_muscle.empty())
+    notes << "# muscle: the one holding the largest share of the mode's kinetic energy phi^T M phi; muscle_share: that "
+             "share of the whole\n";
   modes_table(result, damped, ' ').write(out);
   if (spectrum) solve::print_spectrum(result.modes.eigenvalues, out);
 }

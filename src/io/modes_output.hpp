@@ -2,8 +2,10 @@
 /// @file modes_output.hpp
 /// `myofem modes`' listing and CSV: one row per mode,
 ///
-///     mode frequency_hz [natural_hz damped_hz damping_ratio]
+///     mode frequency_hz [natural_hz damped_hz damping_ratio] [muscle muscle_share]
 ///
+/// (muscle and muscle_share for a scene of several muscles: see
+/// model::ModelModes::mode_muscle)
 /// (`nan` where no damped eigenvalue pairs with the mode), after `# ` lines
 /// saying what was linearised; with the spectrum, the damped eigenvalues by
 /// decade after the rows.

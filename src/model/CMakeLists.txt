@@ -13,6 +13,7 @@ add_library(myofem_model STATIC
   multi_muscle_system.cpp
   muscles_equilibrium.cpp
   model_modes.cpp
+  muscles_modes.cpp
   model_summary.cpp
   muscle_system.cpp
   muscle_trajectory.cpp

@@ -311,14 +311,18 @@ MultiMuscleSystem Model::muscles_system() const {
   return MultiMuscleSystem(std::move(systems), muscle_contact, shared_joint(*this, 1.0));
 }
 
-MultiMuscleSystem Model::muscles_system_at_rest(double fraction, std::vector<ElasticOperators>& scaled) const {
+MultiMuscleSystem Model::muscles_system_at_rest(double fraction, std::vector<ElasticOperators>& scaled,
+                                                std::optional<double> activation_override) const {
   scaled.clear();
   scaled.reserve(muscles.size());  // the systems refer to them: no reallocation
   std::vector<MuscleSystem> systems;
   for (const Model& m : muscles) {
     scaled.push_back(*m.operators);
     scaled.back().external_force *= fraction;
-    const double activation = m.activation ? (*m.activation)(0.0) : 0.0;
+    const double activation = !m.fibers ? 0.0
+                              : activation_override ? *activation_override
+                              : m.activation ? (*m.activation)(0.0)
+                                             : 0.0;
     MuscleSystem system(*m.body, scaled.back(), m.fibers, m.tendons,
                         muscle::Activation(muscle::PiecewiseLinear::constant(fraction * activation)));
     system.set_contact(m.contact);

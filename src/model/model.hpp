@@ -74,9 +74,11 @@ struct Model {
   /// [joint]'s body (needs has_muscles()).
   MultiMuscleSystem muscles_system() const;
   /// The same, each muscle's activation held at `fraction` of its value at
-  /// t = 0 and the loads (gravity, nodal loads, the body's gravity) scaled
-  /// by `fraction` (statics; `scaled` keeps the scaled operators alive).
-  MultiMuscleSystem muscles_system_at_rest(double fraction, std::vector<ElasticOperators>& scaled) const;
+  /// t = 0 (or of `activation`, for every muscle with fibers) and the loads
+  /// (gravity, nodal loads, the body's gravity) scaled by `fraction`
+  /// (statics; `scaled` keeps the scaled operators alive).
+  MultiMuscleSystem muscles_system_at_rest(double fraction, std::vector<ElasticOperators>& scaled,
+                                           std::optional<double> activation = std::nullopt) const;
 
   /// The scene's activation a(t) (its dynamics included), 0 without a muscle.
   double activation_at(double time) const { return activation ? (*activation)(time) : 0.0; }

@@ -1,6 +1,7 @@
 #include "model/model_modes.hpp"
 
 #include "model/dynamics.hpp"
+#include "model/muscles_modes.hpp"
 #include "model/rigid_restraints.hpp"
 #include "model/static_equilibrium.hpp"
 #include "util/errors.hpp"
@@ -16,23 +17,6 @@ struct LinearisationPoint {
   Eigen::VectorXd displacement, velocity;
   std::string at_rest_because;
 };
-
-void check_query(const scene::Scene& scene, const Model& model, const ModesQuery& query, int num_dofs) {
-  const std::string& file = scene.file;
-  if (query.count >= num_dofs)
-    throw InputError(file, 0, "--count " + std::to_string(query.count) + ": the model has only " +
-                                  std::to_string(num_dofs) + " free DOFs");
-  if (query.damped && num_dofs > solve::max_dense_modal_dofs)
-    throw InputError(file, 0, "--damped/--spectrum: the damped eigenproblem is solved densely, for at most " +
-                                  std::to_string(solve::max_dense_modal_dofs) + " free DOFs; this model has " +
-                                  std::to_string(num_dofs));
-  if (query.activation && !model.fibers)
-    throw InputError(file, 0, "--activation: the scene has no [muscle] fibers to activate");
-  if (query.activation && query.time)
-    throw InputError(file, 0, "--activation and --time: at --time the activation is the scene's");
-  if (query.elastic_only && (query.activation || query.time))
-    throw InputError(file, 0, "--elastic: the body alone is linearised at rest (no --activation or --time)");
-}
 
 /// What was linearised, for the listing's header.
 std::string linearisation_summary(const scene::Scene& scene, const Model& model, const ModesQuery& query,
@@ -97,13 +81,30 @@ LinearisationPoint equilibrium_state(const Model& model, const ModesQuery& query
 
 }  // namespace
 
+void check_modes_query(const std::string& file, bool has_fibers, const ModesQuery& query, int num_dofs) {
+  if (query.count >= num_dofs)
+    throw InputError(file, 0, "--count " + std::to_string(query.count) + ": the model has only " +
+                                  std::to_string(num_dofs) + " free DOFs");
+  if (query.damped && num_dofs > solve::max_dense_modal_dofs)
+    throw InputError(file, 0, "--damped/--spectrum: the damped eigenproblem is solved densely, for at most " +
+                                  std::to_string(solve::max_dense_modal_dofs) + " free DOFs; this model has " +
+                                  std::to_string(num_dofs));
+  if (query.activation && !has_fibers)
+    throw InputError(file, 0, "--activation: the scene has no [muscle] fibers to activate");
+  if (query.activation && query.time)
+    throw InputError(file, 0, "--activation and --time: at --time the activation is the scene's");
+  if (query.elastic_only && (query.activation || query.time))
+    throw InputError(file, 0, "--elastic: the body alone is linearised at rest (no --activation or --time)");
+}
+
 ModelModes model_modes(const scene::Scene& scene, const Model& model, const ModesQuery& query) {
+  if (model.has_muscles()) return muscles_modes(scene, model, query);
   const fem::ElasticBody& body = *model.body;
   // a dynamic [joint]'s body is part of the motion: its angle is one more DOF
   const bool with_joint = model.joint && model.joint->dynamic && !query.elastic_only;
   ModelModes result;
   result.num_dofs = body.dofs().num_free() + (with_joint ? 1 : 0);
-  check_query(scene, model, query, result.num_dofs);
+  check_modes_query(scene.file, model.fibers.has_value(), query, result.num_dofs);
   result.activation = query.activation ? *query.activation : model.activation_at(query.time.value_or(0.0));
   result.linearised = linearisation_summary(scene, model, query, result.activation);
 

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "model/model.hpp"
 #include "scene/scene.hpp"
@@ -40,12 +41,23 @@ struct ModelModes {
   int num_rigid = 0;
   std::string free_motions;
   int num_zero = 0;
+  /// A scene of several muscles: for each mode, the muscle holding the
+  /// largest share of its kinetic energy phi^T M phi (M block-diagonal: the
+  /// muscles', a dynamic joint's inertia), and that share of the whole.
+  /// Empty for one muscle.
+  std::vector<std::string> mode_muscle;
+  std::vector<double> mode_muscle_share;
 };
 
 /// Throws InputError (at the scene file) for a query the model cannot answer:
 /// `count` not below the DOFs, the damped problem beyond
 /// solve::max_dense_modal_dofs, an activation without fibers, activation and
 /// time together, or either with `elastic_only`. SolverError from the solvers.
+/// Throws InputError (at `file`) for a query a model of `num_dofs` DOFs
+/// cannot answer (see model_modes).
+void check_modes_query(const std::string& file, bool has_fibers, const ModesQuery& query, int num_dofs);
+
+/// A scene of several muscles: model/muscles_modes.hpp.
 ModelModes model_modes(const scene::Scene& scene, const Model& model, const ModesQuery& query);
 
 }  // namespace myofem::model

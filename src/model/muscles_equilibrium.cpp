@@ -10,18 +10,18 @@
 
 namespace myofem::model {
 
-Eigen::VectorXd muscles_static_equilibrium(const Model& model) {
+Eigen::VectorXd muscles_static_equilibrium(const Model& model, std::optional<double> activation) {
   std::vector<ElasticOperators> scaled;
   solve::NewtonOptions newton;
   newton.force_scale = 1.0;
   for (const Model& m : model.muscles)
     newton.force_scale = std::max({newton.force_scale, m.max_isometric_force, m.operators->external_force.norm()});
-  Eigen::VectorXd state = Eigen::VectorXd::Zero(model.muscles_system_at_rest(0.0, scaled).size());
+  Eigen::VectorXd state = Eigen::VectorXd::Zero(model.muscles_system_at_rest(0.0, scaled, activation).size());
   double load = 0.0, increment = 0.1;
   while (load < 1.0) {
     const double next = std::min(1.0, load + increment);
     try {
-      const MultiMuscleSystem system = model.muscles_system_at_rest(next, scaled);
+      const MultiMuscleSystem system = model.muscles_system_at_rest(next, scaled, activation);
       state = solve::solve_equilibrium(system, 0.0, state, newton).displacement;
       load = next;
       increment = std::min(0.25, 1.5 * increment);
@@ -31,7 +31,7 @@ Eigen::VectorXd muscles_static_equilibrium(const Model& model) {
         // a body nothing holds yet (slack tendons, a swinging joint):
         // continuation from the last equilibrium to the full loads
         try {
-          const MultiMuscleSystem system = model.muscles_system_at_rest(1.0, scaled);
+          const MultiMuscleSystem system = model.muscles_system_at_rest(1.0, scaled, activation);
           return solve::solve_equilibrium_by_continuation(system, 0.0, state, newton).displacement;
         } catch (const SolverError&) {
         }

@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include <optional>
+
 #include "model/model.hpp"
 
 namespace myofem::model {
@@ -17,6 +19,7 @@ namespace myofem::model {
 /// from zero; an increment that fails is halved (down to 1/1024), and then
 /// pseudo-transient continuation goes to the full loads. Throws SolverError
 /// when no equilibrium is found.
-Eigen::VectorXd muscles_static_equilibrium(const Model& model);
+/// @param[in] activation every muscle's fibers held at this, instead of their own at t = 0
+Eigen::VectorXd muscles_static_equilibrium(const Model& model, std::optional<double> activation = std::nullopt);
 
 }  // namespace myofem::model

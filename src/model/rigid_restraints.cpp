@@ -70,11 +70,13 @@ std::vector<solve::PointRestraint> restraints_of(const Model& model, const fem::
 
 }  // namespace
 
-std::vector<solve::FreeRigidMotions> free_rigid_motions(const Model& model, bool elastic_only) {
+std::vector<solve::FreeRigidMotions> free_rigid_motions(const Model& model, bool elastic_only,
+                                                        const std::vector<int>& held_nodes) {
   const fem::Mesh& mesh = model.body->mesh();
   const fem::MeshParts parts = fem::mesh_parts(mesh);
-  return solve::unresisted_rigid_motions(mesh.nodes, parts.part_of_node, parts.num_parts(),
-                                         restraints_of(model, parts, elastic_only));
+  std::vector<solve::PointRestraint> restraints = restraints_of(model, parts, elastic_only);
+  for (int node : held_nodes) hold_node(mesh, parts, node, restraints);
+  return solve::unresisted_rigid_motions(mesh.nodes, parts.part_of_node, parts.num_parts(), restraints);
 }
 
 std::vector<int> dofs_holding_free_motions(const Model& model) {

@@ -24,7 +24,10 @@ namespace myofem::model {
 
 /// The parts of the model's mesh with a free rigid motion.
 /// @param[in] elastic_only the body alone: only its fixed DOFs hold it
-std::vector<solve::FreeRigidMotions> free_rigid_motions(const Model& model, bool elastic_only = false);
+/// @param[in] held_nodes nodes held in all three directions besides (a muscle's
+///            tendons to a [joint] its model does not hold, in a scene of several)
+std::vector<solve::FreeRigidMotions> free_rigid_motions(const Model& model, bool elastic_only = false,
+                                                        const std::vector<int>& held_nodes = {});
 
 /// "nothing holds the body against translation along x, y, z and rotation
 /// about x, y, z" (one clause per free part); empty when free is.

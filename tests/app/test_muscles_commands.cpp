@@ -2,7 +2,7 @@
 // muscle's force column of `simulate --csv` against the same muscle simulated
 // as a scene of its own, `static --csv` with its muscle column against the
 // muscle alone, `info`'s muscle list, `--displacements` named by muscle, and
-// what is refused (a per-muscle entry that names none; `modes`); an
+// what is refused (a per-muscle entry that names none); an
 // experiment on one muscle of several (--muscle) against it alone.
 
 #include <gtest/gtest.h>
@@ -130,16 +130,13 @@ TEST(MusclesCommands, StaticNamesEachNodesMuscleAndInfoListsThem) {
   EXPECT_NE(r.out.find("{\"name\": \"passive\", \"nodes\": 32"), std::string::npos) << r.out;
 }
 
-TEST(MusclesCommands, RefusesAnEntryWithoutItsMuscleAndModes) {
+TEST(MusclesCommands, RefusesAnEntryWithoutItsMuscle) {
   const std::string bad = both + "[[nodal_load]]\nnset = \"ZMAX\"\nforce = [0.0, 1.0, 0.0]\n";
   const std::string scene = write("bad.toml", bad);
   auto r = run_myofem("simulate '" + scene + "' --csv '" + path_of("bad.csv") + "'", ::testing::TempDir());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err.rfind("error: " + scene + ":", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("[[nodal_load]] muscle: missing"), std::string::npos) << r.err;
-  r = run_myofem("modes '" + write("modes.toml", both) + "'", ::testing::TempDir());
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("not supported yet"), std::string::npos) << r.err;
 }
 
 // an experiment on one muscle of several (--muscle) is the experiment on that
