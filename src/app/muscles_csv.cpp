@@ -12,7 +12,6 @@ namespace myofem::app {
 solve::IntegratorStats write_muscles_csv(const scene::Scene& scene, const model::MusclesDynamics& dynamics,
                                          const std::vector<int>& set_nodes, const std::string& csv_path,
                                          const std::string& displacements_path) {
-  const model::MultiMuscleSystem& system = dynamics.system();
   std::vector<int> measured, active;
   for (int i = 0; i < dynamics.num_muscles(); ++i) {
     if (dynamics.measures(i)) measured.push_back(i);
@@ -23,7 +22,7 @@ solve::IntegratorStats write_muscles_csv(const scene::Scene& scene, const model:
   for (int i : measured) rows << ",force_dyn_" << scene.muscles[i].name;
   for (int i : active) rows << ",activation_" << scene.muscles[i].name;
   rows << (dynamics.has_joint() ? ",elbow_angle_deg" : "") << (set_nodes.empty() ? "" : ",ux,uy,uz")
-       << (system.contact() ? ",muscle_penetration_cm" : "") << "\n";
+       << ",muscle_penetration_cm\n";
   std::ostringstream nodal_rows;
   if (!displacements_path.empty()) {
     nodal_rows << "time_s";
@@ -55,7 +54,7 @@ solve::IntegratorStats write_muscles_csv(const scene::Scene& scene, const model:
             mean /= static_cast<double>(set_nodes.size());
             rows << ',' << format_number(mean.x()) << ',' << format_number(mean.y()) << ',' << format_number(mean.z());
           }
-          if (system.contact()) rows << ',' << format_number(dynamics.penetration(state));
+          rows << ',' << format_number(dynamics.penetration(state));
           rows << '\n';
           if (!displacements_path.empty()) {
             nodal_rows << format_number(t);

@@ -4,7 +4,8 @@
 /// output a row of time_s, force_dyn_<name> for each muscle with a measured
 /// tendon group (or, without one, tendons to the joint: their summed tension), activation_<name> for each with fibers, elbow_angle_deg with
 /// a joint, the mean displacement of --nset, and muscle_penetration_cm (the
-/// deepest point of any muscle inside another) with [muscle_contact];
+/// deepest point of any muscle inside another, with [muscle_contact] or
+/// without: MusclesDynamics::penetration);
 /// --displacements columns ux_<muscle>_<id>.
 
 #include <string>

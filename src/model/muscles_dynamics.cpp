@@ -2,11 +2,34 @@
 
 #include <algorithm>
 
+#include "fem/boundary_faces.hpp"
 #include "model/muscle_trajectory.hpp"
 
 namespace myofem::model {
 
-MusclesDynamics::MusclesDynamics(const Model& model) : m_model(model), m_system(model.muscles_system()) {}
+namespace {
+
+/// The muscles' boundaries, to measure how deep one is inside another where
+/// no [muscle_contact] keeps them out (its law unused).
+std::shared_ptr<const contact::MuscleContact> overlap_measure(const Model& model) {
+  if (model.muscle_contact) return model.muscle_contact;
+  std::vector<contact::ContactBody> bodies;
+  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+    const fem::Mesh& mesh = model.muscles[i].body->mesh();
+    contact::ContactBody body;
+    body.name = model.muscle_names[i];
+    body.first_node = model.muscle_first_nodes[i];
+    body.rest_positions = Eigen::Map<const Eigen::VectorXd>(mesh.nodes.data(), mesh.num_dofs());
+    body.faces = fem::boundary_faces(mesh);
+    bodies.push_back(std::move(body));
+  }
+  return std::make_shared<const contact::MuscleContact>(std::move(bodies), contact::PenaltyLaw{1.0, 0.0});
+}
+
+}  // namespace
+
+MusclesDynamics::MusclesDynamics(const Model& model)
+    : m_model(model), m_system(model.muscles_system()), m_overlap(overlap_measure(model)) {}
 
 Eigen::VectorXd MusclesDynamics::full(const Eigen::VectorXd& state) const {
   Eigen::VectorXd out(3 * m_system.num_nodes());
@@ -38,7 +61,7 @@ double MusclesDynamics::activation(int i, double time) const {
 }
 
 double MusclesDynamics::penetration(const Eigen::VectorXd& state) const {
-  return m_system.contact() ? m_system.deepest_penetration(state) : 0.0;
+  return m_overlap->deepest_penetration(m_system.positions(state));
 }
 
 TrajectorySample MusclesDynamics::sample(double time, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) const {

@@ -39,7 +39,9 @@ class MusclesDynamics {
   double measured_force(int i, double time, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) const;
   /// Muscle i's activation a(t) (0 without fibers).
   double activation(int i, double time) const;
-  /// The deepest point of any muscle inside another, cm (0 without [muscle_contact]).
+  /// The deepest point of any muscle inside another, cm: by [muscle_contact]'s
+  /// points (boundary nodes, embedded surfaces' vertices); without it, of the
+  /// boundary nodes, measured only (nothing keeps them out).
   double penetration(const Eigen::VectorXd& state) const;
 
   /// The sample on the scene's mesh: displacements, velocities, applied
@@ -55,6 +57,8 @@ class MusclesDynamics {
  private:
   const Model& m_model;
   MultiMuscleSystem m_system;
+  /// What penetration() measures with: the system's contact, or one of the muscles' boundaries.
+  std::shared_ptr<const contact::MuscleContact> m_overlap;
 };
 
 /// The total number of fibers of a model (one muscle's or all of several).

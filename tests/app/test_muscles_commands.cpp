@@ -2,12 +2,14 @@
 // muscle's force column of `simulate --csv` against the same muscle simulated
 // as a scene of its own, `static --csv` with its muscle column against the
 // muscle alone, `info`'s muscle list, `--displacements` named by muscle, and
-// what is refused (a per-muscle entry that names none); an
+// what is refused (a per-muscle entry that names none, bad [[joint.tendons]]
+// entries); muscle_penetration_cm with and without [muscle_contact]; an
 // experiment on one muscle of several (--muscle) against it alone.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -55,6 +57,12 @@ std::string entry(const std::string& name, double x, bool active) {
 const std::string both = entry("active", 0.0, true) + entry("passive", 10.0, false) + tendons("muscle = \"active\"\n") +
                          tendons("muscle = \"passive\"\n") + common;
 
+/// The two bars, the active one's fibers with a force, and a dynamic [joint] below them.
+std::string two_bars_with_joint() {
+  return both + "[joint]\ncoupling = \"dynamic\"\nhinge = [0.0, 0.0, -2.0]\naxis = [1.0, 0.0, 0.0]\nmass = 100.0\n"
+                "hand = [0.0, 0.0, -10.0]\n";
+}
+
 /// Column `name` of a CSV's rows.
 std::vector<double> column(const std::string& header, const std::vector<std::vector<double>>& rows, const std::string& name) {
   std::stringstream fields(header);
@@ -77,7 +85,7 @@ TEST(MusclesCommands, EachMusclesForceColumnIsItsForceAlone) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::string header;
   const auto rows = read_numeric_csv(csv, header);
-  EXPECT_EQ(header, "time_s,force_dyn_active,force_dyn_passive,activation_active,activation_passive");
+  EXPECT_EQ(header, "time_s,force_dyn_active,force_dyn_passive,activation_active,activation_passive,muscle_penetration_cm");
   EXPECT_EQ(read_text(nodal).rfind("time_s,ux_active_1,uy_active_1,uz_active_1,", 0), 0u);
   EXPECT_NE(read_text(nodal).find(",ux_passive_1,"), std::string::npos);
   double worst = 0.0, largest = 0.0;
@@ -258,4 +266,99 @@ TEST(MusclesCommands, AJointDrivenByOneOfTheMusclesMovesAsTheSingleMusclesJoint)
   // the ratio matters, beyond the tolerance above (the tissue's beta on these
   // tendons made the scenes differ by 1.2e-2 deg)
   EXPECT_GT(ratio.angle, 2e-5 * same.largest_angle);
+}
+
+// simulate --csv's muscle_penetration_cm on the two crossing muscles under
+// gravity (before the upper one is activated): with [muscle_contact] no
+// point of either is ever inside the other by more than the 0.05 cm;
+// without it the upper one's nodes pass through the lower one, deeper than
+// half its half-thickness (0.5 cm: a node is at most that deep in the 1 cm bar)
+TEST(MusclesCommands, MusclePenetrationStaysUnderTheToleranceOnlyWithContact) {
+  const std::string text = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/two_muscles_crossing.toml");
+  const std::string relaxed = text.substr(0, text.find("[simulation]")) +
+                              "[simulation]\nduration = 0.5\noutput_interval = 0.02\nrtol = 1e-5\natol = 1e-7\n";
+  const std::size_t start = relaxed.find("\n[muscle_contact]");
+  ASSERT_NE(start, std::string::npos);
+  const std::string without = relaxed.substr(0, start) + relaxed.substr(relaxed.find("\n[", start + 1));
+  double deepest[2] = {0.0, 0.0};
+  std::size_t rows = 0;
+  for (int contact = 0; contact < 2; ++contact) {
+    const std::string name = contact ? "crossing" : "crossing_without";
+    const std::string csv = path_of(name + ".csv");
+    const auto r = run_myofem("simulate '" + write(name + ".toml", contact ? relaxed : without) + "' --csv '" + csv + "'",
+                              ::testing::TempDir());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::string header;
+    const auto table = read_numeric_csv(csv, header);
+    const auto depth = column(header, table, "muscle_penetration_cm");
+    rows = depth.size();
+    for (double d : depth) {
+      EXPECT_GE(d, 0.0);
+      deepest[contact] = std::max(deepest[contact], d);
+    }
+  }
+  std::printf("[ muscles  ] muscle_penetration_cm at worst %.4f with [muscle_contact], %.4f without (%zu rows)\n",
+              deepest[1], deepest[0], rows);
+  EXPECT_EQ(rows, 26u);
+  EXPECT_LT(deepest[1], 0.05);
+  EXPECT_GT(deepest[0], 0.25);
+}
+
+// a bad [[joint.tendons]] entry: exit 2, one line naming the scene file, the
+// line of the offending key (of the entry where a key is missing) and the entry
+TEST(MusclesCommands, RefusesBadJointTendonsEntriesWithTheirLine) {
+  const std::string base = two_bars_with_joint();
+  struct Case {
+    std::string entry, key, words;  // key: the line expected ("" the entry's header)
+  };
+  const std::string nset = "nset = \"ZMAX\"\n", at = "insertion = [0.5, 0.0, 6.0]\n";
+  const std::vector<Case> cases = {
+      {nset + at, "", "muscle: missing"},
+      {"muscle = \"middle\"\n" + nset + at, "muscle", "no muscle named 'middle'"},
+      {"muscle = \"active\"\nnset = \"NOPE\"\n" + at, "nset", "unknown node set 'NOPE'"},
+      {"muscle = \"active\"\n" + at, "", "nset: missing"},
+      {"muscle = \"active\"\n" + nset, "", "insertion: missing"},
+      {"muscle = \"active\"\n" + nset + "insertion = [nan, 0.0, 6.0]\n", "insertion", "array of 3 numbers"},
+      {"muscle = \"active\"\n" + nset + "insertion = [0.5, inf, 6.0]\n", "insertion", "array of 3 numbers"},
+      {"muscle = \"active\"\n" + nset + "insertion = [0.5, 0.0]\n", "insertion", "array of 3 numbers"},
+      {"muscle = \"active\"\n" + nset + "insertion = [5.0, 0.0, -2.0]\n", "insertion", "hinge axis"},
+      {"muscle = \"active\"\n" + nset + "insertion = [0.0, -0.5, 4.0]\n", "insertion", "coincides with a node"},
+      {"muscle = \"active\"\n" + nset + at + "max_force = -1.0\n", "max_force", "must be > 0"},
+      {"muscle = \"active\"\n" + nset + at + "max_force = nan\n", "max_force", "finite"},
+      {"muscle = \"passive\"\n" + nset + at + "max_force = 0.0\n", "max_force", "must be > 0"},
+      {"muscle = \"active\"\n" + nset + at + "rest_length = -1.0\n", "rest_length", "must be > 0"},
+      {"muscle = \"active\"\n" + nset + at + "rest_length = inf\n", "rest_length", "finite"},
+      {"muscle = \"active\"\n" + nset + at + "damping_ratio = -0.5\n", "damping_ratio", "must be >= 0"},
+      {"muscle = \"active\"\n" + nset + at + "damping_ratio = nan\n", "damping_ratio", ""},
+      {"muscle = \"active\"\n" + nset + at + "dampng_ratio = 0.5\n", "dampng_ratio", "unknown key 'dampng_ratio'"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    const std::string text = base + "[[joint.tendons]]\n" + c.entry;
+    const std::string path = write("bad_joint_tendons_" + std::to_string(k++) + ".toml", text);
+    // the expected line: the key's within the entry, or the entry's header
+    const std::size_t header = text.find("[[joint.tendons]]");
+    const std::size_t key = c.key.empty() ? header : text.find("\n" + c.key + " =", header) + 1;
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(key), '\n'));
+    const auto r = run_myofem("info '" + path + "'", ::testing::TempDir());
+    EXPECT_EQ(r.exit_code, 2) << c.entry << r.err;
+    EXPECT_EQ(r.err.rfind("error: " + path + ":" + std::to_string(line) + ": ", 0), 0u) << c.entry << r.err;
+    EXPECT_NE(r.err.find(c.words), std::string::npos) << c.entry << r.err;
+    EXPECT_TRUE(c.words.rfind("unknown key", 0) == 0 || r.err.find("[[joint.tendons]]") != std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  // the [joint]'s own tendon keys, which a scene of several muscles gives per entry, and no entry at all
+  for (const auto& [extra, words] : {std::pair<std::string, std::string>{"insertion = [0.5, 0.0, 6.0]\n", "[[joint.tendons]] entries"},
+                                     {"tendon_max_force = 1e5\n", "[[joint.tendons]] entries"},
+                                     {"", "a [[joint.tendons]] entry for each muscle"}}) {
+    std::string text = base;
+    text.replace(text.find("[joint]\n"), 8, "[joint]\n" + extra);
+    if (!extra.empty()) text += "[[joint.tendons]]\nmuscle = \"active\"\n" + nset + at;
+    const std::string path = write("bad_joint_" + std::to_string(k++) + ".toml", text);
+    const auto r = run_myofem("info '" + path + "'", ::testing::TempDir());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("error: " + path + ":", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
 }
