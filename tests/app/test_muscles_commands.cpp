@@ -3,7 +3,8 @@
 // as a scene of its own, `static --csv` with its muscle column against the
 // muscle alone, `info`'s muscle list, `--displacements` named by muscle, and
 // what is refused (a per-muscle entry that names none, bad [[joint.tendons]]
-// entries); muscle_penetration_cm with and without [muscle_contact]; an
+// entries); muscle_penetration_cm with and without [muscle_contact]; the
+// cache and its export against --displacements; an
 // experiment on one muscle of several (--muscle) against it alone.
 
 #include <gtest/gtest.h>
@@ -361,4 +362,51 @@ TEST(MusclesCommands, RefusesBadJointTendonsEntriesWithTheirLine) {
     EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+}
+
+// a scene of several muscles through --cache and export: every frame of the
+// ParaView series holds every muscle's nodes, in the scene's order, as
+// simulate --displacements writes them at the same times (ux_<muscle>_<id>)
+TEST(MusclesCommands, TheCacheAndItsExportHoldEveryMusclesNodes) {
+  const std::string text = read_text(std::string(MYOFEM_SOURCE_DIR) + "/scenes/two_muscles_crossing.toml");
+  const std::string scene = write("cached.toml", text.substr(0, text.find("[simulation]")) +
+                                                     "[simulation]\nduration = 0.3\noutput_interval = 0.1\n"
+                                                     "rtol = 1e-5\natol = 1e-7\n");
+  const std::string cache = path_of("cached.bin"), csv = path_of("cached.csv"), nodal = path_of("cached_u.csv");
+  const std::string series = path_of("cached_vtu");
+  auto r = run_myofem("simulate '" + scene + "' --cache '" + cache + "' --csv '" + csv + "' --displacements '" + nodal + "'",
+                      ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_myofem("export '" + scene + "' --from-cache '" + cache + "' --vtu '" + series + "'", ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string header;
+  const auto rows = read_numeric_csv(nodal, header);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(header.rfind("time_s,ux_lower_1,", 0), 0u);
+  EXPECT_NE(header.find(",ux_upper_1,"), std::string::npos);
+  int compared = 0;
+  double worst = 0.0, largest = 0.0;
+  for (int frame = 0; frame <= 9; frame += 3) {  // 30 fps: every third frame is an output (0.1 s)
+    char name[64];  // the series is named after the scene's file
+    std::snprintf(name, sizeof name, "/%d_muscles_cached_%04d.vtu", static_cast<int>(::getpid()), frame);
+    const std::string vtu = read_text(series + name);
+    const std::string tag = "Name=\"displacement\" NumberOfComponents=\"3\" format=\"ascii\">";
+    const std::size_t start = vtu.find(tag);
+    ASSERT_NE(start, std::string::npos) << name;
+    std::istringstream values(vtu.substr(start + tag.size(), vtu.find("</DataArray>", start) - start - tag.size()));
+    const std::vector<double>& row = rows[static_cast<std::size_t>(frame / 3)];
+    std::size_t k = 1;
+    for (double value; values >> value; ++k) {
+      ASSERT_LT(k, row.size()) << name << ": more points than the scene's nodes";
+      worst = std::max(worst, std::abs(value - row[k]));
+      largest = std::max(largest, std::abs(row[k]));
+    }
+    EXPECT_EQ(k, row.size()) << name << ": every muscle's nodes";
+    ++compared;
+  }
+  std::printf("[ muscles  ] %d frames of the exported cache against --displacements: %.2e cm of %.3f cm at worst\n",
+              compared, worst, largest);
+  EXPECT_EQ(compared, 4);
+  EXPECT_GT(largest, 0.1);
+  EXPECT_LT(worst, 1e-6 * largest);
 }
