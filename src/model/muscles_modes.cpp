@@ -1,5 +1,9 @@
 #include "model/muscles_modes.hpp"
 
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+
 #include "model/muscles_dynamics.hpp"
 #include "model/muscles_equilibrium.hpp"
 #include "model/rigid_restraints.hpp"
@@ -62,8 +66,39 @@ void count_free_motions(const Model& model, bool elastic_only, ModelModes& resul
   }
 }
 
+/// Muscle i's kinetic energy matrix over the columns of `shapes`: Phi_i^T M_i Phi_i.
+Eigen::MatrixXd muscle_energy(const MultiMuscleSystem& system, int i, const Eigen::MatrixXd& shapes) {
+  const Eigen::MatrixXd part = shapes.middleRows(system.dof_offset(i), system.muscle(i).size());
+  return part.transpose() * (system.muscle(i).mass() * part);
+}
+
+/// Modes of one frequency (uncoupled identical muscles, a symmetric
+/// muscle's equal bendings) span a space in which the solver's basis is
+/// arbitrary: it is turned, within the space (still M-orthonormal modes of
+/// that frequency), to the one that separates the muscles where they are
+/// separate, so that each such mode lies in one muscle.
+void separate_equal_modes(const MultiMuscleSystem& system, solve::LinearisedModes& modes) {
+  const Eigen::VectorXd& omega2 = modes.undamped_omega2;
+  Eigen::MatrixXd& shapes = modes.shapes;
+  for (Eigen::Index first = 0; first < shapes.cols();) {
+    Eigen::Index end = first + 1;
+    while (end < shapes.cols() &&
+           std::abs(omega2[end] - omega2[first]) <= 1e-9 * modes.omega2_scale + 1e-10 * std::abs(omega2[first]))
+      ++end;
+    if (end - first > 1) {
+      const Eigen::MatrixXd cluster = shapes.middleCols(first, end - first);
+      Eigen::MatrixXd weighted = Eigen::MatrixXd::Zero(cluster.cols(), cluster.cols());
+      for (int i = 0; i < system.num_muscles(); ++i) weighted += (i + 1.0) * muscle_energy(system, i, cluster);
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> turn(weighted);
+      shapes.middleCols(first, end - first) = cluster * turn.eigenvectors();
+    }
+    first = end;
+  }
+}
+
 /// Each mode's muscle of the largest kinetic energy share, and the share.
 void assign_modes(const Model& model, const MultiMuscleSystem& system, ModelModes& result) {
+  separate_equal_modes(system, result.modes);
   const Eigen::MatrixXd& shapes = result.modes.shapes;
   for (Eigen::Index k = 0; k < shapes.cols(); ++k) {
     const Eigen::VectorXd phi = shapes.col(k);
