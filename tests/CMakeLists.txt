@@ -52,6 +52,7 @@ myofem_add_test_binary(test_solve
     solve/test_rigid_motions.cpp
     solve/test_singular_pivot.cpp
     solve/test_projected_system.cpp
+    solve/test_symmetric_part.cpp
     solve/test_growing_projection.cpp
     solve/test_cvode_failure.cpp
     solve/test_custom_linear_solver.cpp

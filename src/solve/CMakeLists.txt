@@ -30,6 +30,7 @@ add_library(myofem_solve STATIC
   subspace_equilibrium.cpp
   trajectory.cpp
   sundials_handles.cpp
+  symmetric_part.cpp
 )
 add_library(myofem::solve ALIAS myofem_solve)
 target_link_libraries(myofem_solve

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "solve/symmetric_part.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
@@ -96,10 +97,7 @@ LinearisedStiffness::LinearisedStiffness(const SecondOrderSystem& system, double
   MYOFEM_PROFILE_SCOPE("reduction.factorization");
   if (analysed && analysed->m_stiffness.nonZeros() == m_stiffness.nonZeros()) m_factor.take_analysis(analysed->m_factor);
   system.tangents(time, displacement, velocity, m_stiffness, m_damping);
-  if (!system.symmetric_tangents()) {
-    const SparseMatrix transpose = m_stiffness.transpose();
-    m_stiffness = 0.5 * (m_stiffness + transpose);
-  }
+  if (!system.symmetric_tangents()) symmetrize(m_stiffness);
   try {
     m_factor.factorize(m_stiffness);
     if (m_factor.pivot_ratio() > singular_pivot_ratio) return;

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "solve/symmetric_part.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::solve {
@@ -21,9 +22,8 @@ SparseMatrix symmetric_tangent(const SecondOrderSystem& system, const LinearForc
     damping = system.mass();
     system.tangents(time, u, v, stiffness, damping);
   }
-  if (system.symmetric_tangents()) return stiffness;
-  const SparseMatrix transpose = stiffness.transpose();
-  return 0.5 * (stiffness + transpose);
+  if (!system.symmetric_tangents()) symmetrize(stiffness);
+  return stiffness;
 }
 
 }  // namespace
