@@ -28,6 +28,21 @@
 
 namespace myofem::solve {
 
+namespace {
+
+bool is_identity(const SparseMatrix& matrix) {
+  for (Eigen::Index k = 0; k < matrix.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(matrix, k); it; ++it)
+      if (it.value() != (it.row() == it.col() ? 1.0 : 0.0)) return false;
+  // every diagonal entry stored (a missing one is a zero)
+  Eigen::Index diagonal = 0;
+  for (Eigen::Index k = 0; k < matrix.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(matrix, k); it; ++it) diagonal += it.row() == it.col();
+  return diagonal == matrix.rows();
+}
+
+}  // namespace
+
 struct CvodeIntegrator::Impl {
   Impl(const SecondOrderSystem& system, const IntegratorOptions& options)
       : system(system), options(options), size(system.size()), force(size), displacement(size),
@@ -36,6 +51,7 @@ struct CvodeIntegrator::Impl {
     if (system.mass().rows() != size || system.mass().cols() != size)
       throw std::invalid_argument("CvodeIntegrator: mass() is not size() x size()");
     mass_solver.factorize(system.mass());
+    identity_mass = is_identity(system.mass());
     if (options.method == IntegratorOptions::Method::bdf &&
         options.linear_solver == IntegratorOptions::LinearSolver::klu)
       klu.emplace(system);
@@ -254,7 +270,10 @@ struct CvodeIntegrator::Impl {
     system.force(t, displacement, velocity, force);
     {
       MYOFEM_PROFILE_SCOPE("solve.mass_solve");
-      mass_solver.solve_in_place(force, acceleration);
+      if (identity_mass)
+        acceleration = force;
+      else
+        mass_solver.solve_in_place(force, acceleration);
     }
     if (!acceleration.allFinite())
       throw SolverError("the force is not finite (NaN or Inf) at t = " + format_time(t) + " s");
@@ -305,6 +324,7 @@ struct CvodeIntegrator::Impl {
   IntegratorOptions options;
   int size;
   SparseCholesky mass_solver;
+  bool identity_mass = false;  // M = I exactly (a projection onto an M-orthonormal basis): no solve
   std::optional<DenseFirstOrderJacobian> dense_jacobian;  // bdf + dense_tangents only
 
   // scratch for the RHS, n each

@@ -31,27 +31,37 @@ void ProjectedSystem::TangentProjection::project(const SparseMatrix& matrix, con
     return;
   }
   // the rows A has entries in (a pattern kept between calls: checked by its size)
-  if (matrix.nonZeros() != m_pattern_size) {
+  if (matrix.nonZeros() != m_pattern_size || m_basis_by_rows.rows() != n || m_basis_by_rows.cols() != r) {
     std::vector<char> used(static_cast<std::size_t>(n), 0);
     for (Eigen::Index k = 0; k < matrix.outerSize(); ++k)
       for (SparseMatrix::InnerIterator it(matrix, k); it; ++it) used[static_cast<std::size_t>(it.row())] = 1;
     m_rows.clear();
+    m_row_slot.assign(static_cast<std::size_t>(n), -1);
     for (Eigen::Index i = 0; i < n; ++i)
-      if (used[static_cast<std::size_t>(i)]) m_rows.push_back(static_cast<int>(i));
+      if (used[static_cast<std::size_t>(i)]) {
+        m_row_slot[static_cast<std::size_t>(i)] = static_cast<int>(m_rows.size());
+        m_rows.push_back(static_cast<int>(i));
+      }
     m_pattern_size = matrix.nonZeros();
     m_basis_rows.resize(static_cast<Eigen::Index>(m_rows.size()), r);
     for (std::size_t i = 0; i < m_rows.size(); ++i)
       m_basis_rows.row(static_cast<Eigen::Index>(i)) = basis.row(m_rows[i]);
+    m_basis_by_rows = basis;  // row-major: each nonzero meets one contiguous row of Phi
   }
-  m_product.noalias() = matrix * basis;  // n x r, zero outside m_rows
-  if (4 * static_cast<Eigen::Index>(m_rows.size()) > 3 * n) {
-    out.noalias() = basis.transpose() * m_product;
-    return;
+  // (A Phi) over the rows A touches: each nonzero a_ik adds a_ik Phi(k, :) to
+  // row i, so A is read once and Phi's rows stream contiguously (the
+  // column-by-column sparse product reads A r times)
+  m_product_rows.setZero(static_cast<Eigen::Index>(m_rows.size()), r);
+  const double* values = matrix.valuePtr();
+  const int* inner = matrix.innerIndexPtr();
+  const int* outer = matrix.outerIndexPtr();
+  const int* counts = matrix.isCompressed() ? nullptr : matrix.innerNonZeroPtr();
+  for (Eigen::Index k = 0; k < matrix.outerSize(); ++k) {
+    const auto source = m_basis_by_rows.row(k);
+    const Eigen::Index end = outer[k] + (counts ? counts[k] : outer[k + 1] - outer[k]);
+    for (Eigen::Index p = outer[k]; p < end; ++p)
+      m_product_rows.row(m_row_slot[static_cast<std::size_t>(inner[p])]).noalias() += values[p] * source;
   }
-  // Phi^T (A Phi) over the rows A touches only
-  m_product_rows.resize(static_cast<Eigen::Index>(m_rows.size()), r);
-  for (std::size_t i = 0; i < m_rows.size(); ++i)
-    m_product_rows.row(static_cast<Eigen::Index>(i)) = m_product.row(m_rows[i]);
   out.noalias() = m_basis_rows.transpose() * m_product_rows;
 }
 
@@ -115,8 +125,7 @@ ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd 
 void ProjectedSystem::force(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
                             Eigen::VectorXd& force) const {
   MYOFEM_PROFILE_SCOPE("solve.reduced.force");
-  m_u.noalias() = m_basis * coordinates;
-  m_v.noalias() = m_basis * rates;
+  expand_state(coordinates, rates);
   if (m_split) {
     m_split->remainder_force(time, m_u, m_v, m_f);
     force = m_constant_force;
@@ -128,6 +137,16 @@ void ProjectedSystem::force(double time, const Eigen::VectorXd& coordinates, con
     force.noalias() = m_basis.transpose() * m_f;
   }
   if (m_added_damping.size() > 0) force.noalias() -= m_added_damping * rates;
+}
+
+void ProjectedSystem::expand_state(const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates) const {
+  // u and v in one pass over Phi (n x r, the largest thing a step reads)
+  m_state.resize(coordinates.size(), 2);
+  m_state.col(0) = coordinates;
+  m_state.col(1) = rates;
+  m_full_state.noalias() = m_basis * m_state;
+  m_u = m_full_state.col(0);
+  m_v = m_full_state.col(1);
 }
 
 void ProjectedSystem::set_added_damping(Eigen::MatrixXd damping) {
@@ -161,8 +180,7 @@ Eigen::MatrixXd critical_damping_above(const ProjectedSystem& system, double tim
 void ProjectedSystem::dense_tangents(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
                                      Eigen::MatrixXd& stiffness, Eigen::MatrixXd& damping) const {
   MYOFEM_PROFILE_SCOPE("solve.reduced.tangents");
-  m_u.noalias() = m_basis * coordinates;
-  m_v.noalias() = m_basis * rates;
+  expand_state(coordinates, rates);
   if (m_split) {
     m_split->remainder_tangents(time, m_u, m_v, m_full_stiffness, m_full_damping);
     m_stiffness_projection.project(m_full_stiffness, m_basis, stiffness);

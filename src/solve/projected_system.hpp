@@ -84,10 +84,15 @@ class ProjectedSystem : public SecondOrderSystem {
 
    private:
     Eigen::Index m_pattern_size = -1;
-    std::vector<int> m_rows;
-    Eigen::MatrixXd m_basis_rows, m_product, m_product_rows;
+    std::vector<int> m_rows;      // the rows A has entries in, ascending
+    std::vector<int> m_row_slot;  // n: a row's index in m_rows, or -1
+    Eigen::MatrixXd m_basis_rows;  // Phi's rows m_rows
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m_basis_by_rows, m_product_rows;
   };
+  /// m_u, m_v = Phi q, Phi q'.
+  void expand_state(const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates) const;
   // scratch
+  mutable Eigen::MatrixXd m_state, m_full_state;  // [q q'] (r x 2), [u v] (n x 2)
   mutable TangentProjection m_stiffness_projection, m_damping_projection;
   mutable Eigen::VectorXd m_u, m_v, m_f;
   mutable SparseMatrix m_full_stiffness, m_full_damping;

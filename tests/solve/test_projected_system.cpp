@@ -287,6 +287,54 @@ TEST(ProjectedSystem, SplitAndFullEvaluationAgree) {
   }
 }
 
+// a remainder coupling one DOF to another only one way, g_a = -c u_b: its
+// tangent's one entry is off the diagonal and not mirrored, so a projection
+// that read it transposed would show
+class OneWayCouplingColumn : public LinearColumn {
+ public:
+  OneWayCouplingColumn(const fem::ElasticBody& body, int a, int b, double c)
+      : LinearColumn(body, 1.0, 1e-4, {0.0, -980.0, 0.0}), m_a(a), m_b(b), m_c(c) {}
+  void remainder_force(double, const Eigen::VectorXd& u, const Eigen::VectorXd&, Eigen::VectorXd& g) const override {
+    g.setZero();
+    g[m_a] = -m_c * u[m_b];
+  }
+  void remainder_tangents(double, const Eigen::VectorXd&, const Eigen::VectorXd&, SparseMatrix& k,
+                          SparseMatrix& d) const override {
+    k.setZero();
+    d.setZero();
+    k.coeffRef(m_a, m_b) = m_c;  // left uncompressed, as a caller's buffer may be
+  }
+  bool symmetric_tangents() const override { return false; }
+
+ private:
+  int m_a, m_b;
+  double m_c;
+};
+
+TEST(ProjectedSystem, TangentProjectionIsPhiTransposeKPhiForAnUnsymmetricTangent) {
+  const fem::ElasticBody body = make_column(3);
+  const int n = body.dofs().num_free();
+  const int a = n - 2, b = 5;
+  const OneWayCouplingColumn column(body, a, b, 3e3);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const solve::LinearisedStiffness stiffness(column, 0.0, zero, zero);
+  solve::BasisParts parts;
+  parts.modes = stiffness.lowest_modes(5);
+  const solve::ReducedBasis basis = solve::make_reduced_basis(column.mass(), parts);
+  const Eigen::MatrixXd& phi = basis.vectors();
+  const solve::ProjectedSystem split(column, phi, &column);
+  Eigen::MatrixXd k, d;
+  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(5, -0.2, 0.3);
+  split.dense_tangents(0.0, q, q, k, d);
+  Eigen::MatrixXd full = Eigen::MatrixXd(column.stiffness());
+  full(a, b) += 3e3;
+  const Eigen::MatrixXd expected = phi.transpose() * full * phi;
+  EXPECT_LT((k - expected).norm(), 1e-12 * expected.norm());
+  // the coupling's own part is not symmetric: a transposed read would miss it by this much
+  const Eigen::MatrixXd coupling = 3e3 * phi.row(a).transpose() * phi.row(b);
+  EXPECT_GT((coupling - coupling.transpose()).norm(), 1e-3 * coupling.norm());
+}
+
 // a static correction: with K^-1 f_g in the basis, the reduced equilibrium is the full one
 TEST(ProjectedSystem, StaticCorrectionGivesTheStaticSolutionExactly) {
   const fem::ElasticBody body = make_column(4);
