@@ -109,7 +109,8 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
     m_summary.derivatives_seconds = seconds_since(at);
   }
 
-  m_system = std::make_unique<solve::ProjectedSystem>(full, m_basis.vectors(), split, m_projections.get());
+  m_system = std::make_unique<solve::ProjectedSystem>(full, m_basis.vectors(), split, m_projections.get(),
+                                                      &m_basis.set.mass_vectors);
   m_projections.reset();
   if (settings.damp_fast_modes) {
     // the reduced model's own modes above the cutoff follow quasi-statically: a frame cannot show them ring

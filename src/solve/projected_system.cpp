@@ -78,7 +78,7 @@ void write_dense(const Eigen::MatrixXd& dense, SparseMatrix& target) {
 }  // namespace
 
 ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split,
-                                 SplitProjections* projections)
+                                 SplitProjections* projections, const Eigen::MatrixXd* mass_basis)
     : m_full(full), m_basis(std::move(basis)), m_split(split) {
   const int n = full.size();
   const Eigen::Index r = m_basis.cols();
@@ -86,7 +86,9 @@ ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd 
     throw std::invalid_argument("ProjectedSystem: the basis has " + std::to_string(m_basis.rows()) +
                                 " rows, the system " + std::to_string(n) + " DOFs");
   if (r < 1) throw std::invalid_argument("ProjectedSystem: the basis has no vectors");
-  const Eigen::MatrixXd gram = m_basis.transpose() * (full.mass() * m_basis);
+  const bool have_mass_basis = mass_basis && mass_basis->rows() == n && mass_basis->cols() == r;
+  const Eigen::MatrixXd gram = have_mass_basis ? Eigen::MatrixXd(m_basis.transpose() * *mass_basis)
+                                               : Eigen::MatrixXd(m_basis.transpose() * (full.mass() * m_basis));
   const double deviation = (gram - Eigen::MatrixXd::Identity(r, r)).cwiseAbs().maxCoeff();
   if (!(deviation <= 1e-8))
     throw std::invalid_argument("ProjectedSystem: the basis is not M-orthonormal (|Phi^T M Phi - I| = " +
@@ -125,7 +127,9 @@ ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd 
 void ProjectedSystem::force(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
                             Eigen::VectorXd& force) const {
   MYOFEM_PROFILE_SCOPE("solve.reduced.force");
-  expand_state(coordinates, rates);
+  // two matrix-vector products: a product with [q q'] would pack all of Phi each call
+  m_u.noalias() = m_basis * coordinates;
+  m_v.noalias() = m_basis * rates;
   if (m_split) {
     m_split->remainder_force(time, m_u, m_v, m_f);
     force = m_constant_force;
@@ -137,16 +141,6 @@ void ProjectedSystem::force(double time, const Eigen::VectorXd& coordinates, con
     force.noalias() = m_basis.transpose() * m_f;
   }
   if (m_added_damping.size() > 0) force.noalias() -= m_added_damping * rates;
-}
-
-void ProjectedSystem::expand_state(const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates) const {
-  // u and v in one pass over Phi (n x r, the largest thing a step reads)
-  m_state.resize(coordinates.size(), 2);
-  m_state.col(0) = coordinates;
-  m_state.col(1) = rates;
-  m_full_state.noalias() = m_basis * m_state;
-  m_u = m_full_state.col(0);
-  m_v = m_full_state.col(1);
 }
 
 void ProjectedSystem::set_added_damping(Eigen::MatrixXd damping) {
@@ -180,7 +174,8 @@ Eigen::MatrixXd critical_damping_above(const ProjectedSystem& system, double tim
 void ProjectedSystem::dense_tangents(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
                                      Eigen::MatrixXd& stiffness, Eigen::MatrixXd& damping) const {
   MYOFEM_PROFILE_SCOPE("solve.reduced.tangents");
-  expand_state(coordinates, rates);
+  m_u.noalias() = m_basis * coordinates;
+  m_v.noalias() = m_basis * rates;
   if (m_split) {
     m_split->remainder_tangents(time, m_u, m_v, m_full_stiffness, m_full_damping);
     m_stiffness_projection.project(m_full_stiffness, m_basis, stiffness);

@@ -34,8 +34,10 @@ class ProjectedSystem : public SecondOrderSystem {
   ///            linear part is projected through them (only the columns the
   ///            basis gained since their last use are multiplied)
   /// @throws std::invalid_argument for a basis of the wrong size, no columns, or not M-orthonormal
+  /// @param[in] mass_basis if not null, M Phi (n x r, as an MOrthonormalSet keeps it): the
+  ///            M-orthonormality check then skips its sparse product with M
   ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split = nullptr,
-                  SplitProjections* projections = nullptr);
+                  SplitProjections* projections = nullptr, const Eigen::MatrixXd* mass_basis = nullptr);
 
   int size() const override { return static_cast<int>(m_basis.cols()); }
   /// I, r x r, every entry stored.
@@ -89,10 +91,7 @@ class ProjectedSystem : public SecondOrderSystem {
     Eigen::MatrixXd m_basis_rows;  // Phi's rows m_rows
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m_basis_by_rows, m_product_rows;
   };
-  /// m_u, m_v = Phi q, Phi q'.
-  void expand_state(const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates) const;
   // scratch
-  mutable Eigen::MatrixXd m_state, m_full_state;  // [q q'] (r x 2), [u v] (n x 2)
   mutable TangentProjection m_stiffness_projection, m_damping_projection;
   mutable Eigen::VectorXd m_u, m_v, m_f;
   mutable SparseMatrix m_full_stiffness, m_full_damping;

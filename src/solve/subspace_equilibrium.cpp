@@ -12,7 +12,7 @@ namespace myofem::solve {
 Eigen::VectorXd galerkin_equilibrium(const SecondOrderSystem& system, const LinearForceSplit* split, double time,
                                      const ReducedBasis& basis, const Eigen::VectorXd& initial,
                                      const NewtonOptions& newton, SplitProjections* projections) {
-  const ProjectedSystem reduced(system, basis.vectors(), split, projections);
+  const ProjectedSystem reduced(system, basis.vectors(), split, projections, &basis.set.mass_vectors);
   const Eigen::VectorXd start = basis.coordinates_of(initial);
   Eigen::VectorXd coordinates;
   try {

@@ -330,6 +330,10 @@ TEST(ProjectedSystem, TangentProjectionIsPhiTransposeKPhiForAnUnsymmetricTangent
   full(a, b) += 3e3;
   const Eigen::MatrixXd expected = phi.transpose() * full * phi;
   EXPECT_LT((k - expected).norm(), 1e-12 * expected.norm());
+  // M Phi handed in checks the same M-orthonormality
+  EXPECT_NO_THROW(solve::ProjectedSystem(column, phi, &column, nullptr, &basis.set.mass_vectors));
+  const Eigen::MatrixXd twice = 2.0 * phi, mass_twice = 2.0 * basis.set.mass_vectors;
+  EXPECT_THROW(solve::ProjectedSystem(column, twice, &column, nullptr, &mass_twice), std::invalid_argument);
   // the coupling's own part is not symmetric: a transposed read would miss it by this much
   const Eigen::MatrixXd coupling = 3e3 * phi.row(a).transpose() * phi.row(b);
   EXPECT_GT((coupling - coupling.transpose()).norm(), 1e-3 * coupling.norm());
