@@ -10,7 +10,7 @@
 //            tolerances, 1 simulated s (4,515 DOF); target < 0.2 s, basis included
 //   box      the frog on 8 x 8 x 32 bricks (30,051 DOF), 1 simulated s;
 //            target < 5 s, basis included
-// Each reduced run at --rtol, --atol (default 3e-3, 3e-4: the shipped
+// Each reduced run at --rtol, --atol (default 1e-3, 1e-4: the shipped
 // scene's) with [reduction] --reduction (default "modes = 30").
 // The full model's figure beside: the whole clip for the frog, and for the
 // larger meshes its first --full-duration s (default 0.02) scaled to one second.
@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
   int repeats = 3;
   bool with_error = false;
   double full_duration = 0.02;
-  std::string rtol = "3e-3", atol = "3e-4", reduction_keys = "modes = 30";  // scenes/frog_sag_reduced.toml's
+  std::string rtol = "1e-3", atol = "1e-4", reduction_keys = "modes = 30";  // scenes/frog_sag_reduced.toml's
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--only" && i + 1 < argc) only = argv[++i];
