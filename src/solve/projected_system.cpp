@@ -31,27 +31,37 @@ void ProjectedSystem::TangentProjection::project(const SparseMatrix& matrix, con
     return;
   }
   // the rows A has entries in (a pattern kept between calls: checked by its size)
-  if (matrix.nonZeros() != m_pattern_size) {
+  if (matrix.nonZeros() != m_pattern_size || m_basis_by_rows.rows() != n || m_basis_by_rows.cols() != r) {
     std::vector<char> used(static_cast<std::size_t>(n), 0);
     for (Eigen::Index k = 0; k < matrix.outerSize(); ++k)
       for (SparseMatrix::InnerIterator it(matrix, k); it; ++it) used[static_cast<std::size_t>(it.row())] = 1;
     m_rows.clear();
+    m_row_slot.assign(static_cast<std::size_t>(n), -1);
     for (Eigen::Index i = 0; i < n; ++i)
-      if (used[static_cast<std::size_t>(i)]) m_rows.push_back(static_cast<int>(i));
+      if (used[static_cast<std::size_t>(i)]) {
+        m_row_slot[static_cast<std::size_t>(i)] = static_cast<int>(m_rows.size());
+        m_rows.push_back(static_cast<int>(i));
+      }
     m_pattern_size = matrix.nonZeros();
     m_basis_rows.resize(static_cast<Eigen::Index>(m_rows.size()), r);
     for (std::size_t i = 0; i < m_rows.size(); ++i)
       m_basis_rows.row(static_cast<Eigen::Index>(i)) = basis.row(m_rows[i]);
+    m_basis_by_rows = basis;  // row-major: each nonzero meets one contiguous row of Phi
   }
-  m_product.noalias() = matrix * basis;  // n x r, zero outside m_rows
-  if (4 * static_cast<Eigen::Index>(m_rows.size()) > 3 * n) {
-    out.noalias() = basis.transpose() * m_product;
-    return;
+  // (A Phi) over the rows A touches: each nonzero a_ik adds a_ik Phi(k, :) to
+  // row i, so A is read once and Phi's rows stream contiguously (the
+  // column-by-column sparse product reads A r times)
+  m_product_rows.setZero(static_cast<Eigen::Index>(m_rows.size()), r);
+  const double* values = matrix.valuePtr();
+  const int* inner = matrix.innerIndexPtr();
+  const int* outer = matrix.outerIndexPtr();
+  const int* counts = matrix.isCompressed() ? nullptr : matrix.innerNonZeroPtr();
+  for (Eigen::Index k = 0; k < matrix.outerSize(); ++k) {
+    const auto source = m_basis_by_rows.row(k);
+    const Eigen::Index end = outer[k] + (counts ? counts[k] : outer[k + 1] - outer[k]);
+    for (Eigen::Index p = outer[k]; p < end; ++p)
+      m_product_rows.row(m_row_slot[static_cast<std::size_t>(inner[p])]).noalias() += values[p] * source;
   }
-  // Phi^T (A Phi) over the rows A touches only
-  m_product_rows.resize(static_cast<Eigen::Index>(m_rows.size()), r);
-  for (std::size_t i = 0; i < m_rows.size(); ++i)
-    m_product_rows.row(static_cast<Eigen::Index>(i)) = m_product.row(m_rows[i]);
   out.noalias() = m_basis_rows.transpose() * m_product_rows;
 }
 
@@ -68,7 +78,7 @@ void write_dense(const Eigen::MatrixXd& dense, SparseMatrix& target) {
 }  // namespace
 
 ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split,
-                                 SplitProjections* projections)
+                                 SplitProjections* projections, const Eigen::MatrixXd* mass_basis)
     : m_full(full), m_basis(std::move(basis)), m_split(split) {
   const int n = full.size();
   const Eigen::Index r = m_basis.cols();
@@ -76,7 +86,9 @@ ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd 
     throw std::invalid_argument("ProjectedSystem: the basis has " + std::to_string(m_basis.rows()) +
                                 " rows, the system " + std::to_string(n) + " DOFs");
   if (r < 1) throw std::invalid_argument("ProjectedSystem: the basis has no vectors");
-  const Eigen::MatrixXd gram = m_basis.transpose() * (full.mass() * m_basis);
+  const bool have_mass_basis = mass_basis && mass_basis->rows() == n && mass_basis->cols() == r;
+  const Eigen::MatrixXd gram = have_mass_basis ? Eigen::MatrixXd(m_basis.transpose() * *mass_basis)
+                                               : Eigen::MatrixXd(m_basis.transpose() * (full.mass() * m_basis));
   const double deviation = (gram - Eigen::MatrixXd::Identity(r, r)).cwiseAbs().maxCoeff();
   if (!(deviation <= 1e-8))
     throw std::invalid_argument("ProjectedSystem: the basis is not M-orthonormal (|Phi^T M Phi - I| = " +
@@ -115,6 +127,7 @@ ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd 
 void ProjectedSystem::force(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
                             Eigen::VectorXd& force) const {
   MYOFEM_PROFILE_SCOPE("solve.reduced.force");
+  // two matrix-vector products: a product with [q q'] would pack all of Phi each call
   m_u.noalias() = m_basis * coordinates;
   m_v.noalias() = m_basis * rates;
   if (m_split) {

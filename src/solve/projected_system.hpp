@@ -34,8 +34,10 @@ class ProjectedSystem : public SecondOrderSystem {
   ///            linear part is projected through them (only the columns the
   ///            basis gained since their last use are multiplied)
   /// @throws std::invalid_argument for a basis of the wrong size, no columns, or not M-orthonormal
+  /// @param[in] mass_basis if not null, M Phi (n x r, as an MOrthonormalSet keeps it): the
+  ///            M-orthonormality check then skips its sparse product with M
   ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split = nullptr,
-                  SplitProjections* projections = nullptr);
+                  SplitProjections* projections = nullptr, const Eigen::MatrixXd* mass_basis = nullptr);
 
   int size() const override { return static_cast<int>(m_basis.cols()); }
   /// I, r x r, every entry stored.
@@ -84,8 +86,10 @@ class ProjectedSystem : public SecondOrderSystem {
 
    private:
     Eigen::Index m_pattern_size = -1;
-    std::vector<int> m_rows;
-    Eigen::MatrixXd m_basis_rows, m_product, m_product_rows;
+    std::vector<int> m_rows;      // the rows A has entries in, ascending
+    std::vector<int> m_row_slot;  // n: a row's index in m_rows, or -1
+    Eigen::MatrixXd m_basis_rows;  // Phi's rows m_rows
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m_basis_by_rows, m_product_rows;
   };
   // scratch
   mutable TangentProjection m_stiffness_projection, m_damping_projection;
