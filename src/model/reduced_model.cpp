@@ -88,8 +88,12 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
   if (settings.corrections) {
     MYOFEM_PROFILE_SCOPE("reduction.corrections");
     const Eigen::MatrixXd responses = static_responses(stiffness, applied);
+    // by blocks, not Eigen's comma initializer: an empty path is 0 x 0, which
+    // that initializer takes for a new row of blocks
     parts.corrections.resize(n, 1 + responses.cols() + path.size());
-    parts.corrections << rest_state, responses, path.vectors();
+    parts.corrections.col(0) = rest_state;
+    parts.corrections.middleCols(1, responses.cols()) = responses;
+    if (path.size() > 0) parts.corrections.rightCols(path.size()) = path.vectors();
   }
   m_basis = solve::make_reduced_basis(full.mass(), parts);
   if (settings.corrections && model.fibers) refine_at_full_activation(model, stiffness, rest_state);

@@ -20,16 +20,21 @@ BlockDiagonalPattern::BlockDiagonalPattern(const std::vector<const SparseMatrix*
 bool BlockDiagonalPattern::holds(const std::vector<std::pair<int, int>>& entries) const {
   const int* outer = m_pattern.outerIndexPtr();
   const int* inner = m_pattern.innerIndexPtr();
-  auto has = [&](int row, int col) { return std::binary_search(inner + outer[col], inner + outer[col + 1], row); };
+  auto has = [&](int row, int col) {
+    if (row < 0 || col < 0 || row >= size() || col >= size()) return false;
+    return std::binary_search(inner + outer[col], inner + outer[col + 1], row);
+  };
   return std::all_of(entries.begin(), entries.end(),
                      [&](const std::pair<int, int>& e) { return has(e.first, e.second) && has(e.second, e.first); });
 }
 
 bool BlockDiagonalPattern::add_couplings(const std::vector<std::pair<int, int>>& entries) {
-  if (holds(entries)) return false;
-  for (const auto& [row, col] : entries) {
+  // checked before holds(), which reads the pattern's columns at these indices
+  for (const auto& [row, col] : entries)
     if (row < 0 || col < 0 || row >= size() || col >= size())
       throw std::out_of_range("BlockDiagonalPattern: a coupling entry lies outside the matrix");
+  if (holds(entries)) return false;
+  for (const auto& [row, col] : entries) {
     m_couplings.emplace_back(row, col);
     m_couplings.emplace_back(col, row);
   }

@@ -31,7 +31,8 @@ class BlockDiagonalPattern {
   /// Adds the entries (row, col) and (col, row) of the whole matrix.
   /// @return whether the pattern grew (then revision() counts one more)
   bool add_couplings(const std::vector<std::pair<int, int>>& entries);
-  /// Whether every one of the entries, either way round, is in the pattern.
+  /// Whether every one of the entries, either way round, is in the pattern
+  /// (one outside the matrix is not).
   bool holds(const std::vector<std::pair<int, int>>& entries) const;
 
   /// The pattern, compressed, all values zero.

@@ -26,7 +26,8 @@ const Eigen::MatrixXd& GrowingProjection::project(const Eigen::MatrixXd& basis) 
     const auto added = basis.rightCols(r - k);
     const Eigen::MatrixXd a_added = a * added;  // n x (r - k)
     m_columns_multiplied += r - k;
-    projection.topLeftCorner(k, k) = m_projection;
+    // (k = 0 after a basis that does not extend the last: nothing carries over)
+    if (k > 0) projection.topLeftCorner(k, k) = m_projection;
     projection.rightCols(r - k).noalias() = basis.transpose() * a_added;  // Phi^T A N
     if (k > 0) {
       // N^T A Phi_old = (A^T N)^T Phi_old

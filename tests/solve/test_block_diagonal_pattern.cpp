@@ -73,4 +73,9 @@ TEST(BlockDiagonalPattern, BlocksCopiedByIndexLandWhereADenseAssemblyPutsThem) {
 
   EXPECT_THROW(layout.assign_block(0, c, 1.0, target), std::logic_error);
   EXPECT_THROW(layout.add_couplings({{0, 20}}), std::out_of_range);
+  EXPECT_THROW(layout.add_couplings({{-1, 3}}), std::out_of_range);
+  // an entry outside the matrix is not held (and reads nothing outside it:
+  // tools/run_tests.sh --sanitize found holds() reading past the columns)
+  EXPECT_FALSE(layout.holds({{0, 20}}));
+  EXPECT_FALSE(layout.holds({{20, 0}}));
 }
