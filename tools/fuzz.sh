@@ -9,7 +9,7 @@
 # Builds the targets in build-fuzz/ (clang, ASan + UBSan, Debug at -O1: every
 # assertion on), seeds build-fuzz/corpus/TARGET with the shipped scenes, decks
 # and surfaces and tests/fuzz/seeds/, and runs TARGET with a one-second limit
-# per input (-timeout=1; caging 20 s) and 2 GB of memory (-rss_limit_mb=2048). Inputs that
+# per input (-timeout=1) and 2 GB of memory (-rss_limit_mb=2048). Inputs that
 # crash, hang, run out of memory or break a harness check land in
 # build-fuzz/findings/TARGET/ (crash-*, timeout-*, oom-*); keep each one in
 # tests/data/fuzz/TARGET/ (ctest replays them through myofem) and fix it.
@@ -67,10 +67,10 @@ esac
 # every finding kept so far, so that a fixed one stays fixed
 case "$target" in surface | cage) ;; *) seed tests/data/fuzz/"$target"/* ;; esac
 
-# caging a 144-triangle spindle takes ~4 s in this build (1 s: every seed a
-# "hang"): caging gets 20 s an input, the readers 1 s
+# a second an input for every target: caging the 144-triangle spindle seed
+# takes ~0.7 s of CPU in this build, once Eigen's templates are left without
+# coverage tracing (tests/fuzz/coverage_ignorelist.txt; 5 s with it)
 timeout=1
-[ "$target" = cage ] && timeout=20
 # assimp under ASan takes ~0.3 s for a 50 KB OBJ: shorter surfaces, more runs
 max_len=65536
 [ "$target" = surface ] || [ "$target" = cage ] && max_len=8192
