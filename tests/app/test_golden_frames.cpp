@@ -16,7 +16,6 @@
 // sheet of the frog clip is held to the same metric.
 
 #include <gtest/gtest.h>
-#include <png.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -27,10 +26,12 @@
 
 #include "render/png_writer.hpp"
 #include "render/rgb_image.hpp"
+#include "png_image.hpp"
 #include "run_command.hpp"
 
 namespace fs = std::filesystem;
 using myofem::render::RgbImage;
+using myofem::testing::read_png_image;
 using myofem::testing::run_myofem;
 
 namespace {
@@ -38,20 +39,6 @@ namespace {
 constexpr int channel_threshold = 8;
 constexpr double max_fraction_over = 0.005;
 constexpr double max_mean_difference = 0.25;
-
-/// Reads an 8-bit RGB PNG with libpng (independent of our writer).
-RgbImage read_png(const std::string& path) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  RgbImage out;
-  if (!png_image_begin_read_from_file(&image, path.c_str())) return out;
-  image.format = PNG_FORMAT_RGB;
-  out.width = static_cast<int>(image.width);
-  out.height = static_cast<int>(image.height);
-  out.pixels.resize(PNG_IMAGE_SIZE(image));
-  if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) return {};
-  return out;
-}
 
 /// Compares an image with its golden by the metric above; on failure writes
 /// the actual image and the diff to build/tests/golden_failures/<prefix>_actual_<suffix>, <prefix>_diff_<suffix>.
@@ -130,8 +117,8 @@ TEST_P(GoldenFrames, MatchesGolden) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   const std::string golden_path = std::string(MYOFEM_SOURCE_DIR) + "/tests/golden/" + scene + "_" + std::string(name).substr(6);
-  const RgbImage actual = read_png((out_dir / name).string());
-  const RgbImage golden = read_png(golden_path);
+  const RgbImage actual = read_png_image((out_dir / name).string());
+  const RgbImage golden = read_png_image(golden_path);
   ASSERT_TRUE(actual.is_valid()) << "no frame rendered";
   ASSERT_TRUE(golden.is_valid()) << "missing golden " << golden_path << " (tools/update_goldens.sh makes them)";
   expect_like_golden(actual, golden, scene, std::string(name).substr(6), scene + " frame " + std::to_string(frame));
@@ -156,8 +143,8 @@ TEST(ReadmeContactSheet, IsWhatRenderWritesForTheFrogClip) {
                                 sheet.string() + "' --every 15",
                             ::testing::TempDir());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const RgbImage actual = read_png(sheet.string());
-  const RgbImage readme = read_png(std::string(MYOFEM_SOURCE_DIR) + "/assets/doc/frog_sag_contact_sheet.png");
+  const RgbImage actual = read_png_image(sheet.string());
+  const RgbImage readme = read_png_image(std::string(MYOFEM_SOURCE_DIR) + "/assets/doc/frog_sag_contact_sheet.png");
   fs::remove(sheet);
   ASSERT_TRUE(actual.is_valid()) << "no sheet written";
   ASSERT_TRUE(readme.is_valid()) << "the README's contact sheet is missing";
