@@ -1,5 +1,6 @@
 add_library(myofem_solve STATIC
   block_diagonal_pattern.cpp
+  cholmod_huge_pages.cpp
   continuation_equilibrium.cpp
   compressed_pattern.cpp
   custom_linear_solver.cpp

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymEigsSolver.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 
 #include <algorithm>
@@ -45,6 +46,44 @@ class FactorisedShift {
   const SparseCholesky& m_factor;
   Eigen::Index m_size;
   mutable Eigen::VectorXd m_in, m_out;
+};
+
+/// The generalised problem K_s phi = omega^2 M phi in standard symmetric
+/// form on the factor of K_s - sigma M = P^T L L^T P: C = L^-1 P M P^T L^-T
+/// has the eigenvalues mu = 1 / (omega^2 - sigma), eigenvectors
+/// y = L^T P phi. A product with C is the two halves of a solve and one
+/// product with M, and Lanczos on it takes Euclidean inner products: in the
+/// generalised form each step asked for three to five products with M (1,174
+/// for 243 solves on the refined frog, 61% of the eigen-solve).
+class FactorisedStandardForm {
+ public:
+  using Scalar = double;
+  FactorisedStandardForm(const SparseCholesky& factor, const SparseMatrix& mass)
+      : m_factor(factor), m_mass(mass), m_in(mass.rows()), m_out(mass.rows()), m_mass_out(mass.rows()) {}
+  Eigen::Index rows() const { return m_mass.rows(); }
+  Eigen::Index cols() const { return m_mass.rows(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    m_in = Eigen::Map<const Eigen::VectorXd>(x_in, rows());
+    m_factor.solve_half_in_place(true, m_in, m_out);
+    m_mass_out.noalias() = m_mass * m_out;
+    m_factor.solve_half_in_place(false, m_mass_out, m_out);
+    Eigen::Map<Eigen::VectorXd>(y_out, rows()) = m_out;
+  }
+  /// phi = P^T L^-T y, M-normalised
+  Eigen::MatrixXd shapes(const Eigen::MatrixXd& y) const {
+    Eigen::MatrixXd phi(y.rows(), y.cols());
+    Eigen::VectorXd column;
+    for (Eigen::Index j = 0; j < y.cols(); ++j) {
+      m_factor.solve_half_in_place(true, y.col(j), column);
+      phi.col(j) = column / std::sqrt(column.dot(m_mass * column));
+    }
+    return phi;
+  }
+
+ private:
+  const SparseCholesky& m_factor;
+  const SparseMatrix& m_mass;
+  mutable Eigen::VectorXd m_in, m_out, m_mass_out;
 };
 
 /// Spectra's B operator, M x, remembering its last product: the Lanczos
@@ -127,9 +166,20 @@ Modes LinearisedStiffness::lowest_modes(int count) const {
     if (dense.info() != Eigen::Success) throw SolverError("reduction: the mass matrix is not positive definite");
     return Modes{dense.eigenvalues().head(count), dense.eigenvectors().leftCols(count)};
   }
+  const int ncv = std::min(n, std::max(2 * count + 1, count + 20));
+  if (m_factor.is_ll()) {
+    FactorisedStandardForm op(m_factor, mass);
+    Spectra::SymEigsSolver<FactorisedStandardForm> eigs(op, count, ncv);
+    eigs.init();
+    eigs.compute(Spectra::SortRule::LargestAlge, 1000, 1e-10);
+    if (eigs.info() != Spectra::CompInfo::Successful)
+      throw SolverError("reduction: the Lanczos iteration for the modes did not converge");
+    const Eigen::VectorXd omega2 = m_shift + eigs.eigenvalues().array().inverse();
+    return sorted(omega2, op.shapes(eigs.eigenvectors()), count);
+  }
+  // an LDL^T factor (simplicial): the generalised form, shift-invert
   FactorisedShift op(m_factor, n);
   RepeatingMassProduct mass_op(mass);
-  const int ncv = std::min(n, std::max(2 * count + 1, count + 20));
   Spectra::SymGEigsShiftSolver<FactorisedShift, RepeatingMassProduct, Spectra::GEigsMode::ShiftInvert>
       eigs(op, mass_op, count, ncv, m_shift);
   eigs.init();

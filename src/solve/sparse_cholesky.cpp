@@ -2,11 +2,8 @@
 
 #include <cholmod.h>
 #include <dlfcn.h>
-#include <sys/mman.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <limits>
 #include <cstdlib>
 #include <cstring>
@@ -15,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "solve/cholmod_huge_pages.hpp"
 #include "solve/compressed_pattern.hpp"
 #include "solve/singular_pivot.hpp"
 #include "util/errors.hpp"
@@ -70,50 +68,6 @@ void limit_numeric_threads() {
 
 // At load, not at the first factorisation: the workers spin from the start.
 [[maybe_unused]] const bool numeric_threads_limited_at_load = (limit_numeric_threads(), true);
-
-// CHOLMOD's blocks from 2 MB (its factors, its copies of a matrix while it
-// orders) are advised to transparent huge pages before their first touch: a
-// page fault costs 10-50 us on this VM, and most of the setup's time was
-// faults. The 4,515-DOF ccx bar at rtol 0.3: 23,412 -> 18,948 page faults,
-// CPU 0.96 -> 0.88 s (medians of 9 alternating runs); a 30,051-DOF box:
-// 211k -> 109k faults, solve.setup 2.0 -> 1.7-2.0 s. The blocks stay
-// malloc's, so free and mixed use are unchanged; the advice is only a hint.
-constexpr std::size_t huge_pages_from_bytes = std::size_t{1} << 21;
-
-void advise_huge_pages(void* block, std::size_t size) {
-  if (!block || size < huge_pages_from_bytes) return;
-  const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
-  const auto begin = (reinterpret_cast<std::uintptr_t>(block) + page - 1) & ~(page - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(block) + size) & ~(page - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-}
-
-extern "C" void* malloc_advising_huge_pages(std::size_t size) {
-  void* block = std::malloc(size);
-  advise_huge_pages(block, size);
-  return block;
-}
-extern "C" void* calloc_advising_huge_pages(std::size_t count, std::size_t size) {
-  void* block = std::calloc(count, size);
-  advise_huge_pages(block, count * size);
-  return block;
-}
-extern "C" void* realloc_advising_huge_pages(void* block, std::size_t size) {
-  void* moved = std::realloc(block, size);
-  advise_huge_pages(moved, size);
-  return moved;
-}
-
-// once, before CHOLMOD's first allocation here
-void use_huge_pages_for_large_blocks() {
-  static const bool done = [] {
-    SuiteSparse_config.malloc_func = malloc_advising_huge_pages;
-    SuiteSparse_config.calloc_func = calloc_advising_huge_pages;
-    SuiteSparse_config.realloc_func = realloc_advising_huge_pages;
-    return true;
-  }();
-  (void)done;
-}
 
 // a common as every analysis and factorisation here wants it
 void start_common(cholmod_common& common) {
@@ -303,6 +257,7 @@ struct SparseCholesky::Impl {
   mutable cholmod_dense* solution = nullptr;
   mutable cholmod_dense* workspace_y = nullptr;
   mutable cholmod_dense* workspace_e = nullptr;
+  Eigen::VectorXd half;  // between a half solve's permutation and triangle
 
   Impl() {
     limit_numeric_threads();
@@ -337,6 +292,8 @@ struct SparseCholesky::Impl {
     int row = -1;  ///< of the matrix as given
   };
   SmallestPivot smallest_relative_pivot() const;
+  /// x = the solution of CHOLMOD's system (CHOLMOD_A, _L, _Lt, _P, _Pt) for b
+  void solve(int system, const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x);
 };
 
 SparseCholesky::SparseCholesky() : m_impl(std::make_unique<Impl>()) {}
@@ -539,9 +496,8 @@ void SparseCholesky::factorize_sum(std::initializer_list<Term> terms, bool symme
   impl.check_factorization();
 }
 
-void SparseCholesky::solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) const {
-  Impl& impl = *m_impl;
-  if (!impl.factor || b.size() != static_cast<Eigen::Index>(impl.factor->n))
+void SparseCholesky::Impl::solve(int system, const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) {
+  if (!factor || b.size() != static_cast<Eigen::Index>(factor->n))
     throw std::logic_error("SparseCholesky: solve without a matching factorisation");
   cholmod_dense rhs;
   std::memset(&rhs, 0, sizeof rhs);
@@ -550,12 +506,31 @@ void SparseCholesky::solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, 
   rhs.x = const_cast<double*>(b.data());
   rhs.xtype = CHOLMOD_REAL;
   rhs.dtype = CHOLMOD_DOUBLE;
-  if (!cholmod_solve2(CHOLMOD_A, impl.factor, &rhs, nullptr, &impl.solution, nullptr, &impl.workspace_y,
-                      &impl.workspace_e, &impl.common))
-    throw SolverError("sparse Cholesky solve failed (CHOLMOD status " + std::to_string(impl.common.status) + ")");
+  if (!cholmod_solve2(system, factor, &rhs, nullptr, &solution, nullptr, &workspace_y, &workspace_e, &common))
+    throw SolverError("sparse Cholesky solve failed (CHOLMOD status " + std::to_string(common.status) + ")");
   if (x.size() != b.size()) x.resize(b.size());
-  std::memcpy(x.data(), impl.solution->x, sizeof(double) * static_cast<std::size_t>(b.size()));
+  std::memcpy(x.data(), solution->x, sizeof(double) * static_cast<std::size_t>(b.size()));
 }
+
+void SparseCholesky::solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) const {
+  m_impl->solve(CHOLMOD_A, b, x);
+}
+
+void SparseCholesky::solve_half_in_place(bool transposed, const Eigen::Ref<const Eigen::VectorXd>& b,
+                                         Eigen::VectorXd& x) const {
+  Impl& impl = *m_impl;
+  if (!is_ll()) throw std::logic_error("SparseCholesky: a half solve needs an LL^T factorisation");
+  // CHOLMOD's L and L^T solves leave the fill-reducing permutation P to the caller
+  if (transposed) {
+    impl.solve(CHOLMOD_Lt, b, impl.half);
+    impl.solve(CHOLMOD_Pt, impl.half, x);
+  } else {
+    impl.solve(CHOLMOD_P, b, impl.half);
+    impl.solve(CHOLMOD_L, impl.half, x);
+  }
+}
+
+bool SparseCholesky::is_ll() const { return m_impl->factor && m_impl->factor->xtype == CHOLMOD_REAL && m_impl->factor->is_ll; }
 
 bool SparseCholesky::supernodal() const { return m_impl->factor && m_impl->factor->is_super; }
 

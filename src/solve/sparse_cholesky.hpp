@@ -51,6 +51,13 @@ class SparseCholesky {
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   /// x = a^-1 b into x (resized only when its size differs); b and x must not alias.
   void solve_in_place(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) const;
+  /// For an LL^T factorisation (is_ll(); a supernodal one is), a = P^T L L^T P
+  /// with CHOLMOD's fill-reducing P: x = L^-1 P b, or with `transposed`
+  /// x = P^T L^-T b. The halves of a solve, for the symmetric transform
+  /// L^-1 P B P^T L^-T of a generalised eigenproblem. b and x must not alias.
+  void solve_half_in_place(bool transposed, const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x) const;
+  /// Whether the last factorisation is LL^T (supernodal, or simplicial LL^T), not LDL^T.
+  bool is_ll() const;
   /// The smallest pivot of the last factorisation over the largest (the
   /// diagonal of D in LDL^T, of L squared in LL^T): a matrix CHOLMOD factorised
   /// but which is singular to working precision (a free body's stiffness:

@@ -171,6 +171,42 @@ TEST(LinearisedStiffness, ModesAndStaticResponseMatchTheDirectSolvers) {
   }
 }
 
+TEST(LinearisedStiffness, ModesOfASupernodalFactorMatchTheGeneralisedShiftInvertSolver) {
+  // 4 x 4 x 8 bricks: CHOLMOD's supernodal LL^T, so the modes
+  // come from Lanczos on L^-1 P M P^T L^-T; the reference is modal_analysis's
+  // generalised shift-invert Lanczos on a factorisation of its own
+  // (held, and free: K_s - sigma M factorised, six rigid modes)
+  const fem::Mesh mesh = fem::generate_box({1.0, 1.0, 3.0}, {4, 4, 8});
+  for (const bool held : {true, false}) {
+    SCOPED_TRACE(held);
+    std::vector<int> fixed;
+    if (held)
+      for (int node : mesh.node_sets.at("ZMIN"))
+        for (int d = 0; d < 3; ++d) fixed.push_back(3 * node + d);
+    const fem::ElasticBody body(mesh, {1000.0, 0.45, 1.04}, fixed);
+    const LinearColumn column(body, 0.0, 0.0, {0.0, -980.0, 0.0});
+    solve::SparseCholesky cholesky;
+    cholesky.factorize(column.stiffness() + column.mass());
+    ASSERT_TRUE(cholesky.is_ll());
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(column.size());
+    const solve::LinearisedStiffness stiffness(column, 0.0, zero, zero);
+    EXPECT_EQ(stiffness.shift() < 0.0, !held);
+    const solve::Modes reference = solve::lowest_modes(column.stiffness(), column.mass(), 16);
+    const solve::Modes modes = stiffness.lowest_modes(16);
+    const Eigen::MatrixXd gram = modes.shapes.transpose() * column.mass() * modes.shapes;
+    EXPECT_LT((gram - Eigen::MatrixXd::Identity(16, 16)).cwiseAbs().maxCoeff(), 1e-10);
+    const int rigid = held ? 0 : 6;
+    for (int i = 0; i < rigid; ++i) EXPECT_LT(std::abs(modes.eigenvalues[i]), 1e-6 * modes.eigenvalues[rigid]) << i;
+    for (int i = rigid; i < 16; ++i) {
+      EXPECT_NEAR(modes.eigenvalues[i], reference.eigenvalues[i], 1e-9 * reference.eigenvalues[i]) << i;
+      // K phi = omega^2 M phi, to the Lanczos tolerance
+      const Eigen::VectorXd residual =
+          column.stiffness() * modes.shapes.col(i) - modes.eigenvalues[i] * (column.mass() * modes.shapes.col(i));
+      EXPECT_LT(residual.norm(), 1e-7 * modes.eigenvalues[i] * (column.mass() * modes.shapes.col(i)).norm()) << i;
+    }
+  }
+}
+
 TEST(LinearisedStiffness, AFreeBodyIsShiftedAndKeepsItsSixRigidModes) {
   const fem::ElasticBody body = make_column(4, false);
   const LinearColumn column(body, 0.0, 0.0, {0.0, 0.0, 0.0});

@@ -219,3 +219,26 @@ TEST_P(SparseCholeskyTest, KeepsATakenAnalysisWhenTheSourceAnalysesAnotherPatter
   EXPECT_LT(relative_error(a_later, b, taker.solve(b)), 1e-12);
   EXPECT_EQ(taker.num_factorizations(), 1);
 }
+
+TEST_P(SparseCholeskyTest, HalfSolvesComposeToTheSolveAndTurnTheMatrixIntoTheIdentity) {
+  const SparseMatrix a = grid_matrix(GetParam(), 0.3);
+  solve::SparseCholesky cholesky;
+  cholesky.factorize(a);
+  const Eigen::VectorXd b = right_hand_side(a.rows());
+  Eigen::VectorXd half, x;
+  if (!cholesky.is_ll()) {
+    // simplicial LDL^T (the small grid): no halves to take
+    EXPECT_FALSE(cholesky.supernodal());
+    EXPECT_THROW(cholesky.solve_half_in_place(false, b, half), std::logic_error);
+    return;
+  }
+  // a = P^T L L^T P: (P^T L^-T)(L^-1 P) b = a^-1 b
+  cholesky.solve_half_in_place(false, b, half);
+  cholesky.solve_half_in_place(true, half, x);
+  EXPECT_LT(relative_error(a, b, x), 1e-12);
+  // L^-1 P a P^T L^-T y = y
+  cholesky.solve_half_in_place(true, b, half);
+  const Eigen::VectorXd product = a * half;
+  cholesky.solve_half_in_place(false, product, x);
+  EXPECT_LT((x - b).lpNorm<Eigen::Infinity>(), 1e-12 * b.lpNorm<Eigen::Infinity>());
+}
