@@ -77,7 +77,10 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
   // the lowest modes there that the loads excite
   at = Clock::now();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  const solve::LinearisedStiffness stiffness(full, 0.0, rest_state, zero, m_at_rest.get());
+  // the equilibrium's last tangent, else factorised here
+  std::unique_ptr<solve::LinearisedStiffness> tangent = std::move(m_at_equilibrium);
+  if (!tangent) tangent = std::make_unique<solve::LinearisedStiffness>(full, 0.0, rest_state, zero, m_at_rest.get());
+  const solve::LinearisedStiffness& stiffness = *tangent;
   const Eigen::MatrixXd applied = applied_loads(model, rest_state, n);
   solve::BasisParts parts;
   parts.modes = excited_modes(stiffness, settings, applied, n);
@@ -153,10 +156,12 @@ Eigen::VectorXd ReducedModel::linearisation_point(const Model& model, const solv
       m_summary.linearised_about = "the rest state (no loads)";
       return zero;
     }
-    const solve::SubspaceEquilibrium found =
+    solve::SubspaceEquilibrium found =
         solve::subspace_equilibrium(full, split, 0.0, path, zero, &at_rest, equilibrium_options(model),
                                     m_projections.get());
     if (found.converged) {
+      // the tangent at the last Newton iterate, where it is the equilibrium's to working accuracy
+      if (found.tangent_offset <= 1e-8) m_at_equilibrium = std::move(found.tangent);
       m_summary.linearised_about = "the static equilibrium at t = 0";
       m_summary.equilibrium_iterations = found.iterations;
       return found.displacement;

@@ -84,6 +84,7 @@ class ReducedModel {
                                  const Eigen::VectorXd& rest_state);
 
   std::unique_ptr<solve::LinearisedStiffness> m_at_rest;  // the tangent at rest, while building
+  std::unique_ptr<solve::LinearisedStiffness> m_at_equilibrium;  // the equilibrium's last, until the eigen-solve takes it
   std::unique_ptr<solve::SplitProjections> m_projections;  // the split's projection, grown with the basis
   solve::ReducedBasis m_basis;
   std::unique_ptr<solve::ProjectedSystem> m_system;

@@ -35,24 +35,41 @@ SubspaceEquilibrium subspace_equilibrium(const SecondOrderSystem& system, const 
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   SubspaceEquilibrium result;
   result.displacement = initial;
-  Eigen::VectorXd residual(n);
+  Eigen::VectorXd residual(n), step, tangent_at;
+  double last_step = 0.0;
   for (int k = 0;; ++k) {
     result.displacement = galerkin_equilibrium(system, split, time, basis, result.displacement, options.newton, projections);
     system.force(time, result.displacement, zero, residual);
+    const double scale = std::max(result.displacement.lpNorm<Eigen::Infinity>(), 1e-300);
+    // converged: the step is negligible, or it no longer shrinks at the
+    // Galerkin solves' own accuracy (the floor of their residuals)
+    auto converged = [&](double size) {
+      return size <= options.tolerance * scale || (size <= options.stall_tolerance * scale && size > 0.5 * last_step);
+    };
+    // where the last step was already small, the last tangent measures the
+    // step from here as well as this iterate's would: no factorisation to
+    // find that the steps have ended
+    if (result.tangent && last_step <= 1e-5 * scale &&
+        converged(result.tangent->static_response(residual).lpNorm<Eigen::Infinity>())) {
+      result.converged = true;
+      result.tangent_offset = (result.displacement - tangent_at).lpNorm<Eigen::Infinity>() / scale;
+      return result;
+    }
     // the full model's Newton step from there
-    Eigen::VectorXd step;
     try {
-      const LinearisedStiffness tangent(system, time, result.displacement, zero, fallback);
-      step = tangent.static_response(residual);
+      result.tangent.reset();
+      result.tangent = std::make_unique<LinearisedStiffness>(system, time, result.displacement, zero, fallback);
+      step = result.tangent->static_response(residual);
+      tangent_at = result.displacement;
     } catch (const SolverError&) {
       if (!fallback) throw;
       step = fallback->static_response(residual);
     }
-    const double scale = std::max(result.displacement.lpNorm<Eigen::Infinity>(), 1e-300);
-    if (step.lpNorm<Eigen::Infinity>() <= options.tolerance * scale) {
+    if (converged(step.lpNorm<Eigen::Infinity>())) {
       result.converged = true;
       return result;
     }
+    last_step = step.lpNorm<Eigen::Infinity>();
     if (k == options.max_iterations) return result;
     if (add_corrections(system.mass(), step, basis) == 0) {
       // the step lies in the span already: the Galerkin equilibrium is as good as the basis gets

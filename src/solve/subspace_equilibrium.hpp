@@ -6,12 +6,16 @@
 /// there: cheap, the reduced system is small and dense), then one Newton step
 /// of the full model from it, K(u)^-1 f(u) with the full tangent there, joins
 /// the basis. It ends when that step moves no DOF by more than `tolerance`
-/// times the largest displacement. The continuation in the span carries the
+/// times the largest displacement (or stalls at the Galerkin solves'
+/// accuracy); near the end the last tangent measures the step, so the
+/// iterate that ends it is not factorised. The continuation in the span carries the
 /// globalisation a full continuation would (a body held by slack tendons
 /// falls until they catch it) at the cost of a few full factorisations; the
 /// basis keeps the path's shapes and ends with the equilibrium in its span.
 
 #include <Eigen/Core>
+
+#include <memory>
 
 #include "solve/linear_force_split.hpp"
 #include "solve/growing_projection.hpp"
@@ -24,6 +28,9 @@ namespace myofem::solve {
 
 struct SubspaceEquilibriumOptions {
   double tolerance = 1e-10;  ///< the last Newton step, relative to |u|_inf
+  /// ... or a step at most this (relative) that is over half the step
+  /// before: the steps have stalled at the Galerkin solves' accuracy
+  double stall_tolerance = 1e-8;
   int max_iterations = 40;   ///< full Newton steps
   NewtonOptions newton;      ///< for the Galerkin equilibria (force_scale: dyne)
 };
@@ -32,6 +39,11 @@ struct SubspaceEquilibrium {
   Eigen::VectorXd displacement;  ///< n, cm
   int iterations = 0;            ///< full Newton steps taken (and added to the basis)
   bool converged = false;
+  /// The last tangent factorised, at the last iterate a step was taken
+  /// from (null where that tangent was not definite and `fallback` gave the step) ...
+  std::unique_ptr<LinearisedStiffness> tangent;
+  /// ... |displacement - that iterate|_inf / |displacement|_inf
+  double tangent_offset = 0.0;
 };
 
 /// The Galerkin equilibrium in the span of `basis`: Newton in the

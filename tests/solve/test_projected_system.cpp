@@ -515,3 +515,35 @@ TEST(SubspaceEquilibrium, ReachesTheFullEquilibriumAndKeepsItInTheSpan) {
   const Eigen::VectorXd in_span = basis.vectors() * basis.coordinates_of(expected);
   EXPECT_LT((in_span - expected).lpNorm<Eigen::Infinity>(), 1e-9 * expected.lpNorm<Eigen::Infinity>());
 }
+
+// The last tangent comes back (the eigen-solve's, with no factorisation of its
+// own) and is the tangent at the equilibrium to the tolerance; a tolerance
+// below the Galerkin solves' accuracy ends where the steps stall, converged
+TEST(SubspaceEquilibrium, ReturnsTheTangentThereAndEndsWhereTheStepsStall) {
+  const fem::ElasticBody body = make_column(3);
+  const int tip_dof = body.dofs().free_index(3 * body.mesh().node_sets.at("ZMAX").front() + 1);
+  const CubicSpringColumn column(body, tip_dof, 2e5);
+  const int n = column.size();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd expected = solve::solve_equilibrium(column, 0.0, zero).displacement;
+  const solve::LinearisedStiffness at_rest(column, 0.0, zero, zero);
+  for (const double tolerance : {1e-10, 1e-18}) {
+    SCOPED_TRACE(tolerance);
+    solve::BasisParts parts;
+    parts.corrections = at_rest.static_response(column.load());
+    solve::ReducedBasis basis = solve::make_reduced_basis(column.mass(), parts);
+    solve::SubspaceEquilibriumOptions options;
+    options.tolerance = tolerance;
+    const solve::SubspaceEquilibrium found =
+        solve::subspace_equilibrium(column, &column, 0.0, basis, zero, &at_rest, options);
+    EXPECT_TRUE(found.converged);
+    EXPECT_LT(found.iterations, 10);
+    EXPECT_LT((found.displacement - expected).lpNorm<Eigen::Infinity>(), 1e-9 * expected.lpNorm<Eigen::Infinity>());
+    ASSERT_TRUE(found.tangent);
+    EXPECT_LT(found.tangent_offset, 1e-8);
+    const solve::LinearisedStiffness there(column, 0.0, found.displacement, zero);
+    EXPECT_LT((found.tangent->stiffness() - there.stiffness()).norm(), 1e-7 * there.stiffness().norm());
+    const Eigen::VectorXd response = there.static_response(column.load());
+    EXPECT_LT((found.tangent->static_response(column.load()) - response).norm(), 1e-7 * response.norm());
+  }
+}
