@@ -16,21 +16,29 @@ std::vector<int> m_orthonormal_append(const SparseMatrix& mass, const Eigen::Mat
   }
   if (set.vectors.rows() != n || set.mass_vectors.cols() != set.vectors.cols())
     throw std::invalid_argument("m_orthonormal_append: the set and M differ in size");
-  // M times all new columns at once (one pass over M), for their norms
-  const Eigen::MatrixXd mass_columns = mass * columns;
   Eigen::Index count = set.vectors.cols();
   set.vectors.conservativeResize(n, count + columns.cols());
   set.mass_vectors.conservativeResize(n, count + columns.cols());
   std::vector<int> kept;
   for (Eigen::Index j = 0; j < columns.cols(); ++j) {
     Eigen::VectorXd v = columns.col(j);
-    const double norm0 = std::sqrt(std::max(0.0, v.dot(mass_columns.col(j))));
-    if (!(norm0 > 0.0) || !std::isfinite(norm0)) continue;
-    for (int pass = 0; pass < 2; ++pass)
-      for (Eigen::Index k = 0; k < count; ++k) v -= set.mass_vectors.col(k).dot(v) * set.vectors.col(k);
+    if (!v.allFinite()) continue;
+    // classical Gram-Schmidt twice ("twice is enough"), as matrix-vector
+    // products: one pass over the basis each instead of a dot and an update
+    // per vector; |v|_M^2 before it, by Pythagoras: the squared coefficients
+    // and what remains (no product with M for it)
+    double before = 0.0;
+    Eigen::VectorXd coefficients;
+    for (int pass = 0; pass < 2 && count > 0; ++pass) {
+      coefficients.noalias() = set.mass_vectors.leftCols(count).transpose() * v;
+      v.noalias() -= set.vectors.leftCols(count) * coefficients;
+      before += coefficients.squaredNorm();
+    }
     // M v afresh: updating it along would carry the cancellation's roundoff
     const Eigen::VectorXd mv = mass * v;
-    const double norm = std::sqrt(std::max(0.0, v.dot(mv)));
+    const double remainder = std::max(0.0, v.dot(mv));
+    const double norm0 = std::sqrt(before + remainder), norm = std::sqrt(remainder);
+    if (!(norm0 > 0.0) || !std::isfinite(norm0)) continue;
     if (!(norm > drop_tolerance * norm0)) continue;
     set.vectors.col(count) = v / norm;
     set.mass_vectors.col(count) = mv / norm;

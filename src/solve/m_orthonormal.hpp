@@ -20,11 +20,11 @@ struct MOrthonormalSet {
 };
 
 /// Appends `columns` to `set`, each orthogonalised against the set by
-/// modified Gram-Schmidt in the M inner product, twice (one pass loses
+/// classical Gram-Schmidt in the M inner product, twice (one pass loses
 /// orthogonality as the columns approach dependence), and normalised. A
 /// column whose M-norm falls below `drop_tolerance` times its own before
 /// orthogonalisation lies in the span already and is dropped, as are zero
-/// columns. The vectors already in the set are never changed.
+/// columns (and columns that are not finite). The vectors already in the set are never changed.
 /// @param[in] mass M, n x n, symmetric positive definite (both triangles stored)
 /// @param[in] columns n x c
 /// @param[in] drop_tolerance relative, in (0, 1)
