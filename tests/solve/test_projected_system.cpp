@@ -171,6 +171,42 @@ TEST(LinearisedStiffness, ModesAndStaticResponseMatchTheDirectSolvers) {
   }
 }
 
+TEST(LinearisedStiffness, ModesOfASupernodalFactorMatchTheGeneralisedShiftInvertSolver) {
+  // 4 x 4 x 8 bricks: CHOLMOD's supernodal LL^T, so the modes
+  // come from Lanczos on L^-1 P M P^T L^-T; the reference is modal_analysis's
+  // generalised shift-invert Lanczos on a factorisation of its own
+  // (held, and free: K_s - sigma M factorised, six rigid modes)
+  const fem::Mesh mesh = fem::generate_box({1.0, 1.0, 3.0}, {4, 4, 8});
+  for (const bool held : {true, false}) {
+    SCOPED_TRACE(held);
+    std::vector<int> fixed;
+    if (held)
+      for (int node : mesh.node_sets.at("ZMIN"))
+        for (int d = 0; d < 3; ++d) fixed.push_back(3 * node + d);
+    const fem::ElasticBody body(mesh, {1000.0, 0.45, 1.04}, fixed);
+    const LinearColumn column(body, 0.0, 0.0, {0.0, -980.0, 0.0});
+    solve::SparseCholesky cholesky;
+    cholesky.factorize(column.stiffness() + column.mass());
+    ASSERT_TRUE(cholesky.is_ll());
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(column.size());
+    const solve::LinearisedStiffness stiffness(column, 0.0, zero, zero);
+    EXPECT_EQ(stiffness.shift() < 0.0, !held);
+    const solve::Modes reference = solve::lowest_modes(column.stiffness(), column.mass(), 16);
+    const solve::Modes modes = stiffness.lowest_modes(16);
+    const Eigen::MatrixXd gram = modes.shapes.transpose() * column.mass() * modes.shapes;
+    EXPECT_LT((gram - Eigen::MatrixXd::Identity(16, 16)).cwiseAbs().maxCoeff(), 1e-10);
+    const int rigid = held ? 0 : 6;
+    for (int i = 0; i < rigid; ++i) EXPECT_LT(std::abs(modes.eigenvalues[i]), 1e-6 * modes.eigenvalues[rigid]) << i;
+    for (int i = rigid; i < 16; ++i) {
+      EXPECT_NEAR(modes.eigenvalues[i], reference.eigenvalues[i], 1e-9 * reference.eigenvalues[i]) << i;
+      // K phi = omega^2 M phi, to the Lanczos tolerance
+      const Eigen::VectorXd residual =
+          column.stiffness() * modes.shapes.col(i) - modes.eigenvalues[i] * (column.mass() * modes.shapes.col(i));
+      EXPECT_LT(residual.norm(), 1e-7 * modes.eigenvalues[i] * (column.mass() * modes.shapes.col(i)).norm()) << i;
+    }
+  }
+}
+
 TEST(LinearisedStiffness, AFreeBodyIsShiftedAndKeepsItsSixRigidModes) {
   const fem::ElasticBody body = make_column(4, false);
   const LinearColumn column(body, 0.0, 0.0, {0.0, 0.0, 0.0});
@@ -478,4 +514,36 @@ TEST(SubspaceEquilibrium, ReachesTheFullEquilibriumAndKeepsItInTheSpan) {
   EXPECT_LT((found.displacement - expected).lpNorm<Eigen::Infinity>(), 1e-9 * expected.lpNorm<Eigen::Infinity>());
   const Eigen::VectorXd in_span = basis.vectors() * basis.coordinates_of(expected);
   EXPECT_LT((in_span - expected).lpNorm<Eigen::Infinity>(), 1e-9 * expected.lpNorm<Eigen::Infinity>());
+}
+
+// The last tangent comes back (the eigen-solve's, with no factorisation of its
+// own) and is the tangent at the equilibrium to the tolerance; a tolerance
+// below the Galerkin solves' accuracy ends where the steps stall, converged
+TEST(SubspaceEquilibrium, ReturnsTheTangentThereAndEndsWhereTheStepsStall) {
+  const fem::ElasticBody body = make_column(3);
+  const int tip_dof = body.dofs().free_index(3 * body.mesh().node_sets.at("ZMAX").front() + 1);
+  const CubicSpringColumn column(body, tip_dof, 2e5);
+  const int n = column.size();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd expected = solve::solve_equilibrium(column, 0.0, zero).displacement;
+  const solve::LinearisedStiffness at_rest(column, 0.0, zero, zero);
+  for (const double tolerance : {1e-10, 1e-18}) {
+    SCOPED_TRACE(tolerance);
+    solve::BasisParts parts;
+    parts.corrections = at_rest.static_response(column.load());
+    solve::ReducedBasis basis = solve::make_reduced_basis(column.mass(), parts);
+    solve::SubspaceEquilibriumOptions options;
+    options.tolerance = tolerance;
+    const solve::SubspaceEquilibrium found =
+        solve::subspace_equilibrium(column, &column, 0.0, basis, zero, &at_rest, options);
+    EXPECT_TRUE(found.converged);
+    EXPECT_LT(found.iterations, 10);
+    EXPECT_LT((found.displacement - expected).lpNorm<Eigen::Infinity>(), 1e-9 * expected.lpNorm<Eigen::Infinity>());
+    ASSERT_TRUE(found.tangent);
+    EXPECT_LT(found.tangent_offset, 1e-8);
+    const solve::LinearisedStiffness there(column, 0.0, found.displacement, zero);
+    EXPECT_LT((found.tangent->stiffness() - there.stiffness()).norm(), 1e-7 * there.stiffness().norm());
+    const Eigen::VectorXd response = there.static_response(column.load());
+    EXPECT_LT((found.tangent->static_response(column.load()) - response).norm(), 1e-7 * response.norm());
+  }
 }
