@@ -17,6 +17,7 @@
 //
 //   build/tools/myofem_bench_reduced [--only frog,refined,box] [--repeats N] [--error] [--full-duration S]
 //                                    [--rtol R] [--atol A] [--reduction "modes = 30\nmodal_derivatives = 8"]
+//                                    [--set KEY=VALUE]... (more [simulation] keys of the reduced runs, e.g. max_order=2)
 
 #include <time.h>
 #include <unistd.h>
@@ -151,6 +152,7 @@ int main(int argc, char** argv) {
   bool with_error = false;
   double full_duration = 0.02;
   std::string rtol = "1e-3", atol = "1e-4", reduction_keys = "modes = 30";  // scenes/frog_sag_reduced.toml's
+  std::vector<std::pair<std::string, std::string>> extra;  // --set: more [simulation] keys of the reduced runs
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--only" && i + 1 < argc) only = argv[++i];
@@ -160,9 +162,18 @@ int main(int argc, char** argv) {
     else if (a == "--rtol" && i + 1 < argc) rtol = argv[++i];
     else if (a == "--atol" && i + 1 < argc) atol = argv[++i];
     else if (a == "--reduction" && i + 1 < argc) reduction_keys = argv[++i];
+    else if (a == "--set" && i + 1 < argc) {
+      const std::string setting = argv[++i];
+      const auto equals = setting.find('=');
+      if (equals == std::string::npos) {
+        std::fprintf(stderr, "error: --set %s: expected KEY=VALUE\n", setting.c_str());
+        return 2;
+      }
+      extra.emplace_back(setting.substr(0, equals), setting.substr(equals + 1));
+    }
     else {
       std::fprintf(stderr, "usage: %s [--only frog,refined,box] [--repeats N] [--error] [--full-duration S] "
-                   "[--rtol R] [--atol A] [--reduction KEYS]\n", argv[0]);
+                   "[--rtol R] [--atol A] [--reduction KEYS] [--set KEY=VALUE]...\n", argv[0]);
       return 2;
     }
   }
@@ -171,7 +182,11 @@ int main(int argc, char** argv) {
     const std::string reduced_keys = "[reduction]\n" + keys_text + "\n";
     std::printf("reduced: rtol %s, atol %s, [reduction] %s\n", rtol.c_str(), atol.c_str(),
                 std::regex_replace(keys_text, std::regex("\n"), "; ").c_str());
-    const std::vector<std::pair<std::string, std::string>> loose = {{"rtol", rtol}, {"atol", atol}};
+    std::vector<std::pair<std::string, std::string>> loose = {{"rtol", rtol}, {"atol", atol}};
+    for (const auto& [key, value] : extra) {
+      loose.emplace_back(key, value);
+      std::printf("reduced: [simulation] %s = %s\n", key.c_str(), value.c_str());
+    }
     if (only.find("frog") != std::string::npos) {
       const std::string reduced = variant("frog_sag_reduced.toml", loose, reduced_keys, "frog");
       const std::string full = variant("frog_sag.toml", {}, "", "frog_full");

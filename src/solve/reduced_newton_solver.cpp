@@ -35,6 +35,18 @@ void check_symmetric_pattern(const SparseMatrix& a) {
     }
 }
 
+// a sparse matrix as a dense one: where every entry is stored (a reduced
+// model's tangents), its column-major values are the dense matrix already
+void copy_to_dense(const SparseMatrix& sparse, Eigen::MatrixXd& dense) {
+  dense.resize(sparse.rows(), sparse.cols());
+  if (sparse.isCompressed() && sparse.nonZeros() == sparse.rows() * sparse.cols())
+    dense = Eigen::Map<const Eigen::MatrixXd>(sparse.valuePtr(), sparse.rows(), sparse.cols());
+  else
+    dense = Eigen::MatrixXd(sparse);
+}
+
+bool is_identity(const Eigen::MatrixXd& matrix) { return matrix == Eigen::MatrixXd::Identity(matrix.rows(), matrix.cols()); }
+
 }  // namespace
 
 ReducedNewtonSolver::ReducedNewtonSolver(const SecondOrderSystem& system, const SparseMatrix& mass,
@@ -53,6 +65,11 @@ ReducedNewtonSolver::ReducedNewtonSolver(const SecondOrderSystem& system, const 
   m_gamma_change = options.max_gamma_change > 0.0 ? options.max_gamma_change : default_gamma_change;
   if (m_symmetrize) check_symmetric_pattern(mass);
   if (!m_use_lu && !m_dense) m_cholesky.take_analysis(mass_cholesky);
+  if (m_dense) {
+    copy_to_dense(mass, m_dense_mass);
+    m_identity_mass = is_identity(m_dense_mass);
+    m_dense_matrix.resize(m_size, m_size);
+  }
 }
 
 void ReducedNewtonSolver::restart() {
@@ -92,13 +109,24 @@ void ReducedNewtonSolver::solve(const Eigen::Map<Eigen::VectorXd>& b, double gam
   const auto b_u = b.head(m_size);
   const auto b_v = b.tail(m_size);
   // (M + g D + g^2 K) x_v = M b_v - g K b_u
+  if (m_dense) {
+    if (m_identity_mass)
+      m_x_v = b_v;
+    else
+      m_x_v.noalias() = m_dense_mass * b_v;
+    m_x_v.noalias() -= m_gamma * (m_dense_stiffness * b_u);
+    if (m_use_lu)
+      m_x_v = m_dense_lu.solve(m_x_v);
+    else
+      m_dense_cholesky.solveInPlace(m_x_v);
+    x.head(m_size) = b_u + m_gamma * m_x_v;
+    x.tail(m_size) = m_x_v;
+    if (gamma != m_gamma) x *= 2.0 / (1.0 + gamma / m_gamma);
+    return;
+  }
   m_rhs.setZero();
   add_shared_pattern_product(m_mass, b_v, 1.0, m_stiffness, b_u, -m_gamma, m_rhs);
-  if (m_dense && m_use_lu)
-    m_x_v = m_dense_lu.solve(m_rhs);
-  else if (m_dense)
-    m_x_v = m_dense_cholesky.solve(m_rhs);
-  else if (m_use_lu)
+  if (m_use_lu)
     m_x_v = m_lu.solve(m_rhs);
   else
     m_cholesky.solve_in_place(m_rhs, m_x_v);
@@ -121,6 +149,10 @@ void ReducedNewtonSolver::evaluate_tangents(double time, const Eigen::Map<Eigen:
     throw std::logic_error("SecondOrderSystem::tangents changed the sparsity pattern of mass()");
   assert(std::memcmp(m_stiffness.innerIndexPtr(), m_mass.innerIndexPtr(), sizeof(int) * m_mass.nonZeros()) == 0);
   assert(std::memcmp(m_damping.innerIndexPtr(), m_mass.innerIndexPtr(), sizeof(int) * m_mass.nonZeros()) == 0);
+  if (m_dense) {
+    copy_to_dense(m_stiffness, m_dense_stiffness);
+    copy_to_dense(m_damping, m_dense_damping);
+  }
   m_have_tangents = true;
 }
 
@@ -173,10 +205,22 @@ void ReducedNewtonSolver::factorize(double gamma) {
 
 void ReducedNewtonSolver::factorize_dense(double gamma) {
   ++m_num_factorizations;
-  m_dense_matrix = Eigen::MatrixXd(m_mass) + gamma * Eigen::MatrixXd(m_damping) +
-                   (gamma * gamma) * Eigen::MatrixXd(m_stiffness);
-  if (m_symmetrize) m_dense_matrix = 0.5 * (m_dense_matrix + m_dense_matrix.transpose()).eval();
+  const double gamma2 = gamma * gamma;
+  const Eigen::Index n = m_size;
   if (!m_use_lu) {
+    // the lower triangle, all the Cholesky reads: of A itself, or of its
+    // symmetric part (A + A^T) / 2, in one pass without a transposed copy
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index i = j; i < n; ++i) {
+        const double mass = m_dense_mass(i, j);
+        double damping = m_dense_damping(i, j), stiffness = m_dense_stiffness(i, j);
+        if (m_symmetrize) {
+          damping = 0.5 * (damping + m_dense_damping(j, i));
+          stiffness = 0.5 * (stiffness + m_dense_stiffness(j, i));
+        }
+        m_dense_matrix(i, j) = (m_symmetrize ? 0.5 * (mass + m_dense_mass(j, i)) : mass) + gamma * damping +
+                               gamma2 * stiffness;
+      }
     m_dense_cholesky.compute(m_dense_matrix);
     if (m_dense_cholesky.info() == Eigen::Success) {
       m_gamma = gamma;
@@ -185,9 +229,8 @@ void ReducedNewtonSolver::factorize_dense(double gamma) {
     }
     m_use_lu = true;  // not positive definite: LU of the exact matrix from now on
     m_symmetrize = false;
-    m_dense_matrix = Eigen::MatrixXd(m_mass) + gamma * Eigen::MatrixXd(m_damping) +
-                     (gamma * gamma) * Eigen::MatrixXd(m_stiffness);
   }
+  m_dense_matrix = m_dense_mass + gamma * m_dense_damping + gamma2 * m_dense_stiffness;
   m_dense_lu.compute(m_dense_matrix);
   if (!(std::abs(m_dense_lu.determinant()) > 0.0) || !std::isfinite(m_dense_lu.determinant()))
     throw SolverError("the Newton matrix M + gamma D + gamma^2 K is singular (dense LU)");

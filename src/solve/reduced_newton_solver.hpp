@@ -76,6 +76,11 @@ class ReducedNewtonSolver {
   bool m_symmetrize;  // Cholesky of the symmetric part of a non-symmetric matrix
   bool m_use_lu;
   bool m_dense;       // dense_reduced: Eigen's dense factorisations
+  // dense_reduced: M, K and D as dense matrices (the tangents copied once per
+  // evaluation), so that each of the many solves is one dense product and the
+  // factorisations allocate nothing; M = I skips its product
+  Eigen::MatrixXd m_dense_mass, m_dense_stiffness, m_dense_damping;
+  bool m_identity_mass = false;
   Eigen::MatrixXd m_dense_matrix;
   Eigen::LLT<Eigen::MatrixXd> m_dense_cholesky;
   Eigen::PartialPivLU<Eigen::MatrixXd> m_dense_lu;

@@ -339,6 +339,46 @@ TEST(ProjectedSystem, TangentProjectionIsPhiTransposeKPhiForAnUnsymmetricTangent
   EXPECT_GT((coupling - coupling.transpose()).norm(), 1e-3 * coupling.norm());
 }
 
+TEST(ProjectedSystem, DenseReducedNewtonSolverOfAnUnsymmetricTangentMatchesCvodesDenseSolver) {
+  // the one-way coupling's reduced tangent is not symmetric: the dense Newton
+  // system of its symmetric part (the default, an approximate Jacobian) and of
+  // the exact matrix (LU) converge to what CVODE's dense LU on the 2r state does
+  const fem::ElasticBody body = make_column(3);
+  const int n = body.dofs().num_free();
+  const OneWayCouplingColumn column(body, n - 2, 5, 3e3);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const solve::LinearisedStiffness stiffness(column, 0.0, zero, zero);
+  solve::BasisParts parts;
+  parts.modes = stiffness.lowest_modes(8);
+  parts.corrections = stiffness.static_response(column.load());
+  const solve::ReducedBasis basis = solve::make_reduced_basis(column.mass(), parts);
+  const solve::ProjectedSystem reduced(column, basis.vectors(), &column);
+  ASSERT_FALSE(reduced.symmetric_tangents());
+  const int r = basis.size();
+  using Solver = solve::IntegratorOptions::LinearSolver;
+  using Matrix = solve::IntegratorOptions::NewtonMatrix;
+  std::vector<Eigen::VectorXd> results;
+  for (const auto& [solver, matrix] : {std::pair{Solver::dense_tangents, Matrix::exact},
+                                       std::pair{Solver::dense_reduced, Matrix::symmetric},
+                                       std::pair{Solver::dense_reduced, Matrix::exact}}) {
+    solve::IntegratorOptions options = tight(solver);
+    options.rtol = 1e-8;
+    options.atol = 1e-10;
+    options.newton_matrix = matrix;
+    options.atol_scale = basis.vectors().cwiseAbs().colwise().maxCoeff().cwiseInverse().transpose();
+    solve::CvodeIntegrator integrator(reduced, options);
+    integrator.initialize(0.0, Eigen::VectorXd::Zero(r), Eigen::VectorXd::Zero(r));
+    Eigen::VectorXd q, p;
+    integrator.solution_at(0.3, q, p);
+    EXPECT_GT(integrator.stats().steps, 10);
+    results.push_back(reduced.expand(q));
+  }
+  const double scale = results[0].lpNorm<Eigen::Infinity>();
+  ASSERT_GT(scale, 1e-3);  // it sagged
+  EXPECT_LT((results[0] - results[1]).lpNorm<Eigen::Infinity>(), 1e-6 * scale);
+  EXPECT_LT((results[0] - results[2]).lpNorm<Eigen::Infinity>(), 1e-6 * scale);
+}
+
 // a static correction: with K^-1 f_g in the basis, the reduced equilibrium is the full one
 TEST(ProjectedSystem, StaticCorrectionGivesTheStaticSolutionExactly) {
   const fem::ElasticBody body = make_column(4);
