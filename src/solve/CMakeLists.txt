@@ -6,6 +6,7 @@ add_library(myofem_solve STATIC
   cvode_failure.cpp
   cvode_integrator.cpp
   cvode_options.cpp
+  vector_kernels.cpp
   integrator_stats.cpp
   klu_linear_solver.cpp
   reduced_linear_solver.cpp

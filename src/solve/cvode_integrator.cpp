@@ -23,6 +23,7 @@
 #include "solve/reduced_linear_solver.hpp"
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sundials_handles.hpp"
+#include "solve/vector_kernels.hpp"
 #include "util/errors.hpp"
 #include "util/profiler.hpp"
 
@@ -115,6 +116,11 @@ struct CvodeIntegrator::Impl {
     const long length = 2L * size;
     state = make_serial_vector(length, context.get());
     output = make_serial_vector(length, context.get());
+    if (options.own_vector_kernels) {
+      // before CVodeInit: the vectors CVODE clones from the state take its kernels
+      install_vector_kernels(state.get());
+      install_vector_kernels(output.get());
+    }
     load_state(t0, u0, v0);
 
     const bool bdf = options.method == IntegratorOptions::Method::bdf;

@@ -81,6 +81,12 @@ struct IntegratorOptions {
   /// moves the nodes by different amounts (a reduced basis' modes). No
   /// scene key: the model sets it (derived from [reduction]).
   Eigen::VectorXd atol_scale;
+  /// CVODE's vector arithmetic by our own compiled kernels
+  /// (solve/vector_kernels.hpp) instead of the SUNDIALS library's, which
+  /// Debian builds without optimisation. No scene key: the model sets it for
+  /// a reduced model, whose small dense steps those kernels dominated; the
+  /// full model keeps the library's.
+  bool own_vector_kernels = false;
 
   // When the Newton matrix is rebuilt (bdf; 0 = CVODE's defaults). Fewer
   // setups trade factorisations for Newton iterations on a stale matrix;
@@ -139,6 +145,7 @@ void visit_fields(Options& o, Visitor&& visit) {
   visit("linear_solver", o.linear_solver, R::trajectory);
   visit("atol_velocity", o.atol_velocity, R::trajectory);
   visit("atol_scale", o.atol_scale, R::derived);
+  visit("own_vector_kernels", o.own_vector_kernels, R::derived);
   visit("newton_matrix", o.newton_matrix, R::trajectory);
   visit("max_steps_between_setups", o.max_steps_between_setups, R::trajectory);
   visit("max_steps_between_jacobians", o.max_steps_between_jacobians, R::trajectory);
