@@ -83,10 +83,10 @@ struct IntegratorOptions {
   Eigen::VectorXd atol_scale;
   /// CVODE's vector arithmetic by our own compiled kernels
   /// (solve/vector_kernels.hpp) instead of the SUNDIALS library's, which
-  /// Debian builds without optimisation. No scene key; on for every model
-  /// (the full frog clip 22% faster, a reduced one's small dense steps a
-  /// third); off only to compare against the library's own.
-  bool own_vector_kernels = true;
+  /// Debian builds without optimisation. No scene key: the model sets it for
+  /// a reduced model, whose small dense steps those kernels dominated; the
+  /// full model keeps the library's.
+  bool own_vector_kernels = false;
 
   // When the Newton matrix is rebuilt (bdf; 0 = CVODE's defaults). Fewer
   // setups trade factorisations for Newton iterations on a stale matrix;
