@@ -56,6 +56,7 @@ myofem_add_test_binary(test_solve
     solve/test_growing_projection.cpp
     solve/test_cvode_failure.cpp
     solve/test_custom_linear_solver.cpp
+    solve/test_nonnegative_least_squares.cpp
   LIBS myofem::model myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_model

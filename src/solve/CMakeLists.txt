@@ -17,6 +17,7 @@ add_library(myofem_solve STATIC
   linearised_modes.cpp
   linearised_stiffness.cpp
   m_orthonormal.cpp
+  nonnegative_least_squares.cpp
   modal_analysis.cpp
   modal_derivatives.cpp
   newton_equilibrium.cpp

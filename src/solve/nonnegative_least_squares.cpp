@@ -1,0 +1,159 @@
+#include "solve/nonnegative_least_squares.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace myofem::solve {
+
+namespace {
+
+/// The Cholesky factor L of the passive columns' Gram matrix A_P^T A_P, in
+/// the order the columns joined.
+class GrowingCholesky {
+ public:
+  explicit GrowingCholesky(const Eigen::MatrixXd& a) : m_a(a) {}
+
+  const std::vector<int>& columns() const { return m_columns; }
+
+  /// Appends column j; false (nothing changed) when it is in the span of the others.
+  bool append(int j) {
+    const Eigen::Index p = static_cast<Eigen::Index>(m_columns.size());
+    Eigen::VectorXd g(p);
+    for (Eigen::Index k = 0; k < p; ++k) g[k] = m_a.col(m_columns[static_cast<std::size_t>(k)]).dot(m_a.col(j));
+    const double diagonal = m_a.col(j).squaredNorm();
+    Eigen::VectorXd l = g;
+    if (p > 0) m_factor.topLeftCorner(p, p).triangularView<Eigen::Lower>().solveInPlace(l);
+    const double pivot = diagonal - l.squaredNorm();
+    if (!(pivot > 1e-20 * diagonal) || !(diagonal > 0.0)) return false;
+    grow(p + 1);
+    m_factor.block(p, 0, 1, p) = l.transpose();
+    m_factor(p, p) = std::sqrt(pivot);
+    m_columns.push_back(j);
+    return true;
+  }
+
+  /// Keeps the columns `keep` says to (in their order) and refactors.
+  void keep_only(const std::vector<char>& keep) {
+    std::vector<int> kept;
+    for (std::size_t k = 0; k < m_columns.size(); ++k)
+      if (keep[k]) kept.push_back(m_columns[k]);
+    m_columns.clear();
+    m_factor.resize(0, 0);
+    for (int j : kept) append(j);  // each was independent of those before it, and stays so
+  }
+
+  /// The least-squares solution on the passive columns, in their order.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
+    const Eigen::Index p = static_cast<Eigen::Index>(m_columns.size());
+    Eigen::VectorXd z(p);
+    for (Eigen::Index k = 0; k < p; ++k) z[k] = m_a.col(m_columns[static_cast<std::size_t>(k)]).dot(b);
+    const auto l = m_factor.topLeftCorner(p, p).triangularView<Eigen::Lower>();
+    l.solveInPlace(z);
+    l.transpose().solveInPlace(z);
+    return z;
+  }
+
+ private:
+  void grow(Eigen::Index p) {
+    if (m_factor.rows() >= p) return;
+    Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(std::max<Eigen::Index>(2 * p, 16), std::max<Eigen::Index>(2 * p, 16));
+    const Eigen::Index old = static_cast<Eigen::Index>(m_columns.size());
+    grown.topLeftCorner(old, old) = m_factor.topLeftCorner(old, old);
+    m_factor.swap(grown);
+  }
+
+  const Eigen::MatrixXd& m_a;
+  std::vector<int> m_columns;
+  Eigen::MatrixXd m_factor;  // its leading p x p block, lower triangular
+};
+
+}  // namespace
+
+NonnegativeLeastSquares nonnegative_least_squares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
+                                                  double relative_tolerance, int max_iterations) {
+  if (a.rows() != b.size())
+    throw std::invalid_argument("nonnegative_least_squares: A has " + std::to_string(a.rows()) + " rows, b " +
+                                std::to_string(b.size()));
+  const Eigen::Index n = a.cols();
+  if (max_iterations < 0) max_iterations = static_cast<int>(3 * n);
+  NonnegativeLeastSquares out;
+  out.x = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd residual = b;
+  const double target = relative_tolerance * b.norm();
+  // a gradient below this is zero: round-off of A^T r for r at the solution
+  const double gradient_floor =
+      1e-11 * std::max(1.0, (a.transpose() * b).cwiseAbs().maxCoeff());
+
+  GrowingCholesky passive(a);
+  std::vector<char> in_passive(static_cast<std::size_t>(n), 0), refused(static_cast<std::size_t>(n), 0);
+  while (true) {
+    out.residual_norm = residual.norm();
+    if (relative_tolerance > 0.0 && out.residual_norm <= target) {
+      out.converged = true;
+      break;
+    }
+    if (out.iterations >= max_iterations) break;
+    // the column whose gradient is largest joins (one in the passive span is refused until x changes)
+    const Eigen::VectorXd gradient = a.transpose() * residual;
+    int best = -1;
+    double largest = gradient_floor;
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (!in_passive[static_cast<std::size_t>(j)] && !refused[static_cast<std::size_t>(j)] && gradient[j] > largest) {
+        largest = gradient[j];
+        best = static_cast<int>(j);
+      }
+    if (best < 0) {
+      out.converged = relative_tolerance <= 0.0 || out.residual_norm <= target;
+      break;
+    }
+    if (!passive.append(best)) {
+      refused[static_cast<std::size_t>(best)] = 1;
+      continue;
+    }
+    in_passive[static_cast<std::size_t>(best)] = 1;
+    ++out.iterations;
+    std::fill(refused.begin(), refused.end(), 0);
+
+    // the inner loop: step toward the passive set's solution until it is feasible
+    while (true) {
+      const Eigen::VectorXd z = passive.solve(b);
+      const std::vector<int>& columns = passive.columns();
+      double alpha = 1.0;
+      std::size_t blocking = columns.size();  // the column that reaches zero first
+      for (std::size_t k = 0; k < columns.size(); ++k)
+        if (z[static_cast<Eigen::Index>(k)] <= 0.0) {
+          const double xk = out.x[columns[k]];
+          const double step = xk / (xk - z[static_cast<Eigen::Index>(k)]);
+          if (step < alpha) {
+            alpha = step;
+            blocking = k;
+          }
+        }
+      if (alpha >= 1.0) {
+        for (std::size_t k = 0; k < columns.size(); ++k) out.x[columns[k]] = z[static_cast<Eigen::Index>(k)];
+        break;
+      }
+      std::vector<char> keep(columns.size(), 1);
+      for (std::size_t k = 0; k < columns.size(); ++k) {
+        double& xk = out.x[columns[k]];
+        xk += alpha * (z[static_cast<Eigen::Index>(k)] - xk);
+        if (k == blocking || xk <= 1e-14 * std::abs(z[static_cast<Eigen::Index>(k)])) {
+          xk = 0.0;
+          keep[k] = 0;
+          in_passive[static_cast<std::size_t>(columns[k])] = 0;
+        }
+      }
+      passive.keep_only(keep);
+    }
+    residual = b - a * out.x;
+  }
+  return out;
+}
+
+}  // namespace myofem::solve

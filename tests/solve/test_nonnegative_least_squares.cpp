@@ -1,0 +1,103 @@
+// solve/nonnegative_least_squares: the KKT conditions at its solution, the
+// exact minimiser of small problems by enumerating every active set, a
+// known sparse nonnegative solution recovered, and the early stop at a
+// relative residual.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/QR>
+
+#include <random>
+
+#include "solve/nonnegative_least_squares.hpp"
+
+using myofem::solve::nonnegative_least_squares;
+
+namespace {
+
+Eigen::MatrixXd random_matrix(int m, int n, unsigned seed) {
+  std::mt19937 generator(seed);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd a(m, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i) a(i, j) = normal(generator);
+  return a;
+}
+
+/// The minimiser by brute force: the least-squares solution on every
+/// subset of columns, the best one that is nonnegative.
+Eigen::VectorXd enumerated_minimiser(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
+  const int n = static_cast<int>(a.cols());
+  Eigen::VectorXd best = Eigen::VectorXd::Zero(n);
+  double best_residual = b.norm();
+  for (int mask = 1; mask < (1 << n); ++mask) {
+    std::vector<int> set;
+    for (int j = 0; j < n; ++j)
+      if (mask & (1 << j)) set.push_back(j);
+    Eigen::MatrixXd sub(a.rows(), static_cast<Eigen::Index>(set.size()));
+    for (std::size_t k = 0; k < set.size(); ++k) sub.col(static_cast<Eigen::Index>(k)) = a.col(set[k]);
+    const Eigen::VectorXd z = sub.colPivHouseholderQr().solve(b);
+    if (z.minCoeff() < 0.0) continue;
+    const double residual = (sub * z - b).norm();
+    if (residual < best_residual) {
+      best_residual = residual;
+      best.setZero();
+      for (std::size_t k = 0; k < set.size(); ++k) best[set[k]] = z[static_cast<Eigen::Index>(k)];
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST(NonnegativeLeastSquares, MeetsTheKktConditionsAndEqualsTheEnumeratedMinimiser) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const Eigen::MatrixXd a = random_matrix(12, 7, seed);
+    const Eigen::VectorXd b = random_matrix(12, 1, 100 + seed);
+    const auto found = nonnegative_least_squares(a, b);
+    ASSERT_TRUE(found.converged) << seed;
+    EXPECT_GE(found.x.minCoeff(), 0.0);
+    // KKT: the gradient A^T (b - A x) is <= 0 where x = 0 and zero where x > 0
+    const Eigen::VectorXd gradient = a.transpose() * (b - a * found.x);
+    for (int j = 0; j < 7; ++j) {
+      if (found.x[j] > 0.0) EXPECT_NEAR(gradient[j], 0.0, 1e-10) << seed << " " << j;
+      else EXPECT_LE(gradient[j], 1e-10) << seed << " " << j;
+    }
+    const Eigen::VectorXd reference = enumerated_minimiser(a, b);
+    EXPECT_LT((found.x - reference).cwiseAbs().maxCoeff(), 1e-10) << seed;
+    EXPECT_NEAR(found.residual_norm, (a * found.x - b).norm(), 1e-12);
+  }
+}
+
+TEST(NonnegativeLeastSquares, RecoversASparseNonnegativeSolution) {
+  // more columns than rows: b = A x* with x* >= 0 on 5 of 60 columns
+  const Eigen::MatrixXd a = random_matrix(40, 60, 7).cwiseAbs();
+  Eigen::VectorXd truth = Eigen::VectorXd::Zero(60);
+  truth[3] = 1.5;
+  truth[17] = 0.25;
+  truth[29] = 2.0;
+  truth[44] = 0.75;
+  truth[58] = 1.0;
+  const auto found = nonnegative_least_squares(a, a * truth);
+  EXPECT_TRUE(found.converged);
+  EXPECT_LT((found.x - truth).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(NonnegativeLeastSquares, StopsEarlyAtTheRelativeResidualWithFewColumns) {
+  // b the sum of all columns (every weight 1 fits exactly): at a tolerance
+  // it stops with a residual under it and far fewer nonzero weights
+  const Eigen::MatrixXd a = random_matrix(30, 400, 11).cwiseAbs();
+  const Eigen::VectorXd b = a * Eigen::VectorXd::Ones(400);
+  const auto found = nonnegative_least_squares(a, b, 0.05);
+  EXPECT_TRUE(found.converged);
+  EXPECT_LE((a * found.x - b).norm(), 0.05 * b.norm());
+  const long nonzero = (found.x.array() > 0.0).count();
+  EXPECT_GT(nonzero, 0);
+  EXPECT_LT(nonzero, 31);  // at most one column per row stays independent
+  EXPECT_GE(found.x.minCoeff(), 0.0);
+}
+
+TEST(NonnegativeLeastSquares, RefusesMismatchedSizes) {
+  EXPECT_THROW(nonnegative_least_squares(Eigen::MatrixXd::Zero(3, 2), Eigen::VectorXd::Zero(4)),
+               std::invalid_argument);
+}
