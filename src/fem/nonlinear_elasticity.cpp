@@ -27,6 +27,13 @@ void NonlinearElasticity::element_terms(int element, const Eigen::VectorXd& full
   hex20::NodeCoords displacement;
   for (int a = 0; a < hex20::num_nodes; ++a)
     displacement.row(a) = full_displacement.segment<3>(3 * mesh.elements(element, a)).transpose();
+  element_force_and_tangent(element, displacement, force, tangent);
+}
+
+void NonlinearElasticity::element_force_and_tangent(int element, const hex20::NodeCoords& displacement,
+                                                    hex20::ElementVector& force,
+                                                    hex20::ElementMatrix* tangent) const {
+  const Mesh& mesh = m_body.mesh();
   const double smallest =
       m_model == Model::neo_hookean
           ? neo_hookean_element(m_body.shapes(element), m_law, displacement, force, tangent)

@@ -52,6 +52,12 @@ class NonlinearElasticity {
   void add_tangent(const Eigen::VectorXd& full_displacement, SparseMatrix& target,
                    double scale = 1.0) const;
 
+  /// Element e alone (cubature evaluates a few): its internal force (60,
+  /// node-major) and, when tangent is not null, df/du, at its nodes'
+  /// displacements. @throws SolverError when it is inverted
+  void element_force_and_tangent(int element, const hex20::NodeCoords& displacement, hex20::ElementVector& force,
+                                 hex20::ElementMatrix* tangent) const;
+
   /// Both in one pass over the elements (one kinematics evaluation per point).
   void add_internal_force_and_tangent(const Eigen::VectorXd& full_displacement,
                                       Eigen::VectorXd& free_force, SparseMatrix& target,

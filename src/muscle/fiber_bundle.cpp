@@ -314,6 +314,47 @@ void FiberBundle::add_rest_stiffness(const Eigen::VectorXd& x, double activation
     if (rest_block(f, m_properties, x, activation, g)) writer.add_pair(f.node_a, f.node_b, g);
 }
 
+Eigen::Vector3d FiberBundle::pull(int i, const Eigen::Vector3d& x_a, const Eigen::Vector3d& x_b,
+                                  const Eigen::Vector3d& v_a, const Eigen::Vector3d& v_b, double activation,
+                                  double beta) const {
+  const Fiber& f = m_fibers[static_cast<std::size_t>(i)];
+  const Eigen::Vector3d r = x_b - x_a;
+  const double length = r.norm();
+  if (length < min_length) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d d = r / length;
+  const double speed = d.dot(v_b - v_a);
+  Eigen::Vector3d force = fiber_tension(f, m_properties, length, speed, activation).tension * d;
+  if (beta > 0.0) {
+    const auto rest = fiber_tension(f, m_properties, length, 0.0, activation);
+    const Eigen::Matrix3d g =
+        rest.d_length * d * d.transpose() + rest.tension / length * (Eigen::Matrix3d::Identity() - d * d.transpose());
+    force -= beta * g * (v_a - v_b);
+  }
+  return force;
+}
+
+void FiberBundle::pair_tangents(int i, const Eigen::Vector3d& x_a, const Eigen::Vector3d& x_b,
+                                const Eigen::Vector3d& v_a, const Eigen::Vector3d& v_b, double activation,
+                                double beta, Eigen::Matrix3d& stiffness, Eigen::Matrix3d& damping) const {
+  const Fiber& f = m_fibers[static_cast<std::size_t>(i)];
+  const Eigen::Vector3d r = x_b - x_a;
+  const double length = r.norm();
+  stiffness.setZero();
+  damping.setZero();
+  if (length < min_length) return;
+  const Eigen::Vector3d d = r / length;
+  const Eigen::Vector3d w = v_b - v_a;
+  const auto t = fiber_tension(f, m_properties, length, d.dot(w), activation);
+  const Eigen::Matrix3d transverse = Eigen::Matrix3d::Identity() - d * d.transpose();
+  const Eigen::RowVector3d dtension_dr = t.d_length * d.transpose() + t.d_speed * (transverse * w).transpose() / length;
+  stiffness = d * dtension_dr + t.tension * transverse / length;
+  damping = t.d_speed * d * d.transpose();
+  if (beta > 0.0) {
+    const auto rest = fiber_tension(f, m_properties, length, 0.0, activation);
+    damping += beta * (rest.d_length * d * d.transpose() + rest.tension / length * transverse);
+  }
+}
+
 double FiberBundle::mean_length_norm(const Eigen::VectorXd& x) const {
   if (m_fibers.empty()) return 0.0;
   double sum = 0.0;

@@ -121,6 +121,19 @@ class FiberBundle {
   /// writer += K_f at rest velocity (the damping tangent, scaled by the writer).
   void add_rest_stiffness(const Eigen::VectorXd& x, double activation, fem::NodalBlockWriter& writer) const;
 
+  /// Fiber i alone, as a two-node element (cubature evaluates a few): its
+  /// force on node a (node b takes the opposite), at a's and b's positions
+  /// and velocities, with the stiffness-proportional damping when beta > 0;
+  /// the sum of add_forces and add_stiffness_damping for this fiber.
+  Eigen::Vector3d pull(int i, const Eigen::Vector3d& x_a, const Eigen::Vector3d& x_b, const Eigen::Vector3d& v_a,
+                       const Eigen::Vector3d& v_b, double activation, double beta) const;
+  /// Its tangents as G blocks of the pair [[G, -G], [-G, G]]: stiffness as
+  /// add_tangents adds it, damping as add_tangents and beta times
+  /// add_rest_stiffness add it.
+  void pair_tangents(int i, const Eigen::Vector3d& x_a, const Eigen::Vector3d& x_b, const Eigen::Vector3d& v_a,
+                     const Eigen::Vector3d& v_b, double activation, double beta, Eigen::Matrix3d& stiffness,
+                     Eigen::Matrix3d& damping) const;
+
   /// Mean of l / l0 over the fibers.
   double mean_length_norm(const Eigen::VectorXd& x) const;
 

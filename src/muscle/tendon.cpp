@@ -23,11 +23,10 @@ struct TendonPull {
 };
 
 /// The pull of tendon i; v null: the elastic tension alone.
-TendonPull tendon_pull(const TendonGroup& group, int i, const Eigen::VectorXd& x, const Eigen::VectorXd* v,
+TendonPull tendon_pull(const TendonGroup& group, int i, const Eigen::Vector3d& x_node, const Eigen::Vector3d* v_node,
                        double time) {
   const auto index = static_cast<std::size_t>(i);
-  const int node = group.nodes[index];
-  const Eigen::Vector3d r = group.anchor(i, time) - x.segment<3>(3 * node);
+  const Eigen::Vector3d r = group.anchor(i, time) - x_node;
   const double length = r.norm();
   if (length < min_length) return {Eigen::Vector3d::Zero(), length, 0.0, 0.0, 0.0};
   const Eigen::Vector3d direction = r / length;
@@ -37,11 +36,11 @@ TendonPull tendon_pull(const TendonGroup& group, int i, const Eigen::VectorXd& x
   const CurveValue f = tendon_force_strain(strain);
   const double elastic = max_force * f.value, stiffness = max_force * f.slope / rest;
   TendonPull pull{direction, length, elastic, stiffness, 0.0};
-  if (!v || elastic <= 0.0 || group.damping_ratio <= 0.0 || index >= group.node_masses.size()) return pull;
+  if (!v_node || elastic <= 0.0 || group.damping_ratio <= 0.0 || index >= group.node_masses.size()) return pull;
 
   // the rate of the tendon's own length (the payout lengthens the rope it
   // hangs on, not the tendon)
-  const Eigen::Vector3d relative = group.anchor_velocity(time) - v->segment<3>(3 * node);
+  const Eigen::Vector3d relative = group.anchor_velocity(time) - *v_node;
   const double rate = direction.dot(relative) - group.payout.rate(time);
   // f_T'' by a central difference (the curve is C2 but returns f and f' only)
   constexpr double h = 1e-7;
@@ -55,6 +54,14 @@ TendonPull tendon_pull(const TendonGroup& group, int i, const Eigen::VectorXd& x
   pull.damping = t.damping;
   pull.across = relative - direction.dot(relative) * direction;
   return pull;
+}
+
+/// The pull of tendon i on full 3n positions x and velocities v (null: the elastic tension alone).
+TendonPull tendon_pull(const TendonGroup& group, int i, const Eigen::VectorXd& x, const Eigen::VectorXd* v,
+                       double time) {
+  const int node = group.nodes[static_cast<std::size_t>(i)];
+  const Eigen::Vector3d v_node = v ? Eigen::Vector3d(v->segment<3>(3 * node)) : Eigen::Vector3d::Zero();
+  return tendon_pull(group, i, x.segment<3>(3 * node), v ? &v_node : nullptr, time);
 }
 
 /// -d(T d)/dx of one tendon: the pull depends on x through r = anchor - x,
@@ -136,6 +143,22 @@ void TendonSet::add_tangents(const Eigen::VectorXd& x, const Eigen::VectorXd& v,
       // dl/dt = d . (v_anchor - v_node): -d(T d)/dv_node = (dT/dl') d d^T
       if (pull.damping > 0.0) damping.add(node, node, pull.damping * pull.direction * pull.direction.transpose());
     }
+}
+
+Eigen::Vector3d TendonSet::node_pull(int group, int i, const Eigen::Vector3d& x_node, const Eigen::Vector3d& v_node,
+                                     double time) const {
+  const TendonPull pull = tendon_pull(m_groups[static_cast<std::size_t>(group)], i, x_node, &v_node, time);
+  return pull.tension * pull.direction;
+}
+
+void TendonSet::node_tangents(int group, int i, const Eigen::Vector3d& x_node, const Eigen::Vector3d& v_node,
+                              double time, Eigen::Matrix3d& stiffness, Eigen::Matrix3d& damping) const {
+  const TendonPull pull = tendon_pull(m_groups[static_cast<std::size_t>(group)], i, x_node, &v_node, time);
+  stiffness.setZero();
+  damping.setZero();
+  if (pull.tension <= 0.0 && pull.stiffness <= 0.0) return;
+  stiffness = tendon_stiffness(pull);
+  if (pull.damping > 0.0) damping = pull.damping * pull.direction * pull.direction.transpose();
 }
 
 Eigen::Vector3d TendonSet::reaction(int group_index, const Eigen::VectorXd& x, const Eigen::VectorXd& v,

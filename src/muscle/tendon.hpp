@@ -105,6 +105,13 @@ class TendonSet {
   /// while it stretches), damping += -d(force)/dv (symmetric); exact.
   void add_tangents(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double time, fem::NodalBlockWriter& stiffness,
                     fem::NodalBlockWriter& damping) const;
+  /// Tendon i of a group alone, as a one-node element (cubature keeps them
+  /// exact): its pull on its node at the node's position and velocity, and
+  /// -d(pull)/dx, -d(pull)/dv as add_tangents adds them.
+  Eigen::Vector3d node_pull(int group, int i, const Eigen::Vector3d& x_node, const Eigen::Vector3d& v_node,
+                            double time) const;
+  void node_tangents(int group, int i, const Eigen::Vector3d& x_node, const Eigen::Vector3d& v_node, double time,
+                     Eigen::Matrix3d& stiffness, Eigen::Matrix3d& damping) const;
   /// The force the muscle exerts on a group's anchors (sum of reactions, the
   /// viscous part included), dyne.
   Eigen::Vector3d reaction(int group, const Eigen::VectorXd& x, const Eigen::VectorXd& v, double time) const;
