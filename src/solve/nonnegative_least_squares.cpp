@@ -151,7 +151,9 @@ NonnegativeLeastSquares nonnegative_least_squares(const Eigen::MatrixXd& a, cons
       }
       passive.keep_only(keep);
     }
-    residual = b - a * out.x;
+    // b - A_P x_P: the passive columns only (a product with all of A would double each step's cost)
+    residual = b;
+    for (int j : passive.columns()) residual.noalias() -= out.x[j] * a.col(j);
   }
   return out;
 }
