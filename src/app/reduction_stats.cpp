@@ -25,6 +25,11 @@ void write_reduction_stats(const model::Dynamics& dynamics, const solve::Integra
       << " s, " << stats.steps << " steps, "
       << format_number(stats.steps > 0 ? 1e6 * dynamics.integration_seconds() / static_cast<double>(stats.steps) : 0.0)
       << " us per step\n";
+  if (r.cubature)
+    log << "reduction: cubature of " << r.cubature_kept << " of " << r.cubature_candidates
+        << " elements (and " << r.cubature_exact << " tendons exact; " << r.cubature_rows << " basis rows), fit to "
+        << format_number(r.cubature_error) << " on " << r.cubature_samples << " samples in "
+        << format_number(r.cubature_seconds) << " s\n";
 }
 
 }  // namespace myofem::app

@@ -16,6 +16,8 @@ add_library(myofem_model STATIC
   muscles_modes.cpp
   model_summary.cpp
   muscle_system.cpp
+  muscle_elements.cpp
+  muscle_cubature.cpp
   muscle_trajectory.cpp
   quick_release.cpp
   rigid_restraints.cpp

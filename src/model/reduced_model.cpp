@@ -124,6 +124,25 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
                                                               2.0 * M_PI * *settings.cutoff_hz,
                                                               &m_summary.num_damped_modes));
   }
+  if (settings.cubature_tolerance) {
+    // the reduced forces of the fibers, tendons and nonlinear elasticity by a few elements' (the split's remainder)
+    const auto* muscle = dynamic_cast<const MuscleSystem*>(split);
+    if (!muscle)
+      throw InputError(settings.file, settings.line,
+                       "[reduction] cubature_tolerance: not with a dynamic [joint] (its coupled system is projected whole)");
+    m_cubature = build_muscle_cubature(model, *muscle, m_basis, rest_state, m_active_equilibrium,
+                                       *settings.cubature_tolerance);
+    m_system->set_cubature(m_cubature->cubature.get());
+    m_summary.cubature = true;
+    m_summary.cubature_candidates = m_cubature->fit.num_candidates;
+    m_summary.cubature_kept = m_cubature->fit.num_kept;
+    m_summary.cubature_exact = m_cubature->fit.num_exact;
+    m_summary.cubature_rows = m_cubature->cubature->num_rows();
+    m_summary.cubature_samples = m_cubature->fit.num_samples;
+    m_summary.cubature_error = m_cubature->fit.relative_error;
+    m_summary.cubature_seconds = m_cubature->seconds;
+    profile::add_count("reduction.cubature_elements", m_summary.cubature_kept + m_summary.cubature_exact);
+  }
   m_atol_scale = m_basis.vectors().cwiseAbs().colwise().maxCoeff().cwiseInverse().transpose();
 
   m_summary.size = m_basis.size();
@@ -136,6 +155,8 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
   m_summary.total_seconds = seconds_since(start);
   profile::add_count("reduction.basis_size", m_summary.size);
 }
+
+ReducedModel::~ReducedModel() = default;
 
 Eigen::VectorXd ReducedModel::linearisation_point(const Model& model, const solve::SecondOrderSystem& full,
                                                   const solve::LinearForceSplit* split, solve::ReducedBasis& path) {
@@ -217,6 +238,7 @@ void ReducedModel::refine_at_full_activation(const Model& model, const solve::Li
         solve::subspace_equilibrium(system, split, 0.0, m_basis, rest_state, &stiffness, equilibrium_options(model),
                                     m_projections.get());
     m_summary.num_refinements = found.iterations;
+    if (found.converged) m_active_equilibrium = found.displacement;
   } catch (const SolverError&) {
     // no reduced equilibrium at full activation: the corrections so far stay
   }

@@ -20,10 +20,12 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "model/model.hpp"
+#include "model/muscle_cubature.hpp"
 #include "solve/linearised_stiffness.hpp"
 #include "solve/projected_system.hpp"
 #include "solve/reduced_basis.hpp"
@@ -49,6 +51,15 @@ struct ReductionSummary {
   double corrections_seconds = 0.0;  ///< static responses and refinements
   double derivatives_seconds = 0.0;
   double total_seconds = 0.0;
+  // [reduction] cubature_tolerance
+  bool cubature = false;
+  int cubature_candidates = 0;  ///< elements the fit chose among (fibers, bricks)
+  int cubature_kept = 0;        ///< of them, kept with a weight
+  int cubature_exact = 0;       ///< elements always evaluated (tendons)
+  int cubature_rows = 0;        ///< the basis rows the kept elements read
+  int cubature_samples = 0;
+  double cubature_error = 0.0;  ///< the fit's relative error on its samples
+  double cubature_seconds = 0.0;
 };
 
 class ReducedModel {
@@ -59,6 +70,7 @@ class ReducedModel {
   /// @param[in] split full's linear force split, or null (reference kept)
   /// Throws SolverError when the linearised model has no stable state to expand about.
   ReducedModel(const Model& model, const solve::SecondOrderSystem& full, const solve::LinearForceSplit* split);
+  ~ReducedModel();
 
   const solve::ProjectedSystem& system() const { return *m_system; }
   const solve::ReducedBasis& basis() const { return m_basis; }
@@ -87,6 +99,8 @@ class ReducedModel {
   std::unique_ptr<solve::SplitProjections> m_projections;  // the split's projection, grown with the basis
   solve::ReducedBasis m_basis;
   std::unique_ptr<solve::ProjectedSystem> m_system;
+  std::optional<Eigen::VectorXd> m_active_equilibrium;  // the refinement's, when it converged
+  std::unique_ptr<MuscleCubature> m_cubature;           // [reduction] cubature_tolerance
   ReductionSummary m_summary;
   Eigen::VectorXd m_atol_scale;
 };

@@ -30,6 +30,11 @@ ReductionSettings read_reduction(TableReader& table, IntegratorOptions::LinearSo
   const long derivatives = table.integer("modal_derivatives", settings.modal_derivatives);
   if (derivatives < 0 || derivatives > 40) table.fail("modal_derivatives", "must be a whole number from 0 to 40");
   settings.modal_derivatives = static_cast<int>(derivatives);
+  if (table.has("cubature_tolerance")) {
+    const double tolerance = table.positive_number("cubature_tolerance");
+    if (!(tolerance < 1.0)) table.fail("cubature_tolerance", "must be a number between 0 and 1 (a relative error)");
+    settings.cubature_tolerance = tolerance;
+  }
   return settings;
 }
 

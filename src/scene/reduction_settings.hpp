@@ -22,6 +22,10 @@ struct ReductionSettings {
   /// corrections is 1.0e-2 of its length with none, 2.0e-3 with 6, 6.3e-5 with 8.
   int modal_derivatives = 8;
   bool damp_fast_modes = false;       ///< the reduced model's modes above the cutoff damped critically
+  /// Element cubature of the fibers, tendons and large-deformation
+  /// elasticity (model/muscle_cubature.hpp): the relative error of its fit
+  /// to the reduced forces at the sample states; none: the whole mesh.
+  std::optional<double> cubature_tolerance;
   std::string file;                   ///< the scene file, for messages
   int line = 0;                       ///< of the table, for messages
 
@@ -38,6 +42,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("corrections", s.corrections, R::trajectory);
   visit("modal_derivatives", s.modal_derivatives, R::trajectory);
   visit("damp_fast_modes", s.damp_fast_modes, R::trajectory);
+  visit("cubature_tolerance", s.cubature_tolerance, R::trajectory);
   visit("file", s.file, R::presentation);
   visit("line", s.line, R::presentation);
 }

@@ -24,6 +24,7 @@ add_library(myofem_solve STATIC
   rigid_motions.cpp
   projected_system.cpp
   reduced_basis.cpp
+  reduced_cubature.cpp
   shared_pattern_product.cpp
   singular_pivot.cpp
   sparse_cholesky.cpp

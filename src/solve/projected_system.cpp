@@ -127,6 +127,14 @@ ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd 
 void ProjectedSystem::force(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
                             Eigen::VectorXd& force) const {
   MYOFEM_PROFILE_SCOPE("solve.reduced.force");
+  if (m_cubature) {
+    force = m_constant_force;
+    force.noalias() -= m_linear_stiffness * coordinates;
+    force.noalias() -= m_linear_damping * rates;
+    m_cubature->add_force(time, coordinates, rates, force);
+    if (m_added_damping.size() > 0) force.noalias() -= m_added_damping * rates;
+    return;
+  }
   // two matrix-vector products: a product with [q q'] would pack all of Phi each call
   m_u.noalias() = m_basis * coordinates;
   m_v.noalias() = m_basis * rates;
@@ -141,6 +149,11 @@ void ProjectedSystem::force(double time, const Eigen::VectorXd& coordinates, con
     force.noalias() = m_basis.transpose() * m_f;
   }
   if (m_added_damping.size() > 0) force.noalias() -= m_added_damping * rates;
+}
+
+void ProjectedSystem::set_cubature(const ReducedCubature* cubature) {
+  if (cubature && !m_split) throw std::invalid_argument("ProjectedSystem: a cubature needs the force's linear split");
+  m_cubature = cubature;
 }
 
 void ProjectedSystem::set_added_damping(Eigen::MatrixXd damping) {
@@ -174,6 +187,13 @@ Eigen::MatrixXd critical_damping_above(const ProjectedSystem& system, double tim
 void ProjectedSystem::dense_tangents(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
                                      Eigen::MatrixXd& stiffness, Eigen::MatrixXd& damping) const {
   MYOFEM_PROFILE_SCOPE("solve.reduced.tangents");
+  if (m_cubature) {
+    m_cubature->tangents(time, coordinates, rates, stiffness, damping);
+    stiffness += m_linear_stiffness;
+    damping += m_linear_damping;
+    if (m_added_damping.size() > 0) damping += m_added_damping;
+    return;
+  }
   m_u.noalias() = m_basis * coordinates;
   m_v.noalias() = m_basis * rates;
   if (m_split) {

@@ -21,6 +21,7 @@
 
 #include "solve/growing_projection.hpp"
 #include "solve/linear_force_split.hpp"
+#include "solve/reduced_cubature.hpp"
 #include "solve/second_order_system.hpp"
 
 namespace myofem::solve {
@@ -59,6 +60,13 @@ class ProjectedSystem : public SecondOrderSystem {
   void set_added_damping(Eigen::MatrixXd damping);
   const Eigen::MatrixXd& added_damping() const { return m_added_damping; }
 
+  /// Evaluates the split's remainder by this cubature of it (on this basis)
+  /// instead of on the whole mesh at u = Phi q; null: exactly. Kept by
+  /// reference (must outlive this). Needs the split.
+  /// @throws std::invalid_argument without a split
+  void set_cubature(const ReducedCubature* cubature);
+  const ReducedCubature* cubature() const { return m_cubature; }
+
   const SecondOrderSystem& full() const { return m_full; }
   /// \f$ \Phi \f$, n x r.
   const Eigen::MatrixXd& basis() const { return m_basis; }
@@ -72,6 +80,7 @@ class ProjectedSystem : public SecondOrderSystem {
   const SecondOrderSystem& m_full;
   Eigen::MatrixXd m_basis;
   const LinearForceSplit* m_split;
+  const ReducedCubature* m_cubature = nullptr;
   SparseMatrix m_mass;
   // the split's linear part, projected: r x r and r
   Eigen::MatrixXd m_linear_stiffness, m_linear_damping;

@@ -1,0 +1,189 @@
+#include "solve/reduced_cubature.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+#include "solve/nonnegative_least_squares.hpp"
+#include "util/errors.hpp"
+#include "util/profiler.hpp"
+
+namespace myofem::solve {
+
+namespace {
+
+/// x_e = L_e x for a full vector (zero at fixed DOFs).
+void gather_full(const std::vector<int>& dofs, const Eigen::VectorXd& full, Eigen::VectorXd& local) {
+  local.resize(static_cast<Eigen::Index>(dofs.size()));
+  for (std::size_t i = 0; i < dofs.size(); ++i) local[static_cast<Eigen::Index>(i)] = dofs[i] >= 0 ? full[dofs[i]] : 0.0;
+}
+
+/// Phi_e^T g_e, r.
+void project_element(const std::vector<int>& dofs, const Eigen::VectorXd& force, const Eigen::MatrixXd& basis,
+                     Eigen::Ref<Eigen::VectorXd> out) {
+  out.setZero();
+  for (std::size_t i = 0; i < dofs.size(); ++i)
+    if (dofs[i] >= 0) out.noalias() += force[static_cast<Eigen::Index>(i)] * basis.row(dofs[i]).transpose();
+}
+
+}  // namespace
+
+CubatureRule every_element(const ElementRemainder& remainder) {
+  CubatureRule rule;
+  for (int e = 0; e < remainder.num_elements(); ++e) {
+    rule.elements.push_back(e);
+    rule.weights.push_back(1.0);
+  }
+  return rule;
+}
+
+CubatureFit fit_cubature(const ElementRemainder& remainder, const Eigen::MatrixXd& basis,
+                         const std::vector<CubatureSample>& samples, double tolerance) {
+  MYOFEM_PROFILE_SCOPE("reduction.cubature");
+  const Eigen::Index r = basis.cols();
+  CubatureFit fit;
+  std::vector<int> candidates;
+  for (int e = 0; e < remainder.num_elements(); ++e) {
+    if (remainder.exact(e)) {
+      fit.rule.elements.push_back(e);
+      fit.rule.weights.push_back(1.0);
+      ++fit.num_exact;
+    } else {
+      candidates.push_back(e);
+    }
+  }
+  fit.num_candidates = static_cast<int>(candidates.size());
+  if (candidates.empty()) return fit;
+
+  // A: a block of r rows per sample, a column per candidate element
+  Eigen::MatrixXd a(r * static_cast<Eigen::Index>(samples.size()), static_cast<Eigen::Index>(candidates.size()));
+  Eigen::VectorXd u, v, ue, ve, fe;
+  Eigen::Index rows = 0;
+  for (const CubatureSample& sample : samples) {
+    if (!sample.remainder || sample.remainder->num_elements() != remainder.num_elements())
+      throw std::invalid_argument("fit_cubature: a sample without the remainder's elements");
+    if (sample.coordinates.size() != r || sample.rates.size() != r)
+      throw std::invalid_argument("fit_cubature: a sample of " + std::to_string(sample.coordinates.size()) +
+                                  " coordinates for a basis of " + std::to_string(r));
+    u.noalias() = basis * sample.coordinates;
+    v.noalias() = basis * sample.rates;
+    auto block = a.middleRows(rows, r);
+    try {
+      for (std::size_t c = 0; c < candidates.size(); ++c) {
+        const std::vector<int>& dofs = remainder.element_dofs(candidates[c]);
+        gather_full(dofs, u, ue);
+        gather_full(dofs, v, ve);
+        sample.remainder->element_force(candidates[c], sample.time, ue, ve, fe);
+        project_element(dofs, fe, basis, block.col(static_cast<Eigen::Index>(c)));
+      }
+    } catch (const SolverError&) {
+      ++fit.num_unphysical;  // a state the motion cannot reach (an inverted element): not fitted
+      continue;
+    }
+    const double norm = block.rowwise().sum().norm();
+    if (!(norm > 0.0)) continue;  // no force to fit here (a relaxed fiber-free state)
+    block /= norm;
+    rows += r;
+    ++fit.num_samples;
+  }
+  if (rows == 0) return fit;  // the candidates never load the basis: none is needed
+  const Eigen::MatrixXd fitted = a.topRows(rows);
+  const Eigen::VectorXd b = fitted.rowwise().sum();
+  const NonnegativeLeastSquares weights = nonnegative_least_squares(fitted, b, tolerance);
+  fit.relative_error = weights.residual_norm / b.norm();
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+    if (weights.x[static_cast<Eigen::Index>(c)] > 0.0) {
+      fit.rule.elements.push_back(candidates[c]);
+      fit.rule.weights.push_back(weights.x[static_cast<Eigen::Index>(c)]);
+      ++fit.num_kept;
+    }
+  return fit;
+}
+
+ReducedCubature::ReducedCubature(const ElementRemainder& remainder, const Eigen::MatrixXd& basis, CubatureRule rule)
+    : m_remainder(remainder), m_rule(std::move(rule)) {
+  if (m_rule.elements.size() != m_rule.weights.size())
+    throw std::invalid_argument("ReducedCubature: one weight per element is needed");
+  std::unordered_map<int, int> row_of;  // free DOF -> its row in m_basis_rows
+  std::vector<int> dofs_kept;
+  for (int e : m_rule.elements) {
+    if (e < 0 || e >= remainder.num_elements())
+      throw std::invalid_argument("ReducedCubature: no element " + std::to_string(e));
+    std::vector<int> local;
+    for (int dof : remainder.element_dofs(e)) {
+      if (dof < 0) {
+        local.push_back(-1);  // the zero row, numbered below
+        continue;
+      }
+      auto [it, inserted] = row_of.emplace(dof, static_cast<int>(dofs_kept.size()));
+      if (inserted) dofs_kept.push_back(dof);
+      local.push_back(it->second);
+    }
+    m_local.push_back(std::move(local));
+  }
+  const int zero_row = static_cast<int>(dofs_kept.size());
+  for (auto& local : m_local)
+    for (int& row : local)
+      if (row < 0) row = zero_row;
+  m_basis_rows.setZero(zero_row + 1, basis.cols());
+  for (int i = 0; i < zero_row; ++i) m_basis_rows.row(i) = basis.row(dofs_kept[static_cast<std::size_t>(i)]);
+}
+
+void ReducedCubature::gather(std::size_t k) const {
+  const std::vector<int>& local = m_local[k];
+  m_ue.resize(static_cast<Eigen::Index>(local.size()));
+  m_ve.resize(static_cast<Eigen::Index>(local.size()));
+  for (std::size_t i = 0; i < local.size(); ++i) {
+    m_ue[static_cast<Eigen::Index>(i)] = m_u[local[i]];
+    m_ve[static_cast<Eigen::Index>(i)] = m_v[local[i]];
+  }
+}
+
+void ReducedCubature::add_force(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
+                                Eigen::VectorXd& force) const {
+  MYOFEM_PROFILE_SCOPE("solve.reduced.cubature_force");
+  m_u.noalias() = m_basis_rows * coordinates;
+  m_v.noalias() = m_basis_rows * rates;
+  m_f.setZero(m_basis_rows.rows());
+  for (std::size_t k = 0; k < m_local.size(); ++k) {
+    gather(k);
+    m_remainder.element_force(m_rule.elements[k], time, m_ue, m_ve, m_fe);
+    const double w = m_rule.weights[k];
+    const std::vector<int>& local = m_local[k];
+    for (std::size_t i = 0; i < local.size(); ++i) m_f[local[i]] += w * m_fe[static_cast<Eigen::Index>(i)];
+  }
+  force.noalias() += m_basis_rows.transpose() * m_f;
+}
+
+void ReducedCubature::tangents(double time, const Eigen::VectorXd& coordinates, const Eigen::VectorXd& rates,
+                               Eigen::MatrixXd& stiffness, Eigen::MatrixXd& damping) const {
+  MYOFEM_PROFILE_SCOPE("solve.reduced.cubature_tangents");
+  const Eigen::Index r = m_basis_rows.cols();
+  m_u.noalias() = m_basis_rows * coordinates;
+  m_v.noalias() = m_basis_rows * rates;
+  // K_S Phi_S and D_S Phi_S element by element: each element's K_e meets its own rows of Phi
+  m_k_rows.setZero(m_basis_rows.rows(), r);
+  m_d_rows.setZero(m_basis_rows.rows(), r);
+  for (std::size_t k = 0; k < m_local.size(); ++k) {
+    gather(k);
+    m_remainder.element_tangents(m_rule.elements[k], time, m_ue, m_ve, m_ke, m_de);
+    const std::vector<int>& local = m_local[k];
+    const Eigen::Index m = static_cast<Eigen::Index>(local.size());
+    m_element_rows.resize(m, r);
+    for (Eigen::Index i = 0; i < m; ++i) m_element_rows.row(i) = m_basis_rows.row(local[static_cast<std::size_t>(i)]);
+    const double w = m_rule.weights[k];
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const int row = local[static_cast<std::size_t>(i)];
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const double kij = w * m_ke(i, j), dij = w * m_de(i, j);
+        if (kij != 0.0) m_k_rows.row(row).noalias() += kij * m_element_rows.row(j);
+        if (dij != 0.0) m_d_rows.row(row).noalias() += dij * m_element_rows.row(j);
+      }
+    }
+  }
+  stiffness.noalias() = m_basis_rows.transpose() * m_k_rows;
+  damping.noalias() = m_basis_rows.transpose() * m_d_rows;
+}
+
+}  // namespace myofem::solve
