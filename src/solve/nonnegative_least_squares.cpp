@@ -14,10 +14,12 @@ namespace myofem::solve {
 namespace {
 
 /// The Cholesky factor L of the passive columns' Gram matrix A_P^T A_P, in
-/// the order the columns joined.
+/// the order the columns joined. The Gram matrix is kept too: when columns
+/// leave, the rest's is a selection of it (no products with A again).
 class GrowingCholesky {
  public:
-  explicit GrowingCholesky(const Eigen::MatrixXd& a) : m_a(a) {}
+  /// @param[in] a A; @param[in] atb A^T b (both kept by reference)
+  GrowingCholesky(const Eigen::MatrixXd& a, const Eigen::VectorXd& atb) : m_a(a), m_atb(atb) {}
 
   const std::vector<int>& columns() const { return m_columns; }
 
@@ -32,6 +34,9 @@ class GrowingCholesky {
     const double pivot = diagonal - l.squaredNorm();
     if (!(pivot > 1e-20 * diagonal) || !(diagonal > 0.0)) return false;
     grow(p + 1);
+    m_gram.block(p, 0, 1, p) = g.transpose();
+    m_gram.block(0, p, p, 1) = g;
+    m_gram(p, p) = diagonal;
     m_factor.block(p, 0, 1, p) = l.transpose();
     m_factor(p, p) = std::sqrt(pivot);
     m_columns.push_back(j);
@@ -40,19 +45,27 @@ class GrowingCholesky {
 
   /// Keeps the columns `keep` says to (in their order) and refactors.
   void keep_only(const std::vector<char>& keep) {
-    std::vector<int> kept;
+    std::vector<Eigen::Index> kept;
     for (std::size_t k = 0; k < m_columns.size(); ++k)
-      if (keep[k]) kept.push_back(m_columns[k]);
-    m_columns.clear();
-    m_factor.resize(0, 0);
-    for (int j : kept) append(j);  // each was independent of those before it, and stays so
+      if (keep[k]) kept.push_back(static_cast<Eigen::Index>(k));
+    const Eigen::Index p = static_cast<Eigen::Index>(kept.size());
+    Eigen::MatrixXd gram(p, p);
+    for (Eigen::Index i = 0; i < p; ++i)
+      for (Eigen::Index k = 0; k < p; ++k) gram(i, k) = m_gram(kept[static_cast<std::size_t>(i)], kept[static_cast<std::size_t>(k)]);
+    std::vector<int> columns;
+    for (Eigen::Index k : kept) columns.push_back(m_columns[static_cast<std::size_t>(k)]);
+    m_columns = std::move(columns);
+    m_gram.topLeftCorner(p, p) = gram;
+    // each was independent of those before it when it joined, and stays so
+    const Eigen::LLT<Eigen::MatrixXd> factor(gram);
+    m_factor.topLeftCorner(p, p) = factor.matrixL();
   }
 
   /// The least-squares solution on the passive columns, in their order.
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
+  Eigen::VectorXd solve() const {
     const Eigen::Index p = static_cast<Eigen::Index>(m_columns.size());
     Eigen::VectorXd z(p);
-    for (Eigen::Index k = 0; k < p; ++k) z[k] = m_a.col(m_columns[static_cast<std::size_t>(k)]).dot(b);
+    for (Eigen::Index k = 0; k < p; ++k) z[k] = m_atb[m_columns[static_cast<std::size_t>(k)]];
     const auto l = m_factor.topLeftCorner(p, p).triangularView<Eigen::Lower>();
     l.solveInPlace(z);
     l.transpose().solveInPlace(z);
@@ -62,15 +75,20 @@ class GrowingCholesky {
  private:
   void grow(Eigen::Index p) {
     if (m_factor.rows() >= p) return;
-    Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(std::max<Eigen::Index>(2 * p, 16), std::max<Eigen::Index>(2 * p, 16));
+    const Eigen::Index capacity = std::max<Eigen::Index>(2 * p, 16);
     const Eigen::Index old = static_cast<Eigen::Index>(m_columns.size());
-    grown.topLeftCorner(old, old) = m_factor.topLeftCorner(old, old);
-    m_factor.swap(grown);
+    Eigen::MatrixXd factor = Eigen::MatrixXd::Zero(capacity, capacity), gram = Eigen::MatrixXd::Zero(capacity, capacity);
+    factor.topLeftCorner(old, old) = m_factor.topLeftCorner(old, old);
+    gram.topLeftCorner(old, old) = m_gram.topLeftCorner(old, old);
+    m_factor.swap(factor);
+    m_gram.swap(gram);
   }
 
   const Eigen::MatrixXd& m_a;
+  const Eigen::VectorXd& m_atb;
   std::vector<int> m_columns;
   Eigen::MatrixXd m_factor;  // its leading p x p block, lower triangular
+  Eigen::MatrixXd m_gram;    // its leading p x p block, A_P^T A_P
 };
 
 }  // namespace
@@ -87,10 +105,10 @@ NonnegativeLeastSquares nonnegative_least_squares(const Eigen::MatrixXd& a, cons
   Eigen::VectorXd residual = b;
   const double target = relative_tolerance * b.norm();
   // a gradient below this is zero: round-off of A^T r for r at the solution
-  const double gradient_floor =
-      1e-11 * std::max(1.0, (a.transpose() * b).cwiseAbs().maxCoeff());
+  const Eigen::VectorXd atb = a.transpose() * b;
+  const double gradient_floor = 1e-11 * std::max(1.0, atb.cwiseAbs().maxCoeff());
 
-  GrowingCholesky passive(a);
+  GrowingCholesky passive(a, atb);
   std::vector<char> in_passive(static_cast<std::size_t>(n), 0), refused(static_cast<std::size_t>(n), 0);
   while (true) {
     out.residual_norm = residual.norm();
@@ -122,7 +140,7 @@ NonnegativeLeastSquares nonnegative_least_squares(const Eigen::MatrixXd& a, cons
 
     // the inner loop: step toward the passive set's solution until it is feasible
     while (true) {
-      const Eigen::VectorXd z = passive.solve(b);
+      const Eigen::VectorXd z = passive.solve();
       const std::vector<int>& columns = passive.columns();
       double alpha = 1.0;
       std::size_t blocking = columns.size();  // the column that reaches zero first
