@@ -17,6 +17,8 @@
 //
 //   build/tools/myofem_bench_reduced [--only frog,refined,box] [--repeats N] [--error] [--full-duration S]
 //                                    [--rtol R] [--atol A] [--reduction "modes = 30\nmodal_derivatives = 8"]
+//   (--error with [reduction] cubature_tolerance: also the refined frog's and the box's error against the
+//   exact projection on the same basis)
 
 #include <time.h>
 #include <unistd.h>
@@ -136,6 +138,11 @@ void report(const char* name, const Timing& reduced, double target, const char* 
               reduced.build_wall, reduced.build_cpu, s.equilibrium_seconds, s.eigen_seconds, s.corrections_seconds,
               s.derivatives_seconds, reduced.integrate_wall, reduced.integrate_cpu, reduced.steps,
               1e6 * reduced.integrate_wall / std::max(1L, reduced.steps));
+  if (s.cubature)
+    std::printf("  cubature: %d of %d elements kept (and %d tendons exact; %d rows of the basis), fit to %.3g on %d "
+                "samples in %.4f s (in the build)\n",
+                s.cubature_kept, s.cubature_candidates, s.cubature_exact, s.cubature_rows, s.cubature_error,
+                s.cubature_samples, s.cubature_seconds);
   std::printf("  total %.4f s wall (%.4f CPU); integration alone %.4f s; target %.3g s: %s (%.1fx)\n",
               reduced.total_wall(), reduced.total_cpu(), reduced.integrate_wall, target,
               reduced.total_wall() < target ? "met" : "missed", reduced.total_wall() / target);
@@ -203,6 +210,16 @@ int main(int argc, char** argv) {
       report(label == "refined" ? "refined frog (4,515 DOF, 1 s)" : "box 8x8x32 (30,051 DOF, 1 s)", r,
              label == "refined" ? 0.2 : 5.0, full_label.c_str(), f.total_wall() / full_duration,
              f.total_cpu() / full_duration);
+      if (with_error && r.summary.cubature) {
+        // what the cubature adds to the basis' error: against the exact projection on the same basis
+        const std::string exact_keys =
+            std::regex_replace(reduced_keys, std::regex("\ncubature_tolerance = [^\n]*"), "");
+        const std::string exact = variant("frog_sag.toml", keys, exact_keys, label + "_exact");
+        const Timing with = run(reduced, true), without = run(exact, true);
+        std::printf("  the cubature's visual error (largest nodal difference / 6 cm) against the exact projection "
+                    "on the same basis: %.2e (exact projection: integration %.4f s wall, %ld steps)\n",
+                    visual_error(with.outputs, without.outputs, 6.0), without.integrate_wall, without.steps);
+      }
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
