@@ -119,12 +119,18 @@ Timing median_of(const std::string& path, int repeats) {
   return runs[runs.size() / 2];
 }
 
+/// @param[out] at the output index where it is largest, if not null
 double visual_error(const std::vector<Eigen::VectorXd>& run, const std::vector<Eigen::VectorXd>& reference,
-                    double rest_length) {
+                    double rest_length, std::size_t* at = nullptr) {
   double largest = 0.0;
   for (std::size_t k = 0; k < std::min(run.size(), reference.size()); ++k)
-    for (Eigen::Index i = 0; i < run[k].size() / 3; ++i)
-      largest = std::max(largest, (run[k] - reference[k]).segment<3>(3 * i).norm());
+    for (Eigen::Index i = 0; i < run[k].size() / 3; ++i) {
+      const double error = (run[k] - reference[k]).segment<3>(3 * i).norm();
+      if (error > largest) {
+        largest = error;
+        if (at) *at = k;
+      }
+    }
   return largest / rest_length;
 }
 
@@ -216,9 +222,11 @@ int main(int argc, char** argv) {
             std::regex_replace(reduced_keys, std::regex("\ncubature_tolerance = [^\n]*"), "");
         const std::string exact = variant("frog_sag.toml", keys, exact_keys, label + "_exact");
         const Timing with = run(reduced, true), without = run(exact, true);
+        std::size_t at = 0;
+        const double error = visual_error(with.outputs, without.outputs, 6.0, &at);
         std::printf("  the cubature's visual error (largest nodal difference / 6 cm) against the exact projection "
-                    "on the same basis: %.2e (exact projection: integration %.4f s wall, %ld steps)\n",
-                    visual_error(with.outputs, without.outputs, 6.0), without.integrate_wall, without.steps);
+                    "on the same basis: %.2e at output %zu (exact projection: integration %.4f s wall, %ld steps)\n",
+                    error, at, without.integrate_wall, without.steps);
       }
     }
   } catch (const std::exception& e) {

@@ -34,14 +34,41 @@ std::vector<solve::CubatureSample> cubature_samples(const solve::ReducedBasis& b
     for (double s : {0.5, 1.0, 1.2}) states.push_back(sag + s * (pulled - sag));
     centres.push_back(pulled);
   }
+  const double omega =
+      basis.mode_omega2.size() > 0 ? std::sqrt(std::max(basis.mode_omega2.minCoeff(), 0.0)) : 0.0;
   std::vector<solve::CubatureSample> samples;
   for (const Eigen::VectorXd& q : states)
     for (const solve::ElementRemainder* remainder : {&relaxed, &active}) samples.push_back({remainder, 0.0, q, zero});
+  // the fall from rest and its rebound: through the middle of the swing at omega times its amplitude
+  for (double s : {0.5, 1.0})
+    for (double direction : {1.0, -1.0})
+      for (const solve::ElementRemainder* remainder : {&relaxed, &active})
+        samples.push_back({remainder, 0.0, s * sag, direction * omega * sag});
 
-  // perturbations: a quarter of the sag's largest displacement, at the lowest mode's pace
+  // the step responses of the linearised model from rest to the sag (relaxed) and on from the sag to the
+  // equilibrium at full activation (active): each mode i of the basis swings as (1 - cos omega_i t), its
+  // rate omega_i sin omega_i t, the rest of the basis with the lowest mode; over one period of the lowest mode
+  if (omega > 0.0) {
+    auto step_responses = [&](const Eigen::VectorXd& from, const Eigen::VectorXd& to, const solve::ElementRemainder& remainder) {
+      const Eigen::VectorXd jump = to - from;
+      constexpr int count = 8;
+      for (int k = 1; k <= count; ++k) {
+        const double t = 2.0 * M_PI / omega * k / (count + 1.0);
+        Eigen::VectorXd q = from, rates = zero;
+        for (Eigen::Index i = 0; i < r; ++i) {
+          const double w = i < basis.num_modes ? std::sqrt(std::max(basis.mode_omega2[i], 0.0)) : omega;
+          q[i] += jump[i] * (1.0 - std::cos(w * t));
+          rates[i] = jump[i] * w * std::sin(w * t);
+        }
+        samples.push_back({&remainder, 0.0, q, rates});
+      }
+    };
+    step_responses(zero, sag, relaxed);
+    if (centres.size() > 1) step_responses(sag, centres[1], active);
+  }
+
+  // perturbations: a quarter of the sag's largest displacement, at the pace of the lowest mode swinging through the sag
   const double amplitude = 0.25 * std::max(largest_nodal(equilibrium), 1e-12);
-  const double omega =
-      basis.mode_omega2.size() > 0 ? std::sqrt(std::max(basis.mode_omega2.minCoeff(), 0.0)) : 0.0;
   std::mt19937 generator(20080811);  // fixed: the same weights every run
   std::normal_distribution<double> normal;
   auto random_direction = [&]() {
@@ -55,7 +82,7 @@ std::vector<solve::CubatureSample> cubature_samples(const solve::ReducedBasis& b
     for (const solve::ElementRemainder* remainder : {&relaxed, &active})
       for (int k = 0; k < perturbations; ++k) {
         const Eigen::VectorXd q = centre + amplitude * random_direction();
-        const Eigen::VectorXd rates = omega * amplitude * random_direction();
+        const Eigen::VectorXd rates = 4.0 * omega * amplitude * random_direction();
         samples.push_back({remainder, 0.0, q, rates});
       }
   return samples;

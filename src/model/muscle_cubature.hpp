@@ -7,13 +7,20 @@
 /// model, each at activation 0 and 1 (the fibers' force is what the
 /// activation changes; the scene's schedule lies between):
 ///   - the path of the sag: rest, half the equilibrium at t = 0, the
-///     equilibrium, and on past it by a quarter;
+///     equilibrium, and on past it by a quarter; at half the sag and at the
+///     sag also falling and rebounding at omega times the sag (omega the
+///     lowest kept mode's: the fall from rest swings through the sag);
 ///   - the way on to the equilibrium at full activation (when the basis
 ///     build found it): half way, there, and a fifth past it;
+///   - the step responses of the linearised model from rest to the sag
+///     (relaxed) and from the sag on to the equilibrium at full activation
+///     (active): each mode of the basis swinging as (1 - cos omega_i t), at
+///     8 times over the lowest mode's period (the ringing the fall and the
+///     pull set off);
 ///   - about each of the two equilibria, random combinations of the basis
 ///     vectors (a fixed seed) whose largest nodal displacement is a quarter
 ///     of the equilibrium's, at random rates whose largest nodal speed is
-///     that times the lowest kept mode's omega: the ringing a clip shows.
+///     omega times the sag's: the ringing a clip shows.
 
 #include <Eigen/Core>
 

@@ -259,6 +259,42 @@ TEST(MuscleCubature, ReducedFrogSagWithCubatureStaysWithinTheVisualErrorOfTheFul
               s.cubature_kept, s.cubature_candidates, s.cubature_error, error, error / 6.0);
 }
 
+// on a finer mesh (2 x 2 x 8 bricks, 144 fibers) it keeps a part of the
+// fibers and follows the exact projection on the same basis through the
+// fall from rest and the pull. (The frog's 32 fibers all stay at 0.01: one
+// fewer, at a fit of 0.022, is 2.7e-3 off; here 0.01 keeps 95 fibers at a
+// fit of 0.0075 and is 4.5e-3 off at the end of the pull, 0.003 keeps 96,
+// which span the fibers' reduced forces on every sample.)
+TEST(MuscleCubature, OnAFinerMeshFewerElementsFollowTheExactProjection) {
+  const std::string simulation = "duration = 1.8\noutput_interval = 0.01\nrtol = 1e-6\natol = 1e-7\n";
+  auto finer = [](std::string text) {
+    return text.replace(text.find("divisions = [1, 1, 4]"), 21, "divisions = [2, 2, 8]");
+  };
+  const Reduced exact(write_scene("exact.toml", finer(frog_sag("linear", simulation, "[reduction]\nmodes = 30\n"))));
+  const Reduced cubature(write_scene(
+      "cubature.toml", finer(frog_sag("linear", simulation, "[reduction]\nmodes = 30\ncubature_tolerance = 0.003\n"))));
+  const auto& s = cubature.dynamics.reduced()->summary();
+  EXPECT_LT(s.cubature_kept, s.cubature_candidates);
+  EXPECT_LE(s.cubature_error, 0.01);
+  std::vector<Eigen::VectorXd> a, b;
+  exact.dynamics.integrate(exact.scene.simulation.integrator, 1.8, 0.01,
+                           [&](double, const Eigen::VectorXd& u, const Eigen::VectorXd&) { a.push_back(u); });
+  cubature.dynamics.integrate(cubature.scene.simulation.integrator, 1.8, 0.01,
+                              [&](double, const Eigen::VectorXd& u, const Eigen::VectorXd&) { b.push_back(u); });
+  ASSERT_EQ(a.size(), b.size());
+  double error = 0.0;
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (Eigen::Index i = 0; i < a[k].size() / 3; ++i)
+      if ((a[k] - b[k]).segment<3>(3 * i).norm() > error) {
+        error = (a[k] - b[k]).segment<3>(3 * i).norm();
+        at = k;
+      }
+  EXPECT_LT(error / 6.0, 1.5e-3) << "at output " << at;
+  std::printf("[ cubature ] %d of %d fibers kept (fit %.3g): %.3g of the rest length from the exact projection\n",
+              s.cubature_kept, s.cubature_candidates, s.cubature_error, error / 6.0);
+}
+
 TEST(MuscleCubature, RefusesADynamicJointAndContact) {
   // contact: a collider under the frog
   const std::string collider = "[[collider]]\nshape = \"sphere\"\ncenter = [0.0, -2.0, 3.0]\nradius = 1.0\nstiffness = 1e4\n";

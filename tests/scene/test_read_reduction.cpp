@@ -27,18 +27,21 @@ TEST(ReadReduction, AnEmptyTableHoldsTheDefaults) {
   EXPECT_EQ(r.corrections, defaults.corrections);
   EXPECT_EQ(r.modal_derivatives, defaults.modal_derivatives);
   EXPECT_EQ(r.damp_fast_modes, defaults.damp_fast_modes);
+  EXPECT_FALSE(r.cubature_tolerance);  // the whole mesh
   EXPECT_EQ(r.file, "scene.toml");
 }
 
 TEST(ReadReduction, EveryKeyIntoItsSetting) {
   const ReductionSettings by_count =
-      read_whole("modes = 12\ncorrections = false\nmodal_derivatives = 3\ndamp_fast_modes = true", "[reduction]",
-                 read_with(Solver::dense));
+      read_whole("modes = 12\ncorrections = false\nmodal_derivatives = 3\ndamp_fast_modes = true\n"
+                 "cubature_tolerance = 0.02",
+                 "[reduction]", read_with(Solver::dense));
   EXPECT_EQ(by_count.modes, 12);
   EXPECT_FALSE(by_count.cutoff_hz);
   EXPECT_FALSE(by_count.corrections);
   EXPECT_EQ(by_count.modal_derivatives, 3);
   EXPECT_TRUE(by_count.damp_fast_modes);
+  EXPECT_EQ(by_count.cubature_tolerance, 0.02);
   const ReductionSettings by_cutoff = read_whole("cutoff_hz = 45.0", "[reduction]", read_default);
   EXPECT_EQ(by_cutoff.modes, 0);
   EXPECT_EQ(by_cutoff.cutoff(30.0), 45.0);
@@ -54,6 +57,10 @@ TEST(ReadReduction, BadValuesFailAtTheirKey) {
                          "modal_derivatives: must be a whole number from 0 to 40"));
   EXPECT_TRUE(fails_with(failure_of("modal_derivatives = 41", "[reduction]", read_default), 1, "from 0 to 40"));
   EXPECT_TRUE(fails_with(failure_of("corrections = 1", "[reduction]", read_default), 1, "corrections"));
+  EXPECT_TRUE(fails_with(failure_of("cubature_tolerance = 0.0", "[reduction]", read_default), 1,
+                         "cubature_tolerance: must be > 0"));
+  EXPECT_TRUE(fails_with(failure_of("modes = 5\ncubature_tolerance = 1.5", "[reduction]", read_default), 2,
+                         "cubature_tolerance: must be a number between 0 and 1"));
   EXPECT_TRUE(fails_with(failure_of("mode = 10", "[reduction]", read_default), 1, "mode"));  // unknown key
 }
 

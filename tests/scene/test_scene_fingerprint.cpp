@@ -204,6 +204,8 @@ TEST(TrajectoryFingerprint, AReductionChangesIt) {
   EXPECT_NE(reduced("no_corrections", "corrections = false\n"), defaults);
   EXPECT_NE(reduced("derivatives", "modal_derivatives = 2\n"), defaults);
   EXPECT_NE(reduced("damped", "damp_fast_modes = true\n"), defaults);
+  EXPECT_NE(reduced("cubature", "cubature_tolerance = 0.01\n"), defaults);
+  EXPECT_NE(reduced("cubature", "cubature_tolerance = 0.01\n"), reduced("cubature_coarse", "cubature_tolerance = 0.05\n"));
 }
 
 /// Counts the fields a list names, checks each list against its struct.
@@ -331,8 +333,9 @@ TEST(TrajectoryFingerprint, EveryTrajectoryFieldChangesItAndNoOtherDoes) {
   rich.surfaces.push_back(scene::SurfaceSpec{});
   rich.lights.push_back(scene::LightSpec{});
   rich.camera.eye = Eigen::Vector3d(1.0, 2.0, 3.0);
-  rich.reduction = scene::ReductionSettings{};  // every one of its fields, the optional one set
+  rich.reduction = scene::ReductionSettings{};  // every one of its fields, the optional ones set
   rich.reduction->cutoff_hz = 40.0;
+  rich.reduction->cubature_tolerance = 0.01;
   const std::uint64_t reference = scene::trajectory_fingerprint(rich);
   int num_leaves = 0;
   {
