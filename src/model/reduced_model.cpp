@@ -68,6 +68,9 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
                      "[reduction] modes = " + std::to_string(settings.modes) + ": the model has only " +
                          std::to_string(n) + " free DOFs");
 
+  if (settings.cubature_tolerance && !dynamic_cast<const MuscleSystem*>(split))
+    throw InputError(settings.file, settings.line,
+                     "[reduction] cubature_tolerance: not with a dynamic [joint] (its coupled system is projected whole)");
   if (split) m_projections = std::make_unique<solve::SplitProjections>(*split);
   Clock::time_point at = Clock::now();
   solve::ReducedBasis path;  // the shapes the way from rest to the equilibrium went through
@@ -127,9 +130,6 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
   if (settings.cubature_tolerance) {
     // the reduced forces of the fibers, tendons and nonlinear elasticity by a few elements' (the split's remainder)
     const auto* muscle = dynamic_cast<const MuscleSystem*>(split);
-    if (!muscle)
-      throw InputError(settings.file, settings.line,
-                       "[reduction] cubature_tolerance: not with a dynamic [joint] (its coupled system is projected whole)");
     m_cubature = build_muscle_cubature(model, *muscle, m_basis, rest_state, m_active_equilibrium,
                                        *settings.cubature_tolerance);
     m_system->set_cubature(m_cubature->cubature.get());

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -295,7 +296,7 @@ TEST(MuscleCubature, OnAFinerMeshFewerElementsFollowTheExactProjection) {
               s.cubature_kept, s.cubature_candidates, s.cubature_error, error / 6.0);
 }
 
-TEST(MuscleCubature, RefusesADynamicJointAndContact) {
+TEST(MuscleCubature, RefusesContactWithColliders) {
   // contact: a collider under the frog
   const std::string collider = "[[collider]]\nshape = \"sphere\"\ncenter = [0.0, -2.0, 3.0]\nradius = 1.0\nstiffness = 1e4\n";
   const std::string path = write_scene(
@@ -308,5 +309,23 @@ TEST(MuscleCubature, RefusesADynamicJointAndContact) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("cubature_tolerance"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST(MuscleCubature, RefusesADynamicJoint) {
+  // scenes/biceps_flexion_dynamic.toml with [reduction]: refused before the basis is built
+  std::ifstream in(std::string(MYOFEM_SOURCE_DIR) + "/scenes/biceps_flexion_dynamic.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  for (std::size_t at = text.find("../assets/"); at != std::string::npos; at = text.find("../assets/", at))
+    text.replace(at, 10, std::string(MYOFEM_SOURCE_DIR) + "/assets/");
+  const std::string path = write_scene("jointed.toml", text + "\n[reduction]\nmodes = 5\ncubature_tolerance = 0.01\n");
+  const scene::Scene scene = scene::load_scene(path);
+  const model::Model model = model::build_model(scene, scene.simulation.duration);
+  try {
+    const model::Dynamics dynamics(model);
+    FAIL() << "a dynamic joint was not refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cubature_tolerance: not with a dynamic [joint]"), std::string::npos) << e.what();
   }
 }
