@@ -56,6 +56,7 @@ myofem_add_test_binary(test_solve
     solve/test_growing_projection.cpp
     solve/test_cvode_failure.cpp
     solve/test_custom_linear_solver.cpp
+    solve/test_nonnegative_least_squares.cpp
     solve/test_vector_kernels.cpp
   LIBS myofem::model myofem::solve myofem::fem)
 
@@ -68,6 +69,7 @@ myofem_add_test_binary(test_model
     model/test_muscles_scene.cpp
     model/test_model_results.cpp
     model/test_reduced_model.cpp
+    model/test_muscle_cubature.cpp
     model/test_arm_flexion_scene.cpp
   LIBS myofem::model myofem::scene myofem::solve myofem::fem)
 

@@ -19,12 +19,14 @@ add_library(myofem_solve STATIC
   linearised_modes.cpp
   linearised_stiffness.cpp
   m_orthonormal.cpp
+  nonnegative_least_squares.cpp
   modal_analysis.cpp
   modal_derivatives.cpp
   newton_equilibrium.cpp
   rigid_motions.cpp
   projected_system.cpp
   reduced_basis.cpp
+  reduced_cubature.cpp
   shared_pattern_product.cpp
   singular_pivot.cpp
   sparse_cholesky.cpp
