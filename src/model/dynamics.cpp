@@ -92,7 +92,7 @@ solve::IntegratorStats Dynamics::integrate(const solve::IntegratorOptions& optio
     // the reduced Newton system r x r, densely; "dense": CVODE's own dense LU on the 2r state, exact Jacobian
     reduced_options.linear_solver = options.linear_solver == Solver::dense ? Solver::dense_tangents : Solver::dense_reduced;
     reduced_options.atol_scale = m_reduced->atol_scale();
-    reduced_options.own_vector_kernels = true;  // CVODE's vector kernels were a fifth of its small steps
+    reduced_options.own_vector_kernels = true;  // the library's unoptimised kernels were a third of its small steps
     const solve::ProjectedSystem& reduced = m_reduced->system();
     Eigen::VectorXd u, v;
     stats = solve::integrate_trajectory(
