@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "model/dynamics.hpp"
+#include "frog_sag_scene.hpp"
 #include "model/model.hpp"
 #include "model/muscle_cubature.hpp"
 #include "model/reduced_model.hpp"
@@ -27,50 +28,8 @@ using namespace myofem;
 
 namespace {
 
-std::string write_scene(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
-                           std::to_string(::getpid()) + "_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-// scenes/frog_sag.toml without its surfaces and camera
-std::string frog_sag(const std::string& material, const std::string& simulation, const std::string& reduction) {
-  return R"([mesh]
-generator = "box"
-size = [1.0, 1.0, 6.0]
-divisions = [1, 1, 4]
-origin = [-0.5, -0.5, 0.0]
-[material]
-model = ")" + material + R"("
-youngs_modulus = 1000.0
-poisson_ratio = 0.49
-density = 1.04
-[gravity]
-acceleration = [0.0, -980.0, 0.0]
-[damping]
-mass = 2.0
-stiffness = 3e-4
-[muscle]
-max_isometric_force = 2.77e5
-max_shortening_velocity = 1.0
-force_velocity = true
-activation = [[0.0, 0.0], [1.5, 0.0], [1.55, 1.0]]
-[[tendon]]
-name = "bone"
-nset = "ZMIN_CORNERS"
-direction = [0.0, 0.0, -1.0]
-rest_length = 0.5
-[[tendon]]
-name = "clamp"
-nset = "ZMAX_CORNERS"
-direction = [0.0, 0.0, 1.0]
-rest_length = 0.5
-measure = true
-[simulation]
-)" + simulation + "\n" + reduction;
-}
+using testing_support::write_scene;
+using testing_support::frog_sag;
 
 struct Reduced {
   scene::Scene scene;
