@@ -45,6 +45,7 @@ myofem_add_test_binary(test_solve
     solve/test_linearised_modes.cpp
     solve/test_cantilever.cpp
     solve/test_cvode_integrator.cpp
+    solve/test_step_orders.cpp
     solve/test_sparse_cholesky.cpp
     solve/test_compressed_pattern.cpp
     solve/test_block_diagonal_pattern.cpp

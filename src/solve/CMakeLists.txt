@@ -9,6 +9,7 @@ add_library(myofem_solve STATIC
   cvode_options.cpp
   vector_kernels.cpp
   integrator_stats.cpp
+  step_orders.cpp
   klu_linear_solver.cpp
   reduced_linear_solver.cpp
   reduced_newton_solver.cpp

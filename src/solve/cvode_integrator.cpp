@@ -22,6 +22,7 @@
 #include "solve/klu_linear_solver.hpp"
 #include "solve/reduced_linear_solver.hpp"
 #include "solve/sparse_cholesky.hpp"
+#include "solve/step_orders.hpp"
 #include "solve/sundials_handles.hpp"
 #include "solve/vector_kernels.hpp"
 #include "util/errors.hpp"
@@ -159,6 +160,7 @@ struct CvodeIntegrator::Impl {
 
   void restart(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
     accumulated = cvode_counters();
+    step_orders.restarted(cvode.get());
     load_state(t, u, v);
     check_sundials(CVodeReInit(cvode.get(), t, state.get()), "CVodeReInit");
     if (reduced) reduced->newton().restart();
@@ -184,6 +186,7 @@ struct CvodeIntegrator::Impl {
 
   IntegratorStats stats() const {
     IntegratorStats result = cvode_counters();
+    result.steps_at_order = step_orders.counts(cvode.get());
     if (klu) {
       result.linear_setups = klu->num_setups();
       result.factorizations = klu->num_setups();  // each setup is one KLU (re)factorisation
@@ -269,6 +272,7 @@ struct CvodeIntegrator::Impl {
   // y' = [v; M^-1 f(t, u, v)]
   int evaluate_rhs(double t, N_Vector y, N_Vector y_dot) {
     MYOFEM_PROFILE_SCOPE("solve.rhs");
+    step_orders.observe(cvode.get());  // each step attempt begins here
     const auto state_view = serial_view(y);
     auto derivative = serial_view(y_dot);
     displacement = state_view.head(size);
@@ -342,6 +346,7 @@ struct CvodeIntegrator::Impl {
   double cvode_stop_time = 0.0;     // CVODE's, active while cvode_stop_pending
   bool cvode_stop_pending = false;
   IntegratorStats accumulated;  // CVODE's counters before the last restart
+  StepOrderTally step_orders;   // spans restarts itself
 
   CallbackErrors errors;  // what the callbacks caught, reported when CVode returns
 
@@ -377,6 +382,7 @@ void CvodeIntegrator::initialize(double t0, const Eigen::VectorXd& u0, const Eig
     }
     impl.stop_time.reset();
     impl.accumulated = IntegratorStats{};
+    impl.step_orders.clear();
     if (impl.reduced) impl.reduced->newton().reset_counters();
     if (impl.klu) impl.klu->reset_counters();
     return;

@@ -1,5 +1,7 @@
 #include "solve/integrator_stats.hpp"
 
+#include <iterator>
+
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 
@@ -49,6 +51,13 @@ void record_in_profile(const IntegratorStats& stats) {
   profile::add_count("cvode.newton_iters", stats.newton_iters);
   profile::add_count("cvode.newton_conv_fails", stats.newton_conv_fails);
   profile::add_count("cvode.error_test_fails", stats.error_test_fails);
+  static constexpr const char* order_names[] = {
+      nullptr, "cvode.steps_at_order_1", "cvode.steps_at_order_2", "cvode.steps_at_order_3", "cvode.steps_at_order_4",
+      "cvode.steps_at_order_5", "cvode.steps_at_order_6", "cvode.steps_at_order_7", "cvode.steps_at_order_8",
+      "cvode.steps_at_order_9", "cvode.steps_at_order_10", "cvode.steps_at_order_11", "cvode.steps_at_order_12"};
+  static_assert(std::size(order_names) == std::tuple_size<StepOrderCounts>::value);
+  for (std::size_t order = 1; order < stats.steps_at_order.size(); ++order)
+    if (stats.steps_at_order[order] > 0) profile::add_count(order_names[order], stats.steps_at_order[order]);
   if (stats.stability_order_reductions > 0)
     profile::add_count("cvode.stability_order_reductions", stats.stability_order_reductions);
 }

@@ -3,6 +3,8 @@
 /// The integrator's counters (what --stats prints), and how they are read
 /// from CVODE.
 
+#include "solve/step_orders.hpp"
+
 namespace myofem::solve {
 
 /// Cumulative counters since initialize(), summed over reinitialize() restarts.
@@ -18,6 +20,7 @@ struct IntegratorStats {
   long jacobian_rhs_evals = 0;///< dense only: RHS evaluations spent on difference quotients
   double last_step = 0.0;     ///< size of the last successful step, s
   long stability_order_reductions = 0;  ///< BDF orders cut by stability limit detection (when on)
+  StepOrderCounts steps_at_order{};     ///< the steps by the order they were taken at (step_orders.hpp)
 };
 
 /// Adds the counters to the profile (cvode.steps, cvode.rhs_evals, ...), when profiling is on.

@@ -96,6 +96,19 @@ TEST(Profile, SimulateDrawsNothingAssemblesOnceAndReusesFactorisations) {
   EXPECT_LT(4 * count_of(counts, "cvode.factorizations"), steps) << r.err;
   EXPECT_LT(count_of(counts, "solve.jacobian"), count_of(counts, "cvode.factorizations")) << r.err;
   EXPECT_EQ(count_of(counts, "solve.force"), count_of(counts, "cvode.rhs_evals")) << r.err;
+  // the steps by BDF's order: all of them, at orders 1-5, and more than one order
+  long by_order = 0;
+  int orders = 0;
+  for (int order = 1; order <= 12; ++order) {
+    const long n = count_of(counts, "cvode.steps_at_order_" + std::to_string(order));
+    if (order > 5) {
+      EXPECT_EQ(n, 0) << r.err;
+    }
+    by_order += n;
+    orders += n > 0;
+  }
+  EXPECT_EQ(by_order, steps) << r.err;
+  EXPECT_GE(orders, 3) << r.err;
 }
 
 TEST(Profile, InfoChecksTheElementsButAssemblesNothing) {
