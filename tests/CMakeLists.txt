@@ -58,6 +58,7 @@ myofem_add_test_binary(test_solve
     solve/test_custom_linear_solver.cpp
     solve/test_nonnegative_least_squares.cpp
     solve/test_vector_kernels.cpp
+    solve/test_snapshot_pod.cpp
   LIBS myofem::model myofem::solve myofem::fem)
 
 myofem_add_test_binary(test_model

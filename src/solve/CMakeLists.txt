@@ -22,6 +22,7 @@ add_library(myofem_solve STATIC
   nonnegative_least_squares.cpp
   modal_analysis.cpp
   modal_derivatives.cpp
+  snapshot_pod.cpp
   newton_equilibrium.cpp
   rigid_motions.cpp
   projected_system.cpp
