@@ -15,6 +15,7 @@ void write_reduction_stats(const model::Dynamics& dynamics, const solve::Integra
   log << ", " << r.num_corrections << " static corrections";
   if (r.num_refinements > 0) log << " (" << r.num_refinements << " from the refinement at full activation)";
   log << ", " << r.num_derivatives << " modal derivatives";
+  if (r.num_training > 0) log << ", " << r.num_training << " from the training run";
   if (r.num_dropped > 0) log << ", " << r.num_dropped << " dropped as already in the span";
   if (r.num_damped_modes > 0) log << "; " << r.num_damped_modes << " of its modes above the cutoff damped critically";
   log << ") of " << reduced->system().full().size() << " DOFs, linearised about " << r.linearised_about << "\n";
@@ -30,6 +31,9 @@ void write_reduction_stats(const model::Dynamics& dynamics, const solve::Integra
         << " elements (and " << r.cubature_exact << " tendons exact; " << r.cubature_rows << " basis rows), fit to "
         << format_number(r.cubature_error) << " on " << r.cubature_samples << " samples in "
         << format_number(r.cubature_seconds) << " s\n";
+  if (r.training_steps > 0)
+    log << "reduction: training run of the full model in " << r.training_steps << " steps, with its POD "
+        << format_number(r.training_seconds) << " s\n";
 }
 
 }  // namespace myofem::app

@@ -27,6 +27,7 @@ add_library(myofem_model STATIC
   static_solution.cpp
   tension_length.cpp
   trajectory_sample.cpp
+  training_basis.cpp
 )
 add_library(myofem::model ALIAS myofem_model)
 target_link_libraries(myofem_model

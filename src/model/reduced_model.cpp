@@ -7,6 +7,7 @@
 
 #include "model/correction_loads.hpp"
 #include "model/static_equilibrium.hpp"
+#include "model/training_basis.hpp"
 #include "solve/modal_derivatives.hpp"
 #include "solve/subspace_equilibrium.hpp"
 #include "util/errors.hpp"
@@ -117,6 +118,14 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
     m_basis.num_derivatives = kept;
     m_basis.num_dropped += static_cast<int>(derivatives.cols()) - kept;
     m_summary.derivatives_seconds = seconds_since(at);
+  }
+
+  // the POD of a short run of the full model: the shapes the one-sided passive force makes
+  if (settings.training_duration) {
+    const TrainingSummary training = append_training_basis(model, full, training_settings(settings), m_basis);
+    m_summary.num_training = training.vectors;
+    m_summary.training_steps = training.steps;
+    m_summary.training_seconds = training.seconds;
   }
 
   m_system = std::make_unique<solve::ProjectedSystem>(full, m_basis.vectors(), split, m_projections.get(),

@@ -15,7 +15,8 @@
 ///     response that K^-1 f misses; Newton's quadratic convergence: 4 steps
 ///     on the frog),
 ///   - with a dynamic [joint], the response to a torque on the joint;
-/// then, when asked, modal derivatives of the lowest modes.
+/// then, when asked, modal derivatives of the lowest modes, and the POD of a
+/// short training run of the full model (model/training_basis.hpp).
 
 #include <Eigen/Core>
 
@@ -41,6 +42,9 @@ struct ReductionSummary {
   int num_refinements = 0;  ///< of them, from the refinement at full activation
   int num_derivatives = 0;
   int num_dropped = 0;      ///< already in the span
+  int num_training = 0;     ///< POD vectors of the training run ([reduction] training_duration)
+  long training_steps = 0;  ///< its CVODE steps
+  double training_seconds = 0.0;  ///< the run and its POD, wall
   int num_damped_modes = 0; ///< the reduced model's modes above the cutoff, damped critically
   double highest_mode_hz = 0.0;
   std::string linearised_about;  ///< "the static equilibrium at t = 0", or why the rest state instead

@@ -35,6 +35,24 @@ ReductionSettings read_reduction(TableReader& table, IntegratorOptions::LinearSo
     if (!(tolerance < 1.0)) table.fail("cubature_tolerance", "must be a number between 0 and 1 (a relative error)");
     settings.cubature_tolerance = tolerance;
   }
+  if (table.has("training_duration")) settings.training_duration = table.positive_number("training_duration");
+  for (const char* key : {"training_rtol", "training_tolerance", "training_snapshots"})
+    if (table.has(key) && !settings.training_duration) table.fail(key, "needs training_duration");
+  if (table.has("training_rtol")) {
+    const double rtol = table.positive_number("training_rtol");
+    if (!(rtol < 1.0)) table.fail("training_rtol", "must be a number between 0 and 1 (a relative tolerance)");
+    settings.training_rtol = rtol;
+  }
+  if (table.has("training_tolerance")) {
+    const double tolerance = table.positive_number("training_tolerance");
+    if (!(tolerance < 1.0)) table.fail("training_tolerance", "must be a number between 0 and 1 (a relative singular value)");
+    settings.training_tolerance = tolerance;
+  }
+  if (table.has("training_snapshots")) {
+    const long snapshots = table.integer("training_snapshots", 0);
+    if (snapshots < 1 || snapshots > 10000) table.fail("training_snapshots", "must be a whole number from 1 to 10000");
+    settings.training_snapshots = static_cast<int>(snapshots);
+  }
   return settings;
 }
 

@@ -26,6 +26,12 @@ struct ReductionSettings {
   /// elasticity (model/muscle_cubature.hpp): the relative error of its fit
   /// to the reduced forces at the sample states; none: the whole mesh.
   std::optional<double> cubature_tolerance;
+  /// A training run (model/training_basis.hpp): the full model from rest over
+  /// this long, s; the POD of its states joins the basis. None: no run.
+  std::optional<double> training_duration;
+  std::optional<double> training_rtol;       ///< its CVODE rtol; none: 1e-3
+  std::optional<int> training_snapshots;     ///< its states, evenly spaced; none: 50
+  std::optional<double> training_tolerance;  ///< POD truncation, relative; none: 1e-4
   std::string file;                   ///< the scene file, for messages
   int line = 0;                       ///< of the table, for messages
 
@@ -43,6 +49,10 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("modal_derivatives", s.modal_derivatives, R::trajectory);
   visit("damp_fast_modes", s.damp_fast_modes, R::trajectory);
   visit("cubature_tolerance", s.cubature_tolerance, R::trajectory);
+  visit("training_duration", s.training_duration, R::added_later);
+  visit("training_rtol", s.training_rtol, R::added_later);
+  visit("training_snapshots", s.training_snapshots, R::added_later);
+  visit("training_tolerance", s.training_tolerance, R::added_later);
   visit("file", s.file, R::presentation);
   visit("line", s.line, R::presentation);
 }

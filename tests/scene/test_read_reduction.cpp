@@ -28,6 +28,10 @@ TEST(ReadReduction, AnEmptyTableHoldsTheDefaults) {
   EXPECT_EQ(r.modal_derivatives, defaults.modal_derivatives);
   EXPECT_EQ(r.damp_fast_modes, defaults.damp_fast_modes);
   EXPECT_FALSE(r.cubature_tolerance);  // the whole mesh
+  EXPECT_FALSE(r.training_duration);   // no training run
+  EXPECT_FALSE(r.training_rtol);
+  EXPECT_FALSE(r.training_snapshots);
+  EXPECT_FALSE(r.training_tolerance);
   EXPECT_EQ(r.file, "scene.toml");
 }
 
@@ -42,6 +46,13 @@ TEST(ReadReduction, EveryKeyIntoItsSetting) {
   EXPECT_EQ(by_count.modal_derivatives, 3);
   EXPECT_TRUE(by_count.damp_fast_modes);
   EXPECT_EQ(by_count.cubature_tolerance, 0.02);
+  const ReductionSettings trained = read_whole(
+      "modes = 30\ntraining_duration = 0.2\ntraining_rtol = 1e-2\ntraining_snapshots = 40\ntraining_tolerance = 1e-5",
+      "[reduction]", read_default);
+  EXPECT_EQ(trained.training_duration, 0.2);
+  EXPECT_EQ(trained.training_rtol, 1e-2);
+  EXPECT_EQ(trained.training_snapshots, 40);
+  EXPECT_EQ(trained.training_tolerance, 1e-5);
   const ReductionSettings by_cutoff = read_whole("cutoff_hz = 45.0", "[reduction]", read_default);
   EXPECT_EQ(by_cutoff.modes, 0);
   EXPECT_EQ(by_cutoff.cutoff(30.0), 45.0);
@@ -61,6 +72,16 @@ TEST(ReadReduction, BadValuesFailAtTheirKey) {
                          "cubature_tolerance: must be > 0"));
   EXPECT_TRUE(fails_with(failure_of("modes = 5\ncubature_tolerance = 1.5", "[reduction]", read_default), 2,
                          "cubature_tolerance: must be a number between 0 and 1"));
+  EXPECT_TRUE(fails_with(failure_of("training_duration = 0.0", "[reduction]", read_default), 1,
+                         "training_duration: must be > 0"));
+  EXPECT_TRUE(fails_with(failure_of("modes = 5\ntraining_rtol = 1e-2", "[reduction]", read_default), 2,
+                         "training_rtol: needs training_duration"));
+  EXPECT_TRUE(fails_with(failure_of("training_duration = 0.1\ntraining_rtol = 2.0", "[reduction]", read_default), 2,
+                         "training_rtol: must be a number between 0 and 1"));
+  EXPECT_TRUE(fails_with(failure_of("training_duration = 0.1\ntraining_tolerance = 1.0", "[reduction]", read_default),
+                         2, "training_tolerance: must be a number between 0 and 1"));
+  EXPECT_TRUE(fails_with(failure_of("training_duration = 0.1\ntraining_snapshots = 0", "[reduction]", read_default),
+                         2, "training_snapshots: must be a whole number from 1 to 10000"));
   EXPECT_TRUE(fails_with(failure_of("mode = 10", "[reduction]", read_default), 1, "mode"));  // unknown key
 }
 

@@ -206,6 +206,12 @@ TEST(TrajectoryFingerprint, AReductionChangesIt) {
   EXPECT_NE(reduced("damped", "damp_fast_modes = true\n"), defaults);
   EXPECT_NE(reduced("cubature", "cubature_tolerance = 0.01\n"), defaults);
   EXPECT_NE(reduced("cubature", "cubature_tolerance = 0.01\n"), reduced("cubature_coarse", "cubature_tolerance = 0.05\n"));
+  const auto trained = reduced("training", "training_duration = 0.05\n");
+  EXPECT_NE(trained, defaults);
+  EXPECT_NE(trained, reduced("training_longer", "training_duration = 0.1\n"));
+  EXPECT_NE(trained, reduced("training_rtol", "training_duration = 0.05\ntraining_rtol = 1e-2\n"));
+  EXPECT_NE(trained, reduced("training_snapshots", "training_duration = 0.05\ntraining_snapshots = 20\n"));
+  EXPECT_NE(trained, reduced("training_tolerance", "training_duration = 0.05\ntraining_tolerance = 1e-3\n"));
 }
 
 /// Counts the fields a list names, checks each list against its struct.
@@ -336,6 +342,10 @@ TEST(TrajectoryFingerprint, EveryTrajectoryFieldChangesItAndNoOtherDoes) {
   rich.reduction = scene::ReductionSettings{};  // every one of its fields, the optional ones set
   rich.reduction->cutoff_hz = 40.0;
   rich.reduction->cubature_tolerance = 0.01;
+  rich.reduction->training_duration = 0.05;
+  rich.reduction->training_rtol = 1e-2;
+  rich.reduction->training_snapshots = 20;
+  rich.reduction->training_tolerance = 1e-3;
   const std::uint64_t reference = scene::trajectory_fingerprint(rich);
   int num_leaves = 0;
   {
