@@ -1,5 +1,7 @@
 #include "solve/nonnegative_least_squares.hpp"
 
+#include "util/profiler.hpp"
+
 #include <Eigen/Cholesky>
 
 #include <algorithm>
@@ -25,6 +27,7 @@ class GrowingCholesky {
 
   /// Appends column j; false (nothing changed) when it is in the span of the others.
   bool append(int j) {
+    MYOFEM_PROFILE_SCOPE("solve.nnls.append");
     const Eigen::Index p = static_cast<Eigen::Index>(m_columns.size());
     Eigen::VectorXd g(p);
     for (Eigen::Index k = 0; k < p; ++k) g[k] = m_a.col(m_columns[static_cast<std::size_t>(k)]).dot(m_a.col(j));
@@ -45,6 +48,7 @@ class GrowingCholesky {
 
   /// Keeps the columns `keep` says to (in their order) and refactors.
   void keep_only(const std::vector<char>& keep) {
+    MYOFEM_PROFILE_SCOPE("solve.nnls.keep_only");
     std::vector<Eigen::Index> kept;
     for (std::size_t k = 0; k < m_columns.size(); ++k)
       if (keep[k]) kept.push_back(static_cast<Eigen::Index>(k));
@@ -91,10 +95,80 @@ class GrowingCholesky {
   Eigen::MatrixXd m_gram;    // its leading p x p block, A_P^T A_P
 };
 
+/// Which column joins next. A full gradient A^T r streams all of A, and the
+/// fit's A is too large for the cache, so a pass is what a step costs. The
+/// columns whose gradient was largest at the last pass (the screen) are
+/// likely to hold the next largest too: each step recomputes only theirs,
+/// exactly, and takes the largest while it is still at least the smallest
+/// gradient the screen held at that pass (the columns outside it were all
+/// below that, and a step that lowers the residual mostly lowers them).
+/// Otherwise, or when no screened column is eligible, a full pass. So the
+/// final step is always a full pass: the KKT conditions are checked on every
+/// column, and the early stop is decided by the true residual.
+class GradientScreen {
+ public:
+  /// @param[in] size 0: a full pass every step (Lawson and Hanson's own)
+  GradientScreen(Eigen::Index n, double gradient_floor, int size, int& passes)
+      : m_n(n), m_floor(gradient_floor), m_size(size), m_passes(passes) {}
+
+  /// The eligible column with the largest positive gradient, -1 when none.
+  int next(const Eigen::MatrixXd& a, const Eigen::VectorXd& residual, const std::vector<char>& in_passive,
+           const std::vector<char>& refused) {
+    auto eligible = [&](int j) { return !in_passive[static_cast<std::size_t>(j)] && !refused[static_cast<std::size_t>(j)]; };
+    int best = -1;
+    double largest = m_floor;
+    MYOFEM_PROFILE_SCOPE("solve.nnls.screen");
+    for (int j : m_screen)
+      if (eligible(j)) {
+        const double g = a.col(j).dot(residual);
+        if (g > largest) {
+          largest = g;
+          best = j;
+        }
+      }
+    if (best >= 0 && largest >= m_threshold) return best;
+    Eigen::VectorXd gradient;
+    {
+      MYOFEM_PROFILE_SCOPE("solve.nnls.gradient");
+      gradient.noalias() = a.transpose() * residual;
+    }
+    ++m_passes;
+    m_screen.clear();
+    for (Eigen::Index j = 0; j < m_n; ++j)
+      if (eligible(static_cast<int>(j)) && gradient[j] > m_floor) m_screen.push_back(static_cast<int>(j));
+    if (m_screen.empty()) return -1;
+    auto larger = [&](int i, int j) { return gradient[i] > gradient[j] || (gradient[i] == gradient[j] && i < j); };
+    best = *std::min_element(m_screen.begin(), m_screen.end(), larger);
+    if (static_cast<Eigen::Index>(m_screen.size()) > m_size) {
+      std::nth_element(m_screen.begin(), m_screen.begin() + m_size, m_screen.end(), larger);
+      m_threshold = gradient[m_screen[static_cast<std::size_t>(m_size)]];  // the largest left outside
+      m_screen.resize(static_cast<std::size_t>(m_size));
+    } else {
+      m_threshold = m_floor;  // every positive gradient is screened
+    }
+    return best;
+  }
+
+ private:
+  Eigen::Index m_n;
+  double m_floor;
+  Eigen::Index m_size;
+  int& m_passes;
+  std::vector<int> m_screen;
+  double m_threshold = 0.0;
+};
+
+/// Enough columns that a pass serves several steps, few enough that a step
+/// over them costs a small part of a pass.
+int default_screen(Eigen::Index n) {
+  return static_cast<int>(std::max<Eigen::Index>(8, n / 16));
+}
+
 }  // namespace
 
 NonnegativeLeastSquares nonnegative_least_squares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
-                                                  double relative_tolerance, int max_iterations) {
+                                                  double relative_tolerance, int max_iterations,
+                                                  int screened_columns) {
   if (a.rows() != b.size())
     throw std::invalid_argument("nonnegative_least_squares: A has " + std::to_string(a.rows()) + " rows, b " +
                                 std::to_string(b.size()));
@@ -109,6 +183,7 @@ NonnegativeLeastSquares nonnegative_least_squares(const Eigen::MatrixXd& a, cons
   const double gradient_floor = 1e-11 * std::max(1.0, atb.cwiseAbs().maxCoeff());
 
   GrowingCholesky passive(a, atb);
+  GradientScreen screen(n, gradient_floor, screened_columns < 0 ? default_screen(n) : screened_columns, out.gradient_passes);
   std::vector<char> in_passive(static_cast<std::size_t>(n), 0), refused(static_cast<std::size_t>(n), 0);
   while (true) {
     out.residual_norm = residual.norm();
@@ -118,14 +193,7 @@ NonnegativeLeastSquares nonnegative_least_squares(const Eigen::MatrixXd& a, cons
     }
     if (out.iterations >= max_iterations) break;
     // the column whose gradient is largest joins (one in the passive span is refused until x changes)
-    const Eigen::VectorXd gradient = a.transpose() * residual;
-    int best = -1;
-    double largest = gradient_floor;
-    for (Eigen::Index j = 0; j < n; ++j)
-      if (!in_passive[static_cast<std::size_t>(j)] && !refused[static_cast<std::size_t>(j)] && gradient[j] > largest) {
-        largest = gradient[j];
-        best = static_cast<int>(j);
-      }
+    const int best = screen.next(a, residual, in_passive, refused);
     if (best < 0) {
       out.converged = relative_tolerance <= 0.0 || out.residual_norm <= target;
       break;
@@ -170,6 +238,7 @@ NonnegativeLeastSquares nonnegative_least_squares(const Eigen::MatrixXd& a, cons
       passive.keep_only(keep);
     }
     // b - A_P x_P: the passive columns only (a product with all of A would double each step's cost)
+    MYOFEM_PROFILE_SCOPE("solve.nnls.residual");
     residual = b;
     for (int j : passive.columns()) residual.noalias() -= out.x[j] * a.col(j);
   }

@@ -14,6 +14,15 @@
 /// their Cholesky factor grown a column at a time (O(p^2) a step, p the
 /// passive columns) and refactored only when columns leave. A column that
 /// is (to 1e-10 of its norm) in the span of the passive ones does not join.
+///
+/// The full gradient streams all of A, which for a cubature fit (thousands
+/// of rows and columns) is far larger than the cache: with one per join it
+/// was 87% of the fit. Between full passes only a screen of the columns
+/// whose gradient was largest at the last pass is recomputed, and its
+/// largest joins while it is no smaller than the largest gradient left
+/// outside the screen then (a heuristic: the order of joins may differ
+/// from Lawson and Hanson's). It ends only on a full pass, or on the true
+/// residual, so the KKT conditions and the tolerance hold as before.
 
 #include <Eigen/Core>
 
@@ -23,6 +32,7 @@ struct NonnegativeLeastSquares {
   Eigen::VectorXd x;           ///< n, >= 0, zero outside the passive set
   double residual_norm = 0.0;  ///< ||A x - b||
   int iterations = 0;          ///< columns that joined the passive set
+  int gradient_passes = 0;     ///< full gradients A^T r (each streams A)
   /// The residual met the tolerance, or (tolerance 0) the KKT conditions
   /// hold: A^T (b - A x) <= 0 where x = 0 and ~ 0 where x > 0.
   bool converged = false;
@@ -32,8 +42,10 @@ struct NonnegativeLeastSquares {
 /// @param[in] b m
 /// @param[in] relative_tolerance stop once ||A x - b|| <= it ||b|| (0: the exact minimiser)
 /// @param[in] max_iterations columns that may join, in all (< 0: 3 n)
+/// @param[in] screened_columns the columns whose gradient is recomputed between full passes (< 0: n / 16; 0: none)
 /// @throws std::invalid_argument when the sizes do not match
 NonnegativeLeastSquares nonnegative_least_squares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
-                                                  double relative_tolerance = 0.0, int max_iterations = -1);
+                                                  double relative_tolerance = 0.0, int max_iterations = -1,
+                                                  int screened_columns = -1);
 
 }  // namespace myofem::solve

@@ -19,8 +19,10 @@ void gather_full(const std::vector<int>& dofs, const Eigen::VectorXd& full, Eige
   for (std::size_t i = 0; i < dofs.size(); ++i) local[static_cast<Eigen::Index>(i)] = dofs[i] >= 0 ? full[dofs[i]] : 0.0;
 }
 
-/// Phi_e^T g_e, r.
-void project_element(const std::vector<int>& dofs, const Eigen::VectorXd& force, const Eigen::MatrixXd& basis,
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Phi_e^T g_e, r (Phi by rows: an element reads a few whole rows).
+void project_element(const std::vector<int>& dofs, const Eigen::VectorXd& force, const RowMajorMatrix& basis,
                      Eigen::Ref<Eigen::VectorXd> out) {
   out.setZero();
   for (std::size_t i = 0; i < dofs.size(); ++i)
@@ -59,6 +61,7 @@ CubatureFit fit_cubature(const ElementRemainder& remainder, const Eigen::MatrixX
   // A: a block of r rows per sample, a column per candidate element
   Eigen::MatrixXd a(r * static_cast<Eigen::Index>(samples.size()), static_cast<Eigen::Index>(candidates.size()));
   Eigen::VectorXd u, v, ue, ve, fe;
+  const RowMajorMatrix basis_rows = basis;
   Eigen::Index rows = 0;
   for (const CubatureSample& sample : samples) {
     if (!sample.remainder || sample.remainder->num_elements() != remainder.num_elements())
@@ -69,13 +72,14 @@ CubatureFit fit_cubature(const ElementRemainder& remainder, const Eigen::MatrixX
     u.noalias() = basis * sample.coordinates;
     v.noalias() = basis * sample.rates;
     auto block = a.middleRows(rows, r);
+    MYOFEM_PROFILE_SCOPE("reduction.cubature.samples");
     try {
       for (std::size_t c = 0; c < candidates.size(); ++c) {
         const std::vector<int>& dofs = remainder.element_dofs(candidates[c]);
         gather_full(dofs, u, ue);
         gather_full(dofs, v, ve);
         sample.remainder->element_force(candidates[c], sample.time, ue, ve, fe);
-        project_element(dofs, fe, basis, block.col(static_cast<Eigen::Index>(c)));
+        project_element(dofs, fe, basis_rows, block.col(static_cast<Eigen::Index>(c)));
       }
     } catch (const SolverError&) {
       ++fit.num_unphysical;  // a state the motion cannot reach (an inverted element): not fitted
@@ -88,9 +92,10 @@ CubatureFit fit_cubature(const ElementRemainder& remainder, const Eigen::MatrixX
     ++fit.num_samples;
   }
   if (rows == 0) return fit;  // the candidates never load the basis: none is needed
-  const Eigen::MatrixXd fitted = a.topRows(rows);
-  const Eigen::VectorXd b = fitted.rowwise().sum();
-  const NonnegativeLeastSquares weights = nonnegative_least_squares(fitted, b, tolerance);
+  if (rows < a.rows()) a = a.topRows(rows).eval();  // samples left out; A is large, so no copy otherwise
+  const Eigen::VectorXd b = a.rowwise().sum();
+  MYOFEM_PROFILE_SCOPE("reduction.cubature.nnls");
+  const NonnegativeLeastSquares weights = nonnegative_least_squares(a, b, tolerance);
   fit.relative_error = weights.residual_norm / b.norm();
   for (std::size_t c = 0; c < candidates.size(); ++c)
     if (weights.x[static_cast<Eigen::Index>(c)] > 0.0) {

@@ -1,7 +1,9 @@
 // solve/nonnegative_least_squares: the KKT conditions at its solution, the
 // exact minimiser of small problems by enumerating every active set, a
 // known sparse nonnegative solution recovered, and the early stop at a
-// relative residual.
+// relative residual; each with a full gradient every step (screen 0,
+// Lawson and Hanson's own) and with the screen of a few columns between
+// full passes.
 
 #include <gtest/gtest.h>
 
@@ -51,22 +53,24 @@ Eigen::VectorXd enumerated_minimiser(const Eigen::MatrixXd& a, const Eigen::Vect
 }  // namespace
 
 TEST(NonnegativeLeastSquares, MeetsTheKktConditionsAndEqualsTheEnumeratedMinimiser) {
-  for (unsigned seed = 1; seed <= 20; ++seed) {
-    const Eigen::MatrixXd a = random_matrix(12, 7, seed);
-    const Eigen::VectorXd b = random_matrix(12, 1, 100 + seed);
-    const auto found = nonnegative_least_squares(a, b);
-    ASSERT_TRUE(found.converged) << seed;
-    EXPECT_GE(found.x.minCoeff(), 0.0);
-    // KKT: the gradient A^T (b - A x) is <= 0 where x = 0 and zero where x > 0
-    const Eigen::VectorXd gradient = a.transpose() * (b - a * found.x);
-    for (int j = 0; j < 7; ++j) {
-      if (found.x[j] > 0.0) EXPECT_NEAR(gradient[j], 0.0, 1e-10) << seed << " " << j;
-      else EXPECT_LE(gradient[j], 1e-10) << seed << " " << j;
+  for (unsigned seed = 1; seed <= 20; ++seed)
+    for (int screen : {0, 1, 2, 3, -1}) {
+      SCOPED_TRACE("screen " + std::to_string(screen));
+      const Eigen::MatrixXd a = random_matrix(12, 7, seed);
+      const Eigen::VectorXd b = random_matrix(12, 1, 100 + seed);
+      const auto found = nonnegative_least_squares(a, b, 0.0, -1, screen);
+      ASSERT_TRUE(found.converged) << seed;
+      EXPECT_GE(found.x.minCoeff(), 0.0);
+      // KKT: the gradient A^T (b - A x) is <= 0 where x = 0 and zero where x > 0
+      const Eigen::VectorXd gradient = a.transpose() * (b - a * found.x);
+      for (int j = 0; j < 7; ++j) {
+        if (found.x[j] > 0.0) EXPECT_NEAR(gradient[j], 0.0, 1e-10) << seed << " " << j;
+        else EXPECT_LE(gradient[j], 1e-10) << seed << " " << j;
+      }
+      const Eigen::VectorXd reference = enumerated_minimiser(a, b);
+      EXPECT_LT((found.x - reference).cwiseAbs().maxCoeff(), 1e-10) << seed;
+      EXPECT_NEAR(found.residual_norm, (a * found.x - b).norm(), 1e-12);
     }
-    const Eigen::VectorXd reference = enumerated_minimiser(a, b);
-    EXPECT_LT((found.x - reference).cwiseAbs().maxCoeff(), 1e-10) << seed;
-    EXPECT_NEAR(found.residual_norm, (a * found.x - b).norm(), 1e-12);
-  }
 }
 
 TEST(NonnegativeLeastSquares, RecoversASparseNonnegativeSolution) {
@@ -78,9 +82,40 @@ TEST(NonnegativeLeastSquares, RecoversASparseNonnegativeSolution) {
   truth[29] = 2.0;
   truth[44] = 0.75;
   truth[58] = 1.0;
-  const auto found = nonnegative_least_squares(a, a * truth);
-  EXPECT_TRUE(found.converged);
-  EXPECT_LT((found.x - truth).cwiseAbs().maxCoeff(), 1e-9);
+  for (int screen : {0, 4, -1}) {
+    const auto found = nonnegative_least_squares(a, a * truth, 0.0, -1, screen);
+    EXPECT_TRUE(found.converged) << screen;
+    EXPECT_LT((found.x - truth).cwiseAbs().maxCoeff(), 1e-9) << screen;
+  }
+}
+
+TEST(NonnegativeLeastSquares, TheScreenFindsTheSameMinimiserInFewerFullGradients) {
+  // a larger problem than can be enumerated, with many columns active at
+  // the minimiser (unique: A has full column rank): the screened solve must
+  // reach the full-gradient solve's minimiser and its KKT conditions, since
+  // it ends only on a full pass that finds no column to join
+  const Eigen::MatrixXd a = random_matrix(120, 80, 5);
+  const Eigen::VectorXd b = random_matrix(120, 1, 6) + a * Eigen::VectorXd::Constant(80, 0.3);
+  const auto full = nonnegative_least_squares(a, b, 0.0, -1, 0);
+  ASSERT_TRUE(full.converged);
+  const long active = (full.x.array() > 0.0).count();
+  ASSERT_GT(active, 20);
+  ASSERT_LT(active, 80);
+  EXPECT_GE(full.gradient_passes, full.iterations);  // a full gradient before every join
+  for (int screen : {1, 5, 20}) {
+    const auto found = nonnegative_least_squares(a, b, 0.0, -1, screen);
+    ASSERT_TRUE(found.converged) << screen;
+    EXPECT_LT((found.x - full.x).cwiseAbs().maxCoeff(), 1e-9) << screen;
+    EXPECT_NEAR(found.residual_norm, (a * found.x - b).norm(), 1e-10) << screen;
+    if (screen > 1) {
+      EXPECT_LT(found.gradient_passes, found.iterations / 2) << screen;
+    }
+    const Eigen::VectorXd gradient = a.transpose() * (b - a * found.x);
+    for (int j = 0; j < 80; ++j)
+      if (found.x[j] == 0.0) {
+        EXPECT_LE(gradient[j], 1e-9) << screen << " " << j;
+      }
+  }
 }
 
 TEST(NonnegativeLeastSquares, StopsEarlyAtTheRelativeResidualWithFewColumns) {
@@ -88,13 +123,23 @@ TEST(NonnegativeLeastSquares, StopsEarlyAtTheRelativeResidualWithFewColumns) {
   // it stops with a residual under it and far fewer nonzero weights
   const Eigen::MatrixXd a = random_matrix(30, 400, 11).cwiseAbs();
   const Eigen::VectorXd b = a * Eigen::VectorXd::Ones(400);
-  const auto found = nonnegative_least_squares(a, b, 0.05);
-  EXPECT_TRUE(found.converged);
-  EXPECT_LE((a * found.x - b).norm(), 0.05 * b.norm());
-  const long nonzero = (found.x.array() > 0.0).count();
-  EXPECT_GT(nonzero, 0);
-  EXPECT_LT(nonzero, 31);  // at most one column per row stays independent
-  EXPECT_GE(found.x.minCoeff(), 0.0);
+  long greedy = 0;  // the nonzero weights with a full gradient every step
+  for (int screen : {0, 8, -1}) {
+    SCOPED_TRACE("screen " + std::to_string(screen));
+    const auto found = nonnegative_least_squares(a, b, 0.05, -1, screen);
+    EXPECT_TRUE(found.converged);
+    EXPECT_LE((a * found.x - b).norm(), 0.05 * b.norm());
+    EXPECT_NEAR(found.residual_norm, (a * found.x - b).norm(), 1e-9 * b.norm());
+    const long nonzero = (found.x.array() > 0.0).count();
+    EXPECT_GT(nonzero, 0);
+    EXPECT_LT(nonzero, 31);  // at most one column per row stays independent
+    EXPECT_GE(found.x.minCoeff(), 0.0);
+    if (screen == 0) {
+      greedy = nonzero;
+    } else {
+      EXPECT_LE(nonzero, greedy + greedy / 4) << "the screen's picks cost sparsity";
+    }
+  }
 }
 
 TEST(NonnegativeLeastSquares, RefusesMismatchedSizes) {
