@@ -57,6 +57,7 @@ myofem_add_test_binary(test_solve
     solve/test_cvode_failure.cpp
     solve/test_custom_linear_solver.cpp
     solve/test_nonnegative_least_squares.cpp
+    solve/test_fit_cubature.cpp
     solve/test_vector_kernels.cpp
   LIBS myofem::model myofem::solve myofem::fem)
 

@@ -13,20 +13,61 @@ namespace myofem::solve {
 
 namespace {
 
-/// x_e = L_e x for a full vector (zero at fixed DOFs).
-void gather_full(const std::vector<int>& dofs, const Eigen::VectorXd& full, Eigen::VectorXd& local) {
-  local.resize(static_cast<Eigen::Index>(dofs.size()));
-  for (std::size_t i = 0; i < dofs.size(); ++i) local[static_cast<Eigen::Index>(i)] = dofs[i] >= 0 ? full[dofs[i]] : 0.0;
-}
-
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-/// Phi_e^T g_e, r (Phi by rows: an element reads a few whole rows).
-void project_element(const std::vector<int>& dofs, const Eigen::VectorXd& force, const RowMajorMatrix& basis,
-                     Eigen::Ref<Eigen::VectorXd> out) {
-  out.setZero();
-  for (std::size_t i = 0; i < dofs.size(); ++i)
-    if (dofs[i] >= 0) out.noalias() += force[static_cast<Eigen::Index>(i)] * basis.row(dofs[i]).transpose();
+/// The candidates' projected forces Phi_e^T g_e at every sample: A, a
+/// block of r rows per sample (a column per candidate, so one column is an
+/// r x samples matrix). Element by element, so each reads its rows of Phi
+/// once for all the samples (sample by sample read all of Phi per sample).
+/// unphysical[s] = 1 where an element inverted at sample s (its rows are then meaningless).
+/// exact = A 1, summed as the columns are made (A is too large to read again cheaply).
+Eigen::MatrixXd projected_forces(const ElementRemainder& remainder, const Eigen::MatrixXd& basis,
+                                 const std::vector<CubatureSample>& samples, const std::vector<int>& candidates,
+                                 std::vector<char>& unphysical, Eigen::VectorXd& exact) {
+  const Eigen::Index r = basis.cols(), count = static_cast<Eigen::Index>(samples.size());
+  Eigen::MatrixXd coordinates(r, count), rates(r, count);
+  for (Eigen::Index s = 0; s < count; ++s) {
+    coordinates.col(s) = samples[static_cast<std::size_t>(s)].coordinates;
+    rates.col(s) = samples[static_cast<std::size_t>(s)].rates;
+  }
+  // every sample's u and v in one product each (reads Phi once), a DOF's values over the samples side by side
+  const RowMajorMatrix u = basis * coordinates, v = basis * rates;
+  unphysical.assign(samples.size(), 0);
+  Eigen::MatrixXd a(r * count, static_cast<Eigen::Index>(candidates.size()));
+  exact.setZero(r * count);
+  Eigen::MatrixXd phi_e, u_e, v_e, forces;
+  Eigen::VectorXd ue, ve, fe;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const std::vector<int>& dofs = remainder.element_dofs(candidates[c]);
+    const Eigen::Index d = static_cast<Eigen::Index>(dofs.size());
+    phi_e.setZero(d, r);
+    u_e.setZero(d, count);
+    v_e.setZero(d, count);
+    for (Eigen::Index i = 0; i < d; ++i)
+      if (const int dof = dofs[static_cast<std::size_t>(i)]; dof >= 0) {
+        phi_e.row(i) = basis.row(dof);
+        u_e.row(i) = u.row(dof);
+        v_e.row(i) = v.row(dof);
+      }
+    forces.setZero(d, count);
+    for (Eigen::Index s = 0; s < count; ++s) {
+      const CubatureSample& sample = samples[static_cast<std::size_t>(s)];
+      if (unphysical[static_cast<std::size_t>(s)]) continue;
+      ue = u_e.col(s);
+      ve = v_e.col(s);
+      try {
+        sample.remainder->element_force(candidates[c], sample.time, ue, ve, fe);
+      } catch (const SolverError&) {
+        unphysical[static_cast<std::size_t>(s)] = 1;  // a state the motion cannot reach (an inverted element)
+        continue;
+      }
+      forces.col(s) = fe;
+    }
+    Eigen::Map<Eigen::MatrixXd>(a.col(static_cast<Eigen::Index>(c)).data(), r, count).noalias() =
+        phi_e.transpose() * forces;
+    exact += a.col(static_cast<Eigen::Index>(c));
+  }
+  return a;
 }
 
 }  // namespace
@@ -58,42 +99,49 @@ CubatureFit fit_cubature(const ElementRemainder& remainder, const Eigen::MatrixX
   fit.num_candidates = static_cast<int>(candidates.size());
   if (candidates.empty()) return fit;
 
-  // A: a block of r rows per sample, a column per candidate element
-  Eigen::MatrixXd a(r * static_cast<Eigen::Index>(samples.size()), static_cast<Eigen::Index>(candidates.size()));
-  Eigen::VectorXd u, v, ue, ve, fe;
-  const RowMajorMatrix basis_rows = basis;
-  Eigen::Index rows = 0;
   for (const CubatureSample& sample : samples) {
     if (!sample.remainder || sample.remainder->num_elements() != remainder.num_elements())
       throw std::invalid_argument("fit_cubature: a sample without the remainder's elements");
     if (sample.coordinates.size() != r || sample.rates.size() != r)
       throw std::invalid_argument("fit_cubature: a sample of " + std::to_string(sample.coordinates.size()) +
                                   " coordinates for a basis of " + std::to_string(r));
-    u.noalias() = basis * sample.coordinates;
-    v.noalias() = basis * sample.rates;
-    auto block = a.middleRows(rows, r);
+  }
+  std::vector<char> unphysical;
+  Eigen::MatrixXd a;
+  Eigen::VectorXd exact;
+  {
     MYOFEM_PROFILE_SCOPE("reduction.cubature.samples");
-    try {
-      for (std::size_t c = 0; c < candidates.size(); ++c) {
-        const std::vector<int>& dofs = remainder.element_dofs(candidates[c]);
-        gather_full(dofs, u, ue);
-        gather_full(dofs, v, ve);
-        sample.remainder->element_force(candidates[c], sample.time, ue, ve, fe);
-        project_element(dofs, fe, basis_rows, block.col(static_cast<Eigen::Index>(c)));
-      }
-    } catch (const SolverError&) {
-      ++fit.num_unphysical;  // a state the motion cannot reach (an inverted element): not fitted
+    a = projected_forces(remainder, basis, samples, candidates, unphysical, exact);
+  }
+  // each sample's block scaled by 1 / ||its exact projection|| so each counts alike; left out: the unphysical
+  // samples, and those without force to fit (a relaxed fiber-free state)
+  std::vector<Eigen::Index> kept;
+  Eigen::VectorXd scale = Eigen::VectorXd::Zero(a.rows());
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    const Eigen::Index at = r * static_cast<Eigen::Index>(s);
+    if (unphysical[s]) {
+      ++fit.num_unphysical;
       continue;
     }
-    const double norm = block.rowwise().sum().norm();
-    if (!(norm > 0.0)) continue;  // no force to fit here (a relaxed fiber-free state)
-    block /= norm;
-    rows += r;
-    ++fit.num_samples;
+    const double norm = exact.segment(at, r).norm();
+    if (!(norm > 0.0)) continue;
+    scale.segment(at, r).setConstant(1.0 / norm);
+    kept.push_back(static_cast<Eigen::Index>(s));
   }
-  if (rows == 0) return fit;  // the candidates never load the basis: none is needed
-  if (rows < a.rows()) a = a.topRows(rows).eval();  // samples left out; A is large, so no copy otherwise
-  const Eigen::VectorXd b = a.rowwise().sum();
+  fit.num_samples = static_cast<int>(kept.size());
+  if (kept.empty()) return fit;  // the candidates never load the basis: none is needed
+  a.array().colwise() *= scale.array();  // one pass
+  Eigen::VectorXd b = exact.cwiseProduct(scale);
+  if (kept.size() < samples.size()) {  // A is large: copied only when samples are left out
+    Eigen::MatrixXd fitted(r * static_cast<Eigen::Index>(kept.size()), a.cols());
+    for (std::size_t k = 0; k < kept.size(); ++k)
+      fitted.middleRows(r * static_cast<Eigen::Index>(k), r) = a.middleRows(r * kept[k], r);
+    a.swap(fitted);
+    Eigen::VectorXd fitted_b(a.rows());
+    for (std::size_t k = 0; k < kept.size(); ++k)
+      fitted_b.segment(r * static_cast<Eigen::Index>(k), r) = b.segment(r * kept[k], r);
+    b.swap(fitted_b);
+  }
   MYOFEM_PROFILE_SCOPE("reduction.cubature.nnls");
   const NonnegativeLeastSquares weights = nonnegative_least_squares(a, b, tolerance);
   fit.relative_error = weights.residual_norm / b.norm();
