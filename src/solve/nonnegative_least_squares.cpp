@@ -99,9 +99,9 @@ class GrowingCholesky {
 /// fit's A is too large for the cache, so a pass is what a step costs. The
 /// columns whose gradient was largest at the last pass (the screen) are
 /// likely to hold the next largest too: each step recomputes only theirs,
-/// exactly, and takes the largest while it is still at least the smallest
-/// gradient the screen held at that pass (the columns outside it were all
-/// below that, and a step that lowers the residual mostly lowers them).
+/// exactly, and takes the largest while it is still at least the largest
+/// gradient left outside the screen at that pass (the columns outside were
+/// all below that, and a step that lowers the residual mostly lowers them).
 /// Otherwise, or when no screened column is eligible, a full pass. So the
 /// final step is always a full pass: the KKT conditions are checked on every
 /// column, and the early stop is decided by the true residual.
