@@ -113,35 +113,26 @@ CubatureFit fit_cubature(const ElementRemainder& remainder, const Eigen::MatrixX
     MYOFEM_PROFILE_SCOPE("reduction.cubature.samples");
     a = projected_forces(remainder, basis, samples, candidates, unphysical, exact);
   }
-  // each sample's block scaled by 1 / ||its exact projection|| so each counts alike; left out: the unphysical
-  // samples, and those without force to fit (a relaxed fiber-free state)
-  std::vector<Eigen::Index> kept;
+  // each sample's block scaled by 1 / ||its exact projection|| so each counts alike; left out (their rows
+  // zeroed, which neither the residual nor the gradient sees, rather than A copied without them): the
+  // unphysical samples, and those without force to fit (a relaxed fiber-free state, e.g. rest)
   Eigen::VectorXd scale = Eigen::VectorXd::Zero(a.rows());
   for (std::size_t s = 0; s < samples.size(); ++s) {
     const Eigen::Index at = r * static_cast<Eigen::Index>(s);
+    const double norm = exact.segment(at, r).norm();
     if (unphysical[s]) {
       ++fit.num_unphysical;
-      continue;
+      a.middleRows(at, r).setZero();
+    } else if (!(norm > 0.0)) {
+      a.middleRows(at, r).setZero();
+    } else {
+      scale.segment(at, r).setConstant(1.0 / norm);
+      ++fit.num_samples;
     }
-    const double norm = exact.segment(at, r).norm();
-    if (!(norm > 0.0)) continue;
-    scale.segment(at, r).setConstant(1.0 / norm);
-    kept.push_back(static_cast<Eigen::Index>(s));
   }
-  fit.num_samples = static_cast<int>(kept.size());
-  if (kept.empty()) return fit;  // the candidates never load the basis: none is needed
+  if (fit.num_samples == 0) return fit;  // the candidates never load the basis: none is needed
   a.array().colwise() *= scale.array();  // one pass
-  Eigen::VectorXd b = exact.cwiseProduct(scale);
-  if (kept.size() < samples.size()) {  // A is large: copied only when samples are left out
-    Eigen::MatrixXd fitted(r * static_cast<Eigen::Index>(kept.size()), a.cols());
-    for (std::size_t k = 0; k < kept.size(); ++k)
-      fitted.middleRows(r * static_cast<Eigen::Index>(k), r) = a.middleRows(r * kept[k], r);
-    a.swap(fitted);
-    Eigen::VectorXd fitted_b(a.rows());
-    for (std::size_t k = 0; k < kept.size(); ++k)
-      fitted_b.segment(r * static_cast<Eigen::Index>(k), r) = b.segment(r * kept[k], r);
-    b.swap(fitted_b);
-  }
+  const Eigen::VectorXd b = exact.cwiseProduct(scale);
   MYOFEM_PROFILE_SCOPE("reduction.cubature.nnls");
   const NonnegativeLeastSquares weights = nonnegative_least_squares(a, b, tolerance);
   fit.relative_error = weights.residual_norm / b.norm();
