@@ -12,6 +12,7 @@
 
 #include "solve/reduced_cubature.hpp"
 #include "util/errors.hpp"
+#include "random_matrix.hpp"
 
 namespace solve = myofem::solve;
 
@@ -63,14 +64,7 @@ class SpringChain : public solve::ElementRemainder {
   double m_limit;
 };
 
-Eigen::MatrixXd random_matrix(int m, int n, unsigned seed) {
-  std::mt19937 generator(seed);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd a(m, n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < m; ++i) a(i, j) = normal(generator);
-  return a;
-}
+using myofem::testing_support::random_matrix;
 
 std::vector<solve::CubatureSample> random_samples(const solve::ElementRemainder& chain, int count, int r) {
   std::vector<solve::CubatureSample> samples;

@@ -12,19 +12,13 @@
 #include <random>
 
 #include "solve/nonnegative_least_squares.hpp"
+#include "random_matrix.hpp"
 
 using myofem::solve::nonnegative_least_squares;
 
 namespace {
 
-Eigen::MatrixXd random_matrix(int m, int n, unsigned seed) {
-  std::mt19937 generator(seed);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd a(m, n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < m; ++i) a(i, j) = normal(generator);
-  return a;
-}
+using myofem::testing_support::random_matrix;
 
 /// The minimiser by brute force: the least-squares solution on every
 /// subset of columns, the best one that is nonnegative.
