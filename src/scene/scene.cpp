@@ -6,6 +6,7 @@
 #include "scene/movie_keys.hpp"
 #include "scene/table_readers.hpp"
 #include "util/input_file.hpp"
+#include "util/number_format.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::scene {
@@ -148,6 +149,10 @@ Scene load_scene(const std::string& path) {
   read_table(top, "reduction", [&](TableReader& t) {
     if (scene.has_muscles()) t.fail("modes", "reduced dynamics is not supported yet in a scene of several muscles ([[muscles]])");
     scene.reduction = read_reduction(t, scene.simulation.integrator.linear_solver);
+    // a training run past the clip's end would learn motion the clip never shows
+    if (scene.reduction->training_duration && *scene.reduction->training_duration > scene.simulation.duration)
+      t.fail("training_duration", "is longer than the clip: [simulation] duration is " +
+                                      format_number(scene.simulation.duration) + " s");
   });
 
   top.finish();

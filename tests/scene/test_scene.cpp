@@ -123,6 +123,17 @@ TEST(Scene, AReductionChecksTheSimulationsLinearSolver) {
             1);
 }
 
+// a training run may cover the clip, not more
+TEST(Scene, AReductionsTrainingRunEndsWithinTheClip) {
+  const scene::Scene s =
+      scene::load_scene(write_scene("trained.toml", std::string(box_scene) + "[reduction]\nmodes = 5\ntraining_duration = 2.0\n"));
+  ASSERT_TRUE(s.reduction);
+  EXPECT_EQ(s.reduction->training_duration, 2.0);
+  EXPECT_EQ(error_line(std::string(box_scene) + "[reduction]\nmodes = 5\ntraining_duration = 2.5\n",
+                       "[reduction] training_duration: is longer than the clip: [simulation] duration is 2 s"),
+            27);
+}
+
 // CVODE's order cap and BDF stability limit detection, for lightly damped
 // scenes at loose tolerances (the frog clip at rtol 3e-2 stalls at order 5
 // and completes with max_order = 2)
