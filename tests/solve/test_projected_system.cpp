@@ -125,6 +125,35 @@ solve::IntegratorOptions tight(solve::IntegratorOptions::LinearSolver solver) {
   return options;
 }
 
+/// The 8 lowest modes of the tangent at rest and the static response to the load.
+solve::ReducedBasis modes_and_correction(const LinearColumn& system) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.size());
+  const solve::LinearisedStiffness stiffness(system, 0.0, zero, zero);
+  solve::BasisParts parts;
+  parts.modes = stiffness.lowest_modes(8);
+  parts.corrections = stiffness.static_response(system.load());
+  return solve::make_reduced_basis(system.mass(), parts);
+}
+
+/// The reduced model's sag from rest to `end` (s) with one linear solver and
+/// Newton matrix, at rtol 1e-8, expanded to full displacements.
+Eigen::VectorXd reduced_sag(const solve::ProjectedSystem& reduced, const solve::ReducedBasis& basis,
+                            solve::IntegratorOptions::LinearSolver solver,
+                            solve::IntegratorOptions::NewtonMatrix matrix, double end) {
+  solve::IntegratorOptions options = tight(solver);
+  options.rtol = 1e-8;
+  options.atol = 1e-10;
+  options.newton_matrix = matrix;
+  options.atol_scale = basis.vectors().cwiseAbs().colwise().maxCoeff().cwiseInverse().transpose();
+  solve::CvodeIntegrator integrator(reduced, options);
+  const int r = basis.size();
+  integrator.initialize(0.0, Eigen::VectorXd::Zero(r), Eigen::VectorXd::Zero(r));
+  Eigen::VectorXd q, p;
+  integrator.solution_at(end, q, p);
+  EXPECT_GT(integrator.stats().steps, 10);
+  return reduced.expand(q);
+}
+
 }  // namespace
 
 TEST(MOrthonormalize, GivesAnMOrthonormalBasisOfTheSameSpanAndDropsDependentColumns) {
@@ -382,33 +411,16 @@ TEST(ProjectedSystem, DenseReducedNewtonSolverOfAnUnsymmetricTangentMatchesCvode
   const fem::ElasticBody body = make_column(3);
   const int n = body.dofs().num_free();
   const OneWayCouplingColumn column(body, n - 2, 5, 3e3);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  const solve::LinearisedStiffness stiffness(column, 0.0, zero, zero);
-  solve::BasisParts parts;
-  parts.modes = stiffness.lowest_modes(8);
-  parts.corrections = stiffness.static_response(column.load());
-  const solve::ReducedBasis basis = solve::make_reduced_basis(column.mass(), parts);
+  const solve::ReducedBasis basis = modes_and_correction(column);
   const solve::ProjectedSystem reduced(column, basis.vectors(), &column);
   ASSERT_FALSE(reduced.symmetric_tangents());
-  const int r = basis.size();
   using Solver = solve::IntegratorOptions::LinearSolver;
   using Matrix = solve::IntegratorOptions::NewtonMatrix;
   std::vector<Eigen::VectorXd> results;
   for (const auto& [solver, matrix] : {std::pair{Solver::dense_tangents, Matrix::exact},
                                        std::pair{Solver::dense_reduced, Matrix::symmetric},
-                                       std::pair{Solver::dense_reduced, Matrix::exact}}) {
-    solve::IntegratorOptions options = tight(solver);
-    options.rtol = 1e-8;
-    options.atol = 1e-10;
-    options.newton_matrix = matrix;
-    options.atol_scale = basis.vectors().cwiseAbs().colwise().maxCoeff().cwiseInverse().transpose();
-    solve::CvodeIntegrator integrator(reduced, options);
-    integrator.initialize(0.0, Eigen::VectorXd::Zero(r), Eigen::VectorXd::Zero(r));
-    Eigen::VectorXd q, p;
-    integrator.solution_at(0.3, q, p);
-    EXPECT_GT(integrator.stats().steps, 10);
-    results.push_back(reduced.expand(q));
-  }
+                                       std::pair{Solver::dense_reduced, Matrix::exact}})
+    results.push_back(reduced_sag(reduced, basis, solver, matrix, 0.3));
   const double scale = results[0].lpNorm<Eigen::Infinity>();
   ASSERT_GT(scale, 1e-3);  // it sagged
   EXPECT_LT((results[0] - results[1]).lpNorm<Eigen::Infinity>(), 1e-6 * scale);
@@ -449,28 +461,13 @@ TEST(ProjectedSystem, DenseReducedNewtonSolverMatchesCvodesDenseSolver) {
   const fem::ElasticBody body = make_column(3);
   const int tip_dof = body.dofs().free_index(3 * body.mesh().node_sets.at("ZMAX").front() + 1);
   const CubicSpringColumn column(body, tip_dof, 5e4);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(column.size());
-  const solve::LinearisedStiffness stiffness(column, 0.0, zero, zero);
-  solve::BasisParts parts;
-  parts.modes = stiffness.lowest_modes(8);
-  parts.corrections = stiffness.static_response(column.load());
-  const solve::ReducedBasis basis = solve::make_reduced_basis(column.mass(), parts);
+  const solve::ReducedBasis basis = modes_and_correction(column);
   const solve::ProjectedSystem reduced(column, basis.vectors(), &column);
-  const int r = basis.size();
   using Solver = solve::IntegratorOptions::LinearSolver;
+  const auto default_matrix = solve::IntegratorOptions{}.newton_matrix;
   std::vector<Eigen::VectorXd> results;
-  for (Solver solver : {Solver::dense_tangents, Solver::dense_reduced}) {
-    solve::IntegratorOptions options = tight(solver);
-    options.rtol = 1e-8;
-    options.atol = 1e-10;
-    options.atol_scale = basis.vectors().cwiseAbs().colwise().maxCoeff().cwiseInverse().transpose();
-    solve::CvodeIntegrator integrator(reduced, options);
-    integrator.initialize(0.0, Eigen::VectorXd::Zero(r), Eigen::VectorXd::Zero(r));
-    Eigen::VectorXd q, p;
-    integrator.solution_at(0.5, q, p);
-    EXPECT_GT(integrator.stats().steps, 10);
-    results.push_back(reduced.expand(q));
-  }
+  for (Solver solver : {Solver::dense_tangents, Solver::dense_reduced})
+    results.push_back(reduced_sag(reduced, basis, solver, default_matrix, 0.5));
   EXPECT_LT((results[0] - results[1]).lpNorm<Eigen::Infinity>(), 1e-6 * results[0].lpNorm<Eigen::Infinity>());
 }
 
