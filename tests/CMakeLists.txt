@@ -72,6 +72,7 @@ myofem_add_test_binary(test_model
     model/test_muscles_scene.cpp
     model/test_model_results.cpp
     model/test_reduced_model.cpp
+    model/test_muscles_reduction.cpp
     model/test_muscle_cubature.cpp
     model/test_training_basis.cpp
     model/test_arm_flexion_scene.cpp

@@ -9,9 +9,10 @@
 
 namespace myofem::app {
 
-solve::IntegratorStats write_muscles_csv(const scene::Scene& scene, const model::MusclesDynamics& dynamics,
+solve::IntegratorStats write_muscles_csv(const scene::Scene& scene, const model::Dynamics& integrated,
                                          const std::vector<int>& set_nodes, const std::string& csv_path,
                                          const std::string& displacements_path) {
+  const model::MusclesDynamics& dynamics = *integrated.muscles();
   std::vector<int> measured, active;
   for (int i = 0; i < dynamics.num_muscles(); ++i) {
     if (dynamics.measures(i)) measured.push_back(i);
@@ -40,7 +41,7 @@ solve::IntegratorStats write_muscles_csv(const scene::Scene& scene, const model:
   };
   solve::IntegratorStats stats;
   try {
-    stats = dynamics.integrate(
+    stats = integrated.integrate(
         scene.simulation.integrator, scene.simulation.duration, scene.simulation.output_interval,
         [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd& velocity) {
           rows << format_number(t);

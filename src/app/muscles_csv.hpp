@@ -18,9 +18,11 @@
 namespace myofem::app {
 
 /// Integrates and writes what was asked (each file whole; on a SolverError
-/// the rows simulated so far, then rethrows). Returns the integrator's figures.
+/// the rows simulated so far, then rethrows), with [reduction] the reduced
+/// model's full states. Returns the integrator's figures.
 /// @param[in] set_nodes --nset's nodes of the scene's mesh (empty: no columns)
-solve::IntegratorStats write_muscles_csv(const scene::Scene& scene, const model::MusclesDynamics& dynamics,
+/// @param[in] dynamics a scene of several muscles' (dynamics.muscles() not null)
+solve::IntegratorStats write_muscles_csv(const scene::Scene& scene, const model::Dynamics& dynamics,
                                          const std::vector<int>& set_nodes, const std::string& csv_path,
                                          const std::string& displacements_path);
 

@@ -27,8 +27,11 @@ void write_outputs(const SimulateRequest& request, const scene::Scene& scene, co
   const model::Dynamics dynamics(model);
   if (dynamics.muscles()) {  // several muscles: their columns (muscles_csv.hpp)
     const solve::IntegratorStats stats =
-        write_muscles_csv(scene, *dynamics.muscles(), set_nodes, request.csv_path, request.displacements_path);
-    if (request.print_stats) io::write_integrator_stats(stats, log);
+        write_muscles_csv(scene, dynamics, set_nodes, request.csv_path, request.displacements_path);
+    if (request.print_stats) {
+      io::write_integrator_stats(stats, log);
+      write_reduction_stats(dynamics, stats, log);
+    }
     return;
   }
   const model::SimulationProbe probe(model, dynamics, set_nodes);

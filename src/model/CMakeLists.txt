@@ -17,7 +17,10 @@ add_library(myofem_model STATIC
   model_summary.cpp
   muscle_system.cpp
   muscle_elements.cpp
+  muscle_contact_loads.cpp
   muscle_cubature.cpp
+  muscle_reduction.cpp
+  muscles_reduction.cpp
   muscle_trajectory.cpp
   quick_release.cpp
   rigid_restraints.cpp

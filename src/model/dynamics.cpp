@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "model/muscle_trajectory.hpp"
+#include "model/muscles_reduction.hpp"
 #include "rigid/hinge_inverse_kinematics.hpp"
 
 namespace myofem::model {
@@ -21,6 +22,9 @@ double follow_angle(const scene::JointSpec& spec, const Eigen::MatrixXd& rest_no
 Dynamics::Dynamics(const Model& model) : m_model(model) {
   if (model.has_muscles()) {
     m_muscles = std::make_unique<MusclesDynamics>(model);
+    // the coupled system is projected whole (contact and the joint act between the muscles)
+    if (model.reduction)
+      m_reduced = std::make_unique<ReducedModel>(MusclesReduction(model, m_muscles->system()), system(), nullptr);
     return;
   }
   m_muscle = std::make_unique<MuscleSystem>(model.system());
@@ -82,9 +86,10 @@ Eigen::VectorXd Dynamics::applied_forces(double time, const Eigen::VectorXd& sta
 
 solve::IntegratorStats Dynamics::integrate(const solve::IntegratorOptions& options, double duration, double interval,
                                            const solve::OutputCallback& output, double until) const {
-  if (m_muscles) return m_muscles->integrate(options, duration, interval, output, until);
+  if (m_muscles && !m_reduced) return m_muscles->integrate(options, duration, interval, output, until);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<double> kinks = loading_kinks(*m_muscle, duration);
+  const std::vector<double> kinks =
+      m_muscles ? muscles_loading_kinks(m_muscles->system(), duration) : loading_kinks(*m_muscle, duration);
   solve::IntegratorStats stats;
   if (m_reduced) {
     using Solver = solve::IntegratorOptions::LinearSolver;

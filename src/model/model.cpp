@@ -184,17 +184,37 @@ std::shared_ptr<const contact::MuscleContact> make_muscle_contact(const scene::S
   }
 }
 
+/// The constant loads one by one, for the reduced basis (Model::load_cases).
+std::vector<Model::LoadCase> reduction_load_cases(const scene::Scene& scene, const fem::ElasticBody& body) {
+  std::vector<Model::LoadCase> cases;
+  if (scene.gravity.squaredNorm() > 0.0) cases.push_back({"gravity", body.body_force(scene.gravity)});
+  for (const auto& load : scene.nodal_loads) {
+    Eigen::VectorXd full = Eigen::VectorXd::Zero(body.dofs().num_full());
+    for (int node : load.nodes) full.segment<3>(3 * node) = load.force;
+    cases.push_back({"[[nodal_load]] '" + load.nset + "'", body.dofs().restrict(full)});
+  }
+  return cases;
+}
+
 /// A scene of [[muscles]]: each muscle's model from its own scene, then what couples them.
 Model build_muscles_model(const scene::Scene& scene, double end_time, ModelParts parts) {
   Model model;
   for (std::size_t i = 0; i < scene.muscles.size(); ++i) {
-    model.muscles.push_back(build_model(scene::muscle_scene(scene, static_cast<int>(i)), end_time, parts));
+    const scene::Scene own = scene::muscle_scene(scene, static_cast<int>(i));
+    model.muscles.push_back(build_model(own, end_time, parts));
+    // [reduction] is the scene's; each muscle's constant loads join its basis
+    if (scene.reduction && parts == ModelParts::full)
+      model.muscles.back().load_cases = reduction_load_cases(own, *model.muscles.back().body);
     model.muscle_names.push_back(scene.muscles[i].name);
     model.muscle_first_nodes.push_back(scene.muscles[i].first_node);
   }
   if (scene.joint) {
     model.joint = make_shared_joint(scene, *scene.joint, model.muscles, parts == ModelParts::full);
     model.joint_spec = scene.joint;
+  }
+  if (scene.reduction) {
+    model.reduction = scene.reduction;
+    model.reduction->cutoff_hz = scene.reduction->cutoff(scene.render.fps);
   }
   if (scene.muscle_contact && parts == ModelParts::full) {
     MYOFEM_PROFILE_SCOPE("scene.muscle_contact");
@@ -259,15 +279,7 @@ Model build_model(const scene::Scene& scene, double end_time, ModelParts parts) 
   if (scene.reduction) {
     model.reduction = scene.reduction;
     model.reduction->cutoff_hz = scene.reduction->cutoff(scene.render.fps);
-    if (parts == ModelParts::full) {
-      const fem::ElasticBody& body = *model.body;
-      if (scene.gravity.squaredNorm() > 0.0) model.load_cases.push_back({"gravity", body.body_force(scene.gravity)});
-      for (const auto& load : scene.nodal_loads) {
-        Eigen::VectorXd full = Eigen::VectorXd::Zero(body.dofs().num_full());
-        for (int node : load.nodes) full.segment<3>(3 * node) = load.force;
-        model.load_cases.push_back({"[[nodal_load]] '" + load.nset + "'", body.dofs().restrict(full)});
-      }
-    }
+    if (parts == ModelParts::full) model.load_cases = reduction_load_cases(scene, *model.body);
   }
   return model;
 }
@@ -308,6 +320,12 @@ std::optional<SharedJoint> shared_joint(const Model& model, double fraction) {
 MultiMuscleSystem Model::muscles_system() const {
   std::vector<MuscleSystem> systems;
   for (const Model& m : muscles) systems.push_back(m.system());
+  return MultiMuscleSystem(std::move(systems), muscle_contact, shared_joint(*this, 1.0));
+}
+
+MultiMuscleSystem Model::muscles_system_with_activation(double activation) const {
+  std::vector<MuscleSystem> systems;
+  for (const Model& m : muscles) systems.push_back(m.system_with_activation(activation));
   return MultiMuscleSystem(std::move(systems), muscle_contact, shared_joint(*this, 1.0));
 }
 

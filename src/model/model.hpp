@@ -79,6 +79,8 @@ struct Model {
   /// (statics; `scaled` keeps the scaled operators alive).
   MultiMuscleSystem muscles_system_at_rest(double fraction, std::vector<ElasticOperators>& scaled,
                                            std::optional<double> activation = std::nullopt) const;
+  /// The same as muscles_system(), every muscle's activation held at `activation`.
+  MultiMuscleSystem muscles_system_with_activation(double activation) const;
 
   /// The scene's activation a(t) (its dynamics included), 0 without a muscle.
   double activation_at(double time) const { return activation ? (*activation)(time) : 0.0; }

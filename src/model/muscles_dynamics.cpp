@@ -99,14 +99,19 @@ TrajectorySample MusclesDynamics::sample(double time, const Eigen::VectorXd& sta
 solve::IntegratorStats MusclesDynamics::integrate(const solve::IntegratorOptions& options, double duration,
                                                   double interval, const solve::OutputCallback& output,
                                                   double until) const {
+  return solve::integrate_trajectory(m_system, muscles_loading_kinks(m_system, duration), options, duration, interval,
+                                     output, until);
+}
+
+std::vector<double> muscles_loading_kinks(const MultiMuscleSystem& system, double duration) {
   std::vector<double> kinks;
-  for (int i = 0; i < num_muscles(); ++i) {
-    const std::vector<double> own = loading_kinks(m_system.muscle(i), duration);
+  for (int i = 0; i < system.num_muscles(); ++i) {
+    const std::vector<double> own = loading_kinks(system.muscle(i), duration);
     kinks.insert(kinks.end(), own.begin(), own.end());
   }
   std::sort(kinks.begin(), kinks.end());
   kinks.erase(std::unique(kinks.begin(), kinks.end()), kinks.end());
-  return solve::integrate_trajectory(m_system, kinks, options, duration, interval, output, until);
+  return kinks;
 }
 
 int num_fibers(const Model& model) {

@@ -61,6 +61,9 @@ class MusclesDynamics {
   std::shared_ptr<const contact::MuscleContact> m_overlap;
 };
 
+/// Every muscle's loading kinks up to `duration` (model/muscle_trajectory.hpp), merged, s.
+std::vector<double> muscles_loading_kinks(const MultiMuscleSystem& system, double duration);
+
 /// The total number of fibers of a model (one muscle's or all of several).
 int num_fibers(const Model& model);
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "model/muscles_dynamics.hpp"
+#include "model/dynamics.hpp"
 #include "model/muscles_equilibrium.hpp"
 #include "model/rigid_restraints.hpp"
 #include "util/errors.hpp"
@@ -134,7 +134,7 @@ ModelModes muscles_modes(const scene::Scene& scene, const Model& model, const Mo
   double time = 0.0;
   Eigen::VectorXd displacement = Eigen::VectorXd::Zero(system.size()), velocity = Eigen::VectorXd::Zero(system.size());
   if (query.time) {
-    const MusclesDynamics dynamics(model);
+    const Dynamics dynamics(model);  // with [reduction], the reduced model's state there, as for one muscle
     dynamics.integrate(scene.simulation.integrator, *query.time, *query.time,
                        [&](double t, const Eigen::VectorXd& state, const Eigen::VectorXd& rate) {
                          time = t;

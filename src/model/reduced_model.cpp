@@ -5,8 +5,7 @@
 #include <cmath>
 #include <optional>
 
-#include "model/correction_loads.hpp"
-#include "model/static_equilibrium.hpp"
+#include "model/muscle_reduction.hpp"
 #include "model/training_basis.hpp"
 #include "solve/modal_derivatives.hpp"
 #include "solve/subspace_equilibrium.hpp"
@@ -21,25 +20,10 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-bool is_jointed(const Model& model) { return model.joint && model.joint->dynamic; }
-
-solve::SubspaceEquilibriumOptions equilibrium_options(const Model& model) {
+solve::SubspaceEquilibriumOptions equilibrium_options(const ReductionProblem& problem) {
   solve::SubspaceEquilibriumOptions options;
-  options.newton.force_scale = std::max({1.0, model.max_isometric_force, model.operators->external_force.norm()});
+  options.newton.force_scale = problem.force_scale();
   return options;
-}
-
-/// The correction loads at the free state (muscle DOFs, and the joint's
-/// angle last for a jointed system of size n): padded with the joint's
-/// coordinate, and a torque on the joint itself.
-Eigen::MatrixXd applied_loads(const Model& model, const Eigen::VectorXd& state, int size) {
-  const int muscle_dofs = model.body->dofs().num_free();
-  const CorrectionLoads loads = correction_loads(model, state.head(muscle_dofs));
-  if (!is_jointed(model)) return loads.loads;
-  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(size, loads.loads.cols() + 1);
-  out.topLeftCorner(muscle_dofs, loads.loads.cols()) = loads.loads;
-  out(size - 1, loads.loads.cols()) = 1.0;
-  return out;
 }
 
 Eigen::MatrixXd static_responses(const solve::LinearisedStiffness& stiffness, const Eigen::MatrixXd& loads) {
@@ -60,22 +44,35 @@ Eigen::VectorXd reduced_equilibrium(const solve::SecondOrderSystem& system, cons
 
 ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& full,
                            const solve::LinearForceSplit* split) {
+  build(MuscleReduction(model), full, split);
+}
+
+ReducedModel::ReducedModel(const ReductionProblem& problem, const solve::SecondOrderSystem& full,
+                           const solve::LinearForceSplit* split) {
+  build(problem, full, split);
+}
+
+void ReducedModel::build(const ReductionProblem& problem, const solve::SecondOrderSystem& full,
+                         const solve::LinearForceSplit* split) {
   MYOFEM_PROFILE_SCOPE("reduction.build");
   const Clock::time_point start = Clock::now();
-  const scene::ReductionSettings& settings = *model.reduction;
+  const scene::ReductionSettings& settings = problem.settings();
   const int n = full.size();
   if (settings.modes >= n)
     throw InputError(settings.file, settings.line,
                      "[reduction] modes = " + std::to_string(settings.modes) + ": the model has only " +
                          std::to_string(n) + " free DOFs");
 
+  if (settings.cubature_tolerance && !problem.single_muscle())
+    throw InputError(settings.file, settings.line,
+                     "[reduction] cubature_tolerance: not in a scene of several muscles ([[muscles]])");
   if (settings.cubature_tolerance && !dynamic_cast<const MuscleSystem*>(split))
     throw InputError(settings.file, settings.line,
                      "[reduction] cubature_tolerance: not with a dynamic [joint] (its coupled system is projected whole)");
   if (split) m_projections = std::make_unique<solve::SplitProjections>(*split);
   Clock::time_point at = Clock::now();
   solve::ReducedBasis path;  // the shapes the way from rest to the equilibrium went through
-  const Eigen::VectorXd rest_state = linearisation_point(model, full, split, path);
+  const Eigen::VectorXd rest_state = linearisation_point(problem, full, split, path);
   m_summary.equilibrium_seconds = seconds_since(at);
 
   // the lowest modes there that the loads excite
@@ -85,7 +82,7 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
   std::unique_ptr<solve::LinearisedStiffness> tangent = std::move(m_at_equilibrium);
   if (!tangent) tangent = std::make_unique<solve::LinearisedStiffness>(full, 0.0, rest_state, zero, m_at_rest.get());
   const solve::LinearisedStiffness& stiffness = *tangent;
-  const Eigen::MatrixXd applied = applied_loads(model, rest_state, n);
+  const Eigen::MatrixXd applied = problem.correction_loads(rest_state);
   solve::BasisParts parts;
   parts.modes = excited_modes(stiffness, settings, applied, n);
   m_summary.eigen_seconds = seconds_since(at);
@@ -103,15 +100,14 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
     if (path.size() > 0) parts.corrections.rightCols(path.size()) = path.vectors();
   }
   m_basis = solve::make_reduced_basis(full.mass(), parts);
-  if (settings.corrections && model.fibers) refine_at_full_activation(model, stiffness, rest_state);
+  if (settings.corrections && problem.has_fibers()) refine_at_full_activation(problem, stiffness, rest_state);
   m_summary.corrections_seconds = seconds_since(at);
 
   // modal derivatives of the lowest modes (the large-rotation part of the motion)
   if (settings.modal_derivatives > 0) {
     at = Clock::now();
     const int count = std::min<int>(settings.modal_derivatives, static_cast<int>(parts.modes.shapes.cols()));
-    const auto& nodes = model.body->mesh().nodes;
-    const double size = (nodes.colwise().maxCoeff() - nodes.colwise().minCoeff()).norm();
+    const double size = problem.extent();
     const Eigen::MatrixXd derivatives =
         solve::modal_derivatives(full, stiffness, 0.0, rest_state, zero, parts.modes.shapes, count, 1e-4 * size, split);
     const int kept = static_cast<int>(solve::m_orthonormal_append(full.mass(), derivatives, 1e-8, m_basis.set).size());
@@ -122,7 +118,7 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
 
   // the POD of a short run of the full model: the shapes the one-sided passive force makes
   if (settings.training_duration) {
-    const TrainingSummary training = append_training_basis(model, full, training_settings(settings), m_basis);
+    const TrainingSummary training = append_training_basis(problem, full, training_settings(settings), m_basis);
     m_summary.num_training = training.vectors;
     m_summary.training_steps = training.steps;
     m_summary.training_seconds = training.seconds;
@@ -142,7 +138,7 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
   if (settings.cubature_tolerance) {
     // the reduced forces of the fibers, tendons and nonlinear elasticity by a few elements' (the split's remainder)
     const auto* muscle = dynamic_cast<const MuscleSystem*>(split);
-    m_cubature = build_muscle_cubature(model, *muscle, m_basis, rest_state, m_active_equilibrium,
+    m_cubature = build_muscle_cubature(*problem.single_muscle(), *muscle, m_basis, rest_state, m_active_equilibrium,
                                        *settings.cubature_tolerance);
     m_system->set_cubature(m_cubature->cubature.get());
     m_summary.cubature = true;
@@ -170,7 +166,7 @@ ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& f
 
 ReducedModel::~ReducedModel() = default;
 
-Eigen::VectorXd ReducedModel::linearisation_point(const Model& model, const solve::SecondOrderSystem& full,
+Eigen::VectorXd ReducedModel::linearisation_point(const ReductionProblem& problem, const solve::SecondOrderSystem& full,
                                                   const solve::LinearForceSplit* split, solve::ReducedBasis& path) {
   MYOFEM_PROFILE_SCOPE("reduction.equilibrium");
   const int n = full.size();
@@ -180,14 +176,14 @@ Eigen::VectorXd ReducedModel::linearisation_point(const Model& model, const solv
     m_at_rest = std::make_unique<solve::LinearisedStiffness>(full, 0.0, zero, zero);
     const solve::LinearisedStiffness& at_rest = *m_at_rest;
     solve::BasisParts parts;
-    parts.corrections = static_responses(at_rest, applied_loads(model, zero, n));
+    parts.corrections = static_responses(at_rest, problem.correction_loads(zero));
     path = solve::make_reduced_basis(full.mass(), parts);
     if (path.size() == 0) {
       m_summary.linearised_about = "the rest state (no loads)";
       return zero;
     }
     solve::SubspaceEquilibrium found =
-        solve::subspace_equilibrium(full, split, 0.0, path, zero, &at_rest, equilibrium_options(model),
+        solve::subspace_equilibrium(full, split, 0.0, path, zero, &at_rest, equilibrium_options(problem),
                                     m_projections.get());
     if (found.converged) {
       // the tangent at the last Newton iterate, where it is the equilibrium's to working accuracy
@@ -200,15 +196,8 @@ Eigen::VectorXd ReducedModel::linearisation_point(const Model& model, const solv
   }
   // the static solver's load stepping and continuation
   path = solve::ReducedBasis{};
-  const double activation = model.activation ? (*model.activation)(0.0) : 0.0;
   try {
-    Eigen::VectorXd state(n);
-    if (is_jointed(model)) {
-      const JointedEquilibrium equilibrium = jointed_static_equilibrium(model, activation);
-      state << equilibrium.displacement, equilibrium.angle - model.joint->initial_angle;
-    } else {
-      state = static_equilibrium(model, activation);
-    }
+    const Eigen::VectorXd state = problem.static_equilibrium();
     m_summary.linearised_about = "the static equilibrium at t = 0 (by the static solver)";
     return state;
   } catch (const SolverError& e) {
@@ -239,17 +228,15 @@ solve::Modes ReducedModel::excited_modes(const solve::LinearisedStiffness& stiff
   return modes;
 }
 
-void ReducedModel::refine_at_full_activation(const Model& model, const solve::LinearisedStiffness& stiffness,
+void ReducedModel::refine_at_full_activation(const ReductionProblem& problem, const solve::LinearisedStiffness& stiffness,
                                              const Eigen::VectorXd& rest_state) {
   MYOFEM_PROFILE_SCOPE("reduction.refinement");
-  const MuscleSystem active = model.system_with_activation(1.0);
-  std::optional<JointedMuscleSystem> jointed;
-  if (is_jointed(model)) jointed.emplace(model.jointed(model.system_with_activation(1.0)));
-  const solve::SecondOrderSystem& system = jointed ? static_cast<const solve::SecondOrderSystem&>(*jointed) : active;
-  const solve::LinearForceSplit* split = jointed ? nullptr : &active;
+  const ActiveSystem active = problem.at_full_activation();
+  const solve::SecondOrderSystem& system = *active.system;
+  const solve::LinearForceSplit* split = active.split;
   try {
     const solve::SubspaceEquilibrium found =
-        solve::subspace_equilibrium(system, split, 0.0, m_basis, rest_state, &stiffness, equilibrium_options(model),
+        solve::subspace_equilibrium(system, split, 0.0, m_basis, rest_state, &stiffness, equilibrium_options(problem),
                                     m_projections.get());
     m_summary.num_refinements = found.iterations;
     if (found.converged) m_active_equilibrium = found.displacement;

@@ -27,6 +27,7 @@
 
 #include "model/model.hpp"
 #include "model/muscle_cubature.hpp"
+#include "model/reduction_problem.hpp"
 #include "solve/linearised_stiffness.hpp"
 #include "solve/projected_system.hpp"
 #include "solve/reduced_basis.hpp"
@@ -69,11 +70,15 @@ struct ReductionSummary {
 class ReducedModel {
  public:
   /// Builds the basis of `full` (the muscle's system, or the muscle with a
-  /// dynamic [joint]'s body) for model.reduction.
+  /// dynamic [joint]'s body) for model.reduction (MuscleReduction).
   /// @param[in] full the system to reduce (reference kept: it must outlive this)
   /// @param[in] split full's linear force split, or null (reference kept)
   /// Throws SolverError when the linearised model has no stable state to expand about.
   ReducedModel(const Model& model, const solve::SecondOrderSystem& full, const solve::LinearForceSplit* split);
+  /// The same for any model that answers ReductionProblem (a scene of several
+  /// muscles: MusclesReduction); `problem` is needed only while building.
+  ReducedModel(const ReductionProblem& problem, const solve::SecondOrderSystem& full,
+               const solve::LinearForceSplit* split);
   ~ReducedModel();
 
   const solve::ProjectedSystem& system() const { return *m_system; }
@@ -84,11 +89,12 @@ class ReducedModel {
   const Eigen::VectorXd& atol_scale() const { return m_atol_scale; }
 
  private:
+  void build(const ReductionProblem& problem, const solve::SecondOrderSystem& full, const solve::LinearForceSplit* split);
   /// The static equilibrium at t = 0, by Newton steps from rest in a growing
   /// span (solve::subspace_equilibrium, started from the loads' static
   /// responses at rest; `path` returns that span), else by the static
   /// solver, else the rest state (a body nothing holds).
-  Eigen::VectorXd linearisation_point(const Model& model, const solve::SecondOrderSystem& full,
+  Eigen::VectorXd linearisation_point(const ReductionProblem& problem, const solve::SecondOrderSystem& full,
                                       const solve::LinearForceSplit* split, solve::ReducedBasis& path);
   /// The lowest modes the loads excite: `modes` of them, or those below the cutoff.
   solve::Modes excited_modes(const solve::LinearisedStiffness& stiffness, const scene::ReductionSettings& settings,
@@ -96,7 +102,7 @@ class ReducedModel {
   /// Solves the reduced equilibrium at full activation and adds the full
   /// model's Newton step from it to the basis, until that step is negligible
   /// (`stiffness`, the tangent at t = 0, where the one there is not definite).
-  void refine_at_full_activation(const Model& model, const solve::LinearisedStiffness& stiffness,
+  void refine_at_full_activation(const ReductionProblem& problem, const solve::LinearisedStiffness& stiffness,
                                  const Eigen::VectorXd& rest_state);
 
   std::unique_ptr<solve::LinearisedStiffness> m_at_rest;  // the tangent at rest, while building

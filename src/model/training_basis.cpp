@@ -2,7 +2,8 @@
 
 #include <chrono>
 
-#include "model/muscle_trajectory.hpp"
+#include "model/muscle_reduction.hpp"
+#include "solve/trajectory.hpp"
 #include "solve/snapshot_pod.hpp"
 #include "util/profiler.hpp"
 
@@ -19,9 +20,13 @@ TrainingSettings training_settings(const scene::ReductionSettings& settings) {
 
 Eigen::MatrixXd training_snapshots(const Model& model, const solve::SecondOrderSystem& full,
                                    const TrainingSettings& settings, long* steps) {
+  return training_snapshots(MuscleReduction(model), full, settings, steps);
+}
+
+Eigen::MatrixXd training_snapshots(const ReductionProblem& problem, const solve::SecondOrderSystem& full,
+                                   const TrainingSettings& settings, long* steps) {
   MYOFEM_PROFILE_SCOPE("reduction.training_run");
-  const auto& nodes = model.body->mesh().nodes;
-  const double size = (nodes.colwise().maxCoeff() - nodes.colwise().minCoeff()).norm();
+  const double size = problem.extent();
   solve::IntegratorOptions options;
   options.rtol = settings.rtol;
   options.atol = settings.rtol * 1e-2 * size;
@@ -32,18 +37,18 @@ Eigen::MatrixXd training_snapshots(const Model& model, const solve::SecondOrderS
     if (time > 0.0 && count < settings.snapshots) snapshots.col(count++) = displacement;
   };
   // the same kinks the clip restarts at (the activation's, the anchors' motion)
-  const std::vector<double> kinks = loading_kinks(model.system(), settings.duration);
+  const std::vector<double> kinks = problem.loading_kinks(settings.duration);
   const solve::IntegratorStats stats =
       solve::integrate_trajectory(full, kinks, options, settings.duration, interval, keep);
   if (steps) *steps = stats.steps;
   return snapshots.leftCols(count);
 }
 
-TrainingSummary append_training_basis(const Model& model, const solve::SecondOrderSystem& full,
+TrainingSummary append_training_basis(const ReductionProblem& problem, const solve::SecondOrderSystem& full,
                                       const TrainingSettings& settings, solve::ReducedBasis& basis) {
   const auto start = std::chrono::steady_clock::now();
   TrainingSummary summary;
-  const Eigen::MatrixXd snapshots = training_snapshots(model, full, settings, &summary.steps);
+  const Eigen::MatrixXd snapshots = training_snapshots(problem, full, settings, &summary.steps);
   summary.snapshots = static_cast<int>(snapshots.cols());
   const Eigen::MatrixXd pod = solve::residual_pod(full.mass(), basis.set, snapshots, settings.tolerance);
   summary.vectors = static_cast<int>(solve::m_orthonormal_append(full.mass(), pod, 1e-8, basis.set).size());

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "model/model.hpp"
+#include "model/reduction_problem.hpp"
 #include "solve/reduced_basis.hpp"
 
 namespace myofem::model {
@@ -30,6 +31,9 @@ TrainingSettings training_settings(const scene::ReductionSettings& settings);
 /// @param[in] full the system the reduced model projects (a muscle, or one with a dynamic joint)
 /// @param[out] steps if not null: CVODE's steps
 /// Throws SolverError when the integration fails.
+Eigen::MatrixXd training_snapshots(const ReductionProblem& problem, const solve::SecondOrderSystem& full,
+                                   const TrainingSettings& settings, long* steps = nullptr);
+/// The same for one muscle's model (MuscleReduction).
 Eigen::MatrixXd training_snapshots(const Model& model, const solve::SecondOrderSystem& full,
                                    const TrainingSettings& settings, long* steps = nullptr);
 
@@ -42,7 +46,7 @@ struct TrainingSummary {
 };
 
 /// Runs the training and appends the POD of its states' residual to `basis` (after its derivatives).
-TrainingSummary append_training_basis(const Model& model, const solve::SecondOrderSystem& full,
+TrainingSummary append_training_basis(const ReductionProblem& problem, const solve::SecondOrderSystem& full,
                                       const TrainingSettings& settings, solve::ReducedBasis& basis);
 
 }  // namespace myofem::model

@@ -147,8 +147,10 @@ Scene load_scene(const std::string& path) {
   });
 
   read_table(top, "reduction", [&](TableReader& t) {
-    if (scene.has_muscles()) t.fail("modes", "reduced dynamics is not supported yet in a scene of several muscles ([[muscles]])");
     scene.reduction = read_reduction(t, scene.simulation.integrator.linear_solver);
+    // the cubature weighs one muscle's elements, on its own linear split
+    if (scene.has_muscles() && scene.reduction->cubature_tolerance)
+      t.fail("cubature_tolerance", "is not supported in a scene of several muscles ([[muscles]])");
     // a training run past the clip's end would learn motion the clip never shows
     if (scene.reduction->training_duration && *scene.reduction->training_duration > scene.simulation.duration)
       t.fail("training_duration", "is longer than the clip: [simulation] duration is " +

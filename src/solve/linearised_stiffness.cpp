@@ -142,17 +142,22 @@ LinearisedStiffness::LinearisedStiffness(const SecondOrderSystem& system, double
     if (m_factor.pivot_ratio() > singular_pivot_ratio) return;
   } catch (const SolverError&) {
   }
-  // semi-definite (rigid motions) or indefinite: try a little below zero
+  // semi-definite (rigid motions) or indefinite: try a little below zero,
+  // then further below for a slightly indefinite one (a point pressed on a
+  // convex edge of another muscle: the penalty's curvature term)
   const SparseMatrix& mass = system.mass();
-  m_shift = -1e-6 * m_stiffness.diagonal().sum() / mass.diagonal().sum();
-  try {
-    m_factor.factorize(m_stiffness - m_shift * mass);
-    if (!(m_factor.pivot_ratio() > 0.0)) throw SolverError("a pivot is not positive");
-  } catch (const SolverError&) {
-    throw SolverError(
-        "reduction: the tangent stiffness at the linearisation point is not positive semi-definite (an unstable "
-        "state has no modes to keep)");
+  const double scale = m_stiffness.diagonal().sum() / mass.diagonal().sum();
+  for (double fraction : {1e-6, 1e-4, 1e-2}) {
+    m_shift = -fraction * scale;
+    try {
+      m_factor.factorize(m_stiffness - m_shift * mass);
+      if (m_factor.pivot_ratio() > 0.0) return;
+    } catch (const SolverError&) {
+    }
   }
+  throw SolverError(
+      "reduction: the tangent stiffness at the linearisation point is not positive semi-definite (an unstable "
+      "state has no modes to keep)");
 }
 
 Modes LinearisedStiffness::lowest_modes(int count) const {

@@ -3,6 +3,8 @@
 // muscle split off as a scene of its own (scene::muscle_scene).
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <unistd.h>
 
 #include <fstream>
@@ -107,6 +109,19 @@ TEST(ReadMuscles, RefusesEntriesThatDoNotSayTheirMuscle) {
             std::string::npos);
   EXPECT_NE(error_of(single + "[muscle_contact]\nstiffness = 1e6\n").find("needs several"), std::string::npos);
   EXPECT_NE(error_of(two + "[muscle_contact]\n").find("muscle_contact"), std::string::npos);
-  EXPECT_NE(error_of(two + "[reduction]\nmodes = 10\n").find("not supported yet in a scene of several muscles"),
-            std::string::npos);
+  // [reduction] is read in a scene of several muscles; its cubature is refused there, at its key's line
+  const std::string cubature = error_of(two + "[reduction]\nmodes = 10\ncubature_tolerance = 0.01\n");
+  EXPECT_NE(cubature.find("cubature_tolerance: is not supported in a scene of several muscles"), std::string::npos)
+      << cubature;
+  EXPECT_NE(cubature.find(".toml:" + std::to_string(std::count(two.begin(), two.end(), '\n') + 3) + ":"),
+            std::string::npos)
+      << cubature;
+}
+
+TEST(ReadMuscles, ReadsReductionInASceneOfSeveralMuscles) {
+  const scene::Scene s = scene::load_scene(write_scene(two + "[reduction]\nmodes = 10\nmodal_derivatives = 2\n"));
+  ASSERT_TRUE(s.reduction.has_value());
+  EXPECT_EQ(s.reduction->modes, 10);
+  EXPECT_EQ(s.reduction->modal_derivatives, 2);
+  EXPECT_FALSE(s.reduction->cubature_tolerance.has_value());
 }
