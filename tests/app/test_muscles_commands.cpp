@@ -8,6 +8,8 @@
 // experiment on one muscle of several (--muscle) against it alone.
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
 #include <unistd.h>
 
 #include <algorithm>
@@ -409,4 +411,38 @@ TEST(MusclesCommands, TheCacheAndItsExportHoldEveryMusclesNodes) {
   EXPECT_EQ(compared, 4);
   EXPECT_GT(largest, 0.1);
   EXPECT_LT(worst, 1e-6 * largest);
+}
+
+// [reduction] in a scene of several muscles driving a dynamic joint: the same columns and full
+// displacements as the full model, the joint's swing near the full one's, its --stats lines, a cache
+TEST(MusclesCommands, ReducedDynamicsDrivesTheSharedJointAsTheFullModel) {
+  const std::string scene = two_bars_with_joint() +
+                            "[[joint.tendons]]\nmuscle = \"active\"\nnset = \"ZMAX\"\ninsertion = [0.5, 0.0, 6.0]\n"
+                            "max_force = 1e6\n";
+  const std::string full = write("full.toml", scene), reduced = write("reduced.toml", scene + "[reduction]\nmodes = 12\n");
+  const std::string full_csv = path_of("full.csv"), reduced_csv = path_of("reduced.csv"),
+                    full_u = path_of("full_u.csv"), reduced_u = path_of("reduced_u.csv"), cache = path_of("reduced.cache");
+  auto r = run_myofem("simulate '" + full + "' --csv '" + full_csv + "' --displacements '" + full_u + "'", ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_myofem("simulate '" + reduced + "' --csv '" + reduced_csv + "' --displacements '" + reduced_u + "' --cache '" +
+                     cache + "' --stats",
+                 ::testing::TempDir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE((r.out + r.err).find("reduction: basis "), std::string::npos) << r.out << r.err;
+  EXPECT_NE((r.out + r.err).find("steps"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(cache));
+  std::string full_header, reduced_header;
+  const auto full_rows = read_numeric_csv(full_csv, full_header), reduced_rows = read_numeric_csv(reduced_csv, reduced_header);
+  EXPECT_EQ(reduced_header, full_header);
+  EXPECT_EQ(read_text(reduced_u).substr(0, 200), read_text(full_u).substr(0, 200));  // every muscle's nodes
+  const auto expected = column(full_header, full_rows, "elbow_angle_deg"), found = column(reduced_header, reduced_rows, "elbow_angle_deg");
+  ASSERT_EQ(found.size(), expected.size());
+  double worst = 0.0, swing = 0.0;
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    worst = std::max(worst, std::abs(found[k] - expected[k]));
+    swing = std::max(swing, std::abs(expected[k] - expected[0]));
+  }
+  std::printf("[ muscles  ] reduced joint: swing %.4g deg, off the full model's by %.3g deg\n", swing, worst);
+  EXPECT_GT(swing, 1.0);
+  EXPECT_LT(worst, 5e-3 * swing);  // 2.2e-3 measured
 }

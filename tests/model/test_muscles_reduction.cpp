@@ -214,3 +214,32 @@ TEST(MusclesReduction, MuscleContactLoadsPushEachMuscleOffTheOther) {
     EXPECT_EQ(system.part(1 - which, loads.loads.col(which)).squaredNorm(), 0.0);  // only the pushed muscle
   }
 }
+
+// the crossing clip: the upper bar falls onto the lower and contracts along it, reduced at r = 30 modes
+// against the full model at a tight tolerance, within the visual error this contact-heavy scene reaches
+TEST(MusclesReduction, TheReducedCrossingClipStaysNearTheFullModel) {
+  const std::string tight = "rtol = 1e-8\natol = 1e-10\n", loose = "rtol = 1e-5\natol = 1e-7\n";
+  const scene::Scene full_scene =
+      scene::load_scene(write_scene("full.toml", crossing("neo_hookean", tight + muscle_contact)));
+  const scene::Scene reduced_scene = scene::load_scene(
+      write_scene("reduced.toml", crossing("neo_hookean", loose + muscle_contact + "[reduction]\nmodes = 30\n")));
+  const model::Model full_model = model::build_model(full_scene, full_scene.simulation.duration);
+  const model::Model reduced_model = model::build_model(reduced_scene, reduced_scene.simulation.duration);
+  const model::Dynamics full(full_model), reduced(reduced_model);
+  const auto expected = outputs(full_scene, full), found = outputs(reduced_scene, reduced);
+  ASSERT_EQ(found.size(), expected.size());
+  const model::MusclesDynamics& muscles = *full.muscles();
+  double error = 0.0, largest = 0.0;
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const Eigen::VectorXd a = muscles.full(expected[k]), b = muscles.full(found[k]);
+    for (Eigen::Index i = 0; i < a.size() / 3; ++i) {
+      error = std::max(error, (a - b).segment<3>(3 * i).norm());
+      largest = std::max(largest, a.segment<3>(3 * i).norm());
+    }
+  }
+  const double rest_length = 6.0;  // cm, each bar
+  EXPECT_GT(largest, 1.0);  // cm: the upper bar falls onto the lower and contracts
+  EXPECT_LT(error / rest_length, 4e-2);  // 3.0e-2 measured: the contraction in contact, as README says
+  std::printf("[ reduced  ] r = %d: largest nodal error %.3g cm = %.3g of the rest length\n",
+              reduced.reduced()->summary().size, error, error / rest_length);
+}

@@ -4,13 +4,14 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "scene/muscle_scene.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_fingerprint.hpp"
 #include "util/errors.hpp"
 
 using namespace myofem;
@@ -124,4 +125,9 @@ TEST(ReadMuscles, ReadsReductionInASceneOfSeveralMuscles) {
   EXPECT_EQ(s.reduction->modes, 10);
   EXPECT_EQ(s.reduction->modal_derivatives, 2);
   EXPECT_FALSE(s.reduction->cubature_tolerance.has_value());
+  // a cached clip of the full model is not the reduced one's, nor one basis' another's
+  const scene::Scene full = scene::load_scene(write_scene(two));
+  const scene::Scene other = scene::load_scene(write_scene(two + "[reduction]\nmodes = 12\nmodal_derivatives = 2\n"));
+  EXPECT_NE(scene::trajectory_fingerprint(s), scene::trajectory_fingerprint(full));
+  EXPECT_NE(scene::trajectory_fingerprint(s), scene::trajectory_fingerprint(other));
 }
