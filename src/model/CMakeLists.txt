@@ -17,6 +17,7 @@ add_library(myofem_model STATIC
   model_summary.cpp
   muscle_system.cpp
   muscle_elements.cpp
+  multi_muscle_split.cpp
   muscle_contact_loads.cpp
   muscle_cubature.cpp
   muscle_reduction.cpp

@@ -22,9 +22,10 @@ double follow_angle(const scene::JointSpec& spec, const Eigen::MatrixXd& rest_no
 Dynamics::Dynamics(const Model& model) : m_model(model) {
   if (model.has_muscles()) {
     m_muscles = std::make_unique<MusclesDynamics>(model);
-    // the coupled system is projected whole (contact and the joint act between the muscles)
+    // the muscles' linear parts are projected once; the contact and the joint between them are in the remainder
     if (model.reduction)
-      m_reduced = std::make_unique<ReducedModel>(MusclesReduction(model, m_muscles->system()), system(), nullptr);
+      m_reduced = std::make_unique<ReducedModel>(MusclesReduction(model, m_muscles->system(), m_muscles->split()),
+                                                 system(), &m_muscles->split());
     return;
   }
   m_muscle = std::make_unique<MuscleSystem>(model.system());

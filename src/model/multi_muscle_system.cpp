@@ -135,6 +135,11 @@ void MultiMuscleSystem::force(double time, const Eigen::VectorXd& displacement, 
     m_muscles[i].force(time, m_part_u[i], m_part_v[i], m_part_f[i]);
     force.segment(dof_offset(i), m_muscles[i].size()) = m_part_f[i];
   }
+  add_coupling_forces(displacement, velocity, force);
+}
+
+void MultiMuscleSystem::add_coupling_forces(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                                            Eigen::VectorXd& force) const {
   if (!m_contact && !m_joint) return;
   const Eigen::VectorXd x = positions(displacement);
   if (m_contact) {
@@ -226,6 +231,18 @@ void MultiMuscleSystem::tangents(double time, const Eigen::VectorXd& displacemen
     m_layout.assign_block(i, m_block_stiffness[i], 1.0, stiffness);
     m_layout.assign_block(i, m_block_damping[i], 1.0, damping);
   }
+  add_coupling_tangents(x, displacement, velocity, stiffness, damping);
+}
+
+void MultiMuscleSystem::add_coupling_tangents(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                                              solve::SparseMatrix& stiffness, solve::SparseMatrix& damping) const {
+  if (!m_contact && !m_joint) return;
+  add_coupling_tangents(positions(displacement), displacement, velocity, stiffness, damping);
+}
+
+void MultiMuscleSystem::add_coupling_tangents(const Eigen::VectorXd& x, const Eigen::VectorXd& displacement,
+                                              const Eigen::VectorXd& velocity, solve::SparseMatrix& stiffness,
+                                              solve::SparseMatrix& damping) const {
   if (m_contact) {
     MYOFEM_PROFILE_SCOPE("solve.jacobian.muscle_contact");
     fem::NodalBlockWriter k(*m_dofs, stiffness), c(*m_dofs, damping);

@@ -114,6 +114,16 @@ class MultiMuscleSystem : public solve::SecondOrderSystem {
   /// The summed tension of muscle i's insertion tendons, dyne (0 without).
   double insertion_force(int i, const Eigen::VectorXd& displacement) const;
 
+  /// force += what couples the muscles: the contact between them, and the
+  /// joint's (its coordinate's entry set: its body, gravity, the insertion
+  /// tendons). With each muscle's own force this is force() (MultiMuscleSplit's remainder).
+  void add_coupling_forces(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                           Eigen::VectorXd& force) const;
+  /// stiffness, damping += the couplings' tangents (-d/du, -d/dv of the above),
+  /// inserting the entries the matrices lack.
+  void add_coupling_tangents(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
+                             solve::SparseMatrix& stiffness, solve::SparseMatrix& damping) const;
+
  private:
   /// Insertion tendon k of insertion j: its free DOFs in the state (-1 fixed).
   struct TendonDofs {
@@ -138,6 +148,10 @@ class MultiMuscleSystem : public solve::SecondOrderSystem {
                         Eigen::VectorXd& force) const;
   void add_joint_tangents(const Eigen::VectorXd& x, double angle, const Eigen::VectorXd& velocity,
                           solve::SparseMatrix& stiffness, solve::SparseMatrix& damping) const;
+  /// The contact's and the joint's tangents at positions x.
+  void add_coupling_tangents(const Eigen::VectorXd& x, const Eigen::VectorXd& displacement,
+                             const Eigen::VectorXd& velocity, solve::SparseMatrix& stiffness,
+                             solve::SparseMatrix& damping) const;
   /// Grows the pattern to hold the contact pairs at x; refills the mass when it did.
   void cover_contact_pairs(const Eigen::VectorXd& x) const;
   void fill_mass() const;

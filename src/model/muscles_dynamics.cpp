@@ -29,7 +29,7 @@ std::shared_ptr<const contact::MuscleContact> overlap_measure(const Model& model
 }  // namespace
 
 MusclesDynamics::MusclesDynamics(const Model& model)
-    : m_model(model), m_system(model.muscles_system()), m_overlap(overlap_measure(model)) {}
+    : m_model(model), m_system(model.muscles_system()), m_split(m_system), m_overlap(overlap_measure(model)) {}
 
 Eigen::VectorXd MusclesDynamics::full(const Eigen::VectorXd& state) const {
   Eigen::VectorXd out(3 * m_system.num_nodes());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "model/model.hpp"
+#include "model/multi_muscle_split.hpp"
 #include "model/multi_muscle_system.hpp"
 #include "model/trajectory_sample.hpp"
 #include "solve/cvode_integrator.hpp"
@@ -24,6 +25,8 @@ class MusclesDynamics {
   explicit MusclesDynamics(const Model& model);
 
   const MultiMuscleSystem& system() const { return m_system; }
+  /// Its linear part and the rest (what the reduced model projects).
+  const MultiMuscleSplit& split() const { return m_split; }
   int num_muscles() const { return m_system.num_muscles(); }
   bool has_joint() const { return m_system.joint().has_value(); }
 
@@ -57,6 +60,7 @@ class MusclesDynamics {
  private:
   const Model& m_model;
   MultiMuscleSystem m_system;
+  MultiMuscleSplit m_split;
   /// What penetration() measures with: the system's contact, or one of the muscles' boundaries.
   std::shared_ptr<const contact::MuscleContact> m_overlap;
 };

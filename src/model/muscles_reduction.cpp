@@ -67,7 +67,10 @@ bool MusclesReduction::has_fibers() const {
 
 ActiveSystem MusclesReduction::at_full_activation() const {
   ActiveSystem out;
-  out.system = std::make_shared<const MultiMuscleSystem>(m_model.muscles_system_with_activation(1.0));
+  auto system = std::make_shared<const MultiMuscleSystem>(m_model.muscles_system_with_activation(1.0));
+  out.split_owner = std::make_shared<const MultiMuscleSplit>(*system, &m_split);
+  out.split = out.split_owner.get();
+  out.system = std::move(system);
   return out;
 }
 

@@ -10,6 +10,7 @@
 /// its insertion.
 
 #include "model/model.hpp"
+#include "model/multi_muscle_split.hpp"
 #include "model/reduction_problem.hpp"
 
 namespace myofem::model {
@@ -18,7 +19,9 @@ class MusclesReduction : public ReductionProblem {
  public:
   /// Keeps references to the model and the system (they must outlive this);
   /// requires model.has_muscles() and model.reduction.
-  MusclesReduction(const Model& model, const MultiMuscleSystem& system) : m_model(model), m_system(system) {}
+  /// @param[in] split the system's (its linear part is shared with the system at full activation)
+  MusclesReduction(const Model& model, const MultiMuscleSystem& system, const MultiMuscleSplit& split)
+      : m_model(model), m_system(system), m_split(split) {}
 
   const scene::ReductionSettings& settings() const override { return *m_model.reduction; }
   Eigen::MatrixXd correction_loads(const Eigen::VectorXd& state) const override;
@@ -32,6 +35,7 @@ class MusclesReduction : public ReductionProblem {
  private:
   const Model& m_model;
   const MultiMuscleSystem& m_system;
+  const MultiMuscleSplit& m_split;
 };
 
 }  // namespace myofem::model

@@ -24,7 +24,8 @@ struct Model;
 /// A system with its fibers held at full activation, and its force split (or null).
 struct ActiveSystem {
   std::shared_ptr<const solve::SecondOrderSystem> system;
-  const solve::LinearForceSplit* split = nullptr;  ///< into *system, or null
+  const solve::LinearForceSplit* split = nullptr;  ///< of *system, or null
+  std::shared_ptr<const solve::LinearForceSplit> split_owner;  ///< the split where it is not the system itself
 };
 
 class ReductionProblem {

@@ -15,6 +15,7 @@
 #include "frog_sag_scene.hpp"
 #include "model/dynamics.hpp"
 #include "model/model.hpp"
+#include "model/multi_muscle_split.hpp"
 #include "model/muscle_contact_loads.hpp"
 #include "model/muscles_equilibrium.hpp"
 #include "model/reduced_model.hpp"
@@ -242,4 +243,39 @@ TEST(MusclesReduction, TheReducedCrossingClipStaysNearTheFullModel) {
   EXPECT_LT(error / rest_length, 4e-2);  // 3.0e-2 measured: the contraction in contact, as README says
   std::printf("[ reduced  ] r = %d: largest nodal error %.3g cm = %.3g of the rest length\n",
               reduced.reduced()->summary().size, error, error / rest_length);
+}
+
+// the split the reduced model projects: f_0 - K_0 u - C_0 v + g(u, v) is the system's force, and
+// K_0 + dg, C_0 + dg' its tangents, with the muscles pressing on each other
+TEST(MusclesReduction, TheSplitAddsUpToTheSystemsForceAndTangents) {
+  for (const char* material : {"linear", "neo_hookean"}) {
+    const scene::Scene scene = scene::load_scene(write_scene("crossing.toml", crossing(material, muscle_contact)));
+    const model::Model model = model::build_model(scene, scene.simulation.duration);
+    const model::MultiMuscleSystem system = model.muscles_system_with_activation(0.5);
+    const model::MultiMuscleSplit split(system);
+    const Eigen::VectorXd u = model::muscles_static_equilibrium(model, 0.5);
+    ASSERT_LT(system.contact()->closest_approach(system.positions(u), 1.0), 0.05);  // in contact
+    const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(system.size(), -1.0, 1.0);
+    Eigen::VectorXd expected(system.size()), remainder;
+    system.force(0.0, u, v, expected);
+    split.remainder_force(0.0, u, v, remainder);
+    const Eigen::VectorXd found =
+        split.constant_force() - split.linear_stiffness() * u - split.linear_damping() * v + remainder;
+    EXPECT_LT((found - expected).norm(), 1e-10 * expected.norm()) << material;
+    EXPECT_EQ(std::string(material) == "linear", split.linear_stiffness().nonZeros() > 0);
+
+    solve::SparseMatrix k, c, gk, gc;
+    system.tangents(0.0, u, v, k, c);
+    split.remainder_tangents(0.0, u, v, gk, gc);
+    const Eigen::MatrixXd k_found = Eigen::MatrixXd(split.linear_stiffness()) + Eigen::MatrixXd(gk);
+    const Eigen::MatrixXd c_found = Eigen::MatrixXd(split.linear_damping()) + Eigen::MatrixXd(gc);
+    EXPECT_LT((k_found - Eigen::MatrixXd(k)).norm(), 1e-10 * Eigen::MatrixXd(k).norm()) << material;
+    EXPECT_LT((c_found - Eigen::MatrixXd(c)).norm(), 1e-10 * Eigen::MatrixXd(c).norm()) << material;
+    // again: the pattern kept, the values rewritten
+    const Eigen::Index entries = gk.nonZeros();
+    split.remainder_tangents(0.0, u, v, gk, gc);
+    EXPECT_EQ(gk.nonZeros(), entries);
+    EXPECT_LT((Eigen::MatrixXd(split.linear_stiffness()) + Eigen::MatrixXd(gk) - Eigen::MatrixXd(k)).norm(),
+              1e-10 * Eigen::MatrixXd(k).norm());
+  }
 }
