@@ -74,6 +74,8 @@ myofem_add_test_binary(test_model
     model/test_reduced_model.cpp
     model/test_muscle_cubature.cpp
     model/test_training_basis.cpp
+    model/test_kept_basis.cpp
+    model/test_basis_key.cpp
     model/test_arm_flexion_scene.cpp
   LIBS myofem::model myofem::scene myofem::solve myofem::fem)
 
@@ -118,6 +120,7 @@ myofem_add_test_binary(test_app
     app/test_muscles_commands.cpp
     app/test_muscles_modes.cpp
     app/test_reduced_dynamics.cpp
+    app/test_basis_cache.cpp
     app/test_tight_tolerance.cpp
     app/test_render_command.cpp
     app/test_golden_frames.cpp

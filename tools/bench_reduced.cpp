@@ -20,6 +20,9 @@
 //                                    [--set KEY=VALUE]... (more [simulation] keys of the reduced runs, e.g. max_order=2)
 //   (--error with [reduction] cubature_tolerance: also the refined frog's and the box's error against the
 //   exact projection on the same basis)
+//   --basis-cache: instead of the medians and the full model, each reduced scene's first run (the basis built
+//   and kept beside its scene, [reduction] basis_cache) against its rerun (the basis read), side by side, CPU and
+//   wall. Without it every run builds its basis (basis_cache = false).
 
 #include <time.h>
 #include <unistd.h>
@@ -27,6 +30,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -135,6 +139,31 @@ double visual_error(const std::vector<Eigen::VectorXd>& run, const std::vector<E
   return largest / rest_length;
 }
 
+/// A kept basis' first run (built, kept) against its rerun (read), each model + basis and integration.
+void report_rerun(const char* name, const std::string& path, double target) {
+  const std::string kept = std::regex_replace(path, std::regex("\\.toml$"), ".basis");
+  std::remove(kept.c_str());
+  const Timing first = run(path, true), again = run(path, true);
+  std::remove(kept.c_str());
+  bool same = first.outputs.size() == again.outputs.size();
+  for (std::size_t k = 0; same && k < first.outputs.size(); ++k)
+    same = first.outputs[k].size() == again.outputs[k].size() &&
+           std::memcmp(first.outputs[k].data(), again.outputs[k].data(), sizeof(double) * first.outputs[k].size()) == 0;
+  const auto& s = first.summary;
+  std::printf("%s: basis %d (%d modes, %d corrections, %d derivatives)%s\n", name, s.size, s.num_modes,
+              s.num_corrections, s.num_derivatives, s.cubature ? ", with cubature" : "");
+  for (const auto& [label, t] : {std::pair<const char*, const Timing*>{"first run (built, kept)", &first},
+                                 {"rerun (read)", &again}})
+    std::printf("  %-24s model + basis %.4f s CPU (%.4f wall%s), integration %.4f s CPU (%.4f wall), %ld steps; "
+                "total %.4f s CPU (%.4f wall); target %.3g s: %s\n",
+                label, t->build_cpu, t->build_wall,
+                t->summary.read_from.empty() ? "" : (", read in " + std::to_string(t->summary.read_seconds) + " s").c_str(),
+                t->integrate_cpu, t->integrate_wall, t->steps, t->total_cpu(), t->total_wall(), target,
+                t->total_wall() < target ? "met" : "missed");
+  std::printf("  rerun / first run: %.3g CPU, %.3g wall; outputs %s\n", again.total_cpu() / first.total_cpu(),
+              again.total_wall() / first.total_wall(), same ? "identical, bit for bit" : "DIFFER");
+}
+
 void report(const char* name, const Timing& reduced, double target, const char* full_label, double full_wall,
             double full_cpu) {
   const auto& s = reduced.summary;
@@ -162,7 +191,7 @@ void report(const char* name, const Timing& reduced, double target, const char* 
 int main(int argc, char** argv) {
   std::string only = "frog,refined,box";
   int repeats = 3;
-  bool with_error = false;
+  bool with_error = false, keep_basis = false;
   double full_duration = 0.02;
   std::string rtol = "1e-3", atol = "1e-4", reduction_keys = "modes = 30";  // scenes/frog_sag_reduced.toml's
   std::vector<std::pair<std::string, std::string>> extra;  // --set: more [simulation] keys of the reduced runs
@@ -171,6 +200,7 @@ int main(int argc, char** argv) {
     if (a == "--only" && i + 1 < argc) only = argv[++i];
     else if (a == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
     else if (a == "--error") with_error = true;
+    else if (a == "--basis-cache") keep_basis = true;
     else if (a == "--full-duration" && i + 1 < argc) full_duration = std::atof(argv[++i]);
     else if (a == "--rtol" && i + 1 < argc) rtol = argv[++i];
     else if (a == "--atol" && i + 1 < argc) atol = argv[++i];
@@ -186,13 +216,13 @@ int main(int argc, char** argv) {
     }
     else {
       std::fprintf(stderr, "usage: %s [--only frog,refined,box] [--repeats N] [--error] [--full-duration S] "
-                   "[--rtol R] [--atol A] [--reduction KEYS] [--set KEY=VALUE]...\n", argv[0]);
+                   "[--rtol R] [--atol A] [--reduction KEYS] [--set KEY=VALUE]... [--basis-cache]\n", argv[0]);
       return 2;
     }
   }
   try {
     std::string keys_text = std::regex_replace(reduction_keys, std::regex("\\\\n"), "\n");
-    const std::string reduced_keys = "[reduction]\n" + keys_text + "\n";
+    const std::string reduced_keys = "[reduction]\n" + keys_text + "\n" + (keep_basis ? "" : "basis_cache = false\n");
     std::printf("reduced: rtol %s, atol %s, [reduction] %s\n", rtol.c_str(), atol.c_str(),
                 std::regex_replace(keys_text, std::regex("\n"), "; ").c_str());
     std::vector<std::pair<std::string, std::string>> loose = {{"rtol", rtol}, {"atol", atol}};
@@ -202,16 +232,20 @@ int main(int argc, char** argv) {
     }
     if (only.find("frog") != std::string::npos) {
       const std::string reduced = variant("frog_sag_reduced.toml", loose, reduced_keys, "frog");
-      const std::string full = variant("frog_sag.toml", {}, "", "frog_full");
-      const Timing r = median_of(reduced, repeats), f = median_of(full, repeats);
-      report("frog (168 DOF, 3 s)", r, 0.020, "the clip (scenes/frog_sag.toml, rtol 1e-5)", f.total_wall(),
-             f.total_cpu());
-      if (with_error) {
-        const std::string reference = variant("frog_sag.toml", {{"rtol", "1e-9"}, {"atol", "1e-10"}}, "", "frog_ref");
-        const Timing ref = run(reference, true), again = run(reduced, true), full_again = run(full, true);
-        std::printf("  visual error (largest nodal error / 6 cm) against the full model at rtol 1e-9: reduced %.2e, "
-                    "the full model at its rtol 1e-5 %.2e\n",
-                    visual_error(again.outputs, ref.outputs, 6.0), visual_error(full_again.outputs, ref.outputs, 6.0));
+      if (keep_basis) {
+        report_rerun("frog (168 DOF, 3 s)", reduced, 0.020);
+      } else {
+        const std::string full = variant("frog_sag.toml", {}, "", "frog_full");
+        const Timing r = median_of(reduced, repeats), f = median_of(full, repeats);
+        report("frog (168 DOF, 3 s)", r, 0.020, "the clip (scenes/frog_sag.toml, rtol 1e-5)", f.total_wall(),
+               f.total_cpu());
+        if (with_error) {
+          const std::string reference = variant("frog_sag.toml", {{"rtol", "1e-9"}, {"atol", "1e-10"}}, "", "frog_ref");
+          const Timing ref = run(reference, true), again = run(reduced, true), full_again = run(full, true);
+          std::printf("  visual error (largest nodal error / 6 cm) against the full model at rtol 1e-9: reduced %.2e, "
+                      "the full model at its rtol 1e-5 %.2e\n",
+                      visual_error(again.outputs, ref.outputs, 6.0), visual_error(full_again.outputs, ref.outputs, 6.0));
+        }
       }
     }
     for (const auto& [label, divisions] : {std::pair<std::string, std::string>{"refined", "[4, 4, 16]"},
@@ -221,6 +255,11 @@ int main(int argc, char** argv) {
       keys.emplace_back("duration", "1.0");
       keys.emplace_back("divisions", divisions);
       const std::string reduced = variant("frog_sag.toml", keys, reduced_keys, label);
+      if (keep_basis) {
+        report_rerun(label == "refined" ? "refined frog (4,515 DOF, 1 s)" : "box 8x8x32 (30,051 DOF, 1 s)", reduced,
+                     label == "refined" ? 0.2 : 5.0);
+        continue;
+      }
       const std::string full =
           variant("frog_sag.toml", {{"duration", std::to_string(full_duration)}, {"divisions", divisions}}, "", label + "_full");
       const Timing r = median_of(reduced, label == "box" ? 1 : repeats);

@@ -9,6 +9,7 @@
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
 #include "util/fnv1a.hpp"
+#include "util/little_endian.hpp"
 #include "util/machine_memory.hpp"
 
 namespace myofem::io {
@@ -19,49 +20,6 @@ constexpr char magic[8] = {'M', 'Y', 'O', 'F', 'E', 'M', 'T', 'C'};
 constexpr std::size_t header_size = 80;
 constexpr std::size_t checksum_offset = 16;
 constexpr std::size_t checksummed_from = 24;
-
-/// Appends little-endian fields to a byte buffer.
-class Encoder {
- public:
-  explicit Encoder(std::string& out) : m_out(out) {}
-  void u32(std::uint32_t v) { put(v, 4); }
-  void u64(std::uint64_t v) { put(v, 8); }
-  void f64(double v) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &v, 8);
-    put(bits, 8);
-  }
-
- private:
-  void put(std::uint64_t v, int bytes) {
-    for (int i = 0; i < bytes; ++i) m_out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-  }
-  std::string& m_out;
-};
-
-/// Reads little-endian fields from a verified buffer.
-class Decoder {
- public:
-  Decoder(const std::string& in, std::size_t offset) : m_in(in), m_at(offset) {}
-  std::uint32_t u32() { return static_cast<std::uint32_t>(get(4)); }
-  std::uint64_t u64() { return get(8); }
-  double f64() {
-    const std::uint64_t bits = get(8);
-    double v;
-    std::memcpy(&v, &bits, 8);
-    return v;
-  }
-
- private:
-  std::uint64_t get(int bytes) {
-    std::uint64_t v = 0;
-    for (int i = 0; i < bytes; ++i) v |= static_cast<std::uint64_t>(static_cast<unsigned char>(m_in[m_at + i])) << (8 * i);
-    m_at += bytes;
-    return v;
-  }
-  const std::string& m_in;
-  std::size_t m_at;
-};
 
 constexpr std::uint32_t joint_values = 2;  // angle, rate
 

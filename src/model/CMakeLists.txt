@@ -22,6 +22,9 @@ add_library(myofem_model STATIC
   quick_release.cpp
   rigid_restraints.cpp
   reduced_model.cpp
+  reduced_model_cache.cpp
+  kept_basis.cpp
+  basis_key.cpp
   simulation_probe.cpp
   static_equilibrium.cpp
   static_solution.cpp

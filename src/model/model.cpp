@@ -6,6 +6,7 @@
 #include "embed/surface_embedding.hpp"
 #include "embed/surface_mesh.hpp"
 #include "fem/boundary_faces.hpp"
+#include "model/basis_key.hpp"
 #include "model/model_memory.hpp"
 #include "scene/muscle_scene.hpp"
 #include "util/errors.hpp"
@@ -259,6 +260,8 @@ Model build_model(const scene::Scene& scene, double end_time, ModelParts parts) 
   if (scene.reduction) {
     model.reduction = scene.reduction;
     model.reduction->cutoff_hz = scene.reduction->cutoff(scene.render.fps);
+    if (!scene.reduction->basis_cache.empty() && parts == ModelParts::full)
+      model.basis_cache = Model::BasisCacheFile{scene.reduction->basis_cache, basis_key(scene)};
     if (parts == ModelParts::full) {
       const fem::ElasticBody& body = *model.body;
       if (scene.gravity.squaredNorm() > 0.0) model.load_cases.push_back({"gravity", body.body_force(scene.gravity)});

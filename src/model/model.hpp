@@ -3,8 +3,10 @@
 /// Builds the simulation model from a scene: the elastic body, its constant
 /// operators, the fibers, tendons and activation. Built once; immutable.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "contact/contact_set.hpp"
 #include "fem/elastic_body.hpp"
@@ -58,6 +60,13 @@ struct Model {
     Eigen::VectorXd force;  ///< free DOFs, dyne
   };
   std::vector<LoadCase> load_cases;
+  /// With [reduction] basis_cache: where the basis is kept across runs, and
+  /// the key of this model's (model/basis_key.hpp, model/kept_basis.hpp).
+  struct BasisCacheFile {
+    std::string path;
+    std::uint64_t key = 0;
+  };
+  std::optional<BasisCacheFile> basis_cache;
 
   /// A scene of [[muscles]]: one model per muscle, built from it as a scene
   /// of its own (scene::muscle_scene), in the scene's order; the

@@ -60,6 +60,12 @@ Eigen::VectorXd reduced_equilibrium(const solve::SecondOrderSystem& system, cons
 
 ReducedModel::ReducedModel(const Model& model, const solve::SecondOrderSystem& full,
                            const solve::LinearForceSplit* split) {
+  if (model.basis_cache && read_kept(model, *model.basis_cache, full, split)) return;
+  build(model, full, split);
+  if (model.basis_cache) keep(*model.basis_cache);
+}
+
+void ReducedModel::build(const Model& model, const solve::SecondOrderSystem& full, const solve::LinearForceSplit* split) {
   MYOFEM_PROFILE_SCOPE("reduction.build");
   const Clock::time_point start = Clock::now();
   const scene::ReductionSettings& settings = *model.reduction;

@@ -64,12 +64,19 @@ struct ReductionSummary {
   int cubature_samples = 0;
   double cubature_error = 0.0;  ///< the fit's relative error on its samples
   double cubature_seconds = 0.0;
+  // [reduction] basis_cache (model/kept_basis.hpp)
+  std::string read_from;      ///< the file the basis was read from instead of built; empty: built
+  double read_seconds = 0.0;  ///< reading it and setting the reduced model up, wall
+  std::string kept_in;        ///< the file the built basis was kept in; empty: none
 };
 
 class ReducedModel {
  public:
   /// Builds the basis of `full` (the muscle's system, or the muscle with a
-  /// dynamic [joint]'s body) for model.reduction.
+  /// dynamic [joint]'s body) for model.reduction. With model.basis_cache it
+  /// reads the basis kept there when its key matches instead, and keeps a
+  /// basis it builds there (model/kept_basis.hpp); a file it cannot read or
+  /// write is a one-line warning on stderr, not an error.
   /// @param[in] full the system to reduce (reference kept: it must outlive this)
   /// @param[in] split full's linear force split, or null (reference kept)
   /// Throws SolverError when the linearised model has no stable state to expand about.
@@ -84,6 +91,15 @@ class ReducedModel {
   const Eigen::VectorXd& atol_scale() const { return m_atol_scale; }
 
  private:
+  /// The basis build (the constructor without a kept basis).
+  void build(const Model& model, const solve::SecondOrderSystem& full, const solve::LinearForceSplit* split);
+  /// Sets this up from the basis kept at `file` (reduced_model_cache.cpp);
+  /// false, with a warning naming the file and why, where it cannot be used.
+  bool read_kept(const Model& model, const Model::BasisCacheFile& file, const solve::SecondOrderSystem& full,
+                 const solve::LinearForceSplit* split);
+  /// Keeps the basis just built at `file`; a warning where it cannot be written.
+  void keep(const Model::BasisCacheFile& file);
+
   /// The static equilibrium at t = 0, by Newton steps from rest in a growing
   /// span (solve::subspace_equilibrium, started from the loads' static
   /// responses at rest; `path` returns that span), else by the static

@@ -1,5 +1,6 @@
 // [reduction]: the reduced model's basis, and the solvers it allows.
 
+#include <filesystem>
 #include <string>
 
 #include "scene/table_readers.hpp"
@@ -52,6 +53,20 @@ ReductionSettings read_reduction(TableReader& table, IntegratorOptions::LinearSo
     const long snapshots = table.integer("training_snapshots", 0);
     if (snapshots < 1 || snapshots > 10000) table.fail("training_snapshots", "must be a whole number from 1 to 10000");
     settings.training_snapshots = static_cast<int>(snapshots);
+  }
+  // kept beside the scene, as the cage is: `basis_cache = "F"` (relative to the scene) names it, false keeps none
+  namespace fs = std::filesystem;
+  const fs::path scene(table.file());
+  if (table.is_boolean("basis_cache") && !table.boolean("basis_cache", true)) {
+    settings.basis_cache.clear();
+  } else if (table.has("basis_cache") && !table.is_boolean("basis_cache")) {
+    const std::string name = table.string("basis_cache", "");
+    if (name.empty()) table.fail("basis_cache", "must name a file, or be false (keep no basis)");
+    const fs::path path(name);
+    settings.basis_cache = (path.is_absolute() ? path : scene.parent_path() / path).string();
+  } else {
+    table.boolean("basis_cache", true);  // true: the default place
+    settings.basis_cache = (scene.parent_path() / (scene.stem().string() + ".basis")).string();
   }
   return settings;
 }

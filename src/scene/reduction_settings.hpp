@@ -32,6 +32,9 @@ struct ReductionSettings {
   std::optional<double> training_rtol;       ///< its CVODE rtol; none: 1e-3
   std::optional<int> training_snapshots;     ///< its states, evenly spaced; none: 50
   std::optional<double> training_tolerance;  ///< POD truncation, relative; none: 1e-4
+  /// Where the basis is kept across runs (model/kept_basis.hpp), resolved;
+  /// default `<scene>.basis` beside the scene; empty (basis_cache = false): nowhere.
+  std::string basis_cache;
   std::string file;                   ///< the scene file, for messages
   int line = 0;                       ///< of the table, for messages
 
@@ -53,6 +56,7 @@ void visit_fields(S& s, Visitor&& visit) {
   visit("training_rtol", s.training_rtol, R::added_later);
   visit("training_snapshots", s.training_snapshots, R::added_later);
   visit("training_tolerance", s.training_tolerance, R::added_later);
+  visit("basis_cache", s.basis_cache, R::presentation);  // where it is kept, not what it is
   visit("file", s.file, R::presentation);
   visit("line", s.line, R::presentation);
 }

@@ -28,6 +28,11 @@ bool TableReader::is_array(const std::string& key) const {
   return node && node->is_array();
 }
 
+bool TableReader::is_boolean(const std::string& key) const {
+  const toml::node* node = m_table.get(key);
+  return node && node->is_boolean();
+}
+
 const toml::node* TableReader::get(const std::string& key) {
   m_used.insert(key);
   return m_table.get(key);

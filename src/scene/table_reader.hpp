@@ -29,6 +29,8 @@ class TableReader {
   bool has(const std::string& key) const;
   /// Whether `key` is present and an array (not marked used).
   bool is_array(const std::string& key) const;
+  /// Whether `key` is present and true or false (not marked used).
+  bool is_boolean(const std::string& key) const;
 
   double required_number(const std::string& key);
   double number(const std::string& key, double fallback);

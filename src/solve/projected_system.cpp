@@ -78,7 +78,8 @@ void write_dense(const Eigen::MatrixXd& dense, SparseMatrix& target) {
 }  // namespace
 
 ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split,
-                                 SplitProjections* projections, const Eigen::MatrixXd* mass_basis)
+                                 SplitProjections* projections, const Eigen::MatrixXd* mass_basis,
+                                 const ProjectedLinearPart* linear)
     : m_full(full), m_basis(std::move(basis)), m_split(split) {
   const int n = full.size();
   const Eigen::Index r = m_basis.cols();
@@ -105,14 +106,21 @@ ProjectedSystem::ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd 
   m_mass.makeCompressed();
 
   if (m_split) {
-    if (projections && projections->of(*m_split)) {
+    if (linear) {
+      if (linear->stiffness.rows() != r || linear->stiffness.cols() != r || linear->damping.rows() != r ||
+          linear->damping.cols() != r || linear->constant_force.size() != r)
+        throw std::invalid_argument("ProjectedSystem: the given linear part is not of a basis of " + std::to_string(r) +
+                                    " vectors");
+      m_linear_stiffness = linear->stiffness;
+      m_linear_damping = linear->damping;
+    } else if (projections && projections->of(*m_split)) {
       m_linear_stiffness = projections->stiffness.project(m_basis);
       m_linear_damping = projections->damping.project(m_basis);
     } else {
       m_linear_stiffness = project(m_split->linear_stiffness(), m_basis);
       m_linear_damping = project(m_split->linear_damping(), m_basis);
     }
-    m_constant_force = m_basis.transpose() * m_split->constant_force();
+    m_constant_force = linear ? linear->constant_force : Eigen::VectorXd(m_basis.transpose() * m_split->constant_force());
     m_full_stiffness.resize(n, n);  // the remainder's own (small) pattern grows as it inserts
     m_full_damping.resize(n, n);
   } else {

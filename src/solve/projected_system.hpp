@@ -26,6 +26,13 @@
 
 namespace myofem::solve {
 
+/// A LinearForceSplit's linear part on a basis: \f$ \Phi^T K_0 \Phi \f$,
+/// \f$ \Phi^T C_0 \Phi \f$ (r x r) and \f$ \Phi^T f_0 \f$ (r).
+struct ProjectedLinearPart {
+  Eigen::MatrixXd stiffness, damping;
+  Eigen::VectorXd constant_force;
+};
+
 class ProjectedSystem : public SecondOrderSystem {
  public:
   /// @param[in] full the equations (reference kept: it must outlive this)
@@ -37,8 +44,12 @@ class ProjectedSystem : public SecondOrderSystem {
   /// @throws std::invalid_argument for a basis of the wrong size, no columns, or not M-orthonormal
   /// @param[in] mass_basis if not null, M Phi (n x r, as an MOrthonormalSet keeps it): the
   ///            M-orthonormality check then skips its sparse product with M
+  /// @param[in] linear if not null (with `split`): the split's linear part as projected before, taken as it
+  ///            is (a basis kept across runs: the numbers of the run that built it, where a fresh
+  ///            projection would round otherwise); sizes checked
   ProjectedSystem(const SecondOrderSystem& full, Eigen::MatrixXd basis, const LinearForceSplit* split = nullptr,
-                  SplitProjections* projections = nullptr, const Eigen::MatrixXd* mass_basis = nullptr);
+                  SplitProjections* projections = nullptr, const Eigen::MatrixXd* mass_basis = nullptr,
+                  const ProjectedLinearPart* linear = nullptr);
 
   int size() const override { return static_cast<int>(m_basis.cols()); }
   /// I, r x r, every entry stored.
@@ -71,6 +82,8 @@ class ProjectedSystem : public SecondOrderSystem {
   /// \f$ \Phi \f$, n x r.
   const Eigen::MatrixXd& basis() const { return m_basis; }
   bool uses_split() const { return m_split != nullptr; }
+  /// The split's linear part on the basis (empty without a split).
+  ProjectedLinearPart linear_part() const { return {m_linear_stiffness, m_linear_damping, m_constant_force}; }
   /// u = \Phi q, n.
   Eigen::VectorXd expand(const Eigen::VectorXd& coordinates) const { return m_basis * coordinates; }
   /// The coordinates of the M-orthogonal projection of u onto the basis, \f$ \Phi^T M u \f$, r.

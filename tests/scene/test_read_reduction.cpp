@@ -95,3 +95,17 @@ TEST(ReadReduction, TakesTheReducedOrDenseSolverOnly) {
 }
 
 }  // namespace
+
+// where the basis is kept across runs: beside the scene by default, a file relative to it, or nowhere
+TEST(ReadReduction, TheBasisIsKeptBesideTheSceneOrWhereBasisCacheSays) {
+  EXPECT_EQ(read_whole("modes = 5", "[reduction]", read_default).basis_cache, "scene.basis");
+  EXPECT_EQ(read_whole("modes = 5\nbasis_cache = true", "[reduction]", read_default).basis_cache, "scene.basis");
+  EXPECT_EQ(read_whole("modes = 5\nbasis_cache = false", "[reduction]", read_default).basis_cache, "");
+  EXPECT_EQ(read_whole("modes = 5\nbasis_cache = \"kept/frog.basis\"", "[reduction]", read_default).basis_cache,
+            "kept/frog.basis");
+  EXPECT_EQ(read_whole("modes = 5\nbasis_cache = \"/var/tmp/frog.basis\"", "[reduction]", read_default).basis_cache,
+            "/var/tmp/frog.basis");
+  EXPECT_TRUE(fails_with(failure_of("modes = 5\nbasis_cache = \"\"", "[reduction]", read_default), 2,
+                         "basis_cache: must name a file, or be false"));
+  EXPECT_TRUE(fails_with(failure_of("modes = 5\nbasis_cache = 3", "[reduction]", read_default), 2, "basis_cache"));
+}
