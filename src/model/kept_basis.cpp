@@ -20,7 +20,8 @@ namespace {
 constexpr char magic[8] = {'M', 'Y', 'O', 'F', 'E', 'M', 'R', 'B'};
 constexpr std::size_t header_size = 40;
 constexpr std::size_t checksum_offset = 16;
-constexpr std::size_t checksummed_from = 24;
+constexpr std::size_t size_offset = 24;
+constexpr std::size_t checksummed_from = 24;  // the size on
 
 std::uint64_t checksum(const std::string& bytes) {
   Fnv1a64 hash;
@@ -31,13 +32,13 @@ std::uint64_t checksum(const std::string& bytes) {
 /// The fields after the header, in the format's order.
 class BodyWriter {
  public:
-  explicit BodyWriter(std::string& bytes) : m_out(bytes) {}
+  explicit BodyWriter(std::string& bytes) : m_bytes(bytes), m_out(bytes) {}
   void integer(long long v) { m_out.u64(static_cast<std::uint64_t>(v)); }
   void flag(bool v) { m_out.u32(v ? 1 : 0); }
   void real(double v) { m_out.f64(v); }
-  void text(const std::string& v, std::string& bytes) {
+  void text(const std::string& v) {
     m_out.u64(v.size());
-    bytes.append(v);
+    m_bytes.append(v);
   }
   void matrix(const Eigen::MatrixXd& m) {
     m_out.u64(static_cast<std::uint64_t>(m.rows()));
@@ -46,6 +47,7 @@ class BodyWriter {
   }
 
  private:
+  std::string& m_bytes;
   Encoder m_out;
 };
 
@@ -165,14 +167,14 @@ std::string encode(const KeptBasis& kept) {
   }
   summary_fields(kept.summary, [&](const auto& v) {
     using T = std::decay_t<decltype(v)>;
-    if constexpr (std::is_same_v<T, std::string>) out.text(v, bytes);
+    if constexpr (std::is_same_v<T, std::string>) out.text(v);
     else if constexpr (std::is_same_v<T, bool>) out.flag(v);
     else if constexpr (std::is_floating_point_v<T>) out.real(v);
     else out.integer(v);
   });
   std::string field;
   Encoder(field).u64(bytes.size());
-  bytes.replace(checksummed_from, 8, field);
+  bytes.replace(size_offset, 8, field);
   field.clear();
   Encoder(field).u64(checksum(bytes));
   bytes.replace(checksum_offset, 8, field);

@@ -34,12 +34,23 @@ std::unique_ptr<MuscleCubature> kept_cubature(const solve::CubatureFit& fit, con
   return out;
 }
 
+/// Whether `path` names something other than a regular file (a directory, a
+/// device, a FIFO, which would block the run): no basis is read from or kept there.
+bool not_a_file(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error);
+}
+
 }  // namespace
 
 bool ReducedModel::read_kept(const Model& model, const Model::BasisCacheFile& file, const solve::SecondOrderSystem& full,
                              const solve::LinearForceSplit* split) {
   std::error_code missing;
   if (!std::filesystem::exists(file.path, missing)) return false;  // nothing kept yet: built, then kept
+  if (not_a_file(file.path)) {
+    std::cerr << "warning: " << file.path << ": not a regular file; the basis is built and not kept\n";
+    return false;
+  }
   const Clock::time_point start = Clock::now();
   try {
     MYOFEM_PROFILE_SCOPE("reduction.read");
@@ -86,6 +97,7 @@ bool ReducedModel::read_kept(const Model& model, const Model::BasisCacheFile& fi
 }
 
 void ReducedModel::keep(const Model::BasisCacheFile& file) {
+  if (not_a_file(file.path)) return;  // read_kept said so
   MYOFEM_PROFILE_SCOPE("reduction.keep");
   KeptBasis kept;
   kept.key = file.key;

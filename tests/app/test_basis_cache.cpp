@@ -7,6 +7,7 @@
 // naming it; a place where it cannot be kept warns and the run goes on.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -181,4 +182,16 @@ TEST(BasisCache, WhereItCannotBeKeptAWarningSaysSoAndTheRunGoesOn) {
   }
   EXPECT_FALSE(fs::exists(nowhere));
   EXPECT_FALSE(fs::exists(d / "frog.basis"));
+
+  // a directory, a device or a FIFO (which would block the run) is neither read nor written
+  const fs::path fifo = d / "frog.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const fs::path& other : {d, fs::path("/dev/null"), fifo}) {
+    const fs::path odd = reduced_scene(d, "odd.toml", "modes = 8\nbasis_cache = \"" + other.string() + "\"");
+    const auto r = simulate(odd, "--csv " + quoted(d / "odd.csv"), d);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(has(r.err, "warning: " + other.string() + ": not a regular file; the basis is built and not kept\n"))
+        << r.err;
+    EXPECT_TRUE(has(r.err, "reduction: built in ")) << r.err;
+  }
 }
