@@ -1,8 +1,10 @@
 #include "model/kept_basis.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "model/basis_key.hpp"
 #include "util/atomic_file.hpp"
@@ -21,7 +23,7 @@ constexpr char magic[8] = {'M', 'Y', 'O', 'F', 'E', 'M', 'R', 'B'};
 constexpr std::size_t header_size = 40;
 constexpr std::size_t checksum_offset = 16;
 constexpr std::size_t size_offset = 24;
-constexpr std::size_t checksummed_from = 24;  // the size on
+constexpr std::size_t checksummed_from = 24;  // from the size on
 
 std::uint64_t checksum(const std::string& bytes) {
   Fnv1a64 hash;
@@ -130,6 +132,9 @@ void summary_fields(Summary& s, Visit&& field) {
 
 std::string encode(const KeptBasis& kept) {
   std::string bytes;
+  const std::size_t n = static_cast<std::size_t>(kept.basis.set.vectors.rows());
+  const std::size_t r = static_cast<std::size_t>(kept.basis.set.vectors.cols());
+  bytes.reserve(8 * (2 * n * r + 4 * r * r + 4 * r) + 4096);  // Phi and M Phi, the r x r operators and the rest
   Encoder header(bytes);
   bytes.append(magic, sizeof magic);
   header.u32(kept_basis_version);
