@@ -32,11 +32,11 @@ void write_reduction_stats(const model::Dynamics& dynamics, const solve::Integra
   log << " s, " << stats.steps << " steps, "
       << format_number(stats.steps > 0 ? 1e6 * dynamics.integration_seconds() / static_cast<double>(stats.steps) : 0.0)
       << " us per step\n";
-  if (r.cubature)  // the fit's, when it was built
+  if (r.cubature)
     log << "reduction: cubature of " << r.cubature_kept << " of " << r.cubature_candidates
         << " elements (and " << r.cubature_exact << " tendons exact; " << r.cubature_rows << " basis rows), fit to "
         << format_number(r.cubature_error) << " on " << r.cubature_samples << " samples in "
-        << format_number(r.cubature_seconds) << " s\n";
+        << format_number(r.cubature_seconds) << " s" << (r.read_from.empty() ? "" : " when it was built") << "\n";
   if (r.training_steps > 0)
     log << "reduction: training run of the full model in " << r.training_steps << " steps, with its POD "
         << format_number(r.training_seconds) << " s\n";

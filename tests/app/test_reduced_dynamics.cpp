@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -39,6 +40,7 @@ std::string scene_copy(const std::string& scene, const std::vector<std::pair<std
   text = std::regex_replace(text, std::regex("\\.\\./assets/"), std::string(MYOFEM_SOURCE_DIR) + "/assets/");
   const std::string path = temp(name) + ".toml";
   std::ofstream(path) << text << "\n" << appended;
+  std::remove((temp(name) + ".basis").c_str());  // a basis an earlier run of this name kept: built afresh
   return path;
 }
 

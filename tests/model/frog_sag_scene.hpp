@@ -6,16 +6,21 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 
 namespace myofem::testing_support {
 
+/// Also removes a basis an earlier run of the same name kept beside it
+/// ([reduction] basis_cache): no test reads what another run left.
 inline std::string write_scene(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/" +
                            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
                            std::to_string(::getpid()) + "_" + name;
   std::ofstream(path) << text;
+  std::filesystem::path kept(path);
+  std::filesystem::remove(kept.replace_extension(".basis"));
   return path;
 }
 
