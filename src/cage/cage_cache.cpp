@@ -7,26 +7,13 @@
 #include "fem/inp_reader.hpp"
 #include "util/atomic_file.hpp"
 #include "util/errors.hpp"
+#include "util/file_hash.hpp"
 #include "util/fnv1a.hpp"
 #include "util/number_format.hpp"
 
 namespace myofem::cage {
 
 namespace {
-
-void add_file(Fnv1a64& hash, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot read the file");
-  char buffer[1 << 16];
-  std::uint64_t size = 0;
-  while (in) {
-    in.read(buffer, sizeof buffer);
-    const std::streamsize got = in.gcount();
-    hash.add_bytes(buffer, static_cast<std::size_t>(got));
-    size += static_cast<std::uint64_t>(got);
-  }
-  hash.add(size);
-}
 
 std::string first_line(const std::string& path) {
   std::ifstream in(path);
@@ -41,7 +28,7 @@ std::uint64_t cage_key(const CageJob& job) {
   Fnv1a64 hash;
   hash.add(std::string("myofem cage"));
   hash.add(cage_algorithm_version);
-  add_file(hash, job.surface);
+  add_file_bytes(hash, job.surface);
   hash.add(job.unit.name);
   hash.add(job.options.bricks ? 1 : 0);
   if (job.options.bricks)
@@ -50,7 +37,7 @@ std::uint64_t cage_key(const CageJob& job) {
   hash.add(job.options.min_section_quality);
   hash.add(job.attachments.size());
   for (const AttachmentSpec& bone : job.attachments) {
-    add_file(hash, bone.file);
+    add_file_bytes(hash, bone.file);
     hash.add(bone.file);  // the node set is named after it
     hash.add(bone.distance ? *bone.distance : -1.0);
   }

@@ -1,34 +1,24 @@
 #include "model/basis_key.hpp"
 
-#include <fstream>
 #include <stdexcept>
 
+#include "muscle/activation.hpp"
+#include "muscle/tendon.hpp"
 #include "scene/scene_fingerprint.hpp"
 #include "util/errors.hpp"
+#include "util/file_hash.hpp"
 #include "util/fnv1a.hpp"
 
 namespace myofem::model {
 
 namespace {
 
-/// A piecewise-linear schedule's value at `time` (constant before its first
-/// knot and after its last, as muscle::PiecewiseLinear).
-template <class Value>
-Value value_at(const std::vector<double>& times, const std::vector<Value>& values, double time) {
-  if (time <= times.front()) return values.front();
-  if (time >= times.back()) return values.back();
-  std::size_t hi = 1;
-  while (times[hi] <= time) ++hi;
-  const double s = (time - times[hi - 1]) / (times[hi] - times[hi - 1]);
-  return Value(values[hi - 1] + s * (values[hi] - values[hi - 1]));
-}
-
 /// The schedule as far as [0, window] sees it: its knots before the window's
-/// end, then its value there (window 0: the one knot of its value at t = 0).
-template <class Value>
-void restrict_schedule(std::vector<double>& times, std::vector<Value>& values, double window) {
-  if (times.empty() || times.size() != values.size()) throw std::logic_error("basis_key: a schedule without knots");
-  const Value end = value_at(times, values, window);
+/// end, then its value there, `value_at(window)` (window 0: the one knot of
+/// its value at t = 0).
+template <class Value, class ValueAt>
+void restrict_schedule(std::vector<double>& times, std::vector<Value>& values, double window, ValueAt value_at) {
+  const Value end = value_at(window);
   std::vector<double> kept_times;
   std::vector<Value> kept_values;
   for (std::size_t k = 0; k < times.size() && times[k] < window; ++k) {
@@ -41,28 +31,29 @@ void restrict_schedule(std::vector<double>& times, std::vector<Value>& values, d
   values = std::move(kept_values);
 }
 
+void restrict_activation_schedule(scene::MuscleSpec& muscle, double window) {
+  const muscle::PiecewiseLinear schedule(muscle.activation_times, muscle.activation_values);
+  restrict_schedule(muscle.activation_times, muscle.activation_values, window, schedule);
+}
+
+/// An anchor motion as muscle::AnchorMotion follows it, one schedule per axis.
+void restrict_motion(scene::TendonSpec& tendon, double window) {
+  std::vector<double> axis[3];
+  for (const Eigen::Vector3d& offset : tendon.motion_offsets)
+    for (int d = 0; d < 3; ++d) axis[d].push_back(offset[d]);
+  const muscle::AnchorMotion motion{{tendon.motion_times, axis[0]}, {tendon.motion_times, axis[1]},
+                                    {tendon.motion_times, axis[2]}};
+  restrict_schedule(tendon.motion_times, tendon.motion_offsets, window, motion);
+}
+
 void restrict_activation(scene::MuscleSpec& muscle, double window, bool keep_dynamics) {
   if (keep_dynamics && muscle.activation_dynamics) return;  // the dynamics' grid spans the clip: all of it
-  restrict_schedule(muscle.activation_times, muscle.activation_values, window);
+  restrict_activation_schedule(muscle, window);
   if (!muscle.activation_dynamics) return;
   // a(0) is the excitation's there, whatever the time constants
   muscle.activation_dynamics = false;
   muscle.activation_time = scene::MuscleSpec{}.activation_time;
   muscle.deactivation_time = scene::MuscleSpec{}.deactivation_time;
-}
-
-void add_file(Fnv1a64& hash, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot read the file");
-  char buffer[1 << 16];
-  std::uint64_t size = 0;
-  while (in) {
-    in.read(buffer, sizeof buffer);
-    const std::streamsize got = in.gcount();
-    hash.add_bytes(buffer, static_cast<std::size_t>(got));
-    size += static_cast<std::uint64_t>(got);
-  }
-  hash.add(size);
 }
 
 }  // namespace
@@ -86,7 +77,7 @@ std::uint64_t basis_key(const scene::Scene& scene) {
   if (s.muscle) restrict_activation(*s.muscle, window, training);
   for (auto& m : s.muscles)
     if (m.fibers) restrict_activation(*m.fibers, window, training);
-  for (auto& tendon : s.tendons) restrict_schedule(tendon.motion_times, tendon.motion_offsets, window);
+  for (auto& tendon : s.tendons) restrict_motion(tendon, window);
   // the cutoff by its value where the build uses it
   if (reduction.modes == 0 || reduction.damp_fast_modes)
     s.reduction->cutoff_hz = reduction.cutoff(scene.render.fps);
@@ -101,7 +92,7 @@ std::uint64_t basis_key(const scene::Scene& scene) {
   for (const scene::ColliderSpec& collider : scene.colliders)
     for (int index : collider.surfaces) {
       const scene::SurfaceSpec& surface = scene.surfaces.at(static_cast<std::size_t>(index));
-      add_file(hash, surface.file);
+      add_file_bytes(hash, surface.file);
       hash.add(surface.scale);
       hash.add(surface.tolerance);
       hash.add(surface.muscle);
