@@ -11,8 +11,11 @@
 #include <random>
 #include <string>
 
+#include "frog_sag_scene.hpp"
 #include "model/basis_key.hpp"
+#include "model/dynamics.hpp"
 #include "model/kept_basis.hpp"
+#include "scene/scene.hpp"
 #include "util/errors.hpp"
 
 using namespace myofem;
@@ -179,4 +182,34 @@ TEST(KeptBasis, RefusesAFileThatIsNotTheOneWritten) {
   EXPECT_NE(refusal(path, kept.key).find("not a myofem kept basis"), std::string::npos);
   std::remove(path.c_str());
   EXPECT_NE(refusal(path, kept.key).find("cannot open"), std::string::npos);
+}
+
+// what a read basis sets its projection up from: the linear part the build projected, taken as it is
+TEST(KeptBasis, AProjectionGivenItsLinearPartEvaluatesAsTheOneThatMadeIt) {
+  const scene::Scene scene = scene::load_scene(testing_support::write_scene(
+      "frog.toml", testing_support::frog_sag("linear", "duration = 0.5",
+                                             "[reduction]\nmodes = 8\nmodal_derivatives = 2\nbasis_cache = false\n")));
+  const model::Model model = model::build_model(scene, scene.simulation.duration);
+  const model::Dynamics dynamics(model);
+  const solve::ProjectedSystem& built = dynamics.reduced()->system();
+  const solve::ReducedBasis& basis = dynamics.reduced()->basis();
+  const solve::ProjectedLinearPart linear = built.linear_part();
+  const solve::ProjectedSystem given(built.full(), basis.vectors(), &dynamics.muscle(), nullptr, &basis.set.mass_vectors,
+                                     &linear);
+  const int r = built.size();
+  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(r, -0.02, 0.03), p = Eigen::VectorXd::LinSpaced(r, 0.5, -0.4);
+  Eigen::VectorXd f_built(r), f_given(r);
+  built.force(0.1, q, p, f_built);
+  given.force(0.1, q, p, f_given);
+  EXPECT_TRUE(same_bits(f_built, f_given));
+  Eigen::MatrixXd k_built, d_built, k_given, d_given;
+  built.dense_tangents(0.1, q, p, k_built, d_built);
+  given.dense_tangents(0.1, q, p, k_given, d_given);
+  EXPECT_TRUE(same_bits(k_built, k_given));
+  EXPECT_TRUE(same_bits(d_built, d_given));
+  // a linear part of another basis' size is refused
+  solve::ProjectedLinearPart short_part = linear;
+  short_part.constant_force.conservativeResize(r - 1);
+  EXPECT_THROW(solve::ProjectedSystem(built.full(), basis.vectors(), &dynamics.muscle(), nullptr, nullptr, &short_part),
+               std::invalid_argument);
 }
