@@ -118,6 +118,7 @@ myofem_add_test_binary(test_app
     app/test_muscles_commands.cpp
     app/test_muscles_modes.cpp
     app/test_reduced_dynamics.cpp
+    app/test_reduction_edges.cpp
     app/test_tight_tolerance.cpp
     app/test_render_command.cpp
     app/test_golden_frames.cpp

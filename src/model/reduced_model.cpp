@@ -220,22 +220,21 @@ Eigen::VectorXd ReducedModel::linearisation_point(const Model& model, const solv
 
 solve::Modes ReducedModel::excited_modes(const solve::LinearisedStiffness& stiffness, const scene::ReductionSettings& settings,
                                          const Eigen::MatrixXd& loads, int size) {
-  solve::Modes modes;
-  if (settings.modes > 0) {
-    // a pool twice as large (and a few), grown by the share of excited modes it held
-    const int wanted = settings.modes;
+  // the lowest `wanted` excited modes: a pool twice as large (and a few), grown by the share of excited modes it held
+  const auto lowest_excited = [&](int wanted) {
     for (int pool = std::min(size - 1, 2 * wanted + 8);;) {
       const solve::Modes candidates = stiffness.lowest_modes(pool);
-      modes = solve::excited_modes(candidates, loads, wanted, 1e-8, &m_summary.num_skipped_modes);
+      solve::Modes modes = solve::excited_modes(candidates, loads, wanted, 1e-8, &m_summary.num_skipped_modes);
       const int found = static_cast<int>(modes.eigenvalues.size());
       if (found >= wanted || pool == size - 1) return modes;
       const double share = std::max(found, 1) / static_cast<double>(pool);
       pool = std::min(size - 1, std::max(pool + 8, static_cast<int>(std::ceil(1.2 * wanted / share)) + 4));
     }
-  }
+  };
+  if (settings.modes > 0) return lowest_excited(settings.modes);
   const solve::Modes candidates = stiffness.modes_below(2.0 * M_PI * *settings.cutoff_hz, size - 1);
-  modes = solve::excited_modes(candidates, loads, 0, 1e-8, &m_summary.num_skipped_modes);
-  if (modes.eigenvalues.size() == 0) modes = stiffness.lowest_modes(1);  // at least one
+  solve::Modes modes = solve::excited_modes(candidates, loads, 0, 1e-8, &m_summary.num_skipped_modes);
+  if (modes.eigenvalues.size() == 0) modes = lowest_excited(1);  // none below the cutoff: at least one
   return modes;
 }
 

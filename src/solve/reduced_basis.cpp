@@ -11,6 +11,7 @@ namespace myofem::solve {
 Modes excited_modes(const Modes& pool, const Eigen::MatrixXd& loads, int count, double relative_tolerance,
                     int* num_skipped) {
   if (num_skipped) *num_skipped = 0;
+  if (pool.eigenvalues.size() == 0) return pool;  // no participation to measure (a cutoff below every mode)
   if (loads.cols() == 0) {
     const Eigen::Index kept = count > 0 ? std::min<Eigen::Index>(count, pool.eigenvalues.size()) : pool.eigenvalues.size();
     return Modes{pool.eigenvalues.head(kept), pool.shapes.leftCols(kept)};
