@@ -1,5 +1,6 @@
 // [reduction]: the reduced model's basis, and the solvers it allows.
 
+#include <limits>
 #include <string>
 
 #include "scene/table_readers.hpp"
@@ -21,7 +22,9 @@ ReductionSettings read_reduction(TableReader& table, IntegratorOptions::LinearSo
     table.fail("cutoff_hz", "give either modes or cutoff_hz, not both");
   if (table.has("modes")) {
     const long modes = table.integer("modes", 0);
-    if (modes < 1 || modes > 100000) table.fail("modes", "must be a whole number >= 1");
+    if (modes < 1) table.fail("modes", "must be a whole number >= 1");
+    // more than the model's free DOFs is refused with their count once the model is built
+    if (modes > std::numeric_limits<int>::max()) table.fail("modes", "is more than any model's free DOFs");
     settings.modes = static_cast<int>(modes);
   }
   if (table.has("cutoff_hz")) settings.cutoff_hz = table.positive_number("cutoff_hz");

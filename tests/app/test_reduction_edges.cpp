@@ -68,3 +68,16 @@ TEST(ReductionEdges, ACutoffBelowEveryModeKeepsTheLowestExcitedMode) {
   const auto rows = read_numeric_csv(csv.string(), header);
   EXPECT_EQ(rows.size(), 31u);  // 0.3 s every 0.01 s
 }
+
+// more modes than the model has free DOFs: its count, not "must be >= 1"
+TEST(ReductionEdges, MoreModesThanFreeDofsIsRefusedWithTheirCount) {
+  const ScratchDir dir("reduction_modes");
+  const std::string scene = reduced_scene(dir, "frog_sag_reduced.toml", "0.3", "modes = 1000000000");
+  const fs::path csv = dir.path() / "sag.csv";
+  const auto r = run_myofem("simulate " + q(scene) + " --csv " + q(csv), dir.path().string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const int table = line_of(read_text(scene), "[reduction]");
+  EXPECT_EQ(last_line(r.err), "error: " + scene + ":" + std::to_string(table) +
+                                  ": [reduction] modes = 1000000000: the model has only 168 free DOFs");
+  EXPECT_FALSE(fs::exists(csv));
+}

@@ -63,6 +63,10 @@ TEST(ReadReduction, BadValuesFailAtTheirKey) {
                          "give either modes or cutoff_hz, not both"));
   EXPECT_TRUE(fails_with(failure_of("modes = 0", "[reduction]", read_default), 1, "[reduction] modes: must be"));
   EXPECT_TRUE(fails_with(failure_of("modes = 2.5", "[reduction]", read_default), 1, "modes"));
+  // a count past any model: not "must be >= 1" (the model's own DOF count refuses one past it, test_scene)
+  EXPECT_TRUE(fails_with(failure_of("modes = 100000000000", "[reduction]", read_default), 1,
+                         "modes: is more than any model's free DOFs"));
+  EXPECT_EQ(read_whole("modes = 1000000000", "[reduction]", read_default).modes, 1000000000);
   EXPECT_TRUE(fails_with(failure_of("cutoff_hz = -1.0", "[reduction]", read_default), 1, "cutoff_hz: must be > 0"));
   EXPECT_TRUE(fails_with(failure_of("\nmodal_derivatives = -1", "[reduction]", read_default), 2,
                          "modal_derivatives: must be a whole number from 0 to 40"));
