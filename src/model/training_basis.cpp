@@ -1,9 +1,11 @@
 #include "model/training_basis.hpp"
 
 #include <chrono>
+#include <string>
 
 #include "model/muscle_trajectory.hpp"
 #include "solve/snapshot_pod.hpp"
+#include "util/errors.hpp"
 #include "util/profiler.hpp"
 
 namespace myofem::model {
@@ -33,9 +35,15 @@ Eigen::MatrixXd training_snapshots(const Model& model, const solve::SecondOrderS
   };
   // the same kinks the clip restarts at (the activation's, the anchors' motion)
   const std::vector<double> kinks = loading_kinks(model.system(), settings.duration);
-  const solve::IntegratorStats stats =
-      solve::integrate_trajectory(full, kinks, options, settings.duration, interval, keep);
-  if (steps) *steps = stats.steps;
+  try {
+    const solve::IntegratorStats stats =
+        solve::integrate_trajectory(full, kinks, options, settings.duration, interval, keep);
+    if (steps) *steps = stats.steps;
+  } catch (const SolverError& e) {
+    // the clip has not begun: the failure is the basis build's, not the clip's at that time
+    throw SolverError(std::string("the training run of the full model ([reduction] training_duration) failed: ") +
+                      e.what());
+  }
   return snapshots.leftCols(count);
 }
 

@@ -81,3 +81,20 @@ TEST(ReductionEdges, MoreModesThanFreeDofsIsRefusedWithTheirCount) {
                                   ": [reduction] modes = 1000000000: the model has only 168 free DOFs");
   EXPECT_FALSE(fs::exists(csv));
 }
+
+// the training run's CVODE failure is the basis build's, before the clip's first frame: it says so
+TEST(ReductionEdges, AFailingTrainingRunSaysItWasTheTrainingRun) {
+  const ScratchDir dir("reduction_training");
+  const std::string scene = reduced_scene(dir, "frog_sag_reduced.toml", "0.3",
+                                          "modes = 30\ntraining_duration = 0.2\ntraining_rtol = 1e-20");
+  const fs::path csv = dir.path() / "sag.csv";
+  const auto r = run_myofem("simulate " + q(scene) + " --csv " + q(csv), dir.path().string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const std::string line = last_line(r.err);
+  EXPECT_EQ(line.rfind("error: the training run of the full model ([reduction] training_duration) failed: "
+                       "integration failed at t = ",
+                       0),
+            0u)
+      << line;
+  EXPECT_NE(line.find("CV_TOO_MUCH_ACC"), std::string::npos) << line;
+}
