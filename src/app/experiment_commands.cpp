@@ -9,6 +9,7 @@
 #include "model/quick_release.hpp"
 #include "model/rigid_restraints.hpp"
 #include "model/tension_length.hpp"
+#include "util/errors.hpp"
 #include "util/progress.hpp"
 
 namespace myofem::app {
@@ -48,7 +49,14 @@ void run_quick_release(const QuickReleaseRequest& request, std::ostream& log) {
   Opening opening;
   opening.scene_path = request.scene_path;
   opening.outputs = {request.csv_path, request.plot_path};
-  opening.check_scene = [&](scene::Scene& scene) { scene = experiment_scene(std::move(scene), request.muscle, "quick-release"); };
+  opening.check_scene = [&](scene::Scene& scene) {
+    scene = experiment_scene(std::move(scene), request.muscle, "quick-release");
+    // the paper's experiment is the full model's; tension-length's equilibria are the same either way
+    if (scene.reduction)
+      throw InputError(scene.reduction->file, scene.reduction->line,
+                       "[reduction]: experiment quick-release integrates the full model, not a reduced one "
+                       "(reduced dynamics is for simulate and render): remove the table to run it");
+  };
   opening.needs_muscle_and_tendons = "quick-release";
   opening.model_until = through_duration;
   const Prepared prepared = prepare_model(opening);

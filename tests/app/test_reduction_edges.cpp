@@ -98,3 +98,21 @@ TEST(ReductionEdges, AFailingTrainingRunSaysItWasTheTrainingRun) {
       << line;
   EXPECT_NE(line.find("CV_TOO_MUCH_ACC"), std::string::npos) << line;
 }
+
+// quick-release integrates the full model: a [reduction] is refused, not silently ignored
+TEST(ReductionEdges, QuickReleaseRefusesAReducedScene) {
+  const ScratchDir dir("reduction_quick_release");
+  const std::string scene = reduced_scene(dir, "frog_quick_release.toml", "1.0", "modes = 10");
+  const fs::path csv = dir.path() / "release.csv";
+  const auto r = run_myofem("experiment quick-release " + q(scene) + " --csv " + q(csv), dir.path().string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const int table = line_of(read_text(scene), "[reduction]");
+  const std::string line = last_line(r.err);
+  EXPECT_EQ(line.rfind("error: " + scene + ":" + std::to_string(table) + ": [reduction]: experiment quick-release "
+                                                                         "integrates the full model",
+                       0),
+            0u)
+      << line;
+  EXPECT_FALSE(fs::exists(csv));
+  EXPECT_FALSE(fs::exists(dir.path() / "release_no_force_velocity.csv"));
+}
