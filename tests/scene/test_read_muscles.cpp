@@ -125,6 +125,11 @@ TEST(ReadMuscles, ReadsReductionInASceneOfSeveralMuscles) {
   EXPECT_EQ(s.reduction->modes, 10);
   EXPECT_EQ(s.reduction->modal_derivatives, 2);
   EXPECT_FALSE(s.reduction->cubature_tolerance.has_value());
+  EXPECT_TRUE(s.reduction->basis_cache.empty());  // no basis kept beside a scene of several muscles
+  EXPECT_NE(error_of(two + "[reduction]\nmodes = 10\nbasis_cache = \"arm.basis\"\n")
+                .find("basis_cache: is not supported in a scene of several muscles"),
+            std::string::npos);
+  EXPECT_EQ(error_of(two + "[reduction]\nmodes = 10\nbasis_cache = false\n"), "");
   // a cached clip of the full model is not the reduced one's, nor one basis' another's
   const scene::Scene full = scene::load_scene(write_scene(two));
   const scene::Scene other = scene::load_scene(write_scene(two + "[reduction]\nmodes = 12\nmodal_derivatives = 2\n"));

@@ -63,6 +63,10 @@ TEST(ReadReduction, BadValuesFailAtTheirKey) {
                          "give either modes or cutoff_hz, not both"));
   EXPECT_TRUE(fails_with(failure_of("modes = 0", "[reduction]", read_default), 1, "[reduction] modes: must be"));
   EXPECT_TRUE(fails_with(failure_of("modes = 2.5", "[reduction]", read_default), 1, "modes"));
+  // a count past any model: not "must be >= 1" (the model's own DOF count refuses one past it, test_scene)
+  EXPECT_TRUE(fails_with(failure_of("modes = 100000000000", "[reduction]", read_default), 1,
+                         "modes: is more than any model's free DOFs"));
+  EXPECT_EQ(read_whole("modes = 1000000000", "[reduction]", read_default).modes, 1000000000);
   EXPECT_TRUE(fails_with(failure_of("cutoff_hz = -1.0", "[reduction]", read_default), 1, "cutoff_hz: must be > 0"));
   EXPECT_TRUE(fails_with(failure_of("\nmodal_derivatives = -1", "[reduction]", read_default), 2,
                          "modal_derivatives: must be a whole number from 0 to 40"));
@@ -95,3 +99,17 @@ TEST(ReadReduction, TakesTheReducedOrDenseSolverOnly) {
 }
 
 }  // namespace
+
+// where the basis is kept across runs: beside the scene by default, a file relative to it, or nowhere
+TEST(ReadReduction, TheBasisIsKeptBesideTheSceneOrWhereBasisCacheSays) {
+  EXPECT_EQ(read_whole("modes = 5", "[reduction]", read_default).basis_cache, "scene.basis");
+  EXPECT_EQ(read_whole("modes = 5\nbasis_cache = true", "[reduction]", read_default).basis_cache, "scene.basis");
+  EXPECT_EQ(read_whole("modes = 5\nbasis_cache = false", "[reduction]", read_default).basis_cache, "");
+  EXPECT_EQ(read_whole("modes = 5\nbasis_cache = \"kept/frog.basis\"", "[reduction]", read_default).basis_cache,
+            "kept/frog.basis");
+  EXPECT_EQ(read_whole("modes = 5\nbasis_cache = \"/var/tmp/frog.basis\"", "[reduction]", read_default).basis_cache,
+            "/var/tmp/frog.basis");
+  EXPECT_TRUE(fails_with(failure_of("modes = 5\nbasis_cache = \"\"", "[reduction]", read_default), 2,
+                         "basis_cache: must name a file, or be false"));
+  EXPECT_TRUE(fails_with(failure_of("modes = 5\nbasis_cache = 3", "[reduction]", read_default), 2, "basis_cache"));
+}
