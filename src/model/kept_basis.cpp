@@ -259,7 +259,7 @@ KeptBasis read_kept_basis(const std::string& path, std::uint64_t key) {
     throw InputError(path, 0, "kept basis format version " + std::to_string(version) + "; this myofem reads version " +
                                   std::to_string(kept_basis_version));
   if (algorithm != static_cast<std::uint32_t>(basis_algorithm_version))
-    throw InputError(path, 0, "kept by basis algorithm version " + std::to_string(algorithm) + "; this myofem builds version " +
+    throw StaleKeptBasis(path, 0, "kept by basis algorithm version " + std::to_string(algorithm) + "; this myofem builds version " +
                                   std::to_string(basis_algorithm_version));
   const std::uint64_t stored_checksum = in.u64(), stated_size = in.u64(), stored_key = in.u64();
   if (stated_size < header_size || stated_size > usable_memory_bytes())
@@ -280,7 +280,7 @@ KeptBasis read_kept_basis(const std::string& path, std::uint64_t key) {
   if (checksum(bytes) != stored_checksum)
     throw InputError(path, 0, "corrupted kept basis: the checksum does not match its contents");
   if (stored_key != key)
-    throw InputError(path, 0, "kept for another model (key " + format_hex(stored_key) + ", this scene's " +
+    throw StaleKeptBasis(path, 0, "kept for another model (key " + format_hex(stored_key) + ", this scene's " +
                                   format_hex(key) + ")");
   try {
     KeptBasis kept = decode(bytes);

@@ -43,6 +43,7 @@
 #include "solve/projected_system.hpp"
 #include "solve/reduced_basis.hpp"
 #include "solve/reduced_cubature.hpp"
+#include "util/errors.hpp"
 
 namespace myofem::model {
 
@@ -62,9 +63,19 @@ struct KeptBasis {
 /// @throws InputError(path, 0, why) when it cannot be written
 void write_kept_basis(const std::string& path, const KeptBasis& kept);
 
+/// A sound kept basis that this run cannot use: kept for another model (the
+/// scene was edited) or by another basis algorithm (myofem was updated). The
+/// ordinary way a kept basis goes out of date, so it is rebuilt without a
+/// warning, as the cage is.
+class StaleKeptBasis : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 /// Reads and verifies a kept basis for `key`.
+/// @throws StaleKeptBasis(path, 0, why) for one of another key or algorithm version
 /// @throws InputError(path, 0, why) for a file that cannot be read, is not a
-///         kept basis, is truncated or corrupted, of another version, or of another key
+///         kept basis, is truncated or corrupted, or of another format version
 KeptBasis read_kept_basis(const std::string& path, std::uint64_t key);
 
 }  // namespace myofem::model

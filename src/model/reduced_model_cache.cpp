@@ -77,10 +77,12 @@ bool ReducedModel::read_kept(const Model& model, const Model::BasisCacheFile& fi
     m_atol_scale = std::move(kept.atol_scale);
     m_summary = std::move(kept.summary);
   } catch (const std::exception& e) {
-    // InputError from the file, std::invalid_argument from the systems it does not fit
+    // InputError from the file, std::invalid_argument from the systems it does not fit;
+    // an out-of-date one (the scene edited, myofem updated) is rebuilt silently
     const auto* input = dynamic_cast<const InputError*>(&e);
-    std::cerr << "warning: " << file.path << ": " << (input ? input->reason() : std::string(e.what()))
-              << "; the basis is rebuilt\n";
+    if (!dynamic_cast<const StaleKeptBasis*>(&e))
+      std::cerr << "warning: " << file.path << ": " << (input ? input->reason() : std::string(e.what()))
+                << "; the basis is rebuilt\n";
     m_system.reset();
     m_cubature.reset();
     m_basis = solve::ReducedBasis{};

@@ -112,7 +112,8 @@ TEST(BasisCache, WhatDecidesTheBasisRebuildsItAndTheDurationDoesNot) {
   ASSERT_EQ(longer.exit_code, 0) << longer.err;
   EXPECT_TRUE(has(longer.err, "reduction: read from " + kept.string())) << longer.err;
 
-  // each of these decides the basis: rebuilt with a warning, and kept for the next run
+  // each of these decides the basis: rebuilt (silently: an edited scene is the
+  // ordinary way a kept basis goes out of date), and kept for the next run
   const std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> changes = {
       {"the mesh", {{"divisions = \\[1, 1, 4\\]", "divisions = [1, 1, 5]"}}},
       {"the material", {{"youngs_modulus = 1000\\.0", "youngs_modulus = 1200.0"}}},
@@ -123,7 +124,7 @@ TEST(BasisCache, WhatDecidesTheBasisRebuildsItAndTheDurationDoesNot) {
     const fs::path scene = reduced_scene(d, "frog.toml", keys, edits);
     const auto changed = simulate(scene, csv, d);
     ASSERT_EQ(changed.exit_code, 0) << changed.err;
-    EXPECT_TRUE(has(changed.err, "warning: " + kept.string() + ": kept for another model")) << changed.err;
+    EXPECT_FALSE(has(changed.err, "warning")) << changed.err;
     EXPECT_TRUE(has(changed.err, "reduction: built in ")) << changed.err;
     const auto rerun = simulate(scene, csv, d);
     EXPECT_TRUE(has(rerun.err, "reduction: read from ")) << rerun.err;
@@ -133,7 +134,7 @@ TEST(BasisCache, WhatDecidesTheBasisRebuildsItAndTheDurationDoesNot) {
     SCOPED_TRACE(other);
     const auto changed = simulate(reduced_scene(d, "frog.toml", other), csv, d);
     ASSERT_EQ(changed.exit_code, 0) << changed.err;
-    EXPECT_TRUE(has(changed.err, "kept for another model")) << changed.err;
+    EXPECT_FALSE(has(changed.err, "warning")) << changed.err;
     EXPECT_TRUE(has(changed.err, "profile: reduction.eigen")) << changed.err;
   }
 }

@@ -100,6 +100,18 @@ std::string refusal(const std::string& path, std::uint64_t key) {
   return "";
 }
 
+/// Whether read_kept_basis refuses `path` as out of date (rebuilt silently)
+/// rather than as damaged (rebuilt with a warning).
+bool out_of_date(const std::string& path, std::uint64_t key) {
+  try {
+    model::read_kept_basis(path, key);
+  } catch (const model::StaleKeptBasis&) {
+    return true;
+  } catch (const InputError&) {
+  }
+  return false;
+}
+
 }  // namespace
 
 TEST(KeptBasis, ReadsBackEveryNumberBitForBit) {
@@ -152,6 +164,8 @@ TEST(KeptBasis, RefusesAFileThatIsNotTheOneWritten) {
   ASSERT_EQ(refusal(path, kept.key), "");
 
   EXPECT_NE(refusal(path, kept.key + 1).find("kept for another model"), std::string::npos);
+  EXPECT_TRUE(out_of_date(path, kept.key + 1));
+  EXPECT_FALSE(out_of_date(path, kept.key));
 
   for (std::size_t size : {std::size_t{0}, std::size_t{7}, std::size_t{20}, bytes.size() / 2, bytes.size() - 1}) {
     write_bytes(path, bytes.substr(0, size));
@@ -167,6 +181,7 @@ TEST(KeptBasis, RefusesAFileThatIsNotTheOneWritten) {
   flipped[bytes.size() / 3] = static_cast<char>(flipped[bytes.size() / 3] ^ 0x10);
   write_bytes(path, flipped);
   EXPECT_NE(refusal(path, kept.key).find("corrupted kept basis"), std::string::npos);
+  EXPECT_FALSE(out_of_date(path, kept.key));
 
   std::string other = bytes;
   other[8] = 9;  // format version
@@ -177,6 +192,7 @@ TEST(KeptBasis, RefusesAFileThatIsNotTheOneWritten) {
   write_bytes(path, other);
   EXPECT_NE(refusal(path, kept.key).find("basis algorithm version " + std::to_string(model::basis_algorithm_version + 1)),
             std::string::npos);
+  EXPECT_TRUE(out_of_date(path, kept.key));
 
   write_bytes(path, "MYOFEMTC and the rest of a trajectory cache");
   EXPECT_NE(refusal(path, kept.key).find("not a myofem kept basis"), std::string::npos);
