@@ -69,7 +69,9 @@ TEST(BoneAttachment, TheNodesNearTheBoneAndTheWayToIt) {
   for (int n = 0; n < cage.mesh.num_nodes(); ++n) {
     const double d = (cage.mesh.nodes.row(n).transpose() - Eigen::Vector3d(0, 0, -1.5)).norm() - 1.0;
     const bool in = std::find(a.nodes.begin(), a.nodes.end(), n) != a.nodes.end();
-    if (std::abs(d - 0.6) > 0.01) EXPECT_EQ(in, d < 0.6) << n;  // the tessellation's chords aside
+    if (std::abs(d - 0.6) > 0.01) {  // the tessellation's chords aside
+      EXPECT_EQ(in, d < 0.6) << n;
+    }
   }
   EXPECT_LT(a.direction.z(), -0.9);
 }
@@ -151,7 +153,9 @@ TEST(SceneWriter, TheSceneLoadsRunsWhatItSaysAndCommentsEveryValue) {
   // every value has a comment
   std::istringstream text(cage_scene(muscle, job, {"cage.inp", "muscle.obj", {"knee.obj"}, "muscle.obj"}));
   for (std::string line; std::getline(text, line);)
-    if (line.find(" = ") != std::string::npos && line[0] != '#') EXPECT_NE(line.find("  # "), std::string::npos) << line;
+    if (line.find(" = ") != std::string::npos && line[0] != '#') {
+      EXPECT_NE(line.find("  # "), std::string::npos) << line;
+    }
 }
 
 TEST(CageReport, IsOneJsonObjectWithTheCountsAndMeasures) {
