@@ -133,8 +133,18 @@ LinearisedStiffness::LinearisedStiffness(const SecondOrderSystem& system, double
                                          const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity,
                                          const LinearisedStiffness* analysed)
     : m_system(system), m_stiffness(system.mass()), m_damping(system.mass()) {
-  MYOFEM_PROFILE_SCOPE("reduction.factorization");
   if (analysed && analysed->m_stiffness.nonZeros() == m_stiffness.nonZeros()) m_factor.take_analysis(analysed->m_factor);
+  linearise(time, displacement, velocity);
+}
+
+void LinearisedStiffness::relinearise(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) {
+  linearise(time, displacement, velocity);
+}
+
+void LinearisedStiffness::linearise(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity) {
+  MYOFEM_PROFILE_SCOPE("reduction.factorization");
+  const SecondOrderSystem& system = m_system;
+  m_shift = 0.0;
   system.tangents(time, displacement, velocity, m_stiffness, m_damping);
   if (!system.symmetric_tangents()) symmetrize(m_stiffness);
   try {

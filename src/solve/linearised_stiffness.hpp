@@ -31,6 +31,11 @@ class LinearisedStiffness {
   LinearisedStiffness(const SecondOrderSystem& system, double time, const Eigen::VectorXd& displacement,
                       const Eigen::VectorXd& velocity, const LinearisedStiffness* analysed = nullptr);
 
+  /// The same at another state, into this one's matrices and factor: no
+  /// allocation (a 30,000-DOF factor is hundreds of MB the kernel would
+  /// zero again). Throws like the constructor; this is then unusable.
+  void relinearise(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity);
+
   /// K_s, dyne/cm, in mass()'s pattern.
   const SparseMatrix& stiffness() const { return m_stiffness; }
   /// -df/dv at the state, dyne s/cm (not symmetrised).
@@ -52,6 +57,8 @@ class LinearisedStiffness {
   Eigen::VectorXd static_response(const Eigen::VectorXd& load) const;
 
  private:
+  void linearise(double time, const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity);
+
   const SecondOrderSystem& m_system;
   SparseMatrix m_stiffness, m_damping;
   double m_shift = 0.0;

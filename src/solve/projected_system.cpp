@@ -199,14 +199,17 @@ void ProjectedSystem::dense_tangents(double time, const Eigen::VectorXd& coordin
   if (m_split) {
     m_split->remainder_tangents(time, m_u, m_v, m_full_stiffness, m_full_damping);
     m_stiffness_projection.project(m_full_stiffness, m_basis, stiffness);
-    m_damping_projection.project(m_full_damping, m_basis, damping);
     stiffness += m_linear_stiffness;
-    damping += m_linear_damping;
   } else {
     m_full.tangents(time, m_u, m_v, m_full_stiffness, m_full_damping);
     m_stiffness_projection.project(m_full_stiffness, m_basis, stiffness);
-    m_damping_projection.project(m_full_damping, m_basis, damping);
   }
+  if (m_static_only) {
+    damping.setZero(size(), size());
+    return;
+  }
+  m_damping_projection.project(m_full_damping, m_basis, damping);
+  if (m_split) damping += m_linear_damping;
   if (m_added_damping.size() > 0) damping += m_added_damping;
 }
 

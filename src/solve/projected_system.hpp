@@ -60,6 +60,12 @@ class ProjectedSystem : public SecondOrderSystem {
   void set_added_damping(Eigen::MatrixXd damping);
   const Eigen::MatrixXd& added_damping() const { return m_added_damping; }
 
+  /// With `static_only`, tangents() and dense_tangents() leave the damping
+  /// zero instead of projecting it: a static solve reads only the stiffness,
+  /// and the damping's projection costs as much (the remainder's two
+  /// matrices share their pattern).
+  void set_static_only(bool static_only) { m_static_only = static_only; }
+
   /// Evaluates the split's remainder by this cubature of it (on this basis)
   /// instead of on the whole mesh at u = Phi q; null: exactly. Kept by
   /// reference (must outlive this). Needs the split.
@@ -81,6 +87,7 @@ class ProjectedSystem : public SecondOrderSystem {
   Eigen::MatrixXd m_basis;
   const LinearForceSplit* m_split;
   const ReducedCubature* m_cubature = nullptr;
+  bool m_static_only = false;
   SparseMatrix m_mass;
   // the split's linear part, projected: r x r and r
   Eigen::MatrixXd m_linear_stiffness, m_linear_damping;

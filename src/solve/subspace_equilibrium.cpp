@@ -1,6 +1,7 @@
 #include "solve/subspace_equilibrium.hpp"
 
 #include <optional>
+#include <stdexcept>
 
 #include "solve/continuation_equilibrium.hpp"
 #include "solve/projected_system.hpp"
@@ -12,7 +13,8 @@ namespace myofem::solve {
 Eigen::VectorXd galerkin_equilibrium(const SecondOrderSystem& system, const LinearForceSplit* split, double time,
                                      const ReducedBasis& basis, const Eigen::VectorXd& initial,
                                      const NewtonOptions& newton, SplitProjections* projections) {
-  const ProjectedSystem reduced(system, basis.vectors(), split, projections, &basis.set.mass_vectors);
+  ProjectedSystem reduced(system, basis.vectors(), split, projections, &basis.set.mass_vectors);
+  reduced.set_static_only(true);
   const Eigen::VectorXd start = basis.coordinates_of(initial);
   Eigen::VectorXd coordinates;
   try {
@@ -32,6 +34,8 @@ SubspaceEquilibrium subspace_equilibrium(const SecondOrderSystem& system, const 
   std::optional<SplitProjections> own;
   if (split && !(projections && projections->of(*split))) projections = &own.emplace(*split);
   const int n = system.size();
+  const SecondOrderSystem& step_system = options.step_tangents ? *options.step_tangents : system;
+  if (step_system.size() != n) throw std::invalid_argument("subspace_equilibrium: step_tangents of another size");
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   SubspaceEquilibrium result;
   result.displacement = initial;
@@ -53,20 +57,25 @@ SubspaceEquilibrium subspace_equilibrium(const SecondOrderSystem& system, const 
         converged(result.tangent->static_response(residual).lpNorm<Eigen::Infinity>())) {
       result.converged = true;
       result.tangent_offset = (result.displacement - tangent_at).lpNorm<Eigen::Infinity>() / scale;
+      result.tangent_state = tangent_at;
       return result;
     }
-    // the full model's Newton step from there
+    // the full model's Newton step from there (into the last tangent's matrices and factor)
     try {
-      result.tangent.reset();
-      result.tangent = std::make_unique<LinearisedStiffness>(system, time, result.displacement, zero, fallback);
+      if (result.tangent)
+        result.tangent->relinearise(time, result.displacement, zero);
+      else
+        result.tangent = std::make_unique<LinearisedStiffness>(step_system, time, result.displacement, zero, fallback);
       step = result.tangent->static_response(residual);
       tangent_at = result.displacement;
     } catch (const SolverError&) {
+      result.tangent.reset();
       if (!fallback) throw;
       step = fallback->static_response(residual);
     }
     if (converged(step.lpNorm<Eigen::Infinity>())) {
       result.converged = true;
+      if (result.tangent) result.tangent_state = tangent_at;
       return result;
     }
     last_step = step.lpNorm<Eigen::Infinity>();

@@ -33,6 +33,11 @@ struct SubspaceEquilibriumOptions {
   double stall_tolerance = 1e-8;
   int max_iterations = 40;   ///< full Newton steps
   NewtonOptions newton;      ///< for the Galerkin equilibria (force_scale: dyne)
+  /// If not null, the system whose tangent gives the full Newton steps
+  /// (same size and mass as `system`; its force is not used): a tangent
+  /// stiffer where the exact one lets a step run (model/slack_tendon_tangent).
+  /// The equilibrium is `system`'s either way; the returned tangent is then this one's.
+  const SecondOrderSystem* step_tangents = nullptr;
 };
 
 struct SubspaceEquilibrium {
@@ -44,6 +49,8 @@ struct SubspaceEquilibrium {
   std::unique_ptr<LinearisedStiffness> tangent;
   /// ... |displacement - that iterate|_inf / |displacement|_inf
   double tangent_offset = 0.0;
+  /// ... and that iterate, n (empty without a tangent)
+  Eigen::VectorXd tangent_state;
 };
 
 /// The Galerkin equilibrium in the span of `basis`: Newton in the

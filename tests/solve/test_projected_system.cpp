@@ -584,3 +584,51 @@ TEST(SubspaceEquilibrium, ReturnsTheTangentThereAndEndsWhereTheStepsStall) {
     EXPECT_LT((found.tangent->static_response(column.load()) - response).norm(), 1e-7 * response.norm());
   }
 }
+
+// relinearise refills the same matrices and factor: the tangent a fresh one at that state has
+TEST(LinearisedStiffness, RelinearisedAtAnotherStateEqualsAFreshOneThere) {
+  const fem::ElasticBody body = make_column(3);
+  const int tip_dof = body.dofs().free_index(3 * body.mesh().node_sets.at("ZMAX").front() + 1);
+  const CubicSpringColumn column(body, tip_dof, 2e5);
+  const int n = column.size();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd sagged = zero;
+  sagged[tip_dof] = -0.3;
+  solve::LinearisedStiffness reused(column, 0.0, zero, zero);
+  reused.relinearise(0.0, sagged, zero);
+  const solve::LinearisedStiffness fresh(column, 0.0, sagged, zero);
+  EXPECT_EQ((reused.stiffness() - fresh.stiffness()).norm(), 0.0);
+  EXPECT_GT((reused.stiffness() - solve::LinearisedStiffness(column, 0.0, zero, zero).stiffness()).norm(), 0.0);
+  const Eigen::VectorXd response = fresh.static_response(column.load());
+  EXPECT_LT((reused.static_response(column.load()) - response).norm(), 1e-14 * response.norm());
+  EXPECT_EQ(reused.shift(), fresh.shift());
+}
+
+// a static solve's projection: the same stiffness, bit for bit, and no damping projected
+TEST(ProjectedSystem, StaticOnlyGivesTheSameStiffnessAndZeroDamping) {
+  const fem::ElasticBody body = make_column(3);
+  const int tip_dof = body.dofs().free_index(3 * body.mesh().node_sets.at("ZMAX").front() + 1);
+  const CubicSpringColumn column(body, tip_dof, 5e4);
+  const int n = column.size();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const solve::LinearisedStiffness stiffness(column, 0.0, zero, zero);
+  solve::BasisParts parts;
+  parts.modes = stiffness.lowest_modes(6);
+  parts.corrections = stiffness.static_response(column.load());
+  const solve::ReducedBasis basis = solve::make_reduced_basis(column.mass(), parts);
+  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(basis.size(), -0.3, 0.4);
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(basis.size());
+  for (const bool with_split : {true, false}) {
+    SCOPED_TRACE(with_split);
+    solve::ProjectedSystem dynamic(column, basis.vectors(), with_split ? &column : nullptr);
+    solve::ProjectedSystem statics(column, basis.vectors(), with_split ? &column : nullptr);
+    statics.set_static_only(true);
+    SparseMatrix k_dynamic = dynamic.mass(), c_dynamic = dynamic.mass(), k_static = statics.mass(),
+                 c_static = statics.mass();
+    dynamic.tangents(0.0, q, rest, k_dynamic, c_dynamic);
+    statics.tangents(0.0, q, rest, k_static, c_static);
+    EXPECT_EQ((k_static - k_dynamic).norm(), 0.0);
+    EXPECT_GT(c_dynamic.norm(), 0.0);
+    EXPECT_EQ(c_static.norm(), 0.0);
+  }
+}
