@@ -74,6 +74,7 @@ myofem_add_test_binary(test_model
     model/test_reduced_model.cpp
     model/test_muscle_cubature.cpp
     model/test_training_basis.cpp
+    model/test_slack_tendon_tangent.cpp
     model/test_arm_flexion_scene.cpp
   LIBS myofem::model myofem::scene myofem::solve myofem::fem)
 

@@ -23,6 +23,7 @@ add_library(myofem_model STATIC
   rigid_restraints.cpp
   reduced_model.cpp
   simulation_probe.cpp
+  slack_tendon_tangent.cpp
   static_equilibrium.cpp
   static_solution.cpp
   tension_length.cpp

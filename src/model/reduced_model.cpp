@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "model/correction_loads.hpp"
+#include "model/slack_tendon_tangent.hpp"
 #include "model/static_equilibrium.hpp"
 #include "model/training_basis.hpp"
 #include "solve/modal_derivatives.hpp"
@@ -186,12 +187,21 @@ Eigen::VectorXd ReducedModel::linearisation_point(const Model& model, const solv
       m_summary.linearised_about = "the rest state (no loads)";
       return zero;
     }
+    // the Newton steps' tangent keeps slack tendons stiff (the equilibrium is the same)
+    const SlackTendonTangent* steps = nullptr;
+    solve::SubspaceEquilibriumOptions options = equilibrium_options(model);
+    if (const auto* muscle = dynamic_cast<const MuscleSystem*>(&full)) {
+      auto floored = std::make_unique<const SlackTendonTangent>(*muscle);
+      options.step_tangents = steps = floored.get();
+      m_step_tangents = std::move(floored);
+    }
     solve::SubspaceEquilibrium found =
-        solve::subspace_equilibrium(full, split, 0.0, path, zero, &at_rest, equilibrium_options(model),
-                                    m_projections.get());
+        solve::subspace_equilibrium(full, split, 0.0, path, zero, &at_rest, options, m_projections.get());
     if (found.converged) {
       // the tangent at the last Newton iterate, where it is the equilibrium's to working accuracy
-      if (found.tangent_offset <= 1e-8) m_at_equilibrium = std::move(found.tangent);
+      // (and exact: no tendon was below the floor there)
+      if (found.tangent && found.tangent_offset <= 1e-8 && (!steps || steps->num_floored(0.0, found.tangent_state) == 0))
+        m_at_equilibrium = std::move(found.tangent);
       m_summary.linearised_about = "the static equilibrium at t = 0";
       m_summary.equilibrium_iterations = found.iterations;
       return found.displacement;

@@ -100,6 +100,8 @@ class ReducedModel {
                                  const Eigen::VectorXd& rest_state);
 
   std::unique_ptr<solve::LinearisedStiffness> m_at_rest;  // the tangent at rest, while building
+  // the equilibrium's Newton steps' system (slack tendons stiff): m_at_equilibrium refers to it
+  std::unique_ptr<const solve::SecondOrderSystem> m_step_tangents;
   std::unique_ptr<solve::LinearisedStiffness> m_at_equilibrium;  // the equilibrium's last, until the eigen-solve takes it
   std::unique_ptr<solve::SplitProjections> m_projections;  // the split's projection, grown with the basis
   solve::ReducedBasis m_basis;

@@ -145,6 +145,23 @@ void TendonSet::add_tangents(const Eigen::VectorXd& x, const Eigen::VectorXd& v,
     }
 }
 
+int TendonSet::add_slack_stiffness(const Eigen::VectorXd& x, double time, double fraction,
+                                   fem::NodalBlockWriter& stiffness) const {
+  int count = 0;
+  for (const auto& group : m_groups)
+    for (int i = 0; i < group.size(); ++i) {
+      const TendonPull pull = tendon_pull(group, i, x, nullptr, time);
+      if (pull.length < min_length) continue;
+      const auto index = static_cast<std::size_t>(i);
+      const double floor = fraction * group.max_forces[index] * tendon_toe_linear / group.rest_lengths[index];
+      if (!(pull.stiffness < floor)) continue;
+      stiffness.add(group.nodes[index], group.nodes[index],
+                    (floor - pull.stiffness) * pull.direction * pull.direction.transpose());
+      ++count;
+    }
+  return count;
+}
+
 Eigen::Vector3d TendonSet::node_pull(int group, int i, const Eigen::Vector3d& x_node, const Eigen::Vector3d& v_node,
                                      double time) const {
   const TendonPull pull = tendon_pull(m_groups[static_cast<std::size_t>(group)], i, x_node, &v_node, time);

@@ -117,6 +117,12 @@ class TendonSet {
   Eigen::Vector3d reaction(int group, const Eigen::VectorXd& x, const Eigen::VectorXd& v, double time) const;
   /// Elastic tension of one tendon, dyne.
   double tension(int group, int i, const Eigen::VectorXd& x, double time) const;
+  /// For a Newton tangent only (the force is unchanged): each tendon whose
+  /// elastic slope dT/dl at positions x is below `fraction` of its toe
+  /// slope c1 F0 / l_slack (slack, or low on the knee) gets the difference
+  /// along its direction added to `stiffness`. Returns how many did.
+  int add_slack_stiffness(const Eigen::VectorXd& x, double time, double fraction,
+                          fem::NodalBlockWriter& stiffness) const;
 
  private:
   std::vector<TendonGroup> m_groups;
