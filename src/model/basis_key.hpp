@@ -32,7 +32,7 @@ namespace myofem::model {
 /// cubature's samples and fit, the training run, the equilibrium, the
 /// eigen-solve) would give another basis for the same scene, so that kept
 /// bases are rebuilt.
-inline constexpr int basis_algorithm_version = 1;
+inline constexpr int basis_algorithm_version = 2;  // 2: the equilibrium steps with slack tendons floored
 
 /// FNV-1a-64 of the above. Needs scene.reduction.
 /// @throws InputError when a collider's surface file cannot be read

@@ -12,7 +12,7 @@
 /// from one iterate to the next, like contacts: measured on the 8x8x32 box
 /// (81 tendons an end), 26 full Newton steps crawled at residuals of
 /// 700-4,000 dyne. Stiffer on the slack side, a step stops short and the
-/// Galerkin solve in the grown basis scales it: 10 steps. The floor, a tenth
+/// Galerkin solve in the grown basis scales it: 11 steps. The floor, a tenth
 /// of the toe's slope c1 F0 / l_slack, was the best of 0.1, 0.5, 1 and 2
 /// (README, Benchmarks).
 
