@@ -75,6 +75,7 @@ myofem_add_test_binary(test_model
     model/test_muscle_cubature.cpp
     model/test_training_basis.cpp
     model/test_slack_tendon_tangent.cpp
+    model/test_subspace_steps.cpp
     model/test_kept_basis.cpp
     model/test_basis_key.cpp
     model/test_correction_loads.cpp
