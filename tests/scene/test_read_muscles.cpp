@@ -3,12 +3,15 @@
 // muscle split off as a scene of its own (scene::muscle_scene).
 
 #include <gtest/gtest.h>
+
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "scene/muscle_scene.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_fingerprint.hpp"
 #include "util/errors.hpp"
 
 using namespace myofem;
@@ -107,6 +110,29 @@ TEST(ReadMuscles, RefusesEntriesThatDoNotSayTheirMuscle) {
             std::string::npos);
   EXPECT_NE(error_of(single + "[muscle_contact]\nstiffness = 1e6\n").find("needs several"), std::string::npos);
   EXPECT_NE(error_of(two + "[muscle_contact]\n").find("muscle_contact"), std::string::npos);
-  EXPECT_NE(error_of(two + "[reduction]\nmodes = 10\n").find("not supported yet in a scene of several muscles"),
+  // [reduction] is read in a scene of several muscles; its cubature is refused there, at its key's line
+  const std::string cubature = error_of(two + "[reduction]\nmodes = 10\ncubature_tolerance = 0.01\n");
+  EXPECT_NE(cubature.find("cubature_tolerance: is not supported in a scene of several muscles"), std::string::npos)
+      << cubature;
+  EXPECT_NE(cubature.find(".toml:" + std::to_string(std::count(two.begin(), two.end(), '\n') + 3) + ":"),
+            std::string::npos)
+      << cubature;
+}
+
+TEST(ReadMuscles, ReadsReductionInASceneOfSeveralMuscles) {
+  const scene::Scene s = scene::load_scene(write_scene(two + "[reduction]\nmodes = 10\nmodal_derivatives = 2\n"));
+  ASSERT_TRUE(s.reduction.has_value());
+  EXPECT_EQ(s.reduction->modes, 10);
+  EXPECT_EQ(s.reduction->modal_derivatives, 2);
+  EXPECT_FALSE(s.reduction->cubature_tolerance.has_value());
+  EXPECT_TRUE(s.reduction->basis_cache.empty());  // no basis kept beside a scene of several muscles
+  EXPECT_NE(error_of(two + "[reduction]\nmodes = 10\nbasis_cache = \"arm.basis\"\n")
+                .find("basis_cache: is not supported in a scene of several muscles"),
             std::string::npos);
+  EXPECT_EQ(error_of(two + "[reduction]\nmodes = 10\nbasis_cache = false\n"), "");
+  // a cached clip of the full model is not the reduced one's, nor one basis' another's
+  const scene::Scene full = scene::load_scene(write_scene(two));
+  const scene::Scene other = scene::load_scene(write_scene(two + "[reduction]\nmodes = 12\nmodal_derivatives = 2\n"));
+  EXPECT_NE(scene::trajectory_fingerprint(s), scene::trajectory_fingerprint(full));
+  EXPECT_NE(scene::trajectory_fingerprint(s), scene::trajectory_fingerprint(other));
 }
