@@ -30,6 +30,7 @@ add_library(myofem_model STATIC
   kept_basis.cpp
   basis_key.cpp
   simulation_probe.cpp
+  slack_tendon_tangent.cpp
   static_equilibrium.cpp
   static_solution.cpp
   tension_length.cpp
