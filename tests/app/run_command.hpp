@@ -26,6 +26,13 @@ inline std::string read_text(const std::string& path) {
   return ss.str();
 }
 
+/// The last line of `text` that is not empty (stderr's last message).
+inline std::string last_line(std::string text) {
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  const auto at = text.rfind('\n');
+  return at == std::string::npos ? text : text.substr(at + 1);
+}
+
 /// A numeric CSV: the header line and the rows.
 inline std::vector<std::vector<double>> read_numeric_csv(const std::string& path, std::string& header) {
   std::istringstream in(read_text(path));

@@ -21,6 +21,7 @@
 
 namespace fs = std::filesystem;
 using myofem::testing::read_text;
+using myofem::testing::last_line;
 using myofem::testing::run_myofem;
 using myofem::testing::ScratchDir;
 using myofem::testing::short_scene;
@@ -29,13 +30,6 @@ namespace {
 
 /// A path in single quotes for the shell.
 std::string q(const fs::path& path) { return myofem::testing::quoted(path); }
-
-std::string last_line(const std::string& text) {
-  std::string trimmed = text;
-  while (!trimmed.empty() && trimmed.back() == '\n') trimmed.pop_back();
-  const auto at = trimmed.rfind('\n');
-  return at == std::string::npos ? trimmed : trimmed.substr(at + 1);
-}
 
 /// Exit 2 with `error: <where>: ...<what>...` as the last line of stderr.
 void expect_refused(const myofem::testing::CommandResult& r, const std::string& where, const std::string& what) {

@@ -27,6 +27,7 @@
 
 namespace fs = std::filesystem;
 using myofem::testing::quoted;
+using myofem::testing::last_line;
 using myofem::testing::run_myofem;
 using myofem::testing::ScratchDir;
 
@@ -44,12 +45,6 @@ std::vector<std::string> findings() {
           files.push_back(fs::relative(file.path(), findings_dir).string());
   std::sort(files.begin(), files.end());
   return files;
-}
-
-std::string last_line(std::string text) {
-  while (!text.empty() && text.back() == '\n') text.pop_back();
-  const auto at = text.rfind('\n');
-  return at == std::string::npos ? text : text.substr(at + 1);
 }
 
 class FuzzFinding : public ::testing::TestWithParam<std::string> {};

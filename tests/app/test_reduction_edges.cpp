@@ -26,19 +26,13 @@
 namespace fs = std::filesystem;
 using myofem::testing::read_numeric_csv;
 using myofem::testing::read_text;
+using myofem::testing::last_line;
 using myofem::testing::run_myofem;
 using myofem::testing::ScratchDir;
 
 namespace {
 
 std::string q(const fs::path& path) { return myofem::testing::quoted(path); }
-
-std::string last_line(const std::string& text) {
-  std::string trimmed = text;
-  while (!trimmed.empty() && trimmed.back() == '\n') trimmed.pop_back();
-  const auto at = trimmed.rfind('\n');
-  return at == std::string::npos ? trimmed : trimmed.substr(at + 1);
-}
 
 /// The line of `text` (1-based) that starts with `start`.
 int line_of(const std::string& text, const std::string& start) {

@@ -23,6 +23,7 @@
 
 namespace fs = std::filesystem;
 using myofem::testing::read_text;
+using myofem::testing::last_line;
 using myofem::testing::run_myofem;
 using myofem::testing::quoted;
 using myofem::testing::ScratchDir;
@@ -56,14 +57,6 @@ bool is_whole_png(const std::string& path) {
   const bool ok = png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr) != 0;
   png_image_free(&image);
   return ok;
-}
-
-std::string last_line(const std::string& text) {
-  std::istringstream in(text);
-  std::string last;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) last = line;
-  return last;
 }
 
 long png_count(const fs::path& dir) {
